@@ -1,0 +1,282 @@
+//! A run's configuration (physical parameters + solver settings) and the registry of settable keys.
+//!
+//! Keys are the symbols of `shared/model.md` (`m`, `I`, `b`, `l`, `r`, `A`, `c`, `phi`, `K`, `mu_x`,
+//! `mu_y`, `V0`, `grade`, ...). Each has a unit, a default and a valid range; [`Config::set`] and
+//! [`Config::validate`] return an error naming the key, never panic.
+
+use alloc::{format, string::String};
+
+use crate::{error::ParamError, params::Params};
+
+/// Largest number of output samples a run may produce (memory guard).
+pub const MAX_SAMPLES: f64 = 2.0e6;
+/// Largest number of fixed steps a run may take.
+pub const MAX_STEPS: f64 = 1.0e9;
+
+/// Which time integrator runs the model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
+pub enum IntegratorKind {
+    /// Classical fixed-step Runge-Kutta 4 with step `dt` (the default).
+    #[default]
+    Rk4,
+    /// Adaptive L-stable Rosenbrock 2(3) (Shampine's ode23s) with error control `rtol`/`atol`,
+    /// step at most `h_max`; the pose is integrated by Gauss quadrature over each step.
+    Adaptive,
+}
+
+impl IntegratorKind {
+    /// Parse `rk4` or `adaptive`.
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "rk4" => Some(Self::Rk4),
+            "adaptive" => Some(Self::Adaptive),
+            _ => None,
+        }
+    }
+
+    /// The name `parse` accepts.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Rk4 => "rk4",
+            Self::Adaptive => "adaptive",
+        }
+    }
+}
+
+/// Solver and output settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct RunSettings {
+    /// Duration, in s.
+    pub t_end_s: f64,
+    /// Fixed step of RK4, and the first step of the adaptive integrator, in s.
+    pub dt_s: f64,
+    /// Output sample interval, in s.
+    pub out_dt_s: f64,
+    /// Integrator.
+    pub integrator: IntegratorKind,
+    /// Relative tolerance of the adaptive integrator.
+    pub rtol: f64,
+    /// Absolute tolerance of the adaptive integrator (in the states' own units: m/s, rad, A).
+    pub atol: f64,
+    /// Largest step of the adaptive integrator, in s.
+    pub h_max_s: f64,
+}
+
+impl Default for RunSettings {
+    fn default() -> Self {
+        Self {
+            t_end_s: 10.0,
+            dt_s: 1e-3,
+            out_dt_s: 0.01,
+            integrator: IntegratorKind::Rk4,
+            rtol: 1e-6,
+            atol: 1e-7,
+            h_max_s: 1.0,
+        }
+    }
+}
+
+/// Physical parameters and solver settings together: what the keys of [`PARAMS`] address.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Config {
+    /// The physics.
+    pub params: Params,
+    /// The solver.
+    pub run: RunSettings,
+}
+
+/// One settable key.
+#[derive(Clone, Copy)]
+pub struct ParamSpec {
+    /// The key (a symbol of model.md).
+    pub key: &'static str,
+    /// Unit, as text (`-` for dimensionless).
+    pub unit: &'static str,
+    /// What it is.
+    pub description: &'static str,
+    /// Smallest valid value.
+    pub min: f64,
+    /// Largest valid value.
+    pub max: f64,
+    /// Only 0 or 1 are valid (a switch).
+    pub flag: bool,
+    /// Read the value.
+    pub get: fn(&Config) -> f64,
+    /// Write the value (unchecked; [`Config::set`] checks).
+    pub put: fn(&mut Config, f64),
+}
+
+impl core::fmt::Debug for ParamSpec {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("ParamSpec")
+            .field("key", &self.key)
+            .field("unit", &self.unit)
+            .finish()
+    }
+}
+
+impl ParamSpec {
+    /// The valid range as text, with the unit: `[0.1, 1e7] kg`.
+    pub fn range_text(&self) -> String {
+        if self.flag {
+            return String::from("0 or 1");
+        }
+        let unit = if self.unit == "-" { "" } else { self.unit };
+        format!("[{}, {}] {}", self.min, self.max, unit)
+            .trim_end()
+            .into()
+    }
+
+    /// Check one value against this key's range.
+    pub fn check(&self, value: f64) -> Result<(), ParamError> {
+        if !value.is_finite() {
+            return Err(ParamError::NotFinite {
+                key: self.key,
+                range: self.range_text(),
+            });
+        }
+        let ok = if self.flag {
+            value == 0.0 || value == 1.0
+        } else {
+            value >= self.min && value <= self.max
+        };
+        if ok {
+            Ok(())
+        } else {
+            Err(ParamError::OutOfRange {
+                key: self.key,
+                value,
+                range: self.range_text(),
+            })
+        }
+    }
+}
+
+macro_rules! spec {
+    ($key:literal, $unit:literal, $desc:literal, $min:expr, $max:expr, |$c:ident| $field:expr) => {
+        ParamSpec {
+            key: $key,
+            unit: $unit,
+            description: $desc,
+            min: $min,
+            max: $max,
+            flag: false,
+            get: |$c: &Config| $field,
+            put: |$c: &mut Config, x: f64| $field = x,
+        }
+    };
+}
+
+/// Every settable key, in the order `tracksim params` lists them.
+pub const PARAMS: &[ParamSpec] = &[
+    spec!("m", "kg", "vehicle mass", 0.1, 1.0e7, |c| c.params.vehicle.mass_kg),
+    spec!("I", "kg m^2", "yaw moment of inertia", 1.0e-3, 1.0e10, |c| c.params.vehicle.yaw_inertia_kg_m2),
+    spec!("b", "m", "half the track centre distance", 0.01, 20.0, |c| c.params.vehicle.half_track_m),
+    spec!("l", "m", "half the track contact length", 0.01, 20.0, |c| c.params.vehicle.half_length_m),
+    spec!("r", "m", "sprocket radius", 0.005, 5.0, |c| c.params.vehicle.sprocket_radius_m),
+    spec!("A", "m^2", "contact area of one track", 1.0e-4, 200.0, |c| c.params.vehicle.contact_area_m2),
+    spec!("c", "Pa", "soil apparent cohesion", 0.0, 1.0e6, |c| c.params.soil.cohesion_pa),
+    spec!("phi", "rad", "soil angle of internal shearing resistance", 0.0, 1.4, |c| c.params.soil.friction_angle_rad),
+    spec!("K", "m", "Janosi-Hanamoto shear deformation modulus", 1.0e-4, 1.0, |c| c.params.soil.shear_modulus_m),
+    spec!("mu_x", "-", "longitudinal motion-resistance coefficient", 0.0, 2.0, |c| c.params.friction.mu_x),
+    spec!("mu_y", "-", "lateral friction coefficient", 0.0, 2.0, |c| c.params.friction.mu_y),
+    spec!("v_eps", "m/s", "stick-band speed of the regularised Coulomb terms", 1.0e-5, 0.5, |c| c.params.friction.stick_speed_m_s),
+    spec!("grade", "-", "slope grade, rise over run (0.1 = 1:10)", -1.0, 1.0, |c| c.params.slope.grade),
+    spec!("grade_dir", "rad", "global direction in which the slope rises (0 = +X)", -7.0, 7.0, |c| c.params.slope.uphill_dir_rad),
+    spec!("g", "m/s^2", "gravitational acceleration", 0.1, 30.0, |c| c.params.gravity_m_s2),
+    spec!("V0", "m/s", "initial forward speed u(0)", -20.0, 20.0, |c| c.params.initial_speed_m_s),
+    ParamSpec {
+        key: "as_printed",
+        unit: "-",
+        description: "1 drops the velocity-coupling terms (paper A eqs 1-2 as printed); teaching option",
+        min: 0.0,
+        max: 1.0,
+        flag: true,
+        get: |c| if c.params.velocity_coupling { 0.0 } else { 1.0 },
+        put: |c, x| c.params.velocity_coupling = x == 0.0,
+    },
+    spec!("t_end", "s", "duration", 1.0e-3, 1.0e5, |c| c.run.t_end_s),
+    spec!("dt", "s", "RK4 step (first step of the adaptive integrator)", 1.0e-6, 0.1, |c| c.run.dt_s),
+    spec!("out_dt", "s", "output sample interval", 1.0e-4, 100.0, |c| c.run.out_dt_s),
+    spec!("rtol", "-", "adaptive integrator relative tolerance", 1.0e-12, 1.0e-2, |c| c.run.rtol),
+    spec!("atol", "-", "adaptive integrator absolute tolerance (m/s, rad, A)", 1.0e-14, 1.0e-2, |c| c.run.atol),
+    spec!("h_max", "s", "adaptive integrator largest step", 1.0e-4, 10.0, |c| c.run.h_max_s),
+];
+
+/// The spec of a key.
+pub fn spec(key: &str) -> Option<&'static ParamSpec> {
+    PARAMS.iter().find(|s| s.key == key)
+}
+
+impl Config {
+    /// Set a key to a value, checked against its range; on error nothing changes.
+    pub fn set(&mut self, key: &str, value: f64) -> Result<(), ParamError> {
+        let s = spec(key).ok_or_else(|| ParamError::UnknownKey { key: key.into() })?;
+        s.check(value)?;
+        (s.put)(self, value);
+        Ok(())
+    }
+
+    /// Read a key.
+    pub fn get(&self, key: &str) -> Option<f64> {
+        spec(key).map(|s| (s.get)(self))
+    }
+
+    /// Check every key and the limits on run size.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for s in PARAMS {
+            s.check((s.get)(self))?;
+        }
+        let r = &self.run;
+        if r.t_end_s / r.out_dt_s > MAX_SAMPLES {
+            return Err(ParamError::Inconsistent {
+                what: format!(
+                    "t_end / out_dt = {:.0} samples is more than the limit of {MAX_SAMPLES:.0}; raise `out_dt`",
+                    r.t_end_s / r.out_dt_s
+                ),
+            });
+        }
+        if r.integrator == IntegratorKind::Rk4 && r.t_end_s / r.dt_s > MAX_STEPS {
+            return Err(ParamError::Inconsistent {
+                what: format!(
+                    "t_end / dt = {:.0} steps is more than the limit of {MAX_STEPS:.0}; raise `dt`",
+                    r.t_end_s / r.dt_s
+                ),
+            });
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid_and_keys_unique() {
+        Config::default().validate().unwrap();
+        for (i, s) in PARAMS.iter().enumerate() {
+            assert!(PARAMS[i + 1..].iter().all(|t| t.key != s.key), "{}", s.key);
+        }
+    }
+
+    #[test]
+    fn set_checks_and_names_the_key() {
+        let mut c = Config::default();
+        let e = c.set("m", -1.0).unwrap_err();
+        assert!(alloc::format!("{e}").contains("`m`"));
+        assert!(alloc::format!("{e}").contains("kg"));
+        assert!(c.set("mu_y", f64::NAN).is_err());
+        assert!(c.set("nope", 1.0).is_err());
+        assert_eq!(c, Config::default());
+        c.set("as_printed", 1.0).unwrap();
+        assert!(!c.params.velocity_coupling);
+        assert!(c.set("as_printed", 0.5).is_err());
+        c.set("m", 200.0).unwrap();
+        assert_eq!(c.get("m"), Some(200.0));
+    }
+}

@@ -1,0 +1,18 @@
+//! Golden digests: a 64-bit FNV-1a hash of a run's sample bits, to prove that two builds (native,
+//! wasm) compute the same numbers to the last bit.
+
+use crate::sample::Run;
+
+/// FNV-1a over the little-endian bytes of every value of every sample, in column order.
+pub fn run_digest(run: &Run) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for s in &run.samples {
+        for v in s.values() {
+            for byte in v.to_bits().to_le_bytes() {
+                h ^= u64::from(byte);
+                h = h.wrapping_mul(0x0000_0100_0000_01b3);
+            }
+        }
+    }
+    h
+}

@@ -1,0 +1,41 @@
+//! The input side: whatever turns the sprockets. A [`Drive`] owns its own states (motor currents,
+//! speeds, controller integrators) and sees the track loads; the vehicle code never changes when a
+//! new drive is added.
+
+pub mod schedule;
+
+pub use schedule::{SchedulePoint, SprocketSchedule};
+
+/// What the tracks put back on the drive at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SprocketLoads {
+    /// Thrust of the left and right track, in N (the sprocket load torque is `r F`).
+    pub thrust_n: [f64; 2],
+    /// Track ground speeds, in m/s.
+    pub ground_speed_m_s: [f64; 2],
+}
+
+/// A source of sprocket speeds, possibly with dynamics of its own.
+pub trait Drive {
+    /// Number of drive states (0 for a prescribed schedule).
+    fn state_len(&self) -> usize {
+        0
+    }
+
+    /// Write the initial drive states into `z` (length [`Drive::state_len`]).
+    fn initial_state(&self, _z: &mut [f64]) {}
+
+    /// Sprocket angular speeds `[w_L, w_R]`, in rad/s, at time `t_s` with drive states `z`.
+    fn sprocket_speeds(&self, t_s: f64, z: &[f64]) -> [f64; 2];
+
+    /// Rates of the drive states given the track loads.
+    fn derivatives(&self, _t_s: f64, _z: &[f64], _loads: &SprocketLoads, _dz: &mut [f64]) {}
+
+    /// Whether the drive's inputs change with time inside a segment (ramps).
+    fn time_dependent(&self) -> bool;
+
+    /// The first time after `t_s` where an input has a kink or jump (the adaptive integrator lands on it).
+    fn next_breakpoint(&self, _t_s: f64) -> Option<f64> {
+        None
+    }
+}

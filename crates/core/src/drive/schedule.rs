@@ -1,0 +1,149 @@
+//! Prescribed sprocket speeds: a piecewise-linear schedule in time (paper A's validation runs).
+
+use alloc::{format, vec::Vec};
+
+use super::Drive;
+use crate::error::SimError;
+
+/// One knot of a schedule.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct SchedulePoint {
+    /// Time, in s.
+    pub t_s: f64,
+    /// Left sprocket speed `w_L`, in rad/s.
+    pub omega_l_rad_s: f64,
+    /// Right sprocket speed `w_R`, in rad/s.
+    pub omega_r_rad_s: f64,
+}
+
+/// Sprocket speeds, linear between knots, held constant before the first and after the last.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct SprocketSchedule {
+    points: Vec<SchedulePoint>,
+}
+
+impl SprocketSchedule {
+    /// Constant speeds.
+    pub fn constant(omega_l_rad_s: f64, omega_r_rad_s: f64) -> Self {
+        Self {
+            points: alloc::vec![SchedulePoint {
+                t_s: 0.0,
+                omega_l_rad_s,
+                omega_r_rad_s
+            }],
+        }
+    }
+
+    /// A schedule from knots; times must be finite and strictly increasing, speeds finite.
+    pub fn new(points: Vec<SchedulePoint>) -> Result<Self, SimError> {
+        if points.is_empty() {
+            return Err(SimError::Input {
+                what: "sprocket schedule has no points".into(),
+            });
+        }
+        for (k, p) in points.iter().enumerate() {
+            if !(p.t_s.is_finite() && p.omega_l_rad_s.is_finite() && p.omega_r_rad_s.is_finite()) {
+                return Err(SimError::Input {
+                    what: format!("sprocket schedule point {} has a non-finite value", k + 1),
+                });
+            }
+            if k > 0 && p.t_s <= points[k - 1].t_s {
+                return Err(SimError::Input {
+                    what: format!(
+                        "sprocket schedule point {}: time {} s is not after {} s",
+                        k + 1,
+                        p.t_s,
+                        points[k - 1].t_s
+                    ),
+                });
+            }
+        }
+        Ok(Self { points })
+    }
+
+    /// The knots.
+    pub fn points(&self) -> &[SchedulePoint] {
+        &self.points
+    }
+
+    /// The same schedule with left and right swapped (the mirror manoeuvre).
+    pub fn mirrored(&self) -> Self {
+        Self {
+            points: self
+                .points
+                .iter()
+                .map(|p| SchedulePoint {
+                    t_s: p.t_s,
+                    omega_l_rad_s: p.omega_r_rad_s,
+                    omega_r_rad_s: p.omega_l_rad_s,
+                })
+                .collect(),
+        }
+    }
+
+    /// Sprocket speeds `[w_L, w_R]` at time `t_s`, in rad/s.
+    pub fn at(&self, t_s: f64) -> [f64; 2] {
+        let p = &self.points;
+        let first = p[0];
+        if t_s <= first.t_s || p.len() == 1 {
+            return [first.omega_l_rad_s, first.omega_r_rad_s];
+        }
+        let k = p.partition_point(|q| q.t_s <= t_s);
+        if k >= p.len() {
+            let last = p[p.len() - 1];
+            return [last.omega_l_rad_s, last.omega_r_rad_s];
+        }
+        let (a, b) = (p[k - 1], p[k]);
+        let s = (t_s - a.t_s) / (b.t_s - a.t_s);
+        [
+            a.omega_l_rad_s + s * (b.omega_l_rad_s - a.omega_l_rad_s),
+            a.omega_r_rad_s + s * (b.omega_r_rad_s - a.omega_r_rad_s),
+        ]
+    }
+}
+
+impl Drive for SprocketSchedule {
+    fn sprocket_speeds(&self, t_s: f64, _z: &[f64]) -> [f64; 2] {
+        self.at(t_s)
+    }
+
+    fn time_dependent(&self) -> bool {
+        self.points.windows(2).any(|w| {
+            w[0].omega_l_rad_s != w[1].omega_l_rad_s || w[0].omega_r_rad_s != w[1].omega_r_rad_s
+        })
+    }
+
+    fn next_breakpoint(&self, t_s: f64) -> Option<f64> {
+        self.points.iter().map(|p| p.t_s).find(|&t| t > t_s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn interpolates_and_holds() {
+        let s = SprocketSchedule::new(alloc::vec![
+            SchedulePoint { t_s: 1.0, omega_l_rad_s: 0.0, omega_r_rad_s: 2.0 },
+            SchedulePoint { t_s: 3.0, omega_l_rad_s: 4.0, omega_r_rad_s: 2.0 },
+        ])
+        .unwrap();
+        assert_eq!(s.at(0.0), [0.0, 2.0]);
+        assert_eq!(s.at(2.0), [2.0, 2.0]);
+        assert_eq!(s.at(9.0), [4.0, 2.0]);
+        assert_eq!(s.next_breakpoint(1.0), Some(3.0));
+        assert!(s.time_dependent());
+        assert!(!SprocketSchedule::constant(1.0, 1.0).time_dependent());
+    }
+
+    #[test]
+    fn rejects_bad_knots() {
+        let p = |t| SchedulePoint { t_s: t, omega_l_rad_s: 0.0, omega_r_rad_s: 0.0 };
+        assert!(SprocketSchedule::new(alloc::vec![p(1.0), p(1.0)]).is_err());
+        assert!(SprocketSchedule::new(alloc::vec![p(f64::NAN)]).is_err());
+        assert!(SprocketSchedule::new(alloc::vec![]).is_err());
+    }
+}

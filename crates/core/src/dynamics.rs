@@ -1,0 +1,171 @@
+//! The vehicle's forces and body-frame equations of motion (paper A eqs 1-16 as corrected by
+//! model.md section 2).
+
+use libm::{cos, sin};
+
+use crate::{
+    friction::{lateral_integrals, regularised_sign, turning_centre_offset_m},
+    params::Params,
+    thrust::{max_thrust_n, slip, thrust_n},
+};
+
+/// Index of global X (m) in the state vector.
+pub const X: usize = 0;
+/// Index of global Y (m).
+pub const Y: usize = 1;
+/// Index of heading psi (rad).
+pub const PSI: usize = 2;
+/// Index of body-frame forward speed u (m/s).
+pub const U: usize = 3;
+/// Index of body-frame lateral speed v (m/s).
+pub const V: usize = 4;
+/// Index of yaw rate w (rad/s).
+pub const W: usize = 5;
+/// Number of vehicle states; drive states follow.
+pub const VEHICLE_STATES: usize = 6;
+
+/// Forces on one track.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TrackForces {
+    /// Slip `i` (driving positive), in [-1, 1].
+    pub slip: f64,
+    /// Janosi-Hanamoto thrust `F`, in N (forward positive).
+    pub thrust_n: f64,
+    /// Motion resistance `R = mu_x W_t sign_eps(V)`, in N (positive opposes forward motion).
+    pub resistance_n: f64,
+    /// Track ground speed `V` (`u -/+ b w`), in m/s.
+    pub ground_speed_m_s: f64,
+    /// Sprocket surface speed `r w`, in m/s.
+    pub sprocket_speed_m_s: f64,
+}
+
+/// All forces at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Forces {
+    /// Left track (at `y = +b`).
+    pub left: TrackForces,
+    /// Right track (at `y = -b`).
+    pub right: TrackForces,
+    /// Total lateral friction force `F_lat`, in N (body y, left positive).
+    pub lateral_n: f64,
+    /// Lateral friction moment `M_lat` about the centre of gravity, in N m (counter-clockwise positive).
+    pub lateral_moment_n_m: f64,
+    /// Turning-centre offset `d_s = clamp(-v / w, -l, l)`, in m (0 when `w = 0`).
+    pub turning_centre_offset_m: f64,
+    /// Body-frame x component of the slope's gravity, in m/s^2.
+    pub g_x: f64,
+    /// Body-frame y component of the slope's gravity, in m/s^2.
+    pub g_y: f64,
+}
+
+/// A validated parameter set with its derived constants, ready to evaluate forces quickly.
+#[derive(Clone, Copy, Debug)]
+pub struct Model {
+    /// The parameters it was built from.
+    pub params: Params,
+    /// Normal load on one track `W_t = m g cos(alpha) / 2`, in N.
+    pub normal_load_n: f64,
+    /// Maximum thrust of one track `F_max`, in N.
+    pub max_thrust_n: f64,
+    /// Lateral friction per unit length per track `f_y = mu_y W_t / (2 l)`, in N/m.
+    pub lateral_friction_n_per_m: f64,
+    /// Motion resistance magnitude per track `mu_x W_t`, in N.
+    pub resistance_n: f64,
+}
+
+impl Model {
+    /// Derive the constants. `params` should have passed [`crate::Config::validate`].
+    pub fn new(params: &Params) -> Self {
+        let v = &params.vehicle;
+        let normal_load_n =
+            0.5 * v.mass_kg * params.gravity_m_s2 * params.slope.normal_factor();
+        Self {
+            params: *params,
+            normal_load_n,
+            max_thrust_n: max_thrust_n(
+                v.contact_area_m2,
+                params.soil.cohesion_pa,
+                normal_load_n,
+                params.soil.friction_angle_rad,
+            ),
+            lateral_friction_n_per_m: params.friction.mu_y * normal_load_n
+                / (2.0 * v.half_length_m),
+            resistance_n: params.friction.mu_x * normal_load_n,
+        }
+    }
+
+    fn track(&self, ground_speed_m_s: f64, omega_rad_s: f64) -> TrackForces {
+        let p = &self.params;
+        let eps = p.friction.stick_speed_m_s;
+        let sprocket = p.vehicle.sprocket_radius_m * omega_rad_s;
+        let i = slip(sprocket, ground_speed_m_s, eps);
+        TrackForces {
+            slip: i,
+            thrust_n: thrust_n(
+                self.max_thrust_n,
+                i,
+                p.vehicle.contact_length_m(),
+                p.soil.shear_modulus_m,
+            ),
+            resistance_n: self.resistance_n * regularised_sign(ground_speed_m_s, eps),
+            ground_speed_m_s,
+            sprocket_speed_m_s: sprocket,
+        }
+    }
+
+    /// Forces for heading `psi`, body velocities `(u, v, w)` and sprocket speeds `omega_l`, `omega_r`
+    /// (rad/s). Track ground speeds `V_L = u - b w`, `V_R = u + b w` (eqs 7-8); lateral friction
+    /// `F_lat = -2 f_y I0`, `M_lat = -2 f_y I1` from [`lateral_integrals`] (eqs 2, 3, 11-13).
+    pub fn forces(
+        &self,
+        psi: f64,
+        u: f64,
+        v: f64,
+        w: f64,
+        omega_l_rad_s: f64,
+        omega_r_rad_s: f64,
+    ) -> Forces {
+        let p = &self.params;
+        let b = p.vehicle.half_track_m;
+        let l = p.vehicle.half_length_m;
+        let (i0, i1) = lateral_integrals(v, w, l, p.friction.stick_speed_m_s);
+        let g = p.slope.gravity_body(p.gravity_m_s2, psi);
+        Forces {
+            left: self.track(u - b * w, omega_l_rad_s),
+            right: self.track(u + b * w, omega_r_rad_s),
+            lateral_n: -2.0 * self.lateral_friction_n_per_m * i0,
+            lateral_moment_n_m: -2.0 * self.lateral_friction_n_per_m * i1,
+            turning_centre_offset_m: turning_centre_offset_m(v, w, l),
+            g_x: g.g_x,
+            g_y: g.g_y,
+        }
+    }
+
+    /// Body-frame accelerations `[u', v', w']`:
+    /// `m (u' - v w) = F_L + F_R - R_L - R_R + m g_x`, `m (v' + u w) = F_lat + m g_y`,
+    /// `I w' = b (F_R - R_R) - b (F_L - R_L) + M_lat`. Without velocity coupling (paper A as
+    /// printed) the `v w` and `u w` terms are dropped.
+    pub fn accelerations(&self, u: f64, v: f64, w: f64, f: &Forces) -> [f64; 3] {
+        let p = &self.params;
+        let m = p.vehicle.mass_kg;
+        let b = p.vehicle.half_track_m;
+        let net_l = f.left.thrust_n - f.left.resistance_n;
+        let net_r = f.right.thrust_n - f.right.resistance_n;
+        let (cu, cv) = if p.velocity_coupling {
+            (v * w, -u * w)
+        } else {
+            (0.0, 0.0)
+        };
+        [
+            (net_l + net_r) / m + f.g_x + cu,
+            f.lateral_n / m + f.g_y + cv,
+            (b * net_r - b * net_l + f.lateral_moment_n_m) / p.vehicle.yaw_inertia_kg_m2,
+        ]
+    }
+}
+
+/// Global pose rates `X' = u cos psi - v sin psi`, `Y' = u sin psi + v cos psi` (eqs 14-15).
+pub fn pose_rates(psi: f64, u: f64, v: f64) -> [f64; 2] {
+    let (s, c) = (sin(psi), cos(psi));
+    [u * c - v * s, u * s + v * c]
+}

@@ -1,0 +1,83 @@
+//! Dense LU with partial pivoting, in place, for the small linear systems of the Rosenbrock method.
+
+use super::MAX_STATES;
+
+/// A square matrix buffer; only the leading `m x m` block is used.
+pub(crate) type Matrix = [[f64; MAX_STATES]; MAX_STATES];
+
+/// Factor the leading `m x m` block of `a` in place (`L` below the diagonal, unit diagonal implied;
+/// `U` on and above). Returns `false` if the matrix is singular or not finite.
+pub(crate) fn factor(a: &mut Matrix, m: usize, piv: &mut [usize; MAX_STATES]) -> bool {
+    for k in 0..m {
+        let mut p = k;
+        let mut best = a[k][k].abs();
+        for (i, row) in a.iter().enumerate().take(m).skip(k + 1) {
+            if row[k].abs() > best {
+                best = row[k].abs();
+                p = i;
+            }
+        }
+        if best == 0.0 || !best.is_finite() {
+            return false;
+        }
+        piv[k] = p;
+        if p != k {
+            a.swap(p, k);
+        }
+        let inv = 1.0 / a[k][k];
+        for i in k + 1..m {
+            let f = a[i][k] * inv;
+            a[i][k] = f;
+            if f != 0.0 {
+                for j in k + 1..m {
+                    a[i][j] -= f * a[k][j];
+                }
+            }
+        }
+    }
+    true
+}
+
+/// Solve `A x = b` in place with the factors from [`factor`].
+pub(crate) fn solve(a: &Matrix, m: usize, piv: &[usize; MAX_STATES], b: &mut [f64]) {
+    for k in 0..m {
+        b.swap(k, piv[k]);
+    }
+    for i in 0..m {
+        let mut s = b[i];
+        for j in 0..i {
+            s -= a[i][j] * b[j];
+        }
+        b[i] = s;
+    }
+    for i in (0..m).rev() {
+        let mut s = b[i];
+        for j in i + 1..m {
+            s -= a[i][j] * b[j];
+        }
+        b[i] = s / a[i][i];
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn solves_a_pivoting_system() {
+        let mut a = [[0.0; MAX_STATES]; MAX_STATES];
+        a[0][..3].copy_from_slice(&[0.0, 2.0, 1.0]);
+        a[1][..3].copy_from_slice(&[1.0, 1.0, 0.0]);
+        a[2][..3].copy_from_slice(&[3.0, 0.0, 1.0]);
+        let mut piv = [0; MAX_STATES];
+        assert!(factor(&mut a, 3, &mut piv));
+        // x = (1, 2, 3): b = A x
+        let mut b = [7.0, 3.0, 6.0];
+        solve(&a, 3, &piv, &mut b);
+        for (x, e) in b.iter().zip([1.0, 2.0, 3.0]) {
+            assert!((x - e).abs() < 1e-12);
+        }
+        let mut z = [[0.0; MAX_STATES]; MAX_STATES];
+        assert!(!factor(&mut z, 2, &mut piv));
+    }
+}

@@ -1,0 +1,136 @@
+//! Time integration: fixed-step RK4 and an adaptive L-stable Rosenbrock method, both with dense
+//! output so that samples can fall anywhere inside a step.
+//!
+//! A system's state is split in two: the first [`OdeSystem::quadrature_len`] components are pure
+//! quadratures (their rates depend on the other components only, like the global pose X, Y), the
+//! rest are the dynamic states. RK4 integrates everything together; the Rosenbrock method integrates
+//! the dynamic states and then the quadratures by 3-point Gauss-Legendre over its dense output, so
+//! that a steady turn (constant body velocities) costs a few large steps yet traces exact circles.
+
+mod lu;
+pub mod rk4;
+pub mod rosenbrock;
+
+/// The largest state dimension the integrators handle (vehicle 6 + drives).
+pub const MAX_STATES: usize = 24;
+
+/// A first-order ODE `y' = f(t, y)`.
+pub trait OdeSystem {
+    /// State dimension (at most [`MAX_STATES`]).
+    fn dim(&self) -> usize;
+    /// Number of leading quadrature components.
+    fn quadrature_len(&self) -> usize;
+    /// Rates of the dynamic components: fill `dy[q..dim]` (the rest is ignored).
+    fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]);
+    /// Rates of the quadrature components: fill `dq[..q]` from `y[q..]`.
+    fn quadrature_rates(&self, t: f64, y: &[f64], dq: &mut [f64]);
+    /// Whether `f` depends on `t` explicitly (inside a segment between breakpoints).
+    fn time_dependent(&self) -> bool;
+    /// The first input breakpoint after `t`, which the adaptive integrator steps onto exactly.
+    fn next_breakpoint(&self, t: f64) -> Option<f64>;
+}
+
+/// Why integration stopped.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepFailure {
+    /// Time reached, in s.
+    pub t: f64,
+    /// The state there.
+    pub y: [f64; MAX_STATES],
+    /// What went wrong.
+    pub reason: &'static str,
+}
+
+/// Work counters of one integration.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Stats {
+    /// Accepted steps.
+    pub steps: u64,
+    /// Rejected steps (adaptive only).
+    pub rejected: u64,
+    /// Right-hand-side evaluations.
+    pub rhs_evals: u64,
+}
+
+/// One accepted step with what is needed to evaluate the state anywhere inside it.
+#[derive(Clone, Copy, Debug)]
+pub struct DenseStep {
+    /// Start time, in s.
+    pub t0: f64,
+    /// End time, in s.
+    pub t1: f64,
+    /// Dimension.
+    pub n: usize,
+    /// Leading components evaluated by quadrature (0: all by Hermite interpolation).
+    pub quadrature: usize,
+    /// State at `t0`.
+    pub y0: [f64; MAX_STATES],
+    /// Rates at `t0`.
+    pub f0: [f64; MAX_STATES],
+    /// State at `t1`.
+    pub y1: [f64; MAX_STATES],
+    /// Rates at `t1`.
+    pub f1: [f64; MAX_STATES],
+}
+
+/// 3-point Gauss-Legendre nodes on [-1, 1] and their weights.
+const GAUSS3: [(f64, f64); 3] = [
+    (-0.774_596_669_241_483_4, 5.0 / 9.0),
+    (0.0, 8.0 / 9.0),
+    (0.774_596_669_241_483_4, 5.0 / 9.0),
+];
+
+impl DenseStep {
+    fn hermite(&self, t: f64, from: usize, out: &mut [f64]) {
+        let h = self.t1 - self.t0;
+        let s = if h > 0.0 { (t - self.t0) / h } else { 1.0 };
+        let s2 = s * s;
+        let s3 = s2 * s;
+        let h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
+        let h10 = s3 - 2.0 * s2 + s;
+        let h01 = -2.0 * s3 + 3.0 * s2;
+        let h11 = s3 - s2;
+        for i in from..self.n {
+            out[i] = h00 * self.y0[i]
+                + h10 * h * self.f0[i]
+                + h01 * self.y1[i]
+                + h11 * h * self.f1[i];
+        }
+    }
+
+    /// The state at `t` (within `[t0, t1]`) into `out[..n]`; exactly `y1` at `t1`.
+    pub fn eval<S: OdeSystem + ?Sized>(&self, sys: &S, t: f64, out: &mut [f64]) {
+        if t >= self.t1 {
+            out[..self.n].copy_from_slice(&self.y1[..self.n]);
+            return;
+        }
+        let q = self.quadrature;
+        self.hermite(t, q, out);
+        if q > 0 {
+            let acc = self.quadrature_increment(sys, t);
+            for i in 0..q {
+                out[i] = self.y0[i] + acc[i];
+            }
+        }
+    }
+
+    /// Integral of the quadrature rates from `t0` to `t` by 3-point Gauss over the dense output.
+    pub fn quadrature_increment<S: OdeSystem + ?Sized>(&self, sys: &S, t: f64) -> [f64; MAX_STATES] {
+        let q = self.quadrature;
+        let mut acc = [0.0; MAX_STATES];
+        let half = 0.5 * (t - self.t0);
+        let mid = self.t0 + half;
+        let mut yi = [0.0; MAX_STATES];
+        let mut dq = [0.0; MAX_STATES];
+        for &(x, wgt) in &GAUSS3 {
+            let tau = mid + half * x;
+            self.hermite(tau, q, &mut yi);
+            sys.quadrature_rates(tau, &yi[..self.n], &mut dq[..q]);
+            for i in 0..q {
+                acc[i] += wgt * half * dq[i];
+            }
+        }
+        acc
+    }
+}

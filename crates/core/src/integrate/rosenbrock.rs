@@ -1,0 +1,209 @@
+//! Adaptive Rosenbrock 2(3) (Shampine & Reichelt's `ode23s`): L-stable, one LU per step, a
+//! numerical Jacobian, an embedded third-order error estimate. Suited to this model's stiffness
+//! (the thrust-slip slope and the stick band give time constants of a millisecond and less while
+//! the manoeuvre evolves over seconds), and it takes large steps once a turn is steady.
+
+use super::{lu, DenseStep, OdeSystem, Stats, StepFailure, MAX_STATES};
+
+/// Tolerances and step limits.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Options {
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance.
+    pub atol: f64,
+    /// First step, in s.
+    pub h_init: f64,
+    /// Largest step, in s.
+    pub h_max: f64,
+    /// Smallest step before giving up, in s.
+    pub h_min: f64,
+}
+
+/// `d = 1 / (2 + sqrt 2)`.
+const D: f64 = 0.292_893_218_813_452_5;
+/// `e32 = 6 + sqrt 2`.
+const E32: f64 = 7.414_213_562_373_095;
+
+/// Integrate from `t0` to `t_end`, calling `on_step` after every accepted step.
+/// Integration fails (with the state reached) when the step falls below `h_min` or the error
+/// estimate stays non-finite.
+pub fn integrate<S, E, F>(
+    sys: &S,
+    t0: f64,
+    y0: &[f64],
+    t_end: f64,
+    opt: &Options,
+    mut on_step: F,
+) -> Result<Stats, E>
+where
+    S: OdeSystem + ?Sized,
+    F: FnMut(&DenseStep) -> Result<(), E>,
+    E: From<StepFailure>,
+{
+    let n = sys.dim();
+    let q = sys.quadrature_len();
+    let m = n - q;
+    let timed = sys.time_dependent();
+    let mut st = DenseStep {
+        t0,
+        t1: t0,
+        n,
+        quadrature: q,
+        y0: [0.0; MAX_STATES],
+        f0: [0.0; MAX_STATES],
+        y1: [0.0; MAX_STATES],
+        f1: [0.0; MAX_STATES],
+    };
+    st.y1[..n].copy_from_slice(&y0[..n]);
+    sys.rhs(t0, &st.y1[..n], &mut st.f1[..n]);
+    sys.quadrature_rates(t0, &st.y1[..n], &mut st.f1[..q]);
+    let mut stats = Stats {
+        rhs_evals: 1,
+        ..Stats::default()
+    };
+    let mut h = opt.h_init.min(opt.h_max);
+    let mut t = t0;
+    let fail = |t: f64, y: &[f64; MAX_STATES], reason| StepFailure { t, y: *y, reason };
+
+    let mut ytmp: [f64; MAX_STATES];
+    let mut fa = [0.0; MAX_STATES];
+    let mut jac = [[0.0; MAX_STATES]; MAX_STATES];
+    let mut tder = [0.0; MAX_STATES];
+    let mut w: lu::Matrix = [[0.0; MAX_STATES]; MAX_STATES];
+    let mut piv = [0usize; MAX_STATES];
+    while t < t_end {
+        let y = st.y1;
+        let f0 = st.f1;
+        // Stop exactly at the end and at input breakpoints.
+        let mut t_stop = t_end;
+        if let Some(bp) = sys.next_breakpoint(t) {
+            if bp < t_stop {
+                t_stop = bp;
+            }
+        }
+        // Jacobian of the dynamic block by forward differences (columns of the quadratures are zero).
+        for j in 0..m {
+            let yj = y[q + j];
+            let del = 1.5e-8 * yj.abs().max(1.0);
+            ytmp = y;
+            ytmp[q + j] = yj + del;
+            sys.rhs(t, &ytmp[..n], &mut fa[..n]);
+            for i in 0..m {
+                jac[i][j] = (fa[q + i] - f0[q + i]) / del;
+            }
+        }
+        stats.rhs_evals += m as u64;
+        if timed {
+            let del = 1.5e-8 * t.abs().max(1.0);
+            sys.rhs(t + del, &y[..n], &mut fa[..n]);
+            for i in 0..m {
+                tder[i] = (fa[q + i] - f0[q + i]) / del;
+            }
+            stats.rhs_evals += 1;
+        }
+        loop {
+            if h < opt.h_min {
+                return Err(fail(t, &y, "step size fell below its minimum").into());
+            }
+            let mut last = false;
+            if t + h >= t_stop - 1e-12 * t_stop.abs().max(1.0) {
+                h = t_stop - t;
+                last = true;
+            }
+            let hd = h * D;
+            for i in 0..m {
+                for j in 0..m {
+                    w[i][j] = -hd * jac[i][j];
+                }
+                w[i][i] += 1.0;
+            }
+            if !lu::factor(&mut w, m, &mut piv) {
+                h *= 0.5;
+                stats.rejected += 1;
+                continue;
+            }
+            let mut k1 = [0.0; MAX_STATES];
+            for i in 0..m {
+                k1[i] = f0[q + i] + if timed { hd * tder[i] } else { 0.0 };
+            }
+            lu::solve(&w, m, &piv, &mut k1[..m]);
+            ytmp = y;
+            for i in 0..m {
+                ytmp[q + i] = y[q + i] + 0.5 * h * k1[i];
+            }
+            let mut f1 = [0.0; MAX_STATES];
+            sys.rhs(t + 0.5 * h, &ytmp[..n], &mut f1[..n]);
+            let mut k2 = [0.0; MAX_STATES];
+            for i in 0..m {
+                k2[i] = f1[q + i] - k1[i];
+            }
+            lu::solve(&w, m, &piv, &mut k2[..m]);
+            for i in 0..m {
+                k2[i] += k1[i];
+            }
+            let mut ynew = y;
+            for i in 0..m {
+                ynew[q + i] = y[q + i] + h * k2[i];
+            }
+            let t_new = if last { t_stop } else { t + h };
+            let mut f2 = [0.0; MAX_STATES];
+            sys.rhs(t_new, &ynew[..n], &mut f2[..n]);
+            let mut k3 = [0.0; MAX_STATES];
+            for i in 0..m {
+                k3[i] = f2[q + i] - E32 * (k2[i] - f1[q + i]) - 2.0 * (k1[i] - f0[q + i])
+                    + if timed { hd * tder[i] } else { 0.0 };
+            }
+            lu::solve(&w, m, &piv, &mut k3[..m]);
+            stats.rhs_evals += 2;
+            let mut err: f64 = 0.0;
+            for i in 0..m {
+                let e = h / 6.0 * (k1[i] - 2.0 * k2[i] + k3[i]);
+                let sc = opt.atol + opt.rtol * y[q + i].abs().max(ynew[q + i].abs());
+                let r = e.abs() / sc;
+                if !(r <= err) {
+                    err = r; // also propagates NaN
+                }
+            }
+            if !err.is_finite() {
+                h *= 0.25;
+                stats.rejected += 1;
+                continue;
+            }
+            // step-size factor from the third-order error estimate
+            let fac = if err == 0.0 {
+                5.0
+            } else {
+                (0.8 * libm::pow(err, -1.0 / 3.0)).clamp(0.2, 5.0)
+            };
+            if err > 1.0 {
+                h *= fac;
+                stats.rejected += 1;
+                continue;
+            }
+            // accept
+            st.t0 = t;
+            st.t1 = t_new;
+            st.y0 = y;
+            st.f0 = f0;
+            st.y1 = ynew;
+            st.f1 = f2;
+            sys.quadrature_rates(t_new, &ynew[..n], &mut st.f1[..q]);
+            let inc = st.quadrature_increment(sys, t_new);
+            for i in 0..q {
+                st.y1[i] = y[i] + inc[i];
+            }
+            stats.steps += 1;
+            on_step(&st)?;
+            t = t_new;
+            let h_used = h;
+            h = (h_used * fac).min(opt.h_max);
+            if last && t_stop < t_end {
+                // After a breakpoint start again carefully: the input's slope has changed.
+                h = h.min(opt.h_init.max(h_used));
+            }
+            break;
+        }
+    }
+    Ok(stats)
+}

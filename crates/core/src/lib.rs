@@ -1,0 +1,58 @@
+//! # tracksim-core
+//!
+//! The dynamics core of tracksim: a 3-DOF (longitudinal, lateral, yaw) model of a tracked vehicle
+//! on soil, after paper A (a 150 kg vehicle with in-track DC motors) as read by `shared/model.md`.
+//!
+//! The model in five lines:
+//! 1. Body frame x forward, y left, yaw `psi` counter-clockwise; left track at `y = +b`, right at `-b`.
+//! 2. Each track's slip `i = (r w - V) / max(|r w|, |V|, v_eps)` gives a Janosi-Hanamoto thrust
+//!    `F = F_max sign(i) [1 - K/(|i| L) (1 - exp(-|i| L / K))]`, `F_max = A c + W_t tan(phi)`.
+//! 3. Motion resistance `R = mu_x W_t` opposes each track's ground speed.
+//! 4. Lateral friction `f_y = mu_y W_t / (2 l)` per unit length opposes the local sliding speed
+//!    `v + w s`; its integral gives `F_lat`, `M_lat` and the turning-centre offset `d_s`.
+//! 5. `m (u' - v w) = sum F - sum R + m g_x`, `m (v' + u w) = F_lat + m g_y`,
+//!    `I w' = b (F_R - R_R) - b (F_L - R_L) + M_lat`, and the pose follows from `(u, v, w)`.
+//!
+//! All floating-point math goes through [`libm`], so native and wasm builds produce the same bits
+//! (checked by a golden digest test, see [`digest`]).
+//!
+//! ## Features
+//! - `std` (default): implements `std::error::Error` for the error types.
+//! - `serde`: `Serialize`/`Deserialize` for parameters, presets' configuration and samples.
+//!
+//! ## Example
+//! ```
+//! use tracksim_core::presets;
+//! let scenario = presets::find("paper-a-right-turn").unwrap().scenario();
+//! let run = scenario.simulate().unwrap();
+//! let end = run.samples.last().unwrap();
+//! assert!(end.y < 0.0, "turns right (clockwise), so y goes negative");
+//! ```
+#![no_std]
+#![warn(missing_docs)]
+
+extern crate alloc;
+#[cfg(feature = "std")]
+extern crate std;
+
+pub mod config;
+pub mod digest;
+pub mod drive;
+pub mod dynamics;
+pub mod error;
+pub mod friction;
+pub mod integrate;
+pub mod params;
+pub mod presets;
+pub mod sample;
+pub mod sim;
+pub mod slope;
+pub mod soil;
+pub mod thrust;
+pub mod vehicle;
+
+pub use config::{Config, RunSettings};
+pub use error::{ParamError, SimError};
+pub use params::Params;
+pub use sample::{Run, Sample};
+pub use sim::Scenario;

@@ -1,0 +1,63 @@
+//! The physical parameters of a run: vehicle, soil, friction, slope, gravity, initial speed.
+
+use crate::{slope::Slope, soil::Soil, vehicle::Vehicle};
+
+/// Track-ground friction coefficients (paper A eqs 9-10) and the stick-band speed that regularises them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Friction {
+    /// Longitudinal motion-resistance coefficient `mu_x`: `R = mu_x W_t` per track.
+    pub mu_x: f64,
+    /// Lateral friction coefficient `mu_y`: `f_y = mu_y W_t / (2 l)` per unit length per track.
+    pub mu_y: f64,
+    /// Stick-band speed `v_eps`, in m/s: below it every Coulomb term (resistance, lateral friction,
+    /// the slip denominator) turns linear in speed. Stands in for paper A's eq 16.
+    pub stick_speed_m_s: f64,
+}
+
+impl Default for Friction {
+    /// Paper A Table 1 (`mu_x = 0.2`, `mu_y = 0.55`) and a 1 cm/s stick band.
+    fn default() -> Self {
+        Self {
+            mu_x: 0.2,
+            mu_y: 0.55,
+            stick_speed_m_s: 0.01,
+        }
+    }
+}
+
+/// Everything physical that defines a run (the input schedule and solver settings are separate).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Params {
+    /// Geometry and inertia.
+    pub vehicle: Vehicle,
+    /// Soil shear properties.
+    pub soil: Soil,
+    /// Track-ground friction.
+    pub friction: Friction,
+    /// Ground slope (flat by default).
+    pub slope: Slope,
+    /// Gravitational acceleration `g`, in m/s^2.
+    pub gravity_m_s2: f64,
+    /// Initial forward speed `u(0) = V0`, in m/s (paper A Table 1: 0.79 m/s).
+    pub initial_speed_m_s: f64,
+    /// Keep the velocity-coupling terms `-m v w` and `m u w` of the body-frame equations (model.md
+    /// section 2). `false` reproduces paper A's eqs 1-2 as printed, where `v` decays to zero and the
+    /// turning-centre shift never appears: a teaching option.
+    pub velocity_coupling: bool,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Self {
+            vehicle: Vehicle::default(),
+            soil: Soil::default(),
+            friction: Friction::default(),
+            slope: Slope::default(),
+            gravity_m_s2: 9.81,
+            initial_speed_m_s: 0.79,
+            velocity_coupling: true,
+        }
+    }
+}

@@ -1,0 +1,84 @@
+//! Output samples of a run.
+
+use alloc::vec::Vec;
+
+use crate::integrate::Stats;
+
+/// The state and the model's terms at one output time. SI units throughout.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Sample {
+    /// Time, in s.
+    pub t: f64,
+    /// Global X, in m.
+    pub x: f64,
+    /// Global Y, in m.
+    pub y: f64,
+    /// Heading, in rad (counter-clockwise, unwrapped).
+    pub psi: f64,
+    /// Body forward speed, in m/s.
+    pub u: f64,
+    /// Body lateral speed (left positive), in m/s.
+    pub v: f64,
+    /// Yaw rate, in rad/s.
+    pub w: f64,
+    /// Left-track slip.
+    pub slip_l: f64,
+    /// Right-track slip.
+    pub slip_r: f64,
+    /// Left-track thrust, in N.
+    pub f_l: f64,
+    /// Right-track thrust, in N.
+    pub f_r: f64,
+    /// Turning-centre offset, in m.
+    pub d_s: f64,
+    /// Left sprocket speed, in rad/s.
+    pub omega_l: f64,
+    /// Right sprocket speed, in rad/s.
+    pub omega_r: f64,
+    /// Left-track motion resistance, in N.
+    pub r_l: f64,
+    /// Right-track motion resistance, in N.
+    pub r_r: f64,
+    /// Lateral friction force, in N.
+    pub f_lat: f64,
+    /// Lateral friction moment, in N m.
+    pub m_lat: f64,
+    /// Left sprocket power `F_L r w_L`, in W.
+    pub p_l: f64,
+    /// Right sprocket power `F_R r w_R`, in W.
+    pub p_r: f64,
+}
+
+/// Column names of [`Sample::values`], in order (the CSV header).
+pub const COLUMNS: [&str; 20] = [
+    "t", "x", "y", "psi", "u", "v", "w", "slip_l", "slip_r", "f_l", "f_r", "d_s", "omega_l",
+    "omega_r", "r_l", "r_r", "f_lat", "m_lat", "p_l", "p_r",
+];
+
+/// Units of [`COLUMNS`].
+pub const UNITS: [&str; 20] = [
+    "s", "m", "m", "rad", "m/s", "m/s", "rad/s", "-", "-", "N", "N", "m", "rad/s", "rad/s", "N",
+    "N", "N", "N m", "W", "W",
+];
+
+impl Sample {
+    /// The values in [`COLUMNS`] order.
+    pub fn values(&self) -> [f64; 20] {
+        [
+            self.t, self.x, self.y, self.psi, self.u, self.v, self.w, self.slip_l, self.slip_r,
+            self.f_l, self.f_r, self.d_s, self.omega_l, self.omega_r, self.r_l, self.r_r,
+            self.f_lat, self.m_lat, self.p_l, self.p_r,
+        ]
+    }
+}
+
+/// A finished run.
+#[derive(Clone, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Run {
+    /// Samples at `k out_dt`, plus the end time if it is off that grid.
+    pub samples: Vec<Sample>,
+    /// Integrator work.
+    pub stats: Stats,
+}
