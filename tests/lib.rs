@@ -1,1 +1,80 @@
-//! Helpers shared by the whole-run tests.
+//! Helpers shared by the whole-run tests: build a preset's scenario with edits, run it, and
+//! summarise a run as rounded text for snapshots.
+
+use core::fmt::Write;
+
+use tracksim_core::{presets, Run, Sample, Scenario};
+
+/// The scenario of a preset (panics on an unknown name: tests name real presets).
+pub fn preset(name: &str) -> Scenario {
+    presets::find(name)
+        .unwrap_or_else(|| panic!("no preset {name}"))
+        .scenario()
+}
+
+/// Run a scenario, panicking with the error text if it fails.
+pub fn run(sc: &Scenario) -> Run {
+    sc.simulate().unwrap_or_else(|e| panic!("run failed: {e}"))
+}
+
+/// The last sample.
+pub fn end(run: &Run) -> Sample {
+    *run.samples.last().expect("a run has samples")
+}
+
+/// Distance between the end points of two runs, in m.
+pub fn end_distance(a: &Run, b: &Run) -> f64 {
+    let (a, b) = (end(a), end(b));
+    ((a.x - b.x).powi(2) + (a.y - b.y).powi(2)).sqrt()
+}
+
+/// Length of the sampled path, in m.
+pub fn path_length(run: &Run) -> f64 {
+    run.samples
+        .windows(2)
+        .map(|w| ((w[1].x - w[0].x).powi(2) + (w[1].y - w[0].y).powi(2)).sqrt())
+        .sum()
+}
+
+/// A whole run as text for a snapshot: every `every_s` seconds a row of the main columns,
+/// rounded so that the snapshot is stable across harmless last-bit changes yet catches any
+/// change a user could see (0.1 mm, 1e-4 rad, 1e-4 m/s, 0.01 N).
+pub fn snapshot_text(run: &Run, every_s: f64) -> String {
+    let mut s = String::from("t,x,y,psi,u,v,w,slip_l,slip_r,f_l,f_r,d_s\n");
+    let mut next = 0.0;
+    for smp in &run.samples {
+        if smp.t + 1e-9 < next {
+            continue;
+        }
+        next += every_s;
+        let r = |v: f64, d: usize| {
+            let t = format!("{v:.d$}");
+            // no "-0.000"
+            if t.trim_start_matches('-')
+                .chars()
+                .all(|c| c == '0' || c == '.')
+            {
+                t.trim_start_matches('-').to_string()
+            } else {
+                t
+            }
+        };
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{},{},{},{},{},{},{},{}",
+            r(smp.t, 2),
+            r(smp.x, 4),
+            r(smp.y, 4),
+            r(smp.psi, 4),
+            r(smp.u, 4),
+            r(smp.v, 4),
+            r(smp.w, 4),
+            r(smp.slip_l, 4),
+            r(smp.slip_r, 4),
+            r(smp.f_l, 2),
+            r(smp.f_r, 2),
+            r(smp.d_s, 4),
+        );
+    }
+    s
+}

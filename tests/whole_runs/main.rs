@@ -1,1 +1,5 @@
+//! Whole-run tests of tracksim: physics invariants, snapshots, golden digests. One test binary.
 
+mod digest;
+mod invariants;
+mod snapshots;

@@ -16,9 +16,10 @@ fn bench(c: &mut Criterion) {
         });
         let mut dense = sc.clone();
         dense.config.run.out_dt_s = 0.01;
-        c.bench_function(&format!("right-turn {t_end} s adaptive, samples every 0.01 s"), |b| {
-            b.iter(|| dense.simulate().unwrap())
-        });
+        c.bench_function(
+            &format!("right-turn {t_end} s adaptive, samples every 0.01 s"),
+            |b| b.iter(|| dense.simulate().unwrap()),
+        );
         let mut rk = sc.clone();
         rk.config.run.integrator = IntegratorKind::Rk4;
         c.bench_function(&format!("right-turn {t_end} s rk4 dt 1 ms"), |b| {

@@ -126,7 +126,7 @@ impl ParamSpec {
             return String::from("0 or 1");
         }
         let unit = if self.unit == "-" { "" } else { self.unit };
-        format!("[{}, {}] {}", self.min, self.max, unit)
+        format!("[{}, {}] {}", num(self.min), num(self.max), unit)
             .trim_end()
             .into()
     }
@@ -156,6 +156,15 @@ impl ParamSpec {
     }
 }
 
+/// A number as short text: plain between 1e-3 and 1e5, otherwise in exponent form.
+fn num(x: f64) -> String {
+    if x == 0.0 || (x.abs() >= 1e-3 && x.abs() < 1e5) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
 macro_rules! spec {
     ($key:literal, $unit:literal, $desc:literal, $min:expr, $max:expr, |$c:ident| $field:expr) => {
         ParamSpec {
@@ -173,26 +182,114 @@ macro_rules! spec {
 
 /// Every settable key, in the order `tracksim params` lists them.
 pub const PARAMS: &[ParamSpec] = &[
-    spec!("m", "kg", "vehicle mass", 0.1, 1.0e7, |c| c.params.vehicle.mass_kg),
-    spec!("I", "kg m^2", "yaw moment of inertia", 1.0e-3, 1.0e10, |c| c.params.vehicle.yaw_inertia_kg_m2),
-    spec!("b", "m", "half the track centre distance", 0.01, 20.0, |c| c.params.vehicle.half_track_m),
-    spec!("l", "m", "half the track contact length", 0.01, 20.0, |c| c.params.vehicle.half_length_m),
-    spec!("r", "m", "sprocket radius", 0.005, 5.0, |c| c.params.vehicle.sprocket_radius_m),
-    spec!("A", "m^2", "contact area of one track", 1.0e-4, 200.0, |c| c.params.vehicle.contact_area_m2),
-    spec!("c", "Pa", "soil apparent cohesion", 0.0, 1.0e6, |c| c.params.soil.cohesion_pa),
-    spec!("phi", "rad", "soil angle of internal shearing resistance", 0.0, 1.4, |c| c.params.soil.friction_angle_rad),
-    spec!("K", "m", "Janosi-Hanamoto shear deformation modulus", 1.0e-4, 1.0, |c| c.params.soil.shear_modulus_m),
-    spec!("mu_x", "-", "longitudinal motion-resistance coefficient", 0.0, 2.0, |c| c.params.friction.mu_x),
-    spec!("mu_y", "-", "lateral friction coefficient", 0.0, 2.0, |c| c.params.friction.mu_y),
-    spec!("v_eps", "m/s", "stick-band speed of the regularised Coulomb terms", 1.0e-5, 0.5, |c| c.params.friction.stick_speed_m_s),
-    spec!("grade", "-", "slope grade, rise over run (0.1 = 1:10)", -1.0, 1.0, |c| c.params.slope.grade),
-    spec!("grade_dir", "rad", "global direction in which the slope rises (0 = +X)", -7.0, 7.0, |c| c.params.slope.uphill_dir_rad),
-    spec!("g", "m/s^2", "gravitational acceleration", 0.1, 30.0, |c| c.params.gravity_m_s2),
-    spec!("V0", "m/s", "initial forward speed u(0)", -20.0, 20.0, |c| c.params.initial_speed_m_s),
+    spec!("m", "kg", "vehicle mass", 0.1, 1.0e7, |c| c
+        .params
+        .vehicle
+        .mass_kg),
+    spec!(
+        "I",
+        "kg m^2",
+        "yaw moment of inertia",
+        1.0e-3,
+        1.0e10,
+        |c| c.params.vehicle.yaw_inertia_kg_m2
+    ),
+    spec!(
+        "b",
+        "m",
+        "half the track centre distance",
+        0.01,
+        20.0,
+        |c| c.params.vehicle.half_track_m
+    ),
+    spec!("l", "m", "half the track contact length", 0.01, 20.0, |c| c
+        .params
+        .vehicle
+        .half_length_m),
+    spec!("r", "m", "sprocket radius", 0.005, 5.0, |c| c
+        .params
+        .vehicle
+        .sprocket_radius_m),
+    spec!(
+        "A",
+        "m^2",
+        "contact area of one track",
+        1.0e-4,
+        200.0,
+        |c| c.params.vehicle.contact_area_m2
+    ),
+    spec!("c", "Pa", "soil apparent cohesion", 0.0, 1.0e6, |c| c
+        .params
+        .soil
+        .cohesion_pa),
+    spec!(
+        "phi",
+        "rad",
+        "soil angle of internal shearing resistance",
+        0.0,
+        1.4,
+        |c| c.params.soil.friction_angle_rad
+    ),
+    spec!(
+        "K",
+        "m",
+        "Janosi-Hanamoto shear deformation modulus",
+        1.0e-4,
+        1.0,
+        |c| c.params.soil.shear_modulus_m
+    ),
+    spec!(
+        "mu_x",
+        "-",
+        "longitudinal motion-resistance coefficient",
+        0.0,
+        2.0,
+        |c| c.params.friction.mu_x
+    ),
+    spec!("mu_y", "-", "lateral friction coefficient", 0.0, 2.0, |c| c
+        .params
+        .friction
+        .mu_y),
+    spec!(
+        "v_eps",
+        "m/s",
+        "stick-band speed of the regularised Coulomb terms",
+        1.0e-5,
+        0.5,
+        |c| c.params.friction.stick_speed_m_s
+    ),
+    spec!(
+        "grade",
+        "-",
+        "slope grade, rise over run (0.1 = 1:10)",
+        -1.0,
+        1.0,
+        |c| c.params.slope.grade
+    ),
+    spec!(
+        "grade_dir",
+        "rad",
+        "global direction in which the slope rises (0 = +X)",
+        -7.0,
+        7.0,
+        |c| c.params.slope.uphill_dir_rad
+    ),
+    spec!("g", "m/s^2", "gravitational acceleration", 0.1, 30.0, |c| c
+        .params
+        .gravity_m_s2),
+    spec!(
+        "V0",
+        "m/s",
+        "initial forward speed u(0)",
+        -20.0,
+        20.0,
+        |c| c.params.initial_speed_m_s
+    ),
     ParamSpec {
         key: "as_printed",
         unit: "-",
-        description: "1 drops the velocity-coupling terms (paper A eqs 1-2 as printed); teaching option",
+        description:
+            "1 drops the velocity-coupling terms (paper A eqs 1-2 as printed); teaching option",
         min: 0.0,
         max: 1.0,
         flag: true,
@@ -200,11 +297,46 @@ pub const PARAMS: &[ParamSpec] = &[
         put: |c, x| c.params.velocity_coupling = x == 0.0,
     },
     spec!("t_end", "s", "duration", 1.0e-3, 1.0e5, |c| c.run.t_end_s),
-    spec!("dt", "s", "RK4 step (first step of the adaptive integrator)", 1.0e-6, 0.1, |c| c.run.dt_s),
-    spec!("out_dt", "s", "output sample interval", 1.0e-4, 100.0, |c| c.run.out_dt_s),
-    spec!("rtol", "-", "adaptive integrator relative tolerance", 1.0e-12, 1.0e-2, |c| c.run.rtol),
-    spec!("atol", "-", "adaptive integrator absolute tolerance (m/s, rad, A)", 1.0e-14, 1.0e-2, |c| c.run.atol),
-    spec!("h_max", "s", "adaptive integrator largest step", 1.0e-4, 10.0, |c| c.run.h_max_s),
+    spec!(
+        "dt",
+        "s",
+        "RK4 step (first step of the adaptive integrator)",
+        1.0e-6,
+        0.1,
+        |c| c.run.dt_s
+    ),
+    spec!(
+        "out_dt",
+        "s",
+        "output sample interval",
+        1.0e-4,
+        100.0,
+        |c| c.run.out_dt_s
+    ),
+    spec!(
+        "rtol",
+        "-",
+        "adaptive integrator relative tolerance",
+        1.0e-12,
+        1.0e-2,
+        |c| c.run.rtol
+    ),
+    spec!(
+        "atol",
+        "-",
+        "adaptive integrator absolute tolerance (m/s, rad, A)",
+        1.0e-14,
+        1.0e-2,
+        |c| c.run.atol
+    ),
+    spec!(
+        "h_max",
+        "s",
+        "adaptive integrator largest step",
+        1.0e-4,
+        10.0,
+        |c| c.run.h_max_s
+    ),
 ];
 
 /// The spec of a key.

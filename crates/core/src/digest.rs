@@ -16,3 +16,21 @@ pub fn run_digest(run: &Run) -> u64 {
     }
     h
 }
+
+/// The runs whose digests are pinned (tests) and compared across targets (`scripts/wasm-digest.sh`):
+/// `(preset, integrator)`.
+pub const GOLDEN_CASES: &[(&str, crate::config::IntegratorKind)] = &[
+    ("paper-a-right-turn", crate::config::IntegratorKind::Rk4),
+    (
+        "paper-a-right-turn",
+        crate::config::IntegratorKind::Adaptive,
+    ),
+];
+
+/// Digest of golden case `i`, `None` past the end or if the run fails.
+pub fn golden_case_digest(i: usize) -> Option<u64> {
+    let &(name, integrator) = GOLDEN_CASES.get(i)?;
+    let mut sc = crate::presets::find(name)?.scenario();
+    sc.config.run.integrator = integrator;
+    sc.simulate().ok().map(|r| run_digest(&r))
+}

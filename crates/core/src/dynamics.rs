@@ -77,8 +77,7 @@ impl Model {
     /// Derive the constants. `params` should have passed [`crate::Config::validate`].
     pub fn new(params: &Params) -> Self {
         let v = &params.vehicle;
-        let normal_load_n =
-            0.5 * v.mass_kg * params.gravity_m_s2 * params.slope.normal_factor();
+        let normal_load_n = 0.5 * v.mass_kg * params.gravity_m_s2 * params.slope.normal_factor();
         Self {
             params: *params,
             normal_load_n,

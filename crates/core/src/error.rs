@@ -115,7 +115,5 @@ impl fmt::Display for SimError {
     }
 }
 
-#[cfg(feature = "std")]
-impl std::error::Error for ParamError {}
-#[cfg(feature = "std")]
-impl std::error::Error for SimError {}
+impl core::error::Error for ParamError {}
+impl core::error::Error for SimError {}

@@ -17,7 +17,9 @@
 //! (checked by a golden digest test, see [`digest`]).
 //!
 //! ## Features
-//! - `std` (default): implements `std::error::Error` for the error types.
+//! - `std` (default): links the standard library. Everything in the crate works without it
+//!   (the error types implement `core::error::Error`); build with `--no-default-features` for
+//!   `no_std` + `alloc` targets.
 //! - `serde`: `Serialize`/`Deserialize` for parameters, presets' configuration and samples.
 //!
 //! ## Example

@@ -66,9 +66,26 @@ impl Sample {
     /// The values in [`COLUMNS`] order.
     pub fn values(&self) -> [f64; 20] {
         [
-            self.t, self.x, self.y, self.psi, self.u, self.v, self.w, self.slip_l, self.slip_r,
-            self.f_l, self.f_r, self.d_s, self.omega_l, self.omega_r, self.r_l, self.r_r,
-            self.f_lat, self.m_lat, self.p_l, self.p_r,
+            self.t,
+            self.x,
+            self.y,
+            self.psi,
+            self.u,
+            self.v,
+            self.w,
+            self.slip_l,
+            self.slip_r,
+            self.f_l,
+            self.f_r,
+            self.d_s,
+            self.omega_l,
+            self.omega_r,
+            self.r_l,
+            self.r_r,
+            self.f_lat,
+            self.m_lat,
+            self.p_l,
+            self.p_r,
         ]
     }
 }

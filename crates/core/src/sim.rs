@@ -142,7 +142,8 @@ impl From<StepFailure> for SimError {
 fn check_state(t: f64, y: &[f64]) -> Result<(), SimError> {
     let reason = if y.iter().any(|v| !v.is_finite()) {
         "a state became NaN or infinite"
-    } else if y[U].abs() > RUNAWAY_SPEED || y[V].abs() > RUNAWAY_SPEED || y[W].abs() > RUNAWAY_SPEED {
+    } else if y[U].abs() > RUNAWAY_SPEED || y[V].abs() > RUNAWAY_SPEED || y[W].abs() > RUNAWAY_SPEED
+    {
         "speeds ran away past 1000 m/s or rad/s"
     } else {
         return Ok(());
@@ -164,7 +165,11 @@ pub fn simulate_with<D: Drive + ?Sized>(config: &Config, drive: &D) -> Result<Ru
     let n = sys.dim();
     if n > MAX_STATES {
         return Err(SimError::Input {
-            what: alloc::format!("the drive has {} states, more than {}", n - VEHICLE_STATES, MAX_STATES - VEHICLE_STATES),
+            what: alloc::format!(
+                "the drive has {} states, more than {}",
+                n - VEHICLE_STATES,
+                MAX_STATES - VEHICLE_STATES
+            ),
         });
     }
     let mut y0 = [0.0; MAX_STATES];

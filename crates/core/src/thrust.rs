@@ -86,7 +86,10 @@ mod tests {
             }
             let direct = s / n as f64;
             let b = janosi_bracket(i, l, k);
-            assert!((b - direct).abs() < 1e-8 * (1.0 + direct), "i={i}: {b} vs {direct}");
+            assert!(
+                (b - direct).abs() < 1e-8 * (1.0 + direct),
+                "i={i}: {b} vs {direct}"
+            );
         }
         // continuity across the series switch
         let x0 = 1e-3 * k / l;

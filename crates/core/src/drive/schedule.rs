@@ -127,8 +127,16 @@ mod tests {
     #[test]
     fn interpolates_and_holds() {
         let s = SprocketSchedule::new(alloc::vec![
-            SchedulePoint { t_s: 1.0, omega_l_rad_s: 0.0, omega_r_rad_s: 2.0 },
-            SchedulePoint { t_s: 3.0, omega_l_rad_s: 4.0, omega_r_rad_s: 2.0 },
+            SchedulePoint {
+                t_s: 1.0,
+                omega_l_rad_s: 0.0,
+                omega_r_rad_s: 2.0
+            },
+            SchedulePoint {
+                t_s: 3.0,
+                omega_l_rad_s: 4.0,
+                omega_r_rad_s: 2.0
+            },
         ])
         .unwrap();
         assert_eq!(s.at(0.0), [0.0, 2.0]);
@@ -141,7 +149,11 @@ mod tests {
 
     #[test]
     fn rejects_bad_knots() {
-        let p = |t| SchedulePoint { t_s: t, omega_l_rad_s: 0.0, omega_r_rad_s: 0.0 };
+        let p = |t| SchedulePoint {
+            t_s: t,
+            omega_l_rad_s: 0.0,
+            omega_r_rad_s: 0.0,
+        };
         assert!(SprocketSchedule::new(alloc::vec![p(1.0), p(1.0)]).is_err());
         assert!(SprocketSchedule::new(alloc::vec![p(f64::NAN)]).is_err());
         assert!(SprocketSchedule::new(alloc::vec![]).is_err());

@@ -7,6 +7,9 @@
 //! the dynamic states and then the quadratures by 3-point Gauss-Legendre over its dense output, so
 //! that a steady turn (constant body velocities) costs a few large steps yet traces exact circles.
 
+// Index loops over several parallel state arrays read more plainly than zipped iterators here.
+#![allow(clippy::needless_range_loop)]
+
 mod lu;
 pub mod rk4;
 pub mod rosenbrock;
@@ -92,10 +95,8 @@ impl DenseStep {
         let h01 = -2.0 * s3 + 3.0 * s2;
         let h11 = s3 - s2;
         for i in from..self.n {
-            out[i] = h00 * self.y0[i]
-                + h10 * h * self.f0[i]
-                + h01 * self.y1[i]
-                + h11 * h * self.f1[i];
+            out[i] =
+                h00 * self.y0[i] + h10 * h * self.f0[i] + h01 * self.y1[i] + h11 * h * self.f1[i];
         }
     }
 
@@ -116,7 +117,11 @@ impl DenseStep {
     }
 
     /// Integral of the quadrature rates from `t0` to `t` by 3-point Gauss over the dense output.
-    pub fn quadrature_increment<S: OdeSystem + ?Sized>(&self, sys: &S, t: f64) -> [f64; MAX_STATES] {
+    pub fn quadrature_increment<S: OdeSystem + ?Sized>(
+        &self,
+        sys: &S,
+        t: f64,
+    ) -> [f64; MAX_STATES] {
         let q = self.quadrature;
         let mut acc = [0.0; MAX_STATES];
         let half = 0.5 * (t - self.t0);

@@ -1,6 +1,15 @@
 //! Classical fixed-step Runge-Kutta 4.
 
-use super::{DenseStep, OdeSystem, Stats, MAX_STATES};
+use super::{DenseStep, OdeSystem, Stats, StepFailure, MAX_STATES};
+
+/// Every this many steps the step's defect is checked.
+pub const CHECK_EVERY: u64 = 4;
+/// Relative defect above which a checked step counts as unresolved.
+pub const DEFECT_LIMIT: f64 = 0.5;
+/// Relative defect below which a checked step counts as resolved (and clears the count).
+pub const DEFECT_RESOLVED: f64 = 0.25;
+/// Consecutive unresolved checks before the run is declared numerically unstable.
+pub const UNSTABLE_CHECKS: u32 = 4;
 
 fn full_rhs<S: OdeSystem + ?Sized>(sys: &S, t: f64, y: &[f64], dy: &mut [f64]) {
     let q = sys.quadrature_len();
@@ -11,6 +20,13 @@ fn full_rhs<S: OdeSystem + ?Sized>(sys: &S, t: f64, y: &[f64], dy: &mut [f64]) {
 /// Integrate from `t0` to `t_end` with step `dt` (the last step is shortened to land on `t_end`),
 /// calling `on_step` after every step. The step number `k` ends at `t0 + (k + 1) dt` computed by
 /// multiplication, so step times do not drift.
+///
+/// A fixed step that is too large for a stiff system does not always blow up: with saturating
+/// forces it can settle on a bounded, wrong answer (a spurious fixed point of the RK4 map where
+/// the rates are far from zero). So every [`CHECK_EVERY`]th step evaluates the defect of its
+/// Hermite dense output at the midpoint, `f(t_m, y_h(t_m)) - y_h'(t_m)`, relative to the mean rate;
+/// it is `O(h^3)` on a resolved step and of order 1 on an unresolved one. [`UNSTABLE_CHECKS`]
+/// checks above [`DEFECT_LIMIT`], with no check below [`DEFECT_RESOLVED`] between them, fail the run.
 pub fn integrate<S, E, F>(
     sys: &S,
     t0: f64,
@@ -22,6 +38,7 @@ pub fn integrate<S, E, F>(
 where
     S: OdeSystem + ?Sized,
     F: FnMut(&DenseStep) -> Result<(), E>,
+    E: From<StepFailure>,
 {
     let n = sys.dim();
     let mut st = DenseStep {
@@ -41,13 +58,23 @@ where
         ..Stats::default()
     };
     let steps = libm::ceil((t_end - t0) / dt - 1e-9).max(0.0) as u64;
-    let (mut k2, mut k3, mut k4, mut tmp) = ([0.0; MAX_STATES], [0.0; MAX_STATES], [0.0; MAX_STATES], [0.0; MAX_STATES]);
+    let mut unstable = 0u32;
+    let (mut k2, mut k3, mut k4, mut tmp) = (
+        [0.0; MAX_STATES],
+        [0.0; MAX_STATES],
+        [0.0; MAX_STATES],
+        [0.0; MAX_STATES],
+    );
     for k in 0..steps {
         st.t0 = st.t1;
         st.y0 = st.y1;
         st.f0 = st.f1;
         let t = st.t0;
-        let t1 = if k + 1 == steps { t_end } else { t0 + (k + 1) as f64 * dt };
+        let t1 = if k + 1 == steps {
+            t_end
+        } else {
+            t0 + (k + 1) as f64 * dt
+        };
         let h = t1 - t;
         let y = &st.y0;
         let k1 = &st.f0;
@@ -70,7 +97,49 @@ where
         full_rhs(sys, t1, &st.y1[..n], &mut st.f1[..n]);
         stats.steps += 1;
         stats.rhs_evals += 4;
+        if k % CHECK_EVERY == 0 {
+            stats.rhs_evals += 1;
+            let ratio = defect_ratio(sys, &st, &mut tmp, &mut k2);
+            if ratio > DEFECT_LIMIT {
+                unstable += 1;
+                if unstable >= UNSTABLE_CHECKS {
+                    return Err(StepFailure {
+                        t,
+                        y: st.y0,
+                        reason: "RK4 step too large for the stiffness here: the steps no longer follow the rates",
+                    }
+                    .into());
+                }
+            } else if ratio < DEFECT_RESOLVED {
+                unstable = 0;
+            }
+        }
         on_step(&st)?;
     }
     Ok(stats)
+}
+
+/// `|f(t_m, y_h(t_m)) - y_h'(t_m)| / (mean |f| + 1e-6)` over the dynamic components, with `y_h`
+/// the cubic Hermite interpolant of the step and `t_m` its midpoint.
+fn defect_ratio<S: OdeSystem + ?Sized>(
+    sys: &S,
+    st: &DenseStep,
+    ym: &mut [f64; MAX_STATES],
+    fm: &mut [f64; MAX_STATES],
+) -> f64 {
+    let (n, q) = (st.n, sys.quadrature_len());
+    let h = st.t1 - st.t0;
+    for i in 0..n {
+        ym[i] = 0.5 * (st.y0[i] + st.y1[i]) + 0.125 * h * (st.f0[i] - st.f1[i]);
+    }
+    sys.rhs(st.t0 + 0.5 * h, &ym[..n], &mut fm[..n]);
+    let (mut d2, mut f2) = (0.0, 0.0);
+    for i in q..n {
+        let slope = 1.5 * (st.y1[i] - st.y0[i]) / h - 0.25 * (st.f0[i] + st.f1[i]);
+        let d = fm[i] - slope;
+        d2 += d * d;
+        let f = 0.5 * (st.f0[i].abs() + st.f1[i].abs());
+        f2 += f * f;
+    }
+    libm::sqrt(d2) / (libm::sqrt(f2) + 1e-6)
 }

@@ -161,8 +161,8 @@ where
                 let e = h / 6.0 * (k1[i] - 2.0 * k2[i] + k3[i]);
                 let sc = opt.atol + opt.rtol * y[q + i].abs().max(ynew[q + i].abs());
                 let r = e.abs() / sc;
-                if !(r <= err) {
-                    err = r; // also propagates NaN
+                if r > err || r.is_nan() {
+                    err = r; // a NaN stays: NaN > x is false
                 }
             }
             if !err.is_finite() {

@@ -1,0 +1,168 @@
+//! The `tracksim` binary: output format, exit statuses and error messages.
+
+use std::process::{Command, Output};
+
+fn tracksim(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tracksim"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn presets_and_params_list_everything() {
+    let o = tracksim(&["presets"]);
+    assert!(o.status.success());
+    for name in [
+        "paper-a-right-turn",
+        "paper-a-left-turn",
+        "paper-a-straight",
+        "pivot-turn",
+        "slope-climb",
+    ] {
+        assert!(stdout(&o).lines().any(|l| l.starts_with(name)), "{name}");
+    }
+    let o = tracksim(&["params"]);
+    assert!(o.status.success());
+    for key in [
+        "m", "I", "b", "l", "r", "A", "c", "phi", "K", "mu_x", "mu_y", "V0", "grade",
+    ] {
+        let line = stdout(&o)
+            .lines()
+            .find(|l| l.split_whitespace().next() == Some(key))
+            .unwrap_or_else(|| panic!("key {key} listed"))
+            .to_string();
+        assert!(line.contains('['), "{key} shows its range: {line}");
+    }
+}
+
+#[test]
+fn simulate_writes_csv_with_the_required_header() {
+    let o = tracksim(&["simulate", "--preset", "paper-a-right-turn"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let mut lines = out.lines();
+    let header = lines.next().unwrap();
+    assert!(
+        header.starts_with("t,x,y,psi,u,v,w,slip_l,slip_r,f_l,f_r,d_s"),
+        "{header}"
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 1001, "0.01 s samples over 10 s");
+    assert_eq!(rows[1][0], 0.01);
+    assert_eq!(rows[1000][0], 10.0);
+    assert!(rows[1000][2] < 0.0, "turns right");
+}
+
+#[test]
+fn simulate_options_and_json() {
+    let dir = std::env::temp_dir().join(format!("tracksim-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("run.json");
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "pivot-turn",
+        "--set",
+        "mu_y=0.4",
+        "--soil",
+        "heavy-clay",
+        "--t-end",
+        "2",
+        "--out-dt",
+        "0.5",
+        "--integrator",
+        "adaptive",
+        "--format",
+        "json",
+        "--out",
+        path.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    assert_eq!(doc["rows"].as_array().unwrap().len(), 5);
+    assert_eq!(doc["config"]["params"]["friction"]["mu_y"], 0.4);
+    assert_eq!(doc["config"]["params"]["soil"]["cohesion_pa"], 68950.0);
+    assert_eq!(doc["columns"][11], "d_s");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn bad_input_exits_2_with_one_line_naming_the_key() {
+    for (args, must) in [
+        (
+            vec!["simulate", "--preset", "pivot-turn", "--set", "m=-5"],
+            "`m`",
+        ),
+        (
+            vec!["simulate", "--preset", "pivot-turn", "--set", "mu_y=NaN"],
+            "`mu_y`",
+        ),
+        (
+            vec!["simulate", "--preset", "pivot-turn", "--set", "bogus=1"],
+            "`bogus`",
+        ),
+        (
+            vec!["simulate", "--preset", "pivot-turn", "--dt", "fast"],
+            "`dt`",
+        ),
+        (vec!["simulate", "--preset", "nope"], "nope"),
+        (
+            vec!["simulate", "--preset", "pivot-turn", "--frobnicate"],
+            "--frobnicate",
+        ),
+        (vec!["simulate"], "--preset"),
+        (
+            vec!["simulate", "--preset", "pivot-turn", "--set", "grade=inf"],
+            "`grade`",
+        ),
+    ] {
+        let o = tracksim(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let err = stderr(&o);
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(must), "{args:?}: {err}");
+        assert!(stdout(&o).is_empty(), "nothing on stdout");
+        if must.starts_with('`') && must != "`bogus`" {
+            assert!(err.contains("valid range"), "{err}");
+        }
+    }
+}
+
+#[test]
+fn a_diverging_run_exits_1_and_names_time_and_state() {
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-a-straight",
+        "--dt",
+        "0.05",
+        "--set",
+        "K=0.0001",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(
+        err.contains("diverged at t =") && err.contains("u =") && err.contains("w ="),
+        "{err}"
+    );
+    assert!(!err.contains("panicked"));
+}
+
+#[test]
+fn digest_prints_the_golden_digests() {
+    let o = tracksim(&["digest"]);
+    assert!(o.status.success());
+    assert_eq!(stdout(&o).lines().next(), Some("0x34cc149f30dd47d4"));
+}

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Every check, in CI's order. `.ci/run` installs what is missing, then calls this script;
+# run it locally to see exactly what CI sees.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+step() { printf '\n== %s\n' "$*"; }
+
+step "format"
+cargo fmt --all -- --check
+
+step "clippy (native, all targets, -D warnings)"
+cargo clippy --workspace --all-targets --locked -- -D warnings
+
+step "no_std core for wasm32 (build + clippy)"
+cargo build --locked -p tracksim-core --no-default-features --target wasm32-unknown-unknown
+cargo clippy --locked -p tracksim-core --no-default-features --target wasm32-unknown-unknown -- -D warnings
+
+step "docs (-D warnings)"
+RUSTDOCFLAGS="-D warnings" cargo doc --locked -p tracksim-core --no-deps --all-features
+
+step "benches compile"
+cargo bench --locked -p tracksim-core --no-run
+
+step "tests"
+log=$(mktemp)
+cargo test --workspace --locked 2>&1 | tee "$log"
+
+step "wasm32 digests equal native"
+bash scripts/wasm-digest.sh
+
+# one closing line for the whole suite (cargo prints one per test binary, the last often "0 passed")
+awk '/^test result:/ { for (i = 1; i <= NF; i++) { if ($(i+1) ~ /^passed/) p += $i; if ($(i+1) ~ /^failed/) f += $i } }
+     END { printf "\nall checks passed\ntests: %d passed, %d failed\n", p, f }' "$log"
+rm -f "$log"
