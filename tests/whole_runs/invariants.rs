@@ -32,7 +32,9 @@ fn swapping_the_sprockets_mirrors_the_path() {
     ] {
         let mut sc = preset(name);
         sc.config.run.integrator = integrator;
-        let Input::Sprockets(s) = &sc.input;
+        let Input::Sprockets(s) = &sc.input else {
+            panic!("{name} is a sprocket preset")
+        };
         let mut mirror = sc.clone();
         mirror.input = Input::Sprockets(s.mirrored());
         let (a, b) = (run(&sc), run(&mirror));

@@ -2,7 +2,10 @@
 
 use tracksim_core::{
     config::{self, IntegratorKind},
-    presets, soil, ParamError, Scenario,
+    drive::{ByteSchedule, SprocketSchedule},
+    presets,
+    sim::{Input, Target},
+    soil, ParamError, Scenario,
 };
 
 /// A usage error: the message, and whether to point at `tracksim help`.
@@ -22,10 +25,27 @@ pub enum Format {
     Json,
 }
 
-/// `tracksim simulate` options.
+/// How the command line overrides the preset's input.
+#[derive(Debug, Clone)]
+pub enum InputOverride {
+    /// Constant bytes `--ch2 N --ch4 N` (either alone keeps the other at neutral 128).
+    Bytes(Option<f64>, Option<f64>),
+    /// `--bytes FILE`: a `t,ch2,ch4` schedule.
+    BytesFile(String),
+    /// `--v M_PER_S --rho M`: through the inverse database.
+    Target(Option<f64>, Option<f64>),
+    /// `--omega WL,WR`: constant sprocket speeds.
+    Omega(f64, f64),
+    /// `--schedule FILE`: a `t,w_l,w_r` schedule.
+    ScheduleFile(String),
+}
+
+/// Options shared by `simulate`, `characterise`, `inverse` and `validate`.
 #[derive(Debug)]
 pub struct SimulateArgs {
     pub preset: String,
+    pub input: Option<InputOverride>,
+    pub table: Option<String>,
     pub soil: Option<String>,
     /// `--set` pairs and the shorthand flags, in the order given.
     pub sets: Vec<(String, f64)>,
@@ -43,19 +63,33 @@ pub enum Command {
     Soils,
     Digest,
     Simulate(SimulateArgs),
+    Characterise(SimulateArgs),
+    Inverse(SimulateArgs),
+    Validate(SimulateArgs),
 }
 
 fn number(flag: &str, key: &str, text: &str) -> Result<f64, UsageError> {
     let v: f64 = text.trim().parse().map_err(|_| {
-        let range = config::spec(key)
-            .map(|s| s.range_text())
-            .unwrap_or_default();
-        UsageError(
-            format!("{flag}: `{text}` is not a number (valid range for `{key}`: {range})"),
-            false,
-        )
+        let msg = match config::spec(key) {
+            Some(s) => format!(
+                "{flag}: `{text}` is not a number (valid range for `{key}`: {})",
+                s.range_text()
+            ),
+            None => format!("{flag}: `{text}` is not a number ({key})"),
+        };
+        UsageError(msg, false)
     })?;
     Ok(v)
+}
+
+fn read(path: &str) -> Result<String, UsageError> {
+    std::fs::read_to_string(path).map_err(|e| UsageError(format!("cannot read {path}: {e}"), false))
+}
+
+/// Read and parse a characterisation table file.
+pub fn read_table(path: &str) -> Result<tracksim_core::controller::CharTable, UsageError> {
+    tracksim_core::controller::CharTable::from_csv(&read(path)?)
+        .map_err(|e| UsageError(format!("{path}: {e}"), false))
 }
 
 /// Parse the arguments after the program name.
@@ -77,7 +111,24 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
         "params" => no_args(Command::Params),
         "soils" => no_args(Command::Soils),
         "digest" => no_args(Command::Digest),
-        "simulate" => parse_simulate(rest).map(Command::Simulate),
+        "simulate" => {
+            let a = parse_simulate(rest)?;
+            if a.preset.is_empty() {
+                return Err(usage(
+                    "simulate needs --preset NAME (`tracksim presets` lists them)",
+                ));
+            }
+            Ok(Command::Simulate(a))
+        }
+        "characterise" | "characterize" => parse_simulate(rest).map(Command::Characterise),
+        "validate" => parse_simulate(rest).map(Command::Validate),
+        "inverse" => {
+            let a = parse_simulate(rest)?;
+            match a.input {
+                Some(InputOverride::Target(Some(_), Some(_))) => Ok(Command::Inverse(a)),
+                _ => Err(usage("inverse needs --v M_PER_S and --rho M")),
+            }
+        }
         other => Err(usage(format!("unknown command `{other}`"))),
     }
 }
@@ -85,6 +136,8 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
 fn parse_simulate(rest: &[String]) -> Result<SimulateArgs, UsageError> {
     let mut a = SimulateArgs {
         preset: String::new(),
+        input: None,
+        table: None,
         soil: None,
         sets: Vec::new(),
         integrator: None,
@@ -141,6 +194,59 @@ fn parse_simulate(rest: &[String]) -> Result<SimulateArgs, UsageError> {
                 })?);
             }
             "--out" => a.out = Some(value()?),
+            "--table" => a.table = Some(value()?),
+            "--ch2" | "--ch4" => {
+                let v = number(name, "byte", &value()?)?;
+                let (mut c2, mut c4) = match a.input.take() {
+                    Some(InputOverride::Bytes(c2, c4)) => (c2, c4),
+                    None => (None, None),
+                    Some(_) => return Err(usage(format!("{name}: only one input mode at a time"))),
+                };
+                if name == "--ch2" {
+                    c2 = Some(v)
+                } else {
+                    c4 = Some(v)
+                }
+                a.input = Some(InputOverride::Bytes(c2, c4));
+            }
+            "--v" | "--rho" => {
+                let v = number(
+                    name,
+                    if name == "--v" {
+                        "target speed"
+                    } else {
+                        "target radius"
+                    },
+                    &value()?,
+                )?;
+                let (mut sp, mut rho) = match a.input.take() {
+                    Some(InputOverride::Target(sp, rho)) => (sp, rho),
+                    None => (None, None),
+                    Some(_) => return Err(usage(format!("{name}: only one input mode at a time"))),
+                };
+                if name == "--v" {
+                    sp = Some(v)
+                } else {
+                    rho = Some(v)
+                }
+                a.input = Some(InputOverride::Target(sp, rho));
+            }
+            "--bytes" | "--schedule" | "--omega" => {
+                if a.input.is_some() {
+                    return Err(usage(format!("{name}: only one input mode at a time")));
+                }
+                let v = value()?;
+                a.input = Some(match name {
+                    "--bytes" => InputOverride::BytesFile(v),
+                    "--schedule" => InputOverride::ScheduleFile(v),
+                    _ => {
+                        let (l, r) = v.split_once(',').ok_or_else(|| {
+                            usage(format!("--omega `{v}`: expected WL,WR in rad/s"))
+                        })?;
+                        InputOverride::Omega(number(name, "w_l", l)?, number(name, "w_r", r)?)
+                    }
+                });
+            }
             "--format" => {
                 a.format = match value()?.as_str() {
                     "csv" => Format::Csv,
@@ -148,21 +254,67 @@ fn parse_simulate(rest: &[String]) -> Result<SimulateArgs, UsageError> {
                     v => return Err(usage(format!("--format: `{v}` is not one of csv, json"))),
                 }
             }
-            other => return Err(usage(format!("simulate: unknown option `{other}`"))),
+            other => return Err(usage(format!("unknown option `{other}`"))),
         }
-    }
-    if a.preset.is_empty() {
-        return Err(usage(
-            "simulate needs --preset NAME (`tracksim presets` lists them)",
-        ));
     }
     Ok(a)
 }
 
 impl SimulateArgs {
+    fn input_of(&self, o: &InputOverride) -> Result<Input, UsageError> {
+        let bad =
+            |e: tracksim_core::SimError, path: &str| UsageError(format!("{path}: {e}"), false);
+        Ok(match o {
+            InputOverride::Bytes(c2, c4) => {
+                let (c2, c4) = (c2.unwrap_or(128.0), c4.unwrap_or(128.0));
+                for (flag, v) in [("--ch2", c2), ("--ch4", c4)] {
+                    if !(0.0..=255.0).contains(&v) {
+                        return Err(UsageError(
+                            format!(
+                                "{flag} = {v} is out of range; valid range [0, 255] (128 neutral)"
+                            ),
+                            false,
+                        ));
+                    }
+                }
+                Input::Bytes(ByteSchedule::constant(c2, c4))
+            }
+            InputOverride::BytesFile(p) => {
+                Input::Bytes(ByteSchedule::from_csv(&read(p)?).map_err(|e| bad(e, p))?)
+            }
+            InputOverride::ScheduleFile(p) => {
+                Input::Sprockets(SprocketSchedule::from_csv(&read(p)?).map_err(|e| bad(e, p))?)
+            }
+            InputOverride::Omega(l, r) => Input::Sprockets(
+                SprocketSchedule::new(vec![tracksim_core::drive::SchedulePoint {
+                    t_s: 0.0,
+                    omega_l_rad_s: *l,
+                    omega_r_rad_s: *r,
+                }])
+                .map_err(|e| bad(e, "--omega"))?,
+            ),
+            InputOverride::Target(v, rho) => {
+                let (Some(v), Some(rho)) = (v, rho) else {
+                    return Err(usage("a target run needs both --v M_PER_S and --rho M"));
+                };
+                let table = self.table.as_deref().map(read_table).transpose()?;
+                Input::Target(Target {
+                    speed_m_s: *v,
+                    radius_m: *rho,
+                    table,
+                })
+            }
+        })
+    }
+
     /// The scenario these options describe, every value checked.
     pub fn scenario(&self) -> Result<Scenario, UsageError> {
-        let preset = presets::find(&self.preset).ok_or_else(|| {
+        let name = if self.preset.is_empty() {
+            "paper-a-straight"
+        } else {
+            &self.preset
+        };
+        let preset = presets::find(name).ok_or_else(|| {
             let names: Vec<_> = presets::PRESETS.iter().map(|p| p.name).collect();
             UsageError(
                 format!(
@@ -188,6 +340,13 @@ impl SimulateArgs {
             sc.config
                 .set(k, *v)
                 .map_err(|e| UsageError(e.to_string(), false))?;
+        }
+        if let Some(input) = &self.input {
+            sc.input = self.input_of(input)?;
+            // byte and target runs carry the stiff motor states: the implicit scheme by default
+            if !matches!(sc.input, Input::Sprockets(_)) {
+                sc.config.run.integrator = IntegratorKind::Adaptive;
+            }
         }
         if let Some(i) = self.integrator {
             sc.config.run.integrator = i;

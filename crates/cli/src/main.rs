@@ -20,6 +20,17 @@ usage:
   tracksim simulate --preset NAME [--set KEY=VALUE]... [--soil NAME] [--t-end S] [--dt S]
                     [--out-dt S] [--integrator rk4|adaptive] [--as-printed]
                     [--out FILE] [--format csv|json]
+                    [--ch2 N --ch4 N | --bytes FILE | --v M_PER_S --rho M [--table FILE]
+                     | --omega WL,WR | --schedule FILE]
+                                   run a preset, optionally with another input: constant channel
+                                   bytes, a t,ch2,ch4 schedule, a desired speed and radius through
+                                   the inverse database, or sprocket speeds (rad/s)
+  tracksim characterise [--out table.csv] [--set KEY=VALUE]... [--soil NAME]
+                                   sweep Ch2 x Ch4 to steady state (paper A Fig. 4) as CSV
+  tracksim inverse --v M_PER_S --rho M [--table FILE] [--set KEY=VALUE]...
+                                   the bytes for a speed and turning radius (rho > 0 turns right)
+  tracksim validate [--set KEY=VALUE]... [--soil NAME] [--format json]
+                                   paper A's validation method in simulation, beside its figures
   tracksim digest                  print the golden-run digests (native vs wasm check)
   tracksim help                    this text
 
@@ -82,7 +93,101 @@ fn run(cmd: Command) -> ExitCode {
             ExitCode::SUCCESS
         }
         Command::Simulate(a) => simulate(&a),
+        Command::Characterise(a) => characterise(&a),
+        Command::Inverse(a) => inverse(&a),
+        Command::Validate(a) => validate(&a),
     }
+}
+
+fn fail(e: impl core::fmt::Display, code: u8) -> ExitCode {
+    eprintln!("tracksim: {e}");
+    ExitCode::from(code)
+}
+
+fn sim_fail(e: tracksim_core::SimError) -> ExitCode {
+    match e {
+        tracksim_core::SimError::Param(_) | tracksim_core::SimError::Input { .. } => fail(e, 2),
+        _ => fail(e, 1),
+    }
+}
+
+fn emit(out: &Option<String>, text: &str) -> ExitCode {
+    let written = match out {
+        Some(path) => std::fs::write(path, text).map_err(|e| format!("cannot write {path}: {e}")),
+        None => std::io::stdout()
+            .lock()
+            .write_all(text.as_bytes())
+            .map_err(|e| format!("cannot write to stdout: {e}")),
+    };
+    match written {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => fail(e, 1),
+    }
+}
+
+fn characterise(a: &SimulateArgs) -> ExitCode {
+    let sc = match a.scenario() {
+        Ok(s) => s,
+        Err(e) => return fail(e, 2),
+    };
+    match tracksim_core::controller::characterise(
+        &sc.config,
+        &tracksim_core::controller::Sweep::default(),
+    ) {
+        Ok(t) => emit(&a.out, &t.to_csv()),
+        Err(e) => sim_fail(e),
+    }
+}
+
+fn inverse(a: &SimulateArgs) -> ExitCode {
+    let sc = match a.scenario() {
+        Ok(s) => s,
+        Err(e) => return fail(e, 2),
+    };
+    let tracksim_core::sim::Input::Target(t) = &sc.input else {
+        return fail("inverse needs --v and --rho", 2);
+    };
+    let table = match &t.table {
+        Some(t) => t.clone(),
+        None => match tracksim_core::controller::characterise(
+            &sc.config,
+            &tracksim_core::controller::Sweep::default(),
+        ) {
+            Ok(t) => t,
+            Err(e) => return sim_fail(e),
+        },
+    };
+    let r = tracksim_core::controller::InverseDatabase::new(&table).lookup(t.speed_m_s, t.radius_m);
+    println!("ch2 = {:.2} (byte {})", r.ch2, r.ch2.round());
+    println!("ch4 = {:.2} (byte {})", r.ch4, r.ch4.round());
+    if r.clamped {
+        println!(
+            "clamped: yes, the request is outside the table; the nearest point it covers is V = {:.4} m/s, rho = {:.4} m",
+            r.speed_m_s, r.radius_m
+        );
+    } else {
+        println!("clamped: no");
+    }
+    ExitCode::SUCCESS
+}
+
+fn validate(a: &SimulateArgs) -> ExitCode {
+    let sc = match a.scenario() {
+        Ok(s) => s,
+        Err(e) => return fail(e, 2),
+    };
+    let v = match tracksim_core::validation::validate(&sc.config) {
+        Ok(v) => v,
+        Err(e) => return sim_fail(e),
+    };
+    let text = match a.format {
+        args::Format::Json => {
+            let doc = serde_json::json!({ "rows": v.rows, "manoeuvre_bytes": v.manoeuvre_bytes });
+            serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
+        }
+        args::Format::Csv => output::validation_table(&v),
+    };
+    emit(&a.out, &text)
 }
 
 fn simulate(a: &SimulateArgs) -> ExitCode {
@@ -95,33 +200,16 @@ fn simulate(a: &SimulateArgs) -> ExitCode {
     };
     let run = match scenario.simulate() {
         Ok(r) => r,
-        Err(tracksim_core::SimError::Param(e)) => {
-            eprintln!("tracksim: {e}");
-            return ExitCode::from(2);
-        }
-        Err(e) => {
-            eprintln!("tracksim: {e}");
-            return ExitCode::from(1);
-        }
+        Err(e) => return sim_fail(e),
     };
+    for n in &run.notes {
+        eprintln!("tracksim: note: {n}");
+    }
     let text = match a.format {
         args::Format::Csv => output::csv(&run),
         args::Format::Json => output::json(&a.preset, &scenario, &run),
     };
-    let written = match &a.out {
-        Some(path) => std::fs::write(path, text).map_err(|e| format!("cannot write {path}: {e}")),
-        None => std::io::stdout()
-            .lock()
-            .write_all(text.as_bytes())
-            .map_err(|e| format!("cannot write to stdout: {e}")),
-    };
-    match written {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("tracksim: {e}");
-            ExitCode::from(1)
-        }
-    }
+    emit(&a.out, &text)
 }
 
 impl core::fmt::Display for UsageError {

@@ -7,10 +7,13 @@ use tracksim_core::{sample, Run, Scenario};
 /// The run as CSV: header `t,x,y,psi,u,v,w,slip_l,slip_r,f_l,f_r,d_s,...`, one row per sample.
 pub fn csv(run: &Run) -> String {
     let mut s = String::with_capacity(run.samples.len() * 200 + 200);
-    s.push_str(&sample::COLUMNS.join(","));
+    s.push_str(&run.columns().join(","));
     s.push('\n');
+    let mut row = Vec::new();
     for smp in &run.samples {
-        for (k, v) in smp.values().iter().enumerate() {
+        row.clear();
+        run.row_into(smp, &mut row);
+        for (k, v) in row.iter().enumerate() {
             if k > 0 {
                 s.push(',');
             }
@@ -24,13 +27,27 @@ pub fn csv(run: &Run) -> String {
 
 /// The run as one JSON document: preset, configuration, columns with units, rows, solver work.
 pub fn json(preset: &str, scenario: &Scenario, run: &Run) -> String {
-    let rows: Vec<Vec<f64>> = run.samples.iter().map(|s| s.values().to_vec()).collect();
+    let rows: Vec<Vec<f64>> = run
+        .samples
+        .iter()
+        .map(|s| {
+            let mut r = Vec::new();
+            run.row_into(s, &mut r);
+            r
+        })
+        .collect();
+    let units: Vec<&str> = sample::UNITS
+        .iter()
+        .copied()
+        .chain(run.extra_columns.iter().map(|c| extra_unit(c)))
+        .collect();
     let doc = serde_json::json!({
         "preset": preset,
         "config": scenario.config,
         "input": scenario.input,
-        "columns": sample::COLUMNS,
-        "units": sample::UNITS,
+        "columns": run.columns(),
+        "units": units,
+        "notes": run.notes,
         "rows": rows,
         "stats": run.stats,
     });
@@ -38,4 +55,44 @@ pub fn json(preset: &str, scenario: &Scenario, run: &Run) -> String {
         serde_json::to_string_pretty(&doc).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
     out.push('\n');
     out
+}
+
+/// Unit of a drive's extra column.
+fn extra_unit(name: &str) -> &'static str {
+    match name {
+        "ch2" | "ch4" => "byte",
+        "w_l" | "w_r" => "rad/s",
+        "i_l" | "i_r" => "A",
+        _ => "",
+    }
+}
+
+/// Paper A's validation figures beside ours, as a text table.
+pub fn validation_table(v: &tracksim_core::validation::Validation) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "{:<52} {:>9} {:>9} {:>7}",
+        "RMS percentage error", "tracksim", "paper A", "points"
+    );
+    for r in &v.rows {
+        let _ = writeln!(
+            s,
+            "{:<52} {:>8.3}% {:>8.2}% {:>7}",
+            r.what, r.ours_percent, r.paper_percent, r.points
+        );
+    }
+    for (k, name) in ["right turn", "left turn"].iter().enumerate() {
+        let (c2, c4, clamped) = v.manoeuvre_bytes[k];
+        let _ = writeln!(
+            s,
+            "bytes for paper A's {name}: ch2 = {c2}, ch4 = {c4}{}",
+            if clamped {
+                " (clamped: the request is outside the table)"
+            } else {
+                ""
+            }
+        );
+    }
+    s
 }

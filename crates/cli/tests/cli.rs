@@ -166,3 +166,123 @@ fn digest_prints_the_golden_digests() {
     assert!(o.status.success());
     assert_eq!(stdout(&o).lines().next(), Some("0x34cc149f30dd47d4"));
 }
+
+fn temp(name: &str, text: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("tracksim-cli-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn byte_runs_add_drive_columns() {
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-a-straight",
+        "--ch2",
+        "200",
+        "--ch4",
+        "170",
+        "--out-dt",
+        "1",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let header = out.lines().next().unwrap();
+    assert!(header.ends_with(",ch2,ch4,w_l,w_r,i_l,i_r"), "{header}");
+    let last: Vec<f64> = out
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert!(last[2] < 0.0, "Ch4 above neutral turns right");
+    assert_eq!(&last[20..22], &[200.0, 170.0]);
+
+    let sched = temp("bytes.csv", "t,ch2,ch4\n0,200,128\n3,200,90\n");
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-a-straight",
+        "--bytes",
+        sched.to_str().unwrap(),
+        "--out-dt",
+        "1",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rows: Vec<Vec<f64>> = stdout(&o)
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows[2][21], 128.0);
+    assert_eq!(rows[3][21], 90.0);
+    assert!(
+        rows[2][2].abs() < 1e-6 && rows[10][2] > 0.0,
+        "straight, then left"
+    );
+
+    let bad = temp("bad.csv", "t,ch2,ch4\n0,200,128\n1,abc,128\n");
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-a-straight",
+        "--bytes",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("line 3, column 2 (`ch2`)"),
+        "{}",
+        stderr(&o)
+    );
+    let o = tracksim(&["simulate", "--preset", "paper-a-straight", "--ch2", "300"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("[0, 255]"));
+}
+
+#[test]
+fn characterise_inverse_and_validate() {
+    let o = tracksim(&["characterise"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table = stdout(&o);
+    assert!(table.starts_with("ch2,ch4,v,rho,w_l,w_r\n"));
+    assert_eq!(table.lines().count(), 1 + 7 * 11);
+    let path = temp("table.csv", &table);
+
+    let o = tracksim(&[
+        "inverse",
+        "--v",
+        "0.5",
+        "--rho",
+        "2",
+        "--table",
+        path.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("clamped: no"), "{}", stdout(&o));
+    let o = tracksim(&[
+        "inverse",
+        "--v",
+        "3",
+        "--rho",
+        "2",
+        "--table",
+        path.to_str().unwrap(),
+    ]);
+    assert!(stdout(&o).contains("clamped: yes"));
+    let o = tracksim(&["inverse", "--v", "0.5"]);
+    assert_eq!(o.status.code(), Some(2));
+
+    let o = tracksim(&["validate"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    for fig in [
+        "1.80%", "3.70%", "7.10%", "8.14%", "5.46%", "3.11%", "7.72%", "10.60%", "12.66%",
+    ] {
+        assert!(out.contains(fig), "paper A's {fig} shown:\n{out}");
+    }
+}

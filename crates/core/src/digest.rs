@@ -3,11 +3,13 @@
 
 use crate::sample::Run;
 
-/// FNV-1a over the little-endian bytes of every value of every sample, in column order.
+/// FNV-1a over the little-endian bytes of every value of every sample, in column order
+/// (the extra columns included).
 pub fn run_digest(run: &Run) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let n_extra = run.extra_columns.len();
     for s in &run.samples {
-        for v in s.values() {
+        for &v in s.values().iter().chain(&s.extra[..n_extra]) {
             for byte in v.to_bits().to_le_bytes() {
                 h ^= u64::from(byte);
                 h = h.wrapping_mul(0x0000_0100_0000_01b3);

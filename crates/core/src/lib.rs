@@ -38,12 +38,16 @@ extern crate alloc;
 extern crate std;
 
 pub mod config;
+pub mod controller;
+pub mod csv;
 pub mod digest;
 pub mod drive;
 pub mod dynamics;
 pub mod error;
 pub mod friction;
 pub mod integrate;
+pub mod kinematics;
+pub mod metrics;
 pub mod params;
 pub mod presets;
 pub mod sample;
@@ -51,6 +55,7 @@ pub mod sim;
 pub mod slope;
 pub mod soil;
 pub mod thrust;
+pub mod validation;
 pub mod vehicle;
 
 pub use config::{Config, RunSettings};

@@ -1,6 +1,22 @@
 //! The physical parameters of a run: vehicle, soil, friction, slope, gravity, initial speed.
 
-use crate::{slope::Slope, soil::Soil, vehicle::Vehicle};
+use crate::{
+    drive::{DcMotor, Mixer},
+    slope::Slope,
+    soil::Soil,
+    vehicle::Vehicle,
+};
+
+/// Paper A's drive train: the channel mixer and one DC motor per track. Used by channel-byte and
+/// target-speed runs; a prescribed sprocket schedule ignores it.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct DriveTrain {
+    /// Channel bytes to duties.
+    pub mixer: Mixer,
+    /// Each track's motor and gearbox.
+    pub motor: DcMotor,
+}
 
 /// Track-ground friction coefficients (paper A eqs 9-10) and the stick-band speed that regularises them.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -40,6 +56,8 @@ pub struct Params {
     pub slope: Slope,
     /// Gravitational acceleration `g`, in m/s^2.
     pub gravity_m_s2: f64,
+    /// The drive train for byte and target-speed runs.
+    pub drive_train: DriveTrain,
     /// Initial forward speed `u(0) = V0`, in m/s (paper A Table 1: 0.79 m/s).
     pub initial_speed_m_s: f64,
     /// Keep the velocity-coupling terms `-m v w` and `m u w` of the body-frame equations (model.md
@@ -56,6 +74,7 @@ impl Default for Params {
             friction: Friction::default(),
             slope: Slope::default(),
             gravity_m_s2: 9.81,
+            drive_train: DriveTrain::default(),
             initial_speed_m_s: 0.79,
             velocity_coupling: true,
         }

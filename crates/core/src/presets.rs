@@ -1,8 +1,8 @@
 //! Named scenarios. Each starts at the origin heading +X; paper A's runs start at `u = V0 = 0.79 m/s`.
 
 use crate::{
-    config::Config,
-    drive::SprocketSchedule,
+    config::{Config, IntegratorKind},
+    drive::{ByteSchedule, SprocketSchedule},
     sim::{Input, Scenario},
 };
 
@@ -38,6 +38,18 @@ fn sprockets(omega_l: f64, omega_r: f64, edit: fn(&mut Config)) -> Scenario {
     }
 }
 
+/// Constant channel bytes through the default drive train, with the adaptive (implicit)
+/// integrator: the motor current and the sprocket inertia against the thrust-slip slope are stiff
+/// (time constants well under a millisecond).
+fn bytes(ch2: f64, ch4: f64) -> Scenario {
+    let mut config = Config::default();
+    config.run.integrator = IntegratorKind::Adaptive;
+    Scenario {
+        config,
+        input: Input::Bytes(ByteSchedule::constant(ch2, ch4)),
+    }
+}
+
 /// Every preset.
 pub const PRESETS: &[Preset] = &[
     Preset {
@@ -64,6 +76,16 @@ pub const PRESETS: &[Preset] = &[
         name: "slope-climb",
         description: "w_L = w_R = 5.27 rad/s for 10 s from u = 0.79 m/s straight up a 1:10 grade rising along +X",
         build: || sprockets(5.27, 5.27, |c| c.params.slope.grade = 0.1),
+    },
+    Preset {
+        name: "paper-a-bytes-right-turn",
+        description: "Ch2 219, Ch4 208 for 10 s from u = 0.79 m/s: the inverse database's bytes for paper-a-right-turn's V and rho (clamped to 0.48 m/s: the default motors cannot make a 0.8 m turn at 0.79 m/s)",
+        build: || bytes(219.0, 208.0),
+    },
+    Preset {
+        name: "paper-a-bytes-left-turn",
+        description: "Ch2 206, Ch4 64 for 10 s from u = 0.79 m/s: the inverse database's bytes for paper-a-left-turn's V and rho (clamped likewise)",
+        build: || bytes(206.0, 64.0),
     },
 ];
 

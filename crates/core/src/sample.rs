@@ -1,8 +1,8 @@
 //! Output samples of a run.
 
-use alloc::vec::Vec;
+use alloc::{string::String, vec::Vec};
 
-use crate::integrate::Stats;
+use crate::{drive::MAX_OUTPUTS, integrate::Stats};
 
 /// The state and the model's terms at one output time. SI units throughout.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -48,6 +48,8 @@ pub struct Sample {
     pub p_l: f64,
     /// Right sprocket power `F_R r w_R`, in W.
     pub p_r: f64,
+    /// The drive's extra columns ([`Run::extra_columns`] names them; the rest are 0).
+    pub extra: [f64; MAX_OUTPUTS],
 }
 
 /// Column names of [`Sample::values`], in order (the CSV header).
@@ -98,4 +100,25 @@ pub struct Run {
     pub samples: Vec<Sample>,
     /// Integrator work.
     pub stats: Stats,
+    /// Names of the drive's extra columns (`ch2, ch4, w_l, w_r, i_l, i_r` for a byte run).
+    pub extra_columns: Vec<String>,
+    /// Things the user should know about this run (for example an inverse-database clamp).
+    pub notes: Vec<String>,
+}
+
+impl Run {
+    /// All column names: [`COLUMNS`] then the extra columns.
+    pub fn columns(&self) -> Vec<String> {
+        COLUMNS
+            .iter()
+            .map(|c| String::from(*c))
+            .chain(self.extra_columns.iter().cloned())
+            .collect()
+    }
+
+    /// The values of sample `s` in [`Run::columns`] order, appended to `out`.
+    pub fn row_into(&self, s: &Sample, out: &mut Vec<f64>) {
+        out.extend_from_slice(&s.values());
+        out.extend_from_slice(&s.extra[..self.extra_columns.len()]);
+    }
 }

@@ -4,7 +4,8 @@ use alloc::vec::Vec;
 
 use crate::{
     config::{Config, IntegratorKind},
-    drive::{Drive, SprocketLoads, SprocketSchedule},
+    controller::{characterise, CharTable, InverseDatabase, Sweep},
+    drive::{ByteSchedule, Drive, SprocketLoads, SprocketSchedule},
     dynamics::{pose_rates, Model, PSI, U, V, VEHICLE_STATES, W},
     error::{FailedState, SimError},
     integrate::{rk4, rosenbrock, DenseStep, OdeSystem, StepFailure, MAX_STATES},
@@ -14,12 +15,28 @@ use crate::{
 /// Body speeds beyond which a run is declared diverged, in m/s (and rad/s for the yaw rate).
 pub const RUNAWAY_SPEED: f64 = 1.0e3;
 
-/// What drives the sprockets.
+/// What drives the sprockets (model.md section 4's three input modes).
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Input {
-    /// Prescribed sprocket speeds (paper A's validation runs).
+    /// (a) Prescribed sprocket speeds (paper A's validation runs).
     Sprockets(SprocketSchedule),
+    /// (b) Channel bytes through the mixer to the DC motors of `params.drive_train`.
+    Bytes(ByteSchedule),
+    /// (c) A desired speed and turning radius, turned into bytes by the inverse database, then (b).
+    Target(Target),
+}
+
+/// A desired steady motion for input mode (c).
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Target {
+    /// Desired speed `V`, in m/s.
+    pub speed_m_s: f64,
+    /// Desired turning radius `rho`, in m (positive right, infinite straight).
+    pub radius_m: f64,
+    /// The characterisation to invert; `None` runs the default [`Sweep`] on this configuration.
+    pub table: Option<CharTable>,
 }
 
 /// A complete run description.
@@ -51,6 +68,8 @@ impl<D: Drive + ?Sized> VehicleOde<'_, D> {
     /// The output sample at a state.
     pub fn sample(&self, t: f64, y: &[f64]) -> Sample {
         let (om, f) = self.forces_at(t, y);
+        let mut extra = [0.0; crate::drive::MAX_OUTPUTS];
+        self.drive.outputs(t, &y[VEHICLE_STATES..], &mut extra);
         Sample {
             t,
             x: y[0],
@@ -72,6 +91,7 @@ impl<D: Drive + ?Sized> VehicleOde<'_, D> {
             m_lat: f.lateral_moment_n_m,
             p_l: f.left.thrust_n * f.left.sprocket_speed_m_s,
             p_r: f.right.thrust_n * f.right.sprocket_speed_m_s,
+            extra,
         }
     }
 }
@@ -217,7 +237,12 @@ pub fn simulate_with<D: Drive + ?Sized>(config: &Config, drive: &D) -> Result<Ru
             rosenbrock::integrate(&sys, 0.0, &y0[..n], t_end, &opt, &mut on_step)?
         }
     };
-    Ok(Run { samples, stats })
+    Ok(Run {
+        samples,
+        stats,
+        extra_columns: drive.output_names().iter().map(|s| (*s).into()).collect(),
+        notes: Vec::new(),
+    })
 }
 
 impl Scenario {
@@ -225,6 +250,49 @@ impl Scenario {
     pub fn simulate(&self) -> Result<Run, SimError> {
         match &self.input {
             Input::Sprockets(s) => simulate_with(&self.config, s),
+            Input::Bytes(b) => simulate_with(
+                &self.config,
+                &crate::controller::characterise::channel_drive(&self.config, b.clone()),
+            ),
+            Input::Target(t) => {
+                self.config.validate()?;
+                if !(t.speed_m_s.is_finite() && !t.radius_m.is_nan() && t.radius_m != 0.0) {
+                    return Err(SimError::Input {
+                        what: alloc::format!(
+                            "target speed {} m/s and radius {} m: the speed must be finite and the radius non-zero",
+                            t.speed_m_s, t.radius_m
+                        ),
+                    });
+                }
+                let owned;
+                let table = match &t.table {
+                    Some(table) => table,
+                    None => {
+                        owned = characterise(&self.config, &Sweep::default())?;
+                        &owned
+                    }
+                };
+                let r = InverseDatabase::new(table).lookup(t.speed_m_s, t.radius_m);
+                let bytes = ByteSchedule::constant(r.ch2, r.ch4);
+                let mut run = simulate_with(
+                    &self.config,
+                    &crate::controller::characterise::channel_drive(&self.config, bytes),
+                )?;
+                run.notes.push(alloc::format!(
+                    "inverse database: V = {} m/s, rho = {} m -> ch2 = {:.2}, ch4 = {:.2}",
+                    t.speed_m_s,
+                    t.radius_m,
+                    r.ch2,
+                    r.ch4
+                ));
+                if r.clamped {
+                    run.notes.push(alloc::format!(
+                        "the request is outside the characterisation table: clamped to the nearest point it covers, V = {:.4} m/s, rho = {:.4} m",
+                        r.speed_m_s, r.radius_m
+                    ));
+                }
+                Ok(run)
+            }
         }
     }
 }

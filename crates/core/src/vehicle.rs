@@ -37,22 +37,6 @@ impl Vehicle {
     pub fn contact_length_m(&self) -> f64 {
         2.0 * self.half_length_m
     }
-
-    /// Kinematic (no-slip) turning radius `rho = b (w_L + w_R) / (w_L - w_R)` (model.md 4, eq 20
-    /// with `B = 2 b`), in m; positive for a clockwise (right) turn, infinite when `w_L = w_R`.
-    pub fn kinematic_radius_m(&self, omega_l_rad_s: f64, omega_r_rad_s: f64) -> f64 {
-        let diff = omega_l_rad_s - omega_r_rad_s;
-        if diff == 0.0 {
-            f64::INFINITY
-        } else {
-            self.half_track_m * (omega_l_rad_s + omega_r_rad_s) / diff
-        }
-    }
-
-    /// Kinematic (no-slip) speed `V = r (w_L + w_R) / 2` (paper A eq 19 with the radius restored), in m/s.
-    pub fn kinematic_speed_m_s(&self, omega_l_rad_s: f64, omega_r_rad_s: f64) -> f64 {
-        self.sprocket_radius_m * 0.5 * (omega_l_rad_s + omega_r_rad_s)
-    }
 }
 
 #[cfg(test)]
@@ -60,11 +44,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn paper_a_right_turn_kinematic_radius_is_0_80_m() {
+    fn paper_a_table_1() {
         let v = Vehicle::default();
-        let rho = v.kinematic_radius_m(7.65, 2.83);
-        assert!((rho - 0.8023).abs() < 1e-3, "{rho}");
-        assert!(v.kinematic_radius_m(3.0, 3.0).is_infinite());
-        assert!((v.kinematic_speed_m_s(7.65, 2.83) - 0.786).abs() < 1e-9);
+        assert_eq!(
+            (v.mass_kg, v.half_track_m, v.half_length_m),
+            (150.0, 0.369, 0.58)
+        );
+        assert!((v.contact_length_m() - 1.16).abs() < 1e-12);
     }
 }

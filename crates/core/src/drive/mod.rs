@@ -2,9 +2,18 @@
 //! speeds, controller integrators) and sees the track loads; the vehicle code never changes when a
 //! new drive is added.
 
+pub mod channel_drive;
+pub mod dc_motor;
+pub mod mixer;
 pub mod schedule;
 
+pub use channel_drive::{BytePoint, ByteSchedule, ChannelDrive};
+pub use dc_motor::DcMotor;
+pub use mixer::Mixer;
 pub use schedule::{SchedulePoint, SprocketSchedule};
+
+/// Most extra output columns a drive may add to each sample.
+pub const MAX_OUTPUTS: usize = 8;
 
 /// What the tracks put back on the drive at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -38,4 +47,12 @@ pub trait Drive {
     fn next_breakpoint(&self, _t_s: f64) -> Option<f64> {
         None
     }
+
+    /// Names of the extra output columns this drive adds (at most [`MAX_OUTPUTS`]).
+    fn output_names(&self) -> &'static [&'static str] {
+        &[]
+    }
+
+    /// Values of the extra output columns at time `t_s` with drive states `z`.
+    fn outputs(&self, _t_s: f64, _z: &[f64], _out: &mut [f64]) {}
 }

@@ -63,6 +63,27 @@ impl SprocketSchedule {
         Ok(Self { points })
     }
 
+    /// A schedule from CSV text with columns `t` (or `time`, s), `w_l`, `w_r` (rad/s; `omega_l`,
+    /// `omega_r` also accepted).
+    pub fn from_csv(text: &str) -> Result<Self, SimError> {
+        let c = crate::csv::NumericCsv::parse(text)?;
+        let (t, l, r) = (
+            c.require(&["t", "time"], "time in s")?,
+            c.require(&["w_l", "omega_l"], "left sprocket speed in rad/s")?,
+            c.require(&["w_r", "omega_r"], "right sprocket speed in rad/s")?,
+        );
+        Self::new(
+            c.rows
+                .iter()
+                .map(|row| SchedulePoint {
+                    t_s: row[t],
+                    omega_l_rad_s: row[l],
+                    omega_r_rad_s: row[r],
+                })
+                .collect(),
+        )
+    }
+
     /// The knots.
     pub fn points(&self) -> &[SchedulePoint] {
         &self.points

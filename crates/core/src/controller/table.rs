@@ -1,0 +1,316 @@
+//! The characterisation table: a full Ch2 x Ch4 grid of steady responses, with CSV text in and out.
+
+use alloc::{format, string::String, vec::Vec};
+use core::fmt::Write;
+
+use crate::{error::SimError, kinematics::curvature_1_m};
+
+/// The steady response to one pair of bytes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct CharPoint {
+    /// Channel 2 byte.
+    pub ch2: f64,
+    /// Channel 4 byte.
+    pub ch4: f64,
+    /// Steady speed of the centre of gravity, in m/s.
+    pub speed_m_s: f64,
+    /// Steady turning radius, in m: positive turning right, infinite going straight.
+    pub radius_m: f64,
+    /// Steady left sprocket speed, in rad/s (NaN where a measured table lacks it).
+    pub omega_l_rad_s: f64,
+    /// Steady right sprocket speed, in rad/s (NaN where a measured table lacks it).
+    pub omega_r_rad_s: f64,
+}
+
+/// A full grid: every Ch2 value with every Ch4 value.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct CharTable {
+    ch2: Vec<f64>,
+    ch4: Vec<f64>,
+    /// Row-major: index `i * ch4.len() + j` for `ch2[i]`, `ch4[j]`.
+    points: Vec<CharPoint>,
+}
+
+fn input(what: String) -> SimError {
+    SimError::Input { what }
+}
+
+fn sorted_unique(mut v: Vec<f64>) -> Vec<f64> {
+    v.sort_by(f64::total_cmp);
+    v.dedup();
+    v
+}
+
+/// The CSV header [`CharTable::to_csv`] writes.
+pub const TABLE_HEADER: &str = "ch2,ch4,v,rho,w_l,w_r";
+
+impl CharTable {
+    /// Build from points in any order; they must form a full grid of at least 2 x 2 with finite
+    /// bytes and speeds and a non-NaN radius.
+    pub fn from_points(points: Vec<CharPoint>) -> Result<Self, SimError> {
+        for (k, p) in points.iter().enumerate() {
+            if !(p.ch2.is_finite() && p.ch4.is_finite() && p.speed_m_s.is_finite())
+                || p.radius_m.is_nan()
+            {
+                return Err(input(format!(
+                    "table point {}: bytes and speed must be finite numbers",
+                    k + 1
+                )));
+            }
+        }
+        let ch2 = sorted_unique(points.iter().map(|p| p.ch2).collect());
+        let ch4 = sorted_unique(points.iter().map(|p| p.ch4).collect());
+        if ch2.len() < 2 || ch4.len() < 2 {
+            return Err(input(format!(
+                "table needs at least 2 Ch2 and 2 Ch4 values, has {} and {}",
+                ch2.len(),
+                ch4.len()
+            )));
+        }
+        let mut grid: Vec<Option<CharPoint>> = alloc::vec![None; ch2.len() * ch4.len()];
+        for p in &points {
+            let i = ch2.partition_point(|&c| c < p.ch2);
+            let j = ch4.partition_point(|&c| c < p.ch4);
+            let slot = &mut grid[i * ch4.len() + j];
+            if slot.is_some() {
+                return Err(input(format!(
+                    "table has (ch2 = {}, ch4 = {}) twice",
+                    p.ch2, p.ch4
+                )));
+            }
+            *slot = Some(*p);
+        }
+        let mut out = Vec::with_capacity(grid.len());
+        for (k, g) in grid.into_iter().enumerate() {
+            match g {
+                Some(p) => out.push(p),
+                None => {
+                    return Err(input(format!(
+                        "table is not a full Ch2 x Ch4 grid: (ch2 = {}, ch4 = {}) is missing",
+                        ch2[k / ch4.len()],
+                        ch4[k % ch4.len()]
+                    )))
+                }
+            }
+        }
+        Ok(Self {
+            ch2,
+            ch4,
+            points: out,
+        })
+    }
+
+    /// The Ch2 values, ascending.
+    pub fn ch2_values(&self) -> &[f64] {
+        &self.ch2
+    }
+
+    /// The Ch4 values, ascending.
+    pub fn ch4_values(&self) -> &[f64] {
+        &self.ch4
+    }
+
+    /// All points, row-major by Ch2 then Ch4.
+    pub fn points(&self) -> &[CharPoint] {
+        &self.points
+    }
+
+    /// The point at grid indices `(i, j)`.
+    pub fn at(&self, i: usize, j: usize) -> &CharPoint {
+        &self.points[i * self.ch4.len() + j]
+    }
+
+    /// Whether cell column `j` splits along the diagonal from `(i, j)` to `(i+1, j+1)`; the lower
+    /// half of the Ch4 columns uses the other diagonal, so a grid symmetric about Ch4 neutral is
+    /// triangulated symmetrically and left and right turns are interpolated alike.
+    fn rising_diagonal(&self, j: usize) -> bool {
+        2 * j + 1 >= self.ch4.len() - 1
+    }
+
+    /// The two triangles of every grid cell, as grid index triples (see `rising_diagonal`).
+    pub fn triangles(&self) -> impl Iterator<Item = [(usize, usize); 3]> + '_ {
+        let (n2, n4) = (self.ch2.len(), self.ch4.len());
+        (0..n2 - 1).flat_map(move |i| {
+            (0..n4 - 1).flat_map(move |j| {
+                if self.rising_diagonal(j) {
+                    [
+                        [(i, j), (i + 1, j), (i + 1, j + 1)],
+                        [(i, j), (i + 1, j + 1), (i, j + 1)],
+                    ]
+                } else {
+                    [
+                        [(i, j), (i + 1, j), (i, j + 1)],
+                        [(i + 1, j), (i + 1, j + 1), (i, j + 1)],
+                    ]
+                }
+            })
+        })
+    }
+
+    /// The forward model: speed and radius predicted for bytes `(ch2, ch4)` by linear interpolation
+    /// on the same triangles the inverse uses (so inverse then forward returns the request).
+    /// Interpolates speed and curvature `1 / rho` (finite at Ch4 neutral); `None` outside the grid.
+    pub fn forward(&self, ch2: f64, ch4: f64) -> Option<(f64, f64)> {
+        let (c2, c4) = (&self.ch2, &self.ch4);
+        if !(ch2 >= c2[0] && ch2 <= c2[c2.len() - 1] && ch4 >= c4[0] && ch4 <= c4[c4.len() - 1]) {
+            return None;
+        }
+        let i = (c2.partition_point(|&c| c <= ch2).max(1) - 1).min(c2.len() - 2);
+        let j = (c4.partition_point(|&c| c <= ch4).max(1) - 1).min(c4.len() - 2);
+        let sx = (ch2 - c2[i]) / (c2[i + 1] - c2[i]);
+        let sy = (ch4 - c4[j]) / (c4[j + 1] - c4[j]);
+        let (p00, p10, p11, p01) = (
+            self.at(i, j),
+            self.at(i + 1, j),
+            self.at(i + 1, j + 1),
+            self.at(i, j + 1),
+        );
+        // barycentric weights on the cell's triangle containing (sx, sy)
+        let (w, pts) = if self.rising_diagonal(j) {
+            if sx >= sy {
+                ([1.0 - sx, sx - sy, sy], [p00, p10, p11])
+            } else {
+                ([1.0 - sy, sx, sy - sx], [p00, p11, p01])
+            }
+        } else if sx + sy <= 1.0 {
+            ([1.0 - sx - sy, sx, sy], [p00, p10, p01])
+        } else {
+            ([1.0 - sy, sx + sy - 1.0, 1.0 - sx], [p10, p11, p01])
+        };
+        let v: f64 = (0..3).map(|k| w[k] * pts[k].speed_m_s).sum();
+        let kappa: f64 = (0..3).map(|k| w[k] * curvature_1_m(pts[k].radius_m)).sum();
+        let radius = if kappa == 0.0 {
+            f64::INFINITY
+        } else {
+            1.0 / kappa
+        };
+        Some((v, radius))
+    }
+
+    /// CSV text with the header [`TABLE_HEADER`]; `inf` for a straight line's radius.
+    pub fn to_csv(&self) -> String {
+        let mut s = String::from(TABLE_HEADER);
+        s.push('\n');
+        for p in &self.points {
+            let _ = writeln!(
+                s,
+                "{},{},{},{},{},{}",
+                p.ch2, p.ch4, p.speed_m_s, p.radius_m, p.omega_l_rad_s, p.omega_r_rad_s
+            );
+        }
+        s
+    }
+
+    /// Parse CSV text: a header naming at least `ch2, ch4, v, rho` (`w_l, w_r` optional, any
+    /// order; `speed` accepted for `v`, `radius` for `rho`), comma-separated rows, `#` comments.
+    /// Errors name the line and column.
+    pub fn from_csv(text: &str) -> Result<Self, SimError> {
+        let mut lines = text
+            .lines()
+            .enumerate()
+            .map(|(k, l)| (k + 1, l.trim()))
+            .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+        let (hline, header) = lines.next().ok_or_else(|| input("table is empty".into()))?;
+        let names: Vec<String> = header
+            .split(',')
+            .map(|h| h.trim().to_ascii_lowercase())
+            .collect();
+        let find = |alias: &[&str]| names.iter().position(|n| alias.contains(&n.as_str()));
+        let col = |alias: &[&str], name: &str| {
+            find(alias).ok_or_else(|| {
+                input(format!(
+                    "table line {hline}: no `{name}` column in the header"
+                ))
+            })
+        };
+        let (c2, c4) = (col(&["ch2"], "ch2")?, col(&["ch4"], "ch4")?);
+        let (cv, cr) = (col(&["v", "speed"], "v")?, col(&["rho", "radius"], "rho")?);
+        let (cl, crr) = (find(&["w_l", "omega_l"]), find(&["w_r", "omega_r"]));
+        let mut points = Vec::new();
+        for (n, line) in lines {
+            let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+            let get = |c: usize| -> Result<f64, SimError> {
+                let cell = cells.get(c).ok_or_else(|| {
+                    input(format!("table line {n}: column `{}` is missing", names[c]))
+                })?;
+                cell.parse::<f64>().map_err(|_| {
+                    input(format!(
+                        "table line {n}, column `{}`: expected a number, got `{cell}`",
+                        names[c]
+                    ))
+                })
+            };
+            let opt = |c: Option<usize>| c.map(get).transpose().map(|v| v.unwrap_or(f64::NAN));
+            points.push(CharPoint {
+                ch2: get(c2)?,
+                ch4: get(c4)?,
+                speed_m_s: get(cv)?,
+                radius_m: get(cr)?,
+                omega_l_rad_s: opt(cl)?,
+                omega_r_rad_s: opt(crr)?,
+            });
+        }
+        Self::from_points(points)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use alloc::string::ToString;
+
+    fn p(ch2: f64, ch4: f64, v: f64, rho: f64) -> CharPoint {
+        CharPoint {
+            ch2,
+            ch4,
+            speed_m_s: v,
+            radius_m: rho,
+            omega_l_rad_s: f64::NAN,
+            omega_r_rad_s: f64::NAN,
+        }
+    }
+
+    #[test]
+    fn grid_checks_and_csv_round_trip() {
+        let pts = alloc::vec![
+            p(150.0, 100.0, 0.2, -1.0),
+            p(150.0, 128.0, 0.2, f64::INFINITY),
+            p(200.0, 100.0, 0.6, -2.0),
+            p(200.0, 128.0, 0.6, f64::INFINITY),
+        ];
+        let t = CharTable::from_points(pts.clone()).unwrap();
+        let back = CharTable::from_csv(&t.to_csv()).unwrap();
+        assert_eq!(back.ch2_values(), t.ch2_values());
+        assert_eq!(back.at(1, 0).radius_m, -2.0);
+        assert!(back.at(1, 1).radius_m.is_infinite());
+        assert!(CharTable::from_points(pts[..3].to_vec())
+            .unwrap_err()
+            .to_string()
+            .contains("missing"));
+        let e =
+            CharTable::from_csv("ch2,ch4,v,rho\n150,100,0.2,-1\n150,128,oops,inf\n").unwrap_err();
+        assert!(e.to_string().contains("line 3, column `v`"), "{e}");
+        let e = CharTable::from_csv("ch2,v,rho\n").unwrap_err();
+        assert!(e.to_string().contains("`ch4`"), "{e}");
+    }
+
+    #[test]
+    fn forward_is_exact_at_nodes_and_linear_between() {
+        let t = CharTable::from_points(alloc::vec![
+            p(150.0, 100.0, 0.2, -1.0),
+            p(150.0, 128.0, 0.2, f64::INFINITY),
+            p(200.0, 100.0, 0.6, -2.0),
+            p(200.0, 128.0, 0.6, f64::INFINITY),
+        ])
+        .unwrap();
+        assert_eq!(t.forward(200.0, 100.0), Some((0.6, -2.0)));
+        assert_eq!(t.forward(150.0, 128.0).unwrap().1, f64::INFINITY);
+        let (v, rho) = t.forward(175.0, 100.0).unwrap();
+        assert!((v - 0.4).abs() < 1e-12);
+        // curvature is linear: (-1 + -0.5) / 2 = -0.75 -> rho = -1.333
+        assert!((1.0 / rho + 0.75).abs() < 1e-12);
+        assert_eq!(t.forward(140.0, 110.0), None);
+    }
+}

@@ -1,0 +1,169 @@
+//! A small reader for numeric CSV text (no files: the caller reads them): a header row, then rows
+//! of numbers. Comma, semicolon or tab delimited (detected from the header), `#` comments and blank
+//! lines skipped, columns found by name with common aliases and unit suffixes (`t_s`, `x [m]`,
+//! `time (s)`, `psi_deg`). Every error names the line and the column.
+
+use alloc::{format, string::String, vec::Vec};
+
+use crate::error::SimError;
+
+/// A parsed numeric table.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NumericCsv {
+    /// Header names, normalised (lower case, unit removed).
+    pub names: Vec<String>,
+    /// Units found in the header (`s`, `m`, `deg`, ...), empty where none.
+    pub units: Vec<String>,
+    /// Rows of values, each as long as `names`.
+    pub rows: Vec<Vec<f64>>,
+    /// The 1-based line number of each row in the text.
+    pub lines: Vec<usize>,
+}
+
+const UNITS: &[&str] = &[
+    "rad_s", "m_s", "rad", "deg", "s", "m", "a", "n", "w", "v", "ms",
+];
+
+/// Split a header cell into (name, unit): `x [m]`, `time (s)`, `t_s`, `psi_deg`.
+fn normalise(cell: &str) -> (String, String) {
+    let c = cell.trim().trim_matches('"').to_ascii_lowercase();
+    for (open, close) in [('[', ']'), ('(', ')')] {
+        if let (Some(a), Some(b)) = (c.find(open), c.rfind(close)) {
+            if a < b {
+                let unit = c[a + 1..b].trim().replace('/', "_");
+                return (String::from(c[..a].trim()), unit);
+            }
+        }
+    }
+    for u in UNITS {
+        if let Some(stem) = c.strip_suffix(u).and_then(|s| s.strip_suffix('_')) {
+            // keep short names whole: `w_l` is a name, not `w` in litres
+            let short_name_letter = stem.len() == 1 && u.len() == 1 && !matches!(*u, "s" | "m");
+            if !stem.is_empty() && !short_name_letter {
+                return (String::from(stem), String::from(*u));
+            }
+        }
+    }
+    (c, String::new())
+}
+
+impl NumericCsv {
+    /// Parse `text`.
+    pub fn parse(text: &str) -> Result<Self, SimError> {
+        let err = |what: String| SimError::Input { what };
+        let mut lines = text
+            .lines()
+            .enumerate()
+            .map(|(k, l)| (k + 1, l.trim_end_matches('\r')))
+            .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
+        let (hline, header) = lines.next().ok_or_else(|| {
+            err("the file is empty: expected a header row such as `t,x,y`".into())
+        })?;
+        let delim = [',', ';', '\t']
+            .into_iter()
+            .max_by_key(|d| header.matches(*d).count())
+            .unwrap_or(',');
+        let (names, units): (Vec<String>, Vec<String>) = header.split(delim).map(normalise).unzip();
+        if names.iter().any(|n| n.parse::<f64>().is_ok()) {
+            return Err(err(format!(
+                "line {hline}: expected a header row of column names, found numbers"
+            )));
+        }
+        let mut rows = Vec::new();
+        let mut nums = Vec::new();
+        for (n, line) in lines {
+            let cells: Vec<&str> = line.split(delim).collect();
+            if cells.len() != names.len() {
+                return Err(err(format!(
+                    "line {n}: {} values, but the header has {} columns",
+                    cells.len(),
+                    names.len()
+                )));
+            }
+            let mut row = Vec::with_capacity(cells.len());
+            for (k, cell) in cells.iter().enumerate() {
+                let cell = cell.trim().trim_matches('"');
+                match cell.parse::<f64>() {
+                    Ok(v) if !v.is_nan() => row.push(v),
+                    _ => {
+                        return Err(err(format!(
+                            "line {n}, column {} (`{}`): expected a number, got `{cell}`",
+                            k + 1,
+                            names[k]
+                        )))
+                    }
+                }
+            }
+            rows.push(row);
+            nums.push(n);
+        }
+        Ok(Self {
+            names,
+            units,
+            rows,
+            lines: nums,
+        })
+    }
+
+    /// The first column whose name is one of `aliases`.
+    pub fn column(&self, aliases: &[&str]) -> Option<usize> {
+        self.names
+            .iter()
+            .position(|n| aliases.contains(&n.as_str()))
+    }
+
+    /// Like [`NumericCsv::column`], or an error naming the column that is needed.
+    pub fn require(&self, aliases: &[&str], what: &str) -> Result<usize, SimError> {
+        self.column(aliases).ok_or_else(|| SimError::Input {
+            what: format!(
+                "no `{}` column ({what}); the header has: {}",
+                aliases[0],
+                self.names.join(", ")
+            ),
+        })
+    }
+
+    /// Column `c` of every row.
+    pub fn values(&self, c: usize) -> Vec<f64> {
+        self.rows.iter().map(|r| r[c]).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use alloc::string::ToString;
+
+    #[test]
+    fn delimiters_units_comments() {
+        let c = NumericCsv::parse(
+            "# log\ntime (s);X [m];y_m;psi_deg;w_l\n0;0;0;0;1\n\n0.1;0,5;1;2;3\n",
+        );
+        let e = c.unwrap_err().to_string();
+        assert!(
+            e.contains("line 5, column 2 (`x`)") && e.contains("`0,5`"),
+            "{e}"
+        );
+        let c = NumericCsv::parse("time (s)\tX [m]\ty_m\tpsi_deg\tw_l\n0\t0\t0\t0\t1\n").unwrap();
+        assert_eq!(c.names, ["time", "x", "y", "psi", "w_l"]);
+        assert_eq!(c.units, ["s", "m", "m", "deg", ""]);
+        assert_eq!(c.column(&["t", "time"]), Some(0));
+        assert!(c
+            .require(&["ch2"], "throttle byte")
+            .unwrap_err()
+            .to_string()
+            .contains("`ch2`"));
+    }
+
+    #[test]
+    fn ragged_rows_and_empty_files_are_errors() {
+        assert!(NumericCsv::parse("").is_err());
+        assert!(NumericCsv::parse("1,2\n3,4\n")
+            .unwrap_err()
+            .to_string()
+            .contains("header"));
+        let e = NumericCsv::parse("t,x\n0,1,2\n").unwrap_err().to_string();
+        assert!(e.contains("line 2: 3 values"), "{e}");
+        assert!(NumericCsv::parse("t,x\n0,nan\n").is_err());
+    }
+}
