@@ -12,9 +12,10 @@ cargo fmt --all -- --check
 step "clippy (native, all targets, -D warnings)"
 cargo clippy --workspace --all-targets --locked -- -D warnings
 
-step "no_std core for wasm32 (build + clippy)"
+step "no_std core for wasm32 (build + clippy), web app clippy for wasm32"
 cargo build --locked -p tracksim-core --no-default-features --target wasm32-unknown-unknown
 cargo clippy --locked -p tracksim-core --no-default-features --target wasm32-unknown-unknown -- -D warnings
+cargo clippy --locked -p tracksim-web --target wasm32-unknown-unknown -- -D warnings
 
 step "docs (-D warnings)"
 RUSTDOCFLAGS="-D warnings" cargo doc --locked -p tracksim-core --no-deps --all-features
@@ -29,7 +30,22 @@ cargo test --workspace --locked 2>&1 | tee "$log"
 step "wasm32 digests equal native"
 bash scripts/wasm-digest.sh
 
+step "web app: trunk release build and its size"
+export PATH="$PWD/node_modules/.bin:$PATH"
+trunk build --release
+wasm=$(ls dist/*.wasm)
+raw=$(stat -c%s "$wasm")
+gz=$(gzip -9 -c "$wasm" | wc -c)
+echo "wasm: $raw bytes raw, $gz bytes gzipped (limit 3 MiB = 3145728 gzipped)"
+if [ "$gz" -gt 3145728 ]; then
+  echo "the gzipped wasm is over 3 MiB" >&2
+  exit 1
+fi
+
+step "browser test (headless Chromium, playwright-core)"
+node tests/browser/app.mjs dist | tee -a "$log"
+
 # one closing line for the whole suite (cargo prints one per test binary, the last often "0 passed")
-awk '/^test result:/ { for (i = 1; i <= NF; i++) { if ($(i+1) ~ /^passed/) p += $i; if ($(i+1) ~ /^failed/) f += $i } }
+awk '/^test result:|^browser:/ { for (i = 1; i <= NF; i++) { if ($(i+1) ~ /^passed/) p += $i; if ($(i+1) ~ /^failed/) f += $i } }
      END { printf "\nall checks passed\ntests: %d passed, %d failed\n", p, f }' "$log"
 rm -f "$log"

@@ -78,3 +78,54 @@ pub fn snapshot_text(run: &Run, every_s: f64) -> String {
     }
     s
 }
+
+/// Deterministic pseudo-random texts for parser fuzzing: fully random bytes (as lossy UTF-8),
+/// and CSV-shaped texts with random headers, delimiters, numbers, garbage cells, ragged rows,
+/// comments, huge and non-finite values.
+pub fn fuzz_texts(n: usize) -> Vec<String> {
+    let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        state
+    };
+    const TOKENS: &[&str] = &[
+        "t", "time", "x", "y", "psi", "psi_deg", "w_l", "w_r", "ch2", "ch4", "v", "rho", "x [m]", "time (s)",
+        "0", "1", "-1", "0.5", "1e308", "-1e308", "inf", "-inf", "nan", "NaN", "1e-320", "abc", "", " ", "\"1\"",
+        "255", "256", "-0", "1,5", "#", "\u{fffd}", "9999999999999999999999",
+    ];
+    let mut out = Vec::with_capacity(n);
+    for k in 0..n {
+        let mut s = String::new();
+        if k % 5 == 0 {
+            let len = (next() % 200) as usize;
+            let bytes: Vec<u8> = (0..len).map(|_| (next() % 256) as u8).collect();
+            s = String::from_utf8_lossy(&bytes).into_owned();
+        } else {
+            let delim = [",", ";", "\t"][(next() % 3) as usize];
+            let rows = (next() % 8) as usize;
+            let cols = 1 + (next() % 6) as usize;
+            for r in 0..=rows {
+                if next() % 10 == 0 {
+                    s.push_str("# comment\n");
+                }
+                let c = if next() % 6 == 0 { cols + 1 } else { cols };
+                for j in 0..c {
+                    if j > 0 {
+                        s.push_str(delim);
+                    }
+                    let tok = TOKENS[(next() % TOKENS.len() as u64) as usize];
+                    if r > 0 && next() % 3 == 0 {
+                        s.push_str(&format!("{}", (next() % 1000) as f64 / 10.0 - 20.0));
+                    } else {
+                        s.push_str(tok);
+                    }
+                }
+                s.push(if next() % 7 == 0 { '\r' } else { '\n' });
+            }
+        }
+        out.push(s);
+    }
+    out
+}

@@ -1,5 +1,6 @@
 //! Whole-run tests of tracksim: physics invariants, snapshots, golden digests. One test binary.
 
+mod csv_fuzz;
 mod digest;
 mod drive;
 mod invariants;

@@ -4,25 +4,9 @@ use core::fmt::Write;
 
 use tracksim_core::{sample, Run, Scenario};
 
-/// The run as CSV: header `t,x,y,psi,u,v,w,slip_l,slip_r,f_l,f_r,d_s,...`, one row per sample.
+/// The run as CSV (the core's format: header `t,x,y,psi,u,v,w,slip_l,slip_r,f_l,f_r,d_s,...`).
 pub fn csv(run: &Run) -> String {
-    let mut s = String::with_capacity(run.samples.len() * 200 + 200);
-    s.push_str(&run.columns().join(","));
-    s.push('\n');
-    let mut row = Vec::new();
-    for smp in &run.samples {
-        row.clear();
-        run.row_into(smp, &mut row);
-        for (k, v) in row.iter().enumerate() {
-            if k > 0 {
-                s.push(',');
-            }
-            // `+ 0.0` turns -0 into 0
-            let _ = write!(s, "{}", v + 0.0);
-        }
-        s.push('\n');
-    }
-    s
+    run.to_csv()
 }
 
 /// The run as one JSON document: preset, configuration, columns with units, rows, solver work.

@@ -116,6 +116,28 @@ impl Run {
             .collect()
     }
 
+    /// The run as CSV text: the header [`Run::columns`], then one row per sample, SI units,
+    /// numbers in their shortest round-trip form (`-0` written as `0`).
+    pub fn to_csv(&self) -> String {
+        use core::fmt::Write;
+        let mut s = String::with_capacity(self.samples.len() * 200 + 200);
+        s.push_str(&self.columns().join(","));
+        s.push('\n');
+        let mut row = Vec::new();
+        for smp in &self.samples {
+            row.clear();
+            self.row_into(smp, &mut row);
+            for (k, v) in row.iter().enumerate() {
+                if k > 0 {
+                    s.push(',');
+                }
+                let _ = write!(s, "{}", v + 0.0);
+            }
+            s.push('\n');
+        }
+        s
+    }
+
     /// The values of sample `s` in [`Run::columns`] order, appended to `out`.
     pub fn row_into(&self, s: &Sample, out: &mut Vec<f64>) {
         out.extend_from_slice(&s.values());

@@ -1,0 +1,853 @@
+//! The egui UI: controls, the X-Y path with the vehicle and its forces, time series, the model's
+//! terms, measured overlays, exports. It only calls [`Session`]; no physics here.
+
+use std::{cell::RefCell, rc::Rc};
+
+use egui::{Color32, RichText};
+use egui_plot::{Arrows, Legend, Line, Plot, PlotPoints, Points, Polygon, VLine};
+use tracksim_core::{config, presets, soil, Sample};
+
+use crate::{
+    footprint::footprint,
+    platform::{self, FileKind, Inbox},
+    session::Session,
+    settings::InputMode,
+    share,
+};
+
+/// Storage key of the persisted settings.
+pub const STORAGE_KEY: &str = "tracksim-settings";
+/// Below this width (points) the controls fold into a collapsible panel above the views.
+pub const NARROW_WIDTH: f32 = 720.0;
+
+/// Which view the central panel shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Tab {
+    /// The X-Y path.
+    Path,
+    /// Signals over time.
+    TimeSeries,
+    /// The model's terms at the playback time.
+    Terms,
+}
+
+/// The app.
+pub struct TracksimApp {
+    /// The state, shared with the scripting hook on the web.
+    pub session: Rc<RefCell<Session>>,
+    /// The view shown.
+    pub tab: Tab,
+    /// Playback running.
+    pub playing: bool,
+    /// Presentation zoom (1 = normal).
+    pub zoom: f32,
+    /// Draw the force arrows, the lateral friction and the centre of rotation.
+    pub teaching: bool,
+    /// Files arriving from dialogs.
+    pub inbox: Inbox,
+    /// A one-line status (saved, copied).
+    pub status: String,
+    /// Narrow layout: controls shown.
+    pub controls_open: bool,
+}
+
+const COLORS: [Color32; 6] = [
+    Color32::from_rgb(230, 120, 20),
+    Color32::from_rgb(40, 160, 90),
+    Color32::from_rgb(200, 60, 160),
+    Color32::from_rgb(20, 150, 200),
+    Color32::from_rgb(160, 120, 40),
+    Color32::from_rgb(120, 90, 220),
+];
+
+impl TracksimApp {
+    /// An app showing `session` (tests and the shells).
+    pub fn with_session(session: Session) -> Self {
+        Self {
+            session: Rc::new(RefCell::new(session)),
+            tab: Tab::Path,
+            playing: false,
+            zoom: 1.0,
+            teaching: true,
+            inbox: Inbox::default(),
+            status: String::new(),
+            controls_open: false,
+        }
+    }
+
+    /// The app eframe starts: settings from the link if there is one, else the last session's.
+    pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        let mut settings = None;
+        let mut note = String::new();
+        if let Some(fragment) = platform::url_fragment() {
+            match share::parse_fragment(&fragment) {
+                Ok(s) => settings = Some(s),
+                Err(e) => note = e,
+            }
+        }
+        if settings.is_none() {
+            settings = cc
+                .storage
+                .and_then(|s| s.get_string(STORAGE_KEY))
+                .and_then(|text| serde_json::from_str::<crate::Settings>(&text).ok())
+                .filter(|s| s.config.validate().is_ok());
+        }
+        let app = Self::with_session(Session::new(settings.unwrap_or_default()));
+        if !note.is_empty() {
+            app.session.borrow_mut().last_error = Some(note);
+        }
+        app
+    }
+
+    fn take_incoming(&mut self, ctx: &egui::Context) {
+        let dropped: Vec<egui::DroppedFileHandle> = ctx.input(|i| i.raw.dropped_files.clone());
+        for f in dropped {
+            platform::read_dropped(f, &self.inbox, ctx);
+        }
+        let incoming: Vec<_> = self.inbox.borrow_mut().drain(..).collect();
+        let mut s = self.session.borrow_mut();
+        for f in incoming {
+            let r = f.text.and_then(|text| match f.kind {
+                FileKind::Measured => s.load_csv(&f.name, &text),
+                FileKind::Params => s.import_params(&text),
+            });
+            match r {
+                Ok(()) => self.status = format!("loaded {}", f.name),
+                Err(e) => {
+                    s.last_error = Some(if e.starts_with(&f.name) {
+                        e
+                    } else {
+                        format!("{}: {e}", f.name)
+                    })
+                }
+            }
+        }
+    }
+
+    /// The whole UI for one frame.
+    pub fn show(&mut self, ui: &mut egui::Ui) {
+        let ctx = ui.ctx().clone();
+        ctx.set_zoom_factor(self.zoom);
+        self.take_incoming(&ctx);
+        let busy = self.session.borrow_mut().update();
+        if busy {
+            ctx.request_repaint();
+        }
+        if self.playing {
+            let dt = f64::from(ctx.input(|i| i.stable_dt)).min(0.1);
+            let mut s = self.session.borrow_mut();
+            let t_end = s.end_point().map_or(0.0, |e| e.t);
+            s.playback_t += dt;
+            if s.playback_t > t_end {
+                s.playback_t = 0.0;
+            }
+            ctx.request_repaint();
+        }
+        let narrow = ctx.content_rect().width() < NARROW_WIDTH;
+
+        egui::Panel::top("top").show(ui, |ui| self.top_bar(ui, narrow));
+        egui::Panel::bottom("playback").show(ui, |ui| self.playback_bar(ui));
+        if narrow {
+            if self.controls_open {
+                egui::Panel::top("controls_narrow")
+                    .resizable(true)
+                    .default_size(280.0)
+                    .show(ui, |ui| {
+                        egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui));
+                    });
+            }
+        } else {
+            egui::Panel::left("controls")
+                .resizable(true)
+                .default_size(330.0)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui));
+                });
+        }
+        egui::CentralPanel::default().show(ui, |ui| {
+            self.messages(ui);
+            ui.horizontal(|ui| {
+                ui.selectable_value(&mut self.tab, Tab::Path, "X-Y path");
+                ui.selectable_value(&mut self.tab, Tab::TimeSeries, "Time series");
+                ui.selectable_value(&mut self.tab, Tab::Terms, "Model terms");
+            });
+            ui.separator();
+            match self.tab {
+                Tab::Path => self.path_view(ui),
+                Tab::TimeSeries => self.time_series(ui),
+                Tab::Terms => self.terms(ui),
+            }
+        });
+    }
+
+    fn top_bar(&mut self, ui: &mut egui::Ui, narrow: bool) {
+        ui.horizontal_wrapped(|ui| {
+            ui.heading("tracksim");
+            if narrow {
+                ui.toggle_value(&mut self.controls_open, "Controls");
+            }
+            let current = self.session.borrow().settings.preset.clone();
+            egui::ComboBox::from_label("preset")
+                .selected_text(current.as_str())
+                .show_ui(ui, |ui| {
+                    for p in presets::PRESETS {
+                        if ui
+                            .selectable_label(p.name == current, p.name)
+                            .on_hover_text(p.description)
+                            .clicked()
+                        {
+                            let _ = self.session.borrow_mut().load_preset(p.name);
+                        }
+                    }
+                });
+            if ui.button("Reset to preset").clicked() {
+                let _ = self.session.borrow_mut().load_preset(&current);
+            }
+            ui.separator();
+            let open = ui
+                .button("Open CSV…")
+                .on_hover_text("a measured run: t, x, y (m) [, psi, w_l, w_r]");
+            self.record_rect(ui, "open_csv", open.rect);
+            if open.clicked() {
+                platform::open_file(FileKind::Measured, &self.inbox, ui.ctx());
+            }
+            if ui.button("Export run CSV").clicked() {
+                let text = self
+                    .session
+                    .borrow()
+                    .run
+                    .as_ref()
+                    .map(tracksim_core::Run::to_csv);
+                if let Some(text) = text {
+                    self.report(platform::save_file("tracksim-run.csv", &text));
+                }
+            }
+            if ui.button("Export parameters").clicked() {
+                let text = self.session.borrow().params_json();
+                self.report(platform::save_file("tracksim-parameters.json", &text));
+            }
+            if ui.button("Load parameters…").clicked() {
+                platform::open_file(FileKind::Params, &self.inbox, ui.ctx());
+            }
+            if ui
+                .button("Copy link")
+                .on_hover_text("a link whose URL holds every parameter")
+                .clicked()
+            {
+                let link = platform::share_link(&share::fragment(&self.session.borrow().settings));
+                ui.ctx().copy_text(link);
+                self.status = "link copied".into();
+            }
+            ui.separator();
+            ui.label("Text size");
+            if ui.button("A−").clicked() {
+                self.zoom = (self.zoom - 0.25).max(0.75);
+            }
+            if ui
+                .button("A+")
+                .on_hover_text("presentation zoom for projectors")
+                .clicked()
+            {
+                self.zoom = (self.zoom + 0.25).min(3.0);
+            }
+        });
+    }
+
+    fn record_rect(&self, ui: &egui::Ui, name: &str, r: egui::Rect) {
+        let z = ui.ctx().zoom_factor();
+        self.session.borrow_mut().ui_rects.insert(
+            name.into(),
+            [r.min.x * z, r.min.y * z, r.width() * z, r.height() * z],
+        );
+    }
+
+    fn report(&mut self, r: Result<String, String>) {
+        match r {
+            Ok(m) => self.status = m,
+            Err(e) => self.session.borrow_mut().last_error = Some(e),
+        }
+    }
+
+    fn messages(&mut self, ui: &mut egui::Ui) {
+        let s = self.session.borrow();
+        if let Some(p) = s.table_progress() {
+            ui.add(egui::ProgressBar::new(p as f32).text(format!(
+                "characterising the drive (inverse database) {:.0} %",
+                100.0 * p
+            )));
+        }
+        if let Some(e) = &s.last_error {
+            ui.label(RichText::new(format!("Error: {e}")).color(Color32::from_rgb(220, 50, 50)));
+        }
+        if !self.status.is_empty() {
+            ui.label(RichText::new(&self.status).weak());
+        }
+    }
+
+    fn playback_bar(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            ui.label(
+                RichText::new(format!("run {:.1} ms", self.session.borrow().recompute_ms)).weak(),
+            )
+            .on_hover_text("wall time of the last recompute");
+            if ui
+                .button(if self.playing { "Pause" } else { "Play" })
+                .clicked()
+            {
+                self.playing = !self.playing;
+            }
+            let mut s = self.session.borrow_mut();
+            let t_end = s.end_point().map_or(0.0, |e| e.t);
+            ui.add(
+                egui::Slider::new(&mut s.playback_t, 0.0..=t_end.max(1e-3))
+                    .text("playback time")
+                    .suffix(" s"),
+            );
+            if let Some(sm) = s.playback_sample() {
+                ui.label(format!(
+                    "x {:.3} m  y {:.3} m  ψ {:.3} rad  u {:.3} m/s  w {:.3} rad/s",
+                    sm.x, sm.y, sm.psi, sm.u, sm.w
+                ));
+            }
+        });
+    }
+
+    fn param(&mut self, ui: &mut egui::Ui, key: &str, label: &str, range: (f64, f64), log: bool) {
+        let Some(spec) = config::spec(key) else {
+            return;
+        };
+        let mut s = self.session.borrow_mut();
+        let mut v = (spec.get)(&s.settings.config);
+        let lo = range.0.max(spec.min);
+        let hi = range.1.min(spec.max);
+        let unit = if spec.unit == "-" {
+            String::new()
+        } else {
+            format!(" {}", spec.unit)
+        };
+        let r = ui
+            .add(
+                egui::Slider::new(&mut v, lo..=hi)
+                    .logarithmic(log)
+                    .text(label)
+                    .suffix(unit),
+            )
+            .on_hover_text(format!(
+                "`{key}`: {}; valid range {}",
+                spec.description,
+                spec.range_text()
+            ));
+        if r.changed() {
+            let _ = s.set_param(key, v);
+        }
+    }
+
+    fn input_slider(
+        &mut self,
+        ui: &mut egui::Ui,
+        key: &str,
+        label: &str,
+        range: (f64, f64),
+        unit: &str,
+        integer: bool,
+    ) {
+        let mut s = self.session.borrow_mut();
+        let mut v = s.settings.get(key).unwrap_or(0.0);
+        let mut slider = egui::Slider::new(&mut v, range.0..=range.1)
+            .text(label)
+            .suffix(unit);
+        if integer {
+            slider = slider.integer();
+        }
+        if ui.add(slider).changed() {
+            let _ = s.set_param(key, v);
+        }
+    }
+
+    /// The control panel.
+    pub fn controls(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Input");
+        let mode = self.session.borrow().settings.mode;
+        ui.horizontal_wrapped(|ui| {
+            for m in [InputMode::Sprockets, InputMode::Bytes, InputMode::Target] {
+                if ui.selectable_label(mode == m, m.label()).clicked() && mode != m {
+                    let mut s = self.session.borrow_mut();
+                    s.settings.mode = m;
+                    s.update();
+                }
+            }
+        });
+        match mode {
+            InputMode::Sprockets => {
+                self.input_slider(
+                    ui,
+                    "omega_l",
+                    "ω_L left sprocket",
+                    (-10.0, 10.0),
+                    " rad/s",
+                    false,
+                );
+                self.input_slider(
+                    ui,
+                    "omega_r",
+                    "ω_R right sprocket",
+                    (-10.0, 10.0),
+                    " rad/s",
+                    false,
+                );
+            }
+            InputMode::Bytes => {
+                self.input_slider(ui, "ch2", "Ch2 throttle", (0.0, 255.0), "", true);
+                self.input_slider(ui, "ch4", "Ch4 steering", (0.0, 255.0), "", true);
+                ui.horizontal(|ui| {
+                    ui.label(RichText::new("128 = neutral; Ch4 > 128 turns right").small());
+                    if ui.small_button("Ch4 neutral").clicked() {
+                        let _ = self.session.borrow_mut().set_param("ch4", 128.0);
+                    }
+                });
+            }
+            InputMode::Target => {
+                self.input_slider(ui, "v", "V desired speed", (0.0, 1.5), " m/s", false);
+                self.input_slider(
+                    ui,
+                    "rho",
+                    "ρ desired radius (+ right)",
+                    (-10.0, 10.0),
+                    " m",
+                    false,
+                );
+            }
+        }
+
+        ui.separator();
+        ui.heading("Soil");
+        let soil_name = self.session.borrow().settings.soil.clone();
+        egui::ComboBox::from_label("soil preset")
+            .selected_text(&soil_name)
+            .show_ui(ui, |ui| {
+                for sp in soil::SOIL_PRESETS {
+                    if ui
+                        .selectable_label(sp.name == soil_name, sp.name)
+                        .on_hover_text(sp.description)
+                        .clicked()
+                    {
+                        let mut s = self.session.borrow_mut();
+                        let _ = s.settings.set_soil(sp.name);
+                        s.update();
+                    }
+                }
+            });
+        self.param(ui, "c", "c cohesion", (0.0, 100_000.0), true);
+        self.param(ui, "phi", "φ friction angle", (0.0, 1.2), false);
+        self.param(ui, "K", "K shear modulus", (1e-4, 0.1), true);
+        self.param(ui, "mu_x", "μ_x resistance", (0.0, 1.0), false);
+        self.param(ui, "mu_y", "μ_y lateral friction", (0.0, 1.5), false);
+        if let Some(b) = self.session.borrow().settings.config.params.soil.bekker {
+            ui.label(
+                RichText::new(format!(
+                    "Bekker: n {}, k_c {} N/m^(n+1), k_φ {} N/m^(n+2) (not used: no sinkage in this model)",
+                    b.n, b.k_c, b.k_phi
+                ))
+                .small(),
+            );
+        }
+
+        ui.separator();
+        ui.heading("Vehicle");
+        self.param(ui, "m", "m mass", (10.0, 2000.0), true);
+        self.param(ui, "I", "I yaw inertia", (1.0, 2000.0), true);
+        self.param(ui, "b", "b half track", (0.1, 2.0), false);
+        self.param(ui, "l", "l half length", (0.1, 3.0), false);
+        self.param(ui, "r", "r sprocket radius", (0.03, 0.5), false);
+        self.param(ui, "A", "A contact area", (0.01, 2.0), true);
+        self.param(ui, "V0", "V0 initial speed", (0.0, 2.0), false);
+
+        ui.separator();
+        ui.heading("Slope");
+        self.param(ui, "grade", "grade (rise/run)", (-0.5, 0.5), false);
+        self.param(ui, "grade_dir", "uphill direction", (-3.2, 3.2), false);
+
+        ui.separator();
+        ui.heading("Run");
+        self.param(ui, "t_end", "duration", (1.0, 100.0), true);
+        self.param(ui, "dt", "RK4 step", (1e-4, 5e-3), true);
+        self.param(ui, "v_eps", "stick-band speed", (1e-4, 0.05), true);
+        {
+            let mut s = self.session.borrow_mut();
+            let mut adaptive = s.settings.config.run.integrator == config::IntegratorKind::Adaptive;
+            let r = ui.checkbox(
+                &mut adaptive,
+                "adaptive integrator (byte and target runs always use it)",
+            );
+            let mut printed = !s.settings.config.params.velocity_coupling;
+            let r2 = ui
+                .checkbox(&mut printed, "paper A's eqs 1-2 as printed (no v w, u w terms)")
+                .on_hover_text("teaching option: without the coupling terms v stays 0 and the turning centre never shifts");
+            if r.changed() {
+                s.settings.config.run.integrator = if adaptive {
+                    config::IntegratorKind::Adaptive
+                } else {
+                    config::IntegratorKind::Rk4
+                };
+                s.update();
+            }
+            if r2.changed() {
+                let _ = s.set_param("as_printed", if printed { 1.0 } else { 0.0 });
+            }
+        }
+        egui::CollapsingHeader::new("Drive train (byte and target runs)").show(ui, |ui| {
+            self.param(ui, "V_batt", "battery", (6.0, 96.0), false);
+            self.param(ui, "R_a", "armature resistance", (0.01, 2.0), true);
+            self.param(ui, "k_e", "back-EMF constant", (0.01, 1.0), true);
+            self.param(ui, "k_t", "torque constant", (0.01, 1.0), true);
+            self.param(ui, "N", "gear ratio", (1.0, 100.0), true);
+            self.param(ui, "eta", "gear efficiency", (0.3, 1.0), false);
+            self.param(ui, "dead_band", "channel dead band", (0.0, 20.0), false);
+        });
+
+        ui.separator();
+        self.measured_panel(ui);
+    }
+
+    fn measured_panel(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Measured runs");
+        ui.label(RichText::new("Open CSV… or drop a file on the page. Columns t (s), x, y (m); optional psi, w_l, w_r.").small());
+        let mut remove = None;
+        {
+            let s = self.session.borrow();
+            for (i, o) in s.overlays.iter().enumerate() {
+                ui.horizontal(|ui| {
+                    ui.colored_label(COLORS[i % COLORS.len()], "——");
+                    ui.label(&o.measured.name);
+                    if ui.small_button("Remove").clicked() {
+                        remove = Some(i);
+                    }
+                });
+                match o.error.trajectory {
+                    Some(t) => {
+                        ui.label(format!(
+                            "time-aligned RMS {:.3} m = {:.2} % of extent; path-aligned RMS {:.3} m = {:.2} %",
+                            t.rms_m, t.rms_percent, t.path_rms_m, t.path_rms_percent
+                        ));
+                    }
+                    None => {
+                        ui.label("no overlap in time with the run");
+                    }
+                }
+                if let Some((l, r)) = o.error.omega_percent {
+                    ui.label(format!(
+                        "sprocket speed RMS % error: left {l:.2} %, right {r:.2} %"
+                    ));
+                }
+            }
+            if !s.overlays.is_empty() {
+                ui.label(
+                    RichText::new(
+                        "Time-aligned: the prediction at each measured time; path-aligned: each measured point to the nearest \
+                         predicted point. Extent: the measured path's bounding-box diagonal.",
+                    )
+                    .small(),
+                );
+            }
+        }
+        if let Some(i) = remove {
+            self.session.borrow_mut().remove_overlay(i);
+        }
+    }
+
+    fn path_view(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            ui.checkbox(&mut self.teaching, "forces, lateral friction, centre of rotation");
+            ui.label(RichText::new("thrust green, resistance red (1 m per 1000 N); lateral friction orange; centre of rotation violet").small());
+        });
+        let s = self.session.borrow();
+        let Some(run) = &s.run else {
+            ui.label("no run yet");
+            return;
+        };
+        let path = decimate(&run.samples, 2000, |p| [p.x, p.y]);
+        let params = s.settings.config.params;
+        let at = s.playback_sample().copied();
+        let teaching = self.teaching;
+        Plot::new("xy")
+            .data_aspect(1.0)
+            .legend(Legend::default())
+            .x_axis_label("X (m)")
+            .y_axis_label("Y (m)")
+            .show(ui, |p| {
+                p.line(
+                    Line::new("prediction", PlotPoints::from(path))
+                        .color(Color32::from_rgb(60, 110, 220))
+                        .width(2.0),
+                );
+                for (i, o) in s.overlays.iter().enumerate() {
+                    let pts: Vec<[f64; 2]> = o.measured.path.iter().map(|q| [q[1], q[2]]).collect();
+                    p.line(
+                        Line::new(o.measured.name.clone(), PlotPoints::from(pts))
+                            .color(COLORS[i % COLORS.len()])
+                            .width(1.5),
+                    );
+                }
+                if let (Some(first), Some(last)) = (run.samples.first(), run.samples.last()) {
+                    p.points(
+                        Points::new("start", vec![[first.x, first.y]])
+                            .radius(5.0)
+                            .color(Color32::from_rgb(40, 170, 40)),
+                    );
+                    p.points(
+                        Points::new("end", vec![[last.x, last.y]])
+                            .radius(5.0)
+                            .color(Color32::from_rgb(200, 40, 40)),
+                    );
+                }
+                if let Some(sm) = at {
+                    draw_vehicle(p, &params, &sm, teaching);
+                }
+            });
+    }
+
+    fn time_series(&mut self, ui: &mut egui::Ui) {
+        let s = self.session.borrow();
+        let Some(run) = &s.run else { return };
+        let t_now = s.playback_t;
+        let extra = |name: &str| run.extra_columns.iter().position(|c| c == name);
+        let mut panels: Vec<(&str, Vec<Series<'_>>)> = vec![
+            (
+                "speeds (m/s)",
+                vec![
+                    ("u", decimate(&run.samples, 1500, |p| [p.t, p.u])),
+                    ("v", decimate(&run.samples, 1500, |p| [p.t, p.v])),
+                ],
+            ),
+            (
+                "yaw rate w (rad/s)",
+                vec![("w", decimate(&run.samples, 1500, |p| [p.t, p.w]))],
+            ),
+            (
+                "slip",
+                vec![
+                    ("slip_l", decimate(&run.samples, 1500, |p| [p.t, p.slip_l])),
+                    ("slip_r", decimate(&run.samples, 1500, |p| [p.t, p.slip_r])),
+                ],
+            ),
+            (
+                "thrust (N)",
+                vec![
+                    ("F_L", decimate(&run.samples, 1500, |p| [p.t, p.f_l])),
+                    ("F_R", decimate(&run.samples, 1500, |p| [p.t, p.f_r])),
+                ],
+            ),
+            (
+                "turning-centre offset d_s (m)",
+                vec![("d_s", decimate(&run.samples, 1500, |p| [p.t, p.d_s]))],
+            ),
+        ];
+        if let (Some(il), Some(ir)) = (extra("i_l"), extra("i_r")) {
+            panels.push((
+                "motor currents (A)",
+                vec![
+                    ("i_l", decimate(&run.samples, 1500, |p| [p.t, p.extra[il]])),
+                    ("i_r", decimate(&run.samples, 1500, |p| [p.t, p.extra[ir]])),
+                ],
+            ));
+        }
+        let h = ((ui.available_height() - 10.0) / panels.len() as f32).max(150.0);
+        let link = egui::Id::unique("time-link");
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            for (title, lines) in panels {
+                ui.label(title);
+                Plot::new(title)
+                    .height(h - 20.0)
+                    .legend(Legend::default())
+                    .link_axis(link, [true, false])
+                    .y_axis_min_width(48.0)
+                    .include_y(0.0)
+                    .show(ui, |p| {
+                        for (name, pts) in lines {
+                            p.line(Line::new(name, PlotPoints::from(pts)));
+                        }
+                        p.vline(VLine::new("now", t_now).color(Color32::from_rgb(230, 180, 40)));
+                    });
+            }
+        });
+    }
+
+    fn terms(&mut self, ui: &mut egui::Ui) {
+        let s = self.session.borrow();
+        let Some(sm) = s.playback_sample() else {
+            return;
+        };
+        ui.label(format!("Model terms at t = {:.2} s", sm.t));
+        egui::Grid::new("terms")
+            .striped(true)
+            .num_columns(4)
+            .show(ui, |ui| {
+                for (name, value, unit, eq) in [
+                    (
+                        "slip left i_L",
+                        sm.slip_l,
+                        "",
+                        "i = (r ω − V) / max(|r ω|, |V|, v_ε)",
+                    ),
+                    (
+                        "slip right i_R",
+                        sm.slip_r,
+                        "",
+                        "V_L = u − b w,  V_R = u + b w",
+                    ),
+                    (
+                        "thrust F_L",
+                        sm.f_l,
+                        "N",
+                        "F = F_max sign(i) [1 − K/(|i| L) (1 − e^(−|i| L/K))]",
+                    ),
+                    ("thrust F_R", sm.f_r, "N", "F_max = A c + W_t tan φ"),
+                    (
+                        "resistance R_L",
+                        sm.r_l,
+                        "N",
+                        "R = μ_x W_t, against the track's ground speed",
+                    ),
+                    ("resistance R_R", sm.r_r, "N", ""),
+                    (
+                        "lateral force F_lat",
+                        sm.f_lat,
+                        "N",
+                        "F_lat = 4 f_y d_s (Coulomb limit)",
+                    ),
+                    (
+                        "lateral moment M_lat",
+                        sm.m_lat,
+                        "N m",
+                        "M_lat = −2 f_y (l² − d_s²) sign(w)",
+                    ),
+                    (
+                        "turning-centre offset d_s",
+                        sm.d_s,
+                        "m",
+                        "d_s = clamp(−v / w, −l, l)",
+                    ),
+                    (
+                        "forward speed u",
+                        sm.u,
+                        "m/s",
+                        "m (u' − v w) = F_L + F_R − R_L − R_R",
+                    ),
+                    ("lateral speed v", sm.v, "m/s", "m (v' + u w) = F_lat"),
+                    (
+                        "yaw rate w",
+                        sm.w,
+                        "rad/s",
+                        "I w' = b (F_R − R_R) − b (F_L − R_L) + M_lat",
+                    ),
+                    ("sprocket power P_L", sm.p_l, "W", "P = F r ω"),
+                    ("sprocket power P_R", sm.p_r, "W", ""),
+                ] {
+                    ui.label(name);
+                    ui.label(RichText::new(format!("{value:.4}")).monospace());
+                    ui.label(unit);
+                    ui.label(RichText::new(eq).small());
+                    ui.end_row();
+                }
+            });
+        ui.label(
+            RichText::new(
+                "Why the path bends: the faster track's thrust minus its resistance, times b, turns the vehicle against \
+                 M_lat; the lateral force needed for the turn shifts the turning centre forward by d_s.",
+            )
+            .small(),
+        );
+    }
+}
+
+fn draw_vehicle(
+    p: &mut egui_plot::PlotUi<'_>,
+    params: &tracksim_core::Params,
+    sm: &Sample,
+    teaching: bool,
+) {
+    let f = footprint(params, sm);
+    let grey = Color32::from_gray(120);
+    p.polygon(
+        Polygon::new("vehicle", PlotPoints::from(f.body.clone()))
+            .stroke((1.5, grey))
+            .fill_color(Color32::from_rgba_unmultiplied(120, 120, 120, 40)),
+    );
+    for t in &f.tracks {
+        p.polygon(
+            Polygon::new("vehicle", PlotPoints::from(t.clone()))
+                .stroke((1.0, Color32::from_gray(60)))
+                .fill_color(Color32::from_rgba_unmultiplied(60, 60, 60, 90)),
+        );
+    }
+    p.arrows(Arrows::new("heading", vec![f.heading.from], vec![f.heading.to]).color(grey));
+    if !teaching {
+        return;
+    }
+    let arrows = |name: &str, a: &[crate::footprint::Arrow], c: Color32| {
+        Arrows::new(
+            name,
+            a.iter().map(|x| x.from).collect::<Vec<_>>(),
+            a.iter().map(|x| x.to).collect::<Vec<_>>(),
+        )
+        .color(c)
+    };
+    p.arrows(arrows("thrust", &f.thrust, Color32::from_rgb(30, 160, 60)));
+    p.arrows(arrows(
+        "resistance",
+        &f.resistance,
+        Color32::from_rgb(210, 50, 50),
+    ));
+    p.arrows(arrows(
+        "lateral friction",
+        &f.lateral,
+        Color32::from_rgb(240, 150, 30),
+    ));
+    p.points(
+        Points::new("d_s", vec![f.offset_point])
+            .radius(3.0)
+            .color(Color32::from_rgb(140, 70, 200)),
+    );
+    if let Some(icr) = f.icr {
+        p.points(
+            Points::new("centre of rotation", vec![icr])
+                .radius(4.0)
+                .color(Color32::from_rgb(140, 70, 200)),
+        );
+    }
+}
+
+/// A named series of `[t, value]` points.
+type Series<'a> = (&'a str, Vec<[f64; 2]>);
+
+/// At most about `max` points of a series (every k-th sample plus the last).
+fn decimate(samples: &[Sample], max: usize, f: impl Fn(&Sample) -> [f64; 2]) -> Vec<[f64; 2]> {
+    let step = samples.len().div_ceil(max.max(1)).max(1);
+    let mut out: Vec<[f64; 2]> = samples.iter().step_by(step).map(&f).collect();
+    if let Some(last) = samples.last() {
+        if (samples.len() - 1) % step != 0 {
+            out.push(f(last));
+        }
+    }
+    out
+}
+
+impl eframe::App for TracksimApp {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        if let Some(cpu) = frame.info().cpu_usage {
+            self.session.borrow_mut().frame_ms = f64::from(cpu) * 1e3;
+        }
+        self.show(ui);
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        if let Ok(text) = serde_json::to_string(&self.session.borrow().settings) {
+            storage.set_string(STORAGE_KEY, text);
+        }
+    }
+
+    #[cfg(target_arch = "wasm32")]
+    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        Some(&mut *self)
+    }
+}

@@ -1,0 +1,152 @@
+//! The vehicle drawn on the X-Y path: body, tracks, heading, and the teaching overlay (thrust and
+//! resistance arrows, the lateral friction distribution, the instantaneous centre of rotation).
+//! Pure geometry in global metres; the plot draws it.
+
+use glam::DVec2;
+use tracksim_core::{params::Params, Sample};
+
+/// A pose: global position (m) and heading (rad).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose {
+    /// Global X, m.
+    pub x: f64,
+    /// Global Y, m.
+    pub y: f64,
+    /// Heading, rad.
+    pub psi: f64,
+}
+
+impl Pose {
+    /// The pose of a sample.
+    pub fn of(s: &Sample) -> Self {
+        Self {
+            x: s.x,
+            y: s.y,
+            psi: s.psi,
+        }
+    }
+
+    /// A body-frame point (x forward, y left) in global coordinates.
+    pub fn to_global(&self, bx: f64, by: f64) -> [f64; 2] {
+        (DVec2::new(self.x, self.y) + DVec2::from_angle(self.psi).rotate(DVec2::new(bx, by))).to_array()
+    }
+}
+
+/// An arrow from `from` to `to`, global m.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Arrow {
+    /// Tail.
+    pub from: [f64; 2],
+    /// Tip.
+    pub to: [f64; 2],
+}
+
+/// Everything to draw for one instant.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Footprint {
+    /// Body outline (closed polygon).
+    pub body: Vec<[f64; 2]>,
+    /// Left and right track outlines.
+    pub tracks: [Vec<[f64; 2]>; 2],
+    /// Heading arrow.
+    pub heading: Arrow,
+    /// Thrust of the left and right track (forward arrows at each track's centre).
+    pub thrust: [Arrow; 2],
+    /// Motion resistance of each track (drawn opposite to the ground speed).
+    pub resistance: [Arrow; 2],
+    /// Lateral friction per unit length at points along both tracks.
+    pub lateral: Vec<Arrow>,
+    /// The turning-centre offset `d_s` on the centre line (global point).
+    pub offset_point: [f64; 2],
+    /// The instantaneous centre of rotation `(d_s, u / w)` in body coordinates, when it is within
+    /// 20 m.
+    pub icr: Option<[f64; 2]>,
+}
+
+/// Metres of arrow per newton of thrust or resistance.
+pub const FORCE_SCALE_M_PER_N: f64 = 1.0 / 1000.0;
+
+fn rect(p: &Pose, cx: f64, cy: f64, half_l: f64, half_w: f64) -> Vec<[f64; 2]> {
+    [
+        (-1.0, -1.0),
+        (1.0, -1.0),
+        (1.0, 1.0),
+        (-1.0, 1.0),
+        (-1.0, -1.0),
+    ]
+    .iter()
+    .map(|(a, b)| p.to_global(cx + a * half_l, cy + b * half_w))
+    .collect()
+}
+
+/// Build the footprint of sample `s` for a vehicle with parameters `params`.
+pub fn footprint(params: &Params, s: &Sample) -> Footprint {
+    let v = &params.vehicle;
+    let (b, l) = (v.half_track_m, v.half_length_m);
+    // track width from the contact area of one track: A = width * 2 l
+    let half_w = 0.5 * (v.contact_area_m2 / (2.0 * l)).min(b);
+    let p = Pose::of(s);
+    let arrow_x = |by: f64, force: f64| Arrow {
+        from: p.to_global(0.0, by),
+        to: p.to_global(force * FORCE_SCALE_M_PER_N, by),
+    };
+    // lateral friction per unit length on each track: -f_y sign_eps(v + w s)
+    let w_t = 0.5 * v.mass_kg * params.gravity_m_s2 * params.slope.normal_factor();
+    let f_y = params.friction.mu_y * w_t / (2.0 * l);
+    let eps = params.friction.stick_speed_m_s;
+    // scale so that the Coulomb value draws as a quarter of the half track
+    let lat_scale = if f_y > 0.0 { 0.25 * b / f_y } else { 0.0 };
+    let mut lateral = Vec::new();
+    let n = 9;
+    for side in [b, -b] {
+        for k in 0..n {
+            let sx = -l + (k as f64 + 0.5) * 2.0 * l / n as f64;
+            let g = ((s.v + s.w * sx) / eps).clamp(-1.0, 1.0);
+            let f = -f_y * g * lat_scale;
+            lateral.push(Arrow {
+                from: p.to_global(sx, side),
+                to: p.to_global(sx, side + f),
+            });
+        }
+    }
+    let icr = (s.w.abs() > 1e-9 && (s.u / s.w).abs() < 20.0).then(|| p.to_global(s.d_s, s.u / s.w));
+    Footprint {
+        body: rect(&p, 0.0, 0.0, l, b),
+        tracks: [rect(&p, 0.0, b, l, half_w), rect(&p, 0.0, -b, l, half_w)],
+        heading: Arrow {
+            from: p.to_global(0.0, 0.0),
+            to: p.to_global(1.2 * l, 0.0),
+        },
+        thrust: [arrow_x(b, s.f_l), arrow_x(-b, s.f_r)],
+        resistance: [arrow_x(b, -s.r_l), arrow_x(-b, -s.r_r)],
+        lateral,
+        offset_point: p.to_global(s.d_s, 0.0),
+        icr,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn heading_and_sides() {
+        let params = Params::default();
+        let s = Sample {
+            psi: core::f64::consts::FRAC_PI_2,
+            f_l: 500.0,
+            u: 0.5,
+            w: -0.5,
+            d_s: 0.05,
+            ..Sample::default()
+        };
+        let f = footprint(&params, &s);
+        // heading +Y: the arrow points up, the left track is at -X
+        assert!(f.heading.to[1] > 0.5 && f.heading.to[0].abs() < 1e-12);
+        assert!(f.tracks[0][0][0] < 0.0 && f.tracks[1][0][0] > 0.0);
+        assert!((f.thrust[0].to[1] - 0.5).abs() < 1e-12);
+        // turning right: the centre of rotation is on the right (+X here), 1 m away
+        let icr = f.icr.unwrap();
+        assert!((icr[0] - 1.0).abs() < 1e-12 && (icr[1] - 0.05).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,111 @@
+//! `window.tracksim`: a small scripting hook for automation and tests. Every function calls the
+//! same [`Session`] operations as the UI.
+//!
+//! - `presets()`: the preset names (array of strings);
+//! - `setParam(key, value)`: set a parameter or input key; returns `true`, or the error text;
+//! - `loadPreset(name)`: returns `true` or the error text;
+//! - `loadCsv(text, name?)`: load a measured run; returns `true` or the error text (line and column);
+//! - `state()`: JSON text with the parameters, the end point `{t, x, y, psi}`, the error figures of
+//!   each loaded measurement and the last error message;
+//! - `link()`: the share link for the current settings.
+
+use std::{cell::RefCell, rc::Rc};
+
+use wasm_bindgen::{prelude::Closure, JsCast, JsValue};
+
+use crate::{session::Session, share};
+
+fn result(r: Result<(), String>) -> JsValue {
+    match r {
+        Ok(()) => JsValue::TRUE,
+        Err(e) => JsValue::from_str(&e),
+    }
+}
+
+/// Install `window.tracksim`.
+pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
+    let Some(window) = web_sys::window() else {
+        return;
+    };
+    let obj = js_sys::Object::new();
+    let set = |name: &str, f: &JsValue| {
+        let _ = js_sys::Reflect::set(&obj, &JsValue::from_str(name), f);
+    };
+
+    let presets = Closure::<dyn Fn() -> JsValue>::new(|| {
+        let arr = js_sys::Array::new();
+        for p in tracksim_core::presets::PRESETS {
+            arr.push(&JsValue::from_str(p.name));
+        }
+        arr.into()
+    });
+    set("presets", presets.as_ref());
+    presets.forget();
+
+    let (s, c) = (session.clone(), ctx.clone());
+    let set_param =
+        Closure::<dyn Fn(String, f64) -> JsValue>::new(move |key: String, value: f64| {
+            let r = s.borrow_mut().set_param(&key, value);
+            c.request_repaint();
+            result(r)
+        });
+    set("setParam", set_param.as_ref());
+    set_param.forget();
+
+    let (s, c) = (session.clone(), ctx.clone());
+    let load_preset = Closure::<dyn Fn(String) -> JsValue>::new(move |name: String| {
+        let r = s.borrow_mut().load_preset(&name);
+        c.request_repaint();
+        result(r)
+    });
+    set("loadPreset", load_preset.as_ref());
+    load_preset.forget();
+
+    let (s, c) = (session.clone(), ctx.clone());
+    let load_csv =
+        Closure::<dyn Fn(String, JsValue) -> JsValue>::new(move |text: String, name: JsValue| {
+            let name = name.as_string().unwrap_or_else(|| "script.csv".into());
+            let r = s.borrow_mut().load_csv(&name, &text);
+            c.request_repaint();
+            result(r)
+        });
+    set("loadCsv", load_csv.as_ref());
+    load_csv.forget();
+
+    let s = session.clone();
+    let state =
+        Closure::<dyn Fn() -> JsValue>::new(move || JsValue::from_str(&s.borrow().state_json()));
+    set("state", state.as_ref());
+    state.forget();
+
+    let s = session;
+    let link = Closure::<dyn Fn() -> JsValue>::new(move || {
+        JsValue::from_str(&crate::platform::share_link(&share::fragment(
+            &s.borrow().settings,
+        )))
+    });
+    set("link", link.as_ref());
+    link.forget();
+
+    let _ = js_sys::Reflect::set(&window, &JsValue::from_str("tracksim"), &obj);
+}
+
+/// Offer `text` as a download named `file_name`.
+pub fn download(file_name: &str, text: &str) -> Result<(), String> {
+    let err = |e: JsValue| format!("download failed: {e:?}");
+    let window = web_sys::window().ok_or("no window")?;
+    let document = window.document().ok_or("no document")?;
+    let parts = js_sys::Array::of1(&JsValue::from_str(text));
+    let blob = web_sys::Blob::new_with_str_sequence(&parts).map_err(err)?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(err)?;
+    let a = document
+        .create_element("a")
+        .map_err(err)?
+        .dyn_into::<web_sys::HtmlAnchorElement>()
+        .map_err(|_| "no anchor element".to_string())?;
+    a.set_href(&url);
+    a.set_download(file_name);
+    a.click();
+    let _ = web_sys::Url::revoke_object_url(&url);
+    Ok(())
+}

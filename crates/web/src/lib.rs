@@ -1,0 +1,22 @@
+//! tracksim's app as a library, free of platform code: the eframe shell (`main.rs`) only starts it,
+//! natively or in the browser.
+//!
+//! - [`session`]: the state and every operation on it (the UI, the scripting hook and the tests call
+//!   the same functions);
+//! - [`settings`]: what the user has set (persisted, exported, shared in the link);
+//! - [`measured`]: measured runs from CSV; [`share`]: the link; [`footprint`]: drawing geometry;
+//! - [`app`]: the egui UI.
+
+pub mod app;
+pub mod footprint;
+#[cfg(target_arch = "wasm32")]
+pub mod hook;
+pub mod measured;
+pub mod platform;
+pub mod session;
+pub mod settings;
+pub mod share;
+
+pub use app::TracksimApp;
+pub use session::Session;
+pub use settings::Settings;

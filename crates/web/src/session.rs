@@ -1,0 +1,426 @@
+//! The app's state and every operation on it, free of UI: the UI, the scripting hook and the
+//! tests all call these same functions.
+
+use serde::Serialize;
+use tracksim_core::{
+    config,
+    controller::{characterise::steady_response, CharPoint, CharTable, Sweep},
+    Config, Run,
+};
+
+use crate::{
+    measured::{Measured, MeasuredError},
+    settings::{Settings, INPUT_KEYS},
+};
+
+/// A characterisation table being computed a few points per frame.
+#[derive(Clone, Debug)]
+pub struct TableJob {
+    key: Config,
+    sweep: Sweep,
+    points: Vec<CharPoint>,
+}
+
+/// The characterisation runs done per frame (each is a 15 s run of the motor model).
+pub const TABLE_POINTS_PER_FRAME: usize = 6;
+
+/// A loaded measurement with its error figures against the current run.
+#[derive(Clone, Debug)]
+pub struct Overlay {
+    /// The measurement.
+    pub measured: Measured,
+    /// Errors against the run on screen.
+    pub error: MeasuredError,
+}
+
+/// The app's state.
+#[derive(Debug)]
+pub struct Session {
+    /// What the user has set.
+    pub settings: Settings,
+    /// The last run that succeeded (what is on screen).
+    pub run: Option<Run>,
+    /// The settings that produced `run`.
+    pub run_settings: Option<Settings>,
+    /// The last error message (bad input, failed run), shown inline.
+    pub last_error: Option<String>,
+    /// Loaded measurements.
+    pub overlays: Vec<Overlay>,
+    /// The table for mode (c), with the key it was computed for.
+    pub table: Option<(Config, CharTable)>,
+    /// A table being computed.
+    pub table_job: Option<TableJob>,
+    /// Playback time, s.
+    pub playback_t: f64,
+    /// Wall time of the last recompute, ms.
+    pub recompute_ms: f64,
+    /// CPU time of the last UI frame (layout and tessellation), ms, as eframe reports it.
+    pub frame_ms: f64,
+    /// Screen rectangles (CSS pixels: x, y, width, height) of a few controls, for automation.
+    pub ui_rects: std::collections::BTreeMap<String, [f32; 4]>,
+}
+
+/// What `window.tracksim.state()` returns.
+#[derive(Serialize)]
+pub struct StateView<'a> {
+    /// The preset the settings started from.
+    pub preset: &'a str,
+    /// Input mode.
+    pub mode: &'a str,
+    /// Every key and its value.
+    pub params: serde_json::Map<String, serde_json::Value>,
+    /// End point of the run on screen.
+    pub end: Option<EndPoint>,
+    /// Error figures of each loaded measurement.
+    pub errors: Vec<NamedError<'a>>,
+    /// The last error message.
+    pub last_error: Option<&'a str>,
+    /// Fraction of the characterisation table done, when one is being computed.
+    pub table_progress: Option<f64>,
+    /// Wall time of the last recompute, ms.
+    pub recompute_ms: f64,
+    /// CPU time of the last UI frame, ms.
+    pub frame_ms: f64,
+    /// Screen rectangles of a few controls (CSS pixels `[x, y, w, h]`).
+    pub ui_rects: &'a std::collections::BTreeMap<String, [f32; 4]>,
+}
+
+/// End point of a run.
+#[derive(Serialize, Clone, Copy, Debug, PartialEq)]
+pub struct EndPoint {
+    /// s.
+    pub t: f64,
+    /// m.
+    pub x: f64,
+    /// m.
+    pub y: f64,
+    /// rad.
+    pub psi: f64,
+}
+
+/// A measurement's name with its errors.
+#[derive(Serialize)]
+pub struct NamedError<'a> {
+    /// File name.
+    pub name: &'a str,
+    /// Figures.
+    #[serde(flatten)]
+    pub error: MeasuredError,
+}
+
+impl Default for Session {
+    fn default() -> Self {
+        Self::new(Settings::default())
+    }
+}
+
+impl Session {
+    /// A session showing `settings` (the first run is computed by [`Session::update`]).
+    pub fn new(settings: Settings) -> Self {
+        let mut s = Self {
+            settings,
+            run: None,
+            run_settings: None,
+            last_error: None,
+            overlays: Vec::new(),
+            table: None,
+            table_job: None,
+            playback_t: 0.0,
+            recompute_ms: 0.0,
+            frame_ms: 0.0,
+            ui_rects: Default::default(),
+        };
+        s.update();
+        s
+    }
+
+    /// Set a key (a [`config::PARAMS`] key or an input key); on error nothing changes and the
+    /// message is kept in `last_error`.
+    pub fn set_param(&mut self, key: &str, value: f64) -> Result<(), String> {
+        let r = self.settings.set(key, value);
+        match &r {
+            Ok(()) => {
+                self.last_error = None;
+                self.update();
+            }
+            Err(e) => self.last_error = Some(e.clone()),
+        }
+        r
+    }
+
+    /// Load a preset's settings.
+    pub fn load_preset(&mut self, name: &str) -> Result<(), String> {
+        match Settings::from_preset(name) {
+            Some(s) => {
+                self.settings = s;
+                self.last_error = None;
+                self.update();
+                Ok(())
+            }
+            None => {
+                let e = format!("unknown preset `{name}`");
+                self.last_error = Some(e.clone());
+                Err(e)
+            }
+        }
+    }
+
+    /// Replace the settings (a loaded parameter file or link); checked first.
+    pub fn load_settings(&mut self, settings: Settings) -> Result<(), String> {
+        settings.config.validate().map_err(|e| e.to_string())?;
+        self.settings = settings;
+        self.last_error = None;
+        self.update();
+        Ok(())
+    }
+
+    /// Load a measured run from CSV text; on error the message names the line and column and
+    /// every overlay already loaded stays.
+    pub fn load_csv(&mut self, name: &str, text: &str) -> Result<(), String> {
+        match Measured::parse(name, text) {
+            Ok(m) => {
+                let error =
+                    self.run
+                        .as_ref()
+                        .map(|r| m.error_against(r))
+                        .unwrap_or(MeasuredError {
+                            trajectory: None,
+                            omega_percent: None,
+                        });
+                self.overlays.push(Overlay { measured: m, error });
+                self.last_error = None;
+                Ok(())
+            }
+            Err(e) => {
+                let e = format!("{name}: {e}");
+                self.last_error = Some(e.clone());
+                Err(e)
+            }
+        }
+    }
+
+    /// Remove overlay `i`.
+    pub fn remove_overlay(&mut self, i: usize) {
+        if i < self.overlays.len() {
+            self.overlays.remove(i);
+        }
+    }
+
+    /// Fraction of the characterisation table done, if one is being computed.
+    pub fn table_progress(&self) -> Option<f64> {
+        self.table_job
+            .as_ref()
+            .map(|j| j.points.len() as f64 / (j.sweep.ch2.len() * j.sweep.ch4.len()) as f64)
+    }
+
+    /// Bring the run up to date with the settings. Sprocket and byte runs are recomputed at once;
+    /// a target run first needs the characterisation table, which is computed a few points per
+    /// call. Returns true while work remains (call again next frame).
+    pub fn update(&mut self) -> bool {
+        if self.run_settings.as_ref() == Some(&self.settings) {
+            return false;
+        }
+        let table = if self.settings.needs_table() {
+            let key = self.settings.table_key();
+            match &self.table {
+                Some((k, t)) if *k == key => Some(t.clone()),
+                _ => {
+                    if self.advance_table(key) {
+                        return true;
+                    }
+                    self.table.as_ref().map(|(_, t)| t.clone())
+                }
+            }
+        } else {
+            None
+        };
+        let t0 = crate::platform::now_ms();
+        let result = self
+            .settings
+            .scenario(table.as_ref())
+            .and_then(|sc| sc.simulate().map_err(|e| e.to_string()));
+        self.recompute_ms = crate::platform::now_ms() - t0;
+        match result {
+            Ok(run) => {
+                self.playback_t = self.playback_t.min(run.samples.last().map_or(0.0, |s| s.t));
+                for o in &mut self.overlays {
+                    o.error = o.measured.error_against(&run);
+                }
+                self.run = Some(run);
+                self.last_error = None;
+            }
+            Err(e) => {
+                self.last_error = Some(format!(
+                    "run failed (the last good run stays on screen): {e}"
+                ))
+            }
+        }
+        self.run_settings = Some(self.settings.clone());
+        false
+    }
+
+    /// Advance the table job for `key`; true while it is unfinished.
+    fn advance_table(&mut self, key: Config) -> bool {
+        if self.table_job.as_ref().is_none_or(|j| j.key != key) {
+            self.table_job = Some(TableJob {
+                key,
+                sweep: Sweep::default(),
+                points: Vec::new(),
+            });
+        }
+        let job = self.table_job.as_mut().expect("set above");
+        let total = job.sweep.ch2.len() * job.sweep.ch4.len();
+        for _ in 0..TABLE_POINTS_PER_FRAME {
+            let k = job.points.len();
+            if k == total {
+                break;
+            }
+            let (c2, c4) = (
+                job.sweep.ch2[k / job.sweep.ch4.len()],
+                job.sweep.ch4[k % job.sweep.ch4.len()],
+            );
+            match steady_response(&job.key, c2, c4, job.sweep.settle_s) {
+                Ok(p) => job.points.push(p),
+                Err(e) => {
+                    self.last_error = Some(format!(
+                        "characterisation failed at ch2 = {c2}, ch4 = {c4}: {e}"
+                    ));
+                    self.table_job = None;
+                    self.run_settings = Some(self.settings.clone());
+                    return false;
+                }
+            }
+        }
+        if job.points.len() < total {
+            return true;
+        }
+        let job = self.table_job.take().expect("present");
+        match CharTable::from_points(job.points) {
+            Ok(t) => self.table = Some((job.key, t)),
+            Err(e) => self.last_error = Some(e.to_string()),
+        }
+        false
+    }
+
+    /// The sample nearest the playback time.
+    pub fn playback_sample(&self) -> Option<&tracksim_core::Sample> {
+        let run = self.run.as_ref()?;
+        let k = run.samples.partition_point(|s| s.t < self.playback_t);
+        run.samples.get(k.min(run.samples.len().saturating_sub(1)))
+    }
+
+    /// The state as JSON text (for `window.tracksim.state()`).
+    pub fn state_json(&self) -> String {
+        let mut params = serde_json::Map::new();
+        for s in config::PARAMS {
+            params.insert(
+                s.key.into(),
+                serde_json::json!((s.get)(&self.settings.config)),
+            );
+        }
+        for (k, ..) in INPUT_KEYS {
+            params.insert((*k).into(), serde_json::json!(self.settings.get(k)));
+        }
+        let view = StateView {
+            preset: &self.settings.preset,
+            mode: self.settings.mode.label(),
+            params,
+            end: self.end_point(),
+            errors: self
+                .overlays
+                .iter()
+                .map(|o| NamedError {
+                    name: &o.measured.name,
+                    error: o.error,
+                })
+                .collect(),
+            last_error: self.last_error.as_deref(),
+            table_progress: self.table_progress(),
+            recompute_ms: self.recompute_ms,
+            frame_ms: self.frame_ms,
+            ui_rects: &self.ui_rects,
+        };
+        serde_json::to_string(&view).unwrap_or_else(|e| format!("{{\"last_error\": \"{e}\"}}"))
+    }
+
+    /// End point of the run on screen.
+    pub fn end_point(&self) -> Option<EndPoint> {
+        self.run
+            .as_ref()
+            .and_then(|r| r.samples.last())
+            .map(|s| EndPoint {
+                t: s.t,
+                x: s.x,
+                y: s.y,
+                psi: s.psi,
+            })
+    }
+
+    /// The parameters as JSON text (the export; [`Session::import_params`] reads it back).
+    pub fn params_json(&self) -> String {
+        serde_json::to_string_pretty(&self.settings).unwrap_or_default()
+    }
+
+    /// Load parameters exported by [`Session::params_json`].
+    pub fn import_params(&mut self, text: &str) -> Result<(), String> {
+        let r = serde_json::from_str::<Settings>(text)
+            .map_err(|e| format!("parameter file: {e}"))
+            .and_then(|s| self.load_settings(s));
+        if let Err(e) = &r {
+            self.last_error = Some(e.clone());
+        }
+        r
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bad_csv_keeps_the_old_overlay() {
+        let mut s = Session::default();
+        s.load_csv("good.csv", "t,x,y\n0,0,0\n1,0.5,-0.1\n2,1,-0.4\n")
+            .unwrap();
+        let e = s
+            .load_csv("bad.csv", "t,x,y\n0,0,0\n1,abc,0\n")
+            .unwrap_err();
+        assert!(e.contains("line 3, column 2 (`x`)"), "{e}");
+        assert_eq!(s.overlays.len(), 1);
+        assert!(s.overlays[0].error.trajectory.is_some());
+        assert!(s.state_json().contains("line 3"));
+    }
+
+    #[test]
+    fn failed_run_keeps_the_last_good_one() {
+        let mut s = Session::default();
+        let before = s.end_point().unwrap();
+        s.set_param("dt", 0.05).unwrap();
+        s.set_param("K", 1e-4).unwrap();
+        assert!(
+            s.last_error.as_deref().unwrap_or("").contains("diverged"),
+            "{:?}",
+            s.last_error
+        );
+        assert!(s.run.is_some());
+        assert_ne!(s.end_point(), None);
+        let _ = before;
+    }
+
+    #[test]
+    fn target_mode_computes_the_table_in_slices() {
+        let mut s = Session::default();
+        s.settings.mode = crate::settings::InputMode::Target;
+        s.settings.speed = 0.4;
+        s.settings.radius = 2.0;
+        let mut frames = 0;
+        while s.update() {
+            frames += 1;
+            assert!(s.table_progress().unwrap() < 1.0);
+        }
+        assert!(frames >= 77 / TABLE_POINTS_PER_FRAME, "{frames} frames");
+        let e = s.end_point().unwrap();
+        assert!(e.y < 0.0, "turns right");
+        assert!(s.last_error.is_none(), "{:?}", s.last_error);
+    }
+}

@@ -1,0 +1,240 @@
+//! What the user has set: the preset it started from, every parameter, and the input.
+//! Serialised for persistence, the parameter JSON export and the share link.
+
+use serde::{Deserialize, Serialize};
+use tracksim_core::controller::CharTable;
+use tracksim_core::{
+    config::{self, Config, IntegratorKind},
+    drive::{ByteSchedule, SprocketSchedule},
+    presets,
+    sim::{Input, Target},
+    soil, Scenario,
+};
+
+/// Which of model.md's three input modes drives the run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum InputMode {
+    /// (a) Sprocket speeds `w_L`, `w_R`.
+    Sprockets,
+    /// (b) Channel bytes Ch2, Ch4 through the DC motors.
+    Bytes,
+    /// (c) Desired speed and radius through the inverse database.
+    Target,
+}
+
+impl InputMode {
+    /// Label for the UI.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Sprockets => "Sprocket speeds",
+            Self::Bytes => "Channel bytes",
+            Self::Target => "Desired V and rho",
+        }
+    }
+}
+
+/// Everything that defines the run on screen.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Settings {
+    /// The preset the settings started from.
+    pub preset: String,
+    /// The soil preset last chosen (`custom` once a soil slider moves).
+    pub soil: String,
+    /// All physical parameters and solver settings.
+    pub config: Config,
+    /// The input mode.
+    pub mode: InputMode,
+    /// Left sprocket speed for mode (a), rad/s.
+    pub omega_l: f64,
+    /// Right sprocket speed for mode (a), rad/s.
+    pub omega_r: f64,
+    /// Channel 2 byte for mode (b).
+    pub ch2: f64,
+    /// Channel 4 byte for mode (b).
+    pub ch4: f64,
+    /// Desired speed for mode (c), m/s.
+    pub speed: f64,
+    /// Desired radius for mode (c), m (positive right).
+    pub radius: f64,
+}
+
+/// Keys that are not [`config::PARAMS`] keys: the input values, with unit and range.
+pub const INPUT_KEYS: &[(&str, &str, f64, f64)] = &[
+    ("omega_l", "rad/s", -20.0, 20.0),
+    ("omega_r", "rad/s", -20.0, 20.0),
+    ("ch2", "byte", 0.0, 255.0),
+    ("ch4", "byte", 0.0, 255.0),
+    ("v", "m/s", 0.0, 5.0),
+    ("rho", "m", -100.0, 100.0),
+];
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self::from_preset("paper-a-right-turn")
+            .unwrap_or_else(|| Self::from_scenario("custom", presets::PRESETS[0].scenario()))
+    }
+}
+
+impl Settings {
+    /// The settings of a named preset.
+    pub fn from_preset(name: &str) -> Option<Self> {
+        presets::find(name).map(|p| Self::from_scenario(p.name, p.scenario()))
+    }
+
+    fn from_scenario(name: &str, sc: Scenario) -> Self {
+        let soil = soil::SOIL_PRESETS
+            .iter()
+            .find(|s| s.soil == sc.config.params.soil)
+            .map_or("custom", |s| s.name);
+        let mut s = Self {
+            preset: name.into(),
+            soil: soil.into(),
+            config: sc.config,
+            mode: InputMode::Sprockets,
+            omega_l: 5.27,
+            omega_r: 5.27,
+            ch2: 200.0,
+            ch4: 128.0,
+            speed: 0.5,
+            radius: 2.0,
+        };
+        match sc.input {
+            Input::Sprockets(sch) => {
+                let [l, r] = sch.at(0.0);
+                (s.omega_l, s.omega_r) = (l, r);
+            }
+            Input::Bytes(b) => {
+                let [c2, c4] = b.at(0.0);
+                (s.mode, s.ch2, s.ch4) = (InputMode::Bytes, c2, c4);
+            }
+            Input::Target(t) => {
+                (s.mode, s.speed, s.radius) = (InputMode::Target, t.speed_m_s, t.radius_m);
+            }
+        }
+        s
+    }
+
+    /// Set a key: a [`config::PARAMS`] key or an [`INPUT_KEYS`] key; checked, nothing changes on error.
+    pub fn set(&mut self, key: &str, value: f64) -> Result<(), String> {
+        if let Some(&(k, unit, lo, hi)) = INPUT_KEYS.iter().find(|(k, ..)| *k == key) {
+            if !value.is_finite() || value < lo || value > hi {
+                return Err(format!(
+                    "parameter `{k}` = {value} is out of range; valid range [{lo}, {hi}] {unit}"
+                ));
+            }
+            match k {
+                "omega_l" => self.omega_l = value,
+                "omega_r" => self.omega_r = value,
+                "ch2" => self.ch2 = value,
+                "ch4" => self.ch4 = value,
+                "v" => self.speed = value,
+                _ => self.radius = value,
+            }
+            return Ok(());
+        }
+        self.config.set(key, value).map_err(|e| e.to_string())?;
+        if matches!(key, "c" | "phi" | "K") {
+            self.soil = "custom".into();
+        }
+        Ok(())
+    }
+
+    /// Read a key (either kind).
+    pub fn get(&self, key: &str) -> Option<f64> {
+        Some(match key {
+            "omega_l" => self.omega_l,
+            "omega_r" => self.omega_r,
+            "ch2" => self.ch2,
+            "ch4" => self.ch4,
+            "v" => self.speed,
+            "rho" => self.radius,
+            _ => return self.config.get(key),
+        })
+    }
+
+    /// Choose a soil preset.
+    pub fn set_soil(&mut self, name: &str) -> Result<(), String> {
+        let s = soil::find(name).ok_or_else(|| format!("unknown soil `{name}`"))?;
+        self.config.params.soil = s.soil;
+        self.soil = name.into();
+        Ok(())
+    }
+
+    /// Whether a run of these settings needs a characterisation table (mode c).
+    pub fn needs_table(&self) -> bool {
+        self.mode == InputMode::Target
+    }
+
+    /// The scenario to run; `table` is required in mode (c). Byte and target runs use the
+    /// adaptive (implicit) integrator, which the stiff motor states need.
+    pub fn scenario(&self, table: Option<&CharTable>) -> Result<Scenario, String> {
+        let mut config = self.config;
+        let input = match self.mode {
+            InputMode::Sprockets => Input::Sprockets(
+                SprocketSchedule::new(vec![tracksim_core::drive::SchedulePoint {
+                    t_s: 0.0,
+                    omega_l_rad_s: self.omega_l,
+                    omega_r_rad_s: self.omega_r,
+                }])
+                .map_err(|e| e.to_string())?,
+            ),
+            InputMode::Bytes => {
+                config.run.integrator = IntegratorKind::Adaptive;
+                Input::Bytes(
+                    ByteSchedule::new(vec![tracksim_core::drive::BytePoint {
+                        t_s: 0.0,
+                        ch2: self.ch2,
+                        ch4: self.ch4,
+                    }])
+                    .map_err(|e| e.to_string())?,
+                )
+            }
+            InputMode::Target => {
+                config.run.integrator = IntegratorKind::Adaptive;
+                Input::Target(Target {
+                    speed_m_s: self.speed,
+                    radius_m: self.radius,
+                    table: Some(
+                        table
+                            .ok_or("the characterisation table is not ready yet")?
+                            .clone(),
+                    ),
+                })
+            }
+        };
+        config.validate().map_err(|e| e.to_string())?;
+        Ok(Scenario { config, input })
+    }
+
+    /// The config that the characterisation table depends on (everything but the run length and
+    /// the input): two settings with equal table keys share a table.
+    pub fn table_key(&self) -> Config {
+        let mut c = self.config;
+        c.run = config::RunSettings::default();
+        c.params.initial_speed_m_s = 0.0;
+        c
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn presets_round_trip_and_keys_check() {
+        for p in presets::PRESETS {
+            let s = Settings::from_preset(p.name).unwrap();
+            let sc = s.scenario(None);
+            assert!(sc.is_ok() || s.needs_table(), "{}", p.name);
+        }
+        let mut s = Settings::default();
+        assert!(s.set("ch4", 300.0).unwrap_err().contains("`ch4`"));
+        assert!(s.set("m", f64::NAN).unwrap_err().contains("`m`"));
+        s.set("c", 100.0).unwrap();
+        assert_eq!(s.soil, "custom");
+        s.set("ch4", 200.0).unwrap();
+        assert_eq!(s.get("ch4"), Some(200.0));
+        let json = serde_json::to_string(&s).unwrap();
+        assert_eq!(serde_json::from_str::<Settings>(&json).unwrap(), s);
+    }
+}

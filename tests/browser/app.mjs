@@ -1,0 +1,164 @@
+// Browser test of the tracksim web app: serves dist/ on 127.0.0.1, drives headless Chromium with
+// playwright-core through the page's `window.tracksim` hook and real mouse clicks, and prints one
+// closing line "browser: N passed, N failed". Artefacts (screenshot, timings) go to
+// target/browser-artifacts/.
+import { createServer } from 'node:http';
+import { readFile, mkdir, writeFile, mkdtemp, rm } from 'node:fs/promises';
+import { extname, join, resolve } from 'node:path';
+import { tmpdir } from 'node:os';
+import { inflateSync } from 'node:zlib';
+import { chromium } from 'playwright-core';
+
+const root = resolve(process.argv[2] || 'dist');
+const artefacts = resolve('target/browser-artifacts');
+const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.svg': 'image/svg+xml', '.css': 'text/css' };
+
+const server = createServer(async (req, res) => {
+  const path = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+  const file = join(root, path === '/' ? 'index.html' : path);
+  if (!file.startsWith(root)) { res.writeHead(403); res.end(); return; }
+  try {
+    const body = await readFile(file);
+    res.writeHead(200, { 'content-type': types[extname(file)] || 'application/octet-stream' });
+    res.end(body);
+  } catch { res.writeHead(404); res.end(); }
+});
+await new Promise(r => server.listen(0, '127.0.0.1', r));
+const base = `http://127.0.0.1:${server.address().port}/`;
+
+const results = [];
+async function check(name, fn) {
+  const t0 = Date.now();
+  try { await fn(); results.push([name, true]); console.log(`ok   ${name} (${Date.now() - t0} ms)`); }
+  catch (e) { results.push([name, false]); console.log(`FAIL ${name}: ${e.stack || e}`); }
+}
+function assert(cond, msg) { if (!cond) throw new Error(msg); }
+
+// Fraction of non-zero bytes in a PNG's filtered scanlines: ~0 for a blank, single-colour image.
+function pngBusyness(png) {
+  let off = 8; const idat = [];
+  while (off < png.length) {
+    const len = png.readUInt32BE(off); const type = png.toString('ascii', off + 4, off + 8);
+    if (type === 'IDAT') idat.push(png.subarray(off + 8, off + 8 + len));
+    off += 12 + len;
+  }
+  const raw = inflateSync(Buffer.concat(idat));
+  let nz = 0; for (const b of raw) if (b !== 0) nz++;
+  return nz / raw.length;
+}
+
+const flags = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+const userDir = await mkdtemp(join(tmpdir(), 'tracksim-chromium-'));
+const browser = await chromium.launchPersistentContext(userDir, {
+  executablePath: process.env.CHROMIUM || '/usr/bin/chromium', args: flags, headless: true,
+  viewport: { width: 1280, height: 800 },
+});
+await mkdir(artefacts, { recursive: true });
+
+const consoleErrors = [];
+async function openApp(url) {
+  const page = await browser.newPage();
+  page.on('console', m => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+  page.on('pageerror', e => consoleErrors.push(String(e)));
+  await page.goto(url);
+  await page.waitForFunction(() => window.tracksim && JSON.parse(window.tracksim.state()).end, null, { timeout: 120000 });
+  return page;
+}
+const state = page => page.evaluate(() => JSON.parse(window.tracksim.state()));
+
+let page;
+await check('page loads, hook appears, no console errors', async () => {
+  page = await openApp(base);
+  await page.waitForTimeout(1500);
+  assert(consoleErrors.length === 0, 'console errors: ' + consoleErrors.join(' | '));
+  const presets = await page.evaluate(() => window.tracksim.presets());
+  assert(presets.includes('paper-a-right-turn'), 'presets: ' + presets);
+});
+
+await check('canvas is not blank (screenshot saved)', async () => {
+  const png = await page.screenshot({ path: join(artefacts, 'app.png') });
+  const busy = pngBusyness(png);
+  assert(busy > 0.01, `screenshot looks blank (busyness ${busy})`);
+});
+
+await check('setParam changes the end point', async () => {
+  const a = (await state(page)).end;
+  const r = await page.evaluate(() => window.tracksim.setParam('mu_y', 0.3));
+  assert(r === true, 'setParam returned ' + r);
+  const b = (await state(page)).end;
+  assert(Math.hypot(a.x - b.x, a.y - b.y) > 0.01, `end did not move: ${JSON.stringify([a, b])}`);
+  const bad = await page.evaluate(() => window.tracksim.setParam('m', -1));
+  assert(typeof bad === 'string' && bad.includes('`m`'), 'bad value answered ' + bad);
+  assert((await state(page)).last_error.includes('`m`'), 'last_error names the key');
+});
+
+await check('a CSV given to the file chooser shows its error figures', async () => {
+  const rect = (await state(page)).ui_rects.open_csv;
+  assert(rect, 'no rect for the Open CSV button');
+  const csv = 't,x,y\n0,0,0\n1,0.6,-0.05\n2,1.1,-0.4\n3,1.3,-1.0\n';
+  // rfd opens the browser's file chooser at once when the click's user activation is still live,
+  // otherwise it shows its own small dialog whose file input the user clicks: handle both.
+  const chooserEvent = page.waitForEvent('filechooser', { timeout: 20000 });
+  // egui sees the pointer frame by frame: hover first, then press and release on later frames
+  const [cx, cy] = [rect[0] + rect[2] / 2, rect[1] + rect[3] / 2];
+  await page.mouse.move(cx, cy);
+  await page.waitForTimeout(300);
+  await page.mouse.down();
+  await page.waitForTimeout(100);
+  await page.mouse.up();
+  const first = await Promise.race([
+    chooserEvent.then(c => ({ c })),
+    page.waitForSelector('#rfd-input', { state: 'attached', timeout: 20000 }).then(() => ({ overlay: true })),
+  ]);
+  let chooser = first.c;
+  if (!chooser) {
+    await page.screenshot({ path: join(artefacts, 'rfd-dialog.png') });
+    [chooser] = await Promise.all([page.waitForEvent('filechooser', { timeout: 15000 }), page.click('#rfd-input')]);
+  }
+  await chooser.setFiles({ name: 'measured.csv', mimeType: 'text/csv', buffer: Buffer.from(csv) });
+  // rfd's dialog (if shown) closes on the file input's change event
+  await page.waitForFunction(() => JSON.parse(window.tracksim.state()).errors.length === 1, null, { timeout: 15000 });
+  const e = (await state(page)).errors[0];
+  assert(e.name === 'measured.csv' && e.trajectory && e.trajectory.rms_m > 0 && e.trajectory.path_rms_percent > 0,
+    'figures: ' + JSON.stringify(e));
+  const bad = await page.evaluate(() => window.tracksim.loadCsv('t,x,y\n0,0,0\n1,oops,0\n', 'bad.csv'));
+  assert(typeof bad === 'string' && bad.includes('line 3'), 'bad csv answered ' + bad);
+  assert((await state(page)).errors.length === 1, 'the loaded overlay stays');
+});
+
+await check('a shared link restores the same end point', async () => {
+  await page.evaluate(() => window.tracksim.loadPreset('paper-a-left-turn'));
+  await page.evaluate(() => window.tracksim.setParam('K', 0.01));
+  const end = (await state(page)).end;
+  const link = await page.evaluate(() => window.tracksim.link());
+  assert(link.includes('#s='), 'link ' + link);
+  const other = await openApp(link);
+  const end2 = (await state(other)).end;
+  assert(Math.abs(end.x - end2.x) < 1e-12 && Math.abs(end.y - end2.y) < 1e-12, JSON.stringify([end, end2]));
+  await other.close();
+});
+
+const timing = { recompute_ms: [], frame_ms: [] };
+await check('recompute and draw while dragging (measured, not pass/fail)', async () => {
+  await page.evaluate(() => window.tracksim.loadPreset('paper-a-right-turn'));
+  for (let k = 0; k < 40; k++) {
+    await page.evaluate(v => window.tracksim.setParam('mu_y', v), 0.4 + 0.005 * k);
+    await page.evaluate(() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r))));
+    const s = await state(page);
+    timing.recompute_ms.push(s.recompute_ms); timing.frame_ms.push(s.frame_ms);
+  }
+  const med = a => [...a].sort((x, y) => x - y)[a.length >> 1];
+  timing.median_recompute_ms = med(timing.recompute_ms);
+  timing.median_frame_ms = med(timing.frame_ms);
+  timing.median_total_ms = timing.median_recompute_ms + timing.median_frame_ms;
+  console.log(`timing: recompute ${timing.median_recompute_ms.toFixed(2)} ms + frame ${timing.median_frame_ms.toFixed(2)} ms (medians of 40)`);
+  await writeFile(join(artefacts, 'timing.json'), JSON.stringify(timing, null, 1));
+});
+
+await browser.close();
+await rm(userDir, { recursive: true, force: true });
+server.close();
+const passed = results.filter(r => r[1]).length;
+console.log(`browser: ${passed} passed, ${results.length - passed} failed`);
+process.exit(passed === results.length ? 0 : 1);

@@ -1,0 +1,158 @@
+//! UI tests of the app library with egui_kittest: AccessKit queries and actions without a GPU,
+//! and image snapshots rendered on the CPU (wgpu on mesa's software Vulkan). Regenerate snapshots
+//! with `UPDATE_SNAPSHOTS=1 cargo test -p tracksim-tests --test ui` and review them before
+//! checking them in.
+
+use egui::accesskit::Role;
+use egui_kittest::{kittest::Queryable, Harness};
+use tracksim_web::{
+    app::Tab,
+    platform::{FileKind, Incoming},
+    Session, Settings, TracksimApp,
+};
+
+fn app(preset: &str) -> TracksimApp {
+    TracksimApp::with_session(Session::new(Settings::from_preset(preset).expect("preset")))
+}
+
+fn harness(app: TracksimApp, size: (f32, f32)) -> Harness<'static, TracksimApp> {
+    Harness::builder()
+        .with_size(egui::vec2(size.0, size.1))
+        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), app)
+}
+
+fn end_y(h: &Harness<'_, TracksimApp>) -> f64 {
+    h.state().session.borrow().end_point().expect("a run").y
+}
+
+#[test]
+fn moving_ch4_past_neutral_flips_the_turn_of_the_drawn_path() {
+    let mut h = harness(app("paper-a-bytes-right-turn"), (1280.0, 900.0));
+    h.run();
+    assert!(end_y(&h) < -0.1, "starts turning right");
+    // move the slider the way a screen reader or the keyboard does, past neutral to 100
+    h.get_by_role_and_label(Role::Slider, "Ch4 steering")
+        .set_value_accesskit(100.0);
+    h.run();
+    assert_eq!(h.state().session.borrow().settings.ch4, 100.0);
+    assert!(end_y(&h) > 0.1, "now turns left: y = {}", end_y(&h));
+    // and back past neutral with the keyboard: focus, then arrow keys step one byte
+    let before = h.state().session.borrow().settings.ch4;
+    h.get_by_role_and_label(Role::Slider, "Ch4 steering")
+        .focus();
+    h.run();
+    h.key_press(egui::Key::ArrowRight);
+    h.run();
+    assert_eq!(
+        h.state().session.borrow().settings.ch4,
+        before + 1.0,
+        "arrow key moves the slider"
+    );
+    h.get_by_role_and_label(Role::Slider, "Ch4 steering")
+        .set_value_accesskit(190.0);
+    h.run();
+    assert!(end_y(&h) < -0.1, "right again");
+}
+
+#[test]
+fn a_bad_csv_shows_its_error_and_keeps_the_old_overlay() {
+    let mut h = harness(app("paper-a-right-turn"), (1280.0, 900.0));
+    h.run();
+    let load = |h: &mut Harness<'_, TracksimApp>, name: &str, text: &str| {
+        h.state().inbox.borrow_mut().push(Incoming {
+            kind: FileKind::Measured,
+            name: name.into(),
+            text: Ok(text.into()),
+        });
+        h.run();
+    };
+    load(
+        &mut h,
+        "good.csv",
+        "t,x,y\n0,0,0\n1,0.6,-0.05\n2,1.1,-0.4\n",
+    );
+    assert!(
+        h.query_all_by_label("good.csv").count() >= 1,
+        "the overlay is listed"
+    );
+    assert_eq!(h.state().session.borrow().overlays.len(), 1);
+    load(&mut h, "broken.csv", "t,x,y\n0,0,0\n1,0.5\n");
+    // the inline message names the file and the line
+    h.get_by_label_contains("broken.csv: line 3: 2 values");
+    assert_eq!(
+        h.state().session.borrow().overlays.len(),
+        1,
+        "the old overlay stays"
+    );
+    assert!(
+        h.query_all_by_label("good.csv").count() >= 1,
+        "and is still listed"
+    );
+}
+
+#[test]
+fn presets_and_tabs_respond() {
+    let mut h = harness(app("paper-a-right-turn"), (1280.0, 900.0));
+    h.run();
+    h.get_by_label("Model terms").click();
+    h.run();
+    assert_eq!(h.state().tab, Tab::Terms);
+    h.get_by_label("turning-centre offset d_s");
+    h.get_by_label("Time series").click();
+    h.run();
+    assert_eq!(h.state().tab, Tab::TimeSeries);
+}
+
+#[test]
+fn narrow_screens_fold_the_controls() {
+    let mut h = harness(app("paper-a-right-turn"), (400.0, 800.0));
+    h.run();
+    assert!(
+        h.query_by_label("Ch2 throttle").is_none()
+            && h.query_by_label("μ_y lateral friction").is_none()
+    );
+    h.get_by_label("Controls").click();
+    h.run();
+    h.get_by_role_and_label(Role::Slider, "μ_y lateral friction");
+}
+
+// Image snapshots: rendered on the CPU through wgpu (mesa's software Vulkan).
+#[test]
+fn snapshot_main_screen_and_time_series() {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_ui_state(
+            |ui, app: &mut TracksimApp| app.show(ui),
+            app("paper-a-right-turn"),
+        );
+    h.run();
+    h.state().session.borrow_mut().playback_t = 6.0;
+    h.run();
+    h.snapshot("main_screen");
+    h.state_mut().tab = Tab::TimeSeries;
+    h.run();
+    h.snapshot("time_series");
+}
+
+#[test]
+fn measured_csv_reader_never_panics() {
+    let mut s = Session::default();
+    let (mut ok, mut err) = (0, 0);
+    for text in tracksim_tests::fuzz_texts(5_000) {
+        match s.load_csv("fuzz.csv", &text) {
+            Ok(()) => ok += 1,
+            Err(e) => {
+                err += 1;
+                assert!(e.starts_with("fuzz.csv: "), "{e}");
+            }
+        }
+        s.overlays.clear();
+    }
+    assert!(err > 1000, "ok {ok}, err {err}");
+    // and well-formed files still load, in every delimiter
+    for d in [",", ";", "\t"] {
+        let text = format!("t{d}x{d}y\n0{d}0{d}0\n1{d}0.5{d}0.1\n");
+        s.load_csv("good.csv", &text).unwrap();
+    }
+}
