@@ -156,3 +156,15 @@ fn measured_csv_reader_never_panics() {
         s.load_csv("good.csv", &text).unwrap();
     }
 }
+
+#[test]
+fn sizing_tab_shows_paper_b_table_2() {
+    let mut h = harness(app("paper-a-right-turn"), (1280.0, 900.0));
+    h.run();
+    h.get_by_label("Motor sizing (paper B)").click();
+    h.run();
+    assert_eq!(h.state().tab, Tab::Sizing);
+    h.get_by_label("P_e rated power per motor (eq 1)");
+    h.get_by_label("35.53");
+    h.get_by_label("1035.00");
+}

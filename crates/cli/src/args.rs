@@ -66,6 +66,7 @@ pub enum Command {
     Characterise(SimulateArgs),
     Inverse(SimulateArgs),
     Validate(SimulateArgs),
+    Sizing(Vec<(String, f64)>),
 }
 
 fn number(flag: &str, key: &str, text: &str) -> Result<f64, UsageError> {
@@ -122,6 +123,27 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
         }
         "characterise" | "characterize" => parse_simulate(rest).map(Command::Characterise),
         "validate" => parse_simulate(rest).map(Command::Validate),
+        "sizing" => {
+            let mut sets = Vec::new();
+            let mut it = rest.iter();
+            while let Some(flag) = it.next() {
+                if flag != "--set" {
+                    return Err(usage(format!(
+                        "sizing: unknown option `{flag}` (only --set KEY=VALUE)"
+                    )));
+                }
+                let kv = it.next().ok_or_else(|| usage("--set needs KEY=VALUE"))?;
+                let (k, v) = kv
+                    .split_once('=')
+                    .ok_or_else(|| usage(format!("--set `{kv}`: expected KEY=VALUE")))?;
+                let v: f64 = v
+                    .trim()
+                    .parse()
+                    .map_err(|_| UsageError(format!("--set {k}: `{v}` is not a number"), false))?;
+                sets.push((k.trim().to_string(), v));
+            }
+            Ok(Command::Sizing(sets))
+        }
         "inverse" => {
             let a = parse_simulate(rest)?;
             match a.input {

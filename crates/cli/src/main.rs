@@ -29,6 +29,8 @@ usage:
                                    sweep Ch2 x Ch4 to steady state (paper A Fig. 4) as CSV
   tracksim inverse --v M_PER_S --rho M [--table FILE] [--set KEY=VALUE]...
                                    the bytes for a speed and turning radius (rho > 0 turns right)
+  tracksim sizing [--set KEY=VALUE]...
+                                   paper B's drive-motor sizing (eqs 1-7) beside its Table 2
   tracksim validate [--set KEY=VALUE]... [--soil NAME] [--format json]
                                    paper A's validation method in simulation, beside its figures
   tracksim digest                  print the golden-run digests (native vs wasm check)
@@ -96,7 +98,47 @@ fn run(cmd: Command) -> ExitCode {
         Command::Characterise(a) => characterise(&a),
         Command::Inverse(a) => inverse(&a),
         Command::Validate(a) => validate(&a),
+        Command::Sizing(sets) => sizing(&sets),
     }
+}
+
+fn sizing(sets: &[(String, f64)]) -> ExitCode {
+    use tracksim_core::sizing::{size, SizingInputs, SIZING_KEYS};
+    let mut inputs = SizingInputs::default();
+    for (k, v) in sets {
+        if let Err(e) = inputs.set(k, *v) {
+            return fail(e, 2);
+        }
+    }
+    println!("inputs (paper B Table 1 and model.md section 5; `not in paper B` = our assumption):");
+    for (k, unit, what) in SIZING_KEYS {
+        println!(
+            "  {k:<10} {:>12} {unit:<6} {what}",
+            inputs.get(k).unwrap_or(f64::NAN)
+        );
+    }
+    println!();
+    println!(
+        "{:<46} {:>12} {:>10} {:>8}  unit",
+        "result", "tracksim", "paper B", "ratio"
+    );
+    for r in size(&inputs).rows() {
+        match r.paper {
+            Some(p) => println!(
+                "{:<46} {:>12.4} {:>10.2} {:>8.3}  {}",
+                r.name,
+                r.ours,
+                p,
+                r.ours / p,
+                r.unit
+            ),
+            None => println!(
+                "{:<46} {:>12.4} {:>10} {:>8}  {}",
+                r.name, r.ours, "", "", r.unit
+            ),
+        }
+    }
+    ExitCode::SUCCESS
 }
 
 fn fail(e: impl core::fmt::Display, code: u8) -> ExitCode {

@@ -57,6 +57,7 @@ pub mod params;
 pub mod presets;
 pub mod sample;
 pub mod sim;
+pub mod sizing;
 pub mod slope;
 pub mod soil;
 pub mod thrust;

@@ -29,6 +29,8 @@ pub enum Tab {
     TimeSeries,
     /// The model's terms at the playback time.
     Terms,
+    /// Paper B's drive-motor sizing beside its Table 2.
+    Sizing,
 }
 
 /// The app.
@@ -49,6 +51,8 @@ pub struct TracksimApp {
     pub status: String,
     /// Narrow layout: controls shown.
     pub controls_open: bool,
+    /// Show the recompute time in the playback bar (off in image snapshots: it varies).
+    pub show_timing: bool,
 }
 
 const COLORS: [Color32; 6] = [
@@ -72,6 +76,7 @@ impl TracksimApp {
             inbox: Inbox::default(),
             status: String::new(),
             controls_open: false,
+            show_timing: true,
         }
     }
 
@@ -170,12 +175,14 @@ impl TracksimApp {
                 ui.selectable_value(&mut self.tab, Tab::Path, "X-Y path");
                 ui.selectable_value(&mut self.tab, Tab::TimeSeries, "Time series");
                 ui.selectable_value(&mut self.tab, Tab::Terms, "Model terms");
+                ui.selectable_value(&mut self.tab, Tab::Sizing, "Motor sizing (paper B)");
             });
             ui.separator();
             match self.tab {
                 Tab::Path => self.path_view(ui),
                 Tab::TimeSeries => self.time_series(ui),
                 Tab::Terms => self.terms(ui),
+                Tab::Sizing => self.sizing(ui),
             }
         });
     }
@@ -757,6 +764,67 @@ impl TracksimApp {
             )
             .small(),
         );
+    }
+}
+
+impl TracksimApp {
+    fn sizing(&mut self, ui: &mut egui::Ui) {
+        use tracksim_core::sizing::{size, SIZING_KEYS};
+        ui.label(
+            "Paper B's heavy crawler (a mining spreader): eqs 1-7 with its Table 1. Inputs marked \
+             'not in paper B' are our assumptions; nothing is tuned to hit Table 2.",
+        );
+        let mut s = self.session.borrow_mut();
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            egui::Grid::new("sizing-inputs")
+                .num_columns(3)
+                .striped(true)
+                .show(ui, |ui| {
+                    for (key, unit, what) in SIZING_KEYS {
+                        let mut v = s.sizing.get(key).unwrap_or(f64::NAN);
+                        ui.label(*key);
+                        let speed = v.abs() * 0.005;
+                        let r = ui.add(
+                            egui::DragValue::new(&mut v)
+                                .speed(speed)
+                                .suffix(format!(" {unit}")),
+                        );
+                        if r.changed() {
+                            if let Err(e) = s.sizing.set(key, v) {
+                                s.last_error = Some(e.to_string());
+                            }
+                        }
+                        ui.label(RichText::new(*what).small());
+                        ui.end_row();
+                    }
+                });
+            ui.separator();
+            egui::Grid::new("sizing-results")
+                .num_columns(5)
+                .striped(true)
+                .show(ui, |ui| {
+                    for h in ["result", "tracksim", "paper B Table 2", "ratio", "unit"] {
+                        ui.strong(h);
+                    }
+                    ui.end_row();
+                    for r in size(&s.sizing).rows() {
+                        ui.label(r.name);
+                        ui.label(RichText::new(format!("{:.4}", r.ours)).monospace());
+                        match r.paper {
+                            Some(p) => {
+                                ui.label(RichText::new(format!("{p:.2}")).monospace());
+                                ui.label(RichText::new(format!("{:.3}", r.ours / p)).monospace());
+                            }
+                            None => {
+                                ui.label("");
+                                ui.label("");
+                            }
+                        }
+                        ui.label(r.unit);
+                        ui.end_row();
+                    }
+                });
+        });
     }
 }
 

@@ -28,7 +28,8 @@ impl Pose {
 
     /// A body-frame point (x forward, y left) in global coordinates.
     pub fn to_global(&self, bx: f64, by: f64) -> [f64; 2] {
-        (DVec2::new(self.x, self.y) + DVec2::from_angle(self.psi).rotate(DVec2::new(bx, by))).to_array()
+        (DVec2::new(self.x, self.y) + DVec2::from_angle(self.psi).rotate(DVec2::new(bx, by)))
+            .to_array()
     }
 }
 

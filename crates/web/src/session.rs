@@ -58,6 +58,8 @@ pub struct Session {
     pub frame_ms: f64,
     /// Screen rectangles (CSS pixels: x, y, width, height) of a few controls, for automation.
     pub ui_rects: std::collections::BTreeMap<String, [f32; 4]>,
+    /// Inputs of paper B's drive-motor sizing form.
+    pub sizing: tracksim_core::sizing::SizingInputs,
 }
 
 /// What `window.tracksim.state()` returns.
@@ -129,6 +131,7 @@ impl Session {
             recompute_ms: 0.0,
             frame_ms: 0.0,
             ui_rects: Default::default(),
+            sizing: Default::default(),
         };
         s.update();
         s
