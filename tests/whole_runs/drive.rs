@@ -43,7 +43,11 @@ fn steady_straight_run_sits_on_the_motor_torque_speed_line() {
     let e = end(&r);
     let m = sc.config.params.drive_train.motor;
     let duty = sc.config.params.drive_train.mixer.duties(220.0, 128.0)[0];
-    let load = m.load_torque_n_m(e.f_l, sc.config.params.vehicle.sprocket_radius_m);
+    let load = m.load_torque_n_m(
+        e.f_l,
+        sc.config.params.vehicle.sprocket_radius_m,
+        e.omega_l * m.gear_ratio,
+    );
     let expected = m.steady_speed_rad_s(duty, load) / m.gear_ratio;
     assert!(
         (e.omega_l - expected).abs() < 1e-6 * expected,

@@ -4,4 +4,5 @@ mod csv_fuzz;
 mod digest;
 mod drive;
 mod invariants;
+mod paper_b;
 mod snapshots;

@@ -28,5 +28,19 @@ fn bench(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, bench);
+fn bench_heavy(c: &mut Criterion) {
+    for name in [
+        "paper-b-straight-v1",
+        "paper-b-single-side-turn-v1",
+        "paper-b-pivot-turn-v1",
+    ] {
+        let mut sc = presets::find(name).unwrap().scenario();
+        sc.config.run.out_dt_s = 10.0;
+        c.bench_function(&format!("{name} 10 s, two induction motors"), |b| {
+            b.iter(|| sc.simulate().unwrap())
+        });
+    }
+}
+
+criterion_group!(benches, bench, bench_heavy);
 criterion_main!(benches);

@@ -50,6 +50,75 @@ fn bytes(ch2: f64, ch4: f64) -> Scenario {
     }
 }
 
+/// Paper B's heavy crawler (a mining spreader) on the 3-DOF model: `G` 2.15 MN (eq 1 with Table 2's
+/// P_e), track centre distance 10 m, contact length 8.6 m, driving wheel 0.84 m, ground adhesion 0.6
+/// (`phi = atan 0.6`, no cohesion), rolling resistance 0.2, lateral friction 0.6; assumed: track
+/// width 1.5 m (`A = 12.9 m^2`), `K` 0.025 m, `I = m (L^2 + B^2) / 12`, stick band 1 mm/s (the
+/// crawler moves at a few cm/s).
+pub fn heavy_crawler_config() -> Config {
+    let mut c = Config::default();
+    let p = &mut c.params;
+    let m = 2.15e6 / 9.81;
+    p.vehicle.mass_kg = m;
+    p.vehicle.yaw_inertia_kg_m2 = m * (8.6 * 8.6 + 10.0 * 10.0) / 12.0;
+    p.vehicle.half_track_m = 5.0;
+    p.vehicle.half_length_m = 4.3;
+    p.vehicle.sprocket_radius_m = 0.84;
+    p.vehicle.contact_area_m2 = 1.5 * 8.6;
+    p.soil = crate::soil::Soil {
+        cohesion_pa: 0.0,
+        friction_angle_rad: libm::atan(0.6),
+        shear_modulus_m: 0.025,
+        bekker: None,
+    };
+    p.friction.mu_x = 0.2;
+    p.friction.mu_y = 0.6;
+    p.friction.stick_speed_m_s = 1e-3;
+    p.initial_speed_m_s = 0.0;
+    c.run.integrator = IntegratorKind::Adaptive;
+    c
+}
+
+/// Paper B's driving-wheel speeds for v1, v2, v3 (8, 5, 3 m/min), rad/s.
+pub const PAPER_B_WHEEL_SPEEDS: [f64; 3] = [0.159, 0.0994, 0.0596];
+
+fn heavy(level: usize, left: (f64, bool), right: (f64, bool), grade: f64) -> Scenario {
+    let w = PAPER_B_WHEEL_SPEEDS[level];
+    let mut config = heavy_crawler_config();
+    config.params.slope.grade = grade;
+    let motor = crate::drive::InductionMotor::default();
+    Scenario {
+        config,
+        input: Input::Induction(crate::drive::InductionDrive {
+            motor,
+            gains: crate::drive::induction::FocGains::default(),
+            gear_ratio: 1000.0,
+            efficiency: 0.95 * 0.85,
+            wheel_radius_m: 0.84,
+            sides: [
+                crate::drive::induction::SideCommand {
+                    wheel_ref_rad_s: left.0 * w,
+                    powered: left.1,
+                },
+                crate::drive::induction::SideCommand {
+                    wheel_ref_rad_s: right.0 * w,
+                    powered: right.1,
+                },
+            ],
+        }),
+    }
+}
+
+macro_rules! paper_b {
+    ($name:literal, $desc:literal, $level:expr, $l:expr, $r:expr, $grade:expr) => {
+        Preset {
+            name: $name,
+            description: $desc,
+            build: || heavy($level, $l, $r, $grade),
+        }
+    };
+}
+
 /// Every preset.
 pub const PRESETS: &[Preset] = &[
     Preset {
@@ -87,6 +156,18 @@ pub const PRESETS: &[Preset] = &[
         description: "Ch2 206, Ch4 64 for 10 s from u = 0.79 m/s: the inverse database's bytes for paper-a-left-turn's V and rho (clamped likewise)",
         build: || bytes(206.0, 64.0),
     },
+    paper_b!("paper-b-straight-v1", "paper B's crawler, both induction motors at 0.159 rad/s wheel speed (8 m/min), flat, 10 s from rest", 0, (1.0, true), (1.0, true), 0.0),
+    paper_b!("paper-b-straight-v2", "paper B's crawler straight at 0.0994 rad/s (5 m/min)", 1, (1.0, true), (1.0, true), 0.0),
+    paper_b!("paper-b-straight-v3", "paper B's crawler straight at 0.0596 rad/s (3 m/min)", 2, (1.0, true), (1.0, true), 0.0),
+    paper_b!("paper-b-single-side-turn-v1", "paper B's single-sided power turning: left motor at 0.159 rad/s, right motor unpowered", 0, (1.0, true), (0.0, false), 0.0),
+    paper_b!("paper-b-single-side-turn-v2", "single-sided power turning at 0.0994 rad/s", 1, (1.0, true), (0.0, false), 0.0),
+    paper_b!("paper-b-single-side-turn-v3", "single-sided power turning at 0.0596 rad/s", 2, (1.0, true), (0.0, false), 0.0),
+    paper_b!("paper-b-pivot-turn-v1", "paper B's double-sided opposite-power turning: wheels at +0.159 and -0.159 rad/s", 0, (1.0, true), (-1.0, true), 0.0),
+    paper_b!("paper-b-pivot-turn-v2", "pivot turning at +-0.0994 rad/s", 1, (1.0, true), (-1.0, true), 0.0),
+    paper_b!("paper-b-pivot-turn-v3", "pivot turning at +-0.0596 rad/s", 2, (1.0, true), (-1.0, true), 0.0),
+    paper_b!("paper-b-slope-v1", "paper B's crawler up a 1:10 slope at 0.159 rad/s", 0, (1.0, true), (1.0, true), 0.1),
+    paper_b!("paper-b-slope-v2", "up the 1:10 slope at 0.0994 rad/s", 1, (1.0, true), (1.0, true), 0.1),
+    paper_b!("paper-b-slope-v3", "up the 1:10 slope at 0.0596 rad/s", 2, (1.0, true), (1.0, true), 0.1),
 ];
 
 /// The preset with this name.

@@ -25,6 +25,9 @@ pub enum Input {
     Bytes(ByteSchedule),
     /// (c) A desired speed and turning radius, turned into bytes by the inverse database, then (b).
     Target(Target),
+    /// Paper B's drive: speed-controlled induction motors per side (the drive's wheel radius is
+    /// replaced by the vehicle's `r`).
+    Induction(crate::drive::InductionDrive),
 }
 
 /// A desired steady motion for input mode (c).
@@ -254,6 +257,11 @@ impl Scenario {
                 &self.config,
                 &crate::controller::characterise::channel_drive(&self.config, b.clone()),
             ),
+            Input::Induction(d) => {
+                let mut d = d.clone();
+                d.wheel_radius_m = self.config.params.vehicle.sprocket_radius_m;
+                simulate_with(&self.config, &d)
+            }
             Input::Target(t) => {
                 self.config.validate()?;
                 if !(t.speed_m_s.is_finite() && !t.radius_m.is_nan() && t.radius_m != 0.0) {

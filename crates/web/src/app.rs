@@ -376,7 +376,16 @@ impl TracksimApp {
         ui.heading("Input");
         let mode = self.session.borrow().settings.mode;
         ui.horizontal_wrapped(|ui| {
-            for m in [InputMode::Sprockets, InputMode::Bytes, InputMode::Target] {
+            let has_induction = self.session.borrow().settings.has_induction();
+            for m in [
+                InputMode::Sprockets,
+                InputMode::Bytes,
+                InputMode::Target,
+                InputMode::Induction,
+            ] {
+                if m == InputMode::Induction && !has_induction {
+                    continue;
+                }
                 if ui.selectable_label(mode == m, m.label()).clicked() && mode != m {
                     let mut s = self.session.borrow_mut();
                     s.settings.mode = m;
@@ -412,6 +421,15 @@ impl TracksimApp {
                         let _ = self.session.borrow_mut().set_param("ch4", 128.0);
                     }
                 });
+            }
+            InputMode::Induction => {
+                ui.label(
+                    RichText::new(
+                        "Paper B's crawler: each side's induction motor under field-oriented speed control; \
+                         the wheel-speed references are the preset's (time series show wheel speeds, torques, currents, powers).",
+                    )
+                    .small(),
+                );
             }
             InputMode::Target => {
                 self.input_slider(ui, "v", "V desired speed", (0.0, 1.5), " m/s", false);
@@ -649,6 +667,21 @@ impl TracksimApp {
                 vec![("d_s", decimate(&run.samples, 1500, |p| [p.t, p.d_s]))],
             ),
         ];
+        if let (Some(tl), Some(tr)) = (extra("torque_l"), extra("torque_r")) {
+            panels.push((
+                "driving-wheel torque (N m)",
+                vec![
+                    (
+                        "torque_l",
+                        decimate(&run.samples, 1500, |p| [p.t, p.extra[tl]]),
+                    ),
+                    (
+                        "torque_r",
+                        decimate(&run.samples, 1500, |p| [p.t, p.extra[tr]]),
+                    ),
+                ],
+            ));
+        }
         if let (Some(il), Some(ir)) = (extra("i_l"), extra("i_r")) {
             panels.push((
                 "motor currents (A)",

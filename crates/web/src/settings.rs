@@ -20,6 +20,8 @@ pub enum InputMode {
     Bytes,
     /// (c) Desired speed and radius through the inverse database.
     Target,
+    /// Paper B's speed-controlled induction motors (the preset's drive).
+    Induction,
 }
 
 impl InputMode {
@@ -29,6 +31,7 @@ impl InputMode {
             Self::Sprockets => "Sprocket speeds",
             Self::Bytes => "Channel bytes",
             Self::Target => "Desired V and rho",
+            Self::Induction => "Induction motors (paper B)",
         }
     }
 }
@@ -56,6 +59,9 @@ pub struct Settings {
     pub speed: f64,
     /// Desired radius for mode (c), m (positive right).
     pub radius: f64,
+    /// Paper B's drive, for the heavy-crawler presets.
+    #[serde(default)]
+    pub induction: Option<tracksim_core::drive::InductionDrive>,
 }
 
 /// Keys that are not [`config::PARAMS`] keys: the input values, with unit and range.
@@ -97,6 +103,7 @@ impl Settings {
             ch4: 128.0,
             speed: 0.5,
             radius: 2.0,
+            induction: None,
         };
         match sc.input {
             Input::Sprockets(sch) => {
@@ -109,6 +116,10 @@ impl Settings {
             }
             Input::Target(t) => {
                 (s.mode, s.speed, s.radius) = (InputMode::Target, t.speed_m_s, t.radius_m);
+            }
+            Input::Induction(d) => {
+                s.mode = InputMode::Induction;
+                s.induction = Some(d);
             }
         }
         s
@@ -189,6 +200,14 @@ impl Settings {
                     .map_err(|e| e.to_string())?,
                 )
             }
+            InputMode::Induction => {
+                config.run.integrator = IntegratorKind::Adaptive;
+                Input::Induction(
+                    self.induction
+                        .clone()
+                        .ok_or("no induction drive: load a paper-b preset")?,
+                )
+            }
             InputMode::Target => {
                 config.run.integrator = IntegratorKind::Adaptive;
                 Input::Target(Target {
@@ -204,6 +223,11 @@ impl Settings {
         };
         config.validate().map_err(|e| e.to_string())?;
         Ok(Scenario { config, input })
+    }
+
+    /// Whether the induction mode can be offered (a paper B preset was loaded).
+    pub fn has_induction(&self) -> bool {
+        self.induction.is_some()
     }
 
     /// The config that the characterisation table depends on (everything but the run length and

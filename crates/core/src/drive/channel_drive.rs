@@ -151,13 +151,13 @@ impl Drive for ChannelDrive {
             duty[0],
             z[I_L],
             z[WM_L],
-            self.motor.load_torque_n_m(loads.thrust_n[0], r),
+            self.motor.load_torque_n_m(loads.thrust_n[0], r, z[WM_L]),
         );
         let right = self.motor.rates(
             duty[1],
             z[I_R],
             z[WM_R],
-            self.motor.load_torque_n_m(loads.thrust_n[1], r),
+            self.motor.load_torque_n_m(loads.thrust_n[1], r, z[WM_R]),
         );
         dz[I_L] = left[0];
         dz[WM_L] = left[1];

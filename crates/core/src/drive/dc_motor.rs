@@ -65,15 +65,17 @@ impl DcMotor {
         self.rotor_inertia_kg_m2 + self.sprocket_inertia_kg_m2 / (self.gear_ratio * self.gear_ratio)
     }
 
-    /// Load torque at the motor shaft for a track thrust `thrust_n` on a sprocket of radius `r_m`:
-    /// `r F / (N eta)` while the motor drives the track, `r F eta / N` when the track drives it.
-    pub fn load_torque_n_m(&self, thrust_n: f64, sprocket_radius_m: f64) -> f64 {
-        let t = sprocket_radius_m * thrust_n / self.gear_ratio;
-        if thrust_n >= 0.0 {
-            t / self.gear_efficiency
-        } else {
-            t * self.gear_efficiency
-        }
+    /// Load torque at the motor shaft for a track thrust `thrust_n` on a sprocket of radius `r_m` at
+    /// shaft speed `w_m`: `r F / (N eta)` while the motor delivers power to the track
+    /// (`F w_m > 0`), `r F eta / N` while the track drives the motor (see [`efficiency_factor`]).
+    pub fn load_torque_n_m(
+        &self,
+        thrust_n: f64,
+        sprocket_radius_m: f64,
+        shaft_speed_rad_s: f64,
+    ) -> f64 {
+        sprocket_radius_m * thrust_n / self.gear_ratio
+            * efficiency_factor(thrust_n, shaft_speed_rad_s, self.gear_efficiency)
     }
 
     /// Rates `[di/dt, dw_m/dt]` for duty `duty`, current `i` (A), shaft speed `w_m` (rad/s) and
@@ -111,6 +113,19 @@ impl DcMotor {
     pub fn stall_torque_n_m(&self, duty: f64) -> f64 {
         self.k_t * duty * self.battery_v / self.resistance_ohm
     }
+}
+
+/// Shaft speed over which the gearbox efficiency blends from driving to driven, rad/s.
+pub const EFFICIENCY_BLEND_RAD_S: f64 = 1.0;
+
+/// The gearbox factor on the load torque: `1 / eta` while the motor drives the track (power
+/// `F w_m > 0`), `eta` while the track drives the motor, blended linearly over
+/// `|w_m| < EFFICIENCY_BLEND_RAD_S` so that the load stays continuous through standstill (a jump
+/// there would stall the implicit integrator).
+pub fn efficiency_factor(thrust_n: f64, shaft_speed_rad_s: f64, eta: f64) -> f64 {
+    let s = if thrust_n >= 0.0 { 1.0 } else { -1.0 }
+        * (shaft_speed_rad_s / EFFICIENCY_BLEND_RAD_S).clamp(-1.0, 1.0);
+    0.5 * ((1.0 + s) / eta + (1.0 - s) * eta)
 }
 
 #[cfg(test)]

@@ -4,11 +4,13 @@
 
 pub mod channel_drive;
 pub mod dc_motor;
+pub mod induction;
 pub mod mixer;
 pub mod schedule;
 
 pub use channel_drive::{BytePoint, ByteSchedule, ChannelDrive};
 pub use dc_motor::DcMotor;
+pub use induction::{InductionDrive, InductionMotor};
 pub use mixer::Mixer;
 pub use schedule::{SchedulePoint, SprocketSchedule};
 
