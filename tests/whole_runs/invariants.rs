@@ -296,3 +296,31 @@ fn bad_parameters_are_errors_naming_the_key() {
         assert!(err.contains(&format!("`{key}`")), "{err}");
     }
 }
+
+#[test]
+fn a_run_advanced_in_pieces_matches_one_call() {
+    for integrator in [IntegratorKind::Rk4, IntegratorKind::Adaptive] {
+        let mut sc = preset("paper-a-right-turn");
+        sc.config.run.integrator = integrator;
+        let whole = run(&sc);
+        let mut sim = sc.start().unwrap();
+        let mut pieces = 0;
+        while !sim.advance(0.7).unwrap() {
+            pieces += 1;
+            assert!(sim.progress() < 1.0);
+        }
+        assert_eq!(pieces, 14);
+        let parts = sim.finish();
+        assert_eq!(parts.samples.len(), whole.samples.len());
+        let tol = if integrator == IntegratorKind::Rk4 {
+            1e-9
+        } else {
+            1e-5
+        };
+        assert!(
+            end_distance(&parts, &whole) < tol,
+            "{integrator:?}: {}",
+            end_distance(&parts, &whole)
+        );
+    }
+}

@@ -178,13 +178,22 @@ fn check_state(t: f64, y: &[f64]) -> Result<(), SimError> {
     })
 }
 
-/// Integrate `config` with `drive` from `u(0) = V0`, everything else at rest at the origin.
-pub fn simulate_with<D: Drive + ?Sized>(config: &Config, drive: &D) -> Result<Run, SimError> {
+/// Where a run stands: the state reached, the samples so far, the work done.
+#[derive(Clone, Debug)]
+struct RunState {
+    y: [f64; MAX_STATES],
+    t: f64,
+    samples: Vec<Sample>,
+    next: usize,
+    stats: crate::integrate::Stats,
+    n: usize,
+}
+
+fn start_state<D: Drive + ?Sized>(
+    config: &Config,
+    sys: &VehicleOde<'_, D>,
+) -> Result<RunState, SimError> {
     config.validate()?;
-    let sys = VehicleOde {
-        model: Model::new(&config.params),
-        drive,
-    };
     let n = sys.dim();
     if n > MAX_STATES {
         return Err(SimError::Input {
@@ -195,40 +204,64 @@ pub fn simulate_with<D: Drive + ?Sized>(config: &Config, drive: &D) -> Result<Ru
             ),
         });
     }
-    let mut y0 = [0.0; MAX_STATES];
-    y0[U] = config.params.initial_speed_m_s;
-    drive.initial_state(&mut y0[VEHICLE_STATES..n]);
-    let r = &config.run;
-    let out_dt = r.out_dt_s;
-    let t_end = r.t_end_s;
-    let n_grid = libm::floor(t_end / out_dt + 1e-9) as usize;
+    let mut y = [0.0; MAX_STATES];
+    y[U] = config.params.initial_speed_m_s;
+    sys.drive.initial_state(&mut y[VEHICLE_STATES..n]);
+    let n_grid = libm::floor(config.run.t_end_s / config.run.out_dt_s + 1e-9) as usize;
     let mut samples = Vec::with_capacity(n_grid + 2);
-    samples.push(sys.sample(0.0, &y0[..n]));
-    let mut next = 1usize;
+    samples.push(sys.sample(0.0, &y[..n]));
+    Ok(RunState {
+        y,
+        t: 0.0,
+        samples,
+        next: 1,
+        stats: crate::integrate::Stats::default(),
+        n,
+    })
+}
+
+/// Integrate from the state reached to `t_stop` (at most the run's end), sampling on the way.
+fn run_span<D: Drive + ?Sized>(
+    config: &Config,
+    sys: &VehicleOde<'_, D>,
+    rs: &mut RunState,
+    t_stop: f64,
+) -> Result<(), SimError> {
+    let r = &config.run;
+    let (out_dt, t_end, n) = (r.out_dt_s, r.t_end_s, rs.n);
+    let t_stop = t_stop.min(t_end);
+    if rs.t >= t_stop {
+        return Ok(());
+    }
+    let n_grid = libm::floor(t_end / out_dt + 1e-9) as usize;
     let mut yi = [0.0; MAX_STATES];
+    let mut last = rs.y;
+    let (samples, next) = (&mut rs.samples, &mut rs.next);
     let mut on_step = |st: &DenseStep| -> Result<(), SimError> {
         check_state(st.t1, &st.y1[..n])?;
+        last = st.y1;
         let tol = 1e-9 * out_dt;
-        while next <= n_grid {
-            let ts = next as f64 * out_dt;
+        while *next <= n_grid {
+            let ts = *next as f64 * out_dt;
             if ts > st.t1 + tol {
                 break;
             }
             if (ts - st.t1).abs() <= tol {
                 samples.push(sys.sample(ts, &st.y1[..n]));
             } else {
-                st.eval(&sys, ts, &mut yi);
+                st.eval(sys, ts, &mut yi);
                 samples.push(sys.sample(ts, &yi[..n]));
             }
-            next += 1;
+            *next += 1;
         }
         if st.t1 >= t_end && samples.last().is_some_and(|s| s.t < t_end - tol) {
             samples.push(sys.sample(t_end, &st.y1[..n]));
         }
         Ok(())
     };
+    let y0 = rs.y;
     let stats = match r.integrator {
-        IntegratorKind::Rk4 => rk4::integrate(&sys, 0.0, &y0[..n], t_end, r.dt_s, &mut on_step)?,
+        IntegratorKind::Rk4 => rk4::integrate(sys, rs.t, &y0[..n], t_stop, r.dt_s, &mut on_step)?,
         IntegratorKind::Adaptive => {
             let opt = rosenbrock::Options {
                 rtol: r.rtol,
@@ -237,33 +270,154 @@ pub fn simulate_with<D: Drive + ?Sized>(config: &Config, drive: &D) -> Result<Ru
                 h_max: r.h_max_s,
                 h_min: 1e-12 * t_end.max(1.0),
             };
-            rosenbrock::integrate(&sys, 0.0, &y0[..n], t_end, &opt, &mut on_step)?
+            rosenbrock::integrate(sys, rs.t, &y0[..n], t_stop, &opt, &mut on_step)?
         }
     };
-    Ok(Run {
-        samples,
-        stats,
+    rs.y = last;
+    rs.t = t_stop;
+    rs.stats.steps += stats.steps;
+    rs.stats.rejected += stats.rejected;
+    rs.stats.rhs_evals += stats.rhs_evals;
+    Ok(())
+}
+
+fn finish_run<D: Drive + ?Sized>(
+    drive: &D,
+    rs: RunState,
+    notes: Vec<alloc::string::String>,
+) -> Run {
+    Run {
+        samples: rs.samples,
+        stats: rs.stats,
         extra_columns: drive.output_names().iter().map(|s| (*s).into()).collect(),
-        notes: Vec::new(),
-    })
+        notes,
+    }
+}
+
+/// Integrate `config` with `drive` from `u(0) = V0`, everything else at rest at the origin.
+pub fn simulate_with<D: Drive + ?Sized>(config: &Config, drive: &D) -> Result<Run, SimError> {
+    let sys = VehicleOde {
+        model: Model::new(&config.params),
+        drive,
+    };
+    let mut rs = start_state(config, &sys)?;
+    run_span(config, &sys, &mut rs, config.run.t_end_s)?;
+    Ok(finish_run(drive, rs, Vec::new()))
+}
+
+/// The drives a [`Scenario`] can have, owned, so that a run can be kept and advanced in pieces.
+#[derive(Clone, Debug)]
+pub enum OwnedDrive {
+    /// Prescribed sprocket speeds.
+    Sprockets(SprocketSchedule),
+    /// Channel bytes to DC motors.
+    Channel(crate::drive::ChannelDrive),
+    /// Paper B's induction motors.
+    Induction(crate::drive::InductionDrive),
+}
+
+macro_rules! delegate {
+    ($self:ident, $d:ident => $e:expr) => {
+        match $self {
+            OwnedDrive::Sprockets($d) => $e,
+            OwnedDrive::Channel($d) => $e,
+            OwnedDrive::Induction($d) => $e,
+        }
+    };
+}
+
+impl Drive for OwnedDrive {
+    fn state_len(&self) -> usize {
+        delegate!(self, d => d.state_len())
+    }
+    fn initial_state(&self, z: &mut [f64]) {
+        delegate!(self, d => d.initial_state(z))
+    }
+    fn sprocket_speeds(&self, t_s: f64, z: &[f64]) -> [f64; 2] {
+        delegate!(self, d => d.sprocket_speeds(t_s, z))
+    }
+    fn derivatives(&self, t_s: f64, z: &[f64], loads: &SprocketLoads, dz: &mut [f64]) {
+        delegate!(self, d => d.derivatives(t_s, z, loads, dz))
+    }
+    fn time_dependent(&self) -> bool {
+        delegate!(self, d => d.time_dependent())
+    }
+    fn next_breakpoint(&self, t_s: f64) -> Option<f64> {
+        delegate!(self, d => d.next_breakpoint(t_s))
+    }
+    fn output_names(&self) -> &'static [&'static str] {
+        delegate!(self, d => d.output_names())
+    }
+    fn outputs(&self, t_s: f64, z: &[f64], out: &mut [f64]) {
+        delegate!(self, d => d.outputs(t_s, z, out))
+    }
+}
+
+/// A run that can be advanced a piece at a time (the app computes long runs across frames).
+/// Advancing in pieces gives the same result as one call, within the integrator's tolerance (the
+/// adaptive scheme restarts its step size at each piece; RK4's steps stay on the same grid).
+#[derive(Clone, Debug)]
+pub struct Simulation {
+    config: Config,
+    drive: OwnedDrive,
+    state: RunState,
+    notes: Vec<alloc::string::String>,
+}
+
+impl Simulation {
+    /// Advance by up to `span_s` seconds of simulated time; true once the run is complete.
+    pub fn advance(&mut self, span_s: f64) -> Result<bool, SimError> {
+        let sys = VehicleOde {
+            model: Model::new(&self.config.params),
+            drive: &self.drive,
+        };
+        let t_stop = self.state.t + span_s;
+        run_span(&self.config, &sys, &mut self.state, t_stop)?;
+        Ok(self.is_done())
+    }
+
+    /// Whether the run has reached its end.
+    pub fn is_done(&self) -> bool {
+        self.state.t >= self.config.run.t_end_s
+    }
+
+    /// Fraction of the simulated time done.
+    pub fn progress(&self) -> f64 {
+        self.state.t / self.config.run.t_end_s
+    }
+
+    /// The finished (or partial) run.
+    pub fn finish(self) -> Run {
+        finish_run(&self.drive, self.state, self.notes)
+    }
 }
 
 impl Scenario {
     /// Run it.
     pub fn simulate(&self) -> Result<Run, SimError> {
-        match &self.input {
-            Input::Sprockets(s) => simulate_with(&self.config, s),
-            Input::Bytes(b) => simulate_with(
-                &self.config,
-                &crate::controller::characterise::channel_drive(&self.config, b.clone()),
-            ),
+        let mut sim = self.start()?;
+        sim.advance(f64::INFINITY)?;
+        Ok(sim.finish())
+    }
+
+    /// Prepare a run to be advanced in pieces ([`Simulation::advance`]). A target run builds its
+    /// inverse database here (characterising first if the scenario has no table).
+    pub fn start(&self) -> Result<Simulation, SimError> {
+        let config = self.config;
+        let mut notes = Vec::new();
+        let drive = match &self.input {
+            Input::Sprockets(s) => OwnedDrive::Sprockets(s.clone()),
+            Input::Bytes(b) => OwnedDrive::Channel(crate::controller::characterise::channel_drive(
+                &config,
+                b.clone(),
+            )),
             Input::Induction(d) => {
                 let mut d = d.clone();
-                d.wheel_radius_m = self.config.params.vehicle.sprocket_radius_m;
-                simulate_with(&self.config, &d)
+                d.wheel_radius_m = config.params.vehicle.sprocket_radius_m;
+                OwnedDrive::Induction(d)
             }
             Input::Target(t) => {
-                self.config.validate()?;
+                config.validate()?;
                 if !(t.speed_m_s.is_finite() && !t.radius_m.is_nan() && t.radius_m != 0.0) {
                     return Err(SimError::Input {
                         what: alloc::format!(
@@ -276,17 +430,12 @@ impl Scenario {
                 let table = match &t.table {
                     Some(table) => table,
                     None => {
-                        owned = characterise(&self.config, &Sweep::default())?;
+                        owned = characterise(&config, &Sweep::default())?;
                         &owned
                     }
                 };
                 let r = InverseDatabase::new(table).lookup(t.speed_m_s, t.radius_m);
-                let bytes = ByteSchedule::constant(r.ch2, r.ch4);
-                let mut run = simulate_with(
-                    &self.config,
-                    &crate::controller::characterise::channel_drive(&self.config, bytes),
-                )?;
-                run.notes.push(alloc::format!(
+                notes.push(alloc::format!(
                     "inverse database: V = {} m/s, rho = {} m -> ch2 = {:.2}, ch4 = {:.2}",
                     t.speed_m_s,
                     t.radius_m,
@@ -294,13 +443,27 @@ impl Scenario {
                     r.ch4
                 ));
                 if r.clamped {
-                    run.notes.push(alloc::format!(
+                    notes.push(alloc::format!(
                         "the request is outside the characterisation table: clamped to the nearest point it covers, V = {:.4} m/s, rho = {:.4} m",
                         r.speed_m_s, r.radius_m
                     ));
                 }
-                Ok(run)
+                OwnedDrive::Channel(crate::controller::characterise::channel_drive(
+                    &config,
+                    ByteSchedule::constant(r.ch2, r.ch4),
+                ))
             }
-        }
+        };
+        let sys = VehicleOde {
+            model: Model::new(&config.params),
+            drive: &drive,
+        };
+        let state = start_state(&config, &sys)?;
+        Ok(Simulation {
+            config,
+            drive,
+            state,
+            notes,
+        })
     }
 }

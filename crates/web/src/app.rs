@@ -277,6 +277,12 @@ impl TracksimApp {
 
     fn messages(&mut self, ui: &mut egui::Ui) {
         let s = self.session.borrow();
+        if let Some(p) = s.run_progress() {
+            ui.add(egui::ProgressBar::new(p as f32).text(format!(
+                "computing the run {:.0} % (the last run stays on screen)",
+                100.0 * p
+            )));
+        }
         if let Some(p) = s.table_progress() {
             ui.add(egui::ProgressBar::new(p as f32).text(format!(
                 "characterising the drive (inverse database) {:.0} %",

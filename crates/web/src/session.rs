@@ -60,7 +60,17 @@ pub struct Session {
     pub ui_rects: std::collections::BTreeMap<String, [f32; 4]>,
     /// Inputs of paper B's drive-motor sizing form.
     pub sizing: tracksim_core::sizing::SizingInputs,
+    /// A long run being computed a slice per frame, with the settings it is for.
+    pub pending: Option<(Settings, tracksim_core::sim::Simulation)>,
 }
+
+/// Runs longer than this many seconds of simulated time, and every induction-motor run, are
+/// computed in slices across frames.
+pub const SLICED_ABOVE_S: f64 = 30.0;
+/// Simulated seconds per slice for induction-motor runs (a few ms of work natively).
+pub const INDUCTION_SLICE_S: f64 = 0.5;
+/// Simulated seconds per slice for other long runs.
+pub const LONG_SLICE_S: f64 = 5.0;
 
 /// What `window.tracksim.state()` returns.
 #[derive(Serialize)]
@@ -79,6 +89,8 @@ pub struct StateView<'a> {
     pub last_error: Option<&'a str>,
     /// Fraction of the characterisation table done, when one is being computed.
     pub table_progress: Option<f64>,
+    /// Fraction of a sliced (long) run done, when one is being computed.
+    pub run_progress: Option<f64>,
     /// Wall time of the last recompute, ms.
     pub recompute_ms: f64,
     /// CPU time of the last UI frame, ms.
@@ -132,6 +144,7 @@ impl Session {
             frame_ms: 0.0,
             ui_rects: Default::default(),
             sizing: Default::default(),
+            pending: None,
         };
         s.update();
         s
@@ -238,10 +251,20 @@ impl Session {
             None
         };
         let t0 = crate::platform::now_ms();
-        let result = self
-            .settings
-            .scenario(table.as_ref())
-            .and_then(|sc| sc.simulate().map_err(|e| e.to_string()));
+        let sliced = self.settings.mode == crate::settings::InputMode::Induction
+            || self.settings.config.run.t_end_s > SLICED_ABOVE_S;
+        let result = if sliced {
+            match self.advance_pending(table.as_ref()) {
+                Ok(None) => return true,
+                Ok(Some(run)) => Ok(run),
+                Err(e) => Err(e),
+            }
+        } else {
+            self.pending = None;
+            self.settings
+                .scenario(table.as_ref())
+                .and_then(|sc| sc.simulate().map_err(|e| e.to_string()))
+        };
         self.recompute_ms = crate::platform::now_ms() - t0;
         match result {
             Ok(run) => {
@@ -260,6 +283,41 @@ impl Session {
         }
         self.run_settings = Some(self.settings.clone());
         false
+    }
+
+    /// Advance the sliced run for the current settings by one slice: `Ok(None)` while unfinished.
+    fn advance_pending(&mut self, table: Option<&CharTable>) -> Result<Option<Run>, String> {
+        if self
+            .pending
+            .as_ref()
+            .is_none_or(|(s, _)| *s != self.settings)
+        {
+            let sim = self
+                .settings
+                .scenario(table)?
+                .start()
+                .map_err(|e| e.to_string())?;
+            self.pending = Some((self.settings.clone(), sim));
+        }
+        let slice = if self.settings.mode == crate::settings::InputMode::Induction {
+            INDUCTION_SLICE_S
+        } else {
+            LONG_SLICE_S
+        };
+        let (_, sim) = self.pending.as_mut().expect("set above");
+        match sim.advance(slice) {
+            Ok(false) => Ok(None),
+            Ok(true) => Ok(self.pending.take().map(|(_, sim)| sim.finish())),
+            Err(e) => {
+                self.pending = None;
+                Err(e.to_string())
+            }
+        }
+    }
+
+    /// Fraction of a sliced run done, if one is being computed.
+    pub fn run_progress(&self) -> Option<f64> {
+        self.pending.as_ref().map(|(_, sim)| sim.progress())
     }
 
     /// Advance the table job for `key`; true while it is unfinished.
@@ -339,6 +397,7 @@ impl Session {
                 .collect(),
             last_error: self.last_error.as_deref(),
             table_progress: self.table_progress(),
+            run_progress: self.run_progress(),
             recompute_ms: self.recompute_ms,
             frame_ms: self.frame_ms,
             ui_rects: &self.ui_rects,
@@ -408,6 +467,29 @@ mod tests {
         assert!(s.run.is_some());
         assert_ne!(s.end_point(), None);
         let _ = before;
+    }
+
+    #[test]
+    fn induction_runs_are_computed_in_slices() {
+        let mut s = Session::new(Settings::from_preset("paper-b-straight-v1").unwrap());
+        let mut frames = 1;
+        while s.update() {
+            frames += 1;
+            let p = s.run_progress().unwrap();
+            assert!(p > 0.0 && p < 1.0);
+        }
+        assert!(frames >= 19, "10 s in 0.5 s slices: {frames} frames");
+        let e = s.end_point().unwrap();
+        assert!(s.last_error.is_none(), "{:?}", s.last_error);
+        // the sliced run agrees with a single call to within the adaptive tolerance
+        let whole = s.settings.scenario(None).unwrap().simulate().unwrap();
+        let w = whole.samples.last().unwrap();
+        assert!(
+            (w.x - e.x).abs() < 1e-4 && (w.t - e.t).abs() < 1e-12,
+            "{} vs {}",
+            w.x,
+            e.x
+        );
     }
 
     #[test]
