@@ -140,27 +140,25 @@ pub fn validate(config: &Config) -> Result<Validation, SimError> {
                 mr.push(got.omega_r_rad_s);
             }
         }
-        let n = pl.len();
-        rows.push(ValidationRow {
-            what: if side == "right" {
-                "controller, left-track speed, right turns"
-            } else {
-                "controller, left-track speed, left turns"
-            },
-            ours_percent: rms_percentage_error(&pl, &ml, 1e-6).unwrap_or(f64::NAN),
-            paper_percent: papers[0],
-            points: n,
-        });
-        rows.push(ValidationRow {
-            what: if side == "right" {
-                "controller, right-track speed, right turns"
-            } else {
-                "controller, right-track speed, left turns"
-            },
-            ours_percent: rms_percentage_error(&pr, &mr, 1e-6).unwrap_or(f64::NAN),
-            paper_percent: papers[1],
-            points: n,
-        });
+        let labels = if side == "right" {
+            [
+                "controller, left-track speed, right turns",
+                "controller, right-track speed, right turns",
+            ]
+        } else {
+            [
+                "controller, left-track speed, left turns",
+                "controller, right-track speed, left turns",
+            ]
+        };
+        for (k, (pred, meas)) in [(&pl, &ml), (&pr, &mr)].into_iter().enumerate() {
+            rows.push(ValidationRow {
+                what: labels[k],
+                ours_percent: rms_percentage_error(pred, meas, 1e-6).unwrap_or(f64::NAN),
+                paper_percent: papers[k],
+                points: pred.len(),
+            });
+        }
     }
 
     // 3. trajectory (Fig. 10): the model driven by paper A's sprocket speeds vs the vehicle driven
