@@ -127,6 +127,21 @@ await check('a CSV given to the file chooser shows its error figures', async () 
   assert((await state(page)).errors.length === 1, 'the loaded overlay stays');
 });
 
+await check('a CSV dropped on the canvas is overlaid too', async () => {
+  const before = (await state(page)).errors.length;
+  const csv = 't;x;y\n0;0;0\n1;0.5;-0.1\n2;0.9;-0.5\n';
+  const dt = await page.evaluateHandle(text => {
+    const d = new DataTransfer();
+    d.items.add(new File([text], 'dropped.csv', { type: 'text/csv' }));
+    return d;
+  }, csv);
+  await page.dispatchEvent('#the_canvas_id', 'dragover', { dataTransfer: dt });
+  await page.dispatchEvent('#the_canvas_id', 'drop', { dataTransfer: dt });
+  await page.waitForFunction(n => JSON.parse(window.tracksim.state()).errors.length === n + 1, before, { timeout: 15000 });
+  const e = (await state(page)).errors.at(-1);
+  assert(e.name === 'dropped.csv' && e.trajectory, 'figures: ' + JSON.stringify(e));
+});
+
 await check('a shared link restores the same end point', async () => {
   await page.evaluate(() => window.tracksim.loadPreset('paper-a-left-turn'));
   await page.evaluate(() => window.tracksim.setParam('K', 0.01));
