@@ -3,6 +3,7 @@
 mod csv_fuzz;
 mod digest;
 mod drive;
+mod fit;
 mod invariants;
 mod paper_b;
 mod snapshots;

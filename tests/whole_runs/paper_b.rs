@@ -143,11 +143,17 @@ fn bench_steady(load_n_m: f64, wheel_ref: f64) -> [f64; 8] {
     let mut z = [0.0; 16];
     drive.initial_state(&mut z);
     let bench = Bench { drive, load_n_m };
-    let opt = rosenbrock::Options { rtol: 1e-9, atol: 1e-9, h_init: 1e-4, h_max: 0.1, h_min: 1e-14 };
+    let opt = rosenbrock::Options {
+        rtol: 1e-9,
+        atol: 1e-9,
+        h_init: 1e-4,
+        h_max: 0.1,
+        h_min: 1e-14,
+    };
     let mut last = [0.0; 8];
     rosenbrock::integrate(&bench, 0.0, &z[..8], 20.0, &opt, |st| {
         last.copy_from_slice(&st.y1[..8]);
-        Ok::<(), tracksim_core::integrate::StepFailure>(())
+        Ok::<(), tracksim_core::SimError>(())
     })
     .unwrap();
     last
@@ -160,13 +166,25 @@ fn motor_on_a_test_bench_no_load_rated_torque_and_slip() {
     // no load: the speed loop holds the reference, the torque current only covers the viscous loss
     let z = bench_steady(0.0, 0.1);
     assert!((z[0] - 100.0).abs() < 1e-3, "no-load speed {}", z[0]);
-    assert!((z[1] - m.rated_flux_wb).abs() < 1e-6 && z[2].abs() < 1e-6, "field oriented: {:?}", &z[1..3]);
-    assert!((kt * z[4] - m.viscous_n_m_s * 100.0).abs() < 1e-3, "i_sq {}", z[4]);
+    assert!(
+        (z[1] - m.rated_flux_wb).abs() < 1e-6 && z[2].abs() < 1e-6,
+        "field oriented: {:?}",
+        &z[1..3]
+    );
+    assert!(
+        (kt * z[4] - m.viscous_n_m_s * 100.0).abs() < 1e-3,
+        "i_sq {}",
+        z[4]
+    );
     // paper B's rated torque (385 N m): the speed holds and i_sq is the rated current 385 / k_t
     let z = bench_steady(385.0, 0.1);
     assert!((z[0] - 100.0).abs() < 1e-3, "loaded speed {}", z[0]);
     let i_rated = (385.0 + m.viscous_n_m_s * 100.0) / kt;
-    assert!((z[4] - i_rated).abs() < 1e-3 * i_rated, "i_sq {} vs {i_rated}", z[4]);
+    assert!(
+        (z[4] - i_rated).abs() < 1e-3 * i_rated,
+        "i_sq {} vs {i_rated}",
+        z[4]
+    );
     // the steady slip is L_m i_sq / (T_r psi_rd): what indirect field orientation imposes, and with
     // psi_rq = 0 it is the slip that the rotor-flux equations need
     let slip = m.slip_rad_s(z[4], z[1]);

@@ -67,6 +67,8 @@ pub enum Command {
     Inverse(SimulateArgs),
     Validate(SimulateArgs),
     Sizing(Vec<(String, f64)>),
+    Fit(SimulateArgs, FitArgs),
+    Sensitivity(SimulateArgs, f64),
 }
 
 fn number(flag: &str, key: &str, text: &str) -> Result<f64, UsageError> {
@@ -123,6 +125,38 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
         }
         "characterise" | "characterize" => parse_simulate(rest).map(Command::Characterise),
         "validate" => parse_simulate(rest).map(Command::Validate),
+        "fit" => {
+            let (rest, fa) = split_fit_args(rest)?;
+            let a = parse_simulate(&rest)?;
+            if a.preset.is_empty() {
+                return Err(usage("fit needs --preset NAME"));
+            }
+            Ok(Command::Fit(a, fa))
+        }
+        "sensitivity" => {
+            let mut percent = 10.0;
+            let mut kept = Vec::new();
+            let mut it = rest.iter();
+            while let Some(f) = it.next() {
+                if f == "--percent" {
+                    let v = it.next().ok_or_else(|| usage("--percent needs a value"))?;
+                    percent = number("--percent", "percent", v)?;
+                    if !(percent > 0.0 && percent < 100.0) {
+                        return Err(UsageError(
+                            format!("--percent = {percent} is out of range; valid range (0, 100)"),
+                            false,
+                        ));
+                    }
+                } else {
+                    kept.push(f.clone());
+                }
+            }
+            let a = parse_simulate(&kept)?;
+            if a.preset.is_empty() {
+                return Err(usage("sensitivity needs --preset NAME"));
+            }
+            Ok(Command::Sensitivity(a, percent))
+        }
         "sizing" => {
             let mut sets = Vec::new();
             let mut it = rest.iter();
@@ -153,6 +187,88 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
         }
         other => Err(usage(format!("unknown command `{other}`"))),
     }
+}
+
+/// `tracksim fit` options besides the simulate ones.
+#[derive(Debug)]
+pub struct FitArgs {
+    pub measured: String,
+    pub free: Vec<String>,
+    pub bounds: Vec<(String, f64, f64)>,
+    pub max_offset_s: Option<f64>,
+}
+
+fn split_fit_args(rest: &[String]) -> Result<(Vec<String>, FitArgs), UsageError> {
+    let mut fa = FitArgs {
+        measured: String::new(),
+        free: Vec::new(),
+        bounds: Vec::new(),
+        max_offset_s: None,
+    };
+    let mut kept = Vec::new();
+    let mut it = rest.iter();
+    while let Some(f) = it.next() {
+        let mut val = || {
+            it.next()
+                .cloned()
+                .ok_or_else(|| usage(format!("{f} needs a value")))
+        };
+        match f.as_str() {
+            "--measured" => fa.measured = val()?,
+            "--free" => {
+                fa.free = val()?
+                    .split(',')
+                    .map(|k| k.trim().to_string())
+                    .filter(|k| !k.is_empty())
+                    .collect()
+            }
+            "--bounds" => {
+                for b in val()?.split(',') {
+                    let (k, range) = b
+                        .split_once('=')
+                        .ok_or_else(|| usage(format!("--bounds `{b}`: expected KEY=LO:HI")))?;
+                    let (lo, hi) = range
+                        .split_once(':')
+                        .ok_or_else(|| usage(format!("--bounds `{b}`: expected KEY=LO:HI")))?;
+                    fa.bounds.push((
+                        k.trim().into(),
+                        number("--bounds", k.trim(), lo)?,
+                        number("--bounds", k.trim(), hi)?,
+                    ));
+                }
+            }
+            "--time-offset" => {
+                fa.max_offset_s = Some(number(
+                    "--time-offset",
+                    "maximum clock offset in s",
+                    &val()?,
+                )?)
+            }
+            _ => kept.push(f.clone()),
+        }
+    }
+    if fa.measured.is_empty() || fa.free.is_empty() {
+        return Err(usage(
+            "fit needs --measured FILE.csv and --free KEY[,KEY...]",
+        ));
+    }
+    Ok((kept, fa))
+}
+
+/// Read a measured run (`t, x, y` columns) for the fitter.
+pub fn read_measured(path: &str) -> Result<Vec<tracksim_core::metrics::PathPoint>, UsageError> {
+    let c = tracksim_core::csv::NumericCsv::parse(&read(path)?)
+        .map_err(|e| UsageError(format!("{path}: {e}"), false))?;
+    let col = |a: &[&str], what: &str| {
+        c.require(a, what)
+            .map_err(|e| UsageError(format!("{path}: {e}"), false))
+    };
+    let (t, x, y) = (
+        col(&["t", "time"], "time in s")?,
+        col(&["x"], "x in m")?,
+        col(&["y"], "y in m")?,
+    );
+    Ok(c.rows.iter().map(|r| [r[t], r[x], r[y]]).collect())
 }
 
 fn parse_simulate(rest: &[String]) -> Result<SimulateArgs, UsageError> {

@@ -29,6 +29,11 @@ usage:
                                    sweep Ch2 x Ch4 to steady state (paper A Fig. 4) as CSV
   tracksim inverse --v M_PER_S --rho M [--table FILE] [--set KEY=VALUE]...
                                    the bytes for a speed and turning radius (rho > 0 turns right)
+  tracksim fit --preset NAME --measured FILE.csv --free KEY[,KEY...] [--bounds KEY=LO:HI,...]
+               [--time-offset MAX_S] [--set KEY=VALUE]... [--format json]
+                                   fit parameters to a measured path (t, x, y), with uncertainty
+  tracksim sensitivity --preset NAME [--percent P] [--set KEY=VALUE]...
+                                   end-point change when each parameter moves by +-P % (default 10)
   tracksim sizing [--set KEY=VALUE]...
                                    paper B's drive-motor sizing (eqs 1-7) beside its Table 2
   tracksim validate [--set KEY=VALUE]... [--soil NAME] [--format json]
@@ -99,6 +104,99 @@ fn run(cmd: Command) -> ExitCode {
         Command::Inverse(a) => inverse(&a),
         Command::Validate(a) => validate(&a),
         Command::Sizing(sets) => sizing(&sets),
+        Command::Fit(a, fa) => fit(&a, &fa),
+        Command::Sensitivity(a, p) => sensitivity(&a, p),
+    }
+}
+
+fn fit(a: &SimulateArgs, fa: &args::FitArgs) -> ExitCode {
+    use tracksim_core::fit::{fit, FitOptions, FreeParam};
+    let sc = match a.scenario() {
+        Ok(s) => s,
+        Err(e) => return fail(e, 2),
+    };
+    let meas = match args::read_measured(&fa.measured) {
+        Ok(m) => m,
+        Err(e) => return fail(e, 2),
+    };
+    let mut free = Vec::new();
+    for key in &fa.free {
+        let Some(spec) = tracksim_core::config::spec(key) else {
+            return fail(
+                format!("unknown parameter `{key}` (`tracksim params` lists the keys)"),
+                2,
+            );
+        };
+        let v = (spec.get)(&sc.config);
+        let (lo, hi) = fa
+            .bounds
+            .iter()
+            .find(|b| &b.0 == key)
+            .map(|b| (b.1, b.2))
+            .unwrap_or(((v * 0.25).max(spec.min), (v * 4.0).min(spec.max)));
+        free.push(FreeParam {
+            key: key.clone(),
+            lo,
+            hi,
+        });
+    }
+    let opt = FitOptions {
+        max_time_offset_s: fa.max_offset_s,
+        ..FitOptions::default()
+    };
+    let r = match fit(&sc, &free, &meas, &opt) {
+        Ok(r) => r,
+        Err(e) => return sim_fail(e),
+    };
+    let text = match a.format {
+        args::Format::Json => serde_json::to_string_pretty(&r).unwrap_or_default() + "\n",
+        args::Format::Csv => {
+            let mut s = format!(
+                "{:<10} {:>12} {:>14} {:>12}  identifiable\n",
+                "key", "initial", "fitted", "std error"
+            );
+            for p in &r.params {
+                s += &format!(
+                    "{:<10} {:>12.6} {:>14.6} {:>12.3e}  {}\n",
+                    p.key,
+                    p.initial,
+                    p.value,
+                    p.std_error,
+                    if p.identifiable { "yes" } else { "NO" }
+                );
+            }
+            s += &format!(
+                "time-aligned RMS position error: {:.4} m before, {:.4} m after ({} iterations, {} runs)\n",
+                r.rms_before_m, r.rms_after_m, r.iterations, r.simulations
+            );
+            for n in &r.notes {
+                s += &format!("note: {n}\n");
+            }
+            s += &(serde_json::to_string(&r).unwrap_or_default() + "\n");
+            s
+        }
+    };
+    emit(&a.out, &text)
+}
+
+fn sensitivity(a: &SimulateArgs, percent: f64) -> ExitCode {
+    let sc = match a.scenario() {
+        Ok(s) => s,
+        Err(e) => return fail(e, 2),
+    };
+    let keys = [
+        "m", "I", "b", "l", "r", "A", "c", "phi", "K", "mu_x", "mu_y", "V0",
+    ];
+    match tracksim_core::fit::sensitivity(&sc, &keys, percent) {
+        Ok(rows) => {
+            let mut s = format!("end-point change for -{percent} % / +{percent} % of each parameter (largest first)\n");
+            s += &format!("{:<6} {:>12} {:>12}\n", "key", "minus (m)", "plus (m)");
+            for r in rows {
+                s += &format!("{:<6} {:>12.5} {:>12.5}\n", r.key, r.minus_m, r.plus_m);
+            }
+            emit(&a.out, &s)
+        }
+        Err(e) => sim_fail(e),
     }
 }
 

@@ -286,3 +286,61 @@ fn characterise_inverse_and_validate() {
         assert!(out.contains(fig), "paper A's {fig} shown:\n{out}");
     }
 }
+
+#[test]
+fn fit_and_sensitivity() {
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-a-right-turn",
+        "--set",
+        "mu_y=0.45",
+        "--out-dt",
+        "0.1",
+    ]);
+    let mut csv = String::from("t,x,y\n");
+    for l in stdout(&o).lines().skip(1) {
+        let v: Vec<&str> = l.split(',').collect();
+        csv += &format!("{},{},{}\n", v[0], v[1], v[2]);
+    }
+    let path = temp("meas.csv", &csv);
+    let o = tracksim(&[
+        "fit",
+        "--preset",
+        "paper-a-right-turn",
+        "--measured",
+        path.to_str().unwrap(),
+        "--free",
+        "mu_y",
+        "--integrator",
+        "adaptive",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let doc: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let v = doc["params"][0]["value"].as_f64().unwrap();
+    assert!((v - 0.45).abs() < 0.01, "{v}");
+    let o = tracksim(&[
+        "fit",
+        "--preset",
+        "paper-a-right-turn",
+        "--measured",
+        path.to_str().unwrap(),
+        "--free",
+        "bogus",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("`bogus`"));
+    let o = tracksim(&[
+        "sensitivity",
+        "--preset",
+        "paper-a-straight",
+        "--integrator",
+        "adaptive",
+        "--percent",
+        "5",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).lines().count() > 10);
+}

@@ -42,5 +42,44 @@ fn bench_heavy(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, bench, bench_heavy);
+fn bench_fit(c: &mut Criterion) {
+    use tracksim_core::fit::{fit, FitOptions, FreeParam};
+    let mut truth = presets::find("paper-a-right-turn").unwrap().scenario();
+    truth.config.run.integrator = IntegratorKind::Adaptive;
+    let mut base = truth.clone();
+    truth.config.set("mu_y", 0.45).unwrap();
+    truth.config.set("K", 0.008).unwrap();
+    truth.config.run.out_dt_s = 0.1;
+    let meas: Vec<[f64; 3]> = truth
+        .simulate()
+        .unwrap()
+        .samples
+        .iter()
+        .map(|s| [s.t - 0.25, s.x, s.y])
+        .filter(|p| p[0] >= 0.0)
+        .collect();
+    base.config.run.out_dt_s = 0.05;
+    let free = [
+        FreeParam {
+            key: "mu_y".into(),
+            lo: 0.2,
+            hi: 1.0,
+        },
+        FreeParam {
+            key: "K".into(),
+            lo: 0.002,
+            hi: 0.03,
+        },
+    ];
+    let opt = FitOptions {
+        max_time_offset_s: Some(1.0),
+        ..FitOptions::default()
+    };
+    c.bench_function(
+        "fit mu_y, K and the clock offset to a 10 s paper-a-right-turn",
+        |b| b.iter(|| fit(&base, &free, &meas, &opt).unwrap()),
+    );
+}
+
+criterion_group!(benches, bench, bench_heavy, bench_fit);
 criterion_main!(benches);

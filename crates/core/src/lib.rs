@@ -49,6 +49,7 @@ pub mod digest;
 pub mod drive;
 pub mod dynamics;
 pub mod error;
+pub mod fit;
 pub mod friction;
 pub mod integrate;
 pub mod kinematics;

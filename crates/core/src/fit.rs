@@ -1,0 +1,433 @@
+//! Calibration: fit chosen parameters of a scenario to a measured path, and the sensitivity of the
+//! path to each parameter.
+//!
+//! The fitter minimises the time-aligned position residuals (model.md section 6) with a bounded
+//! Levenberg-Marquardt from several starts (the given values, then points spread through the bounds),
+//! optionally with a free clock offset between the log and the run. Parameters are moved in a
+//! scaled space where each bound maps to [0, 1] and steps are clamped to it. The uncertainty is
+//! the usual linearised one, `cov = s^2 (J^T J)^-1` with `s^2 = SSR / (n - p)`; a parameter whose
+//! relative standard error exceeds [`IDENTIFIABLE_REL_SE`] (or whose column of `J` vanishes) is
+//! reported as not identifiable from this path instead of with a confident number.
+
+use alloc::{format, string::String, vec::Vec};
+
+use crate::{
+    error::SimError,
+    metrics::{position_at, PathPoint},
+    sim::Scenario,
+};
+
+/// Relative standard error above which a fitted parameter is called not identifiable.
+pub const IDENTIFIABLE_REL_SE: f64 = 0.25;
+
+/// A parameter to fit: a key of [`crate::config::PARAMS`] with bounds.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct FreeParam {
+    /// The key.
+    pub key: String,
+    /// Lower bound.
+    pub lo: f64,
+    /// Upper bound.
+    pub hi: f64,
+}
+
+/// Fitter settings.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct FitOptions {
+    /// Also fit a clock offset (s) added to the measured times, within `[-max, max]`.
+    pub max_time_offset_s: Option<f64>,
+    /// Number of starts (the first is the scenario's own values).
+    pub starts: usize,
+    /// Levenberg-Marquardt iterations per start.
+    pub iterations: usize,
+}
+
+impl Default for FitOptions {
+    fn default() -> Self {
+        Self {
+            max_time_offset_s: None,
+            starts: 3,
+            iterations: 25,
+        }
+    }
+}
+
+/// One fitted value.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Fitted {
+    /// The key (`t_offset` for the clock offset).
+    pub key: String,
+    /// The value before the fit.
+    pub initial: f64,
+    /// The fitted value.
+    pub value: f64,
+    /// Linearised standard error (infinite when not identifiable).
+    pub std_error: f64,
+    /// Whether the path determines it (relative standard error below [`IDENTIFIABLE_REL_SE`]).
+    pub identifiable: bool,
+}
+
+/// The result of a fit.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct FitResult {
+    /// The fitted values.
+    pub params: Vec<Fitted>,
+    /// Time-aligned RMS position error before the fit, m.
+    pub rms_before_m: f64,
+    /// Time-aligned RMS position error after the fit, m.
+    pub rms_after_m: f64,
+    /// Levenberg-Marquardt iterations over all starts.
+    pub iterations: usize,
+    /// Simulations run.
+    pub simulations: usize,
+    /// Warnings (parameters not identifiable, bounds reached).
+    pub notes: Vec<String>,
+}
+
+struct Problem<'a> {
+    base: &'a Scenario,
+    free: &'a [FreeParam],
+    meas: &'a [PathPoint],
+    offset: Option<f64>,
+    sims: usize,
+}
+
+impl Problem<'_> {
+    fn dims(&self) -> usize {
+        self.free.len() + usize::from(self.offset.is_some())
+    }
+
+    fn bounds(&self, k: usize) -> (f64, f64) {
+        match self.free.get(k) {
+            Some(f) => (f.lo, f.hi),
+            None => {
+                let m = self.offset.unwrap_or(0.0);
+                (-m, m)
+            }
+        }
+    }
+
+    fn value(&self, k: usize, s: f64) -> f64 {
+        let (lo, hi) = self.bounds(k);
+        lo + s * (hi - lo)
+    }
+
+    /// Residuals `[dx_1, dy_1, ...]` at the measured times for scaled parameters `s`; `None` if the
+    /// run fails.
+    fn residuals(&mut self, s: &[f64]) -> Option<Vec<f64>> {
+        let mut sc = self.base.clone();
+        for (k, f) in self.free.iter().enumerate() {
+            sc.config.set(&f.key, self.value(k, s[k])).ok()?;
+        }
+        let offset = if self.offset.is_some() {
+            self.value(self.free.len(), s[self.free.len()])
+        } else {
+            0.0
+        };
+        self.sims += 1;
+        let run = sc.simulate().ok()?;
+        let pred: Vec<PathPoint> = run.samples.iter().map(|p| [p.t, p.x, p.y]).collect();
+        let mut r = Vec::with_capacity(2 * self.meas.len());
+        for m in self.meas {
+            // points outside the run's span keep a fixed zero residual so the vector length is stable
+            match position_at(&pred, m[0] + offset) {
+                Some(p) => {
+                    r.push(p[0] - m[1]);
+                    r.push(p[1] - m[2]);
+                }
+                None => {
+                    r.push(0.0);
+                    r.push(0.0);
+                }
+            }
+        }
+        Some(r)
+    }
+}
+
+fn ssr(r: &[f64]) -> f64 {
+    r.iter().map(|v| v * v).sum()
+}
+
+/// Solve the small symmetric system `a x = b` (Gauss-Jordan with partial pivoting); `None` if singular.
+// Row operations read one row while writing another: index loops are the plain way here.
+#[allow(clippy::needless_range_loop)]
+fn solve(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Option<Vec<f64>> {
+    let n = b.len();
+    for c in 0..n {
+        let p = (c..n).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))?;
+        if a[p][c].abs() < 1e-300 {
+            return None;
+        }
+        a.swap(p, c);
+        b.swap(p, c);
+        for r in 0..n {
+            if r != c {
+                let f = a[r][c] / a[c][c];
+                for k in c..n {
+                    a[r][k] -= f * a[c][k];
+                }
+                b[r] -= f * b[c];
+            }
+        }
+    }
+    Some((0..n).map(|i| b[i] / a[i][i]).collect())
+}
+
+fn jacobian(pb: &mut Problem<'_>, s: &[f64], r0: &[f64]) -> Option<Vec<Vec<f64>>> {
+    let mut cols = Vec::with_capacity(s.len());
+    for k in 0..s.len() {
+        let h = if s[k] > 0.5 { -1e-4 } else { 1e-4 };
+        let mut t = s.to_vec();
+        t[k] += h;
+        let r = pb.residuals(&t)?;
+        cols.push(
+            r.iter()
+                .zip(r0)
+                .map(|(a, b)| (a - b) / h)
+                .collect::<Vec<f64>>(),
+        );
+    }
+    Some(cols)
+}
+
+fn normal_matrix(cols: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    cols.iter()
+        .map(|a| {
+            cols.iter()
+                .map(|b| a.iter().zip(b).map(|(x, y)| x * y).sum())
+                .collect()
+        })
+        .collect()
+}
+
+/// Fit `free` (and the clock offset if asked) of `base` to the measured path `meas` (`[t, x, y]`).
+pub fn fit(
+    base: &Scenario,
+    free: &[FreeParam],
+    meas: &[PathPoint],
+    opt: &FitOptions,
+) -> Result<FitResult, SimError> {
+    let bad = |what: String| SimError::Input { what };
+    if meas.len() < 3 {
+        return Err(bad("the measured path needs at least 3 points".into()));
+    }
+    for f in free {
+        let spec = crate::config::spec(&f.key)
+            .ok_or_else(|| bad(format!("unknown parameter `{}`", f.key)))?;
+        spec.check(f.lo)
+            .and_then(|()| spec.check(f.hi))
+            .map_err(SimError::Param)?;
+        if f.lo >= f.hi {
+            return Err(bad(format!(
+                "bounds of `{}`: {} is not below {}",
+                f.key, f.lo, f.hi
+            )));
+        }
+    }
+    let mut pb = Problem {
+        base,
+        free,
+        meas,
+        offset: opt.max_time_offset_s,
+        sims: 0,
+    };
+    let p = pb.dims();
+    if p == 0 {
+        return Err(bad("no parameter to fit".into()));
+    }
+    // starting point: the scenario's values (clamped into the bounds), offset 0
+    let mut s0: Vec<f64> = free
+        .iter()
+        .map(|f| {
+            let v = base.config.get(&f.key).unwrap_or(f.lo);
+            ((v - f.lo) / (f.hi - f.lo)).clamp(0.0, 1.0)
+        })
+        .collect();
+    if pb.offset.is_some() {
+        s0.push(0.5);
+    }
+    let r_init = pb
+        .residuals(&s0)
+        .ok_or_else(|| bad("the run at the starting values fails".into()))?;
+    let n_res = r_init.len();
+    let rms = |r: &[f64]| libm::sqrt(ssr(r) / (n_res / 2) as f64);
+    let rms_before_m = rms(&r_init);
+
+    let mut best = (ssr(&r_init), s0.clone(), r_init.clone());
+    let mut iterations = 0;
+    for start in 0..opt.starts.max(1) {
+        let mut s = if start == 0 {
+            s0.clone()
+        } else {
+            // spread further starts through the box (a fixed, golden-ratio sequence per axis)
+            (0..p)
+                .map(|k| libm::fmod(0.5 + (start as f64) * 0.618_034 * (k as f64 + 1.0), 1.0))
+                .collect()
+        };
+        let Some(mut r) = pb.residuals(&s) else {
+            continue;
+        };
+        let mut lambda = 1e-3;
+        for _ in 0..opt.iterations {
+            iterations += 1;
+            let Some(j) = jacobian(&mut pb, &s, &r) else {
+                break;
+            };
+            let a = normal_matrix(&j);
+            let g: Vec<f64> = j
+                .iter()
+                .map(|c| c.iter().zip(&r).map(|(x, y)| x * y).sum())
+                .collect();
+            let mut improved = false;
+            for _ in 0..8 {
+                let mut damped = a.clone();
+                for k in 0..p {
+                    damped[k][k] += lambda * (a[k][k] + 1e-12);
+                }
+                let Some(step) = solve(damped, g.iter().map(|v| -v).collect()) else {
+                    break;
+                };
+                let t: Vec<f64> = s
+                    .iter()
+                    .zip(&step)
+                    .map(|(x, d)| (x + d).clamp(0.0, 1.0))
+                    .collect();
+                if let Some(rt) = pb.residuals(&t) {
+                    if ssr(&rt) < ssr(&r) {
+                        let gain = (ssr(&r) - ssr(&rt)) / ssr(&r).max(1e-300);
+                        s = t;
+                        r = rt;
+                        lambda = (lambda * 0.3).max(1e-9);
+                        improved = gain > 1e-10;
+                        break;
+                    }
+                }
+                lambda *= 10.0;
+            }
+            if !improved {
+                break;
+            }
+        }
+        if ssr(&r) < best.0 {
+            best = (ssr(&r), s, r);
+        }
+    }
+    let (best_ssr, s, r) = best;
+    // linearised uncertainty in the parameters' own units
+    let mut notes = Vec::new();
+    let j = jacobian(&mut pb, &s, &r).unwrap_or_default();
+    let dof = (n_res as f64 - p as f64).max(1.0);
+    let s2 = best_ssr / dof;
+    let a = normal_matrix(&j);
+    let mut se = alloc::vec![f64::INFINITY; p];
+    for k in 0..p {
+        let mut e = alloc::vec![0.0; p];
+        e[k] = 1.0;
+        if let Some(col) = solve(a.clone(), e) {
+            if col[k] > 0.0 && col[k].is_finite() {
+                let (lo, hi) = pb.bounds(k);
+                se[k] = libm::sqrt(s2 * col[k]) * (hi - lo);
+            }
+        }
+    }
+    let mut params = Vec::with_capacity(p);
+    for k in 0..p {
+        let (key, initial) = match free.get(k) {
+            Some(f) => (f.key.clone(), base.config.get(&f.key).unwrap_or(f64::NAN)),
+            None => ("t_offset".into(), 0.0),
+        };
+        let value = pb.value(k, s[k]);
+        let scale = if key == "t_offset" {
+            1.0
+        } else {
+            value.abs().max(1e-12)
+        };
+        let identifiable = se[k].is_finite() && se[k] / scale < IDENTIFIABLE_REL_SE;
+        if !identifiable {
+            notes.push(format!(
+                "`{key}` is not identifiable from this path (standard error {:.3e} against a value of {:.3e}): do not trust its fitted value",
+                se[k], value
+            ));
+        }
+        if s[k] <= 1e-9 || s[k] >= 1.0 - 1e-9 {
+            notes.push(format!(
+                "`{key}` ended on a bound ({value}); widen the bounds if that is not physical"
+            ));
+        }
+        params.push(Fitted {
+            key,
+            initial,
+            value,
+            std_error: se[k],
+            identifiable,
+        });
+    }
+    Ok(FitResult {
+        params,
+        rms_before_m,
+        rms_after_m: rms(&r),
+        iterations,
+        simulations: pb.sims,
+        notes,
+    })
+}
+
+/// The end-point change of a run when one parameter moves by `+-percent`.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Sensitivity {
+    /// The key.
+    pub key: String,
+    /// End-point displacement for `-percent`, m.
+    pub minus_m: f64,
+    /// End-point displacement for `+percent`, m.
+    pub plus_m: f64,
+    /// The two varied paths `[t, x, y]` (for drawing the fan), minus then plus.
+    pub paths: [Vec<PathPoint>; 2],
+}
+
+/// Vary each key by `+-percent` % (clamped into its valid range) and record how far the end point
+/// moves; sorted by the larger change, largest first (a tornado chart's order).
+pub fn sensitivity(
+    base: &Scenario,
+    keys: &[&str],
+    percent: f64,
+) -> Result<Vec<Sensitivity>, SimError> {
+    let nominal = base.simulate()?;
+    let end = |r: &crate::Run| {
+        let e = r.samples[r.samples.len() - 1];
+        (e.x, e.y)
+    };
+    let (x0, y0) = end(&nominal);
+    let mut out = Vec::new();
+    for &key in keys {
+        let spec = crate::config::spec(key).ok_or_else(|| SimError::Input {
+            what: format!("unknown parameter `{key}`"),
+        })?;
+        let v = (spec.get)(&base.config);
+        let mut moved = [0.0; 2];
+        let mut paths = [Vec::new(), Vec::new()];
+        for (k, sign) in [-1.0, 1.0].into_iter().enumerate() {
+            let mut sc = base.clone();
+            let val = (v * (1.0 + sign * percent / 100.0)).clamp(spec.min, spec.max);
+            sc.config.set(key, val)?;
+            let r = sc.simulate()?;
+            let (x, y) = end(&r);
+            moved[k] = libm::hypot(x - x0, y - y0);
+            paths[k] = r.samples.iter().map(|s| [s.t, s.x, s.y]).collect();
+        }
+        out.push(Sensitivity {
+            key: key.into(),
+            minus_m: moved[0],
+            plus_m: moved[1],
+            paths,
+        });
+    }
+    out.sort_by(|a, b| b.minus_m.max(b.plus_m).total_cmp(&a.minus_m.max(a.plus_m)));
+    Ok(out)
+}
