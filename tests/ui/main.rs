@@ -119,13 +119,12 @@ fn narrow_screens_fold_the_controls() {
 // Image snapshots: rendered on the CPU through wgpu (mesa's software Vulkan).
 #[test]
 fn snapshot_main_screen_and_time_series() {
+    let mut a = app("paper-a-right-turn");
+    a.show_timing = false; // a wall-clock figure would differ from run to run
     let mut h = Harness::builder()
         .with_size(egui::vec2(1280.0, 800.0))
         .wgpu()
-        .build_ui_state(
-            |ui, app: &mut TracksimApp| app.show(ui),
-            app("paper-a-right-turn"),
-        );
+        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
     h.run();
     h.state().session.borrow_mut().playback_t = 6.0;
     h.run();
@@ -167,4 +166,59 @@ fn sizing_tab_shows_paper_b_table_2() {
     h.get_by_label("P_e rated power per motor (eq 1)");
     h.get_by_label("35.53");
     h.get_by_label("1035.00");
+}
+
+#[test]
+fn fit_tab_fits_applies_and_shows_the_tornado() {
+    let mut truth = Session::default();
+    truth.set_param("mu_y", 0.45).unwrap();
+    let mut csv = String::from("t,x,y\n");
+    for s in truth.run.as_ref().unwrap().samples.iter().step_by(10) {
+        csv += &format!("{},{},{}\n", s.t, s.x, s.y);
+    }
+    let a = app("paper-a-right-turn");
+    a.session.borrow_mut().load_csv("log.csv", &csv).unwrap();
+    let mut h = harness(a, (1280.0, 1000.0));
+    h.run();
+    h.get_by_label("Fit & sensitivity").click();
+    h.run();
+    h.get_by_label("Fit").click();
+    // the fit runs a budget of work per frame and asks for the next frame while it is busy
+    for _ in 0..400 {
+        h.step();
+        if h.state().session.borrow().fit_result.is_some() {
+            break;
+        }
+    }
+    h.run();
+    assert!(
+        h.state().session.borrow().fit_result.is_some(),
+        "the fit finished across frames"
+    );
+    h.get_by_label("Apply (put the fitted values on the sliders)")
+        .click();
+    h.run();
+    let mu_y = h
+        .state()
+        .session
+        .borrow()
+        .settings
+        .config
+        .params
+        .friction
+        .mu_y;
+    assert!((mu_y - 0.45).abs() < 0.02, "applied mu_y {mu_y}");
+    h.get_by_label("Compute").click();
+    h.run();
+    assert_eq!(
+        h.state()
+            .session
+            .borrow()
+            .sensitivity
+            .as_ref()
+            .unwrap()
+            .1
+            .len(),
+        10
+    );
 }

@@ -97,10 +97,6 @@ struct Problem<'a> {
 }
 
 impl Problem<'_> {
-    fn dims(&self) -> usize {
-        self.free.len() + usize::from(self.offset.is_some())
-    }
-
     fn bounds(&self, k: usize) -> (f64, f64) {
         match self.free.get(k) {
             Some(f) => (f.lo, f.hi),
@@ -205,6 +201,268 @@ fn normal_matrix(cols: &[Vec<f64>]) -> Vec<Vec<f64>> {
         .collect()
 }
 
+/// A fit that can be advanced one Levenberg-Marquardt iteration at a time (the app runs it across
+/// frames); [`fit`] runs it to the end.
+#[derive(Clone, Debug)]
+pub struct FitJob {
+    base: Scenario,
+    free: Vec<FreeParam>,
+    meas: Vec<PathPoint>,
+    opt: FitOptions,
+    sims: usize,
+    n_res: usize,
+    rms_before_m: f64,
+    s0: Vec<f64>,
+    best: (f64, Vec<f64>, Vec<f64>),
+    start: usize,
+    /// The current start's point, residuals, damping and iteration count.
+    current: Option<(Vec<f64>, Vec<f64>, f64, usize)>,
+    iterations: usize,
+    done: bool,
+}
+
+impl FitJob {
+    fn problem(&self) -> Problem<'_> {
+        Problem {
+            base: &self.base,
+            free: &self.free,
+            meas: &self.meas,
+            offset: self.opt.max_time_offset_s,
+            sims: 0,
+        }
+    }
+
+    /// Check the request and evaluate the starting point.
+    pub fn new(
+        base: &Scenario,
+        free: &[FreeParam],
+        meas: &[PathPoint],
+        opt: &FitOptions,
+    ) -> Result<Self, SimError> {
+        let bad = |what: String| SimError::Input { what };
+        if meas.len() < 3 {
+            return Err(bad("the measured path needs at least 3 points".into()));
+        }
+        for f in free {
+            let spec = crate::config::spec(&f.key)
+                .ok_or_else(|| bad(format!("unknown parameter `{}`", f.key)))?;
+            spec.check(f.lo)
+                .and_then(|()| spec.check(f.hi))
+                .map_err(SimError::Param)?;
+            if f.lo >= f.hi {
+                return Err(bad(format!(
+                    "bounds of `{}`: {} is not below {}",
+                    f.key, f.lo, f.hi
+                )));
+            }
+        }
+        if free.is_empty() && opt.max_time_offset_s.is_none() {
+            return Err(bad("no parameter to fit".into()));
+        }
+        let mut job = Self {
+            base: base.clone(),
+            free: free.to_vec(),
+            meas: meas.to_vec(),
+            opt: opt.clone(),
+            sims: 0,
+            n_res: 0,
+            rms_before_m: 0.0,
+            s0: Vec::new(),
+            best: (f64::INFINITY, Vec::new(), Vec::new()),
+            start: 0,
+            current: None,
+            iterations: 0,
+            done: false,
+        };
+        // starting point: the scenario's values (clamped into the bounds), offset 0
+        let mut s0: Vec<f64> = free
+            .iter()
+            .map(|f| {
+                let v = base.config.get(&f.key).unwrap_or(f.lo);
+                ((v - f.lo) / (f.hi - f.lo)).clamp(0.0, 1.0)
+            })
+            .collect();
+        if opt.max_time_offset_s.is_some() {
+            s0.push(0.5);
+        }
+        let mut pb = job.problem();
+        let r_init = pb
+            .residuals(&s0)
+            .ok_or_else(|| bad("the run at the starting values fails".into()))?;
+        job.sims += pb.sims;
+        job.n_res = r_init.len();
+        job.rms_before_m = libm::sqrt(ssr(&r_init) / (job.n_res / 2) as f64);
+        job.best = (ssr(&r_init), s0.clone(), r_init);
+        job.s0 = s0;
+        Ok(job)
+    }
+
+    /// Fraction done (by iterations budgeted).
+    pub fn progress(&self) -> f64 {
+        if self.done {
+            return 1.0;
+        }
+        let per = self.opt.iterations.max(1) as f64;
+        let it = self.current.as_ref().map_or(0.0, |c| c.3 as f64);
+        ((self.start as f64 + it / per) / self.opt.starts.max(1) as f64).min(0.999)
+    }
+
+    /// Whether the fit has finished.
+    pub fn is_done(&self) -> bool {
+        self.done
+    }
+
+    /// One Levenberg-Marquardt iteration (or the next start); true once the fit has finished.
+    pub fn step(&mut self) -> bool {
+        if self.done {
+            return true;
+        }
+        let p = self.s0.len();
+        let starts = self.opt.starts.max(1);
+        let mut pb = Problem {
+            base: &self.base,
+            free: &self.free,
+            meas: &self.meas,
+            offset: self.opt.max_time_offset_s,
+            sims: 0,
+        };
+        if self.current.is_none() {
+            let s = if self.start == 0 {
+                self.s0.clone()
+            } else {
+                // further starts spread through the box (a fixed, golden-ratio sequence per axis)
+                (0..p)
+                    .map(|k| {
+                        libm::fmod(
+                            0.5 + (self.start as f64) * 0.618_034 * (k as f64 + 1.0),
+                            1.0,
+                        )
+                    })
+                    .collect()
+            };
+            match pb.residuals(&s) {
+                Some(r) => self.current = Some((s, r, 1e-3, 0)),
+                None => self.start += 1,
+            }
+        } else if let Some((mut s, mut r, mut lambda, it)) = self.current.take() {
+            self.iterations += 1;
+            let mut improved = false;
+            if let Some(j) = jacobian(&mut pb, &s, &r) {
+                let a = normal_matrix(&j);
+                let g: Vec<f64> = j
+                    .iter()
+                    .map(|c| c.iter().zip(&r).map(|(x, y)| x * y).sum())
+                    .collect();
+                for _ in 0..8 {
+                    let mut damped = a.clone();
+                    for k in 0..p {
+                        damped[k][k] += lambda * (a[k][k] + 1e-12);
+                    }
+                    let Some(step) = solve(damped, g.iter().map(|v| -v).collect()) else {
+                        break;
+                    };
+                    let t: Vec<f64> = s
+                        .iter()
+                        .zip(&step)
+                        .map(|(x, d)| (x + d).clamp(0.0, 1.0))
+                        .collect();
+                    if let Some(rt) = pb.residuals(&t) {
+                        if ssr(&rt) < ssr(&r) {
+                            let gain = (ssr(&r) - ssr(&rt)) / ssr(&r).max(1e-300);
+                            s = t;
+                            r = rt;
+                            lambda = (lambda * 0.3).max(1e-9);
+                            improved = gain > 1e-10;
+                            break;
+                        }
+                    }
+                    lambda *= 10.0;
+                }
+            }
+            if improved && it + 1 < self.opt.iterations {
+                self.current = Some((s, r, lambda, it + 1));
+            } else {
+                if ssr(&r) < self.best.0 {
+                    self.best = (ssr(&r), s, r);
+                }
+                self.start += 1;
+            }
+        }
+        self.sims += pb.sims;
+        if self.current.is_none() && self.start >= starts {
+            self.done = true;
+        }
+        self.done
+    }
+
+    /// The result (the best point found so far, if not finished).
+    pub fn result(&self) -> FitResult {
+        let (best_ssr, s, r) = self.best.clone();
+        let p = s.len();
+        let mut pb = self.problem();
+        let mut notes = Vec::new();
+        // linearised uncertainty in the parameters' own units
+        let j = jacobian(&mut pb, &s, &r).unwrap_or_default();
+        let dof = (self.n_res as f64 - p as f64).max(1.0);
+        let s2 = best_ssr / dof;
+        let a = normal_matrix(&j);
+        let mut se = alloc::vec![f64::INFINITY; p];
+        for k in 0..p {
+            let mut e = alloc::vec![0.0; p];
+            e[k] = 1.0;
+            if let Some(col) = solve(a.clone(), e) {
+                if col[k] > 0.0 && col[k].is_finite() {
+                    let (lo, hi) = pb.bounds(k);
+                    se[k] = libm::sqrt(s2 * col[k]) * (hi - lo);
+                }
+            }
+        }
+        let mut params = Vec::with_capacity(p);
+        for k in 0..p {
+            let (key, initial) = match self.free.get(k) {
+                Some(f) => (
+                    f.key.clone(),
+                    self.base.config.get(&f.key).unwrap_or(f64::NAN),
+                ),
+                None => ("t_offset".into(), 0.0),
+            };
+            let value = pb.value(k, s[k]);
+            let scale = if key == "t_offset" {
+                1.0
+            } else {
+                value.abs().max(1e-12)
+            };
+            let identifiable = se[k].is_finite() && se[k] / scale < IDENTIFIABLE_REL_SE;
+            if !identifiable {
+                notes.push(format!(
+                    "`{key}` is not identifiable from this path (standard error {:.3e} against a value of {:.3e}): do not trust its fitted value",
+                    se[k], value
+                ));
+            }
+            if s[k] <= 1e-9 || s[k] >= 1.0 - 1e-9 {
+                notes.push(format!(
+                    "`{key}` ended on a bound ({value}); widen the bounds if that is not physical"
+                ));
+            }
+            params.push(Fitted {
+                key,
+                initial,
+                value,
+                std_error: se[k],
+                identifiable,
+            });
+        }
+        FitResult {
+            params,
+            rms_before_m: self.rms_before_m,
+            rms_after_m: libm::sqrt(best_ssr / (self.n_res / 2) as f64),
+            iterations: self.iterations,
+            simulations: self.sims + pb.sims,
+            notes,
+        }
+    }
+}
+
 /// Fit `free` (and the clock offset if asked) of `base` to the measured path `meas` (`[t, x, y]`).
 pub fn fit(
     base: &Scenario,
@@ -212,169 +470,9 @@ pub fn fit(
     meas: &[PathPoint],
     opt: &FitOptions,
 ) -> Result<FitResult, SimError> {
-    let bad = |what: String| SimError::Input { what };
-    if meas.len() < 3 {
-        return Err(bad("the measured path needs at least 3 points".into()));
-    }
-    for f in free {
-        let spec = crate::config::spec(&f.key)
-            .ok_or_else(|| bad(format!("unknown parameter `{}`", f.key)))?;
-        spec.check(f.lo)
-            .and_then(|()| spec.check(f.hi))
-            .map_err(SimError::Param)?;
-        if f.lo >= f.hi {
-            return Err(bad(format!(
-                "bounds of `{}`: {} is not below {}",
-                f.key, f.lo, f.hi
-            )));
-        }
-    }
-    let mut pb = Problem {
-        base,
-        free,
-        meas,
-        offset: opt.max_time_offset_s,
-        sims: 0,
-    };
-    let p = pb.dims();
-    if p == 0 {
-        return Err(bad("no parameter to fit".into()));
-    }
-    // starting point: the scenario's values (clamped into the bounds), offset 0
-    let mut s0: Vec<f64> = free
-        .iter()
-        .map(|f| {
-            let v = base.config.get(&f.key).unwrap_or(f.lo);
-            ((v - f.lo) / (f.hi - f.lo)).clamp(0.0, 1.0)
-        })
-        .collect();
-    if pb.offset.is_some() {
-        s0.push(0.5);
-    }
-    let r_init = pb
-        .residuals(&s0)
-        .ok_or_else(|| bad("the run at the starting values fails".into()))?;
-    let n_res = r_init.len();
-    let rms = |r: &[f64]| libm::sqrt(ssr(r) / (n_res / 2) as f64);
-    let rms_before_m = rms(&r_init);
-
-    let mut best = (ssr(&r_init), s0.clone(), r_init.clone());
-    let mut iterations = 0;
-    for start in 0..opt.starts.max(1) {
-        let mut s = if start == 0 {
-            s0.clone()
-        } else {
-            // spread further starts through the box (a fixed, golden-ratio sequence per axis)
-            (0..p)
-                .map(|k| libm::fmod(0.5 + (start as f64) * 0.618_034 * (k as f64 + 1.0), 1.0))
-                .collect()
-        };
-        let Some(mut r) = pb.residuals(&s) else {
-            continue;
-        };
-        let mut lambda = 1e-3;
-        for _ in 0..opt.iterations {
-            iterations += 1;
-            let Some(j) = jacobian(&mut pb, &s, &r) else {
-                break;
-            };
-            let a = normal_matrix(&j);
-            let g: Vec<f64> = j
-                .iter()
-                .map(|c| c.iter().zip(&r).map(|(x, y)| x * y).sum())
-                .collect();
-            let mut improved = false;
-            for _ in 0..8 {
-                let mut damped = a.clone();
-                for k in 0..p {
-                    damped[k][k] += lambda * (a[k][k] + 1e-12);
-                }
-                let Some(step) = solve(damped, g.iter().map(|v| -v).collect()) else {
-                    break;
-                };
-                let t: Vec<f64> = s
-                    .iter()
-                    .zip(&step)
-                    .map(|(x, d)| (x + d).clamp(0.0, 1.0))
-                    .collect();
-                if let Some(rt) = pb.residuals(&t) {
-                    if ssr(&rt) < ssr(&r) {
-                        let gain = (ssr(&r) - ssr(&rt)) / ssr(&r).max(1e-300);
-                        s = t;
-                        r = rt;
-                        lambda = (lambda * 0.3).max(1e-9);
-                        improved = gain > 1e-10;
-                        break;
-                    }
-                }
-                lambda *= 10.0;
-            }
-            if !improved {
-                break;
-            }
-        }
-        if ssr(&r) < best.0 {
-            best = (ssr(&r), s, r);
-        }
-    }
-    let (best_ssr, s, r) = best;
-    // linearised uncertainty in the parameters' own units
-    let mut notes = Vec::new();
-    let j = jacobian(&mut pb, &s, &r).unwrap_or_default();
-    let dof = (n_res as f64 - p as f64).max(1.0);
-    let s2 = best_ssr / dof;
-    let a = normal_matrix(&j);
-    let mut se = alloc::vec![f64::INFINITY; p];
-    for k in 0..p {
-        let mut e = alloc::vec![0.0; p];
-        e[k] = 1.0;
-        if let Some(col) = solve(a.clone(), e) {
-            if col[k] > 0.0 && col[k].is_finite() {
-                let (lo, hi) = pb.bounds(k);
-                se[k] = libm::sqrt(s2 * col[k]) * (hi - lo);
-            }
-        }
-    }
-    let mut params = Vec::with_capacity(p);
-    for k in 0..p {
-        let (key, initial) = match free.get(k) {
-            Some(f) => (f.key.clone(), base.config.get(&f.key).unwrap_or(f64::NAN)),
-            None => ("t_offset".into(), 0.0),
-        };
-        let value = pb.value(k, s[k]);
-        let scale = if key == "t_offset" {
-            1.0
-        } else {
-            value.abs().max(1e-12)
-        };
-        let identifiable = se[k].is_finite() && se[k] / scale < IDENTIFIABLE_REL_SE;
-        if !identifiable {
-            notes.push(format!(
-                "`{key}` is not identifiable from this path (standard error {:.3e} against a value of {:.3e}): do not trust its fitted value",
-                se[k], value
-            ));
-        }
-        if s[k] <= 1e-9 || s[k] >= 1.0 - 1e-9 {
-            notes.push(format!(
-                "`{key}` ended on a bound ({value}); widen the bounds if that is not physical"
-            ));
-        }
-        params.push(Fitted {
-            key,
-            initial,
-            value,
-            std_error: se[k],
-            identifiable,
-        });
-    }
-    Ok(FitResult {
-        params,
-        rms_before_m,
-        rms_after_m: rms(&r),
-        iterations,
-        simulations: pb.sims,
-        notes,
-    })
+    let mut job = FitJob::new(base, free, meas, opt)?;
+    while !job.step() {}
+    Ok(job.result())
 }
 
 /// The end-point change of a run when one parameter moves by `+-percent`.

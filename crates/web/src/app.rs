@@ -31,6 +31,8 @@ pub enum Tab {
     Terms,
     /// Paper B's drive-motor sizing beside its Table 2.
     Sizing,
+    /// Fit to a measurement, and the sensitivity of the path.
+    Fit,
 }
 
 /// The app.
@@ -53,6 +55,14 @@ pub struct TracksimApp {
     pub controls_open: bool,
     /// Show the recompute time in the playback bar (off in image snapshots: it varies).
     pub show_timing: bool,
+    /// Fit panel: which keys are free, the clock offset, the measurement, the +-% of the study.
+    pub fit_free: Vec<bool>,
+    /// Fit a clock offset too.
+    pub fit_offset: bool,
+    /// Index of the measurement to fit.
+    pub fit_overlay: usize,
+    /// Sensitivity +-percent.
+    pub sens_percent: f64,
 }
 
 const COLORS: [Color32; 6] = [
@@ -77,6 +87,13 @@ impl TracksimApp {
             status: String::new(),
             controls_open: false,
             show_timing: true,
+            fit_free: crate::session::FIT_KEYS
+                .iter()
+                .map(|k| matches!(*k, "mu_y" | "K"))
+                .collect(),
+            fit_offset: true,
+            fit_overlay: 0,
+            sens_percent: 10.0,
         }
     }
 
@@ -134,7 +151,9 @@ impl TracksimApp {
         let ctx = ui.ctx().clone();
         ctx.set_zoom_factor(self.zoom);
         self.take_incoming(&ctx);
-        let busy = self.session.borrow_mut().update();
+        let busy_run = self.session.borrow_mut().update();
+        let busy_fit = self.session.borrow_mut().update_fit();
+        let busy = busy_run || busy_fit;
         if busy {
             ctx.request_repaint();
         }
@@ -176,6 +195,7 @@ impl TracksimApp {
                 ui.selectable_value(&mut self.tab, Tab::TimeSeries, "Time series");
                 ui.selectable_value(&mut self.tab, Tab::Terms, "Model terms");
                 ui.selectable_value(&mut self.tab, Tab::Sizing, "Motor sizing (paper B)");
+                ui.selectable_value(&mut self.tab, Tab::Fit, "Fit & sensitivity");
             });
             ui.separator();
             match self.tab {
@@ -183,6 +203,7 @@ impl TracksimApp {
                 Tab::TimeSeries => self.time_series(ui),
                 Tab::Terms => self.terms(ui),
                 Tab::Sizing => self.sizing(ui),
+                Tab::Fit => self.fit_view(ui),
             }
         });
     }
@@ -299,10 +320,13 @@ impl TracksimApp {
 
     fn playback_bar(&mut self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
-            ui.label(
-                RichText::new(format!("run {:.1} ms", self.session.borrow().recompute_ms)).weak(),
-            )
-            .on_hover_text("wall time of the last recompute");
+            if self.show_timing {
+                ui.label(
+                    RichText::new(format!("run {:.1} ms", self.session.borrow().recompute_ms))
+                        .weak(),
+                )
+                .on_hover_text("wall time of the last recompute");
+            }
             if ui
                 .button(if self.playing { "Pause" } else { "Play" })
                 .clicked()
@@ -807,6 +831,126 @@ impl TracksimApp {
 }
 
 impl TracksimApp {
+    fn fit_view(&mut self, ui: &mut egui::Ui) {
+        use crate::session::FIT_KEYS;
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            ui.heading("Fit parameters to a measured run");
+            let names: Vec<String> = self.session.borrow().overlays.iter().map(|o| o.measured.name.clone()).collect();
+            if names.is_empty() {
+                ui.label("Load a measured run first (Open CSV… or drop a file).");
+            } else {
+                self.fit_overlay = self.fit_overlay.min(names.len() - 1);
+                egui::ComboBox::from_label("measurement")
+                    .selected_text(names[self.fit_overlay].as_str())
+                    .show_ui(ui, |ui| {
+                        for (i, n) in names.iter().enumerate() {
+                            ui.selectable_value(&mut self.fit_overlay, i, n.as_str());
+                        }
+                    });
+                ui.horizontal_wrapped(|ui| {
+                    ui.label("free:");
+                    for (k, key) in FIT_KEYS.iter().enumerate() {
+                        ui.checkbox(&mut self.fit_free[k], *key);
+                    }
+                    ui.checkbox(&mut self.fit_offset, "clock offset (±1 s)");
+                });
+                ui.label(RichText::new("Bounds: a quarter to four times the current value, within the valid range. Bounded Levenberg-Marquardt from 3 starts on the time-aligned position error; the runs use the adaptive integrator.").small());
+                let running = self.session.borrow().fit_progress();
+                ui.horizontal(|ui| {
+                    if let Some(p) = running {
+                        ui.add(egui::ProgressBar::new(p as f32).text(format!("fitting {:.0} %", 100.0 * p)).desired_width(240.0));
+                        if ui.button("Cancel").clicked() {
+                            self.session.borrow_mut().cancel_fit();
+                        }
+                    } else if ui.button("Fit").clicked() {
+                        let keys: Vec<&str> = FIT_KEYS.iter().zip(&self.fit_free).filter(|(_, f)| **f).map(|(k, _)| *k).collect();
+                        let mut s = self.session.borrow_mut();
+                        if let Err(e) = s.start_fit(self.fit_overlay, &keys, self.fit_offset) {
+                            s.last_error = Some(e);
+                        }
+                    }
+                });
+            }
+            let result = self.session.borrow().fit_result.clone();
+            if let Some((r, overlay, path)) = result {
+                egui::Grid::new("fit").striped(true).num_columns(5).show(ui, |ui| {
+                    for h in ["parameter", "before", "fitted", "std error", "identifiable"] {
+                        ui.strong(h);
+                    }
+                    ui.end_row();
+                    for p in &r.params {
+                        ui.label(&p.key);
+                        ui.label(RichText::new(format!("{:.6}", p.initial)).monospace());
+                        ui.label(RichText::new(format!("{:.6}", p.value)).monospace());
+                        ui.label(RichText::new(format!("{:.2e}", p.std_error)).monospace());
+                        ui.label(if p.identifiable { "yes" } else { "NO" });
+                        ui.end_row();
+                    }
+                });
+                ui.label(format!(
+                    "time-aligned RMS position error {:.4} m before, {:.4} m after ({} iterations, {} runs)",
+                    r.rms_before_m, r.rms_after_m, r.iterations, r.simulations
+                ));
+                for n in &r.notes {
+                    ui.label(RichText::new(n).color(Color32::from_rgb(220, 140, 40)));
+                }
+                if ui.button("Apply (put the fitted values on the sliders)").clicked() {
+                    let mut s = self.session.borrow_mut();
+                    if let Err(e) = s.apply_fit() {
+                        s.last_error = Some(e);
+                    }
+                }
+                let s = self.session.borrow();
+                let before = s.run.as_ref().map(|r| decimate(&r.samples, 1500, |p| [p.x, p.y])).unwrap_or_default();
+                let meas: Vec<[f64; 2]> = s.overlays.get(overlay).map(|o| o.measured.path.iter().map(|q| [q[1], q[2]]).collect()).unwrap_or_default();
+                let after: Vec<[f64; 2]> = path.iter().map(|q| [q[1], q[2]]).collect();
+                Plot::new("fit-paths").data_aspect(1.0).height(300.0).legend(Legend::default()).show(ui, |p| {
+                    p.line(Line::new("measured", PlotPoints::from(meas)).color(COLORS[0]));
+                    p.line(Line::new("on screen (before applying)", PlotPoints::from(before)).color(Color32::from_rgb(60, 110, 220)));
+                    p.line(Line::new("fitted", PlotPoints::from(after)).color(Color32::from_rgb(40, 170, 40)));
+                });
+            }
+            ui.separator();
+            ui.heading("Sensitivity of the path");
+            ui.horizontal(|ui| {
+                ui.add(egui::Slider::new(&mut self.sens_percent, 1.0..=50.0).text("± percent").suffix(" %"));
+                if ui.button("Compute").clicked() {
+                    let mut s = self.session.borrow_mut();
+                    if let Err(e) = s.run_sensitivity(self.sens_percent) {
+                        s.last_error = Some(e);
+                    }
+                }
+            });
+            let s = self.session.borrow();
+            if let Some((pct, rows)) = &s.sensitivity {
+                ui.label(format!("End-point change for −{pct} % / +{pct} % of each parameter (tornado, largest on top) and the fan of varied paths."));
+                let n = rows.len();
+                let bars_minus: Vec<egui_plot::Bar> = rows.iter().enumerate().map(|(i, r)| egui_plot::Bar::new((n - i) as f64, -r.minus_m).name(format!("{} −", r.key)).width(0.6)).collect();
+                let bars_plus: Vec<egui_plot::Bar> = rows.iter().enumerate().map(|(i, r)| egui_plot::Bar::new((n - i) as f64, r.plus_m).name(format!("{} +", r.key)).width(0.6)).collect();
+                let labels: Vec<(f64, String)> = rows.iter().enumerate().map(|(i, r)| ((n - i) as f64, r.key.clone())).collect();
+                Plot::new("tornado")
+                    .height(260.0)
+                    .x_axis_label("end-point change (m): − side left, + side right")
+                    .y_axis_formatter(move |m, _| labels.iter().find(|(v, _)| (*v - m.value).abs() < 1e-9).map(|(_, k)| k.clone()).unwrap_or_default())
+                    .show(ui, |p| {
+                        p.bar_chart(egui_plot::BarChart::new("−", bars_minus).horizontal().color(Color32::from_rgb(200, 80, 80)));
+                        p.bar_chart(egui_plot::BarChart::new("+", bars_plus).horizontal().color(Color32::from_rgb(60, 140, 200)));
+                    });
+                Plot::new("fan").data_aspect(1.0).height(320.0).show(ui, |p| {
+                    if let Some(run) = &s.run {
+                        p.line(Line::new("nominal", PlotPoints::from(decimate(&run.samples, 1500, |q| [q.x, q.y]))).width(2.0).color(Color32::WHITE));
+                    }
+                    for (i, r) in rows.iter().enumerate() {
+                        for path in &r.paths {
+                            let pts: Vec<[f64; 2]> = path.iter().step_by(4).map(|q| [q[1], q[2]]).collect();
+                            p.line(Line::new(r.key.clone(), PlotPoints::from(pts)).color(COLORS[i % COLORS.len()]).width(1.0));
+                        }
+                    }
+                });
+            }
+        });
+    }
+
     fn sizing(&mut self, ui: &mut egui::Ui) {
         use tracksim_core::sizing::{size, SIZING_KEYS};
         ui.label(

@@ -62,7 +62,18 @@ pub struct Session {
     pub sizing: tracksim_core::sizing::SizingInputs,
     /// A long run being computed a slice per frame, with the settings it is for.
     pub pending: Option<(Settings, tracksim_core::sim::Simulation)>,
+    /// A fit being computed a few iterations per frame, with the overlay it fits.
+    pub fit_job: Option<(usize, tracksim_core::fit::FitJob)>,
+    /// The last finished fit: result, the overlay, and the fitted run's path `[t, x, y]`.
+    pub fit_result: Option<(tracksim_core::fit::FitResult, usize, Vec<[f64; 3]>)>,
+    /// The last sensitivity study (`+-percent`, rows largest first).
+    pub sensitivity: Option<(f64, Vec<tracksim_core::fit::Sensitivity>)>,
 }
+
+/// Wall-clock budget of fit work per frame, ms.
+pub const FIT_BUDGET_MS: f64 = 8.0;
+/// The keys offered for fitting and for the sensitivity study.
+pub const FIT_KEYS: &[&str] = &["mu_x", "mu_y", "K", "c", "phi", "V0"];
 
 /// Runs longer than this many seconds of simulated time, and every induction-motor run, are
 /// computed in slices across frames.
@@ -145,6 +156,9 @@ impl Session {
             ui_rects: Default::default(),
             sizing: Default::default(),
             pending: None,
+            fit_job: None,
+            fit_result: None,
+            sensitivity: None,
         };
         s.update();
         s
@@ -315,6 +329,126 @@ impl Session {
         }
     }
 
+    /// The scenario the fitter and the sensitivity study vary: the current settings with the
+    /// adaptive integrator (hundreds of runs: the cheap scheme for the same accuracy).
+    fn study_scenario(&self) -> Result<tracksim_core::Scenario, String> {
+        let table = self.table.as_ref().map(|(_, t)| t);
+        let mut sc = self.settings.scenario(table)?;
+        sc.config.run.integrator = tracksim_core::config::IntegratorKind::Adaptive;
+        Ok(sc)
+    }
+
+    /// Start fitting `keys` (bounds 1/4 to 4 times the current values, within their valid ranges)
+    /// and optionally a clock offset of up to 1 s, to overlay `overlay`.
+    pub fn start_fit(
+        &mut self,
+        overlay: usize,
+        keys: &[&str],
+        clock_offset: bool,
+    ) -> Result<(), String> {
+        let meas = self
+            .overlays
+            .get(overlay)
+            .ok_or("no such measured run")?
+            .measured
+            .path
+            .clone();
+        let sc = self.study_scenario()?;
+        let mut free = Vec::new();
+        for &key in keys {
+            let spec = config::spec(key).ok_or_else(|| format!("unknown parameter `{key}`"))?;
+            let v = (spec.get)(&sc.config);
+            let (lo, hi) = if v > 0.0 {
+                ((v * 0.25).max(spec.min), (v * 4.0).min(spec.max))
+            } else {
+                (spec.min, spec.max)
+            };
+            free.push(tracksim_core::fit::FreeParam {
+                key: key.into(),
+                lo,
+                hi,
+            });
+        }
+        let opt = tracksim_core::fit::FitOptions {
+            max_time_offset_s: clock_offset.then_some(1.0),
+            ..Default::default()
+        };
+        let job =
+            tracksim_core::fit::FitJob::new(&sc, &free, &meas, &opt).map_err(|e| e.to_string())?;
+        self.fit_job = Some((overlay, job));
+        self.fit_result = None;
+        Ok(())
+    }
+
+    /// Advance the fit within the frame's budget; true while it runs.
+    pub fn update_fit(&mut self) -> bool {
+        let Some((overlay, job)) = self.fit_job.as_mut() else {
+            return false;
+        };
+        let t0 = crate::platform::now_ms();
+        while !job.step() {
+            if crate::platform::now_ms() - t0 > FIT_BUDGET_MS {
+                return true;
+            }
+        }
+        let overlay = *overlay;
+        let result = job.result();
+        self.fit_job = None;
+        // the fitted run, for the before/after comparison
+        let mut path = Vec::new();
+        if let Ok(mut sc) = self.study_scenario() {
+            for p in result.params.iter().filter(|p| p.key != "t_offset") {
+                let _ = sc.config.set(&p.key, p.value);
+            }
+            if let Ok(run) = sc.simulate() {
+                let off = result
+                    .params
+                    .iter()
+                    .find(|p| p.key == "t_offset")
+                    .map_or(0.0, |p| p.value);
+                path = run.samples.iter().map(|s| [s.t - off, s.x, s.y]).collect();
+            }
+        }
+        self.fit_result = Some((result, overlay, path));
+        false
+    }
+
+    /// Fraction of the fit done, if one runs.
+    pub fn fit_progress(&self) -> Option<f64> {
+        self.fit_job.as_ref().map(|(_, j)| j.progress())
+    }
+
+    /// Stop the fit (nothing changes).
+    pub fn cancel_fit(&mut self) {
+        self.fit_job = None;
+    }
+
+    /// Put the fitted values on the sliders (the clock offset is a property of the log, not applied).
+    pub fn apply_fit(&mut self) -> Result<(), String> {
+        let (result, ..) = self.fit_result.as_ref().ok_or("no fit to apply")?;
+        let values: Vec<(String, f64)> = result
+            .params
+            .iter()
+            .filter(|p| p.key != "t_offset")
+            .map(|p| (p.key.clone(), p.value))
+            .collect();
+        for (k, v) in values {
+            self.settings.set(&k, v)?;
+        }
+        self.update();
+        Ok(())
+    }
+
+    /// Vary each of [`FIT_KEYS`] and the vehicle's m, I, b, l by `+-percent` and keep the fan of paths.
+    pub fn run_sensitivity(&mut self, percent: f64) -> Result<(), String> {
+        let sc = self.study_scenario()?;
+        let keys = ["mu_x", "mu_y", "K", "c", "phi", "V0", "m", "I", "b", "l"];
+        let rows =
+            tracksim_core::fit::sensitivity(&sc, &keys, percent).map_err(|e| e.to_string())?;
+        self.sensitivity = Some((percent, rows));
+        Ok(())
+    }
+
     /// Fraction of a sliced run done, if one is being computed.
     pub fn run_progress(&self) -> Option<f64> {
         self.pending.as_ref().map(|(_, sim)| sim.progress())
@@ -467,6 +601,36 @@ mod tests {
         assert!(s.run.is_some());
         assert_ne!(s.end_point(), None);
         let _ = before;
+    }
+
+    #[test]
+    fn fit_runs_across_frames_and_applies() {
+        // a "measurement": the same preset with mu_y = 0.45
+        let mut truth = Session::default();
+        truth.set_param("mu_y", 0.45).unwrap();
+        let run = truth.run.clone().unwrap();
+        let mut csv = String::from("t,x,y\n");
+        for smp in run.samples.iter().step_by(10) {
+            csv += &format!("{},{},{}\n", smp.t, smp.x, smp.y);
+        }
+        let mut s = Session::default();
+        s.load_csv("log.csv", &csv).unwrap();
+        s.start_fit(0, &["mu_y"], false).unwrap();
+        let mut frames = 0;
+        while s.update_fit() {
+            frames += 1;
+            assert!(s.fit_progress().is_some());
+        }
+        let _ = frames;
+        let (r, overlay, path) = s.fit_result.clone().unwrap();
+        assert_eq!(overlay, 0);
+        assert!(!path.is_empty());
+        assert!((r.params[0].value - 0.45).abs() < 0.01, "{:?}", r.params);
+        s.apply_fit().unwrap();
+        assert!((s.settings.config.params.friction.mu_y - r.params[0].value).abs() < 1e-12);
+        assert!(s.overlays[0].error.trajectory.unwrap().rms_m < 0.01);
+        s.run_sensitivity(10.0).unwrap();
+        assert_eq!(s.sensitivity.as_ref().unwrap().1.len(), 10);
     }
 
     #[test]
