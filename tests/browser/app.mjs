@@ -7,6 +7,7 @@ import { readFile, mkdir, writeFile, mkdtemp, rm } from 'node:fs/promises';
 import { extname, join, resolve } from 'node:path';
 import { tmpdir } from 'node:os';
 import { inflateSync } from 'node:zlib';
+import { execFileSync } from 'node:child_process';
 import { chromium } from 'playwright-core';
 
 const root = resolve(process.argv[2] || 'dist');
@@ -154,7 +155,25 @@ await check('a shared link restores the same end point', async () => {
   await other.close();
 });
 
-const timing = { recompute_ms: [], frame_ms: [] };
+const fitTiming = {};
+await check('a fit in the browser recovers mu_y (timed)', async () => {
+  // the "measurement": the native CLI's run with mu_y = 0.45 (same model, bit-identical core)
+  const cli = resolve('target/release/tracksim');
+  const out = execFileSync(cli, ['simulate', '--preset', 'paper-a-right-turn', '--set', 'mu_y=0.45', '--out-dt', '0.1']).toString();
+  const csv = out.trim().split('\n').map(l => l.split(',').slice(0, 3).join(',')).join('\n') + '\n';
+  await page.evaluate(() => window.tracksim.loadPreset('paper-a-right-turn'));
+  const n = (await state(page)).errors.length;
+  const loaded = await page.evaluate(t => window.tracksim.loadCsv(t, 'mu_y_045.csv'), csv);
+  assert(loaded === true, 'load: ' + loaded);
+  const answer = await page.evaluate(i => window.tracksim.fit('mu_y', i), n);
+  const doc = JSON.parse(answer);
+  const mu = doc.result.params.find(p => p.key === 'mu_y').value;
+  assert(Math.abs(mu - 0.45) < 0.01, 'fitted mu_y ' + mu);
+  fitTiming.ms = doc.ms; fitTiming.simulations = doc.result.simulations;
+  console.log(`timing: fit of mu_y and the clock offset ${doc.ms.toFixed(0)} ms (${doc.result.simulations} runs)`);
+});
+
+const timing = { recompute_ms: [], frame_ms: [], fit: fitTiming };
 await check('recompute and draw while dragging (measured, not pass/fail)', async () => {
   await page.evaluate(() => window.tracksim.loadPreset('paper-a-right-turn'));
   for (let k = 0; k < 40; k++) {

@@ -7,7 +7,10 @@
 //! - `loadCsv(text, name?)`: load a measured run; returns `true` or the error text (line and column);
 //! - `state()`: JSON text with the parameters, the end point `{t, x, y, psi}`, the error figures of
 //!   each loaded measurement and the last error message;
-//! - `link()`: the share link for the current settings.
+//! - `link()`: the share link for the current settings;
+//! - `fit(keys, overlay?)`: fit the comma-separated keys (and a clock offset) to loaded measurement
+//!   `overlay` (default 0) to the end, in one call (the UI spreads the same work over frames);
+//!   returns JSON `{ms, result}` or the error text.
 
 use std::{cell::RefCell, rc::Rc};
 
@@ -77,6 +80,23 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
         Closure::<dyn Fn() -> JsValue>::new(move || JsValue::from_str(&s.borrow().state_json()));
     set("state", state.as_ref());
     state.forget();
+
+    let s = session.clone();
+    let fit = Closure::<dyn Fn(String, JsValue) -> JsValue>::new(move |keys: String, overlay: JsValue| {
+        let overlay = overlay.as_f64().map_or(0, |v| v as usize);
+        let keys: Vec<&str> = keys.split(',').map(str::trim).filter(|k| !k.is_empty()).collect();
+        let t0 = crate::platform::now_ms();
+        let mut sess = s.borrow_mut();
+        if let Err(e) = sess.start_fit(overlay, &keys, true) {
+            return JsValue::from_str(&e);
+        }
+        while sess.update_fit() {}
+        let ms = crate::platform::now_ms() - t0;
+        let result = sess.fit_result.as_ref().map(|(r, ..)| r.clone());
+        JsValue::from_str(&serde_json::json!({ "ms": ms, "result": result }).to_string())
+    });
+    set("fit", fit.as_ref());
+    fit.forget();
 
     let s = session;
     let link = Closure::<dyn Fn() -> JsValue>::new(move || {
