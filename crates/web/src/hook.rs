@@ -82,19 +82,25 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
     state.forget();
 
     let s = session.clone();
-    let fit = Closure::<dyn Fn(String, JsValue) -> JsValue>::new(move |keys: String, overlay: JsValue| {
-        let overlay = overlay.as_f64().map_or(0, |v| v as usize);
-        let keys: Vec<&str> = keys.split(',').map(str::trim).filter(|k| !k.is_empty()).collect();
-        let t0 = crate::platform::now_ms();
-        let mut sess = s.borrow_mut();
-        if let Err(e) = sess.start_fit(overlay, &keys, true) {
-            return JsValue::from_str(&e);
-        }
-        while sess.update_fit() {}
-        let ms = crate::platform::now_ms() - t0;
-        let result = sess.fit_result.as_ref().map(|(r, ..)| r.clone());
-        JsValue::from_str(&serde_json::json!({ "ms": ms, "result": result }).to_string())
-    });
+    let fit = Closure::<dyn Fn(String, JsValue) -> JsValue>::new(
+        move |keys: String, overlay: JsValue| {
+            let overlay = overlay.as_f64().map_or(0, |v| v as usize);
+            let keys: Vec<&str> = keys
+                .split(',')
+                .map(str::trim)
+                .filter(|k| !k.is_empty())
+                .collect();
+            let t0 = crate::platform::now_ms();
+            let mut sess = s.borrow_mut();
+            if let Err(e) = sess.start_fit(overlay, &keys, true) {
+                return JsValue::from_str(&e);
+            }
+            while sess.update_fit() {}
+            let ms = crate::platform::now_ms() - t0;
+            let result = sess.fit_result.as_ref().map(|(r, ..)| r.clone());
+            JsValue::from_str(&serde_json::json!({ "ms": ms, "result": result }).to_string())
+        },
+    );
     set("fit", fit.as_ref());
     fit.forget();
 
