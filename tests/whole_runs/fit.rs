@@ -110,6 +110,7 @@ fn an_unidentifiable_parameter_is_reported_not_trusted() {
         max_time_offset_s: Some(1.0),
         starts: 1,
         iterations: 10,
+        path_aligned: false,
     };
     let r = fit(&sc, &free, &meas, &opt).unwrap();
     let c = r.params.iter().find(|p| p.key == "c").unwrap();
@@ -149,4 +150,30 @@ fn sensitivity_orders_parameters_by_their_effect() {
     assert!(s[0].minus_m.max(s[0].plus_m) > 0.01);
     assert!(s[2].minus_m.max(s[2].plus_m) < 1e-3);
     assert!(!s[0].paths[0].is_empty());
+}
+
+#[test]
+fn path_aligned_fit_ignores_the_clock() {
+    // the same log, fitted by shape alone: mu_y sets the radius of the steady circle
+    let meas = synthetic();
+    let free = [FreeParam {
+        key: "mu_y".into(),
+        lo: 0.2,
+        hi: 1.0,
+    }];
+    let opt = FitOptions {
+        path_aligned: true,
+        ..FitOptions::default()
+    };
+    let r = fit(&base(), &free, &meas, &opt).unwrap();
+    let mu = r.params[0].value;
+    assert!((mu / 0.45 - 1.0).abs() < 0.05, "{:?}", r.params);
+    assert!(r.rms_after_m < r.rms_before_m);
+    // and it refuses a clock offset, which it could not see
+    let both = FitOptions {
+        path_aligned: true,
+        max_time_offset_s: Some(1.0),
+        ..FitOptions::default()
+    };
+    assert!(fit(&base(), &free, &meas, &both).is_err());
 }

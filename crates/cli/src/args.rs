@@ -196,6 +196,7 @@ pub struct FitArgs {
     pub free: Vec<String>,
     pub bounds: Vec<(String, f64, f64)>,
     pub max_offset_s: Option<f64>,
+    pub path_aligned: bool,
 }
 
 fn split_fit_args(rest: &[String]) -> Result<(Vec<String>, FitArgs), UsageError> {
@@ -204,6 +205,7 @@ fn split_fit_args(rest: &[String]) -> Result<(Vec<String>, FitArgs), UsageError>
         free: Vec::new(),
         bounds: Vec::new(),
         max_offset_s: None,
+        path_aligned: false,
     };
     let mut kept = Vec::new();
     let mut it = rest.iter();

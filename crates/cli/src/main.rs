@@ -30,7 +30,7 @@ usage:
   tracksim inverse --v M_PER_S --rho M [--table FILE] [--set KEY=VALUE]...
                                    the bytes for a speed and turning radius (rho > 0 turns right)
   tracksim fit --preset NAME --measured FILE.csv --free KEY[,KEY...] [--bounds KEY=LO:HI,...]
-               [--time-offset MAX_S] [--set KEY=VALUE]... [--format json]
+               [--time-offset MAX_S | --path-aligned] [--set KEY=VALUE]... [--format json]
                                    fit parameters to a measured path (t, x, y), with uncertainty
   tracksim sensitivity --preset NAME [--percent P] [--set KEY=VALUE]...
                                    end-point change when each parameter moves by +-P % (default 10)
@@ -142,6 +142,7 @@ fn fit(a: &SimulateArgs, fa: &args::FitArgs) -> ExitCode {
     }
     let opt = FitOptions {
         max_time_offset_s: fa.max_offset_s,
+        path_aligned: fa.path_aligned,
         ..FitOptions::default()
     };
     let r = match fit(&sc, &free, &meas, &opt) {
@@ -165,9 +166,14 @@ fn fit(a: &SimulateArgs, fa: &args::FitArgs) -> ExitCode {
                     if p.identifiable { "yes" } else { "NO" }
                 );
             }
-            s += &format!(
-                "time-aligned RMS position error: {:.4} m before, {:.4} m after ({} iterations, {} runs)\n",
-                r.rms_before_m, r.rms_after_m, r.iterations, r.simulations
+            s +=
+                &format!(
+                "{} RMS position error: {:.4} m before, {:.4} m after ({} iterations, {} runs)\n",
+                if fa.path_aligned { "path-aligned" } else { "time-aligned" },
+                r.rms_before_m,
+                r.rms_after_m,
+                r.iterations,
+                r.simulations
             );
             for n in &r.notes {
                 s += &format!("note: {n}\n");

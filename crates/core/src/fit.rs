@@ -1,7 +1,9 @@
 //! Calibration: fit chosen parameters of a scenario to a measured path, and the sensitivity of the
 //! path to each parameter.
 //!
-//! The fitter minimises the time-aligned position residuals (model.md section 6) with a bounded
+//! The fitter minimises the time-aligned position residuals (model.md section 6), or the
+//! path-aligned ones (each measured point to the nearest point of the predicted path) for logs whose
+//! clocks do not line up, with a bounded
 //! Levenberg-Marquardt from several starts (the given values, then points spread through the bounds),
 //! optionally with a free clock offset between the log and the run. Parameters are moved in a
 //! scaled space where each bound maps to [0, 1] and steps are clamped to it. The uncertainty is
@@ -42,6 +44,10 @@ pub struct FitOptions {
     pub starts: usize,
     /// Levenberg-Marquardt iterations per start.
     pub iterations: usize,
+    /// Minimise the path-aligned error (each measured point to the nearest point of the predicted
+    /// path, whatever the clocks say) instead of the time-aligned one.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub path_aligned: bool,
 }
 
 impl Default for FitOptions {
@@ -50,6 +56,7 @@ impl Default for FitOptions {
             max_time_offset_s: None,
             starts: 3,
             iterations: 25,
+            path_aligned: false,
         }
     }
 }
@@ -76,9 +83,9 @@ pub struct Fitted {
 pub struct FitResult {
     /// The fitted values.
     pub params: Vec<Fitted>,
-    /// Time-aligned RMS position error before the fit, m.
+    /// RMS position error before the fit (time- or path-aligned, as fitted), m.
     pub rms_before_m: f64,
-    /// Time-aligned RMS position error after the fit, m.
+    /// RMS position error after the fit, m.
     pub rms_after_m: f64,
     /// Levenberg-Marquardt iterations over all starts.
     pub iterations: usize,
@@ -93,6 +100,7 @@ struct Problem<'a> {
     free: &'a [FreeParam],
     meas: &'a [PathPoint],
     offset: Option<f64>,
+    path_aligned: bool,
     sims: usize,
 }
 
@@ -128,6 +136,14 @@ impl Problem<'_> {
         let run = sc.simulate().ok()?;
         let pred: Vec<PathPoint> = run.samples.iter().map(|p| [p.t, p.x, p.y]).collect();
         let mut r = Vec::with_capacity(2 * self.meas.len());
+        if self.path_aligned {
+            // one distance per point, and a zero to keep the two-per-point layout
+            for m in self.meas {
+                r.push(crate::metrics::distance_to_path([m[1], m[2]], &pred));
+                r.push(0.0);
+            }
+            return Some(r);
+        }
         for m in self.meas {
             // points outside the run's span keep a fixed zero residual so the vector length is stable
             match position_at(&pred, m[0] + offset) {
@@ -228,6 +244,7 @@ impl FitJob {
             free: &self.free,
             meas: &self.meas,
             offset: self.opt.max_time_offset_s,
+            path_aligned: self.opt.path_aligned,
             sims: 0,
         }
     }
@@ -258,6 +275,11 @@ impl FitJob {
         }
         if free.is_empty() && opt.max_time_offset_s.is_none() {
             return Err(bad("no parameter to fit".into()));
+        }
+        if opt.path_aligned && opt.max_time_offset_s.is_some() {
+            return Err(bad(
+                "a path-aligned fit ignores the clocks: it has no clock offset to fit".into(),
+            ));
         }
         let mut job = Self {
             base: base.clone(),
@@ -324,6 +346,7 @@ impl FitJob {
             free: &self.free,
             meas: &self.meas,
             offset: self.opt.max_time_offset_s,
+            path_aligned: self.opt.path_aligned,
             sims: 0,
         };
         if self.current.is_none() {

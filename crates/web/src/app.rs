@@ -59,6 +59,8 @@ pub struct TracksimApp {
     pub fit_free: Vec<bool>,
     /// Fit a clock offset too.
     pub fit_offset: bool,
+    /// Fit the shape alone (path-aligned), ignoring the clocks.
+    pub fit_path_aligned: bool,
     /// Index of the measurement to fit.
     pub fit_overlay: usize,
     /// Sensitivity +-percent.
@@ -92,6 +94,7 @@ impl TracksimApp {
                 .map(|k| matches!(*k, "mu_y" | "K"))
                 .collect(),
             fit_offset: true,
+            fit_path_aligned: false,
             fit_overlay: 0,
             sens_percent: 10.0,
         }
@@ -853,6 +856,10 @@ impl TracksimApp {
                         ui.checkbox(&mut self.fit_free[k], *key);
                     }
                     ui.checkbox(&mut self.fit_offset, "clock offset (±1 s)");
+                    ui.checkbox(&mut self.fit_path_aligned, "path-aligned (shape only, no clocks)");
+                    if self.fit_path_aligned {
+                        self.fit_offset = false;
+                    }
                 });
                 ui.label(RichText::new("Bounds: a quarter to four times the current value, within the valid range. Bounded Levenberg-Marquardt from 3 starts on the time-aligned position error; the runs use the adaptive integrator.").small());
                 let running = self.session.borrow().fit_progress();
@@ -865,7 +872,7 @@ impl TracksimApp {
                     } else if ui.button("Fit").clicked() {
                         let keys: Vec<&str> = FIT_KEYS.iter().zip(&self.fit_free).filter(|(_, f)| **f).map(|(k, _)| *k).collect();
                         let mut s = self.session.borrow_mut();
-                        if let Err(e) = s.start_fit(self.fit_overlay, &keys, self.fit_offset) {
+                        if let Err(e) = s.start_fit(self.fit_overlay, &keys, self.fit_offset, self.fit_path_aligned) {
                             s.last_error = Some(e);
                         }
                     }

@@ -92,7 +92,7 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
                 .collect();
             let t0 = crate::platform::now_ms();
             let mut sess = s.borrow_mut();
-            if let Err(e) = sess.start_fit(overlay, &keys, true) {
+            if let Err(e) = sess.start_fit(overlay, &keys, true, false) {
                 return JsValue::from_str(&e);
             }
             while sess.update_fit() {}

@@ -339,12 +339,14 @@ impl Session {
     }
 
     /// Start fitting `keys` (bounds 1/4 to 4 times the current values, within their valid ranges)
-    /// and optionally a clock offset of up to 1 s, to overlay `overlay`.
+    /// and optionally a clock offset of up to 1 s, to overlay `overlay`; `path_aligned` fits the
+    /// shape alone (no clock offset then).
     pub fn start_fit(
         &mut self,
         overlay: usize,
         keys: &[&str],
         clock_offset: bool,
+        path_aligned: bool,
     ) -> Result<(), String> {
         let meas = self
             .overlays
@@ -371,6 +373,7 @@ impl Session {
         }
         let opt = tracksim_core::fit::FitOptions {
             max_time_offset_s: clock_offset.then_some(1.0),
+            path_aligned,
             ..Default::default()
         };
         let job =
@@ -615,7 +618,7 @@ mod tests {
         }
         let mut s = Session::default();
         s.load_csv("log.csv", &csv).unwrap();
-        s.start_fit(0, &["mu_y"], false).unwrap();
+        s.start_fit(0, &["mu_y"], false, false).unwrap();
         let mut frames = 0;
         while s.update_fit() {
             frames += 1;
