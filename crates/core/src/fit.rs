@@ -237,16 +237,28 @@ pub struct FitJob {
     done: bool,
 }
 
-impl FitJob {
-    fn problem(&self) -> Problem<'_> {
+impl<'a> Problem<'a> {
+    /// The problem of a job's fields (borrowed one by one, so the job's other fields stay free).
+    fn of(
+        base: &'a Scenario,
+        free: &'a [FreeParam],
+        meas: &'a [PathPoint],
+        opt: &FitOptions,
+    ) -> Self {
         Problem {
-            base: &self.base,
-            free: &self.free,
-            meas: &self.meas,
-            offset: self.opt.max_time_offset_s,
-            path_aligned: self.opt.path_aligned,
+            base,
+            free,
+            meas,
+            offset: opt.max_time_offset_s,
+            path_aligned: opt.path_aligned,
             sims: 0,
         }
+    }
+}
+
+impl FitJob {
+    fn problem(&self) -> Problem<'_> {
+        Problem::of(&self.base, &self.free, &self.meas, &self.opt)
     }
 
     /// Check the request and evaluate the starting point.
@@ -341,14 +353,7 @@ impl FitJob {
         }
         let p = self.s0.len();
         let starts = self.opt.starts.max(1);
-        let mut pb = Problem {
-            base: &self.base,
-            free: &self.free,
-            meas: &self.meas,
-            offset: self.opt.max_time_offset_s,
-            path_aligned: self.opt.path_aligned,
-            sims: 0,
-        };
+        let mut pb = Problem::of(&self.base, &self.free, &self.meas, &self.opt);
         if self.current.is_none() {
             let s = if self.start == 0 {
                 self.s0.clone()
