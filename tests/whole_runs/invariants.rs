@@ -135,6 +135,7 @@ fn adaptive_integrator_agrees_with_a_converged_run() {
         ("pivot-turn", 10.0),
     ] {
         let mut fine = preset(name);
+        fine.config.run.integrator = IntegratorKind::Rk4;
         fine.config.run.t_end_s = t_end;
         fine.config.run.dt_s = 2.5e-4;
         fine.config.run.out_dt_s = 1.0;
@@ -185,6 +186,7 @@ fn finite_with_stopped_sprockets_and_zero_yaw_rate() {
     // band, a time constant of ~15 us), so RK4 at 1 ms reports itself unstable and the adaptive
     // scheme runs it.
     let mut sc = with_sprockets(preset("paper-a-straight"), 0.0, 0.0);
+    sc.config.run.integrator = IntegratorKind::Rk4;
     assert!(sc
         .simulate()
         .unwrap_err()
@@ -272,10 +274,11 @@ fn as_printed_switch_drops_the_turning_centre_shift() {
 #[test]
 fn unstable_fixed_step_is_reported_not_returned() {
     let mut sc = preset("paper-a-straight");
+    sc.config.run.integrator = IntegratorKind::Rk4;
     sc.config.set("dt", 0.05).unwrap();
     sc.config.set("K", 1e-4).unwrap();
     let e = sc.simulate().unwrap_err().to_string();
-    assert!(e.contains("diverged at t =") && e.contains("u ="), "{e}");
+    assert!(e.contains("stopped at t =") && e.contains("u ="), "{e}");
 }
 
 #[test]

@@ -5,5 +5,6 @@ mod digest;
 mod drive;
 mod fit;
 mod invariants;
+mod numerics;
 mod paper_b;
 mod snapshots;

@@ -149,6 +149,7 @@ fn bench_steady(load_n_m: f64, wheel_ref: f64) -> [f64; 8] {
         h_init: 1e-4,
         h_max: 0.1,
         h_min: 1e-14,
+        max_steps: 10_000_000,
     };
     let mut last = [0.0; 8];
     rosenbrock::integrate(&bench, 0.0, &z[..8], 20.0, &opt, |st| {

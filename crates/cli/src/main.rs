@@ -4,6 +4,7 @@
 
 mod args;
 mod output;
+mod stream;
 
 use std::{io::Write, process::ExitCode};
 
@@ -147,7 +148,7 @@ fn fit(a: &SimulateArgs, fa: &args::FitArgs) -> ExitCode {
     };
     let r = match fit(&sc, &free, &meas, &opt) {
         Ok(r) => r,
-        Err(e) => return sim_fail(e),
+        Err(e) => return sim_fail(e, &sc.config),
     };
     let text = match a.format {
         args::Format::Json => serde_json::to_string_pretty(&r).unwrap_or_default() + "\n",
@@ -202,7 +203,7 @@ fn sensitivity(a: &SimulateArgs, percent: f64) -> ExitCode {
             }
             emit(&a.out, &s)
         }
-        Err(e) => sim_fail(e),
+        Err(e) => sim_fail(e, &sc.config),
     }
 }
 
@@ -250,9 +251,25 @@ fn fail(e: impl core::fmt::Display, code: u8) -> ExitCode {
     ExitCode::from(code)
 }
 
-fn sim_fail(e: tracksim_core::SimError) -> ExitCode {
-    match e {
-        tracksim_core::SimError::Param(_) | tracksim_core::SimError::Input { .. } => fail(e, 2),
+/// A failed run: exit 2 for bad parameters or input, 1 for a run that stopped, with the flag that
+/// would help.
+fn sim_fail(e: tracksim_core::SimError, config: &tracksim_core::Config) -> ExitCode {
+    use tracksim_core::SimError;
+    match &e {
+        SimError::Param(_) | SimError::Input { .. } => fail(e, 2),
+        SimError::Diverged { reason, .. } => {
+            let hint = if reason.contains("max_steps") {
+                format!(
+                    "; `--set max_steps=N` (now {:e}) lets it run longer",
+                    config.run.max_steps
+                )
+            } else if config.run.integrator == tracksim_core::config::IntegratorKind::Rk4 {
+                "; try a smaller step (--dt) or --integrator adaptive".into()
+            } else {
+                "; a tighter tolerance (--set rtol=...) or a larger stick band (--set v_eps=...) may help".into()
+            };
+            fail(format!("{e}{hint}"), 1)
+        }
         _ => fail(e, 1),
     }
 }
@@ -281,7 +298,7 @@ fn characterise(a: &SimulateArgs) -> ExitCode {
         &tracksim_core::controller::Sweep::default(),
     ) {
         Ok(t) => emit(&a.out, &t.to_csv()),
-        Err(e) => sim_fail(e),
+        Err(e) => sim_fail(e, &sc.config),
     }
 }
 
@@ -300,7 +317,7 @@ fn inverse(a: &SimulateArgs) -> ExitCode {
             &tracksim_core::controller::Sweep::default(),
         ) {
             Ok(t) => t,
-            Err(e) => return sim_fail(e),
+            Err(e) => return sim_fail(e, &sc.config),
         },
     };
     let r = tracksim_core::controller::InverseDatabase::new(&table).lookup(t.speed_m_s, t.radius_m);
@@ -324,7 +341,7 @@ fn validate(a: &SimulateArgs) -> ExitCode {
     };
     let v = match tracksim_core::validation::validate(&sc.config) {
         Ok(v) => v,
-        Err(e) => return sim_fail(e),
+        Err(e) => return sim_fail(e, &sc.config),
     };
     let text = match a.format {
         args::Format::Json => {
@@ -344,18 +361,69 @@ fn simulate(a: &SimulateArgs) -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    let run = match scenario.simulate() {
-        Ok(r) => r,
-        Err(e) => return sim_fail(e),
+    // the destination first: an unwritable --out is refused before any work
+    let (dest, mut sink) = match stream::Destination::open(&a.out) {
+        Ok(d) => d,
+        Err(e) => return fail(e, 2),
     };
-    for n in &run.notes {
+    let mut sim = match scenario.start() {
+        Ok(s) => s,
+        Err(e) => {
+            dest.abandon(0);
+            return sim_fail(e, &scenario.config);
+        }
+    };
+    for n in sim.notes() {
         eprintln!("tracksim: note: {n}");
     }
-    let text = match a.format {
-        args::Format::Csv => output::csv(&run),
-        args::Format::Json => output::json(&a.preset, &scenario, &run),
+    let columns = sim.columns();
+    let head = match a.format {
+        args::Format::Csv => columns.join(",") + "\n",
+        args::Format::Json => output::json_head(&a.preset, &scenario, &columns, sim.notes()),
     };
-    emit(&a.out, &text)
+    if let Err(e) = sink.write_all(head.as_bytes()) {
+        dest.abandon(0);
+        return fail(format!("cannot write: {e}"), 1);
+    }
+    let style = match a.format {
+        args::Format::Csv => stream::RowStyle::Csv,
+        args::Format::Json => stream::RowStyle::Json,
+    };
+    let mut writer = stream::RowWriter::start(sink, columns.len(), style);
+    let n_extra = sim.extra_columns().len();
+    let t_end = scenario.config.run.t_end_s;
+    let mut progress = output::Progress::new(t_end);
+    let mut row = Vec::with_capacity(columns.len());
+    let result = sim.advance_with(f64::INFINITY, &mut |smp| {
+        row.clear();
+        row.extend_from_slice(&smp.values());
+        row.extend_from_slice(&smp.extra[..n_extra]);
+        progress.tick(smp.t);
+        writer
+            .push(&row)
+            .map_err(|what| tracksim_core::SimError::Output { what })
+    });
+    progress.done();
+    let rows = writer.rows;
+    if let Err(e) = result {
+        let _ = writer.finish();
+        eprintln!("tracksim: {}", dest.abandon(rows));
+        return sim_fail(e, &scenario.config);
+    }
+    let tail = match a.format {
+        args::Format::Csv => String::new(),
+        args::Format::Json => output::json_tail(&sim.stats()),
+    };
+    let finished = writer.finish().and_then(|mut w| {
+        w.write_all(tail.as_bytes())
+            .and_then(|_| w.flush())
+            .map_err(|e| format!("cannot write: {e}"))
+    });
+    if let Err(e) = finished.and_then(|_| dest.commit()) {
+        eprintln!("tracksim: {}", dest.abandon(rows));
+        return fail(e, 1);
+    }
+    ExitCode::SUCCESS
 }
 
 impl core::fmt::Display for UsageError {

@@ -2,43 +2,90 @@
 
 use core::fmt::Write;
 
-use tracksim_core::{sample, Run, Scenario};
+use tracksim_core::{sample, Scenario};
 
-/// The run as CSV (the core's format: header `t,x,y,psi,u,v,w,slip_l,slip_r,f_l,f_r,d_s,...`).
-pub fn csv(run: &Run) -> String {
-    run.to_csv()
-}
-
-/// The run as one JSON document: preset, configuration, columns with units, rows, solver work.
-pub fn json(preset: &str, scenario: &Scenario, run: &Run) -> String {
-    let rows: Vec<Vec<f64>> = run
-        .samples
-        .iter()
-        .map(|s| {
-            let mut r = Vec::new();
-            run.row_into(s, &mut r);
-            r
-        })
-        .collect();
+/// The JSON document up to its rows: preset, configuration, input, columns with units, notes,
+/// then the opening of `"rows": [`; [`json_tail`] closes it with the solver work.
+pub fn json_head(
+    preset: &str,
+    scenario: &Scenario,
+    columns: &[String],
+    notes: &[String],
+) -> String {
     let units: Vec<&str> = sample::UNITS
         .iter()
         .copied()
-        .chain(run.extra_columns.iter().map(|c| extra_unit(c)))
+        .chain(columns[sample::UNITS.len()..].iter().map(|c| extra_unit(c)))
         .collect();
     let doc = serde_json::json!({
         "preset": preset,
         "config": scenario.config,
         "input": scenario.input,
-        "columns": run.columns(),
+        "columns": columns,
         "units": units,
-        "notes": run.notes,
-        "rows": rows,
-        "stats": run.stats,
+        "notes": notes,
     });
-    let mut out =
-        serde_json::to_string_pretty(&doc).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
-    out.push('\n');
-    out
+    let text = serde_json::to_string_pretty(&doc).unwrap_or_else(|_| "{}".into());
+    let body = text.trim_end().strip_suffix('}').unwrap_or("{").trim_end();
+    format!("{body},\n  \"rows\": [")
+}
+
+/// The end of the JSON document after its rows.
+pub fn json_tail(stats: &tracksim_core::integrate::Stats) -> String {
+    let stats = serde_json::to_string(stats).unwrap_or_else(|_| "{}".into());
+    format!("\n  ],\n  \"stats\": {stats}\n}}\n")
+}
+
+/// Progress on standard error for runs that take more than about 2 s of wall time.
+pub struct Progress {
+    start: std::time::Instant,
+    last: Option<std::time::Instant>,
+    t_end: f64,
+    count: u32,
+}
+
+impl Progress {
+    /// Start the clock for a run of `t_end` simulated seconds.
+    pub fn new(t_end: f64) -> Self {
+        Self {
+            start: std::time::Instant::now(),
+            last: None,
+            t_end,
+            count: 0,
+        }
+    }
+
+    /// A sample at simulated time `t` was produced.
+    pub fn tick(&mut self, t: f64) {
+        self.count += 1;
+        if self.count % 1024 != 0 {
+            return;
+        }
+        let now = std::time::Instant::now();
+        let since = now
+            .duration_since(self.last.unwrap_or(self.start))
+            .as_secs_f64();
+        if since > 2.0 {
+            let elapsed = now.duration_since(self.start).as_secs_f64();
+            let left = elapsed * (self.t_end - t).max(0.0) / t.max(1e-9);
+            eprintln!(
+                "tracksim: t = {t:.1} of {:.1} s ({:.0} %), {elapsed:.0} s so far, about {left:.0} s to go",
+                self.t_end,
+                100.0 * t / self.t_end
+            );
+            self.last = Some(now);
+        }
+    }
+
+    /// The run ended.
+    pub fn done(&self) {
+        if self.last.is_some() {
+            eprintln!(
+                "tracksim: done in {:.1} s",
+                self.start.elapsed().as_secs_f64()
+            );
+        }
+    }
 }
 
 /// Unit of a drive's extra column.

@@ -146,6 +146,8 @@ fn a_diverging_run_exits_1_and_names_time_and_state() {
         "simulate",
         "--preset",
         "paper-a-straight",
+        "--integrator",
+        "rk4",
         "--dt",
         "0.05",
         "--set",
@@ -154,7 +156,7 @@ fn a_diverging_run_exits_1_and_names_time_and_state() {
     assert_eq!(o.status.code(), Some(1));
     let err = stderr(&o);
     assert!(
-        err.contains("diverged at t =") && err.contains("u =") && err.contains("w ="),
+        err.contains("stopped at t =") && err.contains("u =") && err.contains("w ="),
         "{err}"
     );
     assert!(!err.contains("panicked"));

@@ -8,21 +8,30 @@ use alloc::{format, string::String};
 
 use crate::{error::ParamError, params::Params};
 
-/// Largest number of output samples a run may produce (memory guard).
-pub const MAX_SAMPLES: f64 = 2.0e6;
-/// Largest number of fixed steps a run may take.
-pub const MAX_STEPS: f64 = 1.0e9;
+/// Largest amount of work one run may ask for, in steps or output samples (each is about a
+/// microsecond): a run whose settings imply more is refused before it starts, naming the knob.
+/// `tracksim params` prints this limit with the keys.
+pub const MAX_WORK: f64 = 1.0e8;
+
+/// Lower-bound estimate of the adaptive integrator's steps per second of simulated time at
+/// relative tolerance `rtol` (an order-2 method: the step scales as `rtol^(1/3)`; at the default
+/// `1e-6` this says 10 steps per second, 100 ms steps, which a steady turn reaches), never fewer
+/// than `1 / h_max`.
+pub fn adaptive_steps_per_s(rtol: f64, h_max_s: f64) -> f64 {
+    (1.0 / (libm::cbrt(rtol) * 10.0)).max(1.0 / h_max_s)
+}
 
 /// Which time integrator runs the model.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum IntegratorKind {
-    /// Classical fixed-step Runge-Kutta 4 with step `dt` (the default).
-    #[default]
+    /// Classical fixed-step Runge-Kutta 4 with step `dt`: a teaching option (it shows what a fixed
+    /// step does to a stiff model); a run it cannot resolve is refused, never silently wrong.
     Rk4,
-    /// Adaptive L-stable Rosenbrock 2(3) (Shampine's ode23s) with error control `rtol`/`atol`,
-    /// step at most `h_max`; the pose is integrated by Gauss quadrature over each step.
+    /// Adaptive L-stable Rosenbrock 2(3) (Shampine's ode23s) with error control `rtol`/`atol` on
+    /// every state, the pose included, step at most `h_max` (the default for every input mode).
+    #[default]
     Adaptive,
 }
 
@@ -63,6 +72,19 @@ pub struct RunSettings {
     pub atol: f64,
     /// Largest step of the adaptive integrator, in s.
     pub h_max_s: f64,
+    /// Most steps (accepted and rejected) the adaptive integrator may take in one run before it
+    /// stops with the time reached: a model so stiff that the steps collapse is refused in
+    /// seconds instead of running for an hour.
+    #[cfg_attr(feature = "serde", serde(default = "default_max_steps"))]
+    pub max_steps: f64,
+}
+
+/// Default of [`RunSettings::max_steps`]: 2e7 steps, about 20 s of computing.
+pub const DEFAULT_MAX_STEPS: f64 = 2.0e7;
+
+#[cfg(feature = "serde")]
+fn default_max_steps() -> f64 {
+    DEFAULT_MAX_STEPS
 }
 
 impl Default for RunSettings {
@@ -71,10 +93,11 @@ impl Default for RunSettings {
             t_end_s: 10.0,
             dt_s: 1e-3,
             out_dt_s: 0.01,
-            integrator: IntegratorKind::Rk4,
+            integrator: IntegratorKind::Adaptive,
             rtol: 1e-6,
             atol: 1e-7,
             h_max_s: 1.0,
+            max_steps: DEFAULT_MAX_STEPS,
         }
     }
 }
@@ -337,6 +360,14 @@ pub const PARAMS: &[ParamSpec] = &[
         10.0,
         |c| c.run.h_max_s
     ),
+    spec!(
+        "max_steps",
+        "-",
+        "adaptive integrator: most steps in one run before it stops",
+        1.0e3,
+        1.0e9,
+        |c| c.run.max_steps
+    ),
 ];
 
 /// The spec of a key.
@@ -364,19 +395,28 @@ impl Config {
             s.check((s.get)(self))?;
         }
         let r = &self.run;
-        if r.t_end_s / r.out_dt_s > MAX_SAMPLES {
+        let samples = r.t_end_s / r.out_dt_s;
+        if samples > MAX_WORK {
             return Err(ParamError::Inconsistent {
                 what: format!(
-                    "t_end / out_dt = {:.0} samples is more than the limit of {MAX_SAMPLES:.0}; raise `out_dt`",
-                    r.t_end_s / r.out_dt_s
+                    "t_end / out_dt = {samples:.3e} output samples is more than the limit of {MAX_WORK:.0e}; raise `out_dt`"
                 ),
             });
         }
-        if r.integrator == IntegratorKind::Rk4 && r.t_end_s / r.dt_s > MAX_STEPS {
+        let steps = match r.integrator {
+            IntegratorKind::Rk4 => r.t_end_s / r.dt_s,
+            IntegratorKind::Adaptive => r.t_end_s * adaptive_steps_per_s(r.rtol, r.h_max_s),
+        };
+        if steps > MAX_WORK {
+            let knob = match r.integrator {
+                IntegratorKind::Rk4 => "raise `dt` or use the adaptive integrator",
+                IntegratorKind::Adaptive => "raise `rtol` or shorten `t_end`",
+            };
             return Err(ParamError::Inconsistent {
                 what: format!(
-                    "t_end / dt = {:.0} steps is more than the limit of {MAX_STEPS:.0}; raise `dt`",
-                    r.t_end_s / r.dt_s
+                    "about {steps:.3e} integration steps ({} over {} s) is more than the limit of {MAX_WORK:.0e}; {knob}",
+                    r.integrator.name(),
+                    r.t_end_s
                 ),
             });
         }

@@ -27,6 +27,10 @@ pub const GOLDEN_CASES: &[(&str, crate::config::IntegratorKind)] = &[
         "paper-a-right-turn",
         crate::config::IntegratorKind::Adaptive,
     ),
+    (
+        "paper-a-bytes-right-turn",
+        crate::config::IntegratorKind::Adaptive,
+    ),
 ];
 
 /// Digest of golden case `i`, `None` past the end or if the run fails.

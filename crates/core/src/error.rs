@@ -92,6 +92,16 @@ pub enum SimError {
         /// Why the run was stopped.
         reason: &'static str,
     },
+    /// Where the samples were going failed (a streamed run's writer: disk full, closed pipe).
+    Output {
+        /// What failed.
+        what: String,
+    },
+    /// One run of a study (a characterisation, a validation, a fit) failed; says which.
+    Study {
+        /// Which run and why.
+        what: String,
+    },
 }
 
 impl From<ParamError> for SimError {
@@ -107,10 +117,12 @@ impl fmt::Display for SimError {
             SimError::Input { what } => write!(f, "invalid input: {what}"),
             SimError::Diverged { t_s, state, reason } => write!(
                 f,
-                "run diverged at t = {t_s:.6} s ({reason}): x = {:.6} m, y = {:.6} m, psi = {:.6} rad, \
-                 u = {:.6} m/s, v = {:.6} m/s, w = {:.6} rad/s; try a smaller step (--dt) or the adaptive integrator",
+                "run stopped at t = {t_s:.6} s ({reason}): x = {:.6} m, y = {:.6} m, psi = {:.6} rad, \
+                 u = {:.6} m/s, v = {:.6} m/s, w = {:.6} rad/s",
                 state.x, state.y, state.psi, state.u, state.v, state.w
             ),
+            SimError::Study { what } => write!(f, "{what}"),
+            SimError::Output { what } => write!(f, "the output failed: {what}"),
         }
     }
 }

@@ -117,9 +117,8 @@ impl Run {
     }
 
     /// The run as CSV text: the header [`Run::columns`], then one row per sample, SI units,
-    /// numbers in their shortest round-trip form (`-0` written as `0`).
+    /// numbers in their shortest round-trip form ([`push_number`]).
     pub fn to_csv(&self) -> String {
-        use core::fmt::Write;
         let mut s = String::with_capacity(self.samples.len() * 200 + 200);
         s.push_str(&self.columns().join(","));
         s.push('\n');
@@ -127,13 +126,7 @@ impl Run {
         for smp in &self.samples {
             row.clear();
             self.row_into(smp, &mut row);
-            for (k, v) in row.iter().enumerate() {
-                if k > 0 {
-                    s.push(',');
-                }
-                let _ = write!(s, "{}", v + 0.0);
-            }
-            s.push('\n');
+            push_csv_row(&mut s, &row);
         }
         s
     }
@@ -143,4 +136,25 @@ impl Run {
         out.extend_from_slice(&s.values());
         out.extend_from_slice(&s.extra[..self.extra_columns.len()]);
     }
+}
+
+/// Append `v` in its shortest round-trip form: `1` not `1.0`, `-0` as `0`, exponent form for
+/// very small or large magnitudes (`4.3e-15`, `1e22`); non-finite values (which a run never
+/// produces) as `NaN`, `inf`, `-inf`.
+pub fn push_number(out: &mut String, v: f64) {
+    let v = v + 0.0; // -0 -> 0
+    let mut b = ryu::Buffer::new();
+    let t = b.format(v);
+    out.push_str(t.strip_suffix(".0").unwrap_or(t));
+}
+
+/// Append one CSV row (comma separated, newline terminated) of `values`.
+pub fn push_csv_row(out: &mut String, values: &[f64]) {
+    for (k, v) in values.iter().enumerate() {
+        if k > 0 {
+            out.push(',');
+        }
+        push_number(out, *v);
+    }
+    out.push('\n');
 }

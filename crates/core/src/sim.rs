@@ -178,12 +178,22 @@ fn check_state(t: f64, y: &[f64]) -> Result<(), SimError> {
     })
 }
 
-/// Where a run stands: the state reached, the samples so far, the work done.
+/// Largest number of samples a run kept in memory ([`Scenario::simulate`], [`Simulation::advance`])
+/// may hold: 2 million samples, about 450 MB. Streamed runs ([`Simulation::advance_with`], the
+/// CLI) have no such limit; they are bounded by [`crate::config::MAX_WORK`] like every run.
+pub const MAX_SAMPLES_IN_MEMORY: f64 = 2.0e6;
+
+/// Where a run stands: the state reached, the samples kept so far, the work done.
 #[derive(Clone, Debug)]
 struct RunState {
     y: [f64; MAX_STATES],
     t: f64,
+    /// Samples kept in memory (empty for a streamed run).
     samples: Vec<Sample>,
+    /// The first sample, held until the first advance delivers it (kept or streamed).
+    first: Option<Sample>,
+    /// Time of the last sample delivered, in s.
+    last_sample_t: f64,
     next: usize,
     stats: crate::integrate::Stats,
     n: usize,
@@ -207,26 +217,30 @@ fn start_state<D: Drive + ?Sized>(
     let mut y = [0.0; MAX_STATES];
     y[U] = config.params.initial_speed_m_s;
     sys.drive.initial_state(&mut y[VEHICLE_STATES..n]);
-    let n_grid = libm::floor(config.run.t_end_s / config.run.out_dt_s + 1e-9) as usize;
-    let mut samples = Vec::with_capacity(n_grid + 2);
-    samples.push(sys.sample(0.0, &y[..n]));
     Ok(RunState {
         y,
         t: 0.0,
-        samples,
+        samples: Vec::new(),
+        first: Some(sys.sample(0.0, &y[..n])),
+        last_sample_t: 0.0,
         next: 1,
         stats: crate::integrate::Stats::default(),
         n,
     })
 }
 
-/// Integrate from the state reached to `t_stop` (at most the run's end), sampling on the way.
+/// Integrate from the state reached to `t_stop` (at most the run's end), handing each sample to
+/// `emit` on the way.
 fn run_span<D: Drive + ?Sized>(
     config: &Config,
     sys: &VehicleOde<'_, D>,
     rs: &mut RunState,
     t_stop: f64,
+    emit: &mut dyn FnMut(&Sample) -> Result<(), SimError>,
 ) -> Result<(), SimError> {
+    if let Some(first) = rs.first.take() {
+        emit(&first)?;
+    }
     let r = &config.run;
     let (out_dt, t_end, n) = (r.out_dt_s, r.t_end_s, rs.n);
     let t_stop = t_stop.min(t_end);
@@ -236,7 +250,7 @@ fn run_span<D: Drive + ?Sized>(
     let n_grid = libm::floor(t_end / out_dt + 1e-9) as usize;
     let mut yi = [0.0; MAX_STATES];
     let mut last = rs.y;
-    let (samples, next) = (&mut rs.samples, &mut rs.next);
+    let (next, last_t) = (&mut rs.next, &mut rs.last_sample_t);
     let mut on_step = |st: &DenseStep| -> Result<(), SimError> {
         check_state(st.t1, &st.y1[..n])?;
         last = st.y1;
@@ -247,15 +261,17 @@ fn run_span<D: Drive + ?Sized>(
                 break;
             }
             if (ts - st.t1).abs() <= tol {
-                samples.push(sys.sample(ts, &st.y1[..n]));
+                emit(&sys.sample(ts, &st.y1[..n]))?;
             } else {
                 st.eval(sys, ts, &mut yi);
-                samples.push(sys.sample(ts, &yi[..n]));
+                emit(&sys.sample(ts, &yi[..n]))?;
             }
+            *last_t = ts;
             *next += 1;
         }
-        if st.t1 >= t_end && samples.last().is_some_and(|s| s.t < t_end - tol) {
-            samples.push(sys.sample(t_end, &st.y1[..n]));
+        if st.t1 >= t_end && *last_t < t_end - tol {
+            emit(&sys.sample(t_end, &st.y1[..n]))?;
+            *last_t = t_end;
         }
         Ok(())
     };
@@ -269,6 +285,7 @@ fn run_span<D: Drive + ?Sized>(
                 h_init: r.dt_s,
                 h_max: r.h_max_s,
                 h_min: 1e-12 * t_end.max(1.0),
+                max_steps: r.max_steps as u64,
             };
             rosenbrock::integrate(sys, rs.t, &y0[..n], t_stop, &opt, &mut on_step)?
         }
@@ -279,6 +296,27 @@ fn run_span<D: Drive + ?Sized>(
     rs.stats.rejected += stats.rejected;
     rs.stats.rhs_evals += stats.rhs_evals;
     Ok(())
+}
+
+/// A run kept in memory: refuse one whose samples would not fit.
+fn check_in_memory(config: &Config) -> Result<(), SimError> {
+    let n = config.run.t_end_s / config.run.out_dt_s;
+    if n > MAX_SAMPLES_IN_MEMORY {
+        return Err(SimError::Param(crate::ParamError::Inconsistent {
+            what: alloc::format!(
+                "t_end / out_dt = {n:.0} samples is more than the {MAX_SAMPLES_IN_MEMORY:.0} a run kept in memory may hold; raise `out_dt` (the command-line tool streams its output and has no such limit)"
+            ),
+        }));
+    }
+    Ok(())
+}
+
+/// Collect samples into a vector.
+fn keep(samples: &mut Vec<Sample>) -> impl FnMut(&Sample) -> Result<(), SimError> + '_ {
+    |s: &Sample| {
+        samples.push(*s);
+        Ok(())
+    }
 }
 
 fn finish_run<D: Drive + ?Sized>(
@@ -300,8 +338,17 @@ pub fn simulate_with<D: Drive + ?Sized>(config: &Config, drive: &D) -> Result<Ru
         model: Model::new(&config.params),
         drive,
     };
+    check_in_memory(config)?;
     let mut rs = start_state(config, &sys)?;
-    run_span(config, &sys, &mut rs, config.run.t_end_s)?;
+    let mut samples = Vec::with_capacity(expected_samples(config));
+    run_span(
+        config,
+        &sys,
+        &mut rs,
+        config.run.t_end_s,
+        &mut keep(&mut samples),
+    )?;
+    rs.samples = samples;
     Ok(finish_run(drive, rs, Vec::new()))
 }
 
@@ -353,6 +400,10 @@ impl Drive for OwnedDrive {
     }
 }
 
+fn expected_samples(config: &Config) -> usize {
+    (libm::floor(config.run.t_end_s / config.run.out_dt_s + 1e-9) as usize).saturating_add(2)
+}
+
 /// A run that can be advanced a piece at a time (the app computes long runs across frames).
 /// Advancing in pieces gives the same result as one call, within the integrator's tolerance (the
 /// adaptive scheme restarts its step size at each piece; RK4's steps stay on the same grid).
@@ -365,15 +416,65 @@ pub struct Simulation {
 }
 
 impl Simulation {
-    /// Advance by up to `span_s` seconds of simulated time; true once the run is complete.
+    /// Advance by up to `span_s` seconds of simulated time, keeping the samples (see
+    /// [`Simulation::finish`]); true once the run is complete. Refused (before any work) when the
+    /// run's samples would not fit in memory ([`MAX_SAMPLES_IN_MEMORY`]).
     pub fn advance(&mut self, span_s: f64) -> Result<bool, SimError> {
+        check_in_memory(&self.config)?;
+        let mut samples = core::mem::take(&mut self.state.samples);
+        if samples.capacity() == 0 {
+            samples.reserve(expected_samples(&self.config));
+        }
+        let r = self.advance_with(span_s, &mut keep(&mut samples));
+        self.state.samples = samples;
+        r
+    }
+
+    /// Advance by up to `span_s` seconds of simulated time, handing each sample to `emit` as it
+    /// is computed instead of keeping it (a streamed run: memory stays flat however long the
+    /// run). An error from `emit` stops the run and is returned. True once the run is complete.
+    pub fn advance_with(
+        &mut self,
+        span_s: f64,
+        emit: &mut dyn FnMut(&Sample) -> Result<(), SimError>,
+    ) -> Result<bool, SimError> {
         let sys = VehicleOde {
             model: Model::new(&self.config.params),
             drive: &self.drive,
         };
         let t_stop = self.state.t + span_s;
-        run_span(&self.config, &sys, &mut self.state, t_stop)?;
+        run_span(&self.config, &sys, &mut self.state, t_stop, emit)?;
         Ok(self.is_done())
+    }
+
+    /// The output columns of this run: [`crate::sample::COLUMNS`] then the drive's extra columns.
+    pub fn columns(&self) -> Vec<alloc::string::String> {
+        crate::sample::COLUMNS
+            .iter()
+            .copied()
+            .chain(self.drive.output_names().iter().copied())
+            .map(alloc::string::String::from)
+            .collect()
+    }
+
+    /// Names of the drive's extra columns.
+    pub fn extra_columns(&self) -> &'static [&'static str] {
+        self.drive.output_names()
+    }
+
+    /// The configuration being run.
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    /// Notes about this run (an inverse-database clamp, ...), known from the start.
+    pub fn notes(&self) -> &[alloc::string::String] {
+        &self.notes
+    }
+
+    /// Integrator work so far.
+    pub fn stats(&self) -> crate::integrate::Stats {
+        self.state.stats
     }
 
     /// Whether the run has reached its end.

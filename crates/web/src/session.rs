@@ -78,8 +78,10 @@ pub const FIT_KEYS: &[&str] = &["mu_x", "mu_y", "K", "c", "phi", "V0"];
 /// Runs longer than this many seconds of simulated time, and every induction-motor run, are
 /// computed in slices across frames.
 pub const SLICED_ABOVE_S: f64 = 30.0;
-/// Simulated seconds per slice for induction-motor runs (a few ms of work natively).
-pub const INDUCTION_SLICE_S: f64 = 0.5;
+/// Simulated seconds per slice for induction-motor runs: paper B's 10 s presets in one slice
+/// (5-35 ms of work natively, about twice that in wasm), so they appear at once; longer runs
+/// keep the page responsive.
+pub const INDUCTION_SLICE_S: f64 = 10.0;
 /// Simulated seconds per slice for other long runs.
 pub const LONG_SLICE_S: f64 = 5.0;
 
@@ -594,10 +596,11 @@ mod tests {
     fn failed_run_keeps_the_last_good_one() {
         let mut s = Session::default();
         let before = s.end_point().unwrap();
+        s.settings.config.run.integrator = tracksim_core::config::IntegratorKind::Rk4;
         s.set_param("dt", 0.05).unwrap();
         s.set_param("K", 1e-4).unwrap();
         assert!(
-            s.last_error.as_deref().unwrap_or("").contains("diverged"),
+            s.last_error.as_deref().unwrap_or("").contains("stopped at"),
             "{:?}",
             s.last_error
         );
@@ -638,14 +641,16 @@ mod tests {
 
     #[test]
     fn induction_runs_are_computed_in_slices() {
-        let mut s = Session::new(Settings::from_preset("paper-b-straight-v1").unwrap());
+        let mut settings = Settings::from_preset("paper-b-straight-v1").unwrap();
+        settings.config.run.t_end_s = 45.0;
+        let mut s = Session::new(settings);
         let mut frames = 1;
         while s.update() {
             frames += 1;
             let p = s.run_progress().unwrap();
             assert!(p > 0.0 && p < 1.0);
         }
-        assert!(frames >= 19, "10 s in 0.5 s slices: {frames} frames");
+        assert!(frames >= 4, "45 s in 10 s slices: {frames} frames");
         let e = s.end_point().unwrap();
         assert!(s.last_error.is_none(), "{:?}", s.last_error);
         // the sliced run agrees with a single call to within the adaptive tolerance

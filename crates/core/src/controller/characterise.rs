@@ -47,7 +47,9 @@ pub fn channel_drive(config: &Config, bytes: ByteSchedule) -> ChannelDrive {
 }
 
 /// Steady response to constant bytes: run `settle_s` from rest with the adaptive integrator and
-/// read the last sample. Radius `V / -w` (positive turning right), infinite when
+/// read the last sample. Each point may take at most [`POINT_MAX_STEPS`] integrator steps (a normal
+/// point takes a few thousand), so a model too stiff to characterise fails in about a second with
+/// the byte pair named, instead of running for minutes. Radius `V / -w` (positive turning right), infinite when
 /// `|w| < 1e-9 rad/s` (a straight run: at neutral Ch4 the two motors agree to rounding only).
 pub fn steady_response(
     config: &Config,
@@ -60,7 +62,15 @@ pub fn steady_response(
     c.run.t_end_s = settle_s;
     c.run.out_dt_s = settle_s;
     c.run.integrator = IntegratorKind::Adaptive;
-    let run = simulate_with(&c, &channel_drive(&c, ByteSchedule::constant(ch2, ch4)))?;
+    c.run.max_steps = c.run.max_steps.min(POINT_MAX_STEPS);
+    let run = simulate_with(&c, &channel_drive(&c, ByteSchedule::constant(ch2, ch4))).map_err(
+        |e| match e {
+            SimError::Diverged { .. } => SimError::Study {
+                what: alloc::format!("characterisation point ch2 = {ch2}, ch4 = {ch4}: {e}"),
+            },
+            e => e,
+        },
+    )?;
     let e = run.samples[run.samples.len() - 1];
     let v = libm::hypot(e.u, e.v);
     Ok(CharPoint {
@@ -76,6 +86,9 @@ pub fn steady_response(
         omega_r_rad_s: e.omega_r,
     })
 }
+
+/// Step budget of one characterisation point.
+pub const POINT_MAX_STEPS: f64 = 1.0e6;
 
 /// Run the sweep with `config`'s vehicle, soil and drive train.
 pub fn characterise(config: &Config, sweep: &Sweep) -> Result<CharTable, SimError> {

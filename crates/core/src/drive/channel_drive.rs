@@ -170,7 +170,8 @@ impl Drive for ChannelDrive {
     }
 
     fn next_breakpoint(&self, t_s: f64) -> Option<f64> {
-        self.bytes.points.iter().map(|p| p.t_s).find(|&t| t > t_s)
+        let p = &self.bytes.points;
+        p.get(p.partition_point(|q| q.t_s <= t_s)).map(|q| q.t_s)
     }
 
     fn output_names(&self) -> &'static [&'static str] {

@@ -18,10 +18,46 @@ pub struct SchedulePoint {
 }
 
 /// Sprocket speeds, linear between knots, held constant before the first and after the last.
+///
+/// Lookups are binary searches (`O(log n)` per call), so a schedule of a million rows costs the
+/// integrator no more per step than one of ten.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(try_from = "SprocketScheduleData", into = "SprocketScheduleData")
+)]
 pub struct SprocketSchedule {
     points: Vec<SchedulePoint>,
+    /// Whether any two knots differ (computed once).
+    ramps: bool,
+}
+
+/// The serialised form of a [`SprocketSchedule`] (`{"points": [...]}`), checked on the way in.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct SprocketScheduleData {
+    /// The knots.
+    pub points: Vec<SchedulePoint>,
+}
+
+impl TryFrom<SprocketScheduleData> for SprocketSchedule {
+    type Error = SimError;
+    fn try_from(d: SprocketScheduleData) -> Result<Self, SimError> {
+        Self::new(d.points)
+    }
+}
+
+impl From<SprocketSchedule> for SprocketScheduleData {
+    fn from(s: SprocketSchedule) -> Self {
+        Self { points: s.points }
+    }
+}
+
+fn has_ramps(points: &[SchedulePoint]) -> bool {
+    points.windows(2).any(|w| {
+        w[0].omega_l_rad_s != w[1].omega_l_rad_s || w[0].omega_r_rad_s != w[1].omega_r_rad_s
+    })
 }
 
 impl SprocketSchedule {
@@ -33,6 +69,7 @@ impl SprocketSchedule {
                 omega_l_rad_s,
                 omega_r_rad_s
             }],
+            ramps: false,
         }
     }
 
@@ -60,7 +97,8 @@ impl SprocketSchedule {
                 });
             }
         }
-        Ok(Self { points })
+        let ramps = has_ramps(&points);
+        Ok(Self { points, ramps })
     }
 
     /// A schedule from CSV text with columns `t` (or `time`, s), `w_l`, `w_r` (rad/s; `omega_l`,
@@ -92,6 +130,7 @@ impl SprocketSchedule {
     /// The same schedule with left and right swapped (the mirror manoeuvre).
     pub fn mirrored(&self) -> Self {
         Self {
+            ramps: self.ramps,
             points: self
                 .points
                 .iter()
@@ -131,13 +170,12 @@ impl Drive for SprocketSchedule {
     }
 
     fn time_dependent(&self) -> bool {
-        self.points.windows(2).any(|w| {
-            w[0].omega_l_rad_s != w[1].omega_l_rad_s || w[0].omega_r_rad_s != w[1].omega_r_rad_s
-        })
+        self.ramps
     }
 
     fn next_breakpoint(&self, t_s: f64) -> Option<f64> {
-        self.points.iter().map(|p| p.t_s).find(|&t| t > t_s)
+        let k = self.points.partition_point(|p| p.t_s <= t_s);
+        self.points.get(k).map(|p| p.t_s)
     }
 }
 

@@ -122,10 +122,16 @@ impl DenseStep {
         sys: &S,
         t: f64,
     ) -> [f64; MAX_STATES] {
-        let q = self.quadrature;
         let mut acc = [0.0; MAX_STATES];
-        let half = 0.5 * (t - self.t0);
-        let mid = self.t0 + half;
+        self.gauss3_into(sys, self.t0, t, &mut acc);
+        acc
+    }
+
+    /// Add the 3-point Gauss integral of the quadrature rates over `[a, b]` (inside the step) to `acc`.
+    fn gauss3_into<S: OdeSystem + ?Sized>(&self, sys: &S, a: f64, b: f64, acc: &mut [f64]) {
+        let q = self.quadrature;
+        let half = 0.5 * (b - a);
+        let mid = a + half;
         let mut yi = [0.0; MAX_STATES];
         let mut dq = [0.0; MAX_STATES];
         for &(x, wgt) in &GAUSS3 {
@@ -136,6 +142,39 @@ impl DenseStep {
                 acc[i] += wgt * half * dq[i];
             }
         }
-        acc
+    }
+
+    /// The quadrature increment over the whole step by composite 3-point Gauss on its two halves,
+    /// and an estimate of the error of the plain 3-point rule over the whole step (the difference
+    /// of the two). The composite value is at least as accurate as the estimate says (its own error
+    /// is about 1/64 of it for a smooth integrand), so the estimate bounds the error of the value
+    /// kept and of any sample inside the step (evaluated by [`DenseStep::eval`] over a shorter span).
+    pub fn quadrature_with_error<S: OdeSystem + ?Sized>(
+        &self,
+        sys: &S,
+    ) -> ([f64; MAX_STATES], [f64; MAX_STATES]) {
+        let mid = 0.5 * (self.t0 + self.t1);
+        let mut whole = [0.0; MAX_STATES];
+        self.gauss3_into(sys, self.t0, self.t1, &mut whole);
+        let mut halves = [0.0; MAX_STATES];
+        self.gauss3_into(sys, self.t0, mid, &mut halves);
+        self.gauss3_into(sys, mid, self.t1, &mut halves);
+        let mut err = [0.0; MAX_STATES];
+        for i in 0..self.quadrature {
+            err[i] = halves[i] - whole[i];
+        }
+        (halves, err)
+    }
+}
+
+/// The largest float below `t` (for `t > 0`): where an input jumps at a breakpoint, the step that
+/// ends there evaluates its end rates just before it (the segment's own input, its left limit).
+pub fn just_before(t: f64) -> f64 {
+    if t > 0.0 && t.is_finite() {
+        f64::from_bits(t.to_bits() - 1)
+    } else if t < 0.0 && t.is_finite() {
+        f64::from_bits(t.to_bits() + 1)
+    } else {
+        t
     }
 }

@@ -2,8 +2,9 @@
 
 use super::{DenseStep, OdeSystem, Stats, StepFailure, MAX_STATES};
 
-/// Every this many steps the step's defect is checked.
-pub const CHECK_EVERY: u64 = 4;
+/// Consecutive steps whose state increments reverse direction (a step-to-step, period-2
+/// oscillation) before the run is declared numerically unstable.
+pub const PERIOD2_STEPS: u32 = 8;
 /// Relative defect above which a checked step counts as unresolved.
 pub const DEFECT_LIMIT: f64 = 0.5;
 /// Relative defect below which a checked step counts as resolved (and clears the count).
@@ -23,10 +24,17 @@ fn full_rhs<S: OdeSystem + ?Sized>(sys: &S, t: f64, y: &[f64], dy: &mut [f64]) {
 ///
 /// A fixed step that is too large for a stiff system does not always blow up: with saturating
 /// forces it can settle on a bounded, wrong answer (a spurious fixed point of the RK4 map where
-/// the rates are far from zero). So every [`CHECK_EVERY`]th step evaluates the defect of its
-/// Hermite dense output at the midpoint, `f(t_m, y_h(t_m)) - y_h'(t_m)`, relative to the mean rate;
-/// it is `O(h^3)` on a resolved step and of order 1 on an unresolved one. [`UNSTABLE_CHECKS`]
-/// checks above [`DEFECT_LIMIT`], with no check below [`DEFECT_RESOLVED`] between them, fail the run.
+/// the rates are far from zero), or on a bounded oscillation from one step to the next. So every
+/// step is checked twice:
+/// - the defect of its Hermite dense output at the midpoint, `f(t_m, y_h(t_m)) - y_h'(t_m)`,
+///   relative to the mean rate; it is `O(h^3)` on a resolved step and of order 1 on an unresolved
+///   one. [`UNSTABLE_CHECKS`] steps above [`DEFECT_LIMIT`], with no step below [`DEFECT_RESOLVED`]
+///   between them, fail the run;
+/// - the direction of its increment `y_{k+1} - y_k` of the dynamic states against the previous
+///   one: [`PERIOD2_STEPS`] consecutive reversals (cosine below -0.5) of increments that are not
+///   round-off fail the run. A resolved solution never turns back on itself every step, so this
+///   catches the period-2 oscillation that the defect of single steps can miss (the defect of
+///   alternate steps may be small).
 pub fn integrate<S, E, F>(
     sys: &S,
     t0: f64,
@@ -59,6 +67,8 @@ where
     };
     let steps = libm::ceil((t_end - t0) / dt - 1e-9).max(0.0) as u64;
     let mut unstable = 0u32;
+    let mut reversals = 0u32;
+    let mut prev_inc = [0.0; MAX_STATES];
     let (mut k2, mut k3, mut k4, mut tmp) = (
         [0.0; MAX_STATES],
         [0.0; MAX_STATES],
@@ -97,22 +107,41 @@ where
         full_rhs(sys, t1, &st.y1[..n], &mut st.f1[..n]);
         stats.steps += 1;
         stats.rhs_evals += 4;
-        if k % CHECK_EVERY == 0 {
-            stats.rhs_evals += 1;
-            let ratio = defect_ratio(sys, &st, &mut tmp, &mut k2);
-            if ratio > DEFECT_LIMIT {
-                unstable += 1;
-                if unstable >= UNSTABLE_CHECKS {
-                    return Err(StepFailure {
-                        t,
-                        y: st.y0,
-                        reason: "RK4 step too large for the stiffness here: the steps no longer follow the rates",
-                    }
-                    .into());
-                }
-            } else if ratio < DEFECT_RESOLVED {
-                unstable = 0;
+        stats.rhs_evals += 1;
+        let ratio = defect_ratio(sys, &st, &mut tmp, &mut k2);
+        if ratio > DEFECT_LIMIT {
+            unstable += 1;
+        } else if ratio < DEFECT_RESOLVED {
+            unstable = 0;
+        }
+        // period-2 check on the dynamic states' increments
+        let q = sys.quadrature_len();
+        let (mut dot, mut nn, mut np, mut scaled) = (0.0, 0.0, 0.0, 0.0);
+        for i in q..n {
+            let d = st.y1[i] - st.y0[i];
+            dot += d * prev_inc[i];
+            nn += d * d;
+            np += prev_inc[i] * prev_inc[i];
+            let s = d / (1e-3 + st.y1[i].abs());
+            scaled += s * s;
+            prev_inc[i] = d;
+        }
+        if scaled > 1e-16 && np > 0.0 && dot < -0.5 * libm::sqrt(nn * np) {
+            reversals += 1;
+        } else {
+            reversals = 0;
+        }
+        if unstable >= UNSTABLE_CHECKS || reversals >= PERIOD2_STEPS {
+            return Err(StepFailure {
+                t,
+                y: st.y0,
+                reason: if reversals >= PERIOD2_STEPS {
+                    "RK4 step too large for the stiffness here: the state oscillates from one step to the next"
+                } else {
+                    "RK4 step too large for the stiffness here: the steps no longer follow the rates"
+                },
             }
+            .into());
         }
         on_step(&st)?;
     }

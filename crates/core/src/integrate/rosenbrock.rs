@@ -2,8 +2,19 @@
 //! numerical Jacobian, an embedded third-order error estimate. Suited to this model's stiffness
 //! (the thrust-slip slope and the stick band give time constants of a millisecond and less while
 //! the manoeuvre evolves over seconds), and it takes large steps once a turn is steady.
+//!
+//! Error control covers every state: the dynamic states by the embedded estimate, the
+//! quadratures (the pose X, Y) by the difference between 3-point Gauss over the whole step and
+//! over its two halves ([`DenseStep::quadrature_with_error`]), scaled by `atol + rtol |dX|` with
+//! `dX` the step's displacement. A step is accepted only when both are within tolerance, so a
+//! steady turn still takes large steps (its body velocities are constant) but never so large that
+//! the chord of the arc misses the circle.
+//!
+//! Inputs may jump at breakpoints (a byte schedule holds each row until the next): the integrator
+//! lands on each breakpoint, evaluates the step's end rates just before it (the segment's own
+//! input) and starts the next step with the rates just after it, so a jump is never inside a step.
 
-use super::{lu, DenseStep, OdeSystem, Stats, StepFailure, MAX_STATES};
+use super::{just_before, lu, DenseStep, OdeSystem, Stats, StepFailure, MAX_STATES};
 
 /// Tolerances and step limits.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -18,6 +29,8 @@ pub struct Options {
     pub h_max: f64,
     /// Smallest step before giving up, in s.
     pub h_min: f64,
+    /// Most steps (accepted + rejected) before giving up.
+    pub max_steps: u64,
 }
 
 /// `d = 1 / (2 + sqrt 2)`.
@@ -85,7 +98,10 @@ where
         // Jacobian of the dynamic block by forward differences (columns of the quadratures are zero).
         for j in 0..m {
             let yj = y[q + j];
-            let del = 1.5e-8 * yj.abs().max(1.0);
+            // sqrt(eps)-sized, relative to the state but not below 1e-3 of its unit: a floor of
+            // 1 (as for states of order one) makes the columns of slow speeds (a few cm/s on
+            // very stiff soil) so inaccurate that the step collapses to microseconds.
+            let del = 1.5e-8 * yj.abs().max(1e-3);
             ytmp = y;
             ytmp[q + j] = yj + del;
             sys.rhs(t, &ytmp[..n], &mut fa[..n]);
@@ -103,6 +119,14 @@ where
             stats.rhs_evals += 1;
         }
         loop {
+            if stats.steps + stats.rejected >= opt.max_steps {
+                return Err(fail(
+                    t,
+                    &y,
+                    "the step budget (`max_steps`) is spent: the model is too stiff here for the steps to grow; a larger K or stick band softens it",
+                )
+                .into());
+            }
             if h < opt.h_min {
                 return Err(fail(t, &y, "step size fell below its minimum").into());
             }
@@ -147,8 +171,15 @@ where
                 ynew[q + i] = y[q + i] + h * k2[i];
             }
             let t_new = if last { t_stop } else { t + h };
+            // At a breakpoint the end rates belong to this segment: evaluate just before it.
+            let at_breakpoint = last && t_stop < t_end;
+            let t_rates = if at_breakpoint {
+                just_before(t_new)
+            } else {
+                t_new
+            };
             let mut f2 = [0.0; MAX_STATES];
-            sys.rhs(t_new, &ynew[..n], &mut f2[..n]);
+            sys.rhs(t_rates, &ynew[..n], &mut f2[..n]);
             let mut k3 = [0.0; MAX_STATES];
             for i in 0..m {
                 k3[i] = f2[q + i] - E32 * (k2[i] - f1[q + i]) - 2.0 * (k1[i] - f0[q + i])
@@ -181,15 +212,44 @@ where
                 stats.rejected += 1;
                 continue;
             }
-            // accept
+            // the pose: quadrature over the candidate step, with its error
             st.t0 = t;
             st.t1 = t_new;
             st.y0 = y;
             st.f0 = f0;
             st.y1 = ynew;
             st.f1 = f2;
-            sys.quadrature_rates(t_new, &ynew[..n], &mut st.f1[..q]);
-            let inc = st.quadrature_increment(sys, t_new);
+            sys.quadrature_rates(t_rates, &ynew[..n], &mut st.f1[..q]);
+            let (inc, qerr) = st.quadrature_with_error(sys);
+            let mut disp2 = 0.0;
+            for i in 0..q {
+                disp2 += inc[i] * inc[i];
+            }
+            let qsc = opt.atol + opt.rtol * libm::sqrt(disp2);
+            let mut qe: f64 = 0.0;
+            for i in 0..q {
+                let r = qerr[i].abs() / qsc;
+                if r > qe || r.is_nan() {
+                    qe = r;
+                }
+            }
+            if !qe.is_finite() {
+                h *= 0.25;
+                stats.rejected += 1;
+                continue;
+            }
+            // 3-point Gauss is of order 6: the error estimate scales as h^7
+            let qfac = if qe == 0.0 {
+                5.0
+            } else {
+                (0.8 * libm::pow(qe, -1.0 / 7.0)).clamp(0.2, 5.0)
+            };
+            if qe > 1.0 {
+                h *= qfac;
+                stats.rejected += 1;
+                continue;
+            }
+            let fac = fac.min(qfac);
             for i in 0..q {
                 st.y1[i] = y[i] + inc[i];
             }
@@ -198,9 +258,13 @@ where
             t = t_new;
             let h_used = h;
             h = (h_used * fac).min(opt.h_max);
-            if last && t_stop < t_end {
-                // After a breakpoint start again carefully: the input's slope has changed.
-                h = h.min(opt.h_init.max(h_used));
+            if at_breakpoint {
+                // The next step starts from the rates just after the breakpoint (the input may
+                // have jumped), carefully: the input's slope has changed.
+                sys.rhs(t_new, &st.y1[..n], &mut st.f1[..n]);
+                sys.quadrature_rates(t_new, &st.y1[..n], &mut st.f1[..q]);
+                stats.rhs_evals += 1;
+                h = h.min(opt.h_init);
             }
             break;
         }
