@@ -27,6 +27,9 @@ step "tests"
 log=$(mktemp)
 cargo test --workspace --locked 2>&1 | tee "$log"
 
+step "independent SciPy re-implementation of the model agrees with tracksim (tests/scipy)"
+/usr/bin/python3 tests/scipy/crosscheck.py target/debug/tracksim 24 | tee -a "$log"
+
 step "wasm32 digests equal native"
 bash scripts/wasm-digest.sh
 
@@ -46,6 +49,6 @@ step "browser test (headless Chromium, playwright-core)"
 node tests/browser/app.mjs dist | tee -a "$log"
 
 # one closing line for the whole suite (cargo prints one per test binary, the last often "0 passed")
-awk '/^test result:|^browser:/ { for (i = 1; i <= NF; i++) { if ($(i+1) ~ /^passed/) p += $i; if ($(i+1) ~ /^failed/) f += $i } }
+awk '/^test result:|^browser:|^scipy cross-check:/ { for (i = 1; i <= NF; i++) { if ($(i+1) ~ /^passed/) p += $i; if ($(i+1) ~ /^failed/) f += $i } }
      END { printf "\nall checks passed\ntests: %d passed, %d failed\n", p, f }' "$log"
 rm -f "$log"

@@ -9,11 +9,11 @@ use tracksim_tests::{preset, run};
 /// physics change.
 pub const GOLDEN: &[(&str, &str, u64)] = &[
     ("paper-a-right-turn", "rk4", 0x34cc_149f_30dd_47d4),
-    ("paper-a-right-turn", "adaptive", 0x279a_4245_af65_154a),
+    ("paper-a-right-turn", "adaptive", 0xfe22_07ba_7450_c9d2),
     (
         "paper-a-bytes-right-turn",
         "adaptive",
-        0x412b_3763_41e0_2fb1,
+        0x14c9_a0ef_7447_9128,
     ),
 ];
 

@@ -20,12 +20,52 @@ fn bench(c: &mut Criterion) {
             &format!("right-turn {t_end} s adaptive, samples every 0.01 s"),
             |b| b.iter(|| dense.simulate().unwrap()),
         );
+        c.bench_function(
+            &format!("right-turn {t_end} s adaptive, samples every 0.01 s streamed"),
+            |b| {
+                b.iter(|| {
+                    let mut sim = dense.start().unwrap();
+                    let mut n = 0usize;
+                    sim.advance_with(f64::INFINITY, &mut |_| {
+                        n += 1;
+                        Ok(())
+                    })
+                    .unwrap();
+                    n
+                })
+            },
+        );
         let mut rk = sc.clone();
         rk.config.run.integrator = IntegratorKind::Rk4;
         c.bench_function(&format!("right-turn {t_end} s rk4 dt 1 ms"), |b| {
             b.iter(|| rk.simulate().unwrap())
         });
     }
+}
+
+fn bench_schedule(c: &mut Criterion) {
+    use tracksim_core::{
+        drive::{SchedulePoint, SprocketSchedule},
+        sim::Input,
+    };
+    // a million rows at 1 kHz (1000 s): one step per row at least
+    let pts: Vec<SchedulePoint> = (0..1_000_000)
+        .map(|k| {
+            let t = k as f64 * 1e-3;
+            SchedulePoint {
+                t_s: t,
+                omega_l_rad_s: 5.0 + libm::sin(0.1 * t),
+                omega_r_rad_s: 5.0 - libm::sin(0.1 * t),
+            }
+        })
+        .collect();
+    let mut sc = presets::find("paper-a-straight").unwrap().scenario();
+    sc.input = Input::Sprockets(SprocketSchedule::new(pts).unwrap());
+    sc.config.run.t_end_s = 1000.0;
+    sc.config.run.out_dt_s = 100.0;
+    c.bench_function("schedule of 1 M rows (1000 s), adaptive", |b| {
+        b.iter(|| sc.simulate().unwrap())
+    });
 }
 
 fn bench_heavy(c: &mut Criterion) {
@@ -81,5 +121,5 @@ fn bench_fit(c: &mut Criterion) {
     );
 }
 
-criterion_group!(benches, bench, bench_heavy, bench_fit);
+criterion_group!(benches, bench, bench_schedule, bench_heavy, bench_fit);
 criterion_main!(benches);

@@ -1,7 +1,7 @@
 //! The vehicle's forces and body-frame equations of motion (paper A eqs 1-16 as corrected by
 //! model.md section 2).
 
-use libm::{cos, sin};
+use libm::sincos;
 
 use crate::{
     friction::{lateral_integrals, regularised_sign, turning_centre_offset_m},
@@ -165,6 +165,6 @@ impl Model {
 
 /// Global pose rates `X' = u cos psi - v sin psi`, `Y' = u sin psi + v cos psi` (eqs 14-15).
 pub fn pose_rates(psi: f64, u: f64, v: f64) -> [f64; 2] {
-    let (s, c) = (sin(psi), cos(psi));
+    let (s, c) = sincos(psi);
     [u * c - v * s, u * s + v * c]
 }

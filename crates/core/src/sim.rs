@@ -255,6 +255,9 @@ fn run_span<D: Drive + ?Sized>(
         check_state(st.t1, &st.y1[..n])?;
         last = st.y1;
         let tol = 1e-9 * out_dt;
+        // the pose of the last sample inside this step: the next one continues from it
+        let mut from_t = st.t0;
+        let mut from = st.y0;
         while *next <= n_grid {
             let ts = *next as f64 * out_dt;
             if ts > st.t1 + tol {
@@ -263,8 +266,10 @@ fn run_span<D: Drive + ?Sized>(
             if (ts - st.t1).abs() <= tol {
                 emit(&sys.sample(ts, &st.y1[..n]))?;
             } else {
-                st.eval(sys, ts, &mut yi);
+                st.eval_continued(sys, from_t, &from, ts, &mut yi);
                 emit(&sys.sample(ts, &yi[..n]))?;
+                from_t = ts;
+                from = yi;
             }
             *last_t = ts;
             *next += 1;

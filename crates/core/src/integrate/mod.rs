@@ -77,6 +77,12 @@ pub struct DenseStep {
     pub f1: [f64; MAX_STATES],
 }
 
+/// 2-point Gauss-Legendre nodes on [-1, 1] and their weights.
+const GAUSS2: [(f64, f64); 2] = [
+    (-0.577_350_269_189_625_8, 1.0),
+    (0.577_350_269_189_625_8, 1.0),
+];
+
 /// 3-point Gauss-Legendre nodes on [-1, 1] and their weights.
 const GAUSS3: [(f64, f64); 3] = [
     (-0.774_596_669_241_483_4, 5.0 / 9.0),
@@ -129,12 +135,55 @@ impl DenseStep {
 
     /// Add the 3-point Gauss integral of the quadrature rates over `[a, b]` (inside the step) to `acc`.
     fn gauss3_into<S: OdeSystem + ?Sized>(&self, sys: &S, a: f64, b: f64, acc: &mut [f64]) {
+        self.gauss_into(&GAUSS3, sys, a, b, acc);
+    }
+
+    /// The state at `t` into `out[..n]`, its quadratures continued from `from` (their values at
+    /// `t_from`, inside this step, earlier than `t`). Over a span of at most a quarter of the
+    /// step a 2-point Gauss rule is used (its error, `O(span^5)`, is then below 1/1000 of the
+    /// 3-point rule's over the step, which the step's error control bounds); otherwise
+    /// 3 points. Samples on a fine grid inside a long step cost two rate evaluations each.
+    pub fn eval_continued<S: OdeSystem + ?Sized>(
+        &self,
+        sys: &S,
+        t_from: f64,
+        from: &[f64],
+        t: f64,
+        out: &mut [f64],
+    ) {
+        if t >= self.t1 {
+            out[..self.n].copy_from_slice(&self.y1[..self.n]);
+            return;
+        }
+        let q = self.quadrature;
+        self.hermite(t, q, out);
+        if q > 0 {
+            let mut acc = [0.0; MAX_STATES];
+            if 4.0 * (t - t_from) <= self.t1 - self.t0 {
+                self.gauss_into(&GAUSS2, sys, t_from, t, &mut acc);
+            } else {
+                self.gauss_into(&GAUSS3, sys, t_from, t, &mut acc);
+            }
+            for i in 0..q {
+                out[i] = from[i] + acc[i];
+            }
+        }
+    }
+
+    fn gauss_into<S: OdeSystem + ?Sized>(
+        &self,
+        rule: &[(f64, f64)],
+        sys: &S,
+        a: f64,
+        b: f64,
+        acc: &mut [f64],
+    ) {
         let q = self.quadrature;
         let half = 0.5 * (b - a);
         let mid = a + half;
         let mut yi = [0.0; MAX_STATES];
         let mut dq = [0.0; MAX_STATES];
-        for &(x, wgt) in &GAUSS3 {
+        for &(x, wgt) in rule {
             let tau = mid + half * x;
             self.hermite(tau, q, &mut yi);
             sys.quadrature_rates(tau, &yi[..self.n], &mut dq[..q]);
