@@ -293,10 +293,14 @@ fn characterise(a: &SimulateArgs) -> ExitCode {
         Ok(s) => s,
         Err(e) => return fail(e, 2),
     };
-    match tracksim_core::controller::characterise(
+    let mut progress = output::Progress::new("characterisation");
+    let t = tracksim_core::controller::characterise::characterise_with(
         &sc.config,
         &tracksim_core::controller::Sweep::default(),
-    ) {
+        &mut |f| progress.now(f),
+    );
+    progress.done();
+    match t {
         Ok(t) => emit(&a.out, &t.to_csv()),
         Err(e) => sim_fail(e, &sc.config),
     }
@@ -339,7 +343,10 @@ fn validate(a: &SimulateArgs) -> ExitCode {
         Ok(s) => s,
         Err(e) => return fail(e, 2),
     };
-    let v = match tracksim_core::validation::validate(&sc.config) {
+    let mut progress = output::Progress::new("validation");
+    let v = tracksim_core::validation::validate_with(&sc.config, &mut |f| progress.now(f));
+    progress.done();
+    let v = match v {
         Ok(v) => v,
         Err(e) => return sim_fail(e, &sc.config),
     };
@@ -392,13 +399,13 @@ fn simulate(a: &SimulateArgs) -> ExitCode {
     let mut writer = stream::RowWriter::start(sink, columns.len(), style);
     let n_extra = sim.extra_columns().len();
     let t_end = scenario.config.run.t_end_s;
-    let mut progress = output::Progress::new(t_end);
+    let mut progress = output::Progress::new("the run");
     let mut row = Vec::with_capacity(columns.len());
     let result = sim.advance_with(f64::INFINITY, &mut |smp| {
         row.clear();
         row.extend_from_slice(&smp.values());
         row.extend_from_slice(&smp.extra[..n_extra]);
-        progress.tick(smp.t);
+        progress.update(smp.t / t_end);
         writer
             .push(&row)
             .map_err(|what| tracksim_core::SimError::Output { what })

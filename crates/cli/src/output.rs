@@ -36,52 +36,61 @@ pub fn json_tail(stats: &tracksim_core::integrate::Stats) -> String {
     format!("\n  ],\n  \"stats\": {stats}\n}}\n")
 }
 
-/// Progress on standard error for runs that take more than about 2 s of wall time.
+/// Progress on standard error for work that takes more than about 2 s of wall time: one line
+/// every 2 s with the fraction done and the time left at this pace.
 pub struct Progress {
+    what: &'static str,
     start: std::time::Instant,
     last: Option<std::time::Instant>,
-    t_end: f64,
     count: u32,
 }
 
 impl Progress {
-    /// Start the clock for a run of `t_end` simulated seconds.
-    pub fn new(t_end: f64) -> Self {
+    /// Start the clock for `what` ("the run", "validation", "the fit").
+    pub fn new(what: &'static str) -> Self {
         Self {
+            what,
             start: std::time::Instant::now(),
             last: None,
-            t_end,
             count: 0,
         }
     }
 
-    /// A sample at simulated time `t` was produced.
-    pub fn tick(&mut self, t: f64) {
-        self.count += 1;
-        if self.count % 1024 != 0 {
+    /// Report `fraction` done (0..1); cheap enough to call for every sample (it looks at the
+    /// clock every 256 calls).
+    pub fn update(&mut self, fraction: f64) {
+        self.count = self.count.wrapping_add(1);
+        if self.count % 256 != 0 {
             return;
         }
+        self.now(fraction);
+    }
+
+    /// Report `fraction` done, looking at the clock now (for work reported seldom).
+    pub fn now(&mut self, fraction: f64) {
         let now = std::time::Instant::now();
         let since = now
             .duration_since(self.last.unwrap_or(self.start))
             .as_secs_f64();
         if since > 2.0 {
             let elapsed = now.duration_since(self.start).as_secs_f64();
-            let left = elapsed * (self.t_end - t).max(0.0) / t.max(1e-9);
+            let f = fraction.clamp(1e-6, 1.0);
             eprintln!(
-                "tracksim: t = {t:.1} of {:.1} s ({:.0} %), {elapsed:.0} s so far, about {left:.0} s to go",
-                self.t_end,
-                100.0 * t / self.t_end
+                "tracksim: {} {:.0} % done, {elapsed:.0} s so far, about {:.0} s to go",
+                self.what,
+                100.0 * f,
+                elapsed * (1.0 - f) / f
             );
             self.last = Some(now);
         }
     }
 
-    /// The run ended.
+    /// The work ended.
     pub fn done(&self) {
         if self.last.is_some() {
             eprintln!(
-                "tracksim: done in {:.1} s",
+                "tracksim: {} done in {:.1} s",
+                self.what,
                 self.start.elapsed().as_secs_f64()
             );
         }
@@ -107,10 +116,21 @@ pub fn validation_table(v: &tracksim_core::validation::Validation) -> String {
         "RMS percentage error", "tracksim", "paper A", "points"
     );
     for r in &v.rows {
+        let ours = match r.ours_percent {
+            Some(p) if p.is_finite() => format!("{p:>8.3}%"),
+            _ => "     n/a ".into(),
+        };
         let _ = writeln!(
             s,
-            "{:<52} {:>8.3}% {:>8.2}% {:>7}",
-            r.what, r.ours_percent, r.paper_percent, r.points
+            "{:<52} {ours} {:>8.2}% {:>7}{}",
+            r.what,
+            r.paper_percent,
+            r.points,
+            if r.ours_percent.is_none() {
+                "  (no point could be compared)"
+            } else {
+                ""
+            }
         );
     }
     for (k, name) in ["right turn", "left turn"].iter().enumerate() {

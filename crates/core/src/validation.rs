@@ -10,7 +10,7 @@ use alloc::vec::Vec;
 
 use crate::{
     config::{Config, IntegratorKind},
-    controller::{characterise, characterise::steady_response, CharTable, InverseDatabase, Sweep},
+    controller::{characterise::steady_response, CharTable, InverseDatabase, Sweep},
     drive::{ByteSchedule, SprocketSchedule},
     error::SimError,
     kinematics,
@@ -24,8 +24,9 @@ use crate::{
 pub struct ValidationRow {
     /// What is compared.
     pub what: &'static str,
-    /// Our RMS percentage error.
-    pub ours_percent: f64,
+    /// Our RMS percentage error; `None` where no point could be compared (every request clamped,
+    /// or every measured value near zero).
+    pub ours_percent: Option<f64>,
     /// Paper A's figure for the same comparison.
     pub paper_percent: f64,
     /// Number of points compared.
@@ -65,15 +66,34 @@ pub fn manoeuvre_bytes(config: &Config, db: &InverseDatabase, k: usize) -> (f64,
     (libm::round(r.ch2), libm::round(r.ch4), r.clamped)
 }
 
+/// Rows in a validation (for the progress fraction).
+const ROWS: f64 = 9.0;
+
+fn push_row(rows: &mut Vec<ValidationRow>, progress: &mut dyn FnMut(f64), row: ValidationRow) {
+    rows.push(row);
+    progress((0.5 + 0.5 * rows.len() as f64 / ROWS).min(1.0));
+}
+
 fn path(run: &crate::Run) -> Vec<PathPoint> {
     run.samples.iter().map(|s| [s.t, s.x, s.y]).collect()
 }
 
 /// Run the whole validation on `config` (its vehicle, soil and drive train).
 pub fn validate(config: &Config) -> Result<Validation, SimError> {
+    validate_with(config, &mut |_| {})
+}
+
+/// [`validate`], telling `progress` the fraction done (the characterisation is about half the
+/// work, the checks against full runs the rest).
+pub fn validate_with(
+    config: &Config,
+    progress: &mut dyn FnMut(f64),
+) -> Result<Validation, SimError> {
     config.validate()?;
     let sweep = Sweep::default();
-    let table = characterise(config, &sweep)?;
+    let table = crate::controller::characterise::characterise_with(config, &sweep, &mut |f| {
+        progress(0.5 * f)
+    })?;
     let db = InverseDatabase::new(&table);
     let settle = sweep.settle_s;
     let mut rows = Vec::new();
@@ -87,12 +107,16 @@ pub fn validate(config: &Config) -> Result<Validation, SimError> {
         pv.push(v);
         mv.push(steady_response(config, c2, 128.0, settle)?.speed_m_s);
     }
-    rows.push(ValidationRow {
-        what: "forward model, speed, straight (Ch4 neutral)",
-        ours_percent: rms_percentage_error(&pv, &mv, 1e-6).unwrap_or(f64::NAN),
-        paper_percent: 1.8,
-        points: pv.len(),
-    });
+    push_row(
+        &mut rows,
+        progress,
+        ValidationRow {
+            what: "forward model, speed, straight (Ch4 neutral)",
+            ours_percent: rms_percentage_error(&pv, &mv, 1e-6),
+            paper_percent: 1.8,
+            points: pv.len(),
+        },
+    );
     for (what, right, paper) in [
         ("forward model, radius, right turns (Ch4 > 128)", true, 3.7),
         ("forward model, radius, left turns (Ch4 < 128)", false, 7.1),
@@ -108,12 +132,16 @@ pub fn validate(config: &Config) -> Result<Validation, SimError> {
                 mr.push(steady_response(config, c2, c4, settle)?.radius_m);
             }
         }
-        rows.push(ValidationRow {
-            what,
-            ours_percent: rms_percentage_error(&pr, &mr, 1e-6).unwrap_or(f64::NAN),
-            paper_percent: paper,
-            points: pr.len(),
-        });
+        push_row(
+            &mut rows,
+            progress,
+            ValidationRow {
+                what,
+                ours_percent: rms_percentage_error(&pr, &mr, 1e-6),
+                paper_percent: paper,
+                points: pr.len(),
+            },
+        );
     }
 
     // 2. controller (Fig. 8): requested (V, rho) -> bytes -> achieved sprocket speeds, against the
@@ -152,12 +180,16 @@ pub fn validate(config: &Config) -> Result<Validation, SimError> {
             ]
         };
         for (k, (pred, meas)) in [(&pl, &ml), (&pr, &mr)].into_iter().enumerate() {
-            rows.push(ValidationRow {
-                what: labels[k],
-                ours_percent: rms_percentage_error(pred, meas, 1e-6).unwrap_or(f64::NAN),
-                paper_percent: papers[k],
-                points: pred.len(),
-            });
+            push_row(
+                &mut rows,
+                progress,
+                ValidationRow {
+                    what: labels[k],
+                    ours_percent: rms_percentage_error(pred, meas, 1e-6),
+                    paper_percent: papers[k],
+                    points: pred.len(),
+                },
+            );
         }
     }
 
@@ -189,12 +221,16 @@ pub fn validate(config: &Config) -> Result<Validation, SimError> {
         }
         .simulate()?;
         let e = trajectory_error(&path(&model), &path(&actual));
-        rows.push(ValidationRow {
-            what,
-            ours_percent: e.map(|e| e.rms_percent).unwrap_or(f64::NAN),
-            paper_percent: paper,
-            points: e.map(|e| e.points).unwrap_or(0),
-        });
+        push_row(
+            &mut rows,
+            progress,
+            ValidationRow {
+                what,
+                ours_percent: e.map(|e| e.rms_percent),
+                paper_percent: paper,
+                points: e.map(|e| e.points).unwrap_or(0),
+            },
+        );
     }
     Ok(Validation {
         rows,

@@ -92,10 +92,21 @@ pub const POINT_MAX_STEPS: f64 = 1.0e6;
 
 /// Run the sweep with `config`'s vehicle, soil and drive train.
 pub fn characterise(config: &Config, sweep: &Sweep) -> Result<CharTable, SimError> {
-    let mut points = Vec::with_capacity(sweep.ch2.len() * sweep.ch4.len());
+    characterise_with(config, sweep, &mut |_| {})
+}
+
+/// [`characterise`], telling `progress` the fraction of points done after each one.
+pub fn characterise_with(
+    config: &Config,
+    sweep: &Sweep,
+    progress: &mut dyn FnMut(f64),
+) -> Result<CharTable, SimError> {
+    let total = sweep.ch2.len() * sweep.ch4.len();
+    let mut points = Vec::with_capacity(total);
     for &ch2 in &sweep.ch2 {
         for &ch4 in &sweep.ch4 {
             points.push(steady_response(config, ch2, ch4, sweep.settle_s)?);
+            progress(points.len() as f64 / total.max(1) as f64);
         }
     }
     CharTable::from_points(points)
