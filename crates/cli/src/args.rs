@@ -1,11 +1,18 @@
 //! Command-line parsing, by hand so that every error is one line naming the flag or key.
+//!
+//! Rules: every flag at most once (`--set` once per key); a flag a command or an input mode does
+//! not use is refused rather than ignored; every number is checked (finite, in its range) before
+//! any work starts; a quoted input is at most 80 characters.
 
 use tracksim_core::{
     config::{self, IntegratorKind},
     drive::{ByteSchedule, SprocketSchedule},
+    measurement::{columns::ColumnChoice, placement::Placement},
     presets,
     sim::{Input, Target},
-    soil, ParamError, Scenario,
+    soil,
+    text_table::quote,
+    ParamError, Scenario,
 };
 
 /// A usage error: the message, and whether to point at `tracksim help`.
@@ -16,10 +23,14 @@ fn usage(msg: impl Into<String>) -> UsageError {
     UsageError(msg.into(), true)
 }
 
-/// Output format of `simulate`.
+fn bad(msg: impl Into<String>) -> UsageError {
+    UsageError(msg.into(), false)
+}
+
+/// Output format.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
-    /// CSV with a header row.
+    /// CSV with a header row (or a text table).
     Csv,
     /// One JSON document.
     Json,
@@ -40,8 +51,8 @@ pub enum InputOverride {
     ScheduleFile(String),
 }
 
-/// Options shared by `simulate`, `characterise`, `inverse` and `validate`.
-#[derive(Debug)]
+/// Options shared by the commands that build a scenario.
+#[derive(Debug, Default)]
 pub struct SimulateArgs {
     pub preset: String,
     pub input: Option<InputOverride>,
@@ -51,7 +62,26 @@ pub struct SimulateArgs {
     pub sets: Vec<(String, f64)>,
     pub integrator: Option<IntegratorKind>,
     pub out: Option<String>,
-    pub format: Format,
+    pub format: Option<Format>,
+}
+
+impl SimulateArgs {
+    /// The output format (CSV unless `--format json`).
+    pub fn format(&self) -> Format {
+        self.format.unwrap_or(Format::Csv)
+    }
+}
+
+/// `tracksim fit` and `tracksim compare` options besides the scenario ones.
+#[derive(Debug, Default)]
+pub struct MeasuredArgs {
+    pub measured: String,
+    pub columns: ColumnChoice,
+    pub placement: Placement,
+    pub free: Vec<String>,
+    pub bounds: Vec<(String, f64, f64)>,
+    pub max_offset_s: Option<f64>,
+    pub path_aligned: bool,
 }
 
 /// A parsed command.
@@ -67,32 +97,144 @@ pub enum Command {
     Inverse(SimulateArgs),
     Validate(SimulateArgs),
     Sizing(Vec<(String, f64)>),
-    Fit(SimulateArgs, FitArgs),
+    Fit(SimulateArgs, MeasuredArgs),
+    Compare(SimulateArgs, MeasuredArgs),
     Sensitivity(SimulateArgs, f64),
 }
 
-fn number(flag: &str, key: &str, text: &str) -> Result<f64, UsageError> {
-    let v: f64 = text.trim().parse().map_err(|_| {
-        let msg = match config::spec(key) {
-            Some(s) => format!(
-                "{flag}: `{text}` is not a number (valid range for `{key}`: {})",
-                s.range_text()
-            ),
-            None => format!("{flag}: `{text}` is not a number ({key})"),
-        };
-        UsageError(msg, false)
-    })?;
+/// The largest file a command reads, in bytes (a 10 M-row log is about 400 MB).
+pub const MAX_FILE_BYTES: u64 = 1 << 30;
+
+/// Read a file, bounded in size.
+pub fn read(path: &str) -> Result<String, UsageError> {
+    let meta =
+        std::fs::metadata(path).map_err(|e| bad(format!("cannot read {}: {e}", quote(path))))?;
+    if meta.is_dir() {
+        return Err(bad(format!(
+            "cannot read {}: it is a directory",
+            quote(path)
+        )));
+    }
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(bad(format!(
+            "{}: {} bytes, more than the {MAX_FILE_BYTES} a file may have",
+            quote(path),
+            meta.len()
+        )));
+    }
+    let bytes =
+        std::fs::read(path).map_err(|e| bad(format!("cannot read {}: {e}", quote(path))))?;
+    String::from_utf8(bytes).map_err(|e| {
+        bad(format!(
+            "{}: not UTF-8 text (byte {} is not valid); save it as UTF-8 CSV",
+            quote(path),
+            e.utf8_error().valid_up_to()
+        ))
+    })
+}
+
+fn number(flag: &str, text: &str) -> Result<f64, UsageError> {
+    let v: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| bad(format!("{flag}: `{}` is not a number", quote(text))))?;
+    if !v.is_finite() {
+        return Err(bad(format!(
+            "{flag}: `{}` is not a finite number",
+            quote(text)
+        )));
+    }
     Ok(v)
 }
 
-fn read(path: &str) -> Result<String, UsageError> {
-    std::fs::read_to_string(path).map_err(|e| UsageError(format!("cannot read {path}: {e}"), false))
+/// The flags a command takes: name and whether it has a value.
+fn allowed(cmd: &str) -> &'static [(&'static str, bool)] {
+    const SCENARIO: &[(&str, bool)] = &[
+        ("--preset", true),
+        ("--set", true),
+        ("--soil", true),
+        ("--t-end", true),
+        ("--dt", true),
+        ("--out-dt", true),
+        ("--integrator", true),
+        ("--as-printed", false),
+    ];
+    const INPUT: &[(&str, bool)] = &[
+        ("--ch2", true),
+        ("--ch4", true),
+        ("--bytes", true),
+        ("--v", true),
+        ("--rho", true),
+        ("--table", true),
+        ("--omega", true),
+        ("--schedule", true),
+    ];
+    const MEASURED: &[(&str, bool)] =
+        &[("--measured", true), ("--columns", true), ("--align", true)];
+    const FIT: &[(&str, bool)] = &[
+        ("--free", true),
+        ("--bounds", true),
+        ("--time-offset", true),
+        ("--path-aligned", false),
+    ];
+    const OUT: &[(&str, bool)] = &[("--out", true), ("--format", true)];
+    // built once per command: a leaked, small, static table
+    fn join(parts: &[&[(&'static str, bool)]]) -> &'static [(&'static str, bool)] {
+        Box::leak(parts.concat().into_boxed_slice())
+    }
+    match cmd {
+        "simulate" => join(&[SCENARIO, INPUT, OUT]),
+        "characterise" | "characterize" => join(&[SCENARIO, &[("--out", true)]]),
+        "inverse" => join(&[
+            SCENARIO,
+            &[("--v", true), ("--rho", true), ("--table", true)],
+        ]),
+        "validate" => join(&[SCENARIO, OUT]),
+        "fit" => join(&[SCENARIO, INPUT, MEASURED, FIT, OUT]),
+        "compare" => join(&[SCENARIO, INPUT, MEASURED, OUT]),
+        "sensitivity" => join(&[SCENARIO, INPUT, &[("--percent", true), ("--out", true)]]),
+        "sizing" => &[("--set", true)],
+        _ => &[],
+    }
 }
 
-/// Read and parse a characterisation table file.
-pub fn read_table(path: &str) -> Result<tracksim_core::controller::CharTable, UsageError> {
-    tracksim_core::controller::CharTable::from_csv(&read(path)?)
-        .map_err(|e| UsageError(format!("{path}: {e}"), false))
+/// Split `rest` into (flag, value) pairs, refusing unknown and repeated flags.
+fn pairs(cmd: &str, rest: &[String]) -> Result<Vec<(String, Option<String>)>, UsageError> {
+    let ok = allowed(cmd);
+    let mut out: Vec<(String, Option<String>)> = Vec::new();
+    let mut it = rest.iter();
+    while let Some(arg) = it.next() {
+        let (name, inline) = match arg.split_once('=') {
+            Some((n, v)) if n.starts_with("--") => (n.to_string(), Some(v.to_string())),
+            _ => (arg.clone(), None),
+        };
+        let Some(&(_, takes)) = ok.iter().find(|f| f.0 == name) else {
+            return Err(usage(if name.starts_with("--") {
+                format!("`{cmd}` has no option `{}`", quote(&name))
+            } else {
+                format!("`{cmd}`: unexpected argument `{}`", quote(&name))
+            }));
+        };
+        let value = if takes {
+            match inline {
+                Some(v) => Some(v),
+                None => Some(
+                    it.next()
+                        .cloned()
+                        .ok_or_else(|| usage(format!("{name} needs a value")))?,
+                ),
+            }
+        } else if inline.is_some() {
+            return Err(usage(format!("{name} takes no value")));
+        } else {
+            None
+        };
+        if name != "--set" && out.iter().any(|(n, _)| *n == name) {
+            return Err(usage(format!("{name} is given twice")));
+        }
+        out.push((name, value));
+    }
+    Ok(out)
 }
 
 /// Parse the arguments after the program name.
@@ -103,271 +245,134 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
     let rest = &argv[1..];
     let no_args = |c: Command| {
         if let Some(extra) = rest.first() {
-            Err(usage(format!("`{cmd}` takes no arguments, got `{extra}`")))
+            Err(usage(format!(
+                "`{cmd}` takes no arguments, got `{}`",
+                quote(extra)
+            )))
         } else {
             Ok(c)
         }
     };
     match cmd.as_str() {
-        "help" | "--help" | "-h" => Ok(Command::Help),
-        "presets" => no_args(Command::Presets),
-        "params" => no_args(Command::Params),
-        "soils" => no_args(Command::Soils),
-        "digest" => no_args(Command::Digest),
-        "simulate" => {
-            let a = parse_simulate(rest)?;
-            if a.preset.is_empty() {
-                return Err(usage(
-                    "simulate needs --preset NAME (`tracksim presets` lists them)",
-                ));
+        "help" | "--help" | "-h" => return Ok(Command::Help),
+        "presets" => return no_args(Command::Presets),
+        "params" => return no_args(Command::Params),
+        "soils" => return no_args(Command::Soils),
+        "digest" => return no_args(Command::Digest),
+        "simulate" | "characterise" | "characterize" | "inverse" | "validate" | "fit"
+        | "compare" | "sensitivity" | "sizing" => {}
+        other => return Err(usage(format!("unknown command `{}`", quote(other)))),
+    }
+    let pairs = pairs(cmd, rest)?;
+    if cmd == "sizing" {
+        let mut sets: Vec<(String, f64)> = Vec::new();
+        for (_, v) in pairs {
+            let (k, v) = key_value(v.as_deref().unwrap_or(""))?;
+            if sets.iter().any(|s| s.0 == k) {
+                return Err(usage(format!("--set {k} is given twice")));
             }
-            Ok(Command::Simulate(a))
+            sets.push((k, v));
         }
-        "characterise" | "characterize" => parse_simulate(rest).map(Command::Characterise),
-        "validate" => parse_simulate(rest).map(Command::Validate),
-        "fit" => {
-            let (rest, fa) = split_fit_args(rest)?;
-            let a = parse_simulate(&rest)?;
-            if a.preset.is_empty() {
-                return Err(usage("fit needs --preset NAME"));
-            }
-            Ok(Command::Fit(a, fa))
-        }
-        "sensitivity" => {
-            let mut percent = 10.0;
-            let mut kept = Vec::new();
-            let mut it = rest.iter();
-            while let Some(f) = it.next() {
-                if f == "--percent" {
-                    let v = it.next().ok_or_else(|| usage("--percent needs a value"))?;
-                    percent = number("--percent", "percent", v)?;
-                    if !(percent > 0.0 && percent < 100.0) {
-                        return Err(UsageError(
-                            format!("--percent = {percent} is out of range; valid range (0, 100)"),
-                            false,
-                        ));
-                    }
-                } else {
-                    kept.push(f.clone());
+        return Ok(Command::Sizing(sets));
+    }
+    let mut a = SimulateArgs::default();
+    let mut m = MeasuredArgs::default();
+    let mut percent = 10.0;
+    for (name, value) in &pairs {
+        let v = value.clone().unwrap_or_default();
+        match name.as_str() {
+            "--preset" => a.preset = v,
+            "--soil" => a.soil = Some(v),
+            "--set" => {
+                let (k, x) = key_value(&v)?;
+                let spec = config::spec(&k).ok_or_else(|| {
+                    bad(format!(
+                        "{} (`tracksim params` lists the keys)",
+                        ParamError::UnknownKey { key: k.clone() }
+                    ))
+                })?;
+                if a.sets.iter().any(|s| s.0 == spec.key) {
+                    return Err(usage(format!("--set {k} is given twice")));
                 }
+                a.sets.push((spec.key.to_string(), x));
             }
-            let a = parse_simulate(&kept)?;
-            if a.preset.is_empty() {
-                return Err(usage("sensitivity needs --preset NAME"));
+            "--t-end" | "--dt" | "--out-dt" => {
+                let key = match name.as_str() {
+                    "--t-end" => "t_end",
+                    "--dt" => "dt",
+                    _ => "out_dt",
+                };
+                if a.sets.iter().any(|s| s.0 == key) {
+                    return Err(usage(format!("{name} and --set {key} say the same")));
+                }
+                let x: f64 = v.trim().parse().map_err(|_| {
+                    bad(format!(
+                        "{name}: `{}` is not a number (valid range for `{key}`: {})",
+                        quote(&v),
+                        config::spec(key)
+                            .map(|s| s.range_text())
+                            .unwrap_or_default()
+                    ))
+                })?;
+                a.sets.push((key.into(), x));
             }
-            Ok(Command::Sensitivity(a, percent))
-        }
-        "sizing" => {
-            let mut sets = Vec::new();
-            let mut it = rest.iter();
-            while let Some(flag) = it.next() {
-                if flag != "--set" {
-                    return Err(usage(format!(
-                        "sizing: unknown option `{flag}` (only --set KEY=VALUE)"
+            "--as-printed" => a.sets.push(("as_printed".into(), 1.0)),
+            "--integrator" => {
+                a.integrator = Some(IntegratorKind::parse(&v).ok_or_else(|| {
+                    usage(format!(
+                        "--integrator: `{}` is not one of adaptive, rk4",
+                        quote(&v)
+                    ))
+                })?)
+            }
+            "--out" => a.out = Some(v),
+            "--format" => {
+                a.format = Some(match v.as_str() {
+                    "csv" => Format::Csv,
+                    "json" => Format::Json,
+                    other => {
+                        return Err(usage(format!(
+                            "--format: `{}` is not one of csv, json",
+                            quote(other)
+                        )))
+                    }
+                })
+            }
+            "--table" => a.table = Some(v),
+            "--ch2" | "--ch4" => {
+                let x = number(name, &v)?;
+                if !(0.0..=255.0).contains(&x) {
+                    return Err(bad(format!(
+                        "{name} = {} is out of range; valid range [0, 255] (128 neutral)",
+                        config::num(x)
                     )));
                 }
-                let kv = it.next().ok_or_else(|| usage("--set needs KEY=VALUE"))?;
-                let (k, v) = kv
-                    .split_once('=')
-                    .ok_or_else(|| usage(format!("--set `{kv}`: expected KEY=VALUE")))?;
-                let v: f64 = v
-                    .trim()
-                    .parse()
-                    .map_err(|_| UsageError(format!("--set {k}: `{v}` is not a number"), false))?;
-                sets.push((k.trim().to_string(), v));
-            }
-            Ok(Command::Sizing(sets))
-        }
-        "inverse" => {
-            let a = parse_simulate(rest)?;
-            match a.input {
-                Some(InputOverride::Target(Some(_), Some(_))) => Ok(Command::Inverse(a)),
-                _ => Err(usage("inverse needs --v M_PER_S and --rho M")),
-            }
-        }
-        other => Err(usage(format!("unknown command `{other}`"))),
-    }
-}
-
-/// `tracksim fit` options besides the simulate ones.
-#[derive(Debug)]
-pub struct FitArgs {
-    pub measured: String,
-    pub free: Vec<String>,
-    pub bounds: Vec<(String, f64, f64)>,
-    pub max_offset_s: Option<f64>,
-    pub path_aligned: bool,
-}
-
-fn split_fit_args(rest: &[String]) -> Result<(Vec<String>, FitArgs), UsageError> {
-    let mut fa = FitArgs {
-        measured: String::new(),
-        free: Vec::new(),
-        bounds: Vec::new(),
-        max_offset_s: None,
-        path_aligned: false,
-    };
-    let mut kept = Vec::new();
-    let mut it = rest.iter();
-    while let Some(f) = it.next() {
-        let mut val = || {
-            it.next()
-                .cloned()
-                .ok_or_else(|| usage(format!("{f} needs a value")))
-        };
-        match f.as_str() {
-            "--measured" => fa.measured = val()?,
-            "--free" => {
-                fa.free = val()?
-                    .split(',')
-                    .map(|k| k.trim().to_string())
-                    .filter(|k| !k.is_empty())
-                    .collect()
-            }
-            "--bounds" => {
-                for b in val()?.split(',') {
-                    let (k, range) = b
-                        .split_once('=')
-                        .ok_or_else(|| usage(format!("--bounds `{b}`: expected KEY=LO:HI")))?;
-                    let (lo, hi) = range
-                        .split_once(':')
-                        .ok_or_else(|| usage(format!("--bounds `{b}`: expected KEY=LO:HI")))?;
-                    fa.bounds.push((
-                        k.trim().into(),
-                        number("--bounds", k.trim(), lo)?,
-                        number("--bounds", k.trim(), hi)?,
-                    ));
-                }
-            }
-            "--time-offset" => {
-                fa.max_offset_s = Some(number(
-                    "--time-offset",
-                    "maximum clock offset in s",
-                    &val()?,
-                )?)
-            }
-            _ => kept.push(f.clone()),
-        }
-    }
-    if fa.measured.is_empty() || fa.free.is_empty() {
-        return Err(usage(
-            "fit needs --measured FILE.csv and --free KEY[,KEY...]",
-        ));
-    }
-    Ok((kept, fa))
-}
-
-/// Read a measured run (`t, x, y` columns) for the fitter.
-pub fn read_measured(path: &str) -> Result<Vec<tracksim_core::metrics::PathPoint>, UsageError> {
-    let c = tracksim_core::csv::NumericCsv::parse(&read(path)?)
-        .map_err(|e| UsageError(format!("{path}: {e}"), false))?;
-    let col = |a: &[&str], what: &str| {
-        c.require(a, what)
-            .map_err(|e| UsageError(format!("{path}: {e}"), false))
-    };
-    let (t, x, y) = (
-        col(&["t", "time"], "time in s")?,
-        col(&["x"], "x in m")?,
-        col(&["y"], "y in m")?,
-    );
-    Ok(c.rows.iter().map(|r| [r[t], r[x], r[y]]).collect())
-}
-
-fn parse_simulate(rest: &[String]) -> Result<SimulateArgs, UsageError> {
-    let mut a = SimulateArgs {
-        preset: String::new(),
-        input: None,
-        table: None,
-        soil: None,
-        sets: Vec::new(),
-        integrator: None,
-        out: None,
-        format: Format::Csv,
-    };
-    let mut it = rest.iter();
-    while let Some(flag) = it.next() {
-        // accept --flag=value as well as --flag value
-        let (name, inline) = match flag.split_once('=') {
-            Some((n, v)) if n.starts_with("--") => (n, Some(v.to_string())),
-            _ => (flag.as_str(), None),
-        };
-        let mut value = || -> Result<String, UsageError> {
-            match &inline {
-                Some(v) => Ok(v.clone()),
-                None => it
-                    .next()
-                    .cloned()
-                    .ok_or_else(|| usage(format!("{name} needs a value"))),
-            }
-        };
-        match name {
-            "--preset" => a.preset = value()?,
-            "--soil" => a.soil = Some(value()?),
-            "--set" => {
-                let kv = value()?;
-                let (k, v) = kv
-                    .split_once('=')
-                    .ok_or_else(|| usage(format!("--set `{kv}`: expected KEY=VALUE")))?;
-                let k = k.trim();
-                let spec = config::spec(k).ok_or_else(|| {
-                    UsageError(ParamError::UnknownKey { key: k.into() }.to_string(), false)
-                })?;
-                a.sets.push((k.to_string(), number("--set", spec.key, v)?));
-            }
-            "--t-end" => a
-                .sets
-                .push(("t_end".into(), number(name, "t_end", &value()?)?)),
-            "--dt" => a.sets.push(("dt".into(), number(name, "dt", &value()?)?)),
-            "--out-dt" => a
-                .sets
-                .push(("out_dt".into(), number(name, "out_dt", &value()?)?)),
-            "--as-printed" => {
-                if inline.is_some() {
-                    return Err(usage("--as-printed takes no value"));
-                }
-                a.sets.push(("as_printed".into(), 1.0));
-            }
-            "--integrator" => {
-                let v = value()?;
-                a.integrator = Some(IntegratorKind::parse(&v).ok_or_else(|| {
-                    usage(format!("--integrator: `{v}` is not one of rk4, adaptive"))
-                })?);
-            }
-            "--out" => a.out = Some(value()?),
-            "--table" => a.table = Some(value()?),
-            "--ch2" | "--ch4" => {
-                let v = number(name, "byte", &value()?)?;
                 let (mut c2, mut c4) = match a.input.take() {
                     Some(InputOverride::Bytes(c2, c4)) => (c2, c4),
                     None => (None, None),
                     Some(_) => return Err(usage(format!("{name}: only one input mode at a time"))),
                 };
                 if name == "--ch2" {
-                    c2 = Some(v)
+                    c2 = Some(x)
                 } else {
-                    c4 = Some(v)
+                    c4 = Some(x)
                 }
                 a.input = Some(InputOverride::Bytes(c2, c4));
             }
             "--v" | "--rho" => {
-                let v = number(
-                    name,
-                    if name == "--v" {
-                        "target speed"
-                    } else {
-                        "target radius"
-                    },
-                    &value()?,
-                )?;
+                let x: f64 = v
+                    .trim()
+                    .parse()
+                    .map_err(|_| bad(format!("{name}: `{}` is not a number", quote(&v))))?;
                 let (mut sp, mut rho) = match a.input.take() {
                     Some(InputOverride::Target(sp, rho)) => (sp, rho),
                     None => (None, None),
                     Some(_) => return Err(usage(format!("{name}: only one input mode at a time"))),
                 };
                 if name == "--v" {
-                    sp = Some(v)
+                    sp = Some(x)
                 } else {
-                    rho = Some(v)
+                    rho = Some(x)
                 }
                 a.input = Some(InputOverride::Target(sp, rho));
             }
@@ -375,55 +380,207 @@ fn parse_simulate(rest: &[String]) -> Result<SimulateArgs, UsageError> {
                 if a.input.is_some() {
                     return Err(usage(format!("{name}: only one input mode at a time")));
                 }
-                let v = value()?;
-                a.input = Some(match name {
+                a.input = Some(match name.as_str() {
                     "--bytes" => InputOverride::BytesFile(v),
                     "--schedule" => InputOverride::ScheduleFile(v),
                     _ => {
                         let (l, r) = v.split_once(',').ok_or_else(|| {
-                            usage(format!("--omega `{v}`: expected WL,WR in rad/s"))
+                            usage(format!("--omega `{}`: expected WL,WR in rad/s", quote(&v)))
                         })?;
-                        InputOverride::Omega(number(name, "w_l", l)?, number(name, "w_r", r)?)
+                        let (l, r) = (number("--omega", l)?, number("--omega", r)?);
+                        let max = tracksim_core::drive::schedule::MAX_SPROCKET_RAD_S;
+                        for w in [l, r] {
+                            if w.abs() > max {
+                                return Err(bad(format!(
+                                    "--omega: {} rad/s is out of range; valid range [-{max:e}, {max:e}] rad/s",
+                                    config::num(w)
+                                )));
+                            }
+                        }
+                        InputOverride::Omega(l, r)
                     }
                 });
             }
-            "--format" => {
-                a.format = match value()?.as_str() {
-                    "csv" => Format::Csv,
-                    "json" => Format::Json,
-                    v => return Err(usage(format!("--format: `{v}` is not one of csv, json"))),
+            "--percent" => {
+                percent = number(name, &v)?;
+                if !(percent > 0.0 && percent < 100.0) {
+                    return Err(bad(format!(
+                        "--percent = {} is out of range; valid range (0, 100)",
+                        config::num(percent)
+                    )));
                 }
             }
-            other => return Err(usage(format!("unknown option `{other}`"))),
+            "--measured" => m.measured = v,
+            "--columns" => {
+                m.columns = ColumnChoice::parse(&v).map_err(|e| bad(format!("--columns: {e}")))?
+            }
+            "--align" => {
+                m.placement = Placement::parse(&v).ok_or_else(|| {
+                    usage(format!(
+                        "--align: `{}` is not one of as-logged, align-start, run-from-log",
+                        quote(&v)
+                    ))
+                })?
+            }
+            "--free" => {
+                for k in v.split(',').map(str::trim).filter(|k| !k.is_empty()) {
+                    let spec = config::spec(k).ok_or_else(|| {
+                        bad(format!(
+                            "--free: unknown parameter `{}` (`tracksim params` lists the keys)",
+                            quote(k)
+                        ))
+                    })?;
+                    if m.free.iter().any(|f| f == spec.key) {
+                        return Err(bad(format!("--free: `{k}` is given twice")));
+                    }
+                    m.free.push(spec.key.into());
+                }
+            }
+            "--bounds" => {
+                for b in v.split(',').map(str::trim).filter(|b| !b.is_empty()) {
+                    let (k, range) = b.split_once('=').ok_or_else(|| {
+                        usage(format!("--bounds `{}`: expected KEY=LO:HI", quote(b)))
+                    })?;
+                    let (lo, hi) = range.split_once(':').ok_or_else(|| {
+                        usage(format!("--bounds `{}`: expected KEY=LO:HI", quote(b)))
+                    })?;
+                    let k = k.trim();
+                    if m.bounds.iter().any(|x| x.0 == k) {
+                        return Err(bad(format!("--bounds: `{}` is given twice", quote(k))));
+                    }
+                    m.bounds
+                        .push((k.into(), number("--bounds", lo)?, number("--bounds", hi)?));
+                }
+            }
+            "--time-offset" => {
+                let o = number(name, &v)?;
+                let max = tracksim_core::fit::MAX_TIME_OFFSET_S;
+                if !(o > 0.0 && o <= max) {
+                    return Err(bad(format!(
+                        "--time-offset = {} is out of range; valid range (0, {max}] s",
+                        config::num(o)
+                    )));
+                }
+                m.max_offset_s = Some(o);
+            }
+            "--path-aligned" => m.path_aligned = true,
+            other => return Err(usage(format!("`{cmd}` has no option `{}`", quote(other)))),
         }
     }
-    Ok(a)
+    // flags that would do nothing in the mode given are refused
+    if a.table.is_some() && !matches!(a.input, Some(InputOverride::Target(..))) && cmd != "inverse"
+    {
+        return Err(usage(
+            "--table is the characterisation of a target run: it needs --v and --rho",
+        ));
+    }
+    if a.integrator == Some(IntegratorKind::Adaptive) && a.sets.iter().any(|s| s.0 == "dt") {
+        // dt is also the adaptive integrator's first step: allowed
+    }
+    let needs_preset = |what: &str| -> Result<(), UsageError> {
+        if a.preset.is_empty() {
+            Err(usage(format!(
+                "{what} needs --preset NAME (`tracksim presets` lists them)"
+            )))
+        } else {
+            Ok(())
+        }
+    };
+    match cmd.as_str() {
+        "simulate" => {
+            needs_preset("simulate")?;
+            Ok(Command::Simulate(a))
+        }
+        "characterise" | "characterize" => Ok(Command::Characterise(a)),
+        "validate" => Ok(Command::Validate(a)),
+        "inverse" => match a.input {
+            Some(InputOverride::Target(Some(_), Some(_))) => Ok(Command::Inverse(a)),
+            _ => Err(usage("inverse needs --v M_PER_S and --rho M")),
+        },
+        "sensitivity" => {
+            needs_preset("sensitivity")?;
+            Ok(Command::Sensitivity(a, percent))
+        }
+        "fit" | "compare" => {
+            needs_preset(cmd)?;
+            if m.measured.is_empty() {
+                return Err(usage(format!("{cmd} needs --measured FILE.csv")));
+            }
+            if cmd == "fit" {
+                if m.free.is_empty() && m.max_offset_s.is_none() {
+                    return Err(usage("fit needs --free KEY[,KEY...] (or --time-offset S)"));
+                }
+                if m.path_aligned && m.max_offset_s.is_some() {
+                    return Err(usage(
+                        "--path-aligned ignores the clocks: it cannot fit a --time-offset",
+                    ));
+                }
+                for (k, lo, hi) in &m.bounds {
+                    if !m.free.iter().any(|f| f == k) {
+                        return Err(bad(format!(
+                            "--bounds: `{}` is not among the --free keys",
+                            quote(k)
+                        )));
+                    }
+                    let spec = config::spec(k).expect("free keys are known");
+                    for x in [*lo, *hi] {
+                        spec.check(x)
+                            .map_err(|e| bad(format!("--bounds {k}: {e}")))?;
+                    }
+                    if lo >= hi {
+                        return Err(bad(format!(
+                            "--bounds {k}: {} is not below {}",
+                            config::num(*lo),
+                            config::num(*hi)
+                        )));
+                    }
+                }
+                Ok(Command::Fit(a, m))
+            } else {
+                Ok(Command::Compare(a, m))
+            }
+        }
+        _ => unreachable!("commands are matched above"),
+    }
+}
+
+fn key_value(kv: &str) -> Result<(String, f64), UsageError> {
+    let (k, v) = kv
+        .split_once('=')
+        .ok_or_else(|| usage(format!("--set `{}`: expected KEY=VALUE", quote(kv))))?;
+    let k = k.trim();
+    let v: f64 = v.trim().parse().map_err(|_| {
+        bad(match config::spec(k) {
+            Some(s) => format!(
+                "--set {k}: `{}` is not a number (valid range {})",
+                quote(v),
+                s.range_text()
+            ),
+            None => format!("--set {}: `{}` is not a number", quote(k), quote(v)),
+        })
+    })?;
+    Ok((k.to_string(), v))
+}
+
+/// Read and parse a characterisation table file.
+pub fn read_table(path: &str) -> Result<tracksim_core::controller::CharTable, UsageError> {
+    tracksim_core::controller::CharTable::from_csv(&read(path)?)
+        .map_err(|e| bad(format!("{}: {e}", quote(path))))
 }
 
 impl SimulateArgs {
     fn input_of(&self, o: &InputOverride) -> Result<Input, UsageError> {
-        let bad =
-            |e: tracksim_core::SimError, path: &str| UsageError(format!("{path}: {e}"), false);
+        let fail = |e: tracksim_core::SimError, path: &str| bad(format!("{}: {e}", quote(path)));
         Ok(match o {
-            InputOverride::Bytes(c2, c4) => {
-                let (c2, c4) = (c2.unwrap_or(128.0), c4.unwrap_or(128.0));
-                for (flag, v) in [("--ch2", c2), ("--ch4", c4)] {
-                    if !(0.0..=255.0).contains(&v) {
-                        return Err(UsageError(
-                            format!(
-                                "{flag} = {v} is out of range; valid range [0, 255] (128 neutral)"
-                            ),
-                            false,
-                        ));
-                    }
-                }
-                Input::Bytes(ByteSchedule::constant(c2, c4))
-            }
+            InputOverride::Bytes(c2, c4) => Input::Bytes(ByteSchedule::constant(
+                c2.unwrap_or(128.0),
+                c4.unwrap_or(128.0),
+            )),
             InputOverride::BytesFile(p) => {
-                Input::Bytes(ByteSchedule::from_csv(&read(p)?).map_err(|e| bad(e, p))?)
+                Input::Bytes(ByteSchedule::from_csv(&read(p)?).map_err(|e| fail(e, p))?)
             }
             InputOverride::ScheduleFile(p) => {
-                Input::Sprockets(SprocketSchedule::from_csv(&read(p)?).map_err(|e| bad(e, p))?)
+                Input::Sprockets(SprocketSchedule::from_csv(&read(p)?).map_err(|e| fail(e, p))?)
             }
             InputOverride::Omega(l, r) => Input::Sprockets(
                 SprocketSchedule::new(vec![tracksim_core::drive::SchedulePoint {
@@ -431,12 +588,13 @@ impl SimulateArgs {
                     omega_l_rad_s: *l,
                     omega_r_rad_s: *r,
                 }])
-                .map_err(|e| bad(e, "--omega"))?,
+                .map_err(|e| fail(e, "--omega"))?,
             ),
             InputOverride::Target(v, rho) => {
                 let (Some(v), Some(rho)) = (v, rho) else {
                     return Err(usage("a target run needs both --v M_PER_S and --rho M"));
                 };
+                Target::check(*v, *rho).map_err(|e| bad(e.to_string()))?;
                 let table = self.table.as_deref().map(read_table).transpose()?;
                 Input::Target(Target {
                     speed_m_s: *v,
@@ -456,44 +614,50 @@ impl SimulateArgs {
         };
         let preset = presets::find(name).ok_or_else(|| {
             let names: Vec<_> = presets::PRESETS.iter().map(|p| p.name).collect();
-            UsageError(
-                format!(
-                    "unknown preset `{}`; presets: {}",
-                    self.preset,
-                    names.join(", ")
-                ),
-                false,
-            )
+            bad(format!(
+                "unknown preset `{}`; presets: {}",
+                quote(&self.preset),
+                names.join(", ")
+            ))
         })?;
         let mut sc = preset.scenario();
         if let Some(name) = &self.soil {
             let s = soil::find(name).ok_or_else(|| {
                 let names: Vec<_> = soil::SOIL_PRESETS.iter().map(|p| p.name).collect();
-                UsageError(
-                    format!("unknown soil `{name}`; soils: {}", names.join(", ")),
-                    false,
-                )
+                bad(format!(
+                    "unknown soil `{}`; soils: {}",
+                    quote(name),
+                    names.join(", ")
+                ))
             })?;
             sc.config.params.soil = s.soil;
         }
         for (k, v) in &self.sets {
-            sc.config
-                .set(k, *v)
-                .map_err(|e| UsageError(e.to_string(), false))?;
+            sc.config.set(k, *v).map_err(|e| bad(e.to_string()))?;
         }
         if let Some(input) = &self.input {
             sc.input = self.input_of(input)?;
-            // byte and target runs carry the stiff motor states: the implicit scheme by default
-            if !matches!(sc.input, Input::Sprockets(_)) {
-                sc.config.run.integrator = IntegratorKind::Adaptive;
-            }
         }
         if let Some(i) = self.integrator {
             sc.config.run.integrator = i;
         }
-        sc.config
-            .validate()
-            .map_err(|e| UsageError(e.to_string(), false))?;
+        sc.config.validate().map_err(|e| bad(e.to_string()))?;
         Ok(sc)
     }
+}
+
+/// Read a measured log with the core's reader (the app's reader too).
+pub fn read_measured(
+    path: &str,
+    columns: &ColumnChoice,
+) -> Result<tracksim_core::measurement::Measurement, UsageError> {
+    tracksim_core::measurement::read(&read(path)?, columns).map_err(|e| {
+        let hint = match e {
+            tracksim_core::measurement::ReadError::MissingColumns { .. } => {
+                " (use --columns t=NAME,x=NAME,y=NAME)"
+            }
+            _ => "",
+        };
+        bad(format!("{}: {e}{hint}", quote(path)))
+    })
 }

@@ -31,8 +31,12 @@ usage:
   tracksim inverse --v M_PER_S --rho M [--table FILE] [--set KEY=VALUE]...
                                    the bytes for a speed and turning radius (rho > 0 turns right)
   tracksim fit --preset NAME --measured FILE.csv --free KEY[,KEY...] [--bounds KEY=LO:HI,...]
-               [--time-offset MAX_S | --path-aligned] [--set KEY=VALUE]... [--format json]
-                                   fit parameters to a measured path (t, x, y), with uncertainty
+               [--time-offset MAX_S | --path-aligned] [--columns t=NAME,x=NAME,y=NAME]
+               [--align as-logged|align-start|run-from-log] [--set KEY=VALUE]... [--format json]
+                                   fit parameters to a measured path, with uncertainty
+  tracksim compare --preset NAME --measured FILE.csv [--columns ...] [--align ...] [input flags]
+                                   the run's time- and path-aligned errors against a measured log
+                                   (plain t,x,y[,psi] logs, ROS odometry exports, GPS lat/lon)
   tracksim sensitivity --preset NAME [--percent P] [--set KEY=VALUE]...
                                    end-point change when each parameter moves by +-P % (default 10)
   tracksim sizing [--set KEY=VALUE]...
@@ -42,7 +46,9 @@ usage:
   tracksim digest                  print the golden-run digests (native vs wasm check)
   tracksim help                    this text
 
-exit status: 0 success, 1 the run failed (diverged), 2 bad arguments or parameters";
+every flag at most once; a flag the command or input mode does not use is refused.
+exit status: 0 success, 1 the run failed (diverged, step budget spent, output failed),
+             2 bad arguments, parameters or input files";
 
 fn main() -> ExitCode {
     let argv: Vec<String> = std::env::args().skip(1).collect();
@@ -57,48 +63,54 @@ fn main() -> ExitCode {
 
 fn run(cmd: Command) -> ExitCode {
     match cmd {
-        Command::Help => {
-            println!("{USAGE}");
-            ExitCode::SUCCESS
-        }
+        Command::Help => emit(&None, &format!("{USAGE}\n")),
         Command::Presets => {
+            let mut s = String::new();
             for p in presets::PRESETS {
-                println!("{:<22} {}", p.name, p.description);
+                s += &format!("{:<22} {}\n", p.name, p.description);
             }
-            ExitCode::SUCCESS
+            emit(&None, &s)
         }
         Command::Soils => {
-            for s in soil::SOIL_PRESETS {
-                println!("{:<12} {}", s.name, s.description);
+            let mut s = String::new();
+            for p in soil::SOIL_PRESETS {
+                s += &format!("{:<12} {}\n", p.name, p.description);
             }
-            ExitCode::SUCCESS
+            emit(&None, &s)
         }
         Command::Params => {
             let d = config::Config::default();
-            println!(
-                "{:<11} {:<7} {:>10}  {:<24} description",
+            let mut s = format!(
+                "{:<11} {:<9} {:>10}  {:<24} description\n",
                 "key", "unit", "default", "valid range"
             );
-            for s in config::PARAMS {
-                println!(
-                    "{:<11} {:<7} {:>10}  {:<24} {}",
-                    s.key,
-                    s.unit,
-                    (s.get)(&d),
-                    s.range_text(),
-                    s.description
+            for p in config::PARAMS {
+                s += &format!(
+                    "{:<11} {:<9} {:>10}  {:<24} {}\n",
+                    p.key,
+                    p.unit,
+                    config::num((p.get)(&d)),
+                    p.range_text(),
+                    p.description
                 );
             }
-            ExitCode::SUCCESS
+            s += &format!(
+                "\nlimits: a run may ask for at most {:e} output samples (t_end / out_dt) and about {:e} integration steps (RK4: t_end / dt; adaptive: estimated from rtol and h_max); a run kept in memory (the app) at most {:e} samples\n",
+                config::MAX_WORK,
+                config::MAX_WORK,
+                tracksim_core::sim::MAX_SAMPLES_IN_MEMORY
+            );
+            emit(&None, &s)
         }
         Command::Digest => {
+            let mut s = String::new();
             for i in 0..tracksim_core::digest::GOLDEN_CASES.len() {
                 match tracksim_core::digest::golden_case_digest(i) {
-                    Some(d) => println!("{d:#018x}"),
-                    None => println!("run failed"),
+                    Some(d) => s += &format!("{d:#018x}\n"),
+                    None => s += "run failed\n",
                 }
             }
-            ExitCode::SUCCESS
+            emit(&None, &s)
         }
         Command::Simulate(a) => simulate(&a),
         Command::Characterise(a) => characterise(&a),
@@ -106,52 +118,96 @@ fn run(cmd: Command) -> ExitCode {
         Command::Validate(a) => validate(&a),
         Command::Sizing(sets) => sizing(&sets),
         Command::Fit(a, fa) => fit(&a, &fa),
+        Command::Compare(a, ma) => compare(&a, &ma),
         Command::Sensitivity(a, p) => sensitivity(&a, p),
     }
 }
 
-fn fit(a: &SimulateArgs, fa: &args::FitArgs) -> ExitCode {
-    use tracksim_core::fit::{fit, FitOptions, FreeParam};
-    let sc = match a.scenario() {
+/// The measured log placed as `--align` says, and the scenario adjusted for `run-from-log`;
+/// the notes say how.
+fn placed_measurement(
+    sc: &mut tracksim_core::Scenario,
+    m: &args::MeasuredArgs,
+) -> Result<(tracksim_core::measurement::Measurement, Vec<String>), (String, u8)> {
+    use tracksim_core::measurement::placement::{self, Placement};
+    let meas = args::read_measured(&m.measured, &m.columns).map_err(|e| (e.to_string(), 2))?;
+    let mut notes = meas.notes.clone();
+    if m.placement == Placement::RunFromLog {
+        let (x, y, psi, v) = placement::start_from_log(&meas).ok_or_else(|| {
+            (
+                "--align run-from-log: the log's first heading cannot be told (no heading column and it barely moves)".to_string(),
+                2,
+            )
+        })?;
+        for (k, val) in [("X0", x), ("Y0", y), ("psi0", psi), ("V0", v)] {
+            sc.config.set(k, val).map_err(|e| (e.to_string(), 2))?;
+        }
+        notes.push(format!(
+            "the run starts at the log's first pose and speed: X0 = {x:.4} m, Y0 = {y:.4} m, psi0 = {psi:.4} rad, V0 = {v:.4} m/s"
+        ));
+    }
+    let p = sc.config.params.initial_pose;
+    let placed = placement::place(&meas, m.placement, p).map_err(|e| (e.to_string(), 2))?;
+    notes.push(format!("placement: {}", m.placement.describe()));
+    Ok((placed, notes))
+}
+
+fn fit(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
+    use tracksim_core::fit::{FitJob, FitOptions, FreeParam};
+    let mut sc = match a.scenario() {
         Ok(s) => s,
         Err(e) => return fail(e, 2),
     };
-    let meas = match args::read_measured(&fa.measured) {
+    let (meas, notes) = match placed_measurement(&mut sc, fa) {
         Ok(m) => m,
-        Err(e) => return fail(e, 2),
+        Err((e, code)) => return fail(e, code),
     };
     let mut free = Vec::new();
     for key in &fa.free {
-        let Some(spec) = tracksim_core::config::spec(key) else {
-            return fail(
-                format!("unknown parameter `{key}` (`tracksim params` lists the keys)"),
-                2,
-            );
+        let Some(mut f) = FreeParam::around(key, &sc.config) else {
+            return fail(format!("unknown parameter `{key}`"), 2);
         };
-        let v = (spec.get)(&sc.config);
-        let (lo, hi) = fa
-            .bounds
-            .iter()
-            .find(|b| &b.0 == key)
-            .map(|b| (b.1, b.2))
-            .unwrap_or(((v * 0.25).max(spec.min), (v * 4.0).min(spec.max)));
-        free.push(FreeParam {
-            key: key.clone(),
-            lo,
-            hi,
-        });
+        if let Some(b) = fa.bounds.iter().find(|b| &b.0 == key) {
+            f.lo = b.1;
+            f.hi = b.2;
+        }
+        free.push(f);
     }
     let opt = FitOptions {
         max_time_offset_s: fa.max_offset_s,
         path_aligned: fa.path_aligned,
         ..FitOptions::default()
     };
-    let r = match fit(&sc, &free, &meas, &opt) {
-        Ok(r) => r,
+    // the first run tells how long each takes: refuse up front a fit that would take minutes
+    let started = std::time::Instant::now();
+    let mut job = match FitJob::new(&sc, &free, &meas.path, &opt) {
+        Ok(j) => j,
         Err(e) => return sim_fail(e, &sc.config),
     };
-    let text = match a.format {
-        args::Format::Json => serde_json::to_string_pretty(&r).unwrap_or_default() + "\n",
+    let per_run = started.elapsed().as_secs_f64();
+    let runs = opt.starts * opt.iterations * (free.len() + 2);
+    let estimate = per_run * runs as f64;
+    if estimate > MAX_STUDY_S {
+        return fail(
+            format!(
+                "the fit could take about {:.0} min ({runs} runs of {per_run:.2} s each); a larger --out-dt, a shorter log or fewer --free keys make it faster",
+                estimate / 60.0
+            ),
+            2,
+        );
+    }
+    let mut progress = output::Progress::new("the fit");
+    while !job.step() {
+        progress.now(job.progress());
+    }
+    progress.done();
+    let r = job.result();
+    let text = match a.format() {
+        args::Format::Json => {
+            let mut doc = serde_json::to_value(&r).unwrap_or_default();
+            doc["measurement"] = serde_json::json!(notes);
+            serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
+        }
         args::Format::Csv => {
             let mut s = format!(
                 "{:<10} {:>12} {:>14} {:>12}  identifiable\n",
@@ -167,19 +223,69 @@ fn fit(a: &SimulateArgs, fa: &args::FitArgs) -> ExitCode {
                     if p.identifiable { "yes" } else { "NO" }
                 );
             }
-            s +=
-                &format!(
+            s += &format!(
                 "{} RMS position error: {:.4} m before, {:.4} m after ({} iterations, {} runs)\n",
-                if fa.path_aligned { "path-aligned" } else { "time-aligned" },
+                if fa.path_aligned {
+                    "path-aligned"
+                } else {
+                    "time-aligned"
+                },
                 r.rms_before_m,
                 r.rms_after_m,
                 r.iterations,
                 r.simulations
             );
-            for n in &r.notes {
+            for n in notes.iter().chain(&r.notes) {
                 s += &format!("note: {n}\n");
             }
-            s += &(serde_json::to_string(&r).unwrap_or_default() + "\n");
+            s
+        }
+    };
+    emit(&a.out, &text)
+}
+
+/// A study (fit) estimated to take longer than this is refused up front, in s.
+const MAX_STUDY_S: f64 = 300.0;
+
+fn compare(a: &SimulateArgs, ma: &args::MeasuredArgs) -> ExitCode {
+    let mut sc = match a.scenario() {
+        Ok(s) => s,
+        Err(e) => return fail(e, 2),
+    };
+    let (meas, notes) = match placed_measurement(&mut sc, ma) {
+        Ok(m) => m,
+        Err((e, code)) => return fail(e, code),
+    };
+    let run = match sc.simulate() {
+        Ok(r) => r,
+        Err(e) => return sim_fail(e, &sc.config),
+    };
+    let e = tracksim_core::metrics::trajectory_error(&run.path(), &meas.path);
+    let text = match a.format() {
+        args::Format::Json => {
+            let doc = serde_json::json!({ "trajectory": e, "notes": notes });
+            serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
+        }
+        args::Format::Csv => {
+            let mut s = String::new();
+            match e {
+                Some(e) => {
+                    s += &format!(
+                        "time-aligned RMS position error: {:.4} m ({:.2} % of the log's {:.3} m extent, {} points)\n",
+                        e.rms_m, e.rms_percent, e.extent_m, e.points
+                    );
+                    s += &format!(
+                        "path-aligned RMS position error: {:.4} m ({:.2} % of the extent)\n",
+                        e.path_rms_m, e.path_rms_percent
+                    );
+                }
+                None => {
+                    s += "no error figures: no measured time falls inside the run (raise --t-end) or the log has no extent\n"
+                }
+            }
+            for n in &notes {
+                s += &format!("note: {n}\n");
+            }
             s
         }
     };
@@ -191,9 +297,7 @@ fn sensitivity(a: &SimulateArgs, percent: f64) -> ExitCode {
         Ok(s) => s,
         Err(e) => return fail(e, 2),
     };
-    let keys = [
-        "m", "I", "b", "l", "r", "A", "c", "phi", "K", "mu_x", "mu_y", "V0",
-    ];
+    let keys = tracksim_core::fit::SENSITIVITY_KEYS;
     match tracksim_core::fit::sensitivity(&sc, &keys, percent) {
         Ok(rows) => {
             let mut s = format!("end-point change for -{percent} % / +{percent} % of each parameter (largest first)\n");
@@ -215,35 +319,49 @@ fn sizing(sets: &[(String, f64)]) -> ExitCode {
             return fail(e, 2);
         }
     }
-    println!("inputs (paper B Table 1 and model.md section 5; `not in paper B` = our assumption):");
+    let mut s = String::from(
+        "inputs (paper B Table 1 and model.md section 5; `not in paper B` = our assumption):\n",
+    );
     for (k, unit, what) in SIZING_KEYS {
-        println!(
-            "  {k:<10} {:>12} {unit:<6} {what}",
-            inputs.get(k).unwrap_or(f64::NAN)
+        s += &format!(
+            "  {k:<10} {:>12} {unit:<6} {what}\n",
+            inputs
+                .get(k)
+                .map(tracksim_core::config::num)
+                .unwrap_or_default()
         );
     }
-    println!();
-    println!(
-        "{:<46} {:>12} {:>10} {:>8}  unit",
+    s += &format!(
+        "\n{:<46} {:>12} {:>10} {:>8}  unit\n",
         "result", "tracksim", "paper B", "ratio"
     );
     for r in size(&inputs).rows() {
+        if !r.ours.is_finite() {
+            return fail(
+                format!("sizing: {} cannot be computed from these inputs", r.name),
+                2,
+            );
+        }
         match r.paper {
-            Some(p) => println!(
-                "{:<46} {:>12.4} {:>10.2} {:>8.3}  {}",
-                r.name,
-                r.ours,
-                p,
-                r.ours / p,
-                r.unit
-            ),
-            None => println!(
-                "{:<46} {:>12.4} {:>10} {:>8}  {}",
-                r.name, r.ours, "", "", r.unit
-            ),
+            Some(p) => {
+                s += &format!(
+                    "{:<46} {:>12.4} {:>10.2} {:>8.3}  {}\n",
+                    r.name,
+                    r.ours,
+                    p,
+                    r.ours / p,
+                    r.unit
+                )
+            }
+            None => {
+                s += &format!(
+                    "{:<46} {:>12.4} {:>10} {:>8}  {}\n",
+                    r.name, r.ours, "", "", r.unit
+                )
+            }
         }
     }
-    ExitCode::SUCCESS
+    emit(&None, &s)
 }
 
 fn fail(e: impl core::fmt::Display, code: u8) -> ExitCode {
@@ -350,7 +468,7 @@ fn validate(a: &SimulateArgs) -> ExitCode {
         Ok(v) => v,
         Err(e) => return sim_fail(e, &sc.config),
     };
-    let text = match a.format {
+    let text = match a.format() {
         args::Format::Json => {
             let doc = serde_json::json!({ "rows": v.rows, "manoeuvre_bytes": v.manoeuvre_bytes });
             serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
@@ -384,7 +502,7 @@ fn simulate(a: &SimulateArgs) -> ExitCode {
         eprintln!("tracksim: note: {n}");
     }
     let columns = sim.columns();
-    let head = match a.format {
+    let head = match a.format() {
         args::Format::Csv => columns.join(",") + "\n",
         args::Format::Json => output::json_head(&a.preset, &scenario, &columns, sim.notes()),
     };
@@ -392,7 +510,7 @@ fn simulate(a: &SimulateArgs) -> ExitCode {
         dest.abandon(0);
         return fail(format!("cannot write: {e}"), 1);
     }
-    let style = match a.format {
+    let style = match a.format() {
         args::Format::Csv => stream::RowStyle::Csv,
         args::Format::Json => stream::RowStyle::Json,
     };
@@ -417,7 +535,7 @@ fn simulate(a: &SimulateArgs) -> ExitCode {
         eprintln!("tracksim: {}", dest.abandon(rows));
         return sim_fail(e, &scenario.config);
     }
-    let tail = match a.format {
+    let tail = match a.format() {
         args::Format::Csv => String::new(),
         args::Format::Json => output::json_tail(&sim.stats()),
     };

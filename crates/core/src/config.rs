@@ -179,8 +179,9 @@ impl ParamSpec {
     }
 }
 
-/// A number as short text: plain between 1e-3 and 1e5, otherwise in exponent form.
-fn num(x: f64) -> String {
+/// A number as short text: plain between 1e-3 and 1e5, otherwise in exponent form (so a
+/// message never spells out 1e308 digit by digit).
+pub fn num(x: f64) -> String {
     if x == 0.0 || (x.abs() >= 1e-3 && x.abs() < 1e5) {
         format!("{x}")
     } else {
@@ -307,6 +308,112 @@ pub const PARAMS: &[ParamSpec] = &[
         -20.0,
         20.0,
         |c| c.params.initial_speed_m_s
+    ),
+    spec!(
+        "X0",
+        "m",
+        "initial global X of the centre of gravity",
+        -1.0e7,
+        1.0e7,
+        |c| c.params.initial_pose[0]
+    ),
+    spec!(
+        "Y0",
+        "m",
+        "initial global Y of the centre of gravity",
+        -1.0e7,
+        1.0e7,
+        |c| c.params.initial_pose[1]
+    ),
+    spec!(
+        "psi0",
+        "rad",
+        "initial heading (counter-clockwise from +X)",
+        -1.0e3,
+        1.0e3,
+        |c| c.params.initial_pose[2]
+    ),
+    spec!("V_batt", "V", "drive battery voltage", 0.1, 2000.0, |c| c
+        .params
+        .drive_train
+        .motor
+        .battery_v),
+    spec!(
+        "R_a",
+        "ohm",
+        "DC motor armature resistance",
+        1.0e-4,
+        1.0e3,
+        |c| c.params.drive_train.motor.resistance_ohm
+    ),
+    spec!(
+        "L_a",
+        "H",
+        "DC motor armature inductance",
+        1.0e-7,
+        10.0,
+        |c| c.params.drive_train.motor.inductance_h
+    ),
+    spec!(
+        "k_e",
+        "V s/rad",
+        "DC motor back-EMF constant",
+        1.0e-4,
+        100.0,
+        |c| c.params.drive_train.motor.k_e
+    ),
+    spec!(
+        "k_t",
+        "N m/A",
+        "DC motor torque constant",
+        1.0e-4,
+        100.0,
+        |c| c.params.drive_train.motor.k_t
+    ),
+    spec!(
+        "B_m",
+        "N m s/rad",
+        "DC motor viscous loss at the shaft",
+        0.0,
+        100.0,
+        |c| c.params.drive_train.motor.viscous_n_m_s
+    ),
+    spec!(
+        "J_m",
+        "kg m^2",
+        "DC motor rotor inertia",
+        1.0e-8,
+        100.0,
+        |c| c.params.drive_train.motor.rotor_inertia_kg_m2
+    ),
+    spec!(
+        "J_s",
+        "kg m^2",
+        "sprocket and track inertia about the sprocket axis",
+        0.0,
+        1.0e6,
+        |c| c.params.drive_train.motor.sprocket_inertia_kg_m2
+    ),
+    spec!(
+        "N",
+        "-",
+        "gear ratio (motor turns per sprocket turn)",
+        0.1,
+        1000.0,
+        |c| c.params.drive_train.motor.gear_ratio
+    ),
+    spec!("eta", "-", "gearbox efficiency", 0.05, 1.0, |c| c
+        .params
+        .drive_train
+        .motor
+        .gear_efficiency),
+    spec!(
+        "dead_band",
+        "byte",
+        "mixer dead band around neutral, in counts",
+        0.0,
+        100.0,
+        |c| c.params.drive_train.mixer.dead_band
     ),
     ParamSpec {
         key: "as_printed",

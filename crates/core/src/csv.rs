@@ -5,7 +5,13 @@
 
 use alloc::{format, string::String, vec::Vec};
 
-use crate::error::SimError;
+use crate::{
+    error::SimError,
+    text_table::{data_lines, detect_delimiter, number, quote, split},
+};
+
+/// The most data rows [`NumericCsv::parse`] takes (tables and schedules).
+pub const MAX_ROWS: usize = 10_000_000;
 
 /// A parsed numeric table.
 #[derive(Clone, Debug, PartialEq)]
@@ -25,7 +31,7 @@ const UNITS: &[&str] = &[
 ];
 
 /// Split a header cell into (name, unit): `x [m]`, `time (s)`, `t_s`, `psi_deg`.
-fn normalise(cell: &str) -> (String, String) {
+pub fn normalise(cell: &str) -> (String, String) {
     let c = cell.trim().trim_matches('"').to_ascii_lowercase();
     for (open, close) in [('[', ']'), ('(', ')')] {
         if let (Some(a), Some(b)) = (c.find(open), c.rfind(close)) {
@@ -48,31 +54,40 @@ fn normalise(cell: &str) -> (String, String) {
 }
 
 impl NumericCsv {
-    /// Parse `text`.
+    /// Parse `text` (at most [`MAX_ROWS`] rows).
     pub fn parse(text: &str) -> Result<Self, SimError> {
+        Self::parse_limited(text, MAX_ROWS)
+    }
+
+    /// Parse `text`, refusing more than `max_rows` data rows (the bound is in the message).
+    pub fn parse_limited(text: &str, max_rows: usize) -> Result<Self, SimError> {
         let err = |what: String| SimError::Input { what };
-        let mut lines = text
-            .lines()
-            .enumerate()
-            .map(|(k, l)| (k + 1, l.trim_end_matches('\r')))
-            .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
-        let (hline, header) = lines.next().ok_or_else(|| {
+        let mut lines = data_lines(text);
+        let header = lines.next().ok_or_else(|| {
             err("the file is empty: expected a header row such as `t,x,y`".into())
         })?;
-        let delim = [',', ';', '\t']
-            .into_iter()
-            .max_by_key(|d| header.matches(*d).count())
-            .unwrap_or(',');
-        let (names, units): (Vec<String>, Vec<String>) = header.split(delim).map(normalise).unzip();
+        let delim = detect_delimiter(header.text);
+        let mut cells = Vec::new();
+        split(header.text, delim, &mut cells)
+            .map_err(|e| err(format!("line {}: {e}", header.number)))?;
+        let (names, units): (Vec<String>, Vec<String>) = cells.iter().map(|c| normalise(c)).unzip();
         if names.iter().any(|n| n.parse::<f64>().is_ok()) {
             return Err(err(format!(
-                "line {hline}: expected a header row of column names, found numbers"
+                "line {}: expected a header row of column names, found numbers: `{}`",
+                header.number,
+                quote(header.text)
             )));
         }
         let mut rows = Vec::new();
         let mut nums = Vec::new();
-        for (n, line) in lines {
-            let cells: Vec<&str> = line.split(delim).collect();
+        for line in lines {
+            let n = line.number;
+            if rows.len() >= max_rows {
+                return Err(err(format!(
+                    "line {n}: more than {max_rows} data rows, the most this reader takes"
+                )));
+            }
+            split(line.text, delim, &mut cells).map_err(|e| err(format!("line {n}: {e}")))?;
             if cells.len() != names.len() {
                 return Err(err(format!(
                     "line {n}: {} values, but the header has {} columns",
@@ -82,14 +97,14 @@ impl NumericCsv {
             }
             let mut row = Vec::with_capacity(cells.len());
             for (k, cell) in cells.iter().enumerate() {
-                let cell = cell.trim().trim_matches('"');
-                match cell.parse::<f64>() {
-                    Ok(v) if !v.is_nan() => row.push(v),
+                match number(cell, delim) {
+                    Some(v) if v.is_finite() => row.push(v),
                     _ => {
                         return Err(err(format!(
-                            "line {n}, column {} (`{}`): expected a number, got `{cell}`",
+                            "line {n}, column {} (`{}`): expected a finite number, got `{}`",
                             k + 1,
-                            names[k]
+                            quote(&names[k]),
+                            quote(cell)
                         )))
                     }
                 }
@@ -118,7 +133,7 @@ impl NumericCsv {
             what: format!(
                 "no `{}` column ({what}); the header has: {}",
                 aliases[0],
-                self.names.join(", ")
+                quote(&self.names.join(", "))
             ),
         })
     }
@@ -138,10 +153,15 @@ mod tests {
     fn delimiters_units_comments() {
         let c = NumericCsv::parse(
             "# log\ntime (s);X [m];y_m;psi_deg;w_l\n0;0;0;0;1\n\n0.1;0,5;1;2;3\n",
-        );
-        let e = c.unwrap_err().to_string();
+        )
+        .unwrap();
+        assert_eq!(c.rows[1][1], 0.5, "a decimal comma in a semicolon file");
+        assert_eq!(c.lines, [3, 5]);
+        let e = NumericCsv::parse("t,x\n0,1\n0.1,abc\n")
+            .unwrap_err()
+            .to_string();
         assert!(
-            e.contains("line 5, column 2 (`x`)") && e.contains("`0,5`"),
+            e.contains("line 3, column 2 (`x`)") && e.contains("`abc`"),
             "{e}"
         );
         let c = NumericCsv::parse("time (s)\tX [m]\ty_m\tpsi_deg\tw_l\n0\t0\t0\t0\t1\n").unwrap();

@@ -37,10 +37,9 @@ pub enum ParamError {
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ParamError::UnknownKey { key } => write!(
-                f,
-                "unknown parameter `{key}` (`tracksim params` lists the keys)"
-            ),
+            ParamError::UnknownKey { key } => {
+                write!(f, "unknown parameter `{}`", crate::text_table::quote(key))
+            }
             ParamError::NotFinite { key, range } => {
                 write!(
                     f,
@@ -49,7 +48,8 @@ impl fmt::Display for ParamError {
             }
             ParamError::OutOfRange { key, value, range } => write!(
                 f,
-                "parameter `{key}` = {value} is out of range; valid range {range}"
+                "parameter `{key}` = {} is out of range; valid range {range}",
+                crate::config::num(*value)
             ),
             ParamError::Inconsistent { what } => write!(f, "{what}"),
         }

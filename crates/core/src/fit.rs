@@ -34,6 +34,26 @@ pub struct FreeParam {
     pub hi: f64,
 }
 
+impl FreeParam {
+    /// The default bounds of a key around its value in `config`: a quarter to four times the
+    /// value, within the key's valid range; a value of zero or below (cohesion 0, a negative
+    /// speed) gets the key's whole valid range. The one rule the CLI and the app both use.
+    pub fn around(key: &str, config: &crate::Config) -> Option<FreeParam> {
+        let spec = crate::config::spec(key)?;
+        let v = (spec.get)(config);
+        let (lo, hi) = if v > 0.0 {
+            ((v * 0.25).max(spec.min), (v * 4.0).min(spec.max))
+        } else {
+            (spec.min, spec.max)
+        };
+        Some(FreeParam {
+            key: key.into(),
+            lo,
+            hi,
+        })
+    }
+}
+
 /// Fitter settings.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -60,6 +80,15 @@ impl Default for FitOptions {
         }
     }
 }
+
+/// The parameters a sensitivity study varies (the CLI and the app both use this list): the
+/// vehicle, soil and friction keys and the initial speed.
+pub const SENSITIVITY_KEYS: [&str; 12] = [
+    "m", "I", "b", "l", "r", "A", "c", "phi", "K", "mu_x", "mu_y", "V0",
+];
+
+/// The largest clock offset a fit may search, in s.
+pub const MAX_TIME_OFFSET_S: f64 = 60.0;
 
 /// One fitted value.
 #[derive(Clone, Debug, PartialEq)]
@@ -287,6 +316,42 @@ impl FitJob {
         }
         if free.is_empty() && opt.max_time_offset_s.is_none() {
             return Err(bad("no parameter to fit".into()));
+        }
+        if let Some(o) = opt.max_time_offset_s {
+            if !(o.is_finite() && o > 0.0 && o <= MAX_TIME_OFFSET_S) {
+                return Err(bad(format!(
+                    "the clock offset bound {} s is out of range; valid range (0, {MAX_TIME_OFFSET_S}] s",
+                    crate::config::num(o)
+                )));
+            }
+        }
+        if meas
+            .iter()
+            .any(|p| !(p[0].is_finite() && p[1].is_finite() && p[2].is_finite()))
+        {
+            return Err(bad("the measured path has a non-finite value".into()));
+        }
+        if meas.windows(2).any(|w| w[1][0] <= w[0][0]) {
+            return Err(bad("the measured times must increase strictly".into()));
+        }
+        if !opt.path_aligned {
+            // every measured time must fall inside the run (with the clock offset allowed)
+            let slack = opt.max_time_offset_s.unwrap_or(0.0);
+            let t_end = base.config.run.t_end_s;
+            let (first, last) = (meas[0][0], meas[meas.len() - 1][0]);
+            if first < -slack - 1e-9 || last > t_end + slack + 1e-9 {
+                let lo = first.max(0.0);
+                let hi = last.min(t_end);
+                let overlap = if hi > lo {
+                    format!("they overlap from {lo} s to {hi} s")
+                } else {
+                    "they do not overlap".into()
+                };
+                return Err(bad(format!(
+                    "the measured times run from {first} s to {last} s but the run from 0 to {t_end} s ({overlap}); set t_end to at least {} s, or fit the path's shape alone (path-aligned)",
+                    libm::ceil(last + slack)
+                )));
+            }
         }
         if opt.path_aligned && opt.max_time_offset_s.is_some() {
             return Err(bad(

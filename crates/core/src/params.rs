@@ -60,6 +60,10 @@ pub struct Params {
     pub drive_train: DriveTrain,
     /// Initial forward speed `u(0) = V0`, in m/s (paper A Table 1: 0.79 m/s).
     pub initial_speed_m_s: f64,
+    /// Initial pose `[X0 (m), Y0 (m), psi0 (rad)]`: where the run starts (the origin heading +X by
+    /// default; a measured log's first pose when a run is started from it).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub initial_pose: [f64; 3],
     /// Keep the velocity-coupling terms `-m v w` and `m u w` of the body-frame equations (model.md
     /// section 2). `false` reproduces paper A's eqs 1-2 as printed, where `v` decays to zero and the
     /// turning-centre shift never appears: a teaching option.
@@ -76,6 +80,7 @@ impl Default for Params {
             gravity_m_s2: 9.81,
             drive_train: DriveTrain::default(),
             initial_speed_m_s: 0.79,
+            initial_pose: [0.0; 3],
             velocity_coupling: true,
         }
     }

@@ -131,6 +131,12 @@ impl Run {
         s
     }
 
+    /// The run's path `[t, x, y]`, one point per sample (what the error figures and the fitter
+    /// compare with a measured path).
+    pub fn path(&self) -> Vec<crate::metrics::PathPoint> {
+        self.samples.iter().map(|s| [s.t, s.x, s.y]).collect()
+    }
+
     /// The values of sample `s` in [`Run::columns`] order, appended to `out`.
     pub fn row_into(&self, s: &Sample, out: &mut Vec<f64>) {
         out.extend_from_slice(&s.values());

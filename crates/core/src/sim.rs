@@ -42,6 +42,35 @@ pub struct Target {
     pub table: Option<CharTable>,
 }
 
+/// The largest target speed, in m/s.
+pub const MAX_TARGET_SPEED_M_S: f64 = 100.0;
+/// The smallest target turning radius, in m (an infinite radius is a straight line).
+pub const MIN_TARGET_RADIUS_M: f64 = 1.0e-3;
+
+impl Target {
+    /// Check the request: a finite speed of at most [`MAX_TARGET_SPEED_M_S`], a radius of at least
+    /// [`MIN_TARGET_RADIUS_M`] in size (infinite for straight).
+    pub fn check(speed_m_s: f64, radius_m: f64) -> Result<(), SimError> {
+        if !(speed_m_s.is_finite() && speed_m_s.abs() <= MAX_TARGET_SPEED_M_S) {
+            return Err(SimError::Input {
+                what: alloc::format!(
+                    "target speed {} m/s is out of range; valid range [-{MAX_TARGET_SPEED_M_S}, {MAX_TARGET_SPEED_M_S}] m/s",
+                    crate::config::num(speed_m_s)
+                ),
+            });
+        }
+        if radius_m.is_nan() || radius_m.abs() < MIN_TARGET_RADIUS_M {
+            return Err(SimError::Input {
+                what: alloc::format!(
+                    "target radius {} m is out of range: its size must be at least {MIN_TARGET_RADIUS_M} m (inf for straight; positive turns right)",
+                    crate::config::num(radius_m)
+                ),
+            });
+        }
+        Ok(())
+    }
+}
+
 /// A complete run description.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -216,6 +245,10 @@ fn start_state<D: Drive + ?Sized>(
     }
     let mut y = [0.0; MAX_STATES];
     y[U] = config.params.initial_speed_m_s;
+    let [x0, y0, psi0] = config.params.initial_pose;
+    y[0] = x0;
+    y[1] = y0;
+    y[PSI] = psi0;
     sys.drive.initial_state(&mut y[VEHICLE_STATES..n]);
     Ok(RunState {
         y,
@@ -524,14 +557,7 @@ impl Scenario {
             }
             Input::Target(t) => {
                 config.validate()?;
-                if !(t.speed_m_s.is_finite() && !t.radius_m.is_nan() && t.radius_m != 0.0) {
-                    return Err(SimError::Input {
-                        what: alloc::format!(
-                            "target speed {} m/s and radius {} m: the speed must be finite and the radius non-zero",
-                            t.speed_m_s, t.radius_m
-                        ),
-                    });
-                }
+                Target::check(t.speed_m_s, t.radius_m)?;
                 let owned;
                 let table = match &t.table {
                     Some(table) => table,

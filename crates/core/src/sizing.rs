@@ -149,20 +149,22 @@ impl SizingInputs {
         c.slot(key).map(|v| *v)
     }
 
-    /// Set a key of [`SIZING_KEYS`]: it must be finite and positive (efficiencies at most 1).
+    /// Set a key of [`SIZING_KEYS`], checked against its range ([`sizing_range`]).
     pub fn set(&mut self, key: &str, value: f64) -> Result<(), crate::ParamError> {
-        let Some(&(static_key, ..)) = SIZING_KEYS.iter().find(|k| k.0 == key) else {
+        let Some(&(static_key, unit, _)) = SIZING_KEYS.iter().find(|k| k.0 == key) else {
             return Err(crate::ParamError::UnknownKey { key: key.into() });
         };
-        let efficiency = key.starts_with("eta");
-        let range = alloc::string::String::from(if efficiency { "(0, 1]" } else { "(0, inf)" });
+        let (lo, hi) = sizing_range(static_key);
+        let range = alloc::format!("[{lo}, {hi}] {}", if unit == "-" { "" } else { unit })
+            .trim_end()
+            .into();
         if !value.is_finite() {
             return Err(crate::ParamError::NotFinite {
                 key: static_key,
                 range,
             });
         }
-        if value <= 0.0 || (efficiency && value > 1.0) {
+        if !(lo..=hi).contains(&value) {
             return Err(crate::ParamError::OutOfRange {
                 key: static_key,
                 value,
@@ -173,6 +175,30 @@ impl SizingInputs {
             *slot = value;
         }
         Ok(())
+    }
+}
+
+/// The valid range of a sizing key: bounds a real machine could have (from a 1 kg toy to a
+/// 100 000 t machine), so that no input can make a figure overflow.
+pub fn sizing_range(key: &str) -> (f64, f64) {
+    match key {
+        "eta_ch" | "eta_x" => (0.05, 1.0),
+        "f" => (0.001, 1.0),
+        "G" => (1.0, 1.0e9),
+        "v_max" => (0.01, 1.0e4),
+        "C_w" => (0.01, 5.0),
+        "A_front" => (0.001, 1.0e3),
+        "B" | "L" => (0.05, 100.0),
+        "k_p" => (1.0, 10.0),
+        "mu_max" | "mu_0" => (0.01, 2.0),
+        "a_c" => (1.0e-4, 50.0),
+        "grade_max" => (0.0, 2.0),
+        "beta" => (1.0, 20.0),
+        "n_max" => (1.0, 1.0e4),
+        "i" => (1.0, 1.0e5),
+        "s_g" => (1.0, 10.0),
+        "r_w" => (0.005, 10.0),
+        _ => (0.0, 0.0),
     }
 }
 

@@ -447,7 +447,7 @@ impl Session {
     /// Vary each of [`FIT_KEYS`] and the vehicle's m, I, b, l by `+-percent` and keep the fan of paths.
     pub fn run_sensitivity(&mut self, percent: f64) -> Result<(), String> {
         let sc = self.study_scenario()?;
-        let keys = ["mu_x", "mu_y", "K", "c", "phi", "V0", "m", "I", "b", "l"];
+        let keys = tracksim_core::fit::SENSITIVITY_KEYS;
         let rows =
             tracksim_core::fit::sensitivity(&sc, &keys, percent).map_err(|e| e.to_string())?;
         self.sensitivity = Some((percent, rows));
@@ -636,7 +636,10 @@ mod tests {
         assert!((s.settings.config.params.friction.mu_y - r.params[0].value).abs() < 1e-12);
         assert!(s.overlays[0].error.trajectory.unwrap().rms_m < 0.01);
         s.run_sensitivity(10.0).unwrap();
-        assert_eq!(s.sensitivity.as_ref().unwrap().1.len(), 10);
+        assert_eq!(
+            s.sensitivity.as_ref().unwrap().1.len(),
+            tracksim_core::fit::SENSITIVITY_KEYS.len()
+        );
     }
 
     #[test]

@@ -60,8 +60,25 @@ impl CharTable {
                 )));
             }
         }
+        if points.len() > MAX_TABLE_POINTS {
+            return Err(input(format!(
+                "table has {} points, more than the {MAX_TABLE_POINTS} a table may have",
+                points.len()
+            )));
+        }
         let ch2 = sorted_unique(points.iter().map(|p| p.ch2).collect());
         let ch4 = sorted_unique(points.iter().map(|p| p.ch4).collect());
+        // a full grid has exactly ch2 x ch4 points: check before allocating it (points on a
+        // diagonal would otherwise ask for n^2 cells)
+        if ch2.len().saturating_mul(ch4.len()) != points.len() {
+            return Err(input(format!(
+                "table is not a full Ch2 x Ch4 grid: {} points, but {} Ch2 and {} Ch4 values need {}",
+                points.len(),
+                ch2.len(),
+                ch4.len(),
+                ch2.len().saturating_mul(ch4.len())
+            )));
+        }
         if ch2.len() < 2 || ch4.len() < 2 {
             return Err(input(format!(
                 "table needs at least 2 Ch2 and 2 Ch4 values, has {} and {}",
@@ -189,39 +206,56 @@ impl CharTable {
         Some((v, radius))
     }
 
-    /// CSV text with the header [`TABLE_HEADER`]; `inf` for a straight line's radius.
+    /// CSV text with the header [`TABLE_HEADER`]; `inf` for a straight line's radius, an empty
+    /// cell for a sprocket speed the table does not have.
     pub fn to_csv(&self) -> String {
         let mut s = String::from(TABLE_HEADER);
         s.push('\n');
+        let opt = |v: f64| {
+            if v.is_finite() {
+                alloc::format!("{v}")
+            } else {
+                String::new()
+            }
+        };
         for p in &self.points {
             let _ = writeln!(
                 s,
                 "{},{},{},{},{},{}",
-                p.ch2, p.ch4, p.speed_m_s, p.radius_m, p.omega_l_rad_s, p.omega_r_rad_s
+                p.ch2,
+                p.ch4,
+                p.speed_m_s,
+                p.radius_m,
+                opt(p.omega_l_rad_s),
+                opt(p.omega_r_rad_s)
             );
         }
         s
     }
 
     /// Parse CSV text: a header naming at least `ch2, ch4, v, rho` (`w_l, w_r` optional, any
-    /// order; `speed` accepted for `v`, `radius` for `rho`), comma-separated rows, `#` comments.
-    /// Errors name the line and column.
+    /// order; `speed` accepted for `v`, `radius` for `rho`), rows of as many cells as the header,
+    /// `#` comments (the delimited-text rules of [`crate::text_table`]). At most
+    /// [`MAX_TABLE_POINTS`] points. Errors name the file line and the column.
     pub fn from_csv(text: &str) -> Result<Self, SimError> {
-        let mut lines = text
-            .lines()
-            .enumerate()
-            .map(|(k, l)| (k + 1, l.trim()))
-            .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
-        let (hline, header) = lines.next().ok_or_else(|| input("table is empty".into()))?;
-        let names: Vec<String> = header
-            .split(',')
+        use crate::text_table::{data_lines, detect_delimiter, number, quote, split};
+        let mut lines = data_lines(text);
+        let header = lines.next().ok_or_else(|| input("table is empty".into()))?;
+        let delim = detect_delimiter(header.text);
+        let mut cells = Vec::new();
+        split(header.text, delim, &mut cells)
+            .map_err(|e| input(format!("table line {}: {e}", header.number)))?;
+        let names: Vec<String> = cells
+            .iter()
             .map(|h| h.trim().to_ascii_lowercase())
             .collect();
         let find = |alias: &[&str]| names.iter().position(|n| alias.contains(&n.as_str()));
+        let hline = header.number;
         let col = |alias: &[&str], name: &str| {
             find(alias).ok_or_else(|| {
                 input(format!(
-                    "table line {hline}: no `{name}` column in the header"
+                    "table line {hline}: no `{name}` column in the header (`{}`)",
+                    quote(header.text)
                 ))
             })
         };
@@ -229,24 +263,69 @@ impl CharTable {
         let (cv, cr) = (col(&["v", "speed"], "v")?, col(&["rho", "radius"], "rho")?);
         let (cl, crr) = (find(&["w_l", "omega_l"]), find(&["w_r", "omega_r"]));
         let mut points = Vec::new();
-        for (n, line) in lines {
-            let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+        for line in lines {
+            let n = line.number;
+            if points.len() >= MAX_TABLE_POINTS {
+                return Err(input(format!(
+                    "table line {n}: more than {MAX_TABLE_POINTS} points, the most a table may have"
+                )));
+            }
+            split(line.text, delim, &mut cells)
+                .map_err(|e| input(format!("table line {n}: {e}")))?;
+            if cells.len() != names.len() {
+                return Err(input(format!(
+                    "table line {n}: {} cells, but the header has {} columns{}",
+                    cells.len(),
+                    names.len(),
+                    if delim == crate::text_table::Delimiter::Comma && !line.text.contains('.') {
+                        " (a decimal comma? write 0.5, not 0,5)"
+                    } else {
+                        ""
+                    }
+                )));
+            }
             let get = |c: usize| -> Result<f64, SimError> {
-                let cell = cells.get(c).ok_or_else(|| {
-                    input(format!("table line {n}: column `{}` is missing", names[c]))
-                })?;
-                cell.parse::<f64>().map_err(|_| {
+                let cell = &cells[c];
+                number(cell, delim).ok_or_else(|| {
                     input(format!(
-                        "table line {n}, column `{}`: expected a number, got `{cell}`",
-                        names[c]
+                        "table line {n}, column `{}`: expected a number, got `{}`",
+                        quote(&names[c]),
+                        quote(cell)
                     ))
                 })
             };
-            let opt = |c: Option<usize>| c.map(get).transpose().map(|v| v.unwrap_or(f64::NAN));
+            let byte = |c: usize| -> Result<f64, SimError> {
+                let v = get(c)?;
+                if (0.0..=255.0).contains(&v) {
+                    Ok(v)
+                } else {
+                    Err(input(format!(
+                        "table line {n}, column `{}`: {} is not a byte 0..=255",
+                        names[c],
+                        crate::config::num(v)
+                    )))
+                }
+            };
+            let finite = |c: usize| -> Result<f64, SimError> {
+                let v = get(c)?;
+                if v.is_finite() {
+                    Ok(v)
+                } else {
+                    Err(input(format!(
+                        "table line {n}, column `{}`: expected a finite number",
+                        names[c]
+                    )))
+                }
+            };
+            // optional sprocket speeds: an empty cell is "not measured"
+            let opt = |c: Option<usize>| match c {
+                Some(c) if !cells[c].trim().is_empty() => finite(c),
+                _ => Ok(f64::NAN),
+            };
             points.push(CharPoint {
-                ch2: get(c2)?,
-                ch4: get(c4)?,
-                speed_m_s: get(cv)?,
+                ch2: byte(c2)?,
+                ch4: byte(c4)?,
+                speed_m_s: finite(cv)?,
                 radius_m: get(cr)?,
                 omega_l_rad_s: opt(cl)?,
                 omega_r_rad_s: opt(crr)?,
@@ -255,6 +334,9 @@ impl CharTable {
         Self::from_points(points)
     }
 }
+
+/// The most points a characterisation table may have (a 64 x 64 grid).
+pub const MAX_TABLE_POINTS: usize = 4096;
 
 #[cfg(test)]
 mod tests {
@@ -288,7 +370,20 @@ mod tests {
         assert!(CharTable::from_points(pts[..3].to_vec())
             .unwrap_err()
             .to_string()
-            .contains("missing"));
+            .contains("not a full Ch2 x Ch4 grid"));
+        // 4 points with a repeated one: the count fits, the grid does not
+        let mut rep = pts.clone();
+        rep[3] = rep[0];
+        assert!(CharTable::from_points(rep).is_err());
+        // points on a diagonal: refused before any n^2 allocation
+        let diag: Vec<CharPoint> = (0..4000)
+            .map(|k| p(k as f64 * 0.06, k as f64 * 0.06, 0.1, 1.0))
+            .collect();
+        assert!(CharTable::from_points(diag).is_err());
+        let e = CharTable::from_csv("ch2,ch4,v,rho\n-300,100,0.2,-1\n").unwrap_err();
+        assert!(e.to_string().contains("not a byte"), "{e}");
+        let e = CharTable::from_csv("ch2,ch4,v,rho\n150,100,0,5,-1\n").unwrap_err();
+        assert!(e.to_string().contains("line 2: 5 cells"), "{e}");
         let e =
             CharTable::from_csv("ch2,ch4,v,rho\n150,100,0.2,-1\n150,128,oops,inf\n").unwrap_err();
         assert!(e.to_string().contains("line 3, column `v`"), "{e}");

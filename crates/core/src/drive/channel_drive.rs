@@ -35,6 +35,15 @@ impl ByteSchedule {
 
     /// A schedule from knots: times finite and strictly increasing, bytes within 0..=255.
     pub fn new(points: Vec<BytePoint>) -> Result<Self, SimError> {
+        Self::new_at_lines(points, None)
+    }
+
+    /// [`ByteSchedule::new`], naming `lines[k]` (the file line of knot `k`) in errors.
+    fn new_at_lines(points: Vec<BytePoint>, lines: Option<&[usize]>) -> Result<Self, SimError> {
+        let place = |k: usize| match lines {
+            Some(l) => format!("line {}", l[k]),
+            None => format!("point {}", k + 1),
+        };
         if points.is_empty() {
             return Err(SimError::Input {
                 what: "byte schedule has no points".into(),
@@ -45,8 +54,9 @@ impl ByteSchedule {
                 if !(v.is_finite() && (0.0..=255.0).contains(&v)) {
                     return Err(SimError::Input {
                         what: format!(
-                            "byte schedule point {}: {name} = {v} is not a byte 0..=255",
-                            k + 1
+                            "byte schedule {}: {name} = {} is not a byte 0..=255",
+                            place(k),
+                            crate::config::num(v)
                         ),
                     });
                 }
@@ -54,8 +64,8 @@ impl ByteSchedule {
             if !p.t_s.is_finite() || (k > 0 && p.t_s <= points[k - 1].t_s) {
                 return Err(SimError::Input {
                     what: format!(
-                        "byte schedule point {}: time {} s is not after the previous one",
-                        k + 1,
+                        "byte schedule {}: time {} s is not after the previous one",
+                        place(k),
                         p.t_s
                     ),
                 });
@@ -72,7 +82,7 @@ impl ByteSchedule {
             c.require(&["ch2"], "throttle byte")?,
             c.require(&["ch4"], "steering byte")?,
         );
-        Self::new(
+        Self::new_at_lines(
             c.rows
                 .iter()
                 .map(|r| BytePoint {
@@ -81,6 +91,7 @@ impl ByteSchedule {
                     ch4: r[b],
                 })
                 .collect(),
+            Some(&c.lines),
         )
     }
 

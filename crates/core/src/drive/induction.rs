@@ -275,7 +275,7 @@ impl Drive for InductionDrive {
 
     fn output_names(&self) -> &'static [&'static str] {
         &[
-            "w_l", "w_r", "torque_l", "torque_r", "i_l", "i_r", "p_l", "p_r",
+            "w_l", "w_r", "torque_l", "torque_r", "i_l", "i_r", "pe_l", "pe_r",
         ]
     }
 

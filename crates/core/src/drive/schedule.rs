@@ -5,6 +5,9 @@ use alloc::{format, vec::Vec};
 use super::Drive;
 use crate::error::SimError;
 
+/// The largest sprocket speed a schedule may ask for, in rad/s (a 5 mm sprocket at 50 m/s).
+pub const MAX_SPROCKET_RAD_S: f64 = 1.0e4;
+
 /// One knot of a schedule.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -73,8 +76,18 @@ impl SprocketSchedule {
         }
     }
 
-    /// A schedule from knots; times must be finite and strictly increasing, speeds finite.
+    /// A schedule from knots; times must be finite and strictly increasing, speeds finite and at
+    /// most [`MAX_SPROCKET_RAD_S`] in size.
     pub fn new(points: Vec<SchedulePoint>) -> Result<Self, SimError> {
+        Self::new_at_lines(points, None)
+    }
+
+    /// [`SprocketSchedule::new`], naming `lines[k]` (the file line of knot `k`) in errors.
+    fn new_at_lines(points: Vec<SchedulePoint>, lines: Option<&[usize]>) -> Result<Self, SimError> {
+        let place = |k: usize| match lines {
+            Some(l) => format!("line {}", l[k]),
+            None => format!("point {}", k + 1),
+        };
         if points.is_empty() {
             return Err(SimError::Input {
                 what: "sprocket schedule has no points".into(),
@@ -83,14 +96,25 @@ impl SprocketSchedule {
         for (k, p) in points.iter().enumerate() {
             if !(p.t_s.is_finite() && p.omega_l_rad_s.is_finite() && p.omega_r_rad_s.is_finite()) {
                 return Err(SimError::Input {
-                    what: format!("sprocket schedule point {} has a non-finite value", k + 1),
+                    what: format!("sprocket schedule {} has a non-finite value", place(k)),
                 });
+            }
+            for (name, w) in [("w_l", p.omega_l_rad_s), ("w_r", p.omega_r_rad_s)] {
+                if w.abs() > MAX_SPROCKET_RAD_S {
+                    return Err(SimError::Input {
+                        what: format!(
+                            "sprocket schedule {}: {name} = {} rad/s is out of range; valid range [-{MAX_SPROCKET_RAD_S:e}, {MAX_SPROCKET_RAD_S:e}] rad/s",
+                            place(k),
+                            crate::config::num(w)
+                        ),
+                    });
+                }
             }
             if k > 0 && p.t_s <= points[k - 1].t_s {
                 return Err(SimError::Input {
                     what: format!(
-                        "sprocket schedule point {}: time {} s is not after {} s",
-                        k + 1,
+                        "sprocket schedule {}: time {} s is not after {} s",
+                        place(k),
                         p.t_s,
                         points[k - 1].t_s
                     ),
@@ -110,7 +134,7 @@ impl SprocketSchedule {
             c.require(&["w_l", "omega_l"], "left sprocket speed in rad/s")?,
             c.require(&["w_r", "omega_r"], "right sprocket speed in rad/s")?,
         );
-        Self::new(
+        Self::new_at_lines(
             c.rows
                 .iter()
                 .map(|row| SchedulePoint {
@@ -119,6 +143,7 @@ impl SprocketSchedule {
                     omega_r_rad_s: row[r],
                 })
                 .collect(),
+            Some(&c.lines),
         )
     }
 

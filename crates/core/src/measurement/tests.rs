@@ -1,0 +1,186 @@
+//! The reader on files of each kind real tools write.
+
+use alloc::{format, string::String, vec::Vec};
+
+use super::{columns::ColumnChoice, placement, read, Layout, ReadError};
+
+fn ok(text: &str) -> super::Measurement {
+    read(text, &ColumnChoice::default()).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn err(text: &str) -> String {
+    alloc::string::ToString::to_string(&read(text, &ColumnChoice::default()).unwrap_err())
+}
+
+#[test]
+fn spreadsheet_bom_semicolons_decimal_commas_crlf() {
+    let m = ok("\u{feff}time [s];x [m];y [m]\r\n0;0;0\r\n0,5;0,25;1\r\n");
+    assert_eq!(m.path, [[0.0, 0.0, 0.0], [0.5, 0.25, 1.0]]);
+    assert_eq!(m.layout, Layout::Plain);
+    assert_eq!(m.lines, [2, 3]);
+}
+
+#[test]
+fn units_in_the_header() {
+    let m = ok("time (ms),x (cm),y_mm,psi_deg\n0,0,0,0\n500,100,2000,90\n");
+    assert_eq!(m.path[1], [0.5, 1.0, 2.0]);
+    assert!((m.psi.as_ref().unwrap()[1] - core::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    let m = ok("t [us]\tx\ty\n0\t0\t0\n1000000\t1\t1\n");
+    assert_eq!(m.path[1][0], 1.0);
+    let m = ok("t_ns x y\n0 0 0\n2000000000 1 1\n");
+    assert_eq!(m.path[1][0], 2.0);
+    assert!(err("t [furlong],x,y\n0,0,0\n").contains("unit `furlong` does not fit t"));
+}
+
+#[test]
+fn epoch_stamps_become_relative() {
+    let m = ok("timestamp,x,y\n1734180000.25,0,0\n1734180000.75,1,0\n");
+    assert!((m.path[1][0] - 0.5).abs() < 1e-6);
+    assert!(m.notes.iter().any(|n| n.contains("relative")));
+    // nanoseconds without a unit
+    let m = ok("stamp,x,y\n1734180000000000000,0,0\n1734180000100000000,1,0\n");
+    assert!((m.path[1][0] - 0.1).abs() < 1e-6, "{:?}", m.path);
+}
+
+#[test]
+fn comments_quotes_and_whitespace() {
+    let m = ok("# exported by logger v2\n\"t\",\"x\",\"y\"\n# start\n\"0\",\"1\",\"2\"\n\n1,2,3\n");
+    assert_eq!(m.path.len(), 2);
+    assert_eq!(m.lines, [4, 6]);
+    let m = ok("  t   x   y\n 0 0 0\n 1 1 1\n");
+    assert_eq!(m.path[1], [1.0, 1.0, 1.0]);
+}
+
+#[test]
+fn ros_odometry_export_with_quaternion() {
+    // rostopic echo -p /odom: %time in ns, pose.pose.position, orientation quaternion
+    let yaw: f64 = 0.3;
+    let (qz, qw) = (libm::sin(yaw / 2.0), libm::cos(yaw / 2.0));
+    let mut text = String::from(
+        "%time,field.header.seq,field.header.stamp,field.header.frame_id,field.child_frame_id,field.pose.pose.position.x,field.pose.pose.position.y,field.pose.pose.position.z,field.pose.pose.orientation.x,field.pose.pose.orientation.y,field.pose.pose.orientation.z,field.pose.pose.orientation.w,field.twist.twist.linear.x,field.twist.twist.angular.z\n",
+    );
+    for k in 0..5 {
+        let t = 1_734_180_000_000_000_000u64 + k * 20_000_000;
+        text += &format!(
+            "{t},{k},{t},odom,base_link,{},{},0,0,0,{qz},{qw},0.5,0.1\n",
+            0.01 * k as f64,
+            0.002 * k as f64
+        );
+    }
+    let e = read(&text, &ColumnChoice::default());
+    // frame ids are text: the reader only parses the columns it uses
+    let m = e.unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(m.layout, Layout::RosOdometry);
+    assert!((m.path[4][0] - 0.08).abs() < 1e-6, "{:?}", m.path[4]);
+    assert!((m.path[4][1] - 0.04).abs() < 1e-12);
+    assert!((m.psi.as_ref().unwrap()[0] - yaw).abs() < 1e-12);
+    assert_eq!(m.yaw_rate.as_ref().unwrap()[0], 0.1);
+}
+
+#[test]
+fn ros2_split_stamps() {
+    let m = ok("header.stamp.sec,header.stamp.nanosec,pose.pose.position.x,pose.pose.position.y\n100,500000000,0,0\n101,0,1,0\n");
+    assert!((m.path[1][0] - 0.5).abs() < 1e-9, "{:?}", m.path);
+}
+
+#[test]
+fn gps_fixes_projected_with_the_error_stated() {
+    // 0.001 deg north is about 111 m, 0.001 deg east at 45 deg about 78.8 m
+    let m = ok("time,lat,lon\n0,45.0,7.0\n10,45.001,7.0\n20,45.001,7.001\n");
+    assert_eq!(m.layout, Layout::Gps);
+    assert!((m.path[1][2] - 111.13).abs() < 0.1, "{:?}", m.path);
+    assert!((m.path[2][1] - 78.85).abs() < 0.1);
+    assert!(m.notes.iter().any(|n| n.contains("projection error")));
+    assert!(err("t,lat,lon\n0,95,7\n").contains("not a position on Earth"));
+}
+
+#[test]
+fn imu_yaw_rate_and_track_speeds() {
+    let m = ok("t,x,y,gyro_z [deg/s],w_l [rpm],w_r\n0,0,0,90,60,1\n1,1,0,90,60,1\n");
+    assert!((m.yaw_rate.as_ref().unwrap()[0] - core::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    let (l, r) = m.omega.as_ref().unwrap();
+    assert!((l[0] - 2.0 * core::f64::consts::PI).abs() < 1e-12);
+    assert_eq!(r[0], 1.0);
+}
+
+#[test]
+fn unknown_names_are_asked_for_and_choices_apply() {
+    let text = "stamp_us;pos_east;pos_north\n0;0;0\n1000;1;2\n";
+    match read(text, &ColumnChoice::default()) {
+        Err(ReadError::MissingColumns {
+            missing, header, ..
+        }) => {
+            assert_eq!(missing, ["x", "y"]);
+            assert_eq!(header.len(), 3);
+        }
+        other => panic!("{other:?}"),
+    }
+    let choice = ColumnChoice::parse("t=stamp_us:us,x=pos_east,y=pos_north").unwrap();
+    let m = read(text, &choice).unwrap();
+    assert_eq!(m.path[1], [1e-3, 1.0, 2.0]);
+    assert!(ColumnChoice::parse("t=a,t=b").is_err());
+    assert!(ColumnChoice::parse("speed=a").is_err());
+    assert!(ColumnChoice::parse("x=a:kg").is_err());
+    let e = alloc::string::ToString::to_string(
+        &read(text, &ColumnChoice::parse("x=nope,y=pos_north").unwrap()).unwrap_err(),
+    );
+    assert!(e.contains("`nope` is not in the header"), "{e}");
+}
+
+#[test]
+fn bad_rows_name_line_and_column() {
+    assert!(err("t,x,y\n0,0,0\n1,inf,0\n").contains("line 3, column `x`"));
+    assert!(err("t,x,y\n0,0,0\n1,1e999,0\n").contains("finite"));
+    assert!(err("t,x,y\n0,0,0\n0,1,0\n").contains("line 3"));
+    assert!(err("t,x,y\n1,0,0\n0,1,0\n").contains("not after"));
+    assert!(err("t,x,y\n0,0\n").contains("line 2: 2 cells"));
+    assert!(err("").contains("empty"));
+    assert!(err("t,x,y\n").contains("no data rows"));
+    assert!(err("1,2,3\n4,5,6\n").contains("header"));
+    let long = format!("t,x,y\n0,0,{}\n", "z".repeat(100_000));
+    let e = err(&long);
+    assert!(e.len() < 200, "{} chars", e.len());
+}
+
+#[test]
+fn headings_unwrap() {
+    let m = ok("t,x,y,yaw\n0,0,0,3.1\n1,0,0,-3.1\n2,0,0,-2.9\n");
+    let psi = m.psi.unwrap();
+    assert!(
+        (psi[1] - (2.0 * core::f64::consts::PI - 3.1)).abs() < 1e-12,
+        "{psi:?}"
+    );
+    assert!(psi[2] > psi[1]);
+}
+
+#[test]
+fn align_start_moves_the_log_onto_the_run() {
+    // a log that starts at (5, 3) heading +Y, then drives 1 m along +Y
+    let m = ok("t,x,y\n0,5,3\n1,5,3.5\n2,5,4\n");
+    assert!((placement::initial_heading(&m).unwrap() - core::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    let a = placement::align_start(&m, [0.0, 0.0, 0.0]).unwrap();
+    assert!(
+        (a.path[2][1] - 1.0).abs() < 1e-12 && a.path[2][2].abs() < 1e-12,
+        "{:?}",
+        a.path
+    );
+    let (x, y, psi, v) = placement::start_from_log(&m).unwrap();
+    assert_eq!((x, y), (5.0, 3.0));
+    assert!((psi - core::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    assert!((v - 0.5).abs() < 1e-12);
+    let still = ok("t,x,y\n0,1,1\n1,1,1\n");
+    assert!(placement::align_start(&still, [0.0; 3]).is_none());
+}
+
+#[test]
+fn a_million_rows_parse() {
+    let mut text = String::with_capacity(30_000_000);
+    text.push_str("t,x,y\n");
+    for k in 0..1_000_000u32 {
+        let t = f64::from(k) * 0.01;
+        text += &format!("{t},{},{}\n", t * 0.5, t * 0.1);
+    }
+    let m = ok(&text);
+    assert_eq!(m.path.len(), 1_000_000);
+    let _: Vec<_> = m.lines;
+}

@@ -1,0 +1,207 @@
+//! Delimited text as real tools write it, split into cells: a header row, then data rows.
+//!
+//! Accepts a UTF-8 byte-order mark (spreadsheets write one), CRLF or LF line ends, blank lines and
+//! `#` comments, comma, semicolon, tab or whitespace delimiters (detected from the header), and
+//! double-quoted cells (`"a,b"`, `""` for a quote). Every error names the file line (1-based) and
+//! quotes at most [`QUOTE_CHARS`] characters of the input.
+
+use alloc::{string::String, vec::Vec};
+
+/// The most characters of the input an error message quotes.
+pub const QUOTE_CHARS: usize = 80;
+
+/// `s` quoted for a message: at most [`QUOTE_CHARS`] characters, `...` where cut.
+pub fn quote(s: &str) -> String {
+    let mut out = String::new();
+    for (k, c) in s.chars().enumerate() {
+        if k == QUOTE_CHARS {
+            out.push_str("...");
+            return out;
+        }
+        out.push(if c.is_control() { ' ' } else { c });
+    }
+    out
+}
+
+/// How the cells of a row are separated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Delimiter {
+    /// `,`
+    Comma,
+    /// `;` (spreadsheets in locales with a decimal comma)
+    Semicolon,
+    /// a tab
+    Tab,
+    /// runs of spaces or tabs
+    Whitespace,
+}
+
+impl Delimiter {
+    fn byte(self) -> Option<u8> {
+        match self {
+            Delimiter::Comma => Some(b','),
+            Delimiter::Semicolon => Some(b';'),
+            Delimiter::Tab => Some(b'\t'),
+            Delimiter::Whitespace => None,
+        }
+    }
+}
+
+/// One line of the text, with its 1-based number.
+#[derive(Clone, Copy, Debug)]
+pub struct Line<'a> {
+    /// Line number in the file (1-based, counting comments and blank lines).
+    pub number: usize,
+    /// The text, without its line end.
+    pub text: &'a str,
+}
+
+/// The lines that carry data: blank lines and `#` comments skipped, BOM and `\r` removed.
+pub fn data_lines(text: &str) -> impl Iterator<Item = Line<'_>> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    text.split('\n').enumerate().filter_map(|(k, l)| {
+        let l = l.strip_suffix('\r').unwrap_or(l);
+        let t = l.trim_start();
+        if t.is_empty() || t.starts_with('#') {
+            None
+        } else {
+            Some(Line {
+                number: k + 1,
+                text: l,
+            })
+        }
+    })
+}
+
+/// The delimiter of a header row: the most frequent of `,` `;` tab outside quotes, else
+/// whitespace.
+pub fn detect_delimiter(header: &str) -> Delimiter {
+    let (mut c, mut s, mut t, mut quoted) = (0, 0, 0, false);
+    for b in header.bytes() {
+        match b {
+            b'"' => quoted = !quoted,
+            b',' if !quoted => c += 1,
+            b';' if !quoted => s += 1,
+            b'\t' if !quoted => t += 1,
+            _ => {}
+        }
+    }
+    if c == 0 && s == 0 && t == 0 {
+        Delimiter::Whitespace
+    } else if s >= c && s >= t {
+        Delimiter::Semicolon
+    } else if t > c {
+        Delimiter::Tab
+    } else {
+        Delimiter::Comma
+    }
+}
+
+/// Split one row into cells (trimmed, quotes removed) into `out`, borrowing where no quote needs
+/// undoing. Returns an error text for an unterminated quote.
+pub fn split<'a>(
+    line: &'a str,
+    delim: Delimiter,
+    out: &mut Vec<alloc::borrow::Cow<'a, str>>,
+) -> Result<(), String> {
+    use alloc::borrow::Cow;
+    out.clear();
+    let Some(d) = delim.byte() else {
+        out.extend(
+            line.split_whitespace()
+                .map(|c| Cow::Borrowed(c.trim_matches('"'))),
+        );
+        return Ok(());
+    };
+    if !line.contains('"') {
+        out.extend(
+            line.split(d as char)
+                .map(|c| Cow::Borrowed(c.trim_matches(|ch: char| ch == ' ' || ch == '\t'))),
+        );
+        return Ok(());
+    }
+    let mut cell = String::new();
+    let mut quoted = false;
+    let mut chars = line.chars().peekable();
+    while let Some(ch) = chars.next() {
+        if quoted {
+            if ch == '"' {
+                if chars.peek() == Some(&'"') {
+                    chars.next();
+                    cell.push('"');
+                } else {
+                    quoted = false;
+                }
+            } else {
+                cell.push(ch);
+            }
+        } else if ch == '"' {
+            quoted = true;
+        } else if ch as u32 == d as u32 {
+            out.push(Cow::Owned(String::from(cell.trim())));
+            cell.clear();
+        } else {
+            cell.push(ch);
+        }
+    }
+    if quoted {
+        return Err(String::from("a quoted cell is not closed"));
+    }
+    out.push(Cow::Owned(String::from(cell.trim())));
+    Ok(())
+}
+
+/// Parse one numeric cell. With a delimiter other than the comma, a decimal comma (`0,5`, as
+/// spreadsheets in many locales write) is read as a decimal point. NaN is refused; infinities
+/// are returned (callers refuse them with their own message).
+pub fn number(cell: &str, delim: Delimiter) -> Option<f64> {
+    let c = cell.trim();
+    if let Ok(v) = c.parse::<f64>() {
+        return (!v.is_nan()).then_some(v);
+    }
+    if delim != Delimiter::Comma
+        && c.bytes().filter(|&b| b == b',').count() == 1
+        && !c.contains('.')
+    {
+        let fixed: String = c
+            .chars()
+            .map(|ch| if ch == ',' { '.' } else { ch })
+            .collect();
+        if let Ok(v) = fixed.parse::<f64>() {
+            return (!v.is_nan()).then_some(v);
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use alloc::borrow::Cow;
+
+    #[test]
+    fn bom_crlf_comments_quotes_and_delimiters() {
+        let text = "\u{feff}# log\r\ntime [s];x [m]\r\n\r\n0;\"1,5\"\r\n";
+        let lines: Vec<Line> = data_lines(text).collect();
+        assert_eq!(lines.len(), 2);
+        assert_eq!(lines[0].number, 2);
+        assert_eq!(lines[0].text, "time [s];x [m]");
+        assert_eq!(lines[1].number, 4);
+        let d = detect_delimiter(lines[0].text);
+        assert_eq!(d, Delimiter::Semicolon);
+        let mut cells = Vec::new();
+        split(lines[1].text, d, &mut cells).unwrap();
+        assert_eq!(cells, [Cow::Borrowed("0"), Cow::Borrowed("1,5")]);
+        assert_eq!(number(&cells[1], d), Some(1.5));
+        assert_eq!(number("1,5", Delimiter::Comma), None);
+        assert_eq!(detect_delimiter("t x  y"), Delimiter::Whitespace);
+        split("  0  1.5\t2 ", Delimiter::Whitespace, &mut cells).unwrap();
+        assert_eq!(cells.len(), 3);
+        assert_eq!(detect_delimiter("a\tb\tc"), Delimiter::Tab);
+        assert!(split("\"open,1", Delimiter::Comma, &mut cells).is_err());
+        split("\"a \"\"b\"\"\",2", Delimiter::Comma, &mut cells).unwrap();
+        assert_eq!(cells[0], "a \"b\"");
+        assert_eq!(number("nan", Delimiter::Comma), None);
+        assert_eq!(quote(&"x".repeat(200)).len(), 83);
+    }
+}
