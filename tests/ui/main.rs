@@ -219,6 +219,6 @@ fn fit_tab_fits_applies_and_shows_the_tornado() {
             .unwrap()
             .1
             .len(),
-        10
+        tracksim_core::fit::SENSITIVITY_KEYS.len()
     );
 }
