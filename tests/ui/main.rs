@@ -78,7 +78,7 @@ fn a_bad_csv_shows_its_error_and_keeps_the_old_overlay() {
     assert_eq!(h.state().session.borrow().overlays.len(), 1);
     load(&mut h, "broken.csv", "t,x,y\n0,0,0\n1,0.5\n");
     // the inline message names the file and the line
-    h.get_by_label_contains("broken.csv: line 3: 2 values");
+    h.get_by_label_contains("broken.csv: line 3: 2 cells");
     assert_eq!(
         h.state().session.borrow().overlays.len(),
         1,

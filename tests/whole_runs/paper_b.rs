@@ -52,7 +52,7 @@ fn straight_steady_torque_is_the_rolling_resistance() {
         "{got} vs {expected}"
     );
     // the electrical power covers the mechanical power at the wheel
-    let p_el = e.extra[col(&r, "p_l")];
+    let p_el = e.extra[col(&r, "pe_l")];
     assert!(
         p_el > got * e.omega_l,
         "electrical {p_el} W, mechanical {} W",

@@ -270,13 +270,20 @@ fn compare(a: &SimulateArgs, ma: &args::MeasuredArgs) -> ExitCode {
             let mut s = String::new();
             match e {
                 Some(e) => {
+                    let pct = |p: Option<f64>| match p {
+                        Some(p) => format!("{p:.2} % of the log's {:.3} m extent", e.extent_m),
+                        None => "the log has no extent for a percentage".into(),
+                    };
                     s += &format!(
-                        "time-aligned RMS position error: {:.4} m ({:.2} % of the log's {:.3} m extent, {} points)\n",
-                        e.rms_m, e.rms_percent, e.extent_m, e.points
+                        "time-aligned RMS position error: {:.4} m ({}, {} points)\n",
+                        e.rms_m,
+                        pct(e.rms_percent),
+                        e.points
                     );
                     s += &format!(
-                        "path-aligned RMS position error: {:.4} m ({:.2} % of the extent)\n",
-                        e.path_rms_m, e.path_rms_percent
+                        "path-aligned RMS position error: {:.4} m ({})\n",
+                        e.path_rms_m,
+                        pct(e.path_rms_percent)
                     );
                 }
                 None => {

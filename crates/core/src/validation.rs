@@ -226,7 +226,7 @@ pub fn validate_with(
             progress,
             ValidationRow {
                 what,
-                ours_percent: e.map(|e| e.rms_percent),
+                ours_percent: e.and_then(|e| e.rms_percent),
                 paper_percent: paper,
                 points: e.map(|e| e.points).unwrap_or(0),
             },

@@ -15,6 +15,9 @@ use crate::{
     share,
 };
 
+/// Storage key of the remembered column choices of measured logs.
+const COLUMNS_KEY: &str = "tracksim.columns";
+
 /// Storage key of the persisted settings.
 pub const STORAGE_KEY: &str = "tracksim-settings";
 /// Below this width (points) the controls fold into a collapsible panel above the views.
@@ -118,6 +121,13 @@ impl TracksimApp {
                 .filter(|s| s.config.validate().is_ok());
         }
         let app = Self::with_session(Session::new(settings.unwrap_or_default()));
+        if let Some(memory) = cc
+            .storage
+            .and_then(|s| s.get_string(COLUMNS_KEY))
+            .and_then(|text| serde_json::from_str(&text).ok())
+        {
+            app.session.borrow_mut().column_memory = memory;
+        }
         if !note.is_empty() {
             app.session.borrow_mut().last_error = Some(note);
         }
@@ -568,9 +578,19 @@ impl TracksimApp {
     }
 
     fn measured_panel(&mut self, ui: &mut egui::Ui) {
+        use tracksim_core::measurement::placement::Placement;
         ui.heading("Measured runs");
-        ui.label(RichText::new("Open CSV… or drop a file on the page. Columns t (s), x, y (m); optional psi, w_l, w_r.").small());
+        ui.label(
+            RichText::new(
+                "Open CSV… or drop a file on the page: t,x,y[,psi] logs (units in the header: s/ms/us/ns, m/cm/mm, rad/deg), \
+                 ROS odometry exports, GPS lat/lon (projected to metres), IMU yaw rate, w_l/w_r.",
+            )
+            .small(),
+        );
+        self.column_picker(ui);
         let mut remove = None;
+        let mut place: Option<(usize, Placement)> = None;
+        let mut start_at = None;
         {
             let s = self.session.borrow();
             for (i, o) in s.overlays.iter().enumerate() {
@@ -581,11 +601,44 @@ impl TracksimApp {
                         remove = Some(i);
                     }
                 });
+                if let Some(n) = o.measured.notes.first() {
+                    ui.label(RichText::new(n).small());
+                }
+                for n in o.measured.notes.iter().skip(1) {
+                    ui.label(RichText::new(n).small().weak());
+                }
+                ui.horizontal(|ui| {
+                    ui.label("placed:");
+                    let mut how = o.measured.placement;
+                    for (p, label) in [
+                        (Placement::AsLogged, "as logged"),
+                        (Placement::AlignStart, "moved to the run's start"),
+                    ] {
+                        if ui.selectable_value(&mut how, p, label).changed() {
+                            place = Some((i, how));
+                        }
+                    }
+                    if ui
+                        .small_button("start the run at the log's first pose")
+                        .on_hover_text("sets X0, Y0, psi0 and V0 from the log's first rows")
+                        .clicked()
+                    {
+                        start_at = Some(i);
+                    }
+                });
                 match o.error.trajectory {
                     Some(t) => {
+                        let pct = |p: Option<f64>| {
+                            p.map(|p| format!("{p:.2} % of extent"))
+                                .unwrap_or_else(|| "no extent for a %".into())
+                        };
                         ui.label(format!(
-                            "time-aligned RMS {:.3} m = {:.2} % of extent; path-aligned RMS {:.3} m = {:.2} %",
-                            t.rms_m, t.rms_percent, t.path_rms_m, t.path_rms_percent
+                            "time-aligned RMS {:.3} m = {}; path-aligned RMS {:.3} m = {} ({})",
+                            t.rms_m,
+                            pct(t.rms_percent),
+                            t.path_rms_m,
+                            pct(t.path_rms_percent),
+                            o.measured.placement.describe()
                         ));
                     }
                     None => {
@@ -608,8 +661,93 @@ impl TracksimApp {
                 );
             }
         }
+        let mut s = self.session.borrow_mut();
         if let Some(i) = remove {
-            self.session.borrow_mut().remove_overlay(i);
+            s.remove_overlay(i);
+        }
+        if let Some((i, how)) = place {
+            if let Err(e) = s.set_placement(i, how) {
+                s.last_error = Some(e);
+            }
+        }
+        if let Some(i) = start_at {
+            if let Err(e) = s.start_run_at_log(i) {
+                s.last_error = Some(e);
+            }
+        }
+    }
+
+    /// Ask which columns of a log are time, x and y (and their units) when their names are not
+    /// recognised; the choice is remembered for logs with the same header.
+    fn column_picker(&mut self, ui: &mut egui::Ui) {
+        let Some(mut p) = self.session.borrow().pending_columns.clone() else {
+            return;
+        };
+        let mut load = false;
+        let mut cancel = false;
+        egui::Frame::group(ui.style()).show(ui, |ui| {
+            ui.label(
+                RichText::new(format!(
+                    "Which columns of {} are time and position?",
+                    p.name
+                ))
+                .strong(),
+            );
+            for (role, units) in [
+                ("t", &["s", "ms", "us", "ns"][..]),
+                ("x", &["m", "cm", "mm"][..]),
+                ("y", &["m", "cm", "mm"][..]),
+            ] {
+                let (mut col, mut unit) = p
+                    .choice
+                    .picks
+                    .iter()
+                    .find(|q| q.0 == role)
+                    .map(|q| (q.1.clone(), q.2.clone()))
+                    .unwrap_or_default();
+                ui.horizontal(|ui| {
+                    ui.label(format!("{role}:"));
+                    egui::ComboBox::from_id_salt(format!("pick-{role}"))
+                        .selected_text(if col.is_empty() {
+                            "(choose)"
+                        } else {
+                            col.as_str()
+                        })
+                        .show_ui(ui, |ui| {
+                            for h in &p.header {
+                                ui.selectable_value(&mut col, h.clone(), h.as_str());
+                            }
+                        });
+                    egui::ComboBox::from_id_salt(format!("unit-{role}"))
+                        .selected_text(if unit.is_empty() {
+                            units[0]
+                        } else {
+                            unit.as_str()
+                        })
+                        .show_ui(ui, |ui| {
+                            for u in units {
+                                ui.selectable_value(&mut unit, u.to_string(), *u);
+                            }
+                        });
+                });
+                p.choice.picks.retain(|q| q.0 != role);
+                if !col.is_empty() {
+                    p.choice.picks.push((role.into(), col, unit));
+                }
+            }
+            ui.horizontal(|ui| {
+                load = ui.button("Load with these columns").clicked();
+                cancel = ui.button("Cancel").clicked();
+            });
+        });
+        let mut s = self.session.borrow_mut();
+        if cancel {
+            s.pending_columns = None;
+            s.last_error = None;
+        } else if load {
+            let _ = s.load_csv_with(&p.name.clone(), &p.text.clone(), &p.choice);
+        } else {
+            s.pending_columns = Some(p);
         }
     }
 
@@ -639,11 +777,14 @@ impl TracksimApp {
                         .width(2.0),
                 );
                 for (i, o) in s.overlays.iter().enumerate() {
-                    let pts: Vec<[f64; 2]> = o.measured.path.iter().map(|q| [q[1], q[2]]).collect();
+                    // the decimated path (exact to a pixel), borrowed: no copy per frame
                     p.line(
-                        Line::new(o.measured.name.clone(), PlotPoints::from(pts))
-                            .color(COLORS[i % COLORS.len()])
-                            .width(1.5),
+                        Line::new(
+                            o.measured.name.clone(),
+                            PlotPoints::Borrowed(&o.measured.display),
+                        )
+                        .color(COLORS[i % COLORS.len()])
+                        .width(1.5),
                     );
                 }
                 if let (Some(first), Some(last)) = (run.samples.first(), run.samples.last()) {
@@ -1101,6 +1242,9 @@ impl eframe::App for TracksimApp {
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         if let Ok(text) = serde_json::to_string(&self.session.borrow().settings) {
             storage.set_string(STORAGE_KEY, text);
+        }
+        if let Ok(text) = serde_json::to_string(&self.session.borrow().column_memory) {
+            storage.set_string(COLUMNS_KEY, text);
         }
     }
 

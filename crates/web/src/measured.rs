@@ -1,9 +1,14 @@
-//! A measured run (model.md section 6): a CSV with a header row, columns found by name (`t` or
-//! `time` in s; `x`, `y` in m; optional `psi` in rad or deg, `w_l`, `w_r` in rad/s, `ch2`, `ch4`,
-//! `v` in m/s), common aliases and unit suffixes, comma, semicolon or tab delimited, `#` comments.
+//! A measured log on screen: read by the core's reader ([`tracksim_core::measurement`], the same
+//! one the command-line tool uses), placed against the run, decimated for drawing, and its error
+//! figures.
 
 use tracksim_core::{
-    csv::NumericCsv,
+    measurement::{
+        self,
+        columns::ColumnChoice,
+        placement::{self, Placement},
+        Measurement, ReadError,
+    },
     metrics::{rms_percentage_error, trajectory_error, PathPoint, TrajectoryError},
     Run,
 };
@@ -13,105 +18,80 @@ use tracksim_core::{
 pub struct Measured {
     /// Shown name (the file name).
     pub name: String,
-    /// `[t, x, y]` sorted by time.
+    /// The log as read, in its own frame.
+    pub raw: Measurement,
+    /// How it is placed against the run.
+    pub placement: Placement,
+    /// `[t, x, y]` as placed, sorted by time.
     pub path: Vec<PathPoint>,
-    /// Heading, rad, where the file has it.
+    /// Heading, rad, where the file has it (as placed).
     pub psi: Option<Vec<f64>>,
     /// Left and right sprocket speeds, rad/s, where the file has them.
     pub omega: Option<(Vec<f64>, Vec<f64>)>,
+    /// The placed path decimated for drawing: within [`DRAW_TOLERANCE`] of the extent of every
+    /// point (a pixel on a 4000-pixel-wide plot), a few thousand points for a million-row log.
+    pub display: Vec<egui_plot::PlotPoint>,
+    /// How it was read and placed, for the user.
+    pub notes: Vec<String>,
 }
+
+/// Drawing tolerance of [`Measured::display`], as a fraction of the path's extent.
+pub const DRAW_TOLERANCE: f64 = 2.5e-4;
 
 /// Error figures of a prediction against a measurement.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct MeasuredError {
     /// Trajectory errors (time- and path-aligned).
     pub trajectory: Option<TrajectoryError>,
-    /// RMS percentage error of the left and right sprocket speeds, where measured.
+    /// RMS percentage error of the left and right sprocket speeds, where measured and comparable.
     pub omega_percent: Option<(f64, f64)>,
 }
 
-/// The message of a CSV error without the "invalid input" prefix.
-fn message(e: tracksim_core::SimError) -> String {
-    match e {
-        tracksim_core::SimError::Input { what } => what,
-        other => other.to_string(),
-    }
-}
-
-fn unit_factor(unit: &str, column: &str, line: usize) -> Result<f64, String> {
-    Ok(match unit {
-        "" | "s" | "m" | "rad" | "rad_s" | "m_s" => 1.0,
-        "ms" if column == "t" => 1e-3,
-        "deg" => core::f64::consts::PI / 180.0,
-        "mm" => 1e-3,
-        "cm" => 1e-2,
-        other => {
-            return Err(format!(
-                "line {line}, column `{column}`: unit `{other}` is not understood (use s, m, rad or deg)"
-            ))
-        }
-    })
-}
-
 impl Measured {
-    /// Parse CSV text. Errors name the line and column and what was expected.
+    /// Read CSV text with the core's reader. Errors name the line and column and what was
+    /// expected; a log whose time or position columns are not recognised by name gives
+    /// [`ReadError::MissingColumns`], and the app asks which they are.
+    pub fn read(name: &str, text: &str, columns: &ColumnChoice) -> Result<Self, ReadError> {
+        let raw = measurement::read(text, columns)?;
+        Ok(Self::from_measurement(name, raw))
+    }
+
+    /// Parse CSV text whose columns are named as the reader knows them; the error as text.
     pub fn parse(name: &str, text: &str) -> Result<Self, String> {
-        let c = NumericCsv::parse(text).map_err(message)?;
-        let header_line = 1 + text
-            .lines()
-            .take_while(|l| l.trim().is_empty() || l.trim_start().starts_with('#'))
-            .count();
-        let col = |aliases: &[&str], what: &str| c.require(aliases, what).map_err(message);
-        let t = col(&["t", "time"], "time in s")?;
-        let x = col(&["x", "x_pos", "pos_x"], "x position in m")?;
-        let y = col(&["y", "y_pos", "pos_y"], "y position in m")?;
-        if c.rows.is_empty() {
-            return Err(format!(
-                "line {header_line}: the header has no data rows after it"
-            ));
-        }
-        let f = |k: usize| unit_factor(&c.units[k], &c.names[k], header_line);
-        let (ft, fx, fy) = (f(t)?, f(x)?, f(y)?);
-        let mut path = Vec::with_capacity(c.rows.len());
-        for (row, &line) in c.rows.iter().zip(&c.lines) {
-            let p = [row[t] * ft, row[x] * fx, row[y] * fy];
-            if p.iter().any(|v| !v.is_finite()) {
-                return Err(format!("line {line}: t, x and y must be finite numbers"));
-            }
-            if let Some(last) = path.last() {
-                let last: &PathPoint = last;
-                if p[0] <= last[0] {
-                    return Err(format!(
-                        "line {line}, column `{}`: time {} s is not after the previous row's {} s",
-                        c.names[t], p[0], last[0]
-                    ));
-                }
-            }
-            path.push(p);
-        }
-        let psi = match c.column(&["psi", "yaw", "heading"]) {
-            Some(k) => {
-                let fk = f(k)?;
-                Some(c.values(k).into_iter().map(|v| v * fk).collect())
-            }
-            None => None,
-        };
-        let omega = match (c.column(&["w_l", "omega_l"]), c.column(&["w_r", "omega_r"])) {
-            (Some(l), Some(r)) => Some((c.values(l), c.values(r))),
-            _ => None,
-        };
-        Ok(Self {
+        Self::read(name, text, &ColumnChoice::default()).map_err(|e| e.to_string())
+    }
+
+    /// A measurement as read, placed as logged.
+    pub fn from_measurement(name: &str, raw: Measurement) -> Self {
+        let mut m = Self {
             name: name.into(),
-            path,
-            psi,
-            omega,
-        })
+            path: raw.path.clone(),
+            psi: raw.psi.clone(),
+            omega: raw.omega.clone(),
+            display: Vec::new(),
+            notes: raw.notes.clone(),
+            placement: Placement::AsLogged,
+            raw,
+        };
+        m.display = display_points(&m.path);
+        m
+    }
+
+    /// Place the log against a run that starts at `start` (`[x, y, psi]`); on error nothing
+    /// changes.
+    pub fn set_placement(&mut self, how: Placement, start: [f64; 3]) -> Result<(), String> {
+        let placed = placement::place(&self.raw, how, start).map_err(String::from)?;
+        self.path = placed.path;
+        self.psi = placed.psi;
+        self.placement = how;
+        self.display = display_points(&self.path);
+        Ok(())
     }
 
     /// Error figures of `run` against this measurement.
     pub fn error_against(&self, run: &Run) -> MeasuredError {
-        let pred: Vec<PathPoint> = run.samples.iter().map(|s| [s.t, s.x, s.y]).collect();
-        let omega_percent = self.omega.as_ref().map(|(ml, mr)| {
+        let pred = run.path();
+        let omega_percent = self.omega.as_ref().and_then(|(ml, mr)| {
             let (mut pl, mut pr, mut al, mut ar) = (vec![], vec![], vec![], vec![]);
             for (k, p) in self.path.iter().enumerate() {
                 if let Some(s) = nearest_sample(run, p[0]) {
@@ -121,10 +101,10 @@ impl Measured {
                     ar.push(mr[k]);
                 }
             }
-            (
-                rms_percentage_error(&pl, &al, 1e-6).unwrap_or(f64::NAN),
-                rms_percentage_error(&pr, &ar, 1e-6).unwrap_or(f64::NAN),
-            )
+            Some((
+                rms_percentage_error(&pl, &al, 1e-6)?,
+                rms_percentage_error(&pr, &ar, 1e-6)?,
+            ))
         });
         MeasuredError {
             trajectory: trajectory_error(&pred, &self.path),
@@ -142,6 +122,61 @@ fn nearest_sample(run: &Run, t: f64) -> Option<&tracksim_core::Sample> {
     Some(&s[k])
 }
 
+fn display_points(path: &[PathPoint]) -> Vec<egui_plot::PlotPoint> {
+    decimate(
+        path,
+        DRAW_TOLERANCE * tracksim_core::metrics::extent_m(path),
+    )
+    .into_iter()
+    .map(|p| egui_plot::PlotPoint::new(p[0], p[1]))
+    .collect()
+}
+
+/// Douglas-Peucker simplification of the path's `(x, y)`: every dropped point lies within
+/// `tol_m` of the drawn polyline (iterative, so a million points need no deep recursion).
+pub fn decimate(path: &[PathPoint], tol_m: f64) -> Vec<[f64; 2]> {
+    let n = path.len();
+    if n <= 2 || tol_m <= 0.0 {
+        return path.iter().map(|p| [p[1], p[2]]).collect();
+    }
+    let mut keep = vec![false; n];
+    keep[0] = true;
+    keep[n - 1] = true;
+    let mut stack = vec![(0usize, n - 1)];
+    while let Some((a, b)) = stack.pop() {
+        if b <= a + 1 {
+            continue;
+        }
+        let (pa, pb) = ([path[a][1], path[a][2]], [path[b][1], path[b][2]]);
+        let (dx, dy) = (pb[0] - pa[0], pb[1] - pa[1]);
+        let len2 = dx * dx + dy * dy;
+        let (mut worst, mut at) = (0.0, a);
+        for (k, p) in path.iter().enumerate().take(b).skip(a + 1) {
+            let (px, py) = (p[1] - pa[0], p[2] - pa[1]);
+            let d = if len2 > 0.0 {
+                let s = ((px * dx + py * dy) / len2).clamp(0.0, 1.0);
+                (px - s * dx).hypot(py - s * dy)
+            } else {
+                px.hypot(py)
+            };
+            if d > worst {
+                worst = d;
+                at = k;
+            }
+        }
+        if worst > tol_m {
+            keep[at] = true;
+            stack.push((a, at));
+            stack.push((at, b));
+        }
+    }
+    path.iter()
+        .zip(&keep)
+        .filter(|(_, &k)| k)
+        .map(|(p, _)| [p[1], p[2]])
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -150,21 +185,34 @@ mod tests {
     fn parses_aliases_units_and_reports_lines() {
         let m = Measured::parse(
             "a.csv",
-            "# robot log\ntime_s;X [m];y (m);psi_deg\n0;0;0;0\n0,5;0.4;0;90\n",
-        );
-        assert!(m.unwrap_err().contains("line 4"));
-        let m = Measured::parse(
-            "a.csv",
             "time_s;X [m];y (m);psi_deg\n0;0;0;0\n0.5;0.4;0;90\n",
         )
         .unwrap();
         assert_eq!(m.path[1], [0.5, 0.4, 0.0]);
         assert!((m.psi.unwrap()[1] - core::f64::consts::FRAC_PI_2).abs() < 1e-12);
         let e = Measured::parse("b.csv", "t,x\n0,1\n").unwrap_err();
-        assert!(e.contains("`y`"), "{e}");
+        assert!(e.contains("y"), "{e}");
         let e = Measured::parse("b.csv", "t,x,y\n0,0,0\n0,1,1\n").unwrap_err();
         assert!(e.contains("line 3") && e.contains("not after"), "{e}");
         let e = Measured::parse("b.csv", "t,x,y\n").unwrap_err();
         assert!(e.contains("no data rows"), "{e}");
+    }
+
+    #[test]
+    fn decimation_is_exact_to_its_tolerance() {
+        let path: Vec<PathPoint> = (0..200_000)
+            .map(|k| {
+                let t = k as f64 * 1e-3;
+                [t, 10.0 * t.cos(), 10.0 * t.sin()]
+            })
+            .collect();
+        let tol = DRAW_TOLERANCE * tracksim_core::metrics::extent_m(&path);
+        let d = decimate(&path, tol);
+        assert!(d.len() < 5000, "{} points", d.len());
+        let as_path: Vec<PathPoint> = d.iter().map(|p| [0.0, p[0], p[1]]).collect();
+        let idx = tracksim_core::metrics::PathIndex::new(&as_path);
+        for p in path.iter().step_by(97) {
+            assert!(idx.distance([p[1], p[2]]) <= tol * 1.000_001);
+        }
     }
 }

@@ -33,9 +33,35 @@ pub struct Overlay {
     pub error: MeasuredError,
 }
 
+/// A log whose columns the user is asked to name.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PendingColumns {
+    /// File name.
+    pub name: String,
+    /// Its text.
+    pub text: String,
+    /// The header's column names.
+    pub header: Vec<String>,
+    /// The choice so far.
+    pub choice: tracksim_core::measurement::columns::ColumnChoice,
+}
+
+/// A log's header line (its first line that is not blank or a comment), to remember a column
+/// choice by.
+pub fn header_signature(text: &str) -> String {
+    tracksim_core::text_table::data_lines(text)
+        .next()
+        .map(|l| l.text.trim().to_string())
+        .unwrap_or_default()
+}
+
 /// The app's state.
 #[derive(Debug)]
 pub struct Session {
+    /// A log waiting for the user to say which column is time, x and y.
+    pub pending_columns: Option<PendingColumns>,
+    /// Column choices remembered by header (persisted with the settings).
+    pub column_memory: Vec<(String, tracksim_core::measurement::columns::ColumnChoice)>,
     /// What the user has set.
     pub settings: Settings,
     /// The last run that succeeded (what is on screen).
@@ -150,6 +176,8 @@ impl Session {
             run_settings: None,
             last_error: None,
             overlays: Vec::new(),
+            pending_columns: None,
+            column_memory: Vec::new(),
             table: None,
             table_job: None,
             playback_t: 0.0,
@@ -207,10 +235,50 @@ impl Session {
     }
 
     /// Load a measured run from CSV text; on error the message names the line and column and
-    /// every overlay already loaded stays.
+    /// every overlay already loaded stays. A log whose time or position columns are not
+    /// recognised by name is kept in [`Session::pending_columns`] so the user can say which
+    /// they are (a choice remembered for logs with the same header).
     pub fn load_csv(&mut self, name: &str, text: &str) -> Result<(), String> {
-        match Measured::parse(name, text) {
+        let choice = self.remembered_columns(text).unwrap_or_default();
+        self.load_csv_with(name, text, &choice)
+    }
+
+    /// [`Session::load_csv`] with the columns chosen by name.
+    pub fn load_csv_with(
+        &mut self,
+        name: &str,
+        text: &str,
+        columns: &tracksim_core::measurement::columns::ColumnChoice,
+    ) -> Result<(), String> {
+        match Measured::read(name, text, columns) {
+            Err(tracksim_core::measurement::ReadError::MissingColumns {
+                missing, header, ..
+            }) => {
+                let e = format!(
+                    "{name}: no column recognised as {}: choose them below",
+                    missing.join(", ")
+                );
+                self.pending_columns = Some(PendingColumns {
+                    name: name.into(),
+                    text: text.into(),
+                    header,
+                    choice: columns.clone(),
+                });
+                self.last_error = Some(e.clone());
+                Err(e)
+            }
+            Err(e) => {
+                let e = format!("{name}: {e}");
+                self.last_error = Some(e.clone());
+                Err(e)
+            }
             Ok(m) => {
+                if !columns.picks.is_empty() {
+                    let sig = header_signature(text);
+                    self.column_memory.retain(|(h, _)| *h != sig);
+                    self.column_memory.push((sig, columns.clone()));
+                }
+                self.pending_columns = None;
                 let error =
                     self.run
                         .as_ref()
@@ -223,12 +291,64 @@ impl Session {
                 self.last_error = None;
                 Ok(())
             }
-            Err(e) => {
-                let e = format!("{name}: {e}");
-                self.last_error = Some(e.clone());
-                Err(e)
+        }
+    }
+
+    /// The column choice remembered for a log with this text's header, if any.
+    pub fn remembered_columns(
+        &self,
+        text: &str,
+    ) -> Option<tracksim_core::measurement::columns::ColumnChoice> {
+        let sig = header_signature(text);
+        self.column_memory
+            .iter()
+            .find(|(h, _)| *h == sig)
+            .map(|(_, c)| c.clone())
+    }
+
+    /// Place overlay `i` as logged or moved to the run's start pose; the error figures follow.
+    pub fn set_placement(
+        &mut self,
+        i: usize,
+        how: tracksim_core::measurement::placement::Placement,
+    ) -> Result<(), String> {
+        let start = self.settings.config.params.initial_pose;
+        let run = self.run.as_ref();
+        let Some(o) = self.overlays.get_mut(i) else {
+            return Err(format!("no measurement {i}"));
+        };
+        o.measured.set_placement(how, start)?;
+        if let Some(r) = run {
+            o.error = o.measured.error_against(r);
+        }
+        Ok(())
+    }
+
+    /// Start the run at overlay `i`'s first pose and speed (sets `X0`, `Y0`, `psi0`, `V0`).
+    pub fn start_run_at_log(&mut self, i: usize) -> Result<(), String> {
+        let Some(o) = self.overlays.get(i) else {
+            return Err(format!("no measurement {i}"));
+        };
+        let (x, y, psi, v) = tracksim_core::measurement::placement::start_from_log(&o.measured.raw)
+            .ok_or(
+                "the log's first heading cannot be told (no heading column and it barely moves)",
+            )?;
+        let mut c = self.settings.config;
+        for (k, val) in [("X0", x), ("Y0", y), ("psi0", psi), ("V0", v)] {
+            c.set(k, val).map_err(|e| e.to_string())?;
+        }
+        self.settings.config = c;
+        for o in &mut self.overlays {
+            if o.measured.placement == tracksim_core::measurement::placement::Placement::AlignStart
+            {
+                let _ = o.measured.set_placement(
+                    tracksim_core::measurement::placement::Placement::AsLogged,
+                    [0.0; 3],
+                );
             }
         }
+        self.update();
+        Ok(())
     }
 
     /// Remove overlay `i`.
@@ -586,10 +706,45 @@ mod tests {
         let e = s
             .load_csv("bad.csv", "t,x,y\n0,0,0\n1,abc,0\n")
             .unwrap_err();
-        assert!(e.contains("line 3, column 2 (`x`)"), "{e}");
+        assert!(e.contains("line 3, column `x`"), "{e}");
         assert_eq!(s.overlays.len(), 1);
         assert!(s.overlays[0].error.trajectory.is_some());
         assert!(s.state_json().contains("line 3"));
+    }
+
+    #[test]
+    fn unknown_columns_are_asked_for_remembered_and_logs_placed() {
+        let mut s = Session::default();
+        let text = "zeit_ms;ost;nord\n0;5;3\n1000;5;3.5\n2000;5;4\n";
+        let e = s.load_csv("robot.csv", text).unwrap_err();
+        assert!(e.contains("choose them"), "{e}");
+        let p = s.pending_columns.clone().unwrap();
+        assert_eq!(p.header.len(), 3);
+        let choice =
+            tracksim_core::measurement::columns::ColumnChoice::parse("t=zeit_ms:ms,x=ost,y=nord")
+                .unwrap();
+        s.load_csv_with(&p.name, &p.text, &choice).unwrap();
+        assert!(s.pending_columns.is_none());
+        assert_eq!(s.overlays[0].measured.path[1], [1.0, 5.0, 3.5]);
+        // the same header again: the choice is remembered
+        s.load_csv("robot2.csv", text).unwrap();
+        assert_eq!(s.overlays.len(), 2);
+        // moved to the run's start: begins at the origin heading +X
+        s.set_placement(
+            0,
+            tracksim_core::measurement::placement::Placement::AlignStart,
+        )
+        .unwrap();
+        let m = &s.overlays[0].measured;
+        assert!(m.path[0][1].abs() < 1e-12 && (m.path[2][1] - 1.0).abs() < 1e-12);
+        assert!(s.overlays[0].error.trajectory.is_some());
+        // or the run starts where the log starts
+        s.start_run_at_log(1).unwrap();
+        let c = s.settings.config;
+        assert_eq!(c.params.initial_pose[0], 5.0);
+        assert!((c.params.initial_pose[2] - core::f64::consts::FRAC_PI_2).abs() < 1e-12);
+        let first = s.run.as_ref().unwrap().samples[0];
+        assert_eq!((first.x, first.y), (5.0, 3.0));
     }
 
     #[test]
