@@ -68,6 +68,36 @@ fn bench_schedule(c: &mut Criterion) {
     });
 }
 
+fn bench_reader(c: &mut Criterion) {
+    use tracksim_core::measurement::{columns::ColumnChoice, read};
+    // a million rows of a plain t,x,y,psi log (33 MB of text)
+    let mut text = String::from("t,x,y,psi\n");
+    for k in 0..1_000_000u32 {
+        let t = f64::from(k) * 0.01;
+        text += &format!(
+            "{t},{},{},{}\n",
+            libm::cos(0.05 * t) * 20.0,
+            libm::sin(0.05 * t) * 20.0,
+            0.05 * t
+        );
+    }
+    let none = ColumnChoice::default();
+    c.bench_function("read a measured log of 1 M rows (t,x,y,psi)", |b| {
+        b.iter(|| read(&text, &none).unwrap().path.len())
+    });
+    let pred: Vec<[f64; 3]> = (0..1001)
+        .map(|k| {
+            let t = k as f64 * 0.01;
+            [t, libm::cos(0.05 * t) * 20.0, libm::sin(0.05 * t) * 20.0]
+        })
+        .collect();
+    let meas = read(&text, &none).unwrap().path;
+    c.bench_function(
+        "error figures of a 1 M-row log against a 1001-sample run",
+        |b| b.iter(|| tracksim_core::metrics::trajectory_error(&pred, &meas)),
+    );
+}
+
 fn bench_heavy(c: &mut Criterion) {
     for name in [
         "paper-b-straight-v1",
@@ -121,5 +151,12 @@ fn bench_fit(c: &mut Criterion) {
     );
 }
 
-criterion_group!(benches, bench, bench_schedule, bench_heavy, bench_fit);
+criterion_group!(
+    benches,
+    bench,
+    bench_schedule,
+    bench_reader,
+    bench_heavy,
+    bench_fit
+);
 criterion_main!(benches);
