@@ -173,8 +173,62 @@ await check('a fit in the browser recovers mu_y (timed)', async () => {
   console.log(`timing: fit of mu_y and the clock offset ${doc.ms.toFixed(0)} ms (${doc.result.simulations} runs)`);
 });
 
-const timing = { recompute_ms: [], frame_ms: [], fit: fitTiming };
-await check('recompute and draw while dragging (measured, not pass/fail)', async () => {
+const timing = { recompute_ms: [], frame_ms: [], fit: fitTiming, paper_b_ms: {}, big_log: {} };
+await check('paper B presets appear within 0.3 s', async () => {
+  for (const name of ['paper-b-pivot-turn-v1', 'paper-b-single-side-turn-v1', 'paper-b-straight-v3']) {
+    const ms = await page.evaluate(async n => {
+      const t0 = performance.now();
+      const ok = window.tracksim.loadPreset(n);
+      if (ok !== true) return 'load: ' + ok;
+      for (;;) {
+        const st = JSON.parse(window.tracksim.state());
+        if (st.end && st.end.t >= 10 - 1e-9) return performance.now() - t0;
+        if (performance.now() - t0 > 10000) return 'not finished after 10 s';
+        await new Promise(r => requestAnimationFrame(r));
+      }
+    }, name);
+    assert(typeof ms === 'number', name + ': ' + ms);
+    timing.paper_b_ms[name] = ms;
+    console.log(`timing: ${name} on screen after ${ms.toFixed(0)} ms`);
+    assert(ms < 300, `${name} took ${ms.toFixed(0)} ms to appear`);
+  }
+});
+
+await check('a 1 M-row log loads under 3 s and dragging stays under 16 ms a frame', async () => {
+  await page.evaluate(() => window.tracksim.loadPreset('paper-a-right-turn'));
+  const r = await page.evaluate(async () => {
+    // 1 000 000 rows at 1 kHz along the run's circle (40 MB of text)
+    const rows = ['t,x,y'];
+    for (let k = 0; k < 1000000; k++) {
+      const t = k * 1e-5;
+      rows.push(`${t},${0.79 * t},${-0.001 * t}`);
+    }
+    const text = rows.join('\n');
+    const t0 = performance.now();
+    const ok = window.tracksim.loadCsv(text, 'big.csv');
+    const load_ms = performance.now() - t0;
+    return { ok, load_ms };
+  });
+  assert(r.ok === true, 'load: ' + r.ok);
+  timing.big_log.load_ms = r.load_ms;
+  console.log(`timing: 1 M-row log loaded in ${r.load_ms.toFixed(0)} ms`);
+  assert(r.load_ms < 3000, `1 M rows took ${r.load_ms.toFixed(0)} ms`);
+  const frames = [];
+  for (let k = 0; k < 20; k++) {
+    await page.evaluate(v => window.tracksim.setParam('mu_y', v), 0.5 + 0.002 * k);
+    await page.evaluate(() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r))));
+    const st = JSON.parse(await page.evaluate(() => window.tracksim.state()));
+    frames.push(st.frame_ms);
+  }
+  const med = [...frames].sort((x, y) => x - y)[frames.length >> 1];
+  timing.big_log.median_frame_ms = med;
+  console.log(`timing: frames with the 1 M-row overlay on screen: median ${med.toFixed(1)} ms, max ${Math.max(...frames).toFixed(1)} ms`);
+  assert(med < 16, `median frame ${med.toFixed(1)} ms`);
+  const st = JSON.parse(await page.evaluate(() => window.tracksim.state()));
+  const big = st.errors[st.errors.length - 1];
+  assert(big.trajectory && big.trajectory.points > 0, 'error figures of the big log: ' + JSON.stringify(big));
+});
+await check('live recompute of paper A costs at most 1 ms (median of 40 slider moves)', async () => {
   await page.evaluate(() => window.tracksim.loadPreset('paper-a-right-turn'));
   for (let k = 0; k < 40; k++) {
     await page.evaluate(v => window.tracksim.setParam('mu_y', v), 0.4 + 0.005 * k);
@@ -187,6 +241,7 @@ await check('recompute and draw while dragging (measured, not pass/fail)', async
   timing.median_frame_ms = med(timing.frame_ms);
   timing.median_total_ms = timing.median_recompute_ms + timing.median_frame_ms;
   console.log(`timing: recompute ${timing.median_recompute_ms.toFixed(2)} ms + frame ${timing.median_frame_ms.toFixed(2)} ms (medians of 40)`);
+  assert(timing.median_recompute_ms <= 1.0, `paper A's live recompute took ${timing.median_recompute_ms.toFixed(2)} ms (median)`);
   await writeFile(join(artefacts, 'timing.json'), JSON.stringify(timing, null, 1));
 });
 

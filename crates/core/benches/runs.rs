@@ -70,10 +70,10 @@ fn bench_schedule(c: &mut Criterion) {
 
 fn bench_reader(c: &mut Criterion) {
     use tracksim_core::measurement::{columns::ColumnChoice, read};
-    // a million rows of a plain t,x,y,psi log (33 MB of text)
+    // a million rows of a plain t,x,y,psi log at 1 kHz (40 MB of text)
     let mut text = String::from("t,x,y,psi\n");
     for k in 0..1_000_000u32 {
-        let t = f64::from(k) * 0.01;
+        let t = f64::from(k) * 0.001;
         text += &format!(
             "{t},{},{},{}\n",
             libm::cos(0.05 * t) * 20.0,

@@ -203,26 +203,39 @@ impl<'a> PathIndex<'a> {
         for r in 0..=max_r {
             let (i0, i1) = (ci.saturating_sub(r), (ci + r).min(self.nx - 1));
             let (j0, j1) = (cj.saturating_sub(r), (cj + r).min(self.ny - 1));
-            for j in j0..=j1 {
-                for i in i0..=i1 {
-                    // only the ring's own cells
-                    if r > 0
-                        && i != ci.wrapping_sub(r)
-                        && i != ci + r
-                        && j != cj.wrapping_sub(r)
-                        && j != cj + r
-                    {
-                        continue;
+            let mut visit = |i: usize, j: usize| {
+                let c = j * self.nx + i;
+                for &k in &self.items[self.start[c] as usize..self.start[c + 1] as usize] {
+                    let (a, b) = (self.path[k as usize], self.path[k as usize + 1]);
+                    best = best.min(segment_distance(p, [a[1], a[2]], [b[1], b[2]]));
+                }
+            };
+            if r == 0 {
+                visit(ci, cj);
+            } else {
+                // the ring's own cells: its top and bottom rows, then its side columns
+                for j in [cj.checked_sub(r), Some(cj + r).filter(|&j| j < self.ny)]
+                    .into_iter()
+                    .flatten()
+                {
+                    for i in i0..=i1 {
+                        visit(i, j);
                     }
-                    let c = j * self.nx + i;
-                    for &k in &self.items[self.start[c] as usize..self.start[c + 1] as usize] {
-                        let (a, b) = (self.path[k as usize], self.path[k as usize + 1]);
-                        best = best.min(segment_distance(p, [a[1], a[2]], [b[1], b[2]]));
+                }
+                for i in [ci.checked_sub(r), Some(ci + r).filter(|&i| i < self.nx)]
+                    .into_iter()
+                    .flatten()
+                {
+                    for j in j0..=j1 {
+                        if j + r != cj && j != cj + r {
+                            visit(i, j);
+                        }
                     }
                 }
             }
-            // every cell of a later ring is at least r h from p's cell
-            if best <= r as f64 * h - out
+            // every cell of a later ring is at least hypot(out, r h) from p: r h further from
+            // p's cell along one axis, and at least `out` away along the axes p lies outside
+            if best <= libm::hypot(out, r as f64 * h)
                 || (i0 == 0 && j0 == 0 && i1 == self.nx - 1 && j1 == self.ny - 1)
             {
                 break;

@@ -219,6 +219,10 @@ impl TracksimApp {
                 Tab::Fit => self.fit_view(ui),
             }
         });
+        // error figures of big overlays: computed at the end of the first frame without a new run
+        if self.session.borrow_mut().end_frame() {
+            ctx.request_repaint();
+        }
     }
 
     fn top_bar(&mut self, ui: &mut egui::Ui, narrow: bool) {

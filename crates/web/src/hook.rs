@@ -76,8 +76,9 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
     load_csv.forget();
 
     let s = session.clone();
-    let state =
-        Closure::<dyn Fn() -> JsValue>::new(move || JsValue::from_str(&s.borrow().state_json()));
+    let state = Closure::<dyn Fn() -> JsValue>::new(move || {
+        JsValue::from_str(&s.borrow_mut().state_json())
+    });
     set("state", state.as_ref());
     state.forget();
 

@@ -55,9 +55,17 @@ pub fn header_signature(text: &str) -> String {
         .unwrap_or_default()
 }
 
+/// Above this many measured points on screen, error figures wait for the first frame without a
+/// new run (they cost about 0.14 ms per thousand points natively).
+pub const DEFER_ERRORS_ABOVE_POINTS: usize = 50_000;
+
 /// The app's state.
 #[derive(Debug)]
 pub struct Session {
+    /// The overlays' error figures are for an older run.
+    errors_dirty: bool,
+    /// A run was computed since the last [`Session::end_frame`].
+    recomputed: bool,
     /// A log waiting for the user to say which column is time, x and y.
     pub pending_columns: Option<PendingColumns>,
     /// Column choices remembered by header (persisted with the settings).
@@ -178,6 +186,8 @@ impl Session {
             overlays: Vec::new(),
             pending_columns: None,
             column_memory: Vec::new(),
+            errors_dirty: false,
+            recomputed: false,
             table: None,
             table_job: None,
             playback_t: 0.0,
@@ -294,6 +304,34 @@ impl Session {
         }
     }
 
+    /// Measured points on screen, all overlays together.
+    pub fn overlay_points(&self) -> usize {
+        self.overlays.iter().map(|o| o.measured.path.len()).sum()
+    }
+
+    /// Compute the overlays' error figures against the run on screen if the run has changed since.
+    pub fn refresh_errors(&mut self) {
+        if !self.errors_dirty {
+            return;
+        }
+        if let Some(run) = &self.run {
+            for o in &mut self.overlays {
+                o.error = o.measured.error_against(run);
+            }
+        }
+        self.errors_dirty = false;
+    }
+
+    /// Called once per frame after the UI: big overlays' error figures are computed in the first
+    /// frame without a new run (so dragging a slider stays smooth), once per run change. True
+    /// while figures wait (ask for another frame).
+    pub fn end_frame(&mut self) -> bool {
+        if !std::mem::take(&mut self.recomputed) {
+            self.refresh_errors();
+        }
+        self.errors_dirty
+    }
+
     /// The column choice remembered for a log with this text's header, if any.
     pub fn remembered_columns(
         &self,
@@ -405,10 +443,12 @@ impl Session {
         match result {
             Ok(run) => {
                 self.playback_t = self.playback_t.min(run.samples.last().map_or(0.0, |s| s.t));
-                for o in &mut self.overlays {
-                    o.error = o.measured.error_against(&run);
-                }
                 self.run = Some(run);
+                self.errors_dirty = true;
+                self.recomputed = true;
+                if self.overlay_points() <= DEFER_ERRORS_ABOVE_POINTS {
+                    self.refresh_errors();
+                }
                 self.last_error = None;
             }
             Err(e) => {
@@ -630,7 +670,8 @@ impl Session {
     }
 
     /// The state as JSON text (for `window.tracksim.state()`).
-    pub fn state_json(&self) -> String {
+    pub fn state_json(&mut self) -> String {
+        self.refresh_errors();
         let mut params = serde_json::Map::new();
         for s in config::PARAMS {
             params.insert(
