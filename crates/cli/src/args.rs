@@ -82,6 +82,12 @@ pub struct MeasuredArgs {
     pub bounds: Vec<(String, f64, f64)>,
     pub max_offset_s: Option<f64>,
     pub path_aligned: bool,
+    /// `--slip FILE`: a table of measured steady states.
+    pub slip: Option<String>,
+    /// `--weights beta=W,alpha=W` of a slip fit.
+    pub weights: tracksim_core::slip::SlipWeights,
+    /// `--omega-grid LO:HI:N` of `steady`, rad/s.
+    pub grid: Option<(f64, f64, usize)>,
 }
 
 /// A parsed command.
@@ -100,6 +106,7 @@ pub enum Command {
     Fit(SimulateArgs, MeasuredArgs),
     Compare(SimulateArgs, MeasuredArgs),
     Sensitivity(SimulateArgs, f64),
+    Steady(SimulateArgs, MeasuredArgs),
 }
 
 /// The largest file a command reads, in bytes (a 10 M-row log is about 400 MB).
@@ -172,6 +179,8 @@ fn allowed(cmd: &str) -> &'static [(&'static str, bool)] {
     const MEASURED: &[(&str, bool)] =
         &[("--measured", true), ("--columns", true), ("--align", true)];
     const FIT: &[(&str, bool)] = &[
+        ("--slip", true),
+        ("--weights", true),
         ("--free", true),
         ("--bounds", true),
         ("--time-offset", true),
@@ -193,6 +202,11 @@ fn allowed(cmd: &str) -> &'static [(&'static str, bool)] {
         "fit" => join(&[SCENARIO, INPUT, MEASURED, FIT, OUT]),
         "compare" => join(&[SCENARIO, INPUT, MEASURED, OUT]),
         "sensitivity" => join(&[SCENARIO, INPUT, &[("--percent", true), ("--out", true)]]),
+        "steady" => join(&[
+            SCENARIO,
+            &[("--omega", true), ("--omega-grid", true), ("--slip", true)],
+            OUT,
+        ]),
         "sizing" => &[("--set", true)],
         _ => &[],
     }
@@ -260,7 +274,7 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
         "soils" => return no_args(Command::Soils),
         "digest" => return no_args(Command::Digest),
         "simulate" | "characterise" | "characterize" | "inverse" | "validate" | "fit"
-        | "compare" | "sensitivity" | "sizing" => {}
+        | "compare" | "sensitivity" | "sizing" | "steady" => {}
         other => return Err(usage(format!("unknown command `{}`", quote(other)))),
     }
     let pairs = pairs(cmd, rest)?;
@@ -464,6 +478,57 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
                 m.max_offset_s = Some(o);
             }
             "--path-aligned" => m.path_aligned = true,
+            "--slip" => m.slip = Some(v),
+            "--weights" => {
+                for part in v.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+                    let (k, x) = part.split_once('=').ok_or_else(|| {
+                        usage(format!(
+                            "--weights `{}`: expected beta=W,alpha=W",
+                            quote(part)
+                        ))
+                    })?;
+                    let x = number("--weights", x)?;
+                    if x < 0.0 {
+                        return Err(bad(format!(
+                            "--weights {k}: {} is negative",
+                            config::num(x)
+                        )));
+                    }
+                    match k.trim() {
+                        "beta" => m.weights.beta = x,
+                        "alpha" => m.weights.alpha_m_s_per_rad = x,
+                        other => {
+                            return Err(bad(format!(
+                                "--weights: `{}` is not beta or alpha",
+                                quote(other)
+                            )))
+                        }
+                    }
+                }
+            }
+            "--omega-grid" => {
+                let parts: Vec<&str> = v.split(':').collect();
+                if parts.len() != 3 {
+                    return Err(usage(format!(
+                        "--omega-grid `{}`: expected LO:HI:N (rad/s, N points per track)",
+                        quote(&v)
+                    )));
+                }
+                let (lo, hi) = (number(name, parts[0])?, number(name, parts[1])?);
+                let n: usize = parts[2].trim().parse().map_err(|_| {
+                    bad(format!(
+                        "--omega-grid: `{}` is not a count",
+                        quote(parts[2])
+                    ))
+                })?;
+                let max = tracksim_core::drive::schedule::MAX_SPROCKET_RAD_S;
+                if !(2..=101).contains(&n) || lo >= hi || lo.abs() > max || hi.abs() > max {
+                    return Err(bad(format!(
+                        "--omega-grid {lo}:{hi}:{n}: needs LO < HI within [-{max:e}, {max:e}] rad/s and 2 to 101 points"
+                    )));
+                }
+                m.grid = Some((lo, hi, n));
+            }
             other => return Err(usage(format!("`{cmd}` has no option `{}`", quote(other)))),
         }
     }
@@ -501,13 +566,35 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
             needs_preset("sensitivity")?;
             Ok(Command::Sensitivity(a, percent))
         }
+        "steady" => {
+            let modes = [
+                matches!(a.input, Some(InputOverride::Omega(..))),
+                m.grid.is_some(),
+                m.slip.is_some(),
+            ];
+            if modes.iter().filter(|&&x| x).count() != 1 {
+                return Err(usage(
+                    "steady needs one of --omega WL,WR, --omega-grid LO:HI:N or --slip FILE",
+                ));
+            }
+            Ok(Command::Steady(a, m))
+        }
         "fit" | "compare" => {
             needs_preset(cmd)?;
-            if m.measured.is_empty() {
+            if cmd == "fit" && m.slip.is_some() {
+                if !m.measured.is_empty() {
+                    return Err(usage("fit takes --measured or --slip, not both"));
+                }
+                if m.max_offset_s.is_some() || m.path_aligned || a.input.is_some() {
+                    return Err(usage(
+                        "a --slip fit has no clocks, path or input of its own: no --time-offset, --path-aligned or input flags",
+                    ));
+                }
+            } else if m.measured.is_empty() {
                 return Err(usage(format!("{cmd} needs --measured FILE.csv")));
             }
             if cmd == "fit" {
-                if m.free.is_empty() && m.max_offset_s.is_none() {
+                if m.free.is_empty() && (m.max_offset_s.is_none() || m.slip.is_some()) {
                     return Err(usage("fit needs --free KEY[,KEY...] (or --time-offset S)"));
                 }
                 if m.path_aligned && m.max_offset_s.is_some() {

@@ -119,6 +119,7 @@ fn run(cmd: Command) -> ExitCode {
         Command::Sizing(sets) => sizing(&sets),
         Command::Fit(a, fa) => fit(&a, &fa),
         Command::Compare(a, ma) => compare(&a, &ma),
+        Command::Steady(a, ma) => steady(&a, &ma),
         Command::Sensitivity(a, p) => sensitivity(&a, p),
     }
 }
@@ -152,8 +153,101 @@ fn placed_measurement(
     Ok((placed, notes))
 }
 
+fn read_slip(path: &str) -> Result<tracksim_core::slip::SlipTable, String> {
+    let text = args::read(path).map_err(|e| e.to_string())?;
+    tracksim_core::slip::SlipTable::from_csv(&text)
+        .map_err(|e| format!("{}: {e}", tracksim_core::text_table::quote(path)))
+}
+
+fn steady(a: &SimulateArgs, ma: &args::MeasuredArgs) -> ExitCode {
+    use tracksim_core::steady::steady_state;
+    let sc = match a.scenario() {
+        Ok(s) => s,
+        Err(e) => return fail(e, 2),
+    };
+    let mut pairs: Vec<[f64; 2]> = Vec::new();
+    let mut table = None;
+    if let Some(args::InputOverride::Omega(l, r)) = &a.input {
+        pairs.push([*l, *r]);
+    } else if let Some((lo, hi, n)) = ma.grid {
+        for i in 0..n {
+            for j in 0..n {
+                let f = |k: usize| lo + (hi - lo) * k as f64 / (n - 1) as f64;
+                pairs.push([f(i), f(j)]);
+            }
+        }
+    } else if let Some(p) = &ma.slip {
+        match read_slip(p) {
+            Ok(t) => {
+                pairs = t.rows.iter().map(|r| r.omega_rad_s).collect();
+                table = Some(t);
+            }
+            Err(e) => return fail(e, 2),
+        }
+    }
+    let mut rows = Vec::with_capacity(pairs.len());
+    let mut warm = None;
+    for [l, r] in pairs {
+        match steady_state(&sc.config, l, r, warm) {
+            Ok(s) => {
+                warm = Some([s.u_m_s, s.v_m_s, s.w_rad_s]);
+                rows.push(s);
+            }
+            Err(e) => return sim_fail(e, &sc.config),
+        }
+    }
+    let score = match &table {
+        Some(t) => match tracksim_core::slip::score(&sc.config, t) {
+            Ok(s) => Some(s),
+            Err(e) => return sim_fail(e, &sc.config),
+        },
+        None => None,
+    };
+    let text = match a.format() {
+        args::Format::Json => {
+            let doc = serde_json::json!({ "steady_states": rows, "score": score });
+            serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
+        }
+        args::Format::Csv => {
+            let mut s =
+                String::from("w_l,w_r,u,v,w,radius,slip_l,slip_r,beta_l,beta_r,alpha,residual\n");
+            for r in &rows {
+                let radius = r
+                    .radius_m
+                    .map(|x| format!("{x}"))
+                    .unwrap_or_else(|| "straight".into());
+                s += &format!(
+                    "{},{},{},{},{},{radius},{},{},{},{},{},{:e}\n",
+                    r.omega_rad_s[0],
+                    r.omega_rad_s[1],
+                    r.u_m_s,
+                    r.v_m_s,
+                    r.w_rad_s,
+                    r.slip[0],
+                    r.slip[1],
+                    r.beta_m_s[0],
+                    r.beta_m_s[1],
+                    r.alpha_rad,
+                    r.residual
+                );
+            }
+            if let Some(sc) = &score {
+                s += &format!(
+                    "# against the table: {}\n",
+                    tracksim_core::slip::describe(sc)
+                );
+            }
+            s
+        }
+    };
+    emit(&a.out, &text)
+}
+
 fn fit(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
     use tracksim_core::fit::{FitJob, FitOptions, FreeParam};
+    if fa.slip.is_some() {
+        return fit_slip(a, fa);
+    }
     let mut sc = match a.scenario() {
         Ok(s) => s,
         Err(e) => return fail(e, 2),
@@ -236,6 +330,94 @@ fn fit(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
                 r.simulations
             );
             for n in notes.iter().chain(&r.notes) {
+                s += &format!("note: {n}\n");
+            }
+            s
+        }
+    };
+    emit(&a.out, &text)
+}
+
+fn fit_slip(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
+    use tracksim_core::fit::{FitJob, FitOptions, FreeParam};
+    let sc = match a.scenario() {
+        Ok(s) => s,
+        Err(e) => return fail(e, 2),
+    };
+    let table = match read_slip(fa.slip.as_deref().unwrap_or_default()) {
+        Ok(t) => t,
+        Err(e) => return fail(e, 2),
+    };
+    let mut free = Vec::new();
+    for key in &fa.free {
+        let Some(mut f) = FreeParam::around(key, &sc.config) else {
+            return fail(format!("unknown parameter `{key}`"), 2);
+        };
+        if let Some(b) = fa.bounds.iter().find(|b| &b.0 == key) {
+            f.lo = b.1;
+            f.hi = b.2;
+        }
+        free.push(f);
+    }
+    let opt = FitOptions::default();
+    let before = match tracksim_core::slip::score(&sc.config, &table) {
+        Ok(s) => s,
+        Err(e) => return sim_fail(e, &sc.config),
+    };
+    let started = std::time::Instant::now();
+    let mut job = match FitJob::new_slip(&sc, &free, &table, &fa.weights, &opt) {
+        Ok(j) => j,
+        Err(e) => return sim_fail(e, &sc.config),
+    };
+    let estimate =
+        started.elapsed().as_secs_f64() * (opt.starts * opt.iterations * (free.len() + 2)) as f64;
+    if estimate > MAX_STUDY_S {
+        return fail(
+            format!(
+                "the slip fit could take about {:.0} min; fewer rows or fewer --free keys make it faster",
+                estimate / 60.0
+            ),
+            2,
+        );
+    }
+    let mut progress = output::Progress::new("the slip fit");
+    while !job.step() {
+        progress.now(job.progress());
+    }
+    progress.done();
+    let r = job.result();
+    let after = tracksim_core::slip::score(&job.best_scenario().config, &table).ok();
+    let text = match a.format() {
+        args::Format::Json => {
+            let mut doc = serde_json::to_value(&r).unwrap_or_default();
+            doc["score_before"] = serde_json::json!(before);
+            doc["score_after"] = serde_json::json!(after);
+            serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
+        }
+        args::Format::Csv => {
+            let mut s = format!(
+                "{:<10} {:>12} {:>14} {:>12}  identifiable\n",
+                "key", "initial", "fitted", "std error"
+            );
+            for p in &r.params {
+                s += &format!(
+                    "{:<10} {:>12.6} {:>14.6} {:>12.3e}  {}\n",
+                    p.key,
+                    p.initial,
+                    p.value,
+                    p.std_error,
+                    if p.identifiable { "yes" } else { "NO" }
+                );
+            }
+            s += &format!("before: {}\n", tracksim_core::slip::describe(&before));
+            if let Some(after) = &after {
+                s += &format!("after:  {}\n", tracksim_core::slip::describe(after));
+            }
+            s += &format!(
+                "weighted RMS residual per row {:.5} -> {:.5} m/s ({} iterations, {} solves of the table)\n",
+                r.rms_before_m, r.rms_after_m, r.iterations, r.simulations
+            );
+            for n in &r.notes {
                 s += &format!("note: {n}\n");
             }
             s

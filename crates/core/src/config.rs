@@ -416,6 +416,66 @@ pub const PARAMS: &[ParamSpec] = &[
         |c| c.params.drive_train.mixer.dead_band
     ),
     ParamSpec {
+        key: "track_model",
+        unit: "-",
+        description:
+            "track-terrain model: 0 paper A's lumped model, 1 Wong and Chiang's contact patch",
+        min: 0.0,
+        max: 1.0,
+        flag: true,
+        get: |c| match c.params.track_model {
+            crate::params::TrackModel::PaperA => 0.0,
+            crate::params::TrackModel::ContactPatch => 1.0,
+        },
+        put: |c, x| {
+            c.params.track_model = if x == 0.0 {
+                crate::params::TrackModel::PaperA
+            } else {
+                crate::params::TrackModel::ContactPatch
+            }
+        },
+    },
+    spec!(
+        "e_cp",
+        "m",
+        "contact patch: centre of pressure ahead of the centre of gravity (at most l/3)",
+        -7.0,
+        7.0,
+        |c| c.params.contact.cg_offset_m
+    ),
+    spec!(
+        "n_wheels",
+        "-",
+        "contact patch: road wheels under each track (pressure peaks; 0 none)",
+        0.0,
+        30.0,
+        |c| c.params.contact.road_wheels
+    ),
+    spec!(
+        "peak",
+        "-",
+        "contact patch: relative amplitude of the road-wheel pressure peaks",
+        0.0,
+        1.0,
+        |c| c.params.contact.peak_amplitude
+    ),
+    spec!(
+        "k_v",
+        "s/m",
+        "contact patch: slip-speed dependence of the friction, tau_max (1 + k_v |v_s|)",
+        0.0,
+        100.0,
+        |c| c.params.contact.slip_speed_gain_s_m
+    ),
+    spec!(
+        "x_ref",
+        "m",
+        "measurement reference point ahead of the centre of gravity (side-slip angle there)",
+        -20.0,
+        20.0,
+        |c| c.params.reference_point_m
+    ),
+    ParamSpec {
         key: "as_printed",
         unit: "-",
         description:

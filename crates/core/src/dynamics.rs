@@ -4,8 +4,9 @@
 use libm::sincos;
 
 use crate::{
+    contact_patch::{Patch, Track},
     friction::{lateral_integrals, regularised_sign, turning_centre_offset_m},
-    params::Params,
+    params::{Params, TrackModel},
     thrust::{max_thrust_n, slip, thrust_n},
 };
 
@@ -127,16 +128,66 @@ impl Model {
         let p = &self.params;
         let b = p.vehicle.half_track_m;
         let l = p.vehicle.half_length_m;
-        let (i0, i1) = lateral_integrals(v, w, l, p.friction.stick_speed_m_s);
         let g = p.slope.gravity_body(p.gravity_m_s2, psi);
+        let mut left = self.track(u - b * w, omega_l_rad_s);
+        let mut right = self.track(u + b * w, omega_r_rad_s);
+        let (lateral_n, lateral_moment_n_m) = match p.track_model {
+            TrackModel::PaperA => {
+                let (i0, i1) = lateral_integrals(v, w, l, p.friction.stick_speed_m_s);
+                (
+                    -2.0 * self.lateral_friction_n_per_m * i0,
+                    -2.0 * self.lateral_friction_n_per_m * i1,
+                )
+            }
+            TrackModel::ContactPatch => {
+                let patch = self.patch();
+                let fl = patch.forces(
+                    &Track {
+                        y_m: b,
+                        belt_m_s: left.sprocket_speed_m_s,
+                        load_n: self.normal_load_n,
+                    },
+                    u,
+                    v,
+                    w,
+                );
+                let fr = patch.forces(
+                    &Track {
+                        y_m: -b,
+                        belt_m_s: right.sprocket_speed_m_s,
+                        load_n: self.normal_load_n,
+                    },
+                    u,
+                    v,
+                    w,
+                );
+                left.thrust_n = fl.fx_n;
+                right.thrust_n = fr.fx_n;
+                (fl.fy_n + fr.fy_n, fl.mz_n_m + fr.mz_n_m)
+            }
+        };
         Forces {
-            left: self.track(u - b * w, omega_l_rad_s),
-            right: self.track(u + b * w, omega_r_rad_s),
-            lateral_n: -2.0 * self.lateral_friction_n_per_m * i0,
-            lateral_moment_n_m: -2.0 * self.lateral_friction_n_per_m * i1,
+            left,
+            right,
+            lateral_n,
+            lateral_moment_n_m,
             turning_centre_offset_m: turning_centre_offset_m(v, w, l),
             g_x: g.g_x,
             g_y: g.g_y,
+        }
+    }
+
+    /// The contact patches of this vehicle and soil.
+    pub fn patch(&self) -> Patch {
+        let p = &self.params;
+        Patch {
+            half_length_m: p.vehicle.half_length_m,
+            area_m2: p.vehicle.contact_area_m2,
+            cohesion_pa: p.soil.cohesion_pa,
+            tan_phi: libm::tan(p.soil.friction_angle_rad),
+            shear_modulus_m: p.soil.shear_modulus_m,
+            stick_speed_m_s: p.friction.stick_speed_m_s,
+            settings: p.contact,
         }
     }
 

@@ -128,6 +128,7 @@ struct Problem<'a> {
     base: &'a Scenario,
     free: &'a [FreeParam],
     meas: &'a [PathPoint],
+    slip: Option<&'a (crate::slip::SlipTable, crate::slip::SlipWeights)>,
     offset: Option<f64>,
     path_aligned: bool,
     sims: usize,
@@ -162,6 +163,9 @@ impl Problem<'_> {
             0.0
         };
         self.sims += 1;
+        if let Some((table, weights)) = self.slip {
+            return crate::slip::residuals(&sc.config, table, weights);
+        }
         let run = sc.simulate().ok()?;
         let pred: Vec<PathPoint> = run.samples.iter().map(|p| [p.t, p.x, p.y]).collect();
         let mut r = Vec::with_capacity(2 * self.meas.len());
@@ -253,6 +257,7 @@ pub struct FitJob {
     base: Scenario,
     free: Vec<FreeParam>,
     meas: Vec<PathPoint>,
+    slip: Option<(crate::slip::SlipTable, crate::slip::SlipWeights)>,
     opt: FitOptions,
     sims: usize,
     n_res: usize,
@@ -272,12 +277,14 @@ impl<'a> Problem<'a> {
         base: &'a Scenario,
         free: &'a [FreeParam],
         meas: &'a [PathPoint],
+        slip: Option<&'a (crate::slip::SlipTable, crate::slip::SlipWeights)>,
         opt: &FitOptions,
     ) -> Self {
         Problem {
             base,
             free,
             meas,
+            slip,
             offset: opt.max_time_offset_s,
             path_aligned: opt.path_aligned,
             sims: 0,
@@ -287,7 +294,13 @@ impl<'a> Problem<'a> {
 
 impl FitJob {
     fn problem(&self) -> Problem<'_> {
-        Problem::of(&self.base, &self.free, &self.meas, &self.opt)
+        Problem::of(
+            &self.base,
+            &self.free,
+            &self.meas,
+            self.slip.as_ref(),
+            &self.opt,
+        )
     }
 
     /// Check the request and evaluate the starting point.
@@ -362,6 +375,7 @@ impl FitJob {
             base: base.clone(),
             free: free.to_vec(),
             meas: meas.to_vec(),
+            slip: None,
             opt: opt.clone(),
             sims: 0,
             n_res: 0,
@@ -396,6 +410,96 @@ impl FitJob {
         Ok(job)
     }
 
+    /// A fit of `free` to a table of measured steady states (slip velocities and side-slip
+    /// angles, weighted by `weights`) with the same Levenberg-Marquardt, bounds, standard errors
+    /// and identifiability report as the path fit. Its RMS figures are of the weighted residuals
+    /// per row (m/s).
+    pub fn new_slip(
+        base: &Scenario,
+        free: &[FreeParam],
+        table: &crate::slip::SlipTable,
+        weights: &crate::slip::SlipWeights,
+        opt: &FitOptions,
+    ) -> Result<Self, SimError> {
+        let bad = |what: String| SimError::Input { what };
+        if free.is_empty() {
+            return Err(bad("no parameter to fit".into()));
+        }
+        if opt.max_time_offset_s.is_some() || opt.path_aligned {
+            return Err(bad(
+                "a slip fit has no clocks or path: no time offset, not path-aligned".into(),
+            ));
+        }
+        for f in free {
+            let spec = crate::config::spec(&f.key)
+                .ok_or_else(|| bad(format!("unknown parameter `{}`", f.key)))?;
+            spec.check(f.lo)
+                .and_then(|()| spec.check(f.hi))
+                .map_err(SimError::Param)?;
+            if f.lo >= f.hi {
+                return Err(bad(format!(
+                    "bounds of `{}`: {} is not below {}",
+                    f.key, f.lo, f.hi
+                )));
+            }
+        }
+        if !(weights.beta.is_finite()
+            && weights.alpha_m_s_per_rad.is_finite()
+            && weights.beta >= 0.0
+            && weights.alpha_m_s_per_rad >= 0.0
+            && weights.beta + weights.alpha_m_s_per_rad > 0.0)
+        {
+            return Err(bad(
+                "slip weights must be finite, non-negative and not both 0".into(),
+            ));
+        }
+        let mut job = Self {
+            base: base.clone(),
+            free: free.to_vec(),
+            meas: Vec::new(),
+            slip: Some((table.clone(), *weights)),
+            opt: opt.clone(),
+            sims: 0,
+            n_res: 0,
+            rms_before_m: 0.0,
+            s0: Vec::new(),
+            best: (f64::INFINITY, Vec::new(), Vec::new()),
+            start: 0,
+            current: None,
+            iterations: 0,
+            done: false,
+        };
+        let s0: Vec<f64> = free
+            .iter()
+            .map(|f| {
+                let v = base.config.get(&f.key).unwrap_or(f.lo);
+                ((v - f.lo) / (f.hi - f.lo)).clamp(0.0, 1.0)
+            })
+            .collect();
+        let mut pb = job.problem();
+        let r_init = pb
+            .residuals(&s0)
+            .ok_or_else(|| bad("no steady state at the starting values".into()))?;
+        job.sims += pb.sims;
+        job.n_res = r_init.len();
+        job.rms_before_m = libm::sqrt(ssr(&r_init) / (job.n_res / 3).max(1) as f64);
+        job.best = (ssr(&r_init), s0.clone(), r_init);
+        job.s0 = s0;
+        Ok(job)
+    }
+
+    /// The scenario with the best values found so far.
+    pub fn best_scenario(&self) -> Scenario {
+        let mut sc = self.base.clone();
+        let pb = self.problem();
+        for (k, f) in self.free.iter().enumerate() {
+            if let Some(&s) = self.best.1.get(k) {
+                let _ = sc.config.set(&f.key, pb.value(k, s));
+            }
+        }
+        sc
+    }
+
     /// Fraction done (by iterations budgeted).
     pub fn progress(&self) -> f64 {
         if self.done {
@@ -418,7 +522,13 @@ impl FitJob {
         }
         let p = self.s0.len();
         let starts = self.opt.starts.max(1);
-        let mut pb = Problem::of(&self.base, &self.free, &self.meas, &self.opt);
+        let mut pb = Problem::of(
+            &self.base,
+            &self.free,
+            &self.meas,
+            self.slip.as_ref(),
+            &self.opt,
+        );
         if self.current.is_none() {
             let s = if self.start == 0 {
                 self.s0.clone()
@@ -548,7 +658,9 @@ impl FitJob {
         FitResult {
             params,
             rms_before_m: self.rms_before_m,
-            rms_after_m: libm::sqrt(best_ssr / (self.n_res / 2) as f64),
+            rms_after_m: libm::sqrt(
+                best_ssr / (self.n_res / if self.slip.is_some() { 3 } else { 2 }).max(1) as f64,
+            ),
             iterations: self.iterations,
             simulations: self.sims + pb.sims,
             notes,

@@ -43,6 +43,7 @@ extern crate alloc;
 extern crate std;
 
 pub mod config;
+pub mod contact_patch;
 pub mod controller;
 pub mod csv;
 pub mod digest;
@@ -60,8 +61,10 @@ pub mod presets;
 pub mod sample;
 pub mod sim;
 pub mod sizing;
+pub mod slip;
 pub mod slope;
 pub mod soil;
+pub mod steady;
 pub mod text_table;
 pub mod thrust;
 pub mod validation;

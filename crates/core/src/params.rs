@@ -42,6 +42,20 @@ impl Default for Friction {
     }
 }
 
+/// The track-terrain model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum TrackModel {
+    /// Paper A's lumped model: Janosi-Hanamoto thrust of the slip ratio, lateral Coulomb friction
+    /// `mu_y` (the default; the paper presets use it).
+    #[default]
+    PaperA,
+    /// Wong and Chiang's contact patch ([`crate::contact_patch`]): shear stress at every contact
+    /// point from its own shear displacement, in every direction (`mu_y` is not used: the soil's
+    /// `c`, `phi`, `K` act laterally too).
+    ContactPatch,
+}
+
 /// Everything physical that defines a run (the input schedule and solver settings are separate).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -64,6 +78,16 @@ pub struct Params {
     /// default; a measured log's first pose when a run is started from it).
     #[cfg_attr(feature = "serde", serde(default))]
     pub initial_pose: [f64; 3],
+    /// Where along the body x axis side slip is measured (a measurement's reference point), m
+    /// ahead of the centre of gravity; only the reported side-slip angle uses it.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub reference_point_m: f64,
+    /// Which track-terrain model gives the track forces.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub track_model: TrackModel,
+    /// Settings of the contact-patch model (used when `track_model` is `ContactPatch`).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub contact: crate::contact_patch::ContactPatch,
     /// Keep the velocity-coupling terms `-m v w` and `m u w` of the body-frame equations (model.md
     /// section 2). `false` reproduces paper A's eqs 1-2 as printed, where `v` decays to zero and the
     /// turning-centre shift never appears: a teaching option.
@@ -81,6 +105,9 @@ impl Default for Params {
             drive_train: DriveTrain::default(),
             initial_speed_m_s: 0.79,
             initial_pose: [0.0; 3],
+            reference_point_m: 0.0,
+            track_model: TrackModel::PaperA,
+            contact: crate::contact_patch::ContactPatch::default(),
             velocity_coupling: true,
         }
     }

@@ -79,6 +79,36 @@ pub fn heavy_crawler_config() -> Config {
     c
 }
 
+/// The MAXXII rubber-tracked robot of the indoor slip data set (`shared/data/maxxii-indoor/`,
+/// from Focchi et al., "Fast and accurate tracked vehicle model with learned slippage",
+/// arXiv:2409.18641, and their repository mfocchi/tracked_robot_simulator, `constants.py`): mass
+/// 61.05 kg, yaw inertia 4.5 kg m^2, track width 0.606 m (`b` 0.303 m), sprocket radius 0.0856 m,
+/// contact length 0.7 m (`l` 0.35 m), belt width 0.1 m (`A` 0.07 m^2), no cohesion. On the
+/// contact-patch model (rubber on an indoor floor); the friction (`phi`), the shear modulus `K`
+/// and the rolling resistance `mu_x` are starting values for a fit to the slip table, not
+/// measurements (see docs/validation-real.md for the fitted ones).
+pub fn maxxii_config() -> Config {
+    let mut c = Config::default();
+    let p = &mut c.params;
+    p.vehicle.mass_kg = 61.05;
+    p.vehicle.yaw_inertia_kg_m2 = 4.5;
+    p.vehicle.half_track_m = 0.303;
+    p.vehicle.half_length_m = 0.35;
+    p.vehicle.sprocket_radius_m = 0.0856;
+    p.vehicle.contact_area_m2 = 0.07;
+    p.soil = crate::soil::Soil {
+        cohesion_pa: 0.0,
+        friction_angle_rad: libm::atan(0.6),
+        shear_modulus_m: 0.005,
+        bekker: None,
+    };
+    p.friction.mu_x = 0.05;
+    p.friction.stick_speed_m_s = 0.005;
+    p.initial_speed_m_s = 0.0;
+    p.track_model = crate::params::TrackModel::ContactPatch;
+    c
+}
+
 /// Paper B's driving-wheel speeds for v1, v2, v3 (8, 5, 3 m/min), rad/s.
 pub const PAPER_B_WHEEL_SPEEDS: [f64; 3] = [0.159, 0.0994, 0.0596];
 
@@ -155,6 +185,14 @@ pub const PRESETS: &[Preset] = &[
         name: "paper-a-bytes-left-turn",
         description: "Ch2 206, Ch4 64 for 10 s from u = 0.79 m/s: the inverse database's bytes for paper-a-left-turn's V and rho (clamped likewise)",
         build: || bytes(206.0, 64.0),
+    },
+    Preset {
+        name: "maxxii-indoor-turn",
+        description: "the MAXXII rubber-tracked robot of the indoor slip data set (61 kg; Focchi et al. 2024) on the contact-patch model: tracks at 0.1 and 0.2 m/s (w_L 1.17, w_R 2.34 rad/s) for 10 s from rest, turning left",
+        build: || Scenario {
+            config: maxxii_config(),
+            input: Input::Sprockets(SprocketSchedule::constant(0.1 / 0.0856, 0.2 / 0.0856)),
+        },
     },
     paper_b!("paper-b-straight-v1", "paper B's crawler, both induction motors at 0.159 rad/s wheel speed (8 m/min), flat, 10 s from rest", 0, (1.0, true), (1.0, true), 0.0),
     paper_b!("paper-b-straight-v2", "paper B's crawler straight at 0.0994 rad/s (5 m/min)", 1, (1.0, true), (1.0, true), 0.0),

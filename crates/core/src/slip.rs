@@ -1,0 +1,221 @@
+//! Measured steady-state slip of a real tracked robot, and the model's prediction of it.
+//!
+//! A slip table holds rows of commanded sprocket speeds with the measured slip velocity of each
+//! track `beta = r w - (u -/+ b w)` (m/s) and the side-slip angle `alpha = atan2(v, u)` at the
+//! measurement's reference point (rad; reversing rows near pi, so angles are compared wrapped).
+//! Its layout is the MAXXII data set's (`shared/data/maxxii-indoor/README.md`): columns
+//! `omega_l, omega_r` (sprocket rad/s; `w_l, w_r` also accepted), `beta_l, beta_r`, `alpha`, found
+//! by name.
+
+use alloc::{format, string::String, vec::Vec};
+
+use crate::{config::Config, error::SimError, steady::steady_state};
+
+/// One measured steady state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct SlipRow {
+    /// Commanded left and right sprocket speeds, rad/s.
+    pub omega_rad_s: [f64; 2],
+    /// Measured slip velocities of the left and right track, m/s.
+    pub beta_m_s: [f64; 2],
+    /// Measured side-slip angle, rad.
+    pub alpha_rad: f64,
+    /// File line.
+    pub line: usize,
+}
+
+/// A table of measured steady states.
+#[derive(Clone, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct SlipTable {
+    /// The rows, in file order.
+    pub rows: Vec<SlipRow>,
+}
+
+/// Rows whose commanded speed is below this do not count for the side-slip angle (it is
+/// undefined at rest), in m/s (the data set's own threshold).
+pub const ALPHA_MIN_SPEED_M_S: f64 = 0.05;
+
+/// The most rows a slip table may have.
+pub const MAX_ROWS: usize = 100_000;
+
+impl SlipTable {
+    /// Read CSV text (the delimited-text rules of [`crate::text_table`]).
+    pub fn from_csv(text: &str) -> Result<Self, SimError> {
+        let c = crate::csv::NumericCsv::parse_limited(text, MAX_ROWS)?;
+        let (l, r) = (
+            c.require(&["omega_l", "w_l"], "left sprocket speed in rad/s")?,
+            c.require(&["omega_r", "w_r"], "right sprocket speed in rad/s")?,
+        );
+        let (bl, br) = (
+            c.require(&["beta_l"], "left slip velocity in m/s")?,
+            c.require(&["beta_r"], "right slip velocity in m/s")?,
+        );
+        let a = c.require(&["alpha"], "side-slip angle in rad")?;
+        let rows: Vec<SlipRow> = c
+            .rows
+            .iter()
+            .zip(&c.lines)
+            .map(|(row, &line)| SlipRow {
+                omega_rad_s: [row[l], row[r]],
+                beta_m_s: [row[bl], row[br]],
+                alpha_rad: row[a],
+                line,
+            })
+            .collect();
+        if rows.is_empty() {
+            return Err(SimError::Input {
+                what: "the slip table has no rows".into(),
+            });
+        }
+        for row in &rows {
+            for w in row.omega_rad_s {
+                if w.abs() > crate::drive::schedule::MAX_SPROCKET_RAD_S {
+                    return Err(SimError::Input {
+                        what: format!(
+                            "line {}: sprocket speed {} rad/s is out of range",
+                            row.line,
+                            crate::config::num(w)
+                        ),
+                    });
+                }
+            }
+        }
+        Ok(Self { rows })
+    }
+
+    /// The rows at `indices`.
+    pub fn subset(&self, indices: &[usize]) -> Self {
+        Self {
+            rows: indices
+                .iter()
+                .filter_map(|&k| self.rows.get(k).copied())
+                .collect(),
+        }
+    }
+}
+
+/// `a - b` wrapped into `(-pi, pi]`.
+pub fn angle_diff(a: f64, b: f64) -> f64 {
+    use core::f64::consts::PI;
+    let mut d = libm::fmod(a - b, 2.0 * PI);
+    if d > PI {
+        d -= 2.0 * PI;
+    } else if d <= -PI {
+        d += 2.0 * PI;
+    }
+    d
+}
+
+/// Whether a row counts for the side-slip angle: its commanded speed `r (w_L + w_R) / 2` is at
+/// least [`ALPHA_MIN_SPEED_M_S`] in size.
+pub fn alpha_counts(config: &Config, row: &SlipRow) -> bool {
+    let r = config.params.vehicle.sprocket_radius_m;
+    (r * (row.omega_rad_s[0] + row.omega_rad_s[1]) / 2.0).abs() >= ALPHA_MIN_SPEED_M_S
+}
+
+/// The model's steady states for every row (each Newton solve warm-started from the previous).
+pub fn predict(
+    config: &Config,
+    table: &SlipTable,
+) -> Result<Vec<crate::steady::SteadyState>, SimError> {
+    let mut out = Vec::with_capacity(table.rows.len());
+    let mut warm = None;
+    for row in &table.rows {
+        let s = steady_state(config, row.omega_rad_s[0], row.omega_rad_s[1], warm)?;
+        warm = Some([s.u_m_s, s.v_m_s, s.w_rad_s]);
+        out.push(s);
+    }
+    Ok(out)
+}
+
+/// RMS errors of a prediction against a table.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct SlipScore {
+    /// RMS of the left slip velocity error, m/s.
+    pub beta_l_m_s: f64,
+    /// RMS of the right slip velocity error, m/s.
+    pub beta_r_m_s: f64,
+    /// RMS of the wrapped side-slip angle error over the moving rows, rad (`None`: no such row).
+    pub alpha_rad: Option<f64>,
+    /// Rows compared.
+    pub rows: usize,
+    /// Rows that counted for the angle.
+    pub alpha_rows: usize,
+}
+
+/// Score `config`'s steady states against `table`.
+pub fn score(config: &Config, table: &SlipTable) -> Result<SlipScore, SimError> {
+    let pred = predict(config, table)?;
+    let (mut l, mut r, mut a, mut na) = (0.0, 0.0, 0.0, 0usize);
+    for (row, p) in table.rows.iter().zip(&pred) {
+        l += (p.beta_m_s[0] - row.beta_m_s[0]).powi(2);
+        r += (p.beta_m_s[1] - row.beta_m_s[1]).powi(2);
+        if alpha_counts(config, row) {
+            a += angle_diff(p.alpha_rad, row.alpha_rad).powi(2);
+            na += 1;
+        }
+    }
+    let n = table.rows.len().max(1) as f64;
+    Ok(SlipScore {
+        beta_l_m_s: libm::sqrt(l / n),
+        beta_r_m_s: libm::sqrt(r / n),
+        alpha_rad: (na > 0).then(|| libm::sqrt(a / na as f64)),
+        rows: table.rows.len(),
+        alpha_rows: na,
+    })
+}
+
+/// Which quantities a slip fit counts, and their weights (residuals are `weight * error`, so a
+/// weight of 0.1 m/s per rad makes 0.1 rad of angle count like 0.01 m/s of slip velocity).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct SlipWeights {
+    /// Weight of each slip velocity error (dimensionless: residual in m/s).
+    pub beta: f64,
+    /// Weight of the side-slip angle error, m/s per rad.
+    pub alpha_m_s_per_rad: f64,
+}
+
+impl Default for SlipWeights {
+    /// Both slip velocities at 1, the angle at 0.1 m/s per rad (0.1 rad weighs like 1 cm/s).
+    fn default() -> Self {
+        Self {
+            beta: 1.0,
+            alpha_m_s_per_rad: 0.1,
+        }
+    }
+}
+
+/// Weighted residuals `[w_b dbeta_l, w_b dbeta_r, w_a dalpha]` per row (the angle 0 for rows that
+/// do not count); `None` if a steady state cannot be found.
+pub fn residuals(config: &Config, table: &SlipTable, weights: &SlipWeights) -> Option<Vec<f64>> {
+    let pred = predict(config, table).ok()?;
+    let mut r = Vec::with_capacity(3 * pred.len());
+    for (row, p) in table.rows.iter().zip(&pred) {
+        r.push(weights.beta * (p.beta_m_s[0] - row.beta_m_s[0]));
+        r.push(weights.beta * (p.beta_m_s[1] - row.beta_m_s[1]));
+        r.push(if alpha_counts(config, row) {
+            weights.alpha_m_s_per_rad * angle_diff(p.alpha_rad, row.alpha_rad)
+        } else {
+            0.0
+        });
+    }
+    r.iter().all(|v| v.is_finite()).then_some(r)
+}
+
+/// A short description of a score, for notes and tables.
+pub fn describe(s: &SlipScore) -> String {
+    format!(
+        "RMS beta_l {:.4} m/s, beta_r {:.4} m/s, alpha {} ({} rows, {} moving)",
+        s.beta_l_m_s,
+        s.beta_r_m_s,
+        s.alpha_rad
+            .map(|a| format!("{a:.3} rad"))
+            .unwrap_or_else(|| "n/a".into()),
+        s.rows,
+        s.alpha_rows
+    )
+}

@@ -1,0 +1,224 @@
+//! Steady states for constant sprocket speeds: the body velocities `(u, v, w)` at which the
+//! accelerations vanish, with each track's slip and the side-slip angle; and slip tables of
+//! measured steady states to compare with.
+//!
+//! The state is found by a damped Newton iteration on `[u', v', w'] = 0` (a finite-difference
+//! Jacobian), started from the no-slip kinematics (`u = r (w_L + w_R) / 2`, `w = r (w_R - w_L) /
+//! 2b`, `v = 0`) or a warm start; where it does not converge (the stick band's kinks, a turning
+//! threshold), the run is integrated for [`SETTLE_S`] from that guess and Newton polishes the end.
+
+use crate::{
+    config::Config,
+    drive::SprocketSchedule,
+    dynamics::Model,
+    error::SimError,
+    sim::{Input, Scenario},
+};
+
+/// Simulated time of the fallback run to a steady state, in s.
+pub const SETTLE_S: f64 = 30.0;
+
+/// A steady state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct SteadyState {
+    /// Left and right sprocket speeds, rad/s.
+    pub omega_rad_s: [f64; 2],
+    /// Body forward speed `u`, m/s.
+    pub u_m_s: f64,
+    /// Body lateral speed `v` at the centre of gravity, m/s.
+    pub v_m_s: f64,
+    /// Yaw rate `w`, rad/s.
+    pub w_rad_s: f64,
+    /// Turning radius `V / -w` (positive turning right), m; `None` when not turning.
+    pub radius_m: Option<f64>,
+    /// Each track's slip `i` (driving positive, paper A's definition).
+    pub slip: [f64; 2],
+    /// Each track's slip velocity `beta = r w_sprocket - (u -/+ b w)`, m/s (positive when the
+    /// track runs faster than the ground under it).
+    pub beta_m_s: [f64; 2],
+    /// Side-slip angle `atan2(v + w x_ref, u)` at the measurement reference point `x_ref`, rad.
+    pub alpha_rad: f64,
+    /// Largest acceleration left, m/s^2 (or rad/s^2): how steady it is.
+    pub residual: f64,
+}
+
+fn accel(model: &Model, x: [f64; 3], om: [f64; 2]) -> [f64; 3] {
+    let f = model.forces(0.0, x[0], x[1], x[2], om[0], om[1]);
+    model.accelerations(x[0], x[1], x[2], &f)
+}
+
+fn norm(a: [f64; 3]) -> f64 {
+    a[0].abs().max(a[1].abs()).max(a[2].abs())
+}
+
+fn newton(model: &Model, om: [f64; 2], mut x: [f64; 3]) -> ([f64; 3], f64) {
+    let mut f = accel(model, x, om);
+    for _ in 0..60 {
+        let r = norm(f);
+        if r < 1e-10 {
+            break;
+        }
+        let mut j = [[0.0; 3]; 3];
+        for c in 0..3 {
+            let h = 1e-7 * x[c].abs().max(1e-3);
+            let mut xp = x;
+            xp[c] += h;
+            let fp = accel(model, xp, om);
+            for r in 0..3 {
+                j[r][c] = (fp[r] - f[r]) / h;
+            }
+        }
+        let Some(dx) = solve3(j, [-f[0], -f[1], -f[2]]) else {
+            break;
+        };
+        // backtrack until the residual falls
+        let mut t = 1.0;
+        let mut moved = false;
+        for _ in 0..30 {
+            let xt = [x[0] + t * dx[0], x[1] + t * dx[1], x[2] + t * dx[2]];
+            let ft = accel(model, xt, om);
+            if norm(ft) < r {
+                x = xt;
+                f = ft;
+                moved = true;
+                break;
+            }
+            t *= 0.5;
+        }
+        if !moved {
+            break;
+        }
+    }
+    (x, norm(f))
+}
+
+fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
+    let det = |m: [[f64; 3]; 3]| {
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    };
+    let d = det(a);
+    if d == 0.0 || !d.is_finite() {
+        return None;
+    }
+    let mut out = [0.0; 3];
+    for c in 0..3 {
+        let mut m = a;
+        for r in 0..3 {
+            m[r][c] = b[r];
+        }
+        out[c] = det(m) / d;
+    }
+    out.iter().all(|v| v.is_finite()).then_some(out)
+}
+
+/// The steady state of `config`'s vehicle at constant sprocket speeds (rad/s), from the
+/// kinematic guess or `warm` (`[u, v, w]` of a nearby steady state).
+pub fn steady_state(
+    config: &Config,
+    omega_l_rad_s: f64,
+    omega_r_rad_s: f64,
+    warm: Option<[f64; 3]>,
+) -> Result<SteadyState, SimError> {
+    config.validate()?;
+    let om = [omega_l_rad_s, omega_r_rad_s];
+    for w in om {
+        if !w.is_finite() || w.abs() > crate::drive::schedule::MAX_SPROCKET_RAD_S {
+            return Err(SimError::Input {
+                what: alloc::format!(
+                    "sprocket speed {} rad/s is out of range",
+                    crate::config::num(w)
+                ),
+            });
+        }
+    }
+    let p = &config.params;
+    let model = Model::new(p);
+    let (r, b) = (p.vehicle.sprocket_radius_m, p.vehicle.half_track_m);
+    let kin = [
+        r * (om[0] + om[1]) / 2.0,
+        0.0,
+        r * (om[1] - om[0]) / (2.0 * b),
+    ];
+    let scale = (p.gravity_m_s2 * 1e-9).max(1e-10);
+    let mut best = newton(&model, om, warm.unwrap_or(kin));
+    if best.1 > scale && warm.is_some() {
+        let k = newton(&model, om, kin);
+        if k.1 < best.1 {
+            best = k;
+        }
+    }
+    if best.1 > scale {
+        // integrate to the steady state, then polish
+        let mut c = *config;
+        c.run.t_end_s = SETTLE_S;
+        c.run.out_dt_s = SETTLE_S;
+        c.params.initial_speed_m_s = kin[0];
+        c.params.initial_pose = [0.0; 3];
+        let run = Scenario {
+            config: c,
+            input: Input::Sprockets(SprocketSchedule::constant(om[0], om[1])),
+        }
+        .simulate()?;
+        let e = run.samples[run.samples.len() - 1];
+        let k = newton(&model, om, [e.u, e.v, e.w]);
+        if k.1 < best.1 {
+            best = k;
+        }
+    }
+    let ([u, v, w], residual) = best;
+    let f = model.forces(0.0, u, v, w, om[0], om[1]);
+    let speed = libm::hypot(u, v);
+    Ok(SteadyState {
+        omega_rad_s: om,
+        u_m_s: u,
+        v_m_s: v,
+        w_rad_s: w,
+        radius_m: (w.abs() > 1e-9).then(|| -speed / w),
+        slip: [f.left.slip, f.right.slip],
+        beta_m_s: [r * om[0] - (u - b * w), r * om[1] - (u + b * w)],
+        alpha_rad: libm::atan2(v + w * p.reference_point_m, u),
+        residual,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn agrees_with_a_long_run() {
+        let c = Config::default();
+        for &(wl, wr) in &[
+            (5.27, 5.27),
+            (7.65, 2.83),
+            (3.0, -3.0),
+            (-4.0, -2.0),
+            (0.0, 0.0),
+        ] {
+            let s = steady_state(&c, wl, wr, None).unwrap();
+            let mut cc = c;
+            cc.run.t_end_s = 60.0;
+            cc.run.out_dt_s = 60.0;
+            let run = Scenario {
+                config: cc,
+                input: Input::Sprockets(SprocketSchedule::constant(wl, wr)),
+            }
+            .simulate()
+            .unwrap();
+            let e = run.samples[run.samples.len() - 1];
+            assert!(
+                (s.u_m_s - e.u).abs() < 1e-5
+                    && (s.v_m_s - e.v).abs() < 1e-5
+                    && (s.w_rad_s - e.w).abs() < 1e-5,
+                "{wl},{wr}: {s:?} vs {} {} {}",
+                e.u,
+                e.v,
+                e.w
+            );
+            assert!(s.residual < 1e-6, "{s:?}");
+        }
+    }
+}
