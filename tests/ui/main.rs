@@ -222,3 +222,39 @@ fn fit_tab_fits_applies_and_shows_the_tornado() {
         tracksim_core::fit::SENSITIVITY_KEYS.len()
     );
 }
+
+#[test]
+fn every_preset_shows_every_slider_at_its_true_value() {
+    use egui_kittest::kittest::NodeT;
+    // a slider whose range does not hold the value widens instead of showing the range's end
+    let keys = [
+        ("m", "m mass"),
+        ("I", "I yaw inertia"),
+        ("b", "b half track"),
+        ("l", "l half length"),
+        ("r", "r sprocket radius"),
+        ("A", "A contact area"),
+        ("c", "c cohesion"),
+        ("phi", "φ friction angle"),
+        ("K", "K shear modulus"),
+        ("mu_x", "μ_x resistance"),
+        ("mu_y", "μ_y lateral friction"),
+    ];
+    for p in tracksim_core::presets::PRESETS {
+        let mut h = harness(app(p.name), (1280.0, 1400.0));
+        h.run();
+        for (key, label) in keys {
+            let want = h.state().session.borrow().settings.config.get(key).unwrap();
+            let node = h.get_by_role_and_label(Role::Slider, label);
+            let shown = node
+                .accesskit_node()
+                .numeric_value()
+                .expect("a slider value");
+            assert!(
+                (shown - want).abs() <= 1e-9 * want.abs().max(1.0),
+                "{}: `{key}` shows {shown}, is {want}",
+                p.name
+            );
+        }
+    }
+}

@@ -13,7 +13,7 @@ pub const GOLDEN: &[(&str, &str, u64)] = &[
     (
         "paper-a-bytes-right-turn",
         "adaptive",
-        0x14c9_a0ef_7447_9128,
+        0xda26_fb01_0dbf_cb30,
     ),
 ];
 

@@ -103,81 +103,65 @@ pub fn distance_to_path(p: [f64; 2], path: &[PathPoint]) -> f64 {
     }
 }
 
-/// A uniform grid over a polyline's segments, for nearest-point queries in about constant time
-/// (the path-aligned error of a 200 000-point log against a 1 000-point run: 2e5 queries instead
-/// of 2e8 segment distances).
+/// A bounding-box hierarchy over a polyline's segments (consecutive segments grouped, as a path
+/// is spatially coherent), for nearest-point queries in about logarithmic time whether the point
+/// is near the path or far from it: the path-aligned error of a million-row log against a run
+/// costs a million short queries instead of 1e9 segment distances.
 pub struct PathIndex<'a> {
     path: &'a [PathPoint],
-    origin: [f64; 2],
-    cell_m: f64,
-    nx: usize,
-    ny: usize,
-    /// Segment indices per cell (CSR layout: `start[c]..start[c + 1]` in `items`).
-    start: Vec<u32>,
-    items: Vec<u32>,
+    /// `levels[0][k]`: bounding box `[x0, y0, x1, y1]` of segments `k B .. (k + 1) B`; each next
+    /// level merges pairs.
+    levels: Vec<Vec<[f64; 4]>>,
+}
+
+/// Segments per leaf of [`PathIndex`].
+const LEAF: usize = 8;
+
+fn box_distance(b: &[f64; 4], p: [f64; 2]) -> f64 {
+    let dx = (b[0] - p[0]).max(p[0] - b[2]).max(0.0);
+    let dy = (b[1] - p[1]).max(p[1] - b[3]).max(0.0);
+    libm::hypot(dx, dy)
 }
 
 impl<'a> PathIndex<'a> {
     /// Index the segments of `path` (`[t, x, y]` points).
     pub fn new(path: &'a [PathPoint]) -> Self {
-        let n = path.len().saturating_sub(1).max(1);
-        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-        for p in path {
-            x0 = x0.min(p[1]);
-            x1 = x1.max(p[1]);
-            y0 = y0.min(p[2]);
-            y1 = y1.max(p[2]);
-        }
-        if path.is_empty() {
-            (x0, x1, y0, y1) = (0.0, 0.0, 0.0, 0.0);
-        }
-        let (w, h) = ((x1 - x0).max(0.0), (y1 - y0).max(0.0));
-        let nf = n as f64;
-        let cell = libm::sqrt(w * h / nf).max((w + h) / nf).max(1e-9);
-        let nx = ((w / cell) as usize + 1).min(4 * n + 1);
-        let ny = ((h / cell) as usize + 1).min(4 * n + 1);
-        let cell_of = |x: f64, y: f64| {
-            (
-                (((x - x0) / cell) as usize).min(nx - 1),
-                (((y - y0) / cell) as usize).min(ny - 1),
-            )
-        };
-        // count, then fill (each segment in every cell its bounding box covers)
-        let mut count = alloc::vec![0u32; nx * ny + 1];
-        let each = |k: usize, f: &mut dyn FnMut(usize)| {
-            let (a, b) = (path[k], path[k + 1]);
-            let (i0, j0) = cell_of(a[1].min(b[1]), a[2].min(b[2]));
-            let (i1, j1) = cell_of(a[1].max(b[1]), a[2].max(b[2]));
-            for j in j0..=j1 {
-                for i in i0..=i1 {
-                    f(j * nx + i);
-                }
-            }
-        };
         let segs = path.len().saturating_sub(1);
-        for k in 0..segs {
-            each(k, &mut |c| count[c + 1] += 1);
+        let mut leaves = Vec::with_capacity(segs / LEAF + 1);
+        let mut k = 0;
+        while k < segs {
+            let end = (k + LEAF).min(segs);
+            let mut b = [f64::MAX, f64::MAX, f64::MIN, f64::MIN];
+            for p in &path[k..=end] {
+                b[0] = b[0].min(p[1]);
+                b[1] = b[1].min(p[2]);
+                b[2] = b[2].max(p[1]);
+                b[3] = b[3].max(p[2]);
+            }
+            leaves.push(b);
+            k = end;
         }
-        for c in 0..nx * ny {
-            count[c + 1] += count[c];
+        let mut levels = alloc::vec![leaves];
+        while levels[levels.len() - 1].len() > 1 {
+            let below = &levels[levels.len() - 1];
+            let up: Vec<[f64; 4]> = below
+                .chunks(2)
+                .map(|c| {
+                    let mut b = c[0];
+                    if let Some(d) = c.get(1) {
+                        b = [
+                            b[0].min(d[0]),
+                            b[1].min(d[1]),
+                            b[2].max(d[2]),
+                            b[3].max(d[3]),
+                        ];
+                    }
+                    b
+                })
+                .collect();
+            levels.push(up);
         }
-        let mut fill = count.clone();
-        let mut items = alloc::vec![0u32; count[nx * ny] as usize];
-        for k in 0..segs {
-            each(k, &mut |c| {
-                items[fill[c] as usize] = k as u32;
-                fill[c] += 1;
-            });
-        }
-        Self {
-            path,
-            origin: [x0, y0],
-            cell_m: cell,
-            nx,
-            ny,
-            start: count,
-            items,
-        }
+        Self { path, levels }
     }
 
     /// Distance from `p` to the nearest point of the polyline, in m (as [`distance_to_path`]).
@@ -187,58 +171,40 @@ impl<'a> PathIndex<'a> {
             [only] => return libm::hypot(p[0] - only[1], p[1] - only[2]),
             _ => {}
         }
-        let h = self.cell_m;
-        let fx = ((p[0] - self.origin[0]) / h).clamp(0.0, (self.nx - 1) as f64);
-        let fy = ((p[1] - self.origin[1]) / h).clamp(0.0, (self.ny - 1) as f64);
-        let (ci, cj) = (fx as usize, fy as usize);
-        // how far p lies outside its (clamped) cell
-        let cx = self.origin[0] + ci as f64 * h;
-        let cy = self.origin[1] + cj as f64 * h;
-        let out = libm::hypot(
-            (cx - p[0]).max(p[0] - (cx + h)).max(0.0),
-            (cy - p[1]).max(p[1] - (cy + h)).max(0.0),
-        );
+        let segs = self.path.len() - 1;
+        let top = self.levels.len() - 1;
         let mut best = f64::INFINITY;
-        let max_r = self.nx.max(self.ny);
-        for r in 0..=max_r {
-            let (i0, i1) = (ci.saturating_sub(r), (ci + r).min(self.nx - 1));
-            let (j0, j1) = (cj.saturating_sub(r), (cj + r).min(self.ny - 1));
-            let mut visit = |i: usize, j: usize| {
-                let c = j * self.nx + i;
-                for &k in &self.items[self.start[c] as usize..self.start[c + 1] as usize] {
-                    let (a, b) = (self.path[k as usize], self.path[k as usize + 1]);
+        // depth-first, nearer child first, pruning boxes no nearer than the best so far
+        let mut stack: [(usize, usize); 128] = [(0, 0); 128];
+        let mut n = 0;
+        stack[n] = (top, 0);
+        n += 1;
+        while n > 0 {
+            n -= 1;
+            let (level, k) = stack[n];
+            if box_distance(&self.levels[level][k], p) >= best {
+                continue;
+            }
+            if level == 0 {
+                for s in k * LEAF..((k + 1) * LEAF).min(segs) {
+                    let (a, b) = (self.path[s], self.path[s + 1]);
                     best = best.min(segment_distance(p, [a[1], a[2]], [b[1], b[2]]));
                 }
-            };
-            if r == 0 {
-                visit(ci, cj);
-            } else {
-                // the ring's own cells: its top and bottom rows, then its side columns
-                for j in [cj.checked_sub(r), Some(cj + r).filter(|&j| j < self.ny)]
-                    .into_iter()
-                    .flatten()
-                {
-                    for i in i0..=i1 {
-                        visit(i, j);
-                    }
-                }
-                for i in [ci.checked_sub(r), Some(ci + r).filter(|&i| i < self.nx)]
-                    .into_iter()
-                    .flatten()
-                {
-                    for j in j0..=j1 {
-                        if j + r != cj && j != cj + r {
-                            visit(i, j);
-                        }
-                    }
-                }
+                continue;
             }
-            // every cell of a later ring is at least hypot(out, r h) from p: r h further from
-            // p's cell along one axis, and at least `out` away along the axes p lies outside
-            if best <= libm::hypot(out, r as f64 * h)
-                || (i0 == 0 && j0 == 0 && i1 == self.nx - 1 && j1 == self.ny - 1)
-            {
-                break;
+            let below = &self.levels[level - 1];
+            let (c0, c1) = (2 * k, 2 * k + 1);
+            if c1 < below.len() {
+                let (d0, d1) = (box_distance(&below[c0], p), box_distance(&below[c1], p));
+                let (near, far) = if d0 <= d1 { (c0, c1) } else { (c1, c0) };
+                if n + 2 <= stack.len() {
+                    stack[n] = (level - 1, far);
+                    stack[n + 1] = (level - 1, near);
+                    n += 2;
+                }
+            } else if n < stack.len() {
+                stack[n] = (level - 1, c0);
+                n += 1;
             }
         }
         best

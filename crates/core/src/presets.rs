@@ -178,13 +178,13 @@ pub const PRESETS: &[Preset] = &[
     },
     Preset {
         name: "paper-a-bytes-right-turn",
-        description: "Ch2 219, Ch4 208 for 10 s from u = 0.79 m/s: the inverse database's bytes for paper-a-right-turn's V and rho (clamped to 0.48 m/s: the default motors cannot make a 0.8 m turn at 0.79 m/s)",
-        build: || bytes(219.0, 208.0),
+        description: "Ch2 236, Ch4 208 for 10 s from u = 0.79 m/s: the inverse database's bytes for paper-a-right-turn's V and rho (clamped to 0.71 m/s at the table's Ch4 edge; the default motors make the 0.8 m turn, 10 % slower than paper A)",
+        build: || bytes(236.0, 208.0),
     },
     Preset {
         name: "paper-a-bytes-left-turn",
-        description: "Ch2 206, Ch4 64 for 10 s from u = 0.79 m/s: the inverse database's bytes for paper-a-left-turn's V and rho (clamped likewise)",
-        build: || bytes(206.0, 64.0),
+        description: "Ch2 225, Ch4 64 for 10 s from u = 0.79 m/s: the inverse database's bytes for paper-a-left-turn's V and rho (clamped likewise)",
+        build: || bytes(225.0, 64.0),
     },
     Preset {
         name: "maxxii-indoor-turn",

@@ -372,8 +372,10 @@ impl TracksimApp {
         };
         let mut s = self.session.borrow_mut();
         let mut v = (spec.get)(&s.settings.config);
-        let lo = range.0.max(spec.min);
-        let hi = range.1.min(spec.max);
+        // a value outside the slider's comfortable range widens it: the slider never shows (or
+        // silently sets) a clamped value
+        let lo = range.0.max(spec.min).min(v);
+        let hi = range.1.min(spec.max).max(v);
         let unit = if spec.unit == "-" {
             String::new()
         } else {
@@ -407,9 +409,8 @@ impl TracksimApp {
     ) {
         let mut s = self.session.borrow_mut();
         let mut v = s.settings.get(key).unwrap_or(0.0);
-        let mut slider = egui::Slider::new(&mut v, range.0..=range.1)
-            .text(label)
-            .suffix(unit);
+        let (lo, hi) = (range.0.min(v), range.1.max(v));
+        let mut slider = egui::Slider::new(&mut v, lo..=hi).text(label).suffix(unit);
         if integer {
             slider = slider.integer();
         }

@@ -38,22 +38,25 @@ pub struct DcMotor {
 }
 
 impl Default for DcMotor {
-    /// A plausible 24 V, ~250 W brushed motor of model.md section 4: `k_e = k_t = 0.127`,
-    /// `R = 0.35 ohm`, `N = 22`, so the no-load sprocket speed at full duty is
-    /// `24 / (0.127 * 22) = 8.6 rad/s`, just above paper A's fastest 7.65 rad/s. Inductance
-    /// (0.25 mH), inertias, viscous loss and efficiency (0.9) are our assumptions for a motor of
-    /// that class; paper A gives none of them.
+    /// A 24 V brushed motor able to drive paper A's manoeuvres (model.md section 4): the outer
+    /// sprocket of paper A's right turn needs about 530 W (thrust ~464 N at ~1.15 m/s) on paper
+    /// A's soil, so `R = 0.15 ohm` (`V^2 / 4R = 960 W` at the shaft), `k_e = k_t = 0.127`,
+    /// `N = 20.6`, so the no-load sprocket speed at full duty is `24 / (0.127 * 20.6) = 9.2 rad/s`,
+    /// 1.2 times paper A's fastest 7.65 rad/s. (The first default, `R = 0.35 ohm` and `N = 22`,
+    /// about 250 W, could not make paper A's turns: 411 W at most.) Inductance (0.25 mH),
+    /// inertias, viscous loss and efficiency (0.9) are our assumptions for a motor of that class;
+    /// paper A gives none of them.
     fn default() -> Self {
         Self {
             battery_v: 24.0,
-            resistance_ohm: 0.35,
+            resistance_ohm: 0.15,
             inductance_h: 0.25e-3,
             k_e: 0.127,
             k_t: 0.127,
             viscous_n_m_s: 2.0e-4,
             rotor_inertia_kg_m2: 2.0e-4,
             sprocket_inertia_kg_m2: 0.1,
-            gear_ratio: 22.0,
+            gear_ratio: 20.6,
             gear_efficiency: 0.9,
         }
     }
@@ -136,7 +139,7 @@ mod tests {
     fn default_covers_paper_a_sprocket_speeds() {
         let m = DcMotor::default();
         let w = m.no_load_speed_rad_s(1.0) / m.gear_ratio;
-        assert!(w > 7.65 && w < 9.0, "{w}");
+        assert!(w > 1.1 * 7.65 && w < 1.3 * 7.65, "{w}");
     }
 
     #[test]
