@@ -224,9 +224,20 @@ await check('a 1 M-row log loads under 3 s and dragging stays under 16 ms a fram
   timing.big_log.median_frame_ms = med;
   console.log(`timing: frames with the 1 M-row overlay on screen: median ${med.toFixed(1)} ms, max ${Math.max(...frames).toFixed(1)} ms`);
   assert(med < 16, `median frame ${med.toFixed(1)} ms`);
-  const st = JSON.parse(await page.evaluate(() => window.tracksim.state()));
-  const big = st.errors[st.errors.length - 1];
-  assert(big.trajectory && big.trajectory.points > 0, 'error figures of the big log: ' + JSON.stringify(big));
+  // the error figures arrive a chunk per frame once the slider stops
+  const waited = await page.evaluate(async () => {
+    const t0 = performance.now();
+    for (;;) {
+      const st = JSON.parse(window.tracksim.state());
+      if (!st.errors_pending) return { ms: performance.now() - t0, big: st.errors[st.errors.length - 1], frame_ms: st.frame_ms };
+      if (performance.now() - t0 > 60000) return { ms: -1 };
+      await new Promise(r => requestAnimationFrame(r));
+    }
+  });
+  assert(waited.ms >= 0, 'error figures of the big log never arrived');
+  timing.big_log.errors_ms = waited.ms;
+  console.log(`timing: error figures of the 1 M-row log after ${waited.ms.toFixed(0)} ms, a chunk per frame`);
+  assert(waited.big.trajectory && waited.big.trajectory.points > 0, 'error figures of the big log: ' + JSON.stringify(waited.big));
 });
 await check('live recompute of paper A costs at most 1 ms (median of 40 slider moves)', async () => {
   await page.evaluate(() => window.tracksim.loadPreset('paper-a-right-turn'));

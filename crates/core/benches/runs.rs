@@ -43,6 +43,23 @@ fn bench(c: &mut Criterion) {
     }
 }
 
+fn bench_contact_patch(c: &mut Criterion) {
+    let mut sc = presets::find("paper-a-right-turn").unwrap().scenario();
+    sc.config.set("track_model", 1.0).unwrap();
+    c.bench_function(
+        "right-turn 10 s, contact-patch model, adaptive, samples every 0.01 s",
+        |b| b.iter(|| sc.simulate().unwrap()),
+    );
+    let table = tracksim_core::slip::SlipTable::from_csv(include_str!(
+        "../../../data/maxxii-indoor/slip-train.csv"
+    ))
+    .unwrap();
+    let robot = presets::find("maxxii-indoor-turn").unwrap().scenario();
+    c.bench_function("steady states of the 135-row MAXXII slip table", |b| {
+        b.iter(|| tracksim_core::slip::score(&robot.config, &table).unwrap())
+    });
+}
+
 fn bench_schedule(c: &mut Criterion) {
     use tracksim_core::{
         drive::{SchedulePoint, SprocketSchedule},
@@ -155,6 +172,7 @@ criterion_group!(
     benches,
     bench,
     bench_schedule,
+    bench_contact_patch,
     bench_reader,
     bench_heavy,
     bench_fit

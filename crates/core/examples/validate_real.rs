@@ -1,6 +1,6 @@
 //! k-fold cross-validation of the models on the MAXXII slip table (docs/validation-real.md):
 //!
-//!     cargo run --release -p tracksim-core --example validate_real -- ../shared/data/maxxii-indoor/slip-train.csv
+//!     cargo run --release -p tracksim-core --example validate_real -- data/maxxii-indoor/slip-train.csv
 //!
 //! Each model's parameters are fitted on four fifths of the rows and scored on the fifth it was
 //! not fitted on; the table prints the RMS over all held-out rows (m/s for beta, rad for alpha

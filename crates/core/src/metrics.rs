@@ -117,10 +117,24 @@ pub struct PathIndex<'a> {
 /// Segments per leaf of [`PathIndex`].
 const LEAF: usize = 8;
 
-fn box_distance(b: &[f64; 4], p: [f64; 2]) -> f64 {
+/// Squared distance from a point to a box `[x0, y0, x1, y1]`.
+fn box_distance2(b: &[f64; 4], p: [f64; 2]) -> f64 {
     let dx = (b[0] - p[0]).max(p[0] - b[2]).max(0.0);
     let dy = (b[1] - p[1]).max(p[1] - b[3]).max(0.0);
-    libm::hypot(dx, dy)
+    dx * dx + dy * dy
+}
+
+/// Squared distance from `p` to the segment `a b`.
+fn segment_distance2(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let len2 = dx * dx + dy * dy;
+    let s = if len2 > 0.0 {
+        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let (ex, ey) = (p[0] - (a[0] + s * dx), p[1] - (a[1] + s * dy));
+    ex * ex + ey * ey
 }
 
 impl<'a> PathIndex<'a> {
@@ -166,14 +180,33 @@ impl<'a> PathIndex<'a> {
 
     /// Distance from `p` to the nearest point of the polyline, in m (as [`distance_to_path`]).
     pub fn distance(&self, p: [f64; 2]) -> f64 {
+        self.nearest(p, None).0
+    }
+
+    /// Distance from `p` to the polyline and the segment where it is nearest; `hint` (the
+    /// segment of a nearby point, such as the previous point of a log) starts the search with a
+    /// good bound, so a sequence of points costs a few box tests each.
+    pub fn nearest(&self, p: [f64; 2], hint: Option<usize>) -> (f64, usize) {
         match self.path {
-            [] => return f64::INFINITY,
-            [only] => return libm::hypot(p[0] - only[1], p[1] - only[2]),
+            [] => return (f64::INFINITY, 0),
+            [only] => return (libm::hypot(p[0] - only[1], p[1] - only[2]), 0),
             _ => {}
         }
         let segs = self.path.len() - 1;
         let top = self.levels.len() - 1;
+        // squared distances until the end
         let mut best = f64::INFINITY;
+        let mut best_seg = 0;
+        if let Some(h) = hint {
+            for s in h.saturating_sub(2)..(h + 3).min(segs) {
+                let (a, b) = (self.path[s], self.path[s + 1]);
+                let d = segment_distance2(p, [a[1], a[2]], [b[1], b[2]]);
+                if d < best {
+                    best = d;
+                    best_seg = s;
+                }
+            }
+        }
         // depth-first, nearer child first, pruning boxes no nearer than the best so far
         let mut stack: [(usize, usize); 128] = [(0, 0); 128];
         let mut n = 0;
@@ -182,20 +215,24 @@ impl<'a> PathIndex<'a> {
         while n > 0 {
             n -= 1;
             let (level, k) = stack[n];
-            if box_distance(&self.levels[level][k], p) >= best {
+            if box_distance2(&self.levels[level][k], p) >= best {
                 continue;
             }
             if level == 0 {
                 for s in k * LEAF..((k + 1) * LEAF).min(segs) {
                     let (a, b) = (self.path[s], self.path[s + 1]);
-                    best = best.min(segment_distance(p, [a[1], a[2]], [b[1], b[2]]));
+                    let d = segment_distance2(p, [a[1], a[2]], [b[1], b[2]]);
+                    if d < best {
+                        best = d;
+                        best_seg = s;
+                    }
                 }
                 continue;
             }
             let below = &self.levels[level - 1];
             let (c0, c1) = (2 * k, 2 * k + 1);
             if c1 < below.len() {
-                let (d0, d1) = (box_distance(&below[c0], p), box_distance(&below[c1], p));
+                let (d0, d1) = (box_distance2(&below[c0], p), box_distance2(&below[c1], p));
                 let (near, far) = if d0 <= d1 { (c0, c1) } else { (c1, c0) };
                 if n + 2 <= stack.len() {
                     stack[n] = (level - 1, far);
@@ -207,7 +244,59 @@ impl<'a> PathIndex<'a> {
                 n += 1;
             }
         }
-        best
+        (libm::sqrt(best), best_seg)
+    }
+}
+
+/// Running sums of the trajectory errors, so that a long log can be scored a chunk at a time
+/// (the app spreads a million-row log over frames).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ErrorSums {
+    /// Sum of squared time-aligned distances, m^2.
+    pub time_d2: f64,
+    /// Points inside the prediction's time span.
+    pub time_points: usize,
+    /// Sum of squared path-aligned distances, m^2.
+    pub path_d2: f64,
+    /// Points scored.
+    pub points: usize,
+    /// The segment nearest the last point (the next query's start).
+    pub hint: Option<usize>,
+}
+
+impl ErrorSums {
+    /// Add the measured points `meas` against the prediction `pred` (indexed by `index`).
+    pub fn add(&mut self, pred: &[PathPoint], index: &PathIndex<'_>, meas: &[PathPoint]) {
+        for m in meas {
+            if let Some(p) = position_at(pred, m[0]) {
+                let (dx, dy) = (p[0] - m[1], p[1] - m[2]);
+                self.time_d2 += dx * dx + dy * dy;
+                self.time_points += 1;
+            }
+            let (d, seg) = index.nearest([m[1], m[2]], self.hint);
+            self.hint = Some(seg);
+            self.path_d2 += d * d;
+            self.points += 1;
+        }
+    }
+
+    /// The figures, with the measured path's extent; `None` if no measured time fell inside the
+    /// prediction.
+    pub fn finish(&self, extent_m: f64) -> Option<TrajectoryError> {
+        if self.time_points == 0 || self.points == 0 {
+            return None;
+        }
+        let rms_m = libm::sqrt(self.time_d2 / self.time_points as f64);
+        let path_rms_m = libm::sqrt(self.path_d2 / self.points as f64);
+        let pct = |v: f64| (extent_m > 0.0).then(|| 100.0 * v / extent_m);
+        Some(TrajectoryError {
+            rms_m,
+            rms_percent: pct(rms_m),
+            path_rms_m,
+            path_rms_percent: pct(path_rms_m),
+            points: self.time_points,
+            extent_m,
+        })
     }
 }
 
@@ -217,38 +306,10 @@ pub fn trajectory_error(pred: &[PathPoint], meas: &[PathPoint]) -> Option<Trajec
     if pred.is_empty() || meas.is_empty() {
         return None;
     }
-    let d2: Vec<f64> = meas
-        .iter()
-        .filter_map(|m| {
-            position_at(pred, m[0]).map(|p| {
-                let (dx, dy) = (p[0] - m[1], p[1] - m[2]);
-                dx * dx + dy * dy
-            })
-        })
-        .collect();
-    if d2.is_empty() {
-        return None;
-    }
-    let rms_m = libm::sqrt(d2.iter().sum::<f64>() / d2.len() as f64);
     let index = PathIndex::new(pred);
-    let path2: f64 = meas
-        .iter()
-        .map(|m| {
-            let d = index.distance([m[1], m[2]]);
-            d * d
-        })
-        .sum();
-    let path_rms_m = libm::sqrt(path2 / meas.len() as f64);
-    let extent = extent_m(meas);
-    let pct = |v: f64| (extent > 0.0).then(|| 100.0 * v / extent);
-    Some(TrajectoryError {
-        rms_m,
-        rms_percent: pct(rms_m),
-        path_rms_m,
-        path_rms_percent: pct(path_rms_m),
-        points: d2.len(),
-        extent_m: extent,
-    })
+    let mut sums = ErrorSums::default();
+    sums.add(pred, &index, meas);
+    sums.finish(extent_m(meas))
 }
 
 #[cfg(test)]

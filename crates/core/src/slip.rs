@@ -151,10 +151,15 @@ pub fn score(config: &Config, table: &SlipTable) -> Result<SlipScore, SimError> 
     let pred = predict(config, table)?;
     let (mut l, mut r, mut a, mut na) = (0.0, 0.0, 0.0, 0usize);
     for (row, p) in table.rows.iter().zip(&pred) {
-        l += (p.beta_m_s[0] - row.beta_m_s[0]).powi(2);
-        r += (p.beta_m_s[1] - row.beta_m_s[1]).powi(2);
+        let (dl, dr) = (
+            p.beta_m_s[0] - row.beta_m_s[0],
+            p.beta_m_s[1] - row.beta_m_s[1],
+        );
+        l += dl * dl;
+        r += dr * dr;
         if alpha_counts(config, row) {
-            a += angle_diff(p.alpha_rad, row.alpha_rad).powi(2);
+            let da = angle_diff(p.alpha_rad, row.alpha_rad);
+            a += da * da;
             na += 1;
         }
     }

@@ -90,7 +90,14 @@ impl Measured {
 
     /// Error figures of `run` against this measurement.
     pub fn error_against(&self, run: &Run) -> MeasuredError {
-        let pred = run.path();
+        let mut e = self.error_against_without_path(run);
+        e.trajectory = trajectory_error(&run.path(), &self.path);
+        e
+    }
+
+    /// The sprocket-speed figures only (the trajectory figures of a big log are summed across
+    /// frames by the session).
+    pub fn error_against_without_path(&self, run: &Run) -> MeasuredError {
         let omega_percent = self.omega.as_ref().and_then(|(ml, mr)| {
             let (mut pl, mut pr, mut al, mut ar) = (vec![], vec![], vec![], vec![]);
             for (k, p) in self.path.iter().enumerate() {
@@ -107,7 +114,7 @@ impl Measured {
             ))
         });
         MeasuredError {
-            trajectory: trajectory_error(&pred, &self.path),
+            trajectory: None,
             omega_percent,
         }
     }

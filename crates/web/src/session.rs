@@ -55,9 +55,12 @@ pub fn header_signature(text: &str) -> String {
         .unwrap_or_default()
 }
 
-/// Above this many measured points on screen, error figures wait for the first frame without a
-/// new run (they cost about 0.14 ms per thousand points natively).
+/// Above this many measured points on screen, error figures are computed across frames after a
+/// run change instead of at once.
 pub const DEFER_ERRORS_ABOVE_POINTS: usize = 50_000;
+
+/// Measured points scored per frame by [`Session::end_frame`] (about 1 ms natively, a few in wasm).
+pub const ERROR_POINTS_PER_FRAME: usize = 10_000;
 
 /// The app's state.
 #[derive(Debug)]
@@ -66,6 +69,8 @@ pub struct Session {
     errors_dirty: bool,
     /// A run was computed since the last [`Session::end_frame`].
     recomputed: bool,
+    /// The error figures being computed across frames: overlay, next point, sums so far.
+    error_job: Option<(usize, usize, tracksim_core::metrics::ErrorSums)>,
     /// A log waiting for the user to say which column is time, x and y.
     pub pending_columns: Option<PendingColumns>,
     /// Column choices remembered by header (persisted with the settings).
@@ -132,6 +137,8 @@ pub struct StateView<'a> {
     pub end: Option<EndPoint>,
     /// Error figures of each loaded measurement.
     pub errors: Vec<NamedError<'a>>,
+    /// Error figures being computed across frames (a big log after a run change).
+    pub errors_pending: bool,
     /// The last error message.
     pub last_error: Option<&'a str>,
     /// Fraction of the characterisation table done, when one is being computed.
@@ -188,6 +195,7 @@ impl Session {
             column_memory: Vec::new(),
             errors_dirty: false,
             recomputed: false,
+            error_job: None,
             table: None,
             table_job: None,
             playback_t: 0.0,
@@ -289,15 +297,20 @@ impl Session {
                     self.column_memory.push((sig, columns.clone()));
                 }
                 self.pending_columns = None;
-                let error =
-                    self.run
-                        .as_ref()
-                        .map(|r| m.error_against(r))
-                        .unwrap_or(MeasuredError {
-                            trajectory: None,
-                            omega_percent: None,
-                        });
+                let big = m.path.len() + self.overlay_points() > DEFER_ERRORS_ABOVE_POINTS;
+                let error = match &self.run {
+                    Some(r) if !big => m.error_against(r),
+                    _ => MeasuredError {
+                        trajectory: None,
+                        omega_percent: None,
+                    },
+                };
                 self.overlays.push(Overlay { measured: m, error });
+                if big && self.run.is_some() {
+                    // a big log's figures are computed across the next frames
+                    self.errors_dirty = true;
+                    self.error_job = None;
+                }
                 self.last_error = None;
                 Ok(())
             }
@@ -309,7 +322,8 @@ impl Session {
         self.overlays.iter().map(|o| o.measured.path.len()).sum()
     }
 
-    /// Compute the overlays' error figures against the run on screen if the run has changed since.
+    /// Compute the overlays' error figures against the run on screen now, if the run has changed
+    /// since (all at once: for tests and small logs).
     pub fn refresh_errors(&mut self) {
         if !self.errors_dirty {
             return;
@@ -320,14 +334,50 @@ impl Session {
             }
         }
         self.errors_dirty = false;
+        self.error_job = None;
     }
 
-    /// Called once per frame after the UI: big overlays' error figures are computed in the first
-    /// frame without a new run (so dragging a slider stays smooth), once per run change. True
-    /// while figures wait (ask for another frame).
+    /// Whether error figures are being computed across frames.
+    pub fn errors_pending(&self) -> bool {
+        self.errors_dirty
+    }
+
+    /// Called once per frame after the UI. Big overlays' error figures are computed across
+    /// frames, [`ERROR_POINTS_PER_FRAME`] measured points a frame, starting in the first frame
+    /// without a new run: once per run change, and every frame stays short. True while figures
+    /// wait (ask for another frame).
     pub fn end_frame(&mut self) -> bool {
-        if !std::mem::take(&mut self.recomputed) {
-            self.refresh_errors();
+        if std::mem::take(&mut self.recomputed) || !self.errors_dirty {
+            return self.errors_dirty;
+        }
+        let Some(run) = &self.run else {
+            self.errors_dirty = false;
+            return false;
+        };
+        let pred = run.path();
+        let index = tracksim_core::metrics::PathIndex::new(&pred);
+        let (mut i, mut at, mut sums) = self.error_job.take().unwrap_or_default();
+        let mut budget = ERROR_POINTS_PER_FRAME;
+        while i < self.overlays.len() && budget > 0 {
+            let path = &self.overlays[i].measured.path;
+            let end = (at + budget).min(path.len());
+            sums.add(&pred, &index, &path[at..end]);
+            budget -= end - at;
+            at = end;
+            if at >= path.len() {
+                let o = &mut self.overlays[i];
+                let mut e = o.measured.error_against_without_path(run);
+                e.trajectory = sums.finish(tracksim_core::metrics::extent_m(&o.measured.path));
+                o.error = e;
+                i += 1;
+                at = 0;
+                sums = Default::default();
+            }
+        }
+        if i >= self.overlays.len() {
+            self.errors_dirty = false;
+        } else {
+            self.error_job = Some((i, at, sums));
         }
         self.errors_dirty
     }
@@ -446,6 +496,7 @@ impl Session {
                 self.run = Some(run);
                 self.errors_dirty = true;
                 self.recomputed = true;
+                self.error_job = None;
                 if self.overlay_points() <= DEFER_ERRORS_ABOVE_POINTS {
                     self.refresh_errors();
                 }
@@ -671,7 +722,6 @@ impl Session {
 
     /// The state as JSON text (for `window.tracksim.state()`).
     pub fn state_json(&mut self) -> String {
-        self.refresh_errors();
         let mut params = serde_json::Map::new();
         for s in config::PARAMS {
             params.insert(
@@ -695,6 +745,7 @@ impl Session {
                     error: o.error,
                 })
                 .collect(),
+            errors_pending: self.errors_pending(),
             last_error: self.last_error.as_deref(),
             table_progress: self.table_progress(),
             run_progress: self.run_progress(),
