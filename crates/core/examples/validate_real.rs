@@ -16,6 +16,9 @@ use tracksim_core::{
 
 const FOLDS: usize = 5;
 
+/// A model to cross-validate: its name, base scenario and free keys with bounds.
+type Variant<'a> = (&'a str, Scenario, Vec<(&'a str, f64, f64)>);
+
 fn folds(n: usize) -> Vec<Vec<usize>> {
     // a fixed shuffle (xorshift), then round-robin
     let mut idx: Vec<usize> = (0..n).collect();
@@ -131,7 +134,7 @@ fn main() {
     let parts = folds(table.rows.len());
     let mut paper_a = base.clone();
     paper_a.config.set("track_model", 0.0).unwrap();
-    let variants: Vec<(&str, Scenario, Vec<(&str, f64, f64)>)> = vec![
+    let variants: Vec<Variant> = vec![
         (
             "paper A's model: mu_y, K, mu_x, phi",
             paper_a,
