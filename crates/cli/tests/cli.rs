@@ -346,3 +346,175 @@ fn fit_and_sensitivity() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).lines().count() > 10);
 }
+
+#[test]
+fn fit_path_aligned_overlap_compare_and_real_log_formats() {
+    // a log made by the binary itself, shifted in time by 2 s: the clocks disagree
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-a-right-turn",
+        "--out-dt",
+        "0.1",
+    ]);
+    let mut csv = String::from("\u{feff}time [ms];x [cm];y [cm]\r\n");
+    for l in stdout(&o).lines().skip(1) {
+        let v: Vec<f64> = l.split(',').take(3).map(|c| c.parse().unwrap()).collect();
+        csv += &format!(
+            "{};{};{}\r\n",
+            (v[0] + 2.0) * 1000.0,
+            v[1] * 100.0,
+            v[2] * 100.0
+        );
+    }
+    let path = temp("shifted.csv", &csv);
+    let p = path.to_str().unwrap();
+    // time-aligned: the log runs past the run's 10 s: refused, naming the overlap
+    let o = tracksim(&[
+        "fit",
+        "--preset",
+        "paper-a-right-turn",
+        "--measured",
+        p,
+        "--free",
+        "mu_y",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("overlap from 2 s to 10 s"),
+        "{}",
+        stderr(&o)
+    );
+    // path-aligned: the shape alone fits, whatever the clocks
+    let o = tracksim(&[
+        "fit",
+        "--preset",
+        "paper-a-right-turn",
+        "--measured",
+        p,
+        "--free",
+        "mu_y",
+        "--path-aligned",
+        "--t-end",
+        "12",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let doc: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert!(doc["rms_after_m"].as_f64().unwrap() < 0.01, "{doc}");
+    // compare states the figures and the placement
+    let o = tracksim(&[
+        "compare",
+        "--preset",
+        "paper-a-right-turn",
+        "--measured",
+        p,
+        "--align",
+        "align-start",
+        "--t-end",
+        "12",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(
+        out.contains("path-aligned RMS position error") && out.contains("moved to start"),
+        "{out}"
+    );
+    // a GPS log and a ROS odometry export are read
+    let gps = temp(
+        "gps.csv",
+        "time,lat,lon\n0,45.0,7.0\n1,45.000005,7.0\n2,45.00001,7.000001\n",
+    );
+    let o = tracksim(&[
+        "compare",
+        "--preset",
+        "paper-a-straight",
+        "--measured",
+        gps.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("projection error"), "{}", stdout(&o));
+    let ros = temp(
+        "odom.csv",
+        "%time,field.pose.pose.position.x,field.pose.pose.position.y,field.pose.pose.orientation.z,field.pose.pose.orientation.w\n1734180000000000000,0,0,0,1\n1734180000500000000,0.4,0,0,1\n1734180001000000000,0.8,0,0,1\n",
+    );
+    let o = tracksim(&[
+        "compare",
+        "--preset",
+        "paper-a-straight",
+        "--measured",
+        ros.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("ROS odometry"), "{}", stdout(&o));
+    // unknown names: asked for, then given
+    let odd = temp("odd.csv", "zeit;ost;nord\n0;0;0\n1;0.7;0\n");
+    let o = tracksim(&[
+        "compare",
+        "--preset",
+        "paper-a-straight",
+        "--measured",
+        odd.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--columns"), "{}", stderr(&o));
+    let o = tracksim(&[
+        "compare",
+        "--preset",
+        "paper-a-straight",
+        "--measured",
+        odd.to_str().unwrap(),
+        "--columns",
+        "t=zeit,x=ost,y=nord",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn output_is_written_under_a_temporary_name_and_bad_out_is_refused_first() {
+    let dir = std::env::temp_dir().join(format!("tracksim-out-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let good = dir.join("run.csv");
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-a-straight",
+        "--out",
+        good.to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    assert!(good.exists() && !dir.join("run.csv.partial").exists());
+    // an unwritable --out: exit 2 before any work
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-a-straight",
+        "--out",
+        "/nonexistent/dir/x.csv",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    // a run that fails leaves no complete-looking file, and says what was written
+    let bad = dir.join("bad.csv");
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-a-straight",
+        "--integrator",
+        "rk4",
+        "--dt",
+        "0.05",
+        "--set",
+        "K=0.0001",
+        "--out",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(!bad.exists());
+    assert!(
+        stderr(&o).contains("rows") || stderr(&o).contains("nothing was written"),
+        "{}",
+        stderr(&o)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

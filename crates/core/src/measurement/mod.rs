@@ -12,7 +12,8 @@
 //!   ([`geo`]; the projection and its error over the log's extent are stated in the notes);
 //! - IMU yaw-rate columns, track or wheel speeds (rad/s, deg/s, rpm).
 //!
-//! Absolute times (epoch seconds or nanoseconds) are made relative to the first row. Headings are
+//! Absolute times (epoch seconds or nanoseconds) are made relative to the first row; other
+//! times are kept as logged. Headings are
 //! unwrapped. Times must increase strictly; every error names the file line and the column.
 
 pub mod columns;
@@ -327,8 +328,10 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
         }
         data[k].iter().map(|v| v * f).collect()
     };
-    let t0 = t_raw[0];
-    if t0.abs() > 1e8 {
+    // absolute times (epoch stamps: over 1e8 s, three years) are made relative to the first
+    // row; times on a clock of their own are kept (a log may start at 2 s)
+    let t0 = if t_raw[0].abs() > 1e8 { t_raw[0] } else { 0.0 };
+    if t0 != 0.0 {
         notes.push(format!(
             "absolute times (from {t0:.3} s since the epoch) made relative to the first row"
         ));

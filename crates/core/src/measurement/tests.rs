@@ -79,7 +79,7 @@ fn ros_odometry_export_with_quaternion() {
 
 #[test]
 fn ros2_split_stamps() {
-    let m = ok("header.stamp.sec,header.stamp.nanosec,pose.pose.position.x,pose.pose.position.y\n100,500000000,0,0\n101,0,1,0\n");
+    let m = ok("header.stamp.sec,header.stamp.nanosec,pose.pose.position.x,pose.pose.position.y\n1734180000,500000000,0,0\n1734180001,0,1,0\n");
     assert!((m.path[1][0] - 0.5).abs() < 1e-9, "{:?}", m.path);
 }
 
