@@ -191,14 +191,22 @@ fn allowed(cmd: &str) -> &'static [(&'static str, bool)] {
     fn join(parts: &[&[(&'static str, bool)]]) -> &'static [(&'static str, bool)] {
         Box::leak(parts.concat().into_boxed_slice())
     }
+    // characterisation, inverse and validation set their own durations, sampling and integrator:
+    // those flags would do nothing there
+    const PHYSICS: &[(&str, bool)] = &[
+        ("--preset", true),
+        ("--set", true),
+        ("--soil", true),
+        ("--as-printed", false),
+    ];
     match cmd {
         "simulate" => join(&[SCENARIO, INPUT, OUT]),
-        "characterise" | "characterize" => join(&[SCENARIO, &[("--out", true)]]),
+        "characterise" | "characterize" => join(&[PHYSICS, &[("--out", true)]]),
         "inverse" => join(&[
-            SCENARIO,
+            PHYSICS,
             &[("--v", true), ("--rho", true), ("--table", true)],
         ]),
-        "validate" => join(&[SCENARIO, OUT]),
+        "validate" => join(&[PHYSICS, OUT]),
         "fit" => join(&[SCENARIO, INPUT, MEASURED, FIT, OUT]),
         "compare" => join(&[SCENARIO, INPUT, MEASURED, OUT]),
         "sensitivity" => join(&[SCENARIO, INPUT, &[("--percent", true), ("--out", true)]]),
