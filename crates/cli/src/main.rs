@@ -303,20 +303,7 @@ fn fit(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
             serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
         }
         args::Format::Csv => {
-            let mut s = format!(
-                "{:<10} {:>12} {:>14} {:>12}  identifiable\n",
-                "key", "initial", "fitted", "std error"
-            );
-            for p in &r.params {
-                s += &format!(
-                    "{:<10} {:>12.6} {:>14.6} {:>12.3e}  {}\n",
-                    p.key,
-                    p.initial,
-                    p.value,
-                    p.std_error,
-                    if p.identifiable { "yes" } else { "NO" }
-                );
-            }
+            let mut s = output::fitted_table(&r);
             s += &format!(
                 "{} RMS position error: {:.4} m before, {:.4} m after ({} iterations, {} runs)\n",
                 if fa.path_aligned {
@@ -395,20 +382,7 @@ fn fit_slip(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
             serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
         }
         args::Format::Csv => {
-            let mut s = format!(
-                "{:<10} {:>12} {:>14} {:>12}  identifiable\n",
-                "key", "initial", "fitted", "std error"
-            );
-            for p in &r.params {
-                s += &format!(
-                    "{:<10} {:>12.6} {:>14.6} {:>12.3e}  {}\n",
-                    p.key,
-                    p.initial,
-                    p.value,
-                    p.std_error,
-                    if p.identifiable { "yes" } else { "NO" }
-                );
-            }
+            let mut s = output::fitted_table(&r);
             s += &format!("before: {}\n", tracksim_core::slip::describe(&before));
             if let Some(after) = &after {
                 s += &format!("after:  {}\n", tracksim_core::slip::describe(after));

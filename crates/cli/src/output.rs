@@ -147,3 +147,23 @@ pub fn validation_table(v: &tracksim_core::validation::Validation) -> String {
     }
     s
 }
+
+/// The fitted values as a text table: key, initial, fitted, standard error, identifiable.
+pub fn fitted_table(r: &tracksim_core::fit::FitResult) -> String {
+    let mut s = format!(
+        "{:<10} {:>12} {:>14} {:>12}  identifiable\n",
+        "key", "initial", "fitted", "std error"
+    );
+    for p in &r.params {
+        let _ = writeln!(
+            s,
+            "{:<10} {:>12.6} {:>14.6} {:>12.3e}  {}",
+            p.key,
+            p.initial,
+            p.value,
+            p.std_error,
+            if p.identifiable { "yes" } else { "NO" }
+        );
+    }
+    s
+}

@@ -292,6 +292,25 @@ impl<'a> Problem<'a> {
     }
 }
 
+/// Every free key known, its bounds valid and ordered.
+fn check_free(free: &[FreeParam]) -> Result<(), SimError> {
+    let bad = |what: String| SimError::Input { what };
+    for f in free {
+        let spec = crate::config::spec(&f.key)
+            .ok_or_else(|| bad(format!("unknown parameter `{}`", f.key)))?;
+        spec.check(f.lo)
+            .and_then(|()| spec.check(f.hi))
+            .map_err(SimError::Param)?;
+        if f.lo >= f.hi {
+            return Err(bad(format!(
+                "bounds of `{}`: {} is not below {}",
+                f.key, f.lo, f.hi
+            )));
+        }
+    }
+    Ok(())
+}
+
 impl FitJob {
     fn problem(&self) -> Problem<'_> {
         Problem::of(
@@ -314,19 +333,7 @@ impl FitJob {
         if meas.len() < 3 {
             return Err(bad("the measured path needs at least 3 points".into()));
         }
-        for f in free {
-            let spec = crate::config::spec(&f.key)
-                .ok_or_else(|| bad(format!("unknown parameter `{}`", f.key)))?;
-            spec.check(f.lo)
-                .and_then(|()| spec.check(f.hi))
-                .map_err(SimError::Param)?;
-            if f.lo >= f.hi {
-                return Err(bad(format!(
-                    "bounds of `{}`: {} is not below {}",
-                    f.key, f.lo, f.hi
-                )));
-            }
-        }
+        check_free(free)?;
         if free.is_empty() && opt.max_time_offset_s.is_none() {
             return Err(bad("no parameter to fit".into()));
         }
@@ -430,19 +437,7 @@ impl FitJob {
                 "a slip fit has no clocks or path: no time offset, not path-aligned".into(),
             ));
         }
-        for f in free {
-            let spec = crate::config::spec(&f.key)
-                .ok_or_else(|| bad(format!("unknown parameter `{}`", f.key)))?;
-            spec.check(f.lo)
-                .and_then(|()| spec.check(f.hi))
-                .map_err(SimError::Param)?;
-            if f.lo >= f.hi {
-                return Err(bad(format!(
-                    "bounds of `{}`: {} is not below {}",
-                    f.key, f.lo, f.hi
-                )));
-            }
-        }
+        check_free(free)?;
         if !(weights.beta.is_finite()
             && weights.alpha_m_s_per_rad.is_finite()
             && weights.beta >= 0.0

@@ -80,14 +80,7 @@ pub fn position_at(pred: &[PathPoint], t: f64) -> Option<[f64; 2]> {
 }
 
 fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
-    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-    let len2 = dx * dx + dy * dy;
-    let s = if len2 > 0.0 {
-        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    libm::hypot(p[0] - (a[0] + s * dx), p[1] - (a[1] + s * dy))
+    libm::sqrt(segment_distance2(p, a, b))
 }
 
 /// Distance from a point to the nearest point of a polyline, in m (a linear scan; see
