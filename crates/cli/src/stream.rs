@@ -42,6 +42,23 @@ impl Destination {
                 if target.is_dir() {
                     return Err(format!("--out {}: is a directory", short(p)));
                 }
+                // a device, pipe or socket (`/dev/null`, `/dev/stdout`, a FIFO) is written as it
+                // is: renaming a temporary file over it would replace it with a plain file
+                if let Ok(meta) = std::fs::metadata(&target) {
+                    if !meta.is_file() {
+                        let f = std::fs::OpenOptions::new()
+                            .write(true)
+                            .open(&target)
+                            .map_err(|e| format!("--out {}: cannot write there: {e}", short(p)))?;
+                        return Ok((
+                            Self {
+                                target: None,
+                                partial: None,
+                            },
+                            Box::new(f),
+                        ));
+                    }
+                }
                 let mut name = target.file_name().unwrap_or_default().to_os_string();
                 name.push(".partial");
                 let partial = target.with_file_name(name);

@@ -518,3 +518,19 @@ fn output_is_written_under_a_temporary_name_and_bad_out_is_refused_first() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn out_to_a_device_writes_it_and_leaves_it_a_device() {
+    // a temporary file renamed over /dev/null would replace the device with a plain file
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-a-straight",
+        "--out",
+        "/dev/null",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let meta = std::fs::metadata("/dev/null").unwrap();
+    assert!(!meta.is_file(), "/dev/null is still a device");
+    assert!(!std::path::Path::new("/dev/null.partial").exists());
+}
