@@ -244,7 +244,7 @@ fn steady(a: &SimulateArgs, ma: &args::MeasuredArgs) -> ExitCode {
 }
 
 fn fit(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
-    use tracksim_core::fit::{FitJob, FitOptions, FreeParam};
+    use tracksim_core::fit::{FitJob, FitOptions};
     if fa.slip.is_some() {
         return fit_slip(a, fa);
     }
@@ -256,17 +256,10 @@ fn fit(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
         Ok(m) => m,
         Err((e, code)) => return fail(e, code),
     };
-    let mut free = Vec::new();
-    for key in &fa.free {
-        let Some(mut f) = FreeParam::around(key, &sc.config) else {
-            return fail(format!("unknown parameter `{key}`"), 2);
-        };
-        if let Some(b) = fa.bounds.iter().find(|b| &b.0 == key) {
-            f.lo = b.1;
-            f.hi = b.2;
-        }
-        free.push(f);
-    }
+    let free = match free_params(fa, &sc.config) {
+        Ok(f) => f,
+        Err(e) => return fail(e, 2),
+    };
     let opt = FitOptions {
         max_time_offset_s: fa.max_offset_s,
         path_aligned: fa.path_aligned,
@@ -278,24 +271,17 @@ fn fit(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
         Ok(j) => j,
         Err(e) => return sim_fail(e, &sc.config),
     };
-    let per_run = started.elapsed().as_secs_f64();
-    let runs = opt.starts * opt.iterations * (free.len() + 2);
-    let estimate = per_run * runs as f64;
-    if estimate > MAX_STUDY_S {
-        return fail(
-            format!(
-                "the fit could take about {:.0} min ({runs} runs of {per_run:.2} s each); a larger --out-dt, a shorter log or fewer --free keys make it faster",
-                estimate / 60.0
-            ),
-            2,
-        );
-    }
-    let mut progress = output::Progress::new("the fit");
-    while !job.step() {
-        progress.now(job.progress());
-    }
-    progress.done();
-    let r = job.result();
+    let r = match run_fit(
+        &mut job,
+        &opt,
+        free.len(),
+        started,
+        "the fit",
+        "a larger --out-dt, a shorter log or fewer --free keys make it faster",
+    ) {
+        Ok(r) => r,
+        Err(e) => return fail(e, 2),
+    };
     let text = match a.format() {
         args::Format::Json => {
             let mut doc = serde_json::to_value(&r).unwrap_or_default();
@@ -326,7 +312,7 @@ fn fit(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
 }
 
 fn fit_slip(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
-    use tracksim_core::fit::{FitJob, FitOptions, FreeParam};
+    use tracksim_core::fit::{FitJob, FitOptions};
     let sc = match a.scenario() {
         Ok(s) => s,
         Err(e) => return fail(e, 2),
@@ -335,17 +321,10 @@ fn fit_slip(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
         Ok(t) => t,
         Err(e) => return fail(e, 2),
     };
-    let mut free = Vec::new();
-    for key in &fa.free {
-        let Some(mut f) = FreeParam::around(key, &sc.config) else {
-            return fail(format!("unknown parameter `{key}`"), 2);
-        };
-        if let Some(b) = fa.bounds.iter().find(|b| &b.0 == key) {
-            f.lo = b.1;
-            f.hi = b.2;
-        }
-        free.push(f);
-    }
+    let free = match free_params(fa, &sc.config) {
+        Ok(f) => f,
+        Err(e) => return fail(e, 2),
+    };
     let opt = FitOptions::default();
     let before = match tracksim_core::slip::score(&sc.config, &table) {
         Ok(s) => s,
@@ -356,23 +335,17 @@ fn fit_slip(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
         Ok(j) => j,
         Err(e) => return sim_fail(e, &sc.config),
     };
-    let estimate =
-        started.elapsed().as_secs_f64() * (opt.starts * opt.iterations * (free.len() + 2)) as f64;
-    if estimate > MAX_STUDY_S {
-        return fail(
-            format!(
-                "the slip fit could take about {:.0} min; fewer rows or fewer --free keys make it faster",
-                estimate / 60.0
-            ),
-            2,
-        );
-    }
-    let mut progress = output::Progress::new("the slip fit");
-    while !job.step() {
-        progress.now(job.progress());
-    }
-    progress.done();
-    let r = job.result();
+    let r = match run_fit(
+        &mut job,
+        &opt,
+        free.len(),
+        started,
+        "the slip fit",
+        "fewer rows or fewer --free keys make it faster",
+    ) {
+        Ok(r) => r,
+        Err(e) => return fail(e, 2),
+    };
     let after = tracksim_core::slip::score(&job.best_scenario().config, &table).ok();
     let text = match a.format() {
         args::Format::Json => {
@@ -398,6 +371,54 @@ fn fit_slip(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
         }
     };
     emit(&a.out, &text)
+}
+
+/// The free keys of `--free`, each with its default bounds ([`FreeParam::around`]) unless
+/// `--bounds` gives them.
+fn free_params(
+    fa: &args::MeasuredArgs,
+    config: &tracksim_core::Config,
+) -> Result<Vec<tracksim_core::fit::FreeParam>, String> {
+    fa.free
+        .iter()
+        .map(|key| {
+            let mut f = tracksim_core::fit::FreeParam::around(key, config)
+                .ok_or_else(|| format!("unknown parameter `{key}`"))?;
+            if let Some(b) = fa.bounds.iter().find(|b| &b.0 == key) {
+                f.lo = b.1;
+                f.hi = b.2;
+            }
+            Ok(f)
+        })
+        .collect()
+}
+
+/// Run a fit whose starting point took `started.elapsed()` to evaluate: refused up front when
+/// its runs would take over [`MAX_STUDY_S`] (the error says so with `hint`), progress on stderr
+/// otherwise.
+fn run_fit(
+    job: &mut tracksim_core::fit::FitJob,
+    opt: &tracksim_core::fit::FitOptions,
+    free: usize,
+    started: std::time::Instant,
+    what: &'static str,
+    hint: &str,
+) -> Result<tracksim_core::fit::FitResult, String> {
+    let per_run = started.elapsed().as_secs_f64();
+    let runs = opt.starts * opt.iterations * (free + 2);
+    let estimate = per_run * runs as f64;
+    if estimate > MAX_STUDY_S {
+        return Err(format!(
+            "{what} could take about {:.0} min ({runs} runs of {per_run:.2} s each); {hint}",
+            estimate / 60.0
+        ));
+    }
+    let mut progress = output::Progress::new(what);
+    while !job.step() {
+        progress.now(job.progress());
+    }
+    progress.done();
+    Ok(job.result())
 }
 
 /// A study (fit) estimated to take longer than this is refused up front, in s.

@@ -378,43 +378,14 @@ impl FitJob {
                 "a path-aligned fit ignores the clocks: it has no clock offset to fit".into(),
             ));
         }
-        let mut job = Self {
-            base: base.clone(),
-            free: free.to_vec(),
-            meas: meas.to_vec(),
-            slip: None,
-            opt: opt.clone(),
-            sims: 0,
-            n_res: 0,
-            rms_before_m: 0.0,
-            s0: Vec::new(),
-            best: (f64::INFINITY, Vec::new(), Vec::new()),
-            start: 0,
-            current: None,
-            iterations: 0,
-            done: false,
-        };
-        // starting point: the scenario's values (clamped into the bounds), offset 0
-        let mut s0: Vec<f64> = free
-            .iter()
-            .map(|f| {
-                let v = base.config.get(&f.key).unwrap_or(f.lo);
-                ((v - f.lo) / (f.hi - f.lo)).clamp(0.0, 1.0)
-            })
-            .collect();
-        if opt.max_time_offset_s.is_some() {
-            s0.push(0.5);
-        }
-        let mut pb = job.problem();
-        let r_init = pb
-            .residuals(&s0)
-            .ok_or_else(|| bad("the run at the starting values fails".into()))?;
-        job.sims += pb.sims;
-        job.n_res = r_init.len();
-        job.rms_before_m = libm::sqrt(ssr(&r_init) / (job.n_res / 2) as f64);
-        job.best = (ssr(&r_init), s0.clone(), r_init);
-        job.s0 = s0;
-        Ok(job)
+        Self::start(
+            base,
+            free,
+            meas.to_vec(),
+            None,
+            opt,
+            "the run at the starting values fails",
+        )
     }
 
     /// A fit of `free` to a table of measured steady states (slip velocities and side-slip
@@ -448,11 +419,31 @@ impl FitJob {
                 "slip weights must be finite, non-negative and not both 0".into(),
             ));
         }
+        Self::start(
+            base,
+            free,
+            Vec::new(),
+            Some((table.clone(), *weights)),
+            opt,
+            "no steady state at the starting values",
+        )
+    }
+
+    /// The job of a checked request: evaluate the starting point (the scenario's values clamped
+    /// into the bounds, a clock offset of 0) and keep it as the best so far.
+    fn start(
+        base: &Scenario,
+        free: &[FreeParam],
+        meas: Vec<PathPoint>,
+        slip: Option<(crate::slip::SlipTable, crate::slip::SlipWeights)>,
+        opt: &FitOptions,
+        fails: &str,
+    ) -> Result<Self, SimError> {
         let mut job = Self {
             base: base.clone(),
             free: free.to_vec(),
-            meas: Vec::new(),
-            slip: Some((table.clone(), *weights)),
+            meas,
+            slip,
             opt: opt.clone(),
             sims: 0,
             n_res: 0,
@@ -464,23 +455,33 @@ impl FitJob {
             iterations: 0,
             done: false,
         };
-        let s0: Vec<f64> = free
+        let mut s0: Vec<f64> = free
             .iter()
             .map(|f| {
                 let v = base.config.get(&f.key).unwrap_or(f.lo);
                 ((v - f.lo) / (f.hi - f.lo)).clamp(0.0, 1.0)
             })
             .collect();
+        if opt.max_time_offset_s.is_some() {
+            s0.push(0.5);
+        }
         let mut pb = job.problem();
         let r_init = pb
             .residuals(&s0)
-            .ok_or_else(|| bad("no steady state at the starting values".into()))?;
+            .ok_or_else(|| SimError::Input { what: fails.into() })?;
         job.sims += pb.sims;
         job.n_res = r_init.len();
-        job.rms_before_m = libm::sqrt(ssr(&r_init) / (job.n_res / 3).max(1) as f64);
+        job.rms_before_m = job.rms_of(ssr(&r_init));
         job.best = (ssr(&r_init), s0.clone(), r_init);
         job.s0 = s0;
         Ok(job)
+    }
+
+    /// The RMS per measured point (two residuals per path point, three per slip-table row) of a
+    /// sum of squared residuals.
+    fn rms_of(&self, ssr: f64) -> f64 {
+        let per_point = if self.slip.is_some() { 3 } else { 2 };
+        libm::sqrt(ssr / (self.n_res / per_point).max(1) as f64)
     }
 
     /// The scenario with the best values found so far.
@@ -653,9 +654,7 @@ impl FitJob {
         FitResult {
             params,
             rms_before_m: self.rms_before_m,
-            rms_after_m: libm::sqrt(
-                best_ssr / (self.n_res / if self.slip.is_some() { 3 } else { 2 }).max(1) as f64,
-            ),
+            rms_after_m: self.rms_of(best_ssr),
             iterations: self.iterations,
             simulations: self.sims + pb.sims,
             notes,
