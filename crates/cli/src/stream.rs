@@ -4,10 +4,11 @@
 
 use std::{fs::File, io::Write, path::PathBuf, sync::mpsc, thread};
 
-use tracksim_core::sample::push_number;
+use tracksim_core::sample::{format_number, NUMBER_BYTES};
 
-/// Rows per chunk handed to the writer thread.
-const CHUNK_ROWS: usize = 2048;
+/// Rows per chunk handed to the formatter threads (small enough that formatting starts early
+/// and the pipeline stays full on a short run).
+const CHUNK_ROWS: usize = 256;
 
 /// How rows are written.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -117,9 +118,11 @@ const FORMATTERS: usize = 2;
 
 /// The writer: chunks of rows (row-major, `columns` values per row) are formatted on
 /// [`FORMATTERS`] threads and written in order by one more. `finish` returns the sink or the first
-/// write error.
+/// write error. Buffers go round (rows back to the producer, texts back to their formatter), so
+/// a long run allocates (and the kernel zeroes) a handful of chunks, not one per chunk.
 pub struct RowWriter {
     txs: Vec<mpsc::SyncSender<Vec<f64>>>,
+    spare_rows: mpsc::Receiver<Vec<f64>>,
     handle: Option<thread::JoinHandle<Result<Box<dyn Write + Send>, String>>>,
     buf: Vec<f64>,
     columns: usize,
@@ -128,22 +131,22 @@ pub struct RowWriter {
     pub rows: u64,
 }
 
-fn format_chunk(chunk: &[f64], columns: usize, style: RowStyle, first: bool, text: &mut String) {
+fn format_chunk(chunk: &[f64], columns: usize, style: RowStyle, first: bool, text: &mut Vec<u8>) {
     let mut cache = ColumnCache::new(columns);
     for (r, row) in chunk.chunks_exact(columns).enumerate() {
-        let (open, sep, close) = match style {
-            RowStyle::Csv => ("", ",", "\n"),
-            RowStyle::Json if first && r == 0 => ("\n    [", ",", "]"),
-            RowStyle::Json => (",\n    [", ",", "]"),
+        let (open, sep, close): (&[u8], u8, &[u8]) = match style {
+            RowStyle::Csv => (b"", b',', b"\n"),
+            RowStyle::Json if first && r == 0 => (b"\n    [", b',', b"]"),
+            RowStyle::Json => (b",\n    [", b',', b"]"),
         };
-        text.push_str(open);
+        text.extend_from_slice(open);
         for (k, v) in row.iter().enumerate() {
             if k > 0 {
-                text.push_str(sep);
+                text.push(sep);
             }
             cache.push(text, k, *v);
         }
-        text.push_str(close);
+        text.extend_from_slice(close);
     }
 }
 
@@ -152,17 +155,27 @@ impl RowWriter {
     pub fn start(sink: Box<dyn Write + Send>, columns: usize, style: RowStyle) -> Self {
         let mut txs = Vec::new();
         let mut texts = Vec::new();
+        let mut recycles = Vec::new();
+        let (spare_tx, spare_rows) = mpsc::sync_channel::<Vec<f64>>(2 * FORMATTERS + 2);
         for k in 0..FORMATTERS {
             let (tx, rx) = mpsc::sync_channel::<Vec<f64>>(2);
-            let (ttx, trx) = mpsc::sync_channel::<String>(2);
+            let (ttx, trx) = mpsc::sync_channel::<Vec<u8>>(2);
+            let (recycle_tx, recycle_rx) = mpsc::sync_channel::<Vec<u8>>(4);
             txs.push(tx);
             texts.push(trx);
+            recycles.push(recycle_tx);
+            let spare_tx = spare_tx.clone();
             thread::spawn(move || {
                 let mut first = k == 0;
-                for chunk in rx {
-                    let mut text = String::with_capacity(chunk.len() * 20);
+                for mut chunk in rx {
+                    let mut text = recycle_rx
+                        .try_recv()
+                        .unwrap_or_else(|_| Vec::with_capacity(chunk.len() * 20));
+                    text.clear();
                     format_chunk(&chunk, columns, style, first, &mut text);
                     first = false;
+                    chunk.clear();
+                    let _ = spare_tx.try_send(chunk);
                     if ttx.send(text).is_err() {
                         break;
                     }
@@ -173,12 +186,13 @@ impl RowWriter {
             // chunks are large already: write them straight through (a BufWriter would copy)
             let mut w = sink;
             'rows: loop {
-                for rx in &texts {
+                for (rx, recycle) in texts.iter().zip(&recycles) {
                     let Ok(text) = rx.recv() else {
                         break 'rows;
                     };
-                    w.write_all(text.as_bytes())
+                    w.write_all(&text)
                         .map_err(|e| format!("cannot write: {e}"))?;
+                    let _ = recycle.try_send(text);
                 }
             }
             w.flush().map_err(|e| format!("cannot write: {e}"))?;
@@ -186,6 +200,7 @@ impl RowWriter {
         });
         Self {
             txs,
+            spare_rows,
             handle: Some(handle),
             buf: Vec::with_capacity(CHUNK_ROWS * columns),
             columns,
@@ -209,7 +224,11 @@ impl RowWriter {
         if self.buf.is_empty() {
             return Ok(());
         }
-        let chunk = std::mem::replace(&mut self.buf, Vec::with_capacity(CHUNK_ROWS * self.columns));
+        let fresh = self
+            .spare_rows
+            .try_recv()
+            .unwrap_or_else(|_| Vec::with_capacity(CHUNK_ROWS * self.columns));
+        let chunk = std::mem::replace(&mut self.buf, fresh);
         let k = self.sent % FORMATTERS;
         self.sent += 1;
         if self.txs.is_empty() || self.txs[k].send(chunk).is_err() {
@@ -238,26 +257,29 @@ impl RowWriter {
 }
 
 /// The text of each column's last value: a value equal to the one above it (constant sprocket
-/// speeds, resistances, a steady turn's forces) is copied instead of formatted again.
+/// speeds, resistances, a steady turn's forces) is copied instead of formatted again. Texts are
+/// copied as whole fixed-size arrays and the output cut back to length, which compiles to a few
+/// register moves instead of a `memmove` call per number.
 struct ColumnCache {
-    last: Vec<(u64, String)>,
+    last: Vec<(u64, usize, [u8; NUMBER_BYTES])>,
 }
 
 impl ColumnCache {
     fn new(columns: usize) -> Self {
         Self {
-            last: (0..columns).map(|_| (u64::MAX, String::new())).collect(),
+            last: vec![(u64::MAX, 0, [0; NUMBER_BYTES]); columns],
         }
     }
 
-    fn push(&mut self, out: &mut String, column: usize, v: f64) {
-        let (bits, text) = &mut self.last[column];
+    fn push(&mut self, out: &mut Vec<u8>, column: usize, v: f64) {
+        let (bits, len, text) = &mut self.last[column];
         let v = v + 0.0;
         if *bits != v.to_bits() {
             *bits = v.to_bits();
-            text.clear();
-            push_number(text, v);
+            *len = format_number(v, text);
         }
-        out.push_str(text);
+        let start = out.len();
+        out.extend_from_slice(text);
+        out.truncate(start + *len);
     }
 }

@@ -33,34 +33,68 @@
 //! 3 e s / l^2)` (`|e| <= l / 3`), optionally modulated by peaks under `n_w` road wheels,
 //! `(1 + a cos(2 pi n_w (s + l) / 2 l - pi))` (Wong's fig. 7.21 shapes).
 //!
-//! Quadrature: 6-point Gauss-Legendre on pieces of the patch, graded geometrically (ratio 4) from
-//! the entry point, where the stress rises over the first `K / slip` of travel, and from the point
-//! `s0 = -v / w` where the lateral sliding changes sign and the stress direction turns over a width
-//! `max(|v_sx|, v_eps) / |w|`. The rule was chosen by a convergence test
-//! (`converges_with_the_number_of_points`): it agrees with a 200 000-point midpoint rule to 1e-4 of
-//! `W tan(phi)` over straight, turning, pivoting and skidding states.
+//! Quadrature: 3-point Gauss-Legendre on pieces of the patch, graded geometrically (ratio 3) out
+//! of each boundary layer of the integrand: from the entry point, where the stress rises over the
+//! first `K |r w| / |v_s|` of travel; from `s0 = -v / w`, where the lateral sliding changes sign
+//! and the stress direction turns over a width `max(|v_sx|, v_eps) / |w|` (the stick band's kinks
+//! are cut too); and from `s1 = 2 s0 - s_in`, where the lateral displacement returns to zero and,
+//! unless `j_x` keeps it mobilised, the stress dips over `K |r w| / |v_sy(s1)|`. With road-wheel
+//! peaks no piece is longer than half their period. The rule was chosen by a convergence test
+//! (`converges_with_the_number_of_points`): over 400 seeded random patches, pressure shapes and
+//! motions it agrees with a 100 000-point midpoint rule to 1e-4 of the largest stress force
+//! (worst 5e-5; 6 points per piece with ratio 4 give 6e-7 at twice the cost).
+//! `1 - exp(-j / K)` uses [`exp_neg`], a polynomial exponential in basic IEEE operations.
 //!
 //! Departures: the displacement uses the current velocities (steady state over the contact time,
 //! as in Wong's steady-state theory), not a history per belt point; the motion resistance stays
 //! `mu_x W_t` per track (Wong adds it separately too).
 
-use libm::{exp, fabs, sqrt};
+use libm::{fabs, sqrt};
+
+/// `exp(-x)` for `0 <= x <= 40`, to about 1e-15 relative, in basic IEEE operations only (the same
+/// bits natively and in wasm): `x = k ln 2 + r` (Cody-Waite, `|r| <= ln 2 / 2`), a degree-11 Taylor
+/// polynomial of `exp(-r)`, scaled by `2^-k`. Twice as fast as `libm::exp` here, where the
+/// quadrature calls it most.
+pub fn exp_neg(x: f64) -> f64 {
+    const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
+    const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
+    let k = (x * core::f64::consts::LOG2_E + 0.5) as i32;
+    let kf = f64::from(k);
+    let r = -((x - kf * LN2_HI) - kf * LN2_LO);
+    let mut p = 1.0 / 39_916_800.0;
+    for c in [
+        1.0 / 3_628_800.0,
+        1.0 / 362_880.0,
+        1.0 / 40_320.0,
+        1.0 / 5040.0,
+        1.0 / 720.0,
+        1.0 / 120.0,
+        1.0 / 24.0,
+        1.0 / 6.0,
+        0.5,
+        1.0,
+        1.0,
+    ] {
+        p = p * r + c;
+    }
+    p * f64::from_bits(((1023 - k) as u64) << 52)
+}
 
 /// Gauss-Legendre points per piece of a patch.
 pub const POINTS_PER_PIECE: usize = 6;
 
 /// The most cut points of a patch's quadrature.
-const MAX_CUTS: usize = 32;
+const MAX_CUTS: usize = 64;
 
-/// 6-point Gauss-Legendre nodes and weights on [-1, 1].
-const GL6: [(f64, f64); 6] = [
-    (-0.932_469_514_203_152, 0.171_324_492_379_170_3),
-    (-0.661_209_386_466_264_5, 0.360_761_573_048_138_6),
-    (-0.238_619_186_083_196_9, 0.467_913_934_572_691),
-    (0.238_619_186_083_196_9, 0.467_913_934_572_691),
-    (0.661_209_386_466_264_5, 0.360_761_573_048_138_6),
-    (0.932_469_514_203_152, 0.171_324_492_379_170_3),
+/// 3-point Gauss-Legendre nodes and weights on [-1, 1].
+const GL3: [(f64, f64); 3] = [
+    (-0.774_596_669_241_483_4, 5.0 / 9.0),
+    (0.0, 8.0 / 9.0),
+    (0.774_596_669_241_483_4, 5.0 / 9.0),
 ];
+
+/// Growth ratio of the geometric grading of the pieces from each boundary layer.
+const GRADING_RATIO: f64 = 3.0;
 
 /// Settings of the contact-patch model (the soil's `c`, `phi`, `K` come from the soil).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -176,7 +210,7 @@ impl Patch {
         let mut d = (self.shear_modulus_m * belt / entry_speed).clamp(2.0 * l / 4096.0, 2.0 * l);
         while d < 2.0 * l {
             add(s_in + dir_in * d, &mut cuts, &mut n);
-            d *= 4.0;
+            d *= GRADING_RATIO;
         }
         if w != 0.0 {
             let s0 = -v / w;
@@ -191,7 +225,21 @@ impl Patch {
             while d < 2.0 * l {
                 add(s0 - d, &mut cuts, &mut n);
                 add(s0 + d, &mut cuts, &mut n);
-                d *= 4.0;
+                d *= GRADING_RATIO;
+            }
+            // the lateral displacement returns to zero at s1 = 2 s0 - s_in (the sliding reversed
+            // at s0): a dip of the stress over K belt / |v_sy(s1)| unless j_x keeps it saturated
+            let s1 = 2.0 * s0 - s_in;
+            if s1 > -l && s1 < l && fabs(vsx) * fabs(s_in - s1) / belt < 40.0 * self.shear_modulus_m
+            {
+                add(s1, &mut cuts, &mut n);
+                let slope = fabs(v + w * s1).max(eps);
+                let mut d = (self.shear_modulus_m * belt / slope).clamp(2.0 * l / 4096.0, 2.0 * l);
+                while d < 2.0 * l {
+                    add(s1 - d, &mut cuts, &mut n);
+                    add(s1 + d, &mut cuts, &mut n);
+                    d *= GRADING_RATIO;
+                }
             }
         }
         cuts[n] = -l;
@@ -201,36 +249,60 @@ impl Patch {
         cuts.sort_unstable_by(f64::total_cmp);
         let per_length = t.load_n / (2.0 * l);
         let cohesion_per_length = self.cohesion_pa * self.area_m2 / (2.0 * l);
-        let mut f = PatchForces::default();
+        let st = &self.settings;
+        let peaks = st.road_wheels >= 1.0 && st.peak_amplitude > 0.0;
+        // no piece longer than half a period of the road-wheel peaks
+        let h_max = if peaks {
+            l / libm::round(st.road_wheels)
+        } else {
+            2.0 * l
+        };
+        // j / K = |s_in - s| sqrt(v_sx^2 + v_m^2) / (K |r w|), with v_m = v + w (s_in + s) / 2 the
+        // mean lateral sliding since entry (s_in^2 - s^2 = (s_in - s)(s_in + s))
+        let inv_kb = 1.0 / (self.shear_modulus_m * belt);
+        let vsx2 = vsx * vsx;
+        let load_friction = per_length * self.tan_phi;
+        let kv = st.slip_speed_gain_s_m;
+        let e = st.cg_offset_m.clamp(-l / 3.0, l / 3.0);
+        let lin_gain = 3.0 * e / (l * l);
+        let (mut sum_g, mut fy, mut mz) = (0.0, 0.0, 0.0);
         for k in 0..n - 1 {
-            let (a, b) = (cuts[k], cuts[k + 1]);
-            let half = 0.5 * (b - a);
-            if half <= 0.0 {
+            let (a0, b0) = (cuts[k], cuts[k + 1]);
+            if b0 <= a0 {
                 continue;
             }
-            let mid = a + half;
-            for &(x, wgt) in &GL6 {
-                let s = mid + half * x;
-                let vsy = v + w * s;
-                let dt = fabs(s_in - s) / belt;
-                let jx = vsx * dt;
-                let jy = (v * (s_in - s) + 0.5 * w * (s_in * s_in - s * s)) / belt
-                    * if t.belt_m_s >= 0.0 { 1.0 } else { -1.0 };
-                let j = sqrt(jx * jx + jy * jy);
-                let vs = sqrt(vsx * vsx + vsy * vsy);
-                // regularised direction: below the stick speed the stress fades linearly
-                let dir = if vs > 0.0 { 1.0 / vs.max(eps) } else { 0.0 };
-                let tau_max = (cohesion_per_length
-                    + per_length * self.pressure_shape(s) * self.tan_phi)
-                    * (1.0 + self.settings.slip_speed_gain_s_m * vs);
-                let tau = tau_max * (1.0 - exp(-j / self.shear_modulus_m));
-                let dw = wgt * half;
-                f.fx_n += dw * (-tau * vsx * dir);
-                f.fy_n += dw * (-tau * vsy * dir);
-                f.mz_n_m += dw * s * (-tau * vsy * dir);
+            let parts = libm::ceil((b0 - a0) / h_max - 1e-9).max(1.0);
+            let half = 0.5 * (b0 - a0) / parts;
+            for q in 0..parts as usize {
+                let mid = a0 + (2 * q + 1) as f64 * half;
+                for &(x, wgt) in &GL3 {
+                    let s = mid + half * x;
+                    let vsy = v + w * s;
+                    let vm = v + 0.5 * w * (s_in + s);
+                    let x = fabs(s_in - s) * sqrt(vsx2 + vm * vm) * inv_kb;
+                    let vs = sqrt(vsx2 + vsy * vsy);
+                    // regularised direction: below the stick speed the stress fades linearly
+                    let inv_vs = if vs > 0.0 { 1.0 / vs.max(eps) } else { 0.0 };
+                    let shape = if peaks {
+                        self.pressure_shape(s)
+                    } else {
+                        (1.0 + lin_gain * s).max(0.0)
+                    };
+                    let tau_max = (cohesion_per_length + load_friction * shape) * (1.0 + kv * vs);
+                    // exp(-x) < 2^-54 above x = 37.5, where 1 - exp(-x) rounds to 1 exactly
+                    let mobilised = if x > 37.5 { 1.0 } else { 1.0 - exp_neg(x) };
+                    let g = -wgt * half * tau_max * mobilised * inv_vs;
+                    sum_g += g;
+                    fy += g * vsy;
+                    mz += g * vsy * s;
+                }
             }
         }
-        f
+        PatchForces {
+            fx_n: sum_g * vsx,
+            fy_n: fy,
+            mz_n_m: mz,
+        }
     }
 }
 
@@ -248,6 +320,17 @@ mod tests {
             stick_speed_m_s: 0.01,
             settings: ContactPatch::default(),
         }
+    }
+
+    #[test]
+    fn exp_neg_agrees_with_libm() {
+        let mut worst = 0.0f64;
+        for k in 0..400_000 {
+            let x = k as f64 * 1e-4;
+            let (a, b) = (exp_neg(x), libm::exp(-x));
+            worst = worst.max(((a - b) / b).abs());
+        }
+        assert!(worst < 1e-14, "{worst:e}");
     }
 
     #[test]
@@ -304,7 +387,7 @@ mod tests {
             let fmax = w_t * p.tan_phi;
             let expect = crate::thrust::thrust_n(fmax, i, 1.16, 0.006);
             assert!(
-                (f.fx_n - expect).abs() < 1e-6 * fmax,
+                (f.fx_n - expect).abs() < 1e-4 * fmax,
                 "i {i}: {} vs {expect}",
                 f.fx_n
             );
@@ -312,61 +395,105 @@ mod tests {
         }
     }
 
+    /// The forces by a uniform midpoint rule of 100 000 points, written out independently.
+    fn brute_force(p: &Patch, t: &Track, u: f64, v: f64, w: f64) -> PatchForces {
+        let l = p.half_length_m;
+        let m = 100_000;
+        let ds = 2.0 * l / m as f64;
+        let (mut fx, mut fy, mut mz) = (0.0, 0.0, 0.0);
+        let vsx = u - w * t.y_m - t.belt_m_s;
+        let s_in = if t.belt_m_s >= 0.0 { l } else { -l };
+        let belt = t.belt_m_s.abs().max(p.stick_speed_m_s);
+        let sign = if t.belt_m_s >= 0.0 { 1.0 } else { -1.0 };
+        for k in 0..m {
+            let s = -l + (k as f64 + 0.5) * ds;
+            let vsy = v + w * s;
+            let time = (s_in - s).abs() / belt;
+            let jx = vsx * time;
+            let jy = (v * (s_in - s) + 0.5 * w * (s_in * s_in - s * s)) / belt * sign;
+            let j = (jx * jx + jy * jy).sqrt();
+            let vs = (vsx * vsx + vsy * vsy).sqrt();
+            let tau = (p.cohesion_pa * p.area_m2 + t.load_n * p.pressure_shape(s) * p.tan_phi)
+                / (2.0 * l)
+                * (1.0 + p.settings.slip_speed_gain_s_m * vs)
+                * (1.0 - (-j / p.shear_modulus_m).exp());
+            let d = if vs > 0.0 {
+                1.0 / vs.max(p.stick_speed_m_s)
+            } else {
+                0.0
+            };
+            fx += -tau * vsx * d * ds;
+            fy += -tau * vsy * d * ds;
+            mz += -tau * vsy * d * s * ds;
+        }
+        PatchForces {
+            fx_n: fx,
+            fy_n: fy,
+            mz_n_m: mz,
+        }
+    }
+
     #[test]
     fn converges_with_the_number_of_points() {
-        // the same forces from a 40x finer midpoint rule over the same pieces
-        let p = patch();
-        let t = Track {
-            y_m: 0.369,
-            belt_m_s: 1.1,
-            load_n: 735.75,
+        // Seeded random patches, pressure shapes and motions (driving, braking, reversing,
+        // turning, pivoting, skidding): the graded 3-point rule agrees with the brute force to
+        // 1e-4 of the largest stress force. (The rule before this test had 1.4e-2: its pieces
+        // missed the road-wheel peaks and the stress dip where the lateral displacement returns
+        // to zero.)
+        let mut rng = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            rng ^= rng << 13;
+            rng ^= rng >> 7;
+            rng ^= rng << 17;
+            (rng >> 11) as f64 / (1u64 << 53) as f64
         };
-        for &(u, v, w) in &[
-            (0.8, 0.05, -0.8),
-            (0.5, -0.02, 0.3),
-            (0.0, 0.0, 1.0),
-            (0.9, 0.0, 0.0),
-            (0.3, 0.2, -2.0),
-        ] {
+        let mut worst = 0.0f64;
+        for case in 0..400 {
+            let l = 0.1 + 2.0 * next();
+            let p = Patch {
+                half_length_m: l,
+                area_m2: 0.2 * l,
+                cohesion_pa: if next() < 0.3 { 2000.0 * next() } else { 0.0 },
+                tan_phi: 0.3 + 0.8 * next(),
+                shear_modulus_m: 0.001 + 0.03 * next(),
+                stick_speed_m_s: 0.01,
+                settings: ContactPatch {
+                    cg_offset_m: (next() - 0.5) * 0.6 * l,
+                    road_wheels: if next() < 0.5 {
+                        0.0
+                    } else {
+                        libm::floor(2.0 + 6.0 * next())
+                    },
+                    peak_amplitude: next(),
+                    slip_speed_gain_s_m: next(),
+                },
+            };
+            let b = 0.2 + next();
+            let belt = (next() - 0.3) * 3.0;
+            let t = Track {
+                y_m: if next() < 0.5 { b } else { -b },
+                belt_m_s: belt,
+                load_n: 1000.0,
+            };
+            let u = belt * (1.2 * next() - 0.1);
+            let v = (next() - 0.5) * 0.4;
+            let w = if case % 10 == 0 {
+                0.0
+            } else {
+                (next() - 0.5) * 3.0
+            };
             let f = p.forces(&t, u, v, w);
-            // brute force
-            let l = p.half_length_m;
-            let m = 200_000;
-            let ds = 2.0 * l / m as f64;
-            let (mut fx, mut fy, mut mz) = (0.0, 0.0, 0.0);
-            let vsx = u - w * t.y_m - t.belt_m_s;
-            for k in 0..m {
-                let s = -l + (k as f64 + 0.5) * ds;
-                let vsy = v + w * s;
-                let dt = (l - s) / t.belt_m_s;
-                let (jx, jy) = (
-                    vsx * dt,
-                    (v * (l - s) + 0.5 * w * (l * l - s * s)) / t.belt_m_s,
-                );
-                let j = (jx * jx + jy * jy).sqrt();
-                let vs = (vsx * vsx + vsy * vsy).sqrt();
-                let tau = t.load_n / (2.0 * l) * p.tan_phi * (1.0 - (-j / p.shear_modulus_m).exp());
-                let d = 1.0 / vs.max(0.01);
-                fx += -tau * vsx * d * ds;
-                fy += -tau * vsy * d * ds;
-                mz += -tau * vsy * d * s * ds;
-            }
-            let scale = t.load_n * p.tan_phi;
-            assert!(
-                (f.fx_n - fx).abs() < 1e-4 * scale,
-                "{u} {v} {w}: fx {} vs {fx}",
-                f.fx_n
-            );
-            assert!(
-                (f.fy_n - fy).abs() < 1e-4 * scale,
-                "{u} {v} {w}: fy {} vs {fy}",
-                f.fy_n
-            );
-            assert!(
-                (f.mz_n_m - mz).abs() < 1e-4 * scale * l,
-                "{u} {v} {w}: mz {} vs {mz}",
-                f.mz_n_m
-            );
+            let r = brute_force(&p, &t, u, v, w);
+            let scale = (t.load_n * p.tan_phi + p.cohesion_pa * p.area_m2)
+                * (1.0 + p.settings.slip_speed_gain_s_m * 3.0);
+            let e = (f.fx_n - r.fx_n)
+                .abs()
+                .max((f.fy_n - r.fy_n).abs())
+                .max((f.mz_n_m - r.mz_n_m).abs() / l)
+                / scale;
+            assert!(e < 1e-4, "case {case}: {e:e}, {f:?} vs {r:?}");
+            worst = worst.max(e);
         }
+        assert!(worst > 0.0);
     }
 }

@@ -72,6 +72,8 @@ pub struct Model {
     pub lateral_friction_n_per_m: f64,
     /// Motion resistance magnitude per track `mu_x W_t`, in N.
     pub resistance_n: f64,
+    /// The contact patches of this vehicle and soil (used by `track_model = 1`).
+    pub patch: Patch,
 }
 
 impl Model {
@@ -91,22 +93,37 @@ impl Model {
             lateral_friction_n_per_m: params.friction.mu_y * normal_load_n
                 / (2.0 * v.half_length_m),
             resistance_n: params.friction.mu_x * normal_load_n,
+            patch: Patch {
+                half_length_m: v.half_length_m,
+                area_m2: v.contact_area_m2,
+                cohesion_pa: params.soil.cohesion_pa,
+                tan_phi: libm::tan(params.soil.friction_angle_rad),
+                shear_modulus_m: params.soil.shear_modulus_m,
+                stick_speed_m_s: params.friction.stick_speed_m_s,
+                settings: params.contact,
+            },
         }
     }
 
-    fn track(&self, ground_speed_m_s: f64, omega_rad_s: f64) -> TrackForces {
+    /// One track's slip, resistance and speeds, with paper A's thrust when `thrust` (the
+    /// contact-patch model computes its own).
+    fn track(&self, ground_speed_m_s: f64, omega_rad_s: f64, thrust: bool) -> TrackForces {
         let p = &self.params;
         let eps = p.friction.stick_speed_m_s;
         let sprocket = p.vehicle.sprocket_radius_m * omega_rad_s;
         let i = slip(sprocket, ground_speed_m_s, eps);
         TrackForces {
             slip: i,
-            thrust_n: thrust_n(
-                self.max_thrust_n,
-                i,
-                p.vehicle.contact_length_m(),
-                p.soil.shear_modulus_m,
-            ),
+            thrust_n: if thrust {
+                thrust_n(
+                    self.max_thrust_n,
+                    i,
+                    p.vehicle.contact_length_m(),
+                    p.soil.shear_modulus_m,
+                )
+            } else {
+                0.0
+            },
             resistance_n: self.resistance_n * regularised_sign(ground_speed_m_s, eps),
             ground_speed_m_s,
             sprocket_speed_m_s: sprocket,
@@ -129,8 +146,9 @@ impl Model {
         let b = p.vehicle.half_track_m;
         let l = p.vehicle.half_length_m;
         let g = p.slope.gravity_body(p.gravity_m_s2, psi);
-        let mut left = self.track(u - b * w, omega_l_rad_s);
-        let mut right = self.track(u + b * w, omega_r_rad_s);
+        let paper_a = p.track_model == TrackModel::PaperA;
+        let mut left = self.track(u - b * w, omega_l_rad_s, paper_a);
+        let mut right = self.track(u + b * w, omega_r_rad_s, paper_a);
         let (lateral_n, lateral_moment_n_m) = match p.track_model {
             TrackModel::PaperA => {
                 let (i0, i1) = lateral_integrals(v, w, l, p.friction.stick_speed_m_s);
@@ -140,7 +158,7 @@ impl Model {
                 )
             }
             TrackModel::ContactPatch => {
-                let patch = self.patch();
+                let patch = &self.patch;
                 let fl = patch.forces(
                     &Track {
                         y_m: b,
@@ -174,20 +192,6 @@ impl Model {
             turning_centre_offset_m: turning_centre_offset_m(v, w, l),
             g_x: g.g_x,
             g_y: g.g_y,
-        }
-    }
-
-    /// The contact patches of this vehicle and soil.
-    pub fn patch(&self) -> Patch {
-        let p = &self.params;
-        Patch {
-            half_length_m: p.vehicle.half_length_m,
-            area_m2: p.vehicle.contact_area_m2,
-            cohesion_pa: p.soil.cohesion_pa,
-            tan_phi: libm::tan(p.soil.friction_angle_rad),
-            shear_modulus_m: p.soil.shear_modulus_m,
-            stick_speed_m_s: p.friction.stick_speed_m_s,
-            settings: p.contact,
         }
     }
 

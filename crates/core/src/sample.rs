@@ -148,10 +148,23 @@ impl Run {
 /// very small or large magnitudes (`4.3e-15`, `1e22`); non-finite values (which a run never
 /// produces) as `NaN`, `inf`, `-inf`.
 pub fn push_number(out: &mut String, v: f64) {
+    let mut text = [0u8; NUMBER_BYTES];
+    let n = format_number(v, &mut text);
+    out.push_str(core::str::from_utf8(&text[..n]).unwrap_or("NaN"));
+}
+
+/// The most bytes [`format_number`] writes.
+pub const NUMBER_BYTES: usize = 24;
+
+/// Write `v` as [`push_number`] does into `text`, returning its length (ASCII).
+pub fn format_number(v: f64, text: &mut [u8; NUMBER_BYTES]) -> usize {
     let v = v + 0.0; // -0 -> 0
     let mut b = ryu::Buffer::new();
     let t = b.format(v);
-    out.push_str(t.strip_suffix(".0").unwrap_or(t));
+    let t = t.strip_suffix(".0").unwrap_or(t);
+    let n = t.len().min(NUMBER_BYTES);
+    text[..n].copy_from_slice(&t.as_bytes()[..n]);
+    n
 }
 
 /// Append one CSV row (comma separated, newline terminated) of `values`.

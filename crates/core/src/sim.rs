@@ -154,6 +154,11 @@ impl<D: Drive + ?Sized> OdeSystem for VehicleOde<'_, D> {
         }
     }
 
+    fn rates_ignore(&self, i: usize) -> bool {
+        // the heading enters the rates only through the slope's gravity
+        i == PSI && self.model.params.slope.grade == 0.0
+    }
+
     fn quadrature_rates(&self, _t: f64, y: &[f64], dq: &mut [f64]) {
         let p = pose_rates(y[PSI], y[U], y[V]);
         dq[0] = p[0];

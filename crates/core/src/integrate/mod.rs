@@ -31,6 +31,12 @@ pub trait OdeSystem {
     fn time_dependent(&self) -> bool;
     /// The first input breakpoint after `t`, which the adaptive integrator steps onto exactly.
     fn next_breakpoint(&self, t: f64) -> Option<f64>;
+    /// Whether no rate depends on component `i` (its Jacobian column is zero, so the implicit
+    /// integrator need not difference it: the heading on level ground). False unless known.
+    fn rates_ignore(&self, i: usize) -> bool {
+        let _ = i;
+        false
+    }
 }
 
 /// Why integration stopped.

@@ -97,6 +97,13 @@ where
         }
         // Jacobian of the dynamic block by forward differences (columns of the quadratures are zero).
         for j in 0..m {
+            if sys.rates_ignore(q + j) {
+                for row in jac.iter_mut().take(m) {
+                    row[j] = 0.0;
+                }
+                continue;
+            }
+            stats.rhs_evals += 1;
             let yj = y[q + j];
             // sqrt(eps)-sized, relative to the state but not below 1e-3 of its unit: a floor of
             // 1 (as for states of order one) makes the columns of slow speeds (a few cm/s on
@@ -109,7 +116,6 @@ where
                 jac[i][j] = (fa[q + i] - f0[q + i]) / del;
             }
         }
-        stats.rhs_evals += m as u64;
         if timed {
             let del = 1.5e-8 * t.abs().max(1.0);
             sys.rhs(t + del, &y[..n], &mut fa[..n]);
