@@ -212,7 +212,8 @@ fn allowed(cmd: &str) -> &'static [(&'static str, bool)] {
         "sensitivity" => join(&[SCENARIO, INPUT, &[("--percent", true), ("--out", true)]]),
         "steady" => join(&[
             SCENARIO,
-            &[("--omega", true), ("--omega-grid", true), ("--slip", true)],
+            INPUT,
+            &[("--omega-grid", true), ("--slip", true)],
             OUT,
         ]),
         "sizing" => &[("--set", true)],
@@ -575,14 +576,11 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
             Ok(Command::Sensitivity(a, percent))
         }
         "steady" => {
-            let modes = [
-                matches!(a.input, Some(InputOverride::Omega(..))),
-                m.grid.is_some(),
-                m.slip.is_some(),
-            ];
-            if modes.iter().filter(|&&x| x).count() != 1 {
+            needs_preset("steady")?;
+            let modes = [a.input.is_some(), m.grid.is_some(), m.slip.is_some()];
+            if modes.iter().filter(|&&x| x).count() > 1 {
                 return Err(usage(
-                    "steady needs one of --omega WL,WR, --omega-grid LO:HI:N or --slip FILE",
+                    "steady takes one of: an input (--omega WL,WR, --ch2 N --ch4 N, --v --rho, --bytes FILE, --schedule FILE; none: the preset's own), --omega-grid LO:HI:N or --slip FILE",
                 ));
             }
             Ok(Command::Steady(a, m))

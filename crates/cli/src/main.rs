@@ -39,6 +39,13 @@ usage:
                                    (plain t,x,y[,psi] logs, ROS odometry exports, GPS lat/lon)
   tracksim sensitivity --preset NAME [--percent P] [--set KEY=VALUE]...
                                    end-point change when each parameter moves by +-P % (default 10)
+  tracksim steady --preset NAME [input flags | --omega-grid LO:HI:N | --slip FILE]
+                                   steady states (u, v, w, radius, slips, side slip) of the
+                                   preset's input or the given one held constant (a schedule at
+                                   its last row), of a grid of sprocket speeds, or of a slip
+                                   table's rows with the error against it
+  tracksim fit --preset NAME --slip FILE --free KEY[,KEY...] [--bounds ...] [--weights beta=1,alpha=0.1]
+                                   fit parameters to a table of measured steady-state slip
   tracksim sizing [--set KEY=VALUE]...
                                    paper B's drive-motor sizing (eqs 1-7) beside its Table 2
   tracksim validate [--set KEY=VALUE]... [--soil NAME] [--format json]
@@ -167,9 +174,8 @@ fn steady(a: &SimulateArgs, ma: &args::MeasuredArgs) -> ExitCode {
     };
     let mut pairs: Vec<[f64; 2]> = Vec::new();
     let mut table = None;
-    if let Some(args::InputOverride::Omega(l, r)) = &a.input {
-        pairs.push([*l, *r]);
-    } else if let Some((lo, hi, n)) = ma.grid {
+    let mut rows = Vec::new();
+    if let Some((lo, hi, n)) = ma.grid {
         for i in 0..n {
             for j in 0..n {
                 let f = |k: usize| lo + (hi - lo) * k as f64 / (n - 1) as f64;
@@ -184,8 +190,18 @@ fn steady(a: &SimulateArgs, ma: &args::MeasuredArgs) -> ExitCode {
             }
             Err(e) => return fail(e, 2),
         }
+    } else {
+        // the scenario's own input, or the one given on the command line
+        match tracksim_core::steady::steady_state_of(&sc) {
+            Ok((s, notes)) => {
+                for n in notes {
+                    eprintln!("note: {n}");
+                }
+                rows.push(s);
+            }
+            Err(e) => return sim_fail(e, &sc.config),
+        }
     }
-    let mut rows = Vec::with_capacity(pairs.len());
     let mut warm = None;
     for [l, r] in pairs {
         match steady_state(&sc.config, l, r, warm) {
@@ -212,24 +228,40 @@ fn steady(a: &SimulateArgs, ma: &args::MeasuredArgs) -> ExitCode {
             let mut s =
                 String::from("w_l,w_r,u,v,w,radius,slip_l,slip_r,beta_l,beta_r,alpha,residual\n");
             for r in &rows {
-                let radius = r
-                    .radius_m
-                    .map(|x| format!("{x}"))
-                    .unwrap_or_else(|| "straight".into());
-                s += &format!(
-                    "{},{},{},{},{},{radius},{},{},{},{},{},{:e}\n",
+                let mut line = String::new();
+                for (k, v) in [
                     r.omega_rad_s[0],
                     r.omega_rad_s[1],
                     r.u_m_s,
                     r.v_m_s,
                     r.w_rad_s,
+                ]
+                .into_iter()
+                .enumerate()
+                {
+                    if k > 0 {
+                        line.push(',');
+                    }
+                    tracksim_core::sample::push_number(&mut line, v);
+                }
+                match r.radius_m {
+                    Some(x) => {
+                        line.push(',');
+                        tracksim_core::sample::push_number(&mut line, x);
+                    }
+                    None => line.push_str(",straight"),
+                }
+                for v in [
                     r.slip[0],
                     r.slip[1],
                     r.beta_m_s[0],
                     r.beta_m_s[1],
                     r.alpha_rad,
-                    r.residual
-                );
+                ] {
+                    line.push(',');
+                    tracksim_core::sample::push_number(&mut line, v);
+                }
+                s += &format!("{line},{:e}\n", r.residual);
             }
             if let Some(sc) = &score {
                 s += &format!(

@@ -534,3 +534,65 @@ fn out_to_a_device_writes_it_and_leaves_it_a_device() {
     assert!(!meta.is_file(), "/dev/null is still a device");
     assert!(!std::path::Path::new("/dev/null.partial").exists());
 }
+
+#[test]
+fn steady_from_every_input_mode() {
+    // sprocket speeds, channel bytes through the motors, a target through the inverse database,
+    // the preset's own input, paper B's induction drive: one row each, settled (residual tiny)
+    for args in [
+        &["--preset", "paper-a-right-turn", "--omega", "7.65,2.83"][..],
+        &[
+            "--preset",
+            "paper-a-right-turn",
+            "--ch2",
+            "200",
+            "--ch4",
+            "100",
+        ][..],
+        &["--preset", "paper-a-right-turn", "--v", "0.5", "--rho", "3"][..],
+        &["--preset", "paper-a-right-turn"][..],
+        &["--preset", "paper-b-pivot-turn-v1"][..],
+    ] {
+        let o = tracksim(&[&["steady"][..], args].concat());
+        assert!(
+            o.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let text = stdout(&o);
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines.len(), 2, "{args:?}: {text}");
+        let residual: f64 = lines[1].rsplit(',').next().unwrap().parse().unwrap();
+        assert!(residual < 1e-6, "{args:?}: {text}");
+    }
+    // a turn to the left from bytes: the right track is faster, w > 0
+    let o = tracksim(&[
+        "steady",
+        "--preset",
+        "paper-a-right-turn",
+        "--ch2",
+        "200",
+        "--ch4",
+        "100",
+    ]);
+    let row: Vec<f64> = stdout(&o)
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .take(5)
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert!(row[1] > row[0] && row[4] > 0.0, "{row:?}");
+    // two modes at once are refused
+    let o = tracksim(&[
+        "steady",
+        "--preset",
+        "paper-a-straight",
+        "--omega-grid",
+        "1:3:2",
+        "--ch2",
+        "100",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+}

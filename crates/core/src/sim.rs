@@ -530,6 +530,12 @@ impl Simulation {
         self.state.t / self.config.run.t_end_s
     }
 
+    /// The time, the state vector (pose, body velocities, drive states) and the drive reached so
+    /// far (steady-state polishing works on them).
+    pub(crate) fn raw_state(&self) -> (f64, &[f64], &OwnedDrive) {
+        (self.state.t, &self.state.y[..self.state.n], &self.drive)
+    }
+
     /// The finished (or partial) run.
     pub fn finish(self) -> Run {
         finish_run(&self.drive, self.state, self.notes)

@@ -7,12 +7,15 @@
 //! 2b`, `v = 0`) or a warm start; where it does not converge (the stick band's kinks, a turning
 //! threshold), the run is integrated for [`SETTLE_S`] from that guess and Newton polishes the end.
 
+use alloc::{string::String, vec::Vec};
+
 use crate::{
     config::Config,
-    drive::SprocketSchedule,
-    dynamics::Model,
+    drive::{ByteSchedule, SprocketSchedule},
+    dynamics::{Model, U, VEHICLE_STATES, W},
     error::SimError,
-    sim::{Input, Scenario},
+    integrate::{lu, OdeSystem, MAX_STATES},
+    sim::{Input, Scenario, VehicleOde},
 };
 
 /// Simulated time of the fallback run to a steady state, in s.
@@ -169,9 +172,17 @@ pub fn steady_state(
         }
     }
     let ([u, v, w], residual) = best;
+    Ok(describe(&model, om, [u, v, w], residual))
+}
+
+/// The steady state at body velocities `[u, v, w]` and sprocket speeds `om`.
+fn describe(model: &Model, om: [f64; 2], x: [f64; 3], residual: f64) -> SteadyState {
+    let p = &model.params;
+    let (r, b) = (p.vehicle.sprocket_radius_m, p.vehicle.half_track_m);
+    let [u, v, w] = x;
     let f = model.forces(0.0, u, v, w, om[0], om[1]);
     let speed = libm::hypot(u, v);
-    Ok(SteadyState {
+    SteadyState {
         omega_rad_s: om,
         u_m_s: u,
         v_m_s: v,
@@ -181,7 +192,152 @@ pub fn steady_state(
         beta_m_s: [r * om[0] - (u - b * w), r * om[1] - (u + b * w)],
         alpha_rad: libm::atan2(v + w * p.reference_point_m, u),
         residual,
-    })
+    }
+}
+
+/// The steady state that `scenario`'s input settles to, held at its final value, from any input
+/// mode, with notes on how the input was read:
+///
+/// - sprocket speeds: the last row's speeds, [`steady_state`];
+/// - channel bytes, a desired speed and radius (through the inverse database) or paper B's
+///   induction drive: the vehicle with its drive train is run from rest for [`SETTLE_S`] (a byte
+///   schedule held at its last row), then a damped Newton iteration
+///   on every state but the pose (body velocities, motor currents and speeds, controller
+///   integrators: `y' = 0`) polishes the end. The residual reported is the largest body
+///   acceleration left.
+pub fn steady_state_of(scenario: &Scenario) -> Result<(SteadyState, Vec<String>), SimError> {
+    let mut notes = Vec::new();
+    let mut sc = scenario.clone();
+    match &scenario.input {
+        Input::Sprockets(s) => {
+            let pts = s.points();
+            let last = pts[pts.len() - 1];
+            if pts.len() > 1 {
+                notes.push(alloc::format!(
+                    "the schedule held at its last row (t = {} s): w_L = {} rad/s, w_R = {} rad/s",
+                    last.t_s,
+                    last.omega_l_rad_s,
+                    last.omega_r_rad_s
+                ));
+            }
+            let st = steady_state(
+                &scenario.config,
+                last.omega_l_rad_s,
+                last.omega_r_rad_s,
+                None,
+            )?;
+            return Ok((st, notes));
+        }
+        Input::Bytes(b) => {
+            let pts = b.points();
+            let last = pts[pts.len() - 1];
+            if pts.len() > 1 {
+                notes.push(alloc::format!(
+                    "the byte schedule held at its last row (t = {} s): ch2 = {}, ch4 = {}",
+                    last.t_s,
+                    last.ch2,
+                    last.ch4
+                ));
+            }
+            sc.input = Input::Bytes(ByteSchedule::constant(last.ch2, last.ch4));
+        }
+        Input::Induction(_) | Input::Target(_) => {}
+    }
+    sc.config.params.initial_speed_m_s = 0.0;
+    sc.config.run.t_end_s = SETTLE_S;
+    sc.config.run.out_dt_s = sc.config.run.t_end_s;
+    let mut sim = sc.start()?;
+    notes.extend(sim.notes().iter().cloned());
+    sim.advance_with(f64::INFINITY, &mut |_| Ok(()))?;
+    let (t, y, drive) = sim.raw_state();
+    let sys = VehicleOde {
+        model: Model::new(&sc.config.params),
+        drive,
+    };
+    let (y, residual) = polish(&sys, t, y);
+    let n = y.len();
+    let om = crate::drive::Drive::sprocket_speeds(drive, t, &y[VEHICLE_STATES..n]);
+    Ok((
+        describe(&sys.model, om, [y[U], y[U + 1], y[W]], residual),
+        notes,
+    ))
+}
+
+/// Largest body acceleration of `dy`.
+fn body_residual(dy: &[f64]) -> f64 {
+    dy[U].abs().max(dy[U + 1].abs()).max(dy[W].abs())
+}
+
+/// Damped Newton on every dynamic state but the heading (`y'[U..] = 0`); returns the polished
+/// state if it lowered the residual, else the start, with the body residual.
+fn polish<S: OdeSystem>(sys: &S, t: f64, y0: &[f64]) -> (Vec<f64>, f64) {
+    let n = y0.len();
+    let m = n - U;
+    let rates = |y: &[f64]| {
+        let mut dy = [0.0; MAX_STATES];
+        sys.rhs(t, y, &mut dy[..n]);
+        dy
+    };
+    // a norm over all states, each scaled by its size, so that Newton's step is judged fairly
+    let scale: Vec<f64> = y0.iter().map(|v| v.abs().max(1e-3)).collect();
+    let norm = |dy: &[f64; MAX_STATES]| {
+        (U..n)
+            .map(|i| (dy[i] / scale[i]).abs())
+            .fold(0.0f64, f64::max)
+    };
+    let mut y: Vec<f64> = y0.to_vec();
+    let mut f = rates(&y);
+    let start_body = body_residual(&f);
+    for _ in 0..40 {
+        let r = norm(&f);
+        if !(r > 1e-12) {
+            break;
+        }
+        let mut jac: lu::Matrix = [[0.0; MAX_STATES]; MAX_STATES];
+        for c in 0..m {
+            let h = 1e-7 * y[U + c].abs().max(1e-3);
+            let mut yp = y.clone();
+            yp[U + c] += h;
+            let fp = rates(&yp);
+            for (row, jr) in jac.iter_mut().enumerate().take(m) {
+                jr[c] = (fp[U + row] - f[U + row]) / h;
+            }
+        }
+        let mut piv = [0usize; MAX_STATES];
+        if !lu::factor(&mut jac, m, &mut piv) {
+            break;
+        }
+        let mut dx = [0.0; MAX_STATES];
+        for i in 0..m {
+            dx[i] = -f[U + i];
+        }
+        lu::solve(&jac, m, &piv, &mut dx[..m]);
+        let mut step = 1.0;
+        let mut moved = false;
+        for _ in 0..30 {
+            let mut yt = y.clone();
+            for i in 0..m {
+                yt[U + i] += step * dx[i];
+            }
+            let ft = rates(&yt);
+            if norm(&ft) < r {
+                y = yt;
+                f = ft;
+                moved = true;
+                break;
+            }
+            step *= 0.5;
+        }
+        if !moved {
+            break;
+        }
+    }
+    let body = body_residual(&f);
+    if body <= start_body || !start_body.is_finite() {
+        (y, body)
+    } else {
+        (y0.to_vec(), start_body)
+    }
 }
 
 #[cfg(test)]
@@ -219,6 +375,47 @@ mod tests {
                 e.w
             );
             assert!(s.residual < 1e-6, "{s:?}");
+        }
+    }
+
+    #[test]
+    fn any_input_settles_to_what_a_long_run_reaches() {
+        use crate::presets;
+        for (name, input) in [
+            (
+                "paper-a-right-turn",
+                Some(Input::Bytes(ByteSchedule::constant(200.0, 100.0))),
+            ),
+            (
+                "paper-a-right-turn",
+                Some(Input::Bytes(ByteSchedule::constant(40.0, 128.0))),
+            ),
+            ("paper-b-single-side-turn-v1", None),
+        ] {
+            let mut sc = presets::find(name).unwrap().scenario();
+            if let Some(i) = input {
+                sc.input = i;
+            }
+            let (s, _) = steady_state_of(&sc).unwrap();
+            assert!(s.residual < 1e-8, "{name}: {s:?}");
+            let mut long = sc.clone();
+            long.config.params.initial_speed_m_s = 0.0;
+            long.config.run.t_end_s = 90.0;
+            long.config.run.out_dt_s = 90.0;
+            let run = long.simulate().unwrap();
+            let e = run.samples[run.samples.len() - 1];
+            let tol = 1e-5 * (1.0 + e.u.abs());
+            assert!(
+                (s.u_m_s - e.u).abs() < tol
+                    && (s.v_m_s - e.v).abs() < tol
+                    && (s.w_rad_s - e.w).abs() < tol
+                    && (s.omega_rad_s[0] - e.omega_l).abs() < 1e-4 * (1.0 + e.omega_l.abs()),
+                "{name}: {s:?} vs {} {} {} {}",
+                e.u,
+                e.v,
+                e.w,
+                e.omega_l
+            );
         }
     }
 }

@@ -10,7 +10,7 @@
 // Index loops over several parallel state arrays read more plainly than zipped iterators here.
 #![allow(clippy::needless_range_loop)]
 
-mod lu;
+pub(crate) mod lu;
 pub mod rk4;
 pub mod rosenbrock;
 
