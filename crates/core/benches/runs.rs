@@ -168,8 +168,55 @@ fn bench_fit(c: &mut Criterion) {
     );
 }
 
+fn bench_slip_fit(c: &mut Criterion) {
+    use tracksim_core::{
+        fit::{FitJob, FitOptions, FreeParam},
+        slip::{SlipTable, SlipWeights},
+    };
+    let table =
+        SlipTable::from_csv(include_str!("../../../data/maxxii-indoor/slip-train.csv")).unwrap();
+    let robot = presets::find("maxxii-indoor-turn").unwrap().scenario();
+    // the six keys of docs/validation-real.md's reproduce command, with its bounds
+    let free: Vec<FreeParam> = [
+        ("phi", 0.05, 1.4),
+        ("K", 0.0001, 0.1),
+        ("mu_x", 0.0, 0.5),
+        ("k_v", 0.0, 50.0),
+        ("e_cp", -0.11, 0.11),
+        ("x_ref", -0.3, 0.3),
+    ]
+    .iter()
+    .map(|&(k, lo, hi)| FreeParam {
+        key: k.into(),
+        lo,
+        hi,
+    })
+    .collect();
+    let mut g = c.benchmark_group("slip fit");
+    g.sample_size(10);
+    g.bench_function(
+        "fit 6 contact-patch keys to the 135-row MAXXII slip table",
+        |b| {
+            b.iter(|| {
+                let mut job = FitJob::new_slip(
+                    &robot,
+                    &free,
+                    &table,
+                    &SlipWeights::default(),
+                    &FitOptions::default(),
+                )
+                .unwrap();
+                while !job.step() {}
+                job.result().rms_after_m
+            })
+        },
+    );
+    g.finish();
+}
+
 criterion_group!(
     benches,
+    bench_slip_fit,
     bench,
     bench_schedule,
     bench_contact_patch,

@@ -128,7 +128,7 @@ struct Problem<'a> {
     base: &'a Scenario,
     free: &'a [FreeParam],
     meas: &'a [PathPoint],
-    slip: Option<&'a (crate::slip::SlipTable, crate::slip::SlipWeights)>,
+    slip: Option<&'a SlipFit>,
     offset: Option<f64>,
     path_aligned: bool,
     sims: usize,
@@ -163,8 +163,9 @@ impl Problem<'_> {
             0.0
         };
         self.sims += 1;
-        if let Some((table, weights)) = self.slip {
-            return crate::slip::residuals(&sc.config, table, weights);
+        if let Some(f) = self.slip {
+            let mut warm = f.warm.borrow_mut();
+            return crate::slip::residuals_from(&sc.config, &f.table, &f.weights, &mut warm);
         }
         let run = sc.simulate().ok()?;
         let pred: Vec<PathPoint> = run.samples.iter().map(|p| [p.t, p.x, p.y]).collect();
@@ -250,6 +251,16 @@ fn normal_matrix(cols: &[Vec<f64>]) -> Vec<Vec<f64>> {
         .collect()
 }
 
+/// What a slip fit compares with, and each row's last steady state: the next solve of a row
+/// starts from it (parameters change little between evaluations, so Newton takes one or two
+/// iterations instead of five or more from the previous row).
+#[derive(Clone, Debug)]
+struct SlipFit {
+    table: crate::slip::SlipTable,
+    weights: crate::slip::SlipWeights,
+    warm: core::cell::RefCell<Vec<Option<[f64; 3]>>>,
+}
+
 /// A fit that can be advanced one Levenberg-Marquardt iteration at a time (the app runs it across
 /// frames); [`fit`] runs it to the end.
 #[derive(Clone, Debug)]
@@ -257,7 +268,7 @@ pub struct FitJob {
     base: Scenario,
     free: Vec<FreeParam>,
     meas: Vec<PathPoint>,
-    slip: Option<(crate::slip::SlipTable, crate::slip::SlipWeights)>,
+    slip: Option<SlipFit>,
     opt: FitOptions,
     sims: usize,
     n_res: usize,
@@ -277,7 +288,7 @@ impl<'a> Problem<'a> {
         base: &'a Scenario,
         free: &'a [FreeParam],
         meas: &'a [PathPoint],
-        slip: Option<&'a (crate::slip::SlipTable, crate::slip::SlipWeights)>,
+        slip: Option<&'a SlipFit>,
         opt: &FitOptions,
     ) -> Self {
         Problem {
@@ -423,7 +434,11 @@ impl FitJob {
             base,
             free,
             Vec::new(),
-            Some((table.clone(), *weights)),
+            Some(SlipFit {
+                table: table.clone(),
+                weights: *weights,
+                warm: core::cell::RefCell::new(alloc::vec![None; table.rows.len()]),
+            }),
             opt,
             "no steady state at the starting values",
         )
@@ -435,7 +450,7 @@ impl FitJob {
         base: &Scenario,
         free: &[FreeParam],
         meas: Vec<PathPoint>,
-        slip: Option<(crate::slip::SlipTable, crate::slip::SlipWeights)>,
+        slip: Option<SlipFit>,
         opt: &FitOptions,
         fails: &str,
     ) -> Result<Self, SimError> {
@@ -633,8 +648,13 @@ impl FitJob {
             };
             let identifiable = se[k].is_finite() && se[k] / scale < IDENTIFIABLE_REL_SE;
             if !identifiable {
+                let from = if self.slip.is_some() {
+                    "this table"
+                } else {
+                    "this path"
+                };
                 notes.push(format!(
-                    "`{key}` is not identifiable from this path (standard error {:.3e} against a value of {:.3e}): do not trust its fitted value",
+                    "`{key}` is not identifiable from {from} (standard error {:.3e} against a value of {:.3e}): do not trust its fitted value",
                     se[k], value
                 ));
             }

@@ -120,11 +120,26 @@ pub fn predict(
     config: &Config,
     table: &SlipTable,
 ) -> Result<Vec<crate::steady::SteadyState>, SimError> {
+    predict_from(config, table, &mut alloc::vec![None; table.rows.len()])
+}
+
+/// [`predict`], each row's Newton solve started from `warm[row]` (`[u, v, w]` of a nearby
+/// steady state, a fit's previous evaluation) or else from the previous row's; `warm` is
+/// updated with the new states.
+pub fn predict_from(
+    config: &Config,
+    table: &SlipTable,
+    warm: &mut [Option<[f64; 3]>],
+) -> Result<Vec<crate::steady::SteadyState>, SimError> {
     let mut out = Vec::with_capacity(table.rows.len());
-    let mut warm = None;
-    for row in &table.rows {
-        let s = steady_state(config, row.omega_rad_s[0], row.omega_rad_s[1], warm)?;
-        warm = Some([s.u_m_s, s.v_m_s, s.w_rad_s]);
+    let mut previous = None;
+    for (k, row) in table.rows.iter().enumerate() {
+        let start = warm.get(k).copied().flatten().or(previous);
+        let s = steady_state(config, row.omega_rad_s[0], row.omega_rad_s[1], start)?;
+        previous = Some([s.u_m_s, s.v_m_s, s.w_rad_s]);
+        if let Some(w) = warm.get_mut(k) {
+            *w = previous;
+        }
         out.push(s);
     }
     Ok(out)
@@ -197,7 +212,22 @@ impl Default for SlipWeights {
 /// Weighted residuals `[w_b dbeta_l, w_b dbeta_r, w_a dalpha]` per row (the angle 0 for rows that
 /// do not count); `None` if a steady state cannot be found.
 pub fn residuals(config: &Config, table: &SlipTable, weights: &SlipWeights) -> Option<Vec<f64>> {
-    let pred = predict(config, table).ok()?;
+    residuals_from(
+        config,
+        table,
+        weights,
+        &mut alloc::vec![None; table.rows.len()],
+    )
+}
+
+/// [`residuals`] with each row's solve started from `warm` (see [`predict_from`]).
+pub fn residuals_from(
+    config: &Config,
+    table: &SlipTable,
+    weights: &SlipWeights,
+    warm: &mut [Option<[f64; 3]>],
+) -> Option<Vec<f64>> {
+    let pred = predict_from(config, table, warm).ok()?;
     let mut r = Vec::with_capacity(3 * pred.len());
     for (row, p) in table.rows.iter().zip(&pred) {
         r.push(weights.beta * (p.beta_m_s[0] - row.beta_m_s[0]));
