@@ -258,3 +258,100 @@ fn every_preset_shows_every_slider_at_its_true_value() {
         }
     }
 }
+
+#[test]
+fn slip_tab_loads_a_table_fits_and_applies() {
+    // the real robot's slip table, dropped on the app: the slip view opens with the measured and
+    // predicted points; a fit of two keys runs across frames and applies to the sliders
+    let mut a = app("maxxii-indoor-turn");
+    a.show_timing = false;
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 1100.0))
+        .wgpu()
+        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
+    h.run();
+    h.state().inbox.borrow_mut().push(Incoming {
+        kind: FileKind::Measured,
+        name: "slip-train.csv".into(),
+        text: Ok(include_str!("../../data/maxxii-indoor/slip-train.csv").into()),
+    });
+    h.run();
+    assert_eq!(h.state().tab, Tab::Slip);
+    h.get_by_label_contains("slip-train.csv: 135 rows");
+    h.get_by_label_contains("current settings: RMS beta_l");
+    h.snapshot("slip_view");
+    let before = h
+        .state()
+        .session
+        .borrow()
+        .settings
+        .config
+        .params
+        .reference_point_m;
+    // free k_v and x_ref only
+    for key in ["phi", "e_cp"] {
+        h.get_by_role_and_label(Role::CheckBox, key).click();
+    }
+    h.run();
+    h.get_by_label("Fit to the table").click();
+    for _ in 0..2000 {
+        h.step();
+        if h.state()
+            .session
+            .borrow()
+            .slip()
+            .is_some_and(|s| s.result.is_some())
+        {
+            break;
+        }
+    }
+    h.run();
+    let fitted = h
+        .state()
+        .session
+        .borrow()
+        .slip()
+        .and_then(|s| s.fitted_values())
+        .expect("the fit finished across frames");
+    assert_eq!(
+        fitted.iter().map(|(k, _)| k.as_str()).collect::<Vec<_>>(),
+        ["k_v", "x_ref"]
+    );
+    h.get_by_label_contains("fitted: RMS beta_l");
+    h.get_by_label("Apply (put the fitted values on the sliders)")
+        .click();
+    h.run();
+    let after = h
+        .state()
+        .session
+        .borrow()
+        .settings
+        .config
+        .params
+        .reference_point_m;
+    let x_ref = fitted[1].1;
+    assert!(
+        after == x_ref && after != before,
+        "x_ref {before} -> {after} (fitted {x_ref})"
+    );
+}
+
+#[test]
+fn snapshot_phone_and_pivot_turn_footprints() {
+    // a phone, 390 points wide: the top bar wraps, the controls fold, and the X-Y plot fits the
+    // width; paper B's pivot turn shows its rotation as footprints
+    let mut a = app("paper-b-pivot-turn-v1");
+    a.show_timing = false;
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(390.0, 844.0))
+        .wgpu()
+        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
+    h.run();
+    h.snapshot("phone_pivot_turn");
+    let xy = h.state().session.borrow().ui_rects.get("xy-plot").copied();
+    let xy = xy.expect("the X-Y plot's rectangle is recorded");
+    assert!(
+        xy[0] >= 0.0 && xy[0] + xy[2] <= 390.0 + 0.5,
+        "the X-Y plot fits the width: {xy:?}"
+    );
+}

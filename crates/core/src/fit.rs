@@ -38,13 +38,19 @@ impl FreeParam {
     /// The default bounds of a key around its value in `config`: a quarter to four times the
     /// value, within the key's valid range; a value of zero or below (cohesion 0, a negative
     /// speed) gets the key's whole valid range. The one rule the CLI and the app both use.
+    ///
+    /// Offsets along the body, which may be 0 or negative, are bounded by the vehicle instead:
+    /// the centre of pressure `e_cp` within `+-l/3` (the model's own limit), the measurement
+    /// reference point `x_ref` within `+-l` (on the vehicle).
     pub fn around(key: &str, config: &crate::Config) -> Option<FreeParam> {
         let spec = crate::config::spec(key)?;
         let v = (spec.get)(config);
-        let (lo, hi) = if v > 0.0 {
-            ((v * 0.25).max(spec.min), (v * 4.0).min(spec.max))
-        } else {
-            (spec.min, spec.max)
+        let l = config.params.vehicle.half_length_m;
+        let (lo, hi) = match key {
+            "e_cp" => (-l / 3.0, l / 3.0),
+            "x_ref" => (-l, l),
+            _ if v > 0.0 => ((v * 0.25).max(spec.min), (v * 4.0).min(spec.max)),
+            _ => (spec.min, spec.max),
         };
         Some(FreeParam {
             key: key.into(),

@@ -41,6 +41,23 @@ pub const ALPHA_MIN_SPEED_M_S: f64 = 0.05;
 pub const MAX_ROWS: usize = 100_000;
 
 impl SlipTable {
+    /// Whether `text`'s header names a slip table's measured columns (`beta_l`, `beta_r`,
+    /// `alpha`): how the app tells a slip table from a measured path.
+    pub fn looks_like(text: &str) -> bool {
+        let header = text
+            .lines()
+            .map(|l| l.trim_start_matches('\u{feff}').trim())
+            .find(|l| !l.is_empty() && !l.starts_with('#'))
+            .unwrap_or("");
+        let names: Vec<String> = header
+            .split([',', ';', '\t', ' '])
+            .map(|n| n.trim().trim_matches('"').to_ascii_lowercase())
+            .collect();
+        ["beta_l", "beta_r", "alpha"]
+            .iter()
+            .all(|k| names.iter().any(|n| n == k))
+    }
+
     /// Read CSV text (the delimited-text rules of [`crate::text_table`]).
     pub fn from_csv(text: &str) -> Result<Self, SimError> {
         let c = crate::csv::NumericCsv::parse_limited(text, MAX_ROWS)?;
@@ -163,9 +180,17 @@ pub struct SlipScore {
 
 /// Score `config`'s steady states against `table`.
 pub fn score(config: &Config, table: &SlipTable) -> Result<SlipScore, SimError> {
-    let pred = predict(config, table)?;
+    Ok(score_of(config, table, &predict(config, table)?))
+}
+
+/// Score a prediction `pred` (one steady state per row, [`predict`]) against `table`.
+pub fn score_of(
+    config: &Config,
+    table: &SlipTable,
+    pred: &[crate::steady::SteadyState],
+) -> SlipScore {
     let (mut l, mut r, mut a, mut na) = (0.0, 0.0, 0.0, 0usize);
-    for (row, p) in table.rows.iter().zip(&pred) {
+    for (row, p) in table.rows.iter().zip(pred) {
         let (dl, dr) = (
             p.beta_m_s[0] - row.beta_m_s[0],
             p.beta_m_s[1] - row.beta_m_s[1],
@@ -179,13 +204,13 @@ pub fn score(config: &Config, table: &SlipTable) -> Result<SlipScore, SimError> 
         }
     }
     let n = table.rows.len().max(1) as f64;
-    Ok(SlipScore {
+    SlipScore {
         beta_l_m_s: libm::sqrt(l / n),
         beta_r_m_s: libm::sqrt(r / n),
         alpha_rad: (na > 0).then(|| libm::sqrt(a / na as f64)),
         rows: table.rows.len(),
         alpha_rows: na,
-    })
+    }
 }
 
 /// Which quantities a slip fit counts, and their weights (residuals are `weight * error`, so a
@@ -253,4 +278,21 @@ pub fn describe(s: &SlipScore) -> String {
         s.rows,
         s.alpha_rows
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn slip_tables_are_told_from_paths() {
+        assert!(SlipTable::looks_like(
+            "# MAXXII\nomega_l,omega_r,beta_l,beta_r,alpha\n1,1,0,0,0\n"
+        ));
+        assert!(SlipTable::looks_like(
+            "\u{feff}w_l;w_r;\"beta_l\";beta_r;alpha\n"
+        ));
+        assert!(!SlipTable::looks_like("t,x,y,psi\n0,0,0,0\n"));
+        assert!(!SlipTable::looks_like(""));
+    }
 }

@@ -290,7 +290,7 @@ fn polish<S: OdeSystem>(sys: &S, t: f64, y0: &[f64]) -> (Vec<f64>, f64) {
     let start_body = body_residual(&f);
     for _ in 0..40 {
         let r = norm(&f);
-        if !(r > 1e-12) {
+        if r <= 1e-12 || r.is_nan() {
             break;
         }
         let mut jac: lu::Matrix = [[0.0; MAX_STATES]; MAX_STATES];

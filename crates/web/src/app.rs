@@ -7,6 +7,7 @@ use egui::{Color32, RichText};
 use egui_plot::{Arrows, Legend, Line, Plot, PlotPoints, Points, Polygon, VLine};
 use tracksim_core::{config, presets, soil, Sample};
 
+use crate::plot_axes::readable;
 use crate::{
     footprint::footprint,
     platform::{self, FileKind, Inbox},
@@ -36,6 +37,8 @@ pub enum Tab {
     Sizing,
     /// Fit to a measurement, and the sensitivity of the path.
     Fit,
+    /// A real robot's measured steady-state slip against the model, and a fit to it.
+    Slip,
 }
 
 /// The app.
@@ -68,7 +71,14 @@ pub struct TracksimApp {
     pub fit_overlay: usize,
     /// Sensitivity +-percent.
     pub sens_percent: f64,
+    /// The slip view's state.
+    pub slip_view: crate::views::slip::SlipViewState,
+    /// Draw the vehicle's outline at every tenth of the run on the X-Y path.
+    pub ghosts: bool,
 }
+
+/// Footprints on the X-Y path: the outline at `GHOSTS + 1` evenly spaced times.
+const GHOSTS: usize = 10;
 
 const COLORS: [Color32; 6] = [
     Color32::from_rgb(230, 120, 20),
@@ -100,6 +110,8 @@ impl TracksimApp {
             fit_path_aligned: false,
             fit_overlay: 0,
             sens_percent: 10.0,
+            slip_view: Default::default(),
+            ghosts: true,
         }
     }
 
@@ -143,7 +155,12 @@ impl TracksimApp {
         let mut s = self.session.borrow_mut();
         for f in incoming {
             let r = f.text.and_then(|text| match f.kind {
-                FileKind::Measured => s.load_csv(&f.name, &text),
+                FileKind::Measured => {
+                    if tracksim_core::slip::SlipTable::looks_like(&text) {
+                        self.tab = Tab::Slip;
+                    }
+                    s.load_csv(&f.name, &text)
+                }
                 FileKind::Params => s.import_params(&text),
             });
             match r {
@@ -166,6 +183,7 @@ impl TracksimApp {
         self.take_incoming(&ctx);
         let busy_run = self.session.borrow_mut().update();
         let busy_fit = self.session.borrow_mut().update_fit();
+        let busy_fit = self.session.borrow_mut().update_slip_fit() || busy_fit;
         let busy = busy_run || busy_fit;
         if busy {
             ctx.request_repaint();
@@ -203,12 +221,14 @@ impl TracksimApp {
         }
         egui::CentralPanel::default().show(ui, |ui| {
             self.messages(ui);
-            ui.horizontal(|ui| {
+            // wrapped, so that on a phone the tabs take two lines instead of widening the view
+            ui.horizontal_wrapped(|ui| {
                 ui.selectable_value(&mut self.tab, Tab::Path, "X-Y path");
                 ui.selectable_value(&mut self.tab, Tab::TimeSeries, "Time series");
                 ui.selectable_value(&mut self.tab, Tab::Terms, "Model terms");
                 ui.selectable_value(&mut self.tab, Tab::Sizing, "Motor sizing (paper B)");
                 ui.selectable_value(&mut self.tab, Tab::Fit, "Fit & sensitivity");
+                ui.selectable_value(&mut self.tab, Tab::Slip, "Slip (real robot)");
             });
             ui.separator();
             match self.tab {
@@ -217,6 +237,10 @@ impl TracksimApp {
                 Tab::Terms => self.terms(ui),
                 Tab::Sizing => self.sizing(ui),
                 Tab::Fit => self.fit_view(ui),
+                Tab::Slip => {
+                    let mut s = self.session.borrow_mut();
+                    crate::views::slip::show(ui, &mut s, &mut self.slip_view);
+                }
             }
         });
         // error figures of big overlays: computed at the end of the first frame without a new run
@@ -336,7 +360,7 @@ impl TracksimApp {
     }
 
     fn playback_bar(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             if self.show_timing {
                 ui.label(
                     RichText::new(format!("run {:.1} ms", self.session.borrow().recompute_ms))
@@ -757,8 +781,9 @@ impl TracksimApp {
     }
 
     fn path_view(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.checkbox(&mut self.teaching, "forces, lateral friction, centre of rotation");
+            ui.checkbox(&mut self.ghosts, "footprints").on_hover_text("the vehicle's outline at every tenth of the run");
             ui.label(RichText::new("thrust green, resistance red (1 m per 1000 N); lateral friction orange; centre of rotation violet").small());
         });
         let s = self.session.borrow();
@@ -770,11 +795,10 @@ impl TracksimApp {
         let params = s.settings.config.params;
         let at = s.playback_sample().copied();
         let teaching = self.teaching;
-        Plot::new("xy")
+        let ghosts = self.ghosts && !run.samples.is_empty();
+        let plot = readable(Plot::new("xy"), "X (m)", "Y (m)")
             .data_aspect(1.0)
             .legend(Legend::default())
-            .x_axis_label("X (m)")
-            .y_axis_label("Y (m)")
             .show(ui, |p| {
                 p.line(
                     Line::new("prediction", PlotPoints::from(path))
@@ -804,10 +828,33 @@ impl TracksimApp {
                             .color(Color32::from_rgb(200, 40, 40)),
                     );
                 }
+                if ghosts {
+                    // the vehicle's outline at eleven evenly spaced times: a pivot turn or a
+                    // skid shows at a glance, without scrubbing
+                    let n = run.samples.len();
+                    for k in 0..=GHOSTS {
+                        let sm = &run.samples[k * (n - 1) / GHOSTS];
+                        let f = footprint(&params, sm);
+                        p.polygon(
+                            Polygon::new("footprints", PlotPoints::from(f.body))
+                                .stroke((1.0, Color32::from_rgba_unmultiplied(150, 150, 170, 110)))
+                                .fill_color(Color32::TRANSPARENT),
+                        );
+                        p.line(
+                            Line::new(
+                                "footprints",
+                                PlotPoints::from(vec![f.heading.from, f.heading.to]),
+                            )
+                            .color(Color32::from_rgba_unmultiplied(150, 150, 170, 110)),
+                        );
+                    }
+                }
                 if let Some(sm) = at {
                     draw_vehicle(p, &params, &sm, teaching);
                 }
             });
+        drop(s);
+        self.record_rect(ui, "xy-plot", plot.response.rect);
     }
 
     fn time_series(&mut self, ui: &mut egui::Ui) {
@@ -875,10 +922,15 @@ impl TracksimApp {
         egui::ScrollArea::vertical().show(ui, |ui| {
             for (title, lines) in panels {
                 ui.label(title);
-                Plot::new(title)
+                // the title above says what it is; the axis says the unit
+                let unit = title
+                    .rsplit_once('(')
+                    .map_or("-", |(_, u)| u.trim_end_matches(')'));
+                readable(Plot::new(title), "t (s)", unit)
                     .height(h - 20.0)
                     .legend(Legend::default())
                     .link_axis(link, [true, false])
+                    .link_cursor(link, [true, false])
                     .y_axis_min_width(48.0)
                     .include_y(0.0)
                     .show(ui, |p| {
@@ -1057,7 +1109,7 @@ impl TracksimApp {
                 let before = s.run.as_ref().map(|r| decimate(&r.samples, 1500, |p| [p.x, p.y])).unwrap_or_default();
                 let meas: Vec<[f64; 2]> = s.overlays.get(overlay).map(|o| o.measured.path.iter().map(|q| [q[1], q[2]]).collect()).unwrap_or_default();
                 let after: Vec<[f64; 2]> = path.iter().map(|q| [q[1], q[2]]).collect();
-                Plot::new("fit-paths").data_aspect(1.0).height(300.0).legend(Legend::default()).show(ui, |p| {
+                readable(Plot::new("fit-paths"), "X (m)", "Y (m)").data_aspect(1.0).height(300.0).legend(Legend::default()).show(ui, |p| {
                     p.line(Line::new("measured", PlotPoints::from(meas)).color(COLORS[0]));
                     p.line(Line::new("on screen (before applying)", PlotPoints::from(before)).color(Color32::from_rgb(60, 110, 220)));
                     p.line(Line::new("fitted", PlotPoints::from(after)).color(Color32::from_rgb(40, 170, 40)));
@@ -1089,7 +1141,7 @@ impl TracksimApp {
                         p.bar_chart(egui_plot::BarChart::new("−", bars_minus).horizontal().color(Color32::from_rgb(200, 80, 80)));
                         p.bar_chart(egui_plot::BarChart::new("+", bars_plus).horizontal().color(Color32::from_rgb(60, 140, 200)));
                     });
-                Plot::new("fan").data_aspect(1.0).height(320.0).show(ui, |p| {
+                readable(Plot::new("fan"), "X (m)", "Y (m)").data_aspect(1.0).height(320.0).show(ui, |p| {
                     if let Some(run) = &s.run {
                         p.line(Line::new("nominal", PlotPoints::from(decimate(&run.samples, 1500, |q| [q.x, q.y]))).width(2.0).color(Color32::WHITE));
                     }

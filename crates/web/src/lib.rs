@@ -13,9 +13,12 @@ pub mod footprint;
 pub mod hook;
 pub mod measured;
 pub mod platform;
+pub mod plot_axes;
 pub mod session;
 pub mod settings;
 pub mod share;
+pub mod slip_study;
+pub mod views;
 
 pub use app::TracksimApp;
 pub use session::Session;

@@ -107,6 +107,8 @@ pub struct Session {
     pub fit_result: Option<(tracksim_core::fit::FitResult, usize, Vec<[f64; 3]>)>,
     /// The last sensitivity study (`+-percent`, rows largest first).
     pub sensitivity: Option<(f64, Vec<tracksim_core::fit::Sensitivity>)>,
+    /// A loaded slip table (measured steady states of a real robot), its prediction and fit.
+    slip: Option<crate::slip_study::SlipStudy>,
 }
 
 /// Wall-clock budget of fit work per frame, ms.
@@ -151,6 +153,23 @@ pub struct StateView<'a> {
     pub frame_ms: f64,
     /// Screen rectangles of a few controls (CSS pixels `[x, y, w, h]`).
     pub ui_rects: &'a std::collections::BTreeMap<String, [f32; 4]>,
+    /// The loaded slip table, if any.
+    pub slip: Option<SlipView>,
+}
+
+/// What `state()` says of the slip study.
+#[derive(Serialize, Clone, Debug, PartialEq)]
+pub struct SlipView {
+    /// File name.
+    pub name: String,
+    /// Rows.
+    pub rows: usize,
+    /// RMS errors of the current settings' steady states (`None`: no steady state).
+    pub score: Option<tracksim_core::slip::SlipScore>,
+    /// Fraction of a running fit done.
+    pub fit_progress: Option<f64>,
+    /// RMS of the weighted residuals per row before and after the last fit, m/s.
+    pub fit_rms: Option<[f64; 2]>,
 }
 
 /// End point of a run.
@@ -207,6 +226,7 @@ impl Session {
             fit_job: None,
             fit_result: None,
             sensitivity: None,
+            slip: None,
         };
         s.update();
         s
@@ -257,6 +277,9 @@ impl Session {
     /// recognised by name is kept in [`Session::pending_columns`] so the user can say which
     /// they are (a choice remembered for logs with the same header).
     pub fn load_csv(&mut self, name: &str, text: &str) -> Result<(), String> {
+        if tracksim_core::slip::SlipTable::looks_like(text) {
+            return self.load_slip_table(name, text);
+        }
         let choice = self.remembered_columns(text).unwrap_or_default();
         self.load_csv_with(name, text, &choice)
     }
@@ -315,6 +338,69 @@ impl Session {
                 Ok(())
             }
         }
+    }
+
+    /// Load a slip table (it replaces the one loaded before only if it reads).
+    pub fn load_slip_table(&mut self, name: &str, text: &str) -> Result<(), String> {
+        match crate::slip_study::SlipStudy::read(name, text) {
+            Ok(st) => {
+                self.slip = Some(st);
+                self.last_error = None;
+                Ok(())
+            }
+            Err(e) => {
+                self.last_error = Some(e.clone());
+                Err(e)
+            }
+        }
+    }
+
+    /// The loaded slip table's study, if any.
+    pub fn slip(&self) -> Option<&crate::slip_study::SlipStudy> {
+        self.slip.as_ref()
+    }
+
+    /// The slip table's study with its prediction for the current settings brought up to date.
+    pub fn slip_predicted(&mut self) -> Option<&mut crate::slip_study::SlipStudy> {
+        let config = self.settings.config;
+        let st = self.slip.as_mut()?;
+        st.prediction(&config);
+        Some(st)
+    }
+
+    /// Start a slip fit of `keys` from the current settings.
+    pub fn start_slip_fit(&mut self, keys: &[&str]) -> Result<(), String> {
+        let sc = self.study_scenario()?;
+        let st = self.slip.as_mut().ok_or("load a slip table first")?;
+        st.start_fit(&sc, keys)
+    }
+
+    /// Advance the slip fit within the frame's budget; true while it runs.
+    pub fn update_slip_fit(&mut self) -> bool {
+        self.slip
+            .as_mut()
+            .is_some_and(|st| st.step(FIT_BUDGET_MS, crate::platform::now_ms))
+    }
+
+    /// Stop the slip fit.
+    pub fn cancel_slip_fit(&mut self) {
+        if let Some(st) = self.slip.as_mut() {
+            st.cancel();
+        }
+    }
+
+    /// Put the slip fit's values on the sliders.
+    pub fn apply_slip_fit(&mut self) -> Result<(), String> {
+        let values = self
+            .slip
+            .as_ref()
+            .and_then(|st| st.fitted_values())
+            .ok_or("no slip fit to apply")?;
+        for (k, v) in values {
+            self.settings.set(&k, v)?;
+        }
+        self.update();
+        Ok(())
     }
 
     /// Measured points on screen, all overlays together.
@@ -722,6 +808,20 @@ impl Session {
 
     /// The state as JSON text (for `window.tracksim.state()`).
     pub fn state_json(&mut self) -> String {
+        let config_now = self.settings.config;
+        let slip = self.slip_predicted().map(|st| {
+            let p = st.prediction(&config_now).clone();
+            SlipView {
+                name: st.name.clone(),
+                rows: st.table.rows.len(),
+                score: st.score(&p),
+                fit_progress: st.progress(),
+                fit_rms: st
+                    .result
+                    .as_ref()
+                    .map(|(r, _)| [r.rms_before_m, r.rms_after_m]),
+            }
+        });
         let mut params = serde_json::Map::new();
         for s in config::PARAMS {
             params.insert(
@@ -752,7 +852,9 @@ impl Session {
             recompute_ms: self.recompute_ms,
             frame_ms: self.frame_ms,
             ui_rects: &self.ui_rects,
+            slip,
         };
+
         serde_json::to_string(&view).unwrap_or_else(|e| format!("{{\"last_error\": \"{e}\"}}"))
     }
 

@@ -1,0 +1,182 @@
+//! The slip study: a measured slip table (the real-robot data set's layout: commanded sprocket
+//! speeds with measured slip velocities and side-slip angle), the model's steady states for its
+//! rows, and a fit to it advanced a few iterations per frame. No UI here (`views/slip.rs` draws
+//! it) and no physics (the core's `slip`, `steady` and `fit` do it).
+
+use tracksim_core::{
+    fit::{FitJob, FitOptions, FitResult, FreeParam},
+    slip::{SlipScore, SlipTable, SlipWeights},
+    steady::SteadyState,
+    Config, Scenario,
+};
+
+/// The keys offered for a slip fit: the contact-patch model's and the soil's.
+pub const SLIP_FIT_KEYS: &[&str] = &["phi", "K", "mu_x", "mu_y", "k_v", "e_cp", "x_ref"];
+
+/// The model's steady states for one configuration.
+#[derive(Clone, Debug)]
+pub struct Prediction {
+    /// The configuration predicted.
+    pub config: Config,
+    /// One steady state per row, or why there is none.
+    pub states: Result<Vec<SteadyState>, String>,
+}
+
+/// A loaded slip table with its prediction and fit.
+#[derive(Debug)]
+pub struct SlipStudy {
+    /// File name.
+    pub name: String,
+    /// The measured rows.
+    pub table: SlipTable,
+    /// The prediction for the configuration last asked about.
+    prediction: Option<Prediction>,
+    /// Each row's last steady state `[u, v, w]`: the next prediction starts from it.
+    warm: Vec<Option<[f64; 3]>>,
+    /// A fit being computed.
+    job: Option<FitJob>,
+    /// The last finished fit, with the fitted model's prediction.
+    pub result: Option<(FitResult, Prediction)>,
+}
+
+impl SlipStudy {
+    /// Read a slip table; the error names the line and column.
+    pub fn read(name: &str, text: &str) -> Result<Self, String> {
+        let table = SlipTable::from_csv(text).map_err(|e| format!("{name}: {e}"))?;
+        Ok(Self {
+            name: name.into(),
+            warm: vec![None; table.rows.len()],
+            table,
+            prediction: None,
+            job: None,
+            result: None,
+        })
+    }
+
+    /// The model's steady states for `config` (computed once per configuration, each row's
+    /// Newton solve warm-started from the last prediction).
+    pub fn prediction(&mut self, config: &Config) -> &Prediction {
+        let stale = self.prediction.as_ref().is_none_or(|p| p.config != *config);
+        if stale {
+            let states = tracksim_core::slip::predict_from(config, &self.table, &mut self.warm)
+                .map_err(|e| e.to_string());
+            self.prediction = Some(Prediction {
+                config: *config,
+                states,
+            });
+        }
+        self.prediction.as_ref().expect("set above")
+    }
+
+    /// RMS errors of a prediction against the table (`None` without steady states).
+    pub fn score(&self, p: &Prediction) -> Option<SlipScore> {
+        p.states
+            .as_ref()
+            .ok()
+            .map(|s| tracksim_core::slip::score_of(&p.config, &self.table, s))
+    }
+
+    /// Start fitting `keys` (the core's default bounds around the current values) to the table.
+    pub fn start_fit(&mut self, base: &Scenario, keys: &[&str]) -> Result<(), String> {
+        if keys.is_empty() {
+            return Err("choose at least one key to fit".into());
+        }
+        let free: Vec<FreeParam> = keys
+            .iter()
+            .map(|k| {
+                FreeParam::around(k, &base.config).ok_or_else(|| format!("unknown parameter `{k}`"))
+            })
+            .collect::<Result<_, _>>()?;
+        let job = FitJob::new_slip(
+            base,
+            &free,
+            &self.table,
+            &SlipWeights::default(),
+            &FitOptions::default(),
+        )
+        .map_err(|e| e.to_string())?;
+        self.job = Some(job);
+        self.result = None;
+        Ok(())
+    }
+
+    /// Advance the fit until `now_ms()` passes `budget_ms` from the call; true while it runs.
+    pub fn step(&mut self, budget_ms: f64, now_ms: fn() -> f64) -> bool {
+        let Some(job) = self.job.as_mut() else {
+            return false;
+        };
+        let t0 = now_ms();
+        while !job.step() {
+            if now_ms() - t0 > budget_ms {
+                return true;
+            }
+        }
+        let result = job.result();
+        let fitted = job.best_scenario().config;
+        self.job = None;
+        let states = tracksim_core::slip::predict_from(&fitted, &self.table, &mut self.warm)
+            .map_err(|e| e.to_string());
+        self.result = Some((
+            result,
+            Prediction {
+                config: fitted,
+                states,
+            },
+        ));
+        false
+    }
+
+    /// Fraction of the fit done, while one runs.
+    pub fn progress(&self) -> Option<f64> {
+        self.job.as_ref().map(FitJob::progress)
+    }
+
+    /// Stop the fit (nothing changes).
+    pub fn cancel(&mut self) {
+        self.job = None;
+    }
+
+    /// The fitted keys and values of the last fit.
+    pub fn fitted_values(&self) -> Option<Vec<(String, f64)>> {
+        self.result
+            .as_ref()
+            .map(|(r, _)| r.params.iter().map(|p| (p.key.clone(), p.value)).collect())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TABLE: &str = include_str!("../../../data/maxxii-indoor/slip-train.csv");
+
+    #[test]
+    fn predicts_scores_and_fits_the_robot_table() {
+        let mut st = SlipStudy::read("slip-train.csv", TABLE).unwrap();
+        let robot = tracksim_core::presets::find("maxxii-indoor-turn")
+            .unwrap()
+            .scenario();
+        let p = st.prediction(&robot.config).clone();
+        let before = st.score(&p).unwrap();
+        // the same figures as the core's own score
+        let core = tracksim_core::slip::score(&robot.config, &st.table).unwrap();
+        assert!((before.beta_l_m_s - core.beta_l_m_s).abs() < 1e-9);
+        st.start_fit(&robot, &["k_v", "x_ref"]).unwrap();
+        while st.step(5.0, || 0.0) {}
+        let (r, fitted) = st.result.clone().unwrap();
+        let after = st.score(&fitted).unwrap();
+        assert!(r.rms_after_m < r.rms_before_m, "{r:?}");
+        assert!(
+            after.alpha_rad.unwrap() < before.alpha_rad.unwrap(),
+            "{before:?} -> {after:?}"
+        );
+        assert_eq!(st.fitted_values().unwrap().len(), 2);
+        // a bad file keeps nothing half-read and says where
+        let e = SlipStudy::read(
+            "bad.csv",
+            "omega_l,omega_r,beta_l,beta_r,alpha\n1,2,x,0,0\n",
+        )
+        .unwrap_err();
+        assert!(e.starts_with("bad.csv") && e.contains("line 2"), "{e}");
+    }
+}

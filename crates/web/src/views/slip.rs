@@ -1,0 +1,216 @@
+//! The slip view: a real robot's measured steady-state slip against the model's, over the
+//! commanded speeds, with a fit to it and "apply".
+
+use egui::{Color32, RichText};
+use egui_plot::{Legend, MarkerShape, Plot, PlotPoints, Points};
+
+use crate::{
+    plot_axes::readable,
+    session::Session,
+    slip_study::{Prediction, SLIP_FIT_KEYS},
+};
+
+/// The view's own state: which keys are free.
+#[derive(Clone, Debug)]
+pub struct SlipViewState {
+    /// One flag per [`SLIP_FIT_KEYS`] key.
+    pub free: Vec<bool>,
+}
+
+impl Default for SlipViewState {
+    fn default() -> Self {
+        Self {
+            free: SLIP_FIT_KEYS
+                .iter()
+                .map(|k| matches!(*k, "phi" | "k_v" | "e_cp" | "x_ref"))
+                .collect(),
+        }
+    }
+}
+
+const MEASURED: Color32 = Color32::from_rgb(230, 120, 20);
+const PREDICTED: Color32 = Color32::from_rgb(60, 110, 220);
+const FITTED: Color32 = Color32::from_rgb(40, 170, 40);
+
+/// Points `[x, y]` of one quantity of every row: `x` from the commanded sprocket speeds, `y` from
+/// a slip velocity pair and side-slip angle; `None` drops the row.
+type Pick<'a> = &'a dyn Fn([f64; 2], [f64; 2], f64) -> Option<[f64; 2]>;
+
+/// A side-slip angle about the line of travel: reversing rows (near +-pi) folded by pi, so that
+/// a measured 3.1 and a predicted -3.1 rad show as the small angles they are.
+fn fold(a: f64) -> f64 {
+    use core::f64::consts::{FRAC_PI_2, PI};
+    if a > FRAC_PI_2 {
+        a - PI
+    } else if a < -FRAC_PI_2 {
+        a + PI
+    } else {
+        a
+    }
+}
+
+/// Draw the view.
+pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SlipViewState) {
+    egui::ScrollArea::vertical().show(ui, |ui| {
+        ui.heading("Steady-state slip of a real robot: measured against the model");
+        let config = session.settings.config;
+        let (r, b) = (
+            config.params.vehicle.sprocket_radius_m,
+            config.params.vehicle.half_track_m,
+        );
+        let Some(st) = session.slip_predicted() else {
+            ui.label(
+                "Load a slip table (Open CSV… or drop a file) with columns omega_l, omega_r (sprocket rad/s), \
+                 beta_l, beta_r (slip velocity, m/s) and alpha (side-slip angle, rad), as in \
+                 data/maxxii-indoor/slip-train.csv. The preset maxxii-indoor-turn is that robot; \
+                 the contact-patch track model (track_model = 1) is the one that can fit it.",
+            );
+            return;
+        };
+        let prediction = st.prediction(&config).clone();
+        let table = st.table.clone();
+        let name = st.name.clone();
+        let score = st.score(&prediction);
+        let fitted = st.result.clone();
+        let fitted_score = fitted.as_ref().and_then(|(_, p)| st.score(p));
+        let progress = st.progress();
+        ui.label(format!("{name}: {} rows", table.rows.len()));
+        match (&prediction.states, score) {
+            (Ok(_), Some(s)) => {
+                ui.label(format!("current settings: {}", tracksim_core::slip::describe(&s)));
+            }
+            (Err(e), _) => {
+                ui.colored_label(Color32::from_rgb(220, 80, 60), format!("no steady state: {e}"));
+            }
+            _ => {}
+        }
+        ui.horizontal_wrapped(|ui| {
+            ui.label("free:");
+            for (k, key) in SLIP_FIT_KEYS.iter().enumerate() {
+                ui.checkbox(&mut state.free[k], *key);
+            }
+        });
+        ui.label(
+            RichText::new(
+                "Bounds: a quarter to four times the current value within the valid range (e_cp within ±l/3, \
+                 x_ref within ±l). Levenberg-Marquardt on both slip velocities (m/s) and the side-slip angle \
+                 at 0.1 m/s per rad over the moving rows.",
+            )
+            .small(),
+        );
+        ui.horizontal(|ui| {
+            if let Some(p) = progress {
+                ui.add(
+                    egui::ProgressBar::new(p as f32)
+                        .text(format!("fitting {:.0} %", 100.0 * p))
+                        .desired_width(240.0),
+                );
+                if ui.button("Cancel").clicked() {
+                    session.cancel_slip_fit();
+                }
+            } else if ui.button("Fit to the table").clicked() {
+                let keys: Vec<&str> = SLIP_FIT_KEYS
+                    .iter()
+                    .zip(&state.free)
+                    .filter(|(_, f)| **f)
+                    .map(|(k, _)| *k)
+                    .collect();
+                if let Err(e) = session.start_slip_fit(&keys) {
+                    session.last_error = Some(e);
+                }
+            }
+        });
+        if let Some((res, _)) = &fitted {
+            egui::Grid::new("slip-fit").striped(true).num_columns(5).show(ui, |ui| {
+                for h in ["parameter", "before", "fitted", "std error", "identifiable"] {
+                    ui.strong(h);
+                }
+                ui.end_row();
+                for p in &res.params {
+                    ui.label(&p.key);
+                    ui.label(RichText::new(format!("{:.6}", p.initial)).monospace());
+                    ui.label(RichText::new(format!("{:.6}", p.value)).monospace());
+                    ui.label(RichText::new(format!("{:.2e}", p.std_error)).monospace());
+                    ui.label(if p.identifiable { "yes" } else { "NO" });
+                    ui.end_row();
+                }
+            });
+            if let Some(s) = fitted_score {
+                ui.label(format!("fitted: {}", tracksim_core::slip::describe(&s)));
+            }
+            for n in &res.notes {
+                ui.label(RichText::new(n).color(Color32::from_rgb(220, 140, 40)));
+            }
+            if ui.button("Apply (put the fitted values on the sliders)").clicked() {
+                if let Err(e) = session.apply_slip_fit() {
+                    session.last_error = Some(e);
+                }
+            }
+        }
+        let moving = |om: [f64; 2]| (r * (om[0] + om[1]) / 2.0).abs() >= tracksim_core::slip::ALPHA_MIN_SPEED_M_S;
+        let plots: [(&str, &str, &str, Pick<'_>); 3] = [
+            (
+                "slip-beta-l",
+                "commanded left track speed r w_L (m/s)",
+                "left slip velocity beta_L (m/s)",
+                &|om, beta, _| Some([r * om[0], beta[0]]),
+            ),
+            (
+                "slip-beta-r",
+                "commanded right track speed r w_R (m/s)",
+                "right slip velocity beta_R (m/s)",
+                &|om, beta, _| Some([r * om[1], beta[1]]),
+            ),
+            (
+                "slip-alpha",
+                "commanded yaw rate r (w_R - w_L) / 2b (rad/s); rows moving >= 0.05 m/s, reversing ones about pi",
+                "side slip alpha (rad)",
+                &|om, _, a| moving(om).then_some([r * (om[1] - om[0]) / (2.0 * b), fold(a)]),
+            ),
+        ];
+        let series = |p: &Prediction, pick: Pick<'_>| -> Vec<[f64; 2]> {
+            match &p.states {
+                Ok(states) => states
+                    .iter()
+                    .filter_map(|s| pick(s.omega_rad_s, s.beta_m_s, s.alpha_rad))
+                    .collect(),
+                Err(_) => Vec::new(),
+            }
+        };
+        let width = ui.available_width();
+        for (id, x_label, y_label, pick) in plots {
+            let measured: Vec<[f64; 2]> = table
+                .rows
+                .iter()
+                .filter_map(|row| pick(row.omega_rad_s, row.beta_m_s, row.alpha_rad))
+                .collect();
+            let predicted = series(&prediction, pick);
+            let after = fitted.as_ref().map(|(_, p)| series(p, pick));
+            readable(Plot::new(id), x_label, y_label)
+                .height(220.0)
+                .width(width)
+                .legend(Legend::default())
+                .show(ui, |p| {
+                    p.points(
+                        Points::new("measured", PlotPoints::from(measured))
+                            .color(MEASURED)
+                            .radius(3.0),
+                    );
+                    p.points(
+                        Points::new("model (current settings)", PlotPoints::from(predicted))
+                            .color(PREDICTED)
+                            .shape(MarkerShape::Cross)
+                            .radius(3.5),
+                    );
+                    if let Some(after) = after {
+                        p.points(
+                            Points::new("model (fitted)", PlotPoints::from(after))
+                                .color(FITTED)
+                                .shape(MarkerShape::Diamond)
+                                .radius(3.0),
+                        );
+                    }
+                });
+        }
+    });
+}
