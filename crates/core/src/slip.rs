@@ -44,15 +44,7 @@ impl SlipTable {
     /// Whether `text`'s header names a slip table's measured columns (`beta_l`, `beta_r`,
     /// `alpha`): how the app tells a slip table from a measured path.
     pub fn looks_like(text: &str) -> bool {
-        let header = text
-            .lines()
-            .map(|l| l.trim_start_matches('\u{feff}').trim())
-            .find(|l| !l.is_empty() && !l.starts_with('#'))
-            .unwrap_or("");
-        let names: Vec<String> = header
-            .split([',', ';', '\t', ' '])
-            .map(|n| n.trim().trim_matches('"').to_ascii_lowercase())
-            .collect();
+        let names = crate::text_table::header_names(text);
         ["beta_l", "beta_r", "alpha"]
             .iter()
             .all(|k| names.iter().any(|n| n == k))

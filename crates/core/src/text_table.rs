@@ -97,6 +97,19 @@ pub fn detect_delimiter(header: &str) -> Delimiter {
     }
 }
 
+/// The header's column names, lower-cased (empty for a text without a header): what the app and
+/// the CLI look at to tell a slip table, an input schedule and a measured path apart.
+pub fn header_names(text: &str) -> Vec<String> {
+    let Some(line) = data_lines(text).next() else {
+        return Vec::new();
+    };
+    let mut cells = Vec::new();
+    if split(line.text, detect_delimiter(line.text), &mut cells).is_err() {
+        return Vec::new();
+    }
+    cells.iter().map(|c| c.to_ascii_lowercase()).collect()
+}
+
 /// Split one row into cells (trimmed, quotes removed) into `out`, borrowing where no quote needs
 /// undoing. Returns an error text for an unterminated quote.
 pub fn split<'a>(

@@ -443,28 +443,8 @@ impl TracksimApp {
         }
     }
 
-    /// The control panel.
-    pub fn controls(&mut self, ui: &mut egui::Ui) {
-        ui.heading("Input");
-        let mode = self.session.borrow().settings.mode;
-        ui.horizontal_wrapped(|ui| {
-            let has_induction = self.session.borrow().settings.has_induction();
-            for m in [
-                InputMode::Sprockets,
-                InputMode::Bytes,
-                InputMode::Target,
-                InputMode::Induction,
-            ] {
-                if m == InputMode::Induction && !has_induction {
-                    continue;
-                }
-                if ui.selectable_label(mode == m, m.label()).clicked() && mode != m {
-                    let mut s = self.session.borrow_mut();
-                    s.settings.mode = m;
-                    s.update();
-                }
-            }
-        });
+    /// The sliders of input `mode`.
+    fn input_sliders(&mut self, ui: &mut egui::Ui, mode: InputMode) {
         match mode {
             InputMode::Sprockets => {
                 self.input_slider(
@@ -515,6 +495,45 @@ impl TracksimApp {
                 );
             }
         }
+    }
+
+    /// The control panel.
+    pub fn controls(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Input");
+        let mode = self.session.borrow().settings.mode;
+        ui.horizontal_wrapped(|ui| {
+            let has_induction = self.session.borrow().settings.has_induction();
+            for m in [
+                InputMode::Sprockets,
+                InputMode::Bytes,
+                InputMode::Target,
+                InputMode::Induction,
+            ] {
+                if m == InputMode::Induction && !has_induction {
+                    continue;
+                }
+                if ui.selectable_label(mode == m, m.label()).clicked() && mode != m {
+                    let mut s = self.session.borrow_mut();
+                    s.settings.mode = m;
+                    s.update();
+                }
+            }
+        });
+        let schedule = self
+            .session
+            .borrow()
+            .settings
+            .active_schedule()
+            .map(|t| (t.len(), t.last_time_s()));
+        if let Some((rows, last)) = schedule {
+            ui.label(format!(
+                "driven by a timed schedule: {rows} rows, 0 to {last} s (the sliders are not used)"
+            ));
+            if ui.button("Use constant values instead").clicked() {
+                self.session.borrow_mut().clear_schedule();
+            }
+        }
+        ui.add_enabled_ui(schedule.is_none(), |ui| self.input_sliders(ui, mode));
 
         ui.separator();
         ui.heading("Soil");

@@ -280,6 +280,9 @@ impl Session {
         if tracksim_core::slip::SlipTable::looks_like(text) {
             return self.load_slip_table(name, text);
         }
+        if tracksim_core::drive::TimedInput::looks_like(text) {
+            return self.load_schedule(name, text);
+        }
         let choice = self.remembered_columns(text).unwrap_or_default();
         self.load_csv_with(name, text, &choice)
     }
@@ -338,6 +341,30 @@ impl Session {
                 Ok(())
             }
         }
+    }
+
+    /// Load an input schedule (`t,ch2,ch4` or `t,w_l,w_r`): it drives the run in its mode, the
+    /// duration lengthened to cover it; on error nothing changes and the message names the line.
+    pub fn load_schedule(&mut self, name: &str, text: &str) -> Result<(), String> {
+        match tracksim_core::drive::TimedInput::from_csv(text) {
+            Ok(t) => {
+                self.settings.set_schedule(t);
+                self.last_error = None;
+                self.update();
+                Ok(())
+            }
+            Err(e) => {
+                let e = format!("{name}: {e}");
+                self.last_error = Some(e.clone());
+                Err(e)
+            }
+        }
+    }
+
+    /// Stop driving the run by a schedule: the slider values drive it again.
+    pub fn clear_schedule(&mut self) {
+        self.settings.schedule = None;
+        self.update();
     }
 
     /// Load a slip table (it replaces the one loaded before only if it reads).
@@ -891,6 +918,29 @@ impl Session {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_schedule_file_drives_the_run_until_cleared() {
+        let mut s = Session::new(Settings::from_preset("paper-a-bytes-right-turn").unwrap());
+        let constant_end = s.end_point().unwrap();
+        // straight for 4 s, then a hard left, then stop: a path no constant input gives
+        s.load_csv("drive.csv", "t,ch2,ch4\n0,200,128\n4,200,60\n8,128,128\n")
+            .unwrap();
+        assert!(s.settings.active_schedule().is_some());
+        assert!(s.settings.config.run.t_end_s >= 8.0);
+        let end = s.end_point().unwrap();
+        assert!((end.x - constant_end.x).abs() + (end.y - constant_end.y).abs() > 0.1);
+        assert!(end.psi > 0.3, "the left turn shows: {end:?}");
+        // an edit of another parameter keeps the schedule
+        s.set_param("mu_y", 0.5).unwrap();
+        assert!(s.settings.active_schedule().is_some());
+        // a broken schedule names its line and changes nothing
+        let e = s.load_csv("bad.csv", "t,ch2,ch4\n0,128,128\n1,999,128\n").unwrap_err();
+        assert!(e.starts_with("bad.csv") && e.contains("line 3"), "{e}");
+        assert!(s.settings.active_schedule().is_some());
+        s.clear_schedule();
+        assert!(s.settings.active_schedule().is_none());
+    }
 
     #[test]
     fn bad_csv_keeps_the_old_overlay() {

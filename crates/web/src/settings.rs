@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 use tracksim_core::controller::CharTable;
 use tracksim_core::{
     config::{self, Config, IntegratorKind},
-    drive::{ByteSchedule, SprocketSchedule},
+    drive::{ByteSchedule, SprocketSchedule, TimedInput},
     presets,
     sim::{Input, Target},
     soil, Scenario,
@@ -62,6 +62,11 @@ pub struct Settings {
     /// Paper B's drive, for the heavy-crawler presets.
     #[serde(default)]
     pub induction: Option<tracksim_core::drive::InductionDrive>,
+    /// A timed input (a schedule of sprocket speeds or channel bytes, from a preset or a file),
+    /// which drives the run in its mode instead of the constant slider values; kept whole through
+    /// edits, the share link and the exported parameters.
+    #[serde(default)]
+    pub schedule: Option<TimedInput>,
 }
 
 /// Keys that are not [`config::PARAMS`] keys: the input values, with unit and range.
@@ -104,6 +109,7 @@ impl Settings {
             speed: 0.5,
             radius: 2.0,
             induction: None,
+            schedule: TimedInput::of(&sc.input),
         };
         match sc.input {
             Input::Sprockets(sch) => {
@@ -180,7 +186,44 @@ impl Settings {
     /// adaptive (implicit) integrator, which the stiff motor states need.
     pub fn scenario(&self, table: Option<&CharTable>) -> Result<Scenario, String> {
         let mut config = self.config;
-        let input = match self.mode {
+        let input = match (self.mode, &self.schedule) {
+            (InputMode::Sprockets, Some(TimedInput::Sprockets(s))) => Input::Sprockets(s.clone()),
+            (InputMode::Bytes, Some(TimedInput::Bytes(b))) => {
+                config.run.integrator = IntegratorKind::Adaptive;
+                Input::Bytes(b.clone())
+            }
+            _ => self.constant_input(&mut config, table)?,
+        };
+        config.validate().map_err(|e| e.to_string())?;
+        Ok(Scenario { config, input })
+    }
+
+    /// The schedule that drives the current mode, if any.
+    pub fn active_schedule(&self) -> Option<&TimedInput> {
+        match (self.mode, &self.schedule) {
+            (InputMode::Sprockets, Some(s @ TimedInput::Sprockets(_)))
+            | (InputMode::Bytes, Some(s @ TimedInput::Bytes(_))) => Some(s),
+            _ => None,
+        }
+    }
+
+    /// Drive the run by `schedule` (its mode chosen, the duration lengthened to its last row).
+    pub fn set_schedule(&mut self, schedule: TimedInput) {
+        self.mode = match schedule {
+            TimedInput::Bytes(_) => InputMode::Bytes,
+            TimedInput::Sprockets(_) => InputMode::Sprockets,
+        };
+        self.config.run.t_end_s = self.config.run.t_end_s.max(schedule.last_time_s());
+        self.schedule = Some(schedule);
+    }
+
+    /// The input of the slider values (mode (c) needs `table`).
+    fn constant_input(
+        &self,
+        config: &mut Config,
+        table: Option<&CharTable>,
+    ) -> Result<Input, String> {
+        Ok(match self.mode {
             InputMode::Sprockets => Input::Sprockets(
                 SprocketSchedule::new(vec![tracksim_core::drive::SchedulePoint {
                     t_s: 0.0,
@@ -220,9 +263,7 @@ impl Settings {
                     ),
                 })
             }
-        };
-        config.validate().map_err(|e| e.to_string())?;
-        Ok(Scenario { config, input })
+        })
     }
 
     /// Whether the induction mode can be offered (a paper B preset was loaded).
@@ -260,5 +301,39 @@ mod tests {
         assert_eq!(s.get("ch4"), Some(200.0));
         let json = serde_json::to_string(&s).unwrap();
         assert_eq!(serde_json::from_str::<Settings>(&json).unwrap(), s);
+    }
+
+    #[test]
+    fn schedules_of_any_length_survive_settings_link_and_export() {
+        // 20 000 byte rows (a 200 s recorded drive at 100 Hz), from a scenario
+        let points: Vec<tracksim_core::drive::BytePoint> = (0..20_000)
+            .map(|k| tracksim_core::drive::BytePoint {
+                t_s: k as f64 * 0.01,
+                ch2: 150.0 + (k % 90) as f64,
+                ch4: 128.0 + ((k / 7) % 40) as f64 - 20.0,
+            })
+            .collect();
+        let schedule = ByteSchedule::new(points).unwrap();
+        let mut sc = presets::find("paper-a-bytes-right-turn").unwrap().scenario();
+        sc.input = Input::Bytes(schedule.clone());
+        let s = Settings::from_scenario("custom", sc);
+        assert_eq!(s.mode, InputMode::Bytes);
+        let run_input = s.scenario(None).unwrap().input;
+        assert!(run_input == Input::Bytes(schedule.clone()), "every row drives the run");
+        // editing another parameter keeps it
+        let mut edited = s.clone();
+        edited.set("mu_y", 0.4).unwrap();
+        assert!(edited.scenario(None).unwrap().input == Input::Bytes(schedule.clone()));
+        // the exported JSON and the share link carry it whole
+        // (serde_json's `float_roundtrip` feature: without it 0.35000000000000003 came back 1 ulp off)
+        let json = serde_json::to_string(&edited).unwrap();
+        assert!(serde_json::from_str::<Settings>(&json).unwrap() == edited, "JSON round trip");
+        let back = crate::share::parse_fragment(&crate::share::fragment(&edited)).unwrap();
+        assert!(back == edited, "share-link round trip");
+        // settings saved before schedules existed still load
+        let mut old: serde_json::Value = serde_json::from_str(&json).unwrap();
+        old.as_object_mut().unwrap().remove("schedule");
+        let old: Settings = serde_json::from_value(old).unwrap();
+        assert_eq!(old.schedule, None);
     }
 }

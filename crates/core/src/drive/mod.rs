@@ -7,12 +7,14 @@ pub mod dc_motor;
 pub mod induction;
 pub mod mixer;
 pub mod schedule;
+pub mod schedule_file;
 
 pub use channel_drive::{BytePoint, ByteSchedule, ChannelDrive};
 pub use dc_motor::DcMotor;
 pub use induction::{InductionDrive, InductionMotor};
 pub use mixer::Mixer;
 pub use schedule::{SchedulePoint, SprocketSchedule};
+pub use schedule_file::TimedInput;
 
 /// Most extra output columns a drive may add to each sample.
 pub const MAX_OUTPUTS: usize = 8;
