@@ -173,7 +173,22 @@ await check('a fit in the browser recovers mu_y (timed)', async () => {
   console.log(`timing: fit of mu_y and the clock offset ${doc.ms.toFixed(0)} ms (${doc.result.simulations} runs)`);
 });
 
-const timing = { recompute_ms: [], frame_ms: [], fit: fitTiming, paper_b_ms: {}, big_log: {} };
+const slipTiming = {};
+await check('a slip table loads and a six-key slip fit finishes under 5 s (timed)', async () => {
+  const table = await readFile(resolve('data/maxxii-indoor/slip-train.csv'), 'utf8');
+  await page.evaluate(() => window.tracksim.loadPreset('maxxii-indoor-turn'));
+  const loaded = await page.evaluate(t => window.tracksim.loadCsv(t, 'slip-train.csv'), table);
+  assert(loaded === true, 'load: ' + loaded);
+  const st = await state(page);
+  assert(st.slip && st.slip.rows === 135 && st.slip.score, 'slip state ' + JSON.stringify(st.slip));
+  const doc = JSON.parse(await page.evaluate(() => window.tracksim.slipFit('phi,K,mu_x,k_v,e_cp,x_ref')));
+  assert(doc.result && doc.result.rms_after_m < doc.result.rms_before_m, 'fit ' + JSON.stringify(doc).slice(0, 300));
+  slipTiming.ms = doc.ms; slipTiming.table_solves = doc.result.simulations;
+  console.log(`timing: slip fit of 6 keys to 135 rows ${doc.ms.toFixed(0)} ms (${doc.result.simulations} table solves)`);
+  assert(doc.ms < 5000, `the slip fit took ${doc.ms.toFixed(0)} ms`);
+});
+
+const timing = { recompute_ms: [], frame_ms: [], fit: fitTiming, slip_fit: slipTiming, paper_b_ms: {}, big_log: {} };
 await check('paper B presets appear within 0.3 s', async () => {
   for (const name of ['paper-b-pivot-turn-v1', 'paper-b-single-side-turn-v1', 'paper-b-straight-v3']) {
     const ms = await page.evaluate(async n => {

@@ -1,5 +1,6 @@
-//! Golden digests: the exact bits of whole runs. All float math in the core goes through libm,
-//! so the same digests must come out of every target; `scripts/wasm-digest.sh` checks the same
+//! Golden digests: the exact bits of whole runs. All float math in the core goes through libm or
+//! correctly rounded IEEE operations (`float::sqrt`), so the same digests must come out of every
+//! target; `scripts/wasm-digest.sh` checks the same
 //! runs compiled to wasm32 and executed by node.
 
 use tracksim_core::digest::{golden_case_digest, run_digest, GOLDEN_CASES};
@@ -15,6 +16,9 @@ pub const GOLDEN: &[(&str, &str, u64)] = &[
         "adaptive",
         0xda26_fb01_0dbf_cb30,
     ),
+    // the contact-patch model (added with its graded quadrature, reviewed in the snapshot
+    // `maxxii-indoor-turn`)
+    ("maxxii-indoor-turn", "adaptive", 0x5f58_730c_cbec_1215),
 ];
 
 #[test]

@@ -49,7 +49,9 @@
 //! as in Wong's steady-state theory), not a history per belt point; the motion resistance stays
 //! `mu_x W_t` per track (Wong adds it separately too).
 
-use libm::{fabs, sqrt};
+use libm::fabs;
+
+use crate::float::sqrt;
 
 /// `exp(-x)` for `0 <= x <= 40`, to about 1e-15 relative, in basic IEEE operations only (the same
 /// bits natively and in wasm): `x = k ln 2 + r` (Cody-Waite, `|r| <= ln 2 / 2`), a degree-11 Taylor

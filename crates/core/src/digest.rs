@@ -31,6 +31,11 @@ pub const GOLDEN_CASES: &[(&str, crate::config::IntegratorKind)] = &[
         "paper-a-bytes-right-turn",
         crate::config::IntegratorKind::Adaptive,
     ),
+    // the contact-patch model: square roots, the polynomial exponential, the graded quadrature
+    (
+        "maxxii-indoor-turn",
+        crate::config::IntegratorKind::Adaptive,
+    ),
 ];
 
 /// Digest of golden case `i`, `None` past the end or if the run fails.

@@ -502,7 +502,7 @@ impl FitJob {
     /// sum of squared residuals.
     fn rms_of(&self, ssr: f64) -> f64 {
         let per_point = if self.slip.is_some() { 3 } else { 2 };
-        libm::sqrt(ssr / (self.n_res / per_point).max(1) as f64)
+        crate::float::sqrt(ssr / (self.n_res / per_point).max(1) as f64)
     }
 
     /// The scenario with the best values found so far.
@@ -633,7 +633,7 @@ impl FitJob {
             if let Some(col) = solve(a.clone(), e) {
                 if col[k] > 0.0 && col[k].is_finite() {
                     let (lo, hi) = pb.bounds(k);
-                    se[k] = libm::sqrt(s2 * col[k]) * (hi - lo);
+                    se[k] = crate::float::sqrt(s2 * col[k]) * (hi - lo);
                 }
             }
         }

@@ -51,6 +51,7 @@ pub mod drive;
 pub mod dynamics;
 pub mod error;
 pub mod fit;
+pub mod float;
 pub mod friction;
 pub mod integrate;
 pub mod kinematics;

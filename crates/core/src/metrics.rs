@@ -17,7 +17,7 @@ pub fn rms_percentage_error(pred: &[f64], meas: &[f64], min_abs: f64) -> Option<
             n += 1;
         }
     }
-    (n > 0).then(|| 100.0 * libm::sqrt(sum / n as f64))
+    (n > 0).then(|| 100.0 * crate::float::sqrt(sum / n as f64))
 }
 
 /// A point of a path: `[t (s), x (m), y (m)]`.
@@ -80,7 +80,7 @@ pub fn position_at(pred: &[PathPoint], t: f64) -> Option<[f64; 2]> {
 }
 
 fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
-    libm::sqrt(segment_distance2(p, a, b))
+    crate::float::sqrt(segment_distance2(p, a, b))
 }
 
 /// Distance from a point to the nearest point of a polyline, in m (a linear scan; see
@@ -237,7 +237,7 @@ impl<'a> PathIndex<'a> {
                 n += 1;
             }
         }
-        (libm::sqrt(best), best_seg)
+        (crate::float::sqrt(best), best_seg)
     }
 }
 
@@ -279,8 +279,8 @@ impl ErrorSums {
         if self.time_points == 0 || self.points == 0 {
             return None;
         }
-        let rms_m = libm::sqrt(self.time_d2 / self.time_points as f64);
-        let path_rms_m = libm::sqrt(self.path_d2 / self.points as f64);
+        let rms_m = crate::float::sqrt(self.time_d2 / self.time_points as f64);
+        let path_rms_m = crate::float::sqrt(self.path_d2 / self.points as f64);
         let pct = |v: f64| (extent_m > 0.0).then(|| 100.0 * v / extent_m);
         Some(TrajectoryError {
             rms_m,
@@ -358,7 +358,7 @@ mod tests {
         let meas: Vec<PathPoint> = (0..=3).map(|k| [k as f64 + 1.0, k as f64, 0.3]).collect();
         let e = trajectory_error(&pred, &meas).unwrap();
         // time-aligned: each point is 1 m behind and 0.3 m aside -> sqrt(1.09)
-        assert!((e.rms_m - libm::sqrt(1.09)).abs() < 1e-12);
+        assert!((e.rms_m - crate::float::sqrt(1.09)).abs() < 1e-12);
         // path-aligned: only the 0.3 m offset
         assert!((e.path_rms_m - 0.3).abs() < 1e-12);
         // extent of the measured path: hypot(3, 0) = 3

@@ -197,9 +197,9 @@ pub fn score_of(
     }
     let n = table.rows.len().max(1) as f64;
     SlipScore {
-        beta_l_m_s: libm::sqrt(l / n),
-        beta_r_m_s: libm::sqrt(r / n),
-        alpha_rad: (na > 0).then(|| libm::sqrt(a / na as f64)),
+        beta_l_m_s: crate::float::sqrt(l / n),
+        beta_r_m_s: crate::float::sqrt(r / n),
+        alpha_rad: (na > 0).then(|| crate::float::sqrt(a / na as f64)),
         rows: table.rows.len(),
         alpha_rows: na,
     }

@@ -105,6 +105,28 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
     set("fit", fit.as_ref());
     fit.forget();
 
+    let s = session.clone();
+    let slip_fit = Closure::<dyn Fn(String) -> JsValue>::new(move |keys: String| {
+        let keys: Vec<&str> = keys
+            .split(',')
+            .map(str::trim)
+            .filter(|k| !k.is_empty())
+            .collect();
+        let t0 = crate::platform::now_ms();
+        let mut sess = s.borrow_mut();
+        if let Err(e) = sess.start_slip_fit(&keys) {
+            return JsValue::from_str(&e);
+        }
+        while sess.update_slip_fit() {}
+        let ms = crate::platform::now_ms() - t0;
+        let result = sess
+            .slip()
+            .and_then(|st| st.result.as_ref().map(|(r, _)| r.clone()));
+        JsValue::from_str(&serde_json::json!({ "ms": ms, "result": result }).to_string())
+    });
+    set("slipFit", slip_fit.as_ref());
+    slip_fit.forget();
+
     let s = session;
     let link = Closure::<dyn Fn() -> JsValue>::new(move || {
         JsValue::from_str(&crate::platform::share_link(&share::fragment(

@@ -935,7 +935,9 @@ mod tests {
         s.set_param("mu_y", 0.5).unwrap();
         assert!(s.settings.active_schedule().is_some());
         // a broken schedule names its line and changes nothing
-        let e = s.load_csv("bad.csv", "t,ch2,ch4\n0,128,128\n1,999,128\n").unwrap_err();
+        let e = s
+            .load_csv("bad.csv", "t,ch2,ch4\n0,128,128\n1,999,128\n")
+            .unwrap_err();
         assert!(e.starts_with("bad.csv") && e.contains("line 3"), "{e}");
         assert!(s.settings.active_schedule().is_some());
         s.clear_schedule();

@@ -314,12 +314,17 @@ mod tests {
             })
             .collect();
         let schedule = ByteSchedule::new(points).unwrap();
-        let mut sc = presets::find("paper-a-bytes-right-turn").unwrap().scenario();
+        let mut sc = presets::find("paper-a-bytes-right-turn")
+            .unwrap()
+            .scenario();
         sc.input = Input::Bytes(schedule.clone());
         let s = Settings::from_scenario("custom", sc);
         assert_eq!(s.mode, InputMode::Bytes);
         let run_input = s.scenario(None).unwrap().input;
-        assert!(run_input == Input::Bytes(schedule.clone()), "every row drives the run");
+        assert!(
+            run_input == Input::Bytes(schedule.clone()),
+            "every row drives the run"
+        );
         // editing another parameter keeps it
         let mut edited = s.clone();
         edited.set("mu_y", 0.4).unwrap();
@@ -327,7 +332,10 @@ mod tests {
         // the exported JSON and the share link carry it whole
         // (serde_json's `float_roundtrip` feature: without it 0.35000000000000003 came back 1 ulp off)
         let json = serde_json::to_string(&edited).unwrap();
-        assert!(serde_json::from_str::<Settings>(&json).unwrap() == edited, "JSON round trip");
+        assert!(
+            serde_json::from_str::<Settings>(&json).unwrap() == edited,
+            "JSON round trip"
+        );
         let back = crate::share::parse_fragment(&crate::share::fragment(&edited)).unwrap();
         assert!(back == edited, "share-link round trip");
         // settings saved before schedules existed still load

@@ -188,7 +188,8 @@ impl InductionDrive {
         // field: rated flux below base speed, weakened above
         let psi_ref = m.rated_flux_wb * (m.base_speed_rad_s / w_m.abs().max(1e-9)).min(1.0);
         let i_d_ref = psi_ref / m.l_m_h;
-        let i_q_max = libm::sqrt((m.max_current_a * m.max_current_a - i_d_ref * i_d_ref).max(0.0));
+        let i_q_max =
+            crate::float::sqrt((m.max_current_a * m.max_current_a - i_d_ref * i_d_ref).max(0.0));
         // speed loop
         // anti-windup by back-calculation (continuous, so the implicit integrator sees no jumps)
         let (i_q_ref, dz_w) = if cmd.powered {
@@ -208,7 +209,7 @@ impl InductionDrive {
         // the voltage limit keeps the flux axis first: u_d within the limit, u_q gets what is left
         let u_max = m.max_voltage_v;
         let u_d = raw_d.clamp(-u_max, u_max);
-        let u_q_max = libm::sqrt((u_max * u_max - u_d * u_d).max(0.0));
+        let u_q_max = crate::float::sqrt((u_max * u_max - u_d * u_d).max(0.0));
         let u_q = raw_q.clamp(-u_q_max, u_q_max);
         let back = g.ki_current / g.kp_current;
         let dz_d = g.ki_current * e_d + (u_d - raw_d) * back;

@@ -126,7 +126,7 @@ where
             scaled += s * s;
             prev_inc[i] = d;
         }
-        if scaled > 1e-16 && np > 0.0 && dot < -0.5 * libm::sqrt(nn * np) {
+        if scaled > 1e-16 && np > 0.0 && dot < -0.5 * crate::float::sqrt(nn * np) {
             reversals += 1;
         } else {
             reversals = 0;
@@ -170,5 +170,5 @@ fn defect_ratio<S: OdeSystem + ?Sized>(
         let f = 0.5 * (st.f0[i].abs() + st.f1[i].abs());
         f2 += f * f;
     }
-    libm::sqrt(d2) / (libm::sqrt(f2) + 1e-6)
+    crate::float::sqrt(d2) / (crate::float::sqrt(f2) + 1e-6)
 }

@@ -231,7 +231,7 @@ where
             for i in 0..q {
                 disp2 += inc[i] * inc[i];
             }
-            let qsc = opt.atol + opt.rtol * libm::sqrt(disp2);
+            let qsc = opt.atol + opt.rtol * crate::float::sqrt(disp2);
             let mut qe: f64 = 0.0;
             for i in 0..q {
                 let r = qerr[i].abs() / qsc;

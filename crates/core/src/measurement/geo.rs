@@ -8,7 +8,9 @@
 //! curvature), which [`projection_error_m`] reports for a log's extent: a millimetre at 100 m at
 //! mid latitudes, 0.1 m at 1 km.
 
-use libm::{cos, fabs, sin, sqrt, tan};
+use libm::{cos, fabs, sin, tan};
+
+use crate::float::sqrt;
 
 /// WGS-84 semi-major axis, in m.
 pub const A_M: f64 = 6_378_137.0;
