@@ -4,7 +4,7 @@ use tracksim_core::{
     config::{Config, IntegratorKind},
     controller::{characterise, CharTable, InverseDatabase, Sweep},
     drive::ByteSchedule,
-    sim::Input,
+    scenario::Input,
     validation::manoeuvre_bytes,
     Scenario,
 };
@@ -172,7 +172,7 @@ fn target_mode_reaches_the_requested_turn() {
     let mut sc = preset("paper-a-straight");
     sc.config.run.integrator = IntegratorKind::Adaptive;
     sc.config.run.t_end_s = 15.0;
-    sc.input = Input::Target(tracksim_core::sim::Target {
+    sc.input = Input::Target(tracksim_core::scenario::Target {
         speed_m_s: 0.5,
         radius_m: -1.5,
         table: Some(default_table()),

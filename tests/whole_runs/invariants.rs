@@ -1,6 +1,6 @@
 //! Physics invariants of the vehicle model (model.md section 2; issue: the dynamics core).
 
-use tracksim_core::{config::IntegratorKind, drive::SprocketSchedule, sim::Input, Scenario};
+use tracksim_core::{config::IntegratorKind, drive::SprocketSchedule, scenario::Input, Scenario};
 use tracksim_tests::{end, end_distance, path_length, preset, run};
 
 fn with_sprockets(mut sc: Scenario, omega_l: f64, omega_r: f64) -> Scenario {

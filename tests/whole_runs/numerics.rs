@@ -6,7 +6,7 @@
 use tracksim_core::{
     config::IntegratorKind,
     drive::{BytePoint, ByteSchedule, SchedulePoint, SprocketSchedule},
-    sim::Input,
+    scenario::Input,
     Run, Scenario,
 };
 use tracksim_tests::{preset, run};

@@ -135,7 +135,7 @@ impl tracksim_core::integrate::OdeSystem for Bench {
 }
 
 fn bench_steady(load_n_m: f64, wheel_ref: f64) -> [f64; 8] {
-    use tracksim_core::{drive::Drive, integrate::rosenbrock, sim::Input};
+    use tracksim_core::{drive::Drive, integrate::rosenbrock, scenario::Input};
     let Input::Induction(mut drive) = preset("paper-b-straight-v2").input else {
         panic!("an induction preset")
     };

@@ -9,7 +9,7 @@ use tracksim_core::{
     drive::{ByteSchedule, SprocketSchedule},
     measurement::{columns::ColumnChoice, placement::Placement},
     presets,
-    sim::{Input, Target},
+    scenario::{Input, Target},
     soil,
     text_table::quote,
     ParamError, Scenario,

@@ -645,7 +645,7 @@ fn inverse(a: &SimulateArgs) -> ExitCode {
         Ok(s) => s,
         Err(e) => return fail(e, 2),
     };
-    let tracksim_core::sim::Input::Target(t) = &sc.input else {
+    let tracksim_core::scenario::Input::Target(t) = &sc.input else {
         return fail("inverse needs --v and --rho", 2);
     };
     let table = match &t.table {

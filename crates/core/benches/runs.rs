@@ -63,7 +63,7 @@ fn bench_contact_patch(c: &mut Criterion) {
 fn bench_schedule(c: &mut Criterion) {
     use tracksim_core::{
         drive::{SchedulePoint, SprocketSchedule},
-        sim::Input,
+        scenario::Input,
     };
     // a million rows at 1 kHz (1000 s): one step per row at least
     let pts: Vec<SchedulePoint> = (0..1_000_000)

@@ -16,7 +16,7 @@ use alloc::{format, string::String, vec::Vec};
 use crate::{
     error::SimError,
     metrics::{position_at, PathPoint},
-    sim::Scenario,
+    scenario::Scenario,
 };
 
 /// Relative standard error above which a fitted parameter is called not identifiable.

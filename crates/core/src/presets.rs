@@ -3,7 +3,7 @@
 use crate::{
     config::{Config, IntegratorKind},
     drive::{ByteSchedule, SprocketSchedule},
-    sim::{Input, Scenario},
+    scenario::{Input, Scenario},
 };
 
 /// A named, documented scenario.

@@ -1,11 +1,11 @@
-//! The run loop: a scenario (configuration + input) integrated to samples.
+//! The run loop: a configuration and a drive integrated to samples (kept, or streamed), below
+//! the controller and [`crate::scenario`], which build the drive from what the user asks for.
 
 use alloc::vec::Vec;
 
 use crate::{
     config::{Config, IntegratorKind},
-    controller::{characterise, CharTable, InverseDatabase, Sweep},
-    drive::{ByteSchedule, Drive, SprocketLoads, SprocketSchedule},
+    drive::{Drive, SprocketLoads, SprocketSchedule},
     dynamics::{pose_rates, Model, PSI, U, V, VEHICLE_STATES, W},
     error::{FailedState, SimError},
     integrate::{rk4, rosenbrock, DenseStep, OdeSystem, StepFailure, MAX_STATES},
@@ -14,72 +14,6 @@ use crate::{
 
 /// Body speeds beyond which a run is declared diverged, in m/s (and rad/s for the yaw rate).
 pub const RUNAWAY_SPEED: f64 = 1.0e3;
-
-/// What drives the sprockets (model.md section 4's three input modes).
-#[derive(Clone, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub enum Input {
-    /// (a) Prescribed sprocket speeds (paper A's validation runs).
-    Sprockets(SprocketSchedule),
-    /// (b) Channel bytes through the mixer to the DC motors of `params.drive_train`.
-    Bytes(ByteSchedule),
-    /// (c) A desired speed and turning radius, turned into bytes by the inverse database, then (b).
-    Target(Target),
-    /// Paper B's drive: speed-controlled induction motors per side (the drive's wheel radius is
-    /// replaced by the vehicle's `r`).
-    Induction(crate::drive::InductionDrive),
-}
-
-/// A desired steady motion for input mode (c).
-#[derive(Clone, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct Target {
-    /// Desired speed `V`, in m/s.
-    pub speed_m_s: f64,
-    /// Desired turning radius `rho`, in m (positive right, infinite straight).
-    pub radius_m: f64,
-    /// The characterisation to invert; `None` runs the default [`Sweep`] on this configuration.
-    pub table: Option<CharTable>,
-}
-
-/// The largest target speed, in m/s.
-pub const MAX_TARGET_SPEED_M_S: f64 = 100.0;
-/// The smallest target turning radius, in m (an infinite radius is a straight line).
-pub const MIN_TARGET_RADIUS_M: f64 = 1.0e-3;
-
-impl Target {
-    /// Check the request: a finite speed of at most [`MAX_TARGET_SPEED_M_S`], a radius of at least
-    /// [`MIN_TARGET_RADIUS_M`] in size (infinite for straight).
-    pub fn check(speed_m_s: f64, radius_m: f64) -> Result<(), SimError> {
-        if !(speed_m_s.is_finite() && speed_m_s.abs() <= MAX_TARGET_SPEED_M_S) {
-            return Err(SimError::Input {
-                what: alloc::format!(
-                    "target speed {} m/s is out of range; valid range [-{MAX_TARGET_SPEED_M_S}, {MAX_TARGET_SPEED_M_S}] m/s",
-                    crate::config::num(speed_m_s)
-                ),
-            });
-        }
-        if radius_m.is_nan() || radius_m.abs() < MIN_TARGET_RADIUS_M {
-            return Err(SimError::Input {
-                what: alloc::format!(
-                    "target radius {} m is out of range: its size must be at least {MIN_TARGET_RADIUS_M} m (inf for straight; positive turns right)",
-                    crate::config::num(radius_m)
-                ),
-            });
-        }
-        Ok(())
-    }
-}
-
-/// A complete run description.
-#[derive(Clone, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct Scenario {
-    /// Parameters and solver settings.
-    pub config: Config,
-    /// The input.
-    pub input: Input,
-}
 
 /// The vehicle plus a drive as one ODE: states `[X, Y, psi, u, v, w, drive...]`.
 pub struct VehicleOde<'a, D: Drive + ?Sized> {
@@ -212,7 +146,7 @@ fn check_state(t: f64, y: &[f64]) -> Result<(), SimError> {
     })
 }
 
-/// Largest number of samples a run kept in memory ([`Scenario::simulate`], [`Simulation::advance`])
+/// Largest number of samples a run kept in memory ([`Scenario::simulate`](crate::scenario::Scenario::simulate), [`Simulation::advance`])
 /// may hold: 2 million samples, about 450 MB. Streamed runs ([`Simulation::advance_with`], the
 /// CLI) have no such limit; they are bounded by [`crate::config::MAX_WORK`] like every run.
 pub const MAX_SAMPLES_IN_MEMORY: f64 = 2.0e6;
@@ -395,7 +329,7 @@ pub fn simulate_with<D: Drive + ?Sized>(config: &Config, drive: &D) -> Result<Ru
     Ok(finish_run(drive, rs, Vec::new()))
 }
 
-/// The drives a [`Scenario`] can have, owned, so that a run can be kept and advanced in pieces.
+/// The drives a [`Scenario`](crate::scenario::Scenario) can have, owned, so that a run can be kept and advanced in pieces.
 #[derive(Clone, Debug)]
 pub enum OwnedDrive {
     /// Prescribed sprocket speeds.
@@ -459,6 +393,25 @@ pub struct Simulation {
 }
 
 impl Simulation {
+    /// A run of `drive` from `config`'s initial state (what [`Scenario::start`](crate::scenario::Scenario::start) builds).
+    pub fn new(
+        config: Config,
+        drive: OwnedDrive,
+        notes: Vec<alloc::string::String>,
+    ) -> Result<Self, SimError> {
+        let sys = VehicleOde {
+            model: Model::new(&config.params),
+            drive: &drive,
+        };
+        let state = start_state(&config, &sys)?;
+        Ok(Simulation {
+            config,
+            drive,
+            state,
+            notes,
+        })
+    }
+
     /// Advance by up to `span_s` seconds of simulated time, keeping the samples (see
     /// [`Simulation::finish`]); true once the run is complete. Refused (before any work) when the
     /// run's samples would not fit in memory ([`MAX_SAMPLES_IN_MEMORY`]).
@@ -539,74 +492,5 @@ impl Simulation {
     /// The finished (or partial) run.
     pub fn finish(self) -> Run {
         finish_run(&self.drive, self.state, self.notes)
-    }
-}
-
-impl Scenario {
-    /// Run it.
-    pub fn simulate(&self) -> Result<Run, SimError> {
-        let mut sim = self.start()?;
-        sim.advance(f64::INFINITY)?;
-        Ok(sim.finish())
-    }
-
-    /// Prepare a run to be advanced in pieces ([`Simulation::advance`]). A target run builds its
-    /// inverse database here (characterising first if the scenario has no table).
-    pub fn start(&self) -> Result<Simulation, SimError> {
-        let config = self.config;
-        let mut notes = Vec::new();
-        let drive = match &self.input {
-            Input::Sprockets(s) => OwnedDrive::Sprockets(s.clone()),
-            Input::Bytes(b) => OwnedDrive::Channel(crate::controller::characterise::channel_drive(
-                &config,
-                b.clone(),
-            )),
-            Input::Induction(d) => {
-                let mut d = d.clone();
-                d.wheel_radius_m = config.params.vehicle.sprocket_radius_m;
-                OwnedDrive::Induction(d)
-            }
-            Input::Target(t) => {
-                config.validate()?;
-                Target::check(t.speed_m_s, t.radius_m)?;
-                let owned;
-                let table = match &t.table {
-                    Some(table) => table,
-                    None => {
-                        owned = characterise(&config, &Sweep::default())?;
-                        &owned
-                    }
-                };
-                let r = InverseDatabase::new(table).lookup(t.speed_m_s, t.radius_m);
-                notes.push(alloc::format!(
-                    "inverse database: V = {} m/s, rho = {} m -> ch2 = {:.2}, ch4 = {:.2}",
-                    t.speed_m_s,
-                    t.radius_m,
-                    r.ch2,
-                    r.ch4
-                ));
-                if r.clamped {
-                    notes.push(alloc::format!(
-                        "the request is outside the characterisation table: clamped to the nearest point it covers, V = {:.4} m/s, rho = {:.4} m",
-                        r.speed_m_s, r.radius_m
-                    ));
-                }
-                OwnedDrive::Channel(crate::controller::characterise::channel_drive(
-                    &config,
-                    ByteSchedule::constant(r.ch2, r.ch4),
-                ))
-            }
-        };
-        let sys = VehicleOde {
-            model: Model::new(&config.params),
-            drive: &drive,
-        };
-        let state = start_state(&config, &sys)?;
-        Ok(Simulation {
-            config,
-            drive,
-            state,
-            notes,
-        })
     }
 }

@@ -15,7 +15,10 @@ use crate::{
     dynamics::{Model, U, VEHICLE_STATES, W},
     error::SimError,
     integrate::{lu, OdeSystem, MAX_STATES},
-    sim::{Input, Scenario, VehicleOde},
+    {
+        scenario::{Input, Scenario},
+        sim::VehicleOde,
+    },
 };
 
 /// Simulated time of the fallback run to a steady state, in s.

@@ -15,7 +15,7 @@ use crate::{
     error::SimError,
     kinematics,
     metrics::{rms_percentage_error, trajectory_error, PathPoint},
-    sim::{Input, Scenario},
+    scenario::{Input, Scenario},
 };
 
 /// One line of the validation table.

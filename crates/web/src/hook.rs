@@ -14,7 +14,7 @@
 
 use std::{cell::RefCell, rc::Rc};
 
-use wasm_bindgen::{prelude::Closure, JsCast, JsValue};
+use wasm_bindgen::{prelude::Closure, JsValue};
 
 use crate::{session::Session, share};
 
@@ -137,24 +137,4 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
     link.forget();
 
     let _ = js_sys::Reflect::set(&window, &JsValue::from_str("tracksim"), &obj);
-}
-
-/// Offer `text` as a download named `file_name`.
-pub fn download(file_name: &str, text: &str) -> Result<(), String> {
-    let err = |e: JsValue| format!("download failed: {e:?}");
-    let window = web_sys::window().ok_or("no window")?;
-    let document = window.document().ok_or("no document")?;
-    let parts = js_sys::Array::of1(&JsValue::from_str(text));
-    let blob = web_sys::Blob::new_with_str_sequence(&parts).map_err(err)?;
-    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(err)?;
-    let a = document
-        .create_element("a")
-        .map_err(err)?
-        .dyn_into::<web_sys::HtmlAnchorElement>()
-        .map_err(|_| "no anchor element".to_string())?;
-    a.set_href(&url);
-    a.set_download(file_name);
-    a.click();
-    let _ = web_sys::Url::revoke_object_url(&url);
-    Ok(())
 }

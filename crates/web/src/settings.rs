@@ -7,7 +7,7 @@ use tracksim_core::{
     config::{self, Config, IntegratorKind},
     drive::{ByteSchedule, SprocketSchedule, TimedInput},
     presets,
-    sim::{Input, Target},
+    scenario::{Input, Target},
     soil, Scenario,
 };
 
@@ -188,12 +188,12 @@ impl Settings {
         let mut config = self.config;
         let input = match (self.mode, &self.schedule) {
             (InputMode::Sprockets, Some(TimedInput::Sprockets(s))) => Input::Sprockets(s.clone()),
-            (InputMode::Bytes, Some(TimedInput::Bytes(b))) => {
-                config.run.integrator = IntegratorKind::Adaptive;
-                Input::Bytes(b.clone())
-            }
-            _ => self.constant_input(&mut config, table)?,
+            (InputMode::Bytes, Some(TimedInput::Bytes(b))) => Input::Bytes(b.clone()),
+            _ => self.constant_input(table)?,
         };
+        if input.needs_implicit() {
+            config.run.integrator = IntegratorKind::Adaptive;
+        }
         config.validate().map_err(|e| e.to_string())?;
         Ok(Scenario { config, input })
     }
@@ -218,11 +218,7 @@ impl Settings {
     }
 
     /// The input of the slider values (mode (c) needs `table`).
-    fn constant_input(
-        &self,
-        config: &mut Config,
-        table: Option<&CharTable>,
-    ) -> Result<Input, String> {
+    fn constant_input(&self, table: Option<&CharTable>) -> Result<Input, String> {
         Ok(match self.mode {
             InputMode::Sprockets => Input::Sprockets(
                 SprocketSchedule::new(vec![tracksim_core::drive::SchedulePoint {
@@ -232,37 +228,28 @@ impl Settings {
                 }])
                 .map_err(|e| e.to_string())?,
             ),
-            InputMode::Bytes => {
-                config.run.integrator = IntegratorKind::Adaptive;
-                Input::Bytes(
-                    ByteSchedule::new(vec![tracksim_core::drive::BytePoint {
-                        t_s: 0.0,
-                        ch2: self.ch2,
-                        ch4: self.ch4,
-                    }])
-                    .map_err(|e| e.to_string())?,
-                )
-            }
-            InputMode::Induction => {
-                config.run.integrator = IntegratorKind::Adaptive;
-                Input::Induction(
-                    self.induction
-                        .clone()
-                        .ok_or("no induction drive: load a paper-b preset")?,
-                )
-            }
-            InputMode::Target => {
-                config.run.integrator = IntegratorKind::Adaptive;
-                Input::Target(Target {
-                    speed_m_s: self.speed,
-                    radius_m: self.radius,
-                    table: Some(
-                        table
-                            .ok_or("the characterisation table is not ready yet")?
-                            .clone(),
-                    ),
-                })
-            }
+            InputMode::Bytes => Input::Bytes(
+                ByteSchedule::new(vec![tracksim_core::drive::BytePoint {
+                    t_s: 0.0,
+                    ch2: self.ch2,
+                    ch4: self.ch4,
+                }])
+                .map_err(|e| e.to_string())?,
+            ),
+            InputMode::Induction => Input::Induction(
+                self.induction
+                    .clone()
+                    .ok_or("no induction drive: load a paper-b preset")?,
+            ),
+            InputMode::Target => Input::Target(Target {
+                speed_m_s: self.speed,
+                radius_m: self.radius,
+                table: Some(
+                    table
+                        .ok_or("the characterisation table is not ready yet")?
+                        .clone(),
+                ),
+            }),
         })
     }
 

@@ -34,18 +34,6 @@ impl Default for Sweep {
     }
 }
 
-/// The drive for constant bytes with `config`'s drive train, starting at `V0`.
-pub fn channel_drive(config: &Config, bytes: ByteSchedule) -> ChannelDrive {
-    let p = &config.params;
-    ChannelDrive {
-        mixer: p.drive_train.mixer,
-        motor: p.drive_train.motor,
-        bytes,
-        sprocket_radius_m: p.vehicle.sprocket_radius_m,
-        initial_sprocket_rad_s: p.initial_speed_m_s / p.vehicle.sprocket_radius_m,
-    }
-}
-
 /// Steady response to constant bytes: run `settle_s` from rest with the adaptive integrator and
 /// read the last sample. Each point may take at most [`POINT_MAX_STEPS`] integrator steps (a normal
 /// point takes a few thousand), so a model too stiff to characterise fails in about a second with
@@ -63,14 +51,16 @@ pub fn steady_response(
     c.run.out_dt_s = settle_s;
     c.run.integrator = IntegratorKind::Adaptive;
     c.run.max_steps = c.run.max_steps.min(POINT_MAX_STEPS);
-    let run = simulate_with(&c, &channel_drive(&c, ByteSchedule::constant(ch2, ch4))).map_err(
-        |e| match e {
-            SimError::Diverged { .. } => SimError::Study {
-                what: alloc::format!("characterisation point ch2 = {ch2}, ch4 = {ch4}: {e}"),
-            },
-            e => e,
+    let run = simulate_with(
+        &c,
+        &ChannelDrive::for_config(&c, ByteSchedule::constant(ch2, ch4)),
+    )
+    .map_err(|e| match e {
+        SimError::Diverged { .. } => SimError::Study {
+            what: alloc::format!("characterisation point ch2 = {ch2}, ch4 = {ch4}: {e}"),
         },
-    )?;
+        e => e,
+    })?;
     let e = run.samples[run.samples.len() - 1];
     let v = libm::hypot(e.u, e.v);
     Ok(CharPoint {

@@ -134,6 +134,21 @@ pub struct ChannelDrive {
     pub initial_sprocket_rad_s: f64,
 }
 
+impl ChannelDrive {
+    /// The drive of `bytes` with `config`'s mixer, motors and sprocket radius, the sprockets
+    /// starting at the speed of `V0`.
+    pub fn for_config(config: &crate::Config, bytes: ByteSchedule) -> Self {
+        let p = &config.params;
+        Self {
+            mixer: p.drive_train.mixer,
+            motor: p.drive_train.motor,
+            bytes,
+            sprocket_radius_m: p.vehicle.sprocket_radius_m,
+            initial_sprocket_rad_s: p.initial_speed_m_s / p.vehicle.sprocket_radius_m,
+        }
+    }
+}
+
 impl Drive for ChannelDrive {
     fn state_len(&self) -> usize {
         4

@@ -5,7 +5,7 @@
 use crate::{
     drive::{ByteSchedule, SprocketSchedule},
     error::SimError,
-    sim::Input,
+    scenario::Input,
 };
 
 /// A timed input.

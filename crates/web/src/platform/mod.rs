@@ -1,0 +1,95 @@
+//! The few things that differ between the desktop and the browser: opening and saving files, the
+//! page's URL fragment and the clock. Everything else in the app is platform-free; each function
+//! here is implemented by `native.rs` or `web.rs`.
+
+use std::{cell::RefCell, rc::Rc};
+
+#[cfg(not(target_arch = "wasm32"))]
+mod native;
+#[cfg(not(target_arch = "wasm32"))]
+use native as imp;
+#[cfg(target_arch = "wasm32")]
+mod web;
+#[cfg(target_arch = "wasm32")]
+use web as imp;
+
+/// What a file dialog is for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FileKind {
+    /// A measured run, slip table or input schedule (CSV).
+    Measured,
+    /// A parameters file (JSON).
+    Params,
+}
+
+/// A file that arrived (dialog, drop) and waits for the next frame.
+#[derive(Clone, Debug)]
+pub struct Incoming {
+    /// What it is for.
+    pub kind: FileKind,
+    /// Its name.
+    pub name: String,
+    /// Its text, or why it could not be read.
+    pub text: Result<String, String>,
+}
+
+/// Files waiting for the app (filled by async dialogs on the web).
+pub type Inbox = Rc<RefCell<Vec<Incoming>>>;
+
+fn filter(kind: FileKind) -> (&'static str, &'static [&'static str]) {
+    match kind {
+        FileKind::Measured => ("Measured run (CSV)", &["csv", "txt", "tsv"]),
+        FileKind::Params => ("tracksim parameters (JSON)", &["json"]),
+    }
+}
+
+/// Open a file dialog; the file arrives in `inbox` and a repaint of `ctx` is requested.
+pub fn open_file(kind: FileKind, inbox: &Inbox, ctx: &egui::Context) {
+    let (name, exts) = filter(kind);
+    imp::open_file(kind, name, exts, inbox, ctx);
+}
+
+/// Save `text` under a suggested file name (a save dialog natively, a download on the web).
+/// Returns a message for the status line.
+pub fn save_file(file_name: &str, text: &str) -> Result<String, String> {
+    imp::save_file(file_name, text)
+}
+
+/// The page's URL fragment (web), if any.
+pub fn url_fragment() -> Option<String> {
+    imp::url_fragment()
+}
+
+/// The share link for a fragment: the page's address with it (web), or the fragment alone.
+pub fn share_link(fragment: &str) -> String {
+    imp::share_link(fragment)
+}
+
+fn kind_of(name: &str) -> FileKind {
+    if name.ends_with(".json") {
+        FileKind::Params
+    } else {
+        FileKind::Measured
+    }
+}
+
+/// Read a file dropped on the window or page into `inbox` (a `.json` file is a parameters file,
+/// anything else a CSV for the session to sort out), then request a repaint of `ctx`.
+pub fn read_dropped(file: egui::DroppedFileHandle, inbox: &Inbox, ctx: &egui::Context) {
+    let name = file.path().file_name().map_or_else(
+        || "dropped file".into(),
+        |n| n.to_string_lossy().into_owned(),
+    );
+    let kind = kind_of(&name);
+    imp::read_dropped(file, kind, name, inbox, ctx);
+}
+
+/// A monotonic clock in milliseconds (for the recompute and frame timings shown to the user).
+pub fn now_ms() -> f64 {
+    imp::now_ms()
+}
+
+/// The text of dropped or chosen bytes, or why there is none.
+fn utf8(bytes: Vec<u8>) -> Result<String, String> {
+    String::from_utf8(bytes).map_err(|_| "the file is not UTF-8 text".to_string())
+}

@@ -1,0 +1,57 @@
+//! The desktop side of [`super`]: rfd's blocking dialogs, the file system, `Instant`.
+
+use super::{utf8, FileKind, Inbox, Incoming};
+
+pub fn open_file(kind: FileKind, name: &str, exts: &[&str], inbox: &Inbox, ctx: &egui::Context) {
+    if let Some(path) = rfd::FileDialog::new().add_filter(name, exts).pick_file() {
+        let text = std::fs::read_to_string(&path)
+            .map_err(|e| format!("cannot read {}: {e}", path.display()));
+        inbox.borrow_mut().push(Incoming {
+            kind,
+            name: path
+                .file_name()
+                .map_or_else(String::new, |n| n.to_string_lossy().into_owned()),
+            text,
+        });
+        ctx.request_repaint();
+    }
+}
+
+pub fn save_file(file_name: &str, text: &str) -> Result<String, String> {
+    match rfd::FileDialog::new().set_file_name(file_name).save_file() {
+        Some(path) => std::fs::write(&path, text)
+            .map(|()| format!("saved {}", path.display()))
+            .map_err(|e| format!("cannot write {}: {e}", path.display())),
+        None => Ok(String::new()),
+    }
+}
+
+pub fn url_fragment() -> Option<String> {
+    None
+}
+
+pub fn share_link(fragment: &str) -> String {
+    format!("#{fragment}")
+}
+
+pub fn read_dropped(
+    file: egui::DroppedFileHandle,
+    kind: FileKind,
+    name: String,
+    inbox: &Inbox,
+    ctx: &egui::Context,
+) {
+    let text = file.bytes().and_then(utf8);
+    inbox.borrow_mut().push(Incoming { kind, name, text });
+    ctx.request_repaint();
+}
+
+pub fn now_ms() -> f64 {
+    use std::sync::OnceLock;
+    static START: OnceLock<std::time::Instant> = OnceLock::new();
+    START
+        .get_or_init(std::time::Instant::now)
+        .elapsed()
+        .as_secs_f64()
+        * 1e3
+}

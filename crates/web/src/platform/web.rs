@@ -1,0 +1,94 @@
+//! The browser side of [`super`]: rfd's async dialogs, downloads through an anchor element, the
+//! page's location, `performance.now()`.
+
+use wasm_bindgen::{JsCast, JsValue};
+
+use super::{utf8, FileKind, Inbox, Incoming};
+
+pub fn open_file(
+    kind: FileKind,
+    name: &'static str,
+    exts: &'static [&'static str],
+    inbox: &Inbox,
+    ctx: &egui::Context,
+) {
+    let (inbox, ctx) = (inbox.clone(), ctx.clone());
+    wasm_bindgen_futures::spawn_local(async move {
+        if let Some(file) = rfd::AsyncFileDialog::new()
+            .add_filter(name, exts)
+            .pick_file()
+            .await
+        {
+            let text = utf8(file.read().await);
+            inbox.borrow_mut().push(Incoming {
+                kind,
+                name: file.file_name(),
+                text,
+            });
+            ctx.request_repaint();
+        }
+    });
+}
+
+pub fn save_file(file_name: &str, text: &str) -> Result<String, String> {
+    download(file_name, text).map(|()| format!("downloaded {file_name}"))
+}
+
+/// Offer `text` as a download named `file_name`.
+fn download(file_name: &str, text: &str) -> Result<(), String> {
+    let err = |e: JsValue| format!("download failed: {e:?}");
+    let window = web_sys::window().ok_or("no window")?;
+    let document = window.document().ok_or("no document")?;
+    let parts = js_sys::Array::of1(&JsValue::from_str(text));
+    let blob = web_sys::Blob::new_with_str_sequence(&parts).map_err(err)?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(err)?;
+    let a = document
+        .create_element("a")
+        .map_err(err)?
+        .dyn_into::<web_sys::HtmlAnchorElement>()
+        .map_err(|_| "no anchor element".to_string())?;
+    a.set_href(&url);
+    a.set_download(file_name);
+    a.click();
+    let _ = web_sys::Url::revoke_object_url(&url);
+    Ok(())
+}
+
+pub fn url_fragment() -> Option<String> {
+    let hash = web_sys::window()?.location().hash().ok()?;
+    (!hash.is_empty()).then_some(hash)
+}
+
+pub fn share_link(fragment: &str) -> String {
+    if let Some(loc) = web_sys::window().map(|w| w.location()) {
+        let base = format!(
+            "{}{}",
+            loc.origin().unwrap_or_default(),
+            loc.pathname().unwrap_or_default()
+        );
+        let _ = loc.set_hash(fragment);
+        return format!("{base}#{fragment}");
+    }
+    format!("#{fragment}")
+}
+
+pub fn read_dropped(
+    file: egui::DroppedFileHandle,
+    kind: FileKind,
+    name: String,
+    inbox: &Inbox,
+    ctx: &egui::Context,
+) {
+    let (inbox, ctx) = (inbox.clone(), ctx.clone());
+    wasm_bindgen_futures::spawn_local(async move {
+        let text = file.bytes_async().await.and_then(utf8);
+        inbox.borrow_mut().push(Incoming { kind, name, text });
+        ctx.request_repaint();
+    });
+}
+
+pub fn now_ms() -> f64 {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map_or(0.0, |p| p.now())
+}
