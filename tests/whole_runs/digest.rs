@@ -18,7 +18,7 @@ pub const GOLDEN: &[(&str, &str, u64)] = &[
     ),
     // the contact-patch model (added with its graded quadrature, reviewed in the snapshot
     // `maxxii-indoor-turn`)
-    ("maxxii-indoor-turn", "adaptive", 0x5f58_730c_cbec_1215),
+    ("maxxii-indoor-turn", "adaptive", 0x0670_d9dd_84f6_9523),
 ];
 
 #[test]

@@ -54,36 +54,35 @@ use libm::fabs;
 use crate::float::sqrt;
 
 /// `exp(-x)` for `0 <= x <= 40`, to about 1e-15 relative, in basic IEEE operations only (the same
-/// bits natively and in wasm): `x = k ln 2 + r` (Cody-Waite, `|r| <= ln 2 / 2`), a degree-11 Taylor
-/// polynomial of `exp(-r)`, scaled by `2^-k`. Twice as fast as `libm::exp` here, where the
-/// quadrature calls it most.
+/// bits natively and in wasm): `x = k ln 2 + r` (Cody-Waite, `|r| <= ln 2 / 2`), the degree-11
+/// Taylor polynomial of `exp(-r)` evaluated by Estrin's scheme (four dependent multiply-adds
+/// instead of Horner's eleven: the quadrature's points overlap), scaled by `2^-k`. Several times
+/// faster than `libm::exp` here, where the quadrature calls it most.
 pub fn exp_neg(x: f64) -> f64 {
     const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
     const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
     let k = (x * core::f64::consts::LOG2_E + 0.5) as i32;
     let kf = f64::from(k);
     let r = -((x - kf * LN2_HI) - kf * LN2_LO);
-    let mut p = 1.0 / 39_916_800.0;
-    for c in [
-        1.0 / 3_628_800.0,
-        1.0 / 362_880.0,
-        1.0 / 40_320.0,
-        1.0 / 5040.0,
-        1.0 / 720.0,
-        1.0 / 120.0,
-        1.0 / 24.0,
-        1.0 / 6.0,
-        0.5,
-        1.0,
-        1.0,
-    ] {
-        p = p * r + c;
-    }
+    let (r2, c) = (r * r, |n: f64| 1.0 / n);
+    let r4 = r2 * r2;
+    let r8 = r4 * r4;
+    // pairs c_i + c_{i+1} r, with c_i = 1 / i!
+    let p01 = 1.0 + r;
+    let p23 = 0.5 + c(6.0) * r;
+    let p45 = c(24.0) + c(120.0) * r;
+    let p67 = c(720.0) + c(5040.0) * r;
+    let p89 = c(40_320.0) + c(362_880.0) * r;
+    let p1011 = c(3_628_800.0) + c(39_916_800.0) * r;
+    let q0 = p01 + p23 * r2;
+    let q1 = p45 + p67 * r2;
+    let q2 = p89 + p1011 * r2;
+    let p = (q0 + q1 * r4) + q2 * r8;
     p * f64::from_bits(((1023 - k) as u64) << 52)
 }
 
 /// Gauss-Legendre points per piece of a patch.
-pub const POINTS_PER_PIECE: usize = 6;
+pub const POINTS_PER_PIECE: usize = GL3.len();
 
 /// The most cut points of a patch's quadrature.
 const MAX_CUTS: usize = 64;
