@@ -55,6 +55,7 @@ pub mod float;
 pub mod friction;
 pub mod integrate;
 pub mod kinematics;
+pub mod lu;
 pub mod measurement;
 pub mod metrics;
 pub mod params;

@@ -14,7 +14,8 @@ use crate::{
     drive::{ByteSchedule, SprocketSchedule},
     dynamics::{Model, U, VEHICLE_STATES, W},
     error::SimError,
-    integrate::{lu, OdeSystem, MAX_STATES},
+    integrate::{OdeSystem, MAX_STATES},
+    lu,
     {
         scenario::{Input, Scenario},
         sim::VehicleOde,
@@ -75,7 +76,8 @@ fn newton(model: &Model, om: [f64; 2], mut x: [f64; 3]) -> ([f64; 3], f64) {
                 j[r][c] = (fp[r] - f[r]) / h;
             }
         }
-        let Some(dx) = solve3(j, [-f[0], -f[1], -f[2]]) else {
+        let rows: Vec<Vec<f64>> = j.iter().map(|r| r.to_vec()).collect();
+        let Some(dx) = lu::solve_dense(&rows, &[-f[0], -f[1], -f[2]]) else {
             break;
         };
         // backtrack until the residual falls
@@ -97,27 +99,6 @@ fn newton(model: &Model, om: [f64; 2], mut x: [f64; 3]) -> ([f64; 3], f64) {
         }
     }
     (x, norm(f))
-}
-
-fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
-    let det = |m: [[f64; 3]; 3]| {
-        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
-    };
-    let d = det(a);
-    if d == 0.0 || !d.is_finite() {
-        return None;
-    }
-    let mut out = [0.0; 3];
-    for c in 0..3 {
-        let mut m = a;
-        for r in 0..3 {
-            m[r][c] = b[r];
-        }
-        out[c] = det(m) / d;
-    }
-    out.iter().all(|v| v.is_finite()).then_some(out)
 }
 
 /// The steady state of `config`'s vehicle at constant sprocket speeds (rad/s), from the

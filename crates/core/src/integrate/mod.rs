@@ -10,12 +10,11 @@
 // Index loops over several parallel state arrays read more plainly than zipped iterators here.
 #![allow(clippy::needless_range_loop)]
 
-pub(crate) mod lu;
 pub mod rk4;
 pub mod rosenbrock;
 
 /// The largest state dimension the integrators handle (vehicle 6 + drives).
-pub const MAX_STATES: usize = 24;
+pub const MAX_STATES: usize = crate::lu::MAX_DIM;
 
 /// A first-order ODE `y' = f(t, y)`.
 pub trait OdeSystem {

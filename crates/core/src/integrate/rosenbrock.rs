@@ -14,7 +14,9 @@
 //! lands on each breakpoint, evaluates the step's end rates just before it (the segment's own
 //! input) and starts the next step with the rates just after it, so a jump is never inside a step.
 
-use super::{just_before, lu, DenseStep, OdeSystem, Stats, StepFailure, MAX_STATES};
+use crate::lu;
+
+use super::{just_before, DenseStep, OdeSystem, Stats, StepFailure, MAX_STATES};
 
 /// Tolerances and step limits.
 #[derive(Clone, Copy, Debug, PartialEq)]

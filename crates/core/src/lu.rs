@@ -1,6 +1,14 @@
-//! Dense LU with partial pivoting, in place, for the small linear systems of the Rosenbrock method.
+//! Dense LU with partial pivoting, in place: the one solver of the crate's small linear systems
+//! (the Rosenbrock method's, the steady-state Newton iterations', the fitter's normal equations).
 
-use super::MAX_STATES;
+// Row operations read one row while writing another: index loops are the plain way here.
+#![allow(clippy::needless_range_loop)]
+
+use alloc::vec::Vec;
+
+/// The largest system it solves (the integrator's state dimension bounds it too).
+pub const MAX_DIM: usize = 24;
+use MAX_DIM as MAX_STATES;
 
 /// A square matrix buffer; only the leading `m x m` block is used.
 pub(crate) type Matrix = [[f64; MAX_STATES]; MAX_STATES];
@@ -57,6 +65,29 @@ pub(crate) fn solve(a: &Matrix, m: usize, piv: &[usize; MAX_STATES], b: &mut [f6
         }
         b[i] = s / a[i][i];
     }
+}
+
+/// Solve `a x = b` for a small dense `a` (rows of `b.len()` values, at most [`MAX_DIM`]); `None`
+/// if it is larger, singular or not finite.
+pub(crate) fn solve_dense(a: &[Vec<f64>], b: &[f64]) -> Option<Vec<f64>> {
+    let n = b.len();
+    if n > MAX_DIM || a.len() != n {
+        return None;
+    }
+    let mut m: Matrix = [[0.0; MAX_DIM]; MAX_DIM];
+    for (row, src) in m.iter_mut().zip(a) {
+        if src.len() != n {
+            return None;
+        }
+        row[..n].copy_from_slice(src);
+    }
+    let mut piv = [0usize; MAX_DIM];
+    if !factor(&mut m, n, &mut piv) {
+        return None;
+    }
+    let mut x = b.to_vec();
+    solve(&m, n, &piv, &mut x);
+    x.iter().all(|v| v.is_finite()).then_some(x)
 }
 
 #[cfg(test)]

@@ -1,0 +1,438 @@
+//! The bounded Levenberg-Marquardt job: one iteration per `step`, several starts, the best point
+//! kept, and the linearised uncertainty of the result.
+
+use alloc::{format, string::String, vec::Vec};
+
+use super::{
+    problem::{check_free, jacobian, normal_matrix, ssr, Problem, SlipFit},
+    FitOptions, FitResult, Fitted, FreeParam, IDENTIFIABLE_REL_SE, MAX_TIME_OFFSET_S,
+};
+use crate::{error::SimError, lu::solve_dense, metrics::PathPoint, scenario::Scenario};
+
+/// The best point so far: its sum of squared residuals, scaled parameters and residuals.
+#[derive(Clone, Debug)]
+struct Best {
+    ssr: f64,
+    s: Vec<f64>,
+    r: Vec<f64>,
+}
+
+/// The start being iterated: its point, residuals, damping and iteration count.
+#[derive(Clone, Debug)]
+struct Start {
+    s: Vec<f64>,
+    r: Vec<f64>,
+    lambda: f64,
+    iteration: usize,
+}
+
+/// A fit that can be advanced one Levenberg-Marquardt iteration at a time (the app runs it across
+/// frames); [`fit`](super::fit) runs it to the end.
+#[derive(Clone, Debug)]
+pub struct FitJob {
+    base: Scenario,
+    free: Vec<FreeParam>,
+    meas: Vec<PathPoint>,
+    slip: Option<SlipFit>,
+    opt: FitOptions,
+    sims: usize,
+    n_res: usize,
+    rms_before_m: f64,
+    s0: Vec<f64>,
+    best: Best,
+    start: usize,
+    current: Option<Start>,
+    iterations: usize,
+    done: bool,
+}
+
+impl FitJob {
+    fn problem(&self) -> Problem<'_> {
+        Problem::of(
+            &self.base,
+            &self.free,
+            &self.meas,
+            self.slip.as_ref(),
+            &self.opt,
+        )
+    }
+
+    /// Check the request and evaluate the starting point.
+    pub fn new(
+        base: &Scenario,
+        free: &[FreeParam],
+        meas: &[PathPoint],
+        opt: &FitOptions,
+    ) -> Result<Self, SimError> {
+        let bad = |what: String| SimError::Input { what };
+        if meas.len() < 3 {
+            return Err(bad("the measured path needs at least 3 points".into()));
+        }
+        check_free(free)?;
+        if free.is_empty() && opt.max_time_offset_s.is_none() {
+            return Err(bad("no parameter to fit".into()));
+        }
+        if let Some(o) = opt.max_time_offset_s {
+            if !(o.is_finite() && o > 0.0 && o <= MAX_TIME_OFFSET_S) {
+                return Err(bad(format!(
+                    "the clock offset bound {} s is out of range; valid range (0, {MAX_TIME_OFFSET_S}] s",
+                    crate::config::num(o)
+                )));
+            }
+        }
+        if meas
+            .iter()
+            .any(|p| !(p[0].is_finite() && p[1].is_finite() && p[2].is_finite()))
+        {
+            return Err(bad("the measured path has a non-finite value".into()));
+        }
+        if meas.windows(2).any(|w| w[1][0] <= w[0][0]) {
+            return Err(bad("the measured times must increase strictly".into()));
+        }
+        if !opt.path_aligned {
+            // every measured time must fall inside the run (with the clock offset allowed)
+            let slack = opt.max_time_offset_s.unwrap_or(0.0);
+            let t_end = base.config.run.t_end_s;
+            let (first, last) = (meas[0][0], meas[meas.len() - 1][0]);
+            if first < -slack - 1e-9 || last > t_end + slack + 1e-9 {
+                let lo = first.max(0.0);
+                let hi = last.min(t_end);
+                let overlap = if hi > lo {
+                    format!("they overlap from {lo} s to {hi} s")
+                } else {
+                    "they do not overlap".into()
+                };
+                return Err(bad(format!(
+                    "the measured times run from {first} s to {last} s but the run from 0 to {t_end} s ({overlap}); set t_end to at least {} s, or fit the path's shape alone (path-aligned)",
+                    libm::ceil(last + slack)
+                )));
+            }
+        }
+        if opt.path_aligned && opt.max_time_offset_s.is_some() {
+            return Err(bad(
+                "a path-aligned fit ignores the clocks: it has no clock offset to fit".into(),
+            ));
+        }
+        Self::start(
+            base,
+            free,
+            meas.to_vec(),
+            None,
+            opt,
+            "the run at the starting values fails",
+        )
+    }
+
+    /// A fit of `free` to a table of measured steady states (slip velocities and side-slip
+    /// angles, weighted by `weights`) with the same Levenberg-Marquardt, bounds, standard errors
+    /// and identifiability report as the path fit. Its RMS figures are of the weighted residuals
+    /// per row (m/s).
+    pub fn new_slip(
+        base: &Scenario,
+        free: &[FreeParam],
+        table: &crate::slip::SlipTable,
+        weights: &crate::slip::SlipWeights,
+        opt: &FitOptions,
+    ) -> Result<Self, SimError> {
+        let bad = |what: String| SimError::Input { what };
+        if free.is_empty() {
+            return Err(bad("no parameter to fit".into()));
+        }
+        if opt.max_time_offset_s.is_some() || opt.path_aligned {
+            return Err(bad(
+                "a slip fit has no clocks or path: no time offset, not path-aligned".into(),
+            ));
+        }
+        check_free(free)?;
+        if !(weights.beta.is_finite()
+            && weights.alpha_m_s_per_rad.is_finite()
+            && weights.beta >= 0.0
+            && weights.alpha_m_s_per_rad >= 0.0
+            && weights.beta + weights.alpha_m_s_per_rad > 0.0)
+        {
+            return Err(bad(
+                "slip weights must be finite, non-negative and not both 0".into(),
+            ));
+        }
+        Self::start(
+            base,
+            free,
+            Vec::new(),
+            Some(SlipFit {
+                table: table.clone(),
+                weights: *weights,
+                warm: core::cell::RefCell::new(alloc::vec![None; table.rows.len()]),
+            }),
+            opt,
+            "no steady state at the starting values",
+        )
+    }
+
+    /// The job of a checked request: evaluate the starting point (the scenario's values clamped
+    /// into the bounds, a clock offset of 0) and keep it as the best so far.
+    fn start(
+        base: &Scenario,
+        free: &[FreeParam],
+        meas: Vec<PathPoint>,
+        slip: Option<SlipFit>,
+        opt: &FitOptions,
+        fails: &str,
+    ) -> Result<Self, SimError> {
+        let mut job = Self {
+            base: base.clone(),
+            free: free.to_vec(),
+            meas,
+            slip,
+            opt: opt.clone(),
+            sims: 0,
+            n_res: 0,
+            rms_before_m: 0.0,
+            s0: Vec::new(),
+            best: Best {
+                ssr: f64::INFINITY,
+                s: Vec::new(),
+                r: Vec::new(),
+            },
+            start: 0,
+            current: None,
+            iterations: 0,
+            done: false,
+        };
+        let mut s0: Vec<f64> = free
+            .iter()
+            .map(|f| {
+                let v = base.config.get(&f.key).unwrap_or(f.lo);
+                ((v - f.lo) / (f.hi - f.lo)).clamp(0.0, 1.0)
+            })
+            .collect();
+        if opt.max_time_offset_s.is_some() {
+            s0.push(0.5);
+        }
+        let mut pb = job.problem();
+        let r_init = pb
+            .residuals(&s0)
+            .ok_or_else(|| SimError::Input { what: fails.into() })?;
+        job.sims += pb.sims;
+        job.n_res = r_init.len();
+        job.rms_before_m = job.rms_of(ssr(&r_init));
+        job.best = Best {
+            ssr: ssr(&r_init),
+            s: s0.clone(),
+            r: r_init,
+        };
+        job.s0 = s0;
+        Ok(job)
+    }
+
+    /// The RMS per measured point (two residuals per path point, three per slip-table row) of a
+    /// sum of squared residuals.
+    fn rms_of(&self, ssr: f64) -> f64 {
+        let per_point = if self.slip.is_some() { 3 } else { 2 };
+        crate::float::sqrt(ssr / (self.n_res / per_point).max(1) as f64)
+    }
+
+    /// The scenario with the best values found so far.
+    pub fn best_scenario(&self) -> Scenario {
+        let mut sc = self.base.clone();
+        let pb = self.problem();
+        for (k, f) in self.free.iter().enumerate() {
+            if let Some(&s) = self.best.s.get(k) {
+                let _ = sc.config.set(&f.key, pb.value(k, s));
+            }
+        }
+        sc
+    }
+
+    /// Fraction done (by iterations budgeted).
+    pub fn progress(&self) -> f64 {
+        if self.done {
+            return 1.0;
+        }
+        let per = self.opt.iterations.max(1) as f64;
+        let it = self.current.as_ref().map_or(0.0, |c| c.iteration as f64);
+        ((self.start as f64 + it / per) / self.opt.starts.max(1) as f64).min(0.999)
+    }
+
+    /// Whether the fit has finished.
+    pub fn is_done(&self) -> bool {
+        self.done
+    }
+
+    /// One Levenberg-Marquardt iteration (or the next start); true once the fit has finished.
+    pub fn step(&mut self) -> bool {
+        if self.done {
+            return true;
+        }
+        let p = self.s0.len();
+        let starts = self.opt.starts.max(1);
+        let mut pb = Problem::of(
+            &self.base,
+            &self.free,
+            &self.meas,
+            self.slip.as_ref(),
+            &self.opt,
+        );
+        if self.current.is_none() {
+            let s = if self.start == 0 {
+                self.s0.clone()
+            } else {
+                // further starts spread through the box (a fixed, golden-ratio sequence per axis)
+                (0..p)
+                    .map(|k| {
+                        libm::fmod(
+                            0.5 + (self.start as f64) * 0.618_034 * (k as f64 + 1.0),
+                            1.0,
+                        )
+                    })
+                    .collect()
+            };
+            match pb.residuals(&s) {
+                Some(r) => {
+                    self.current = Some(Start {
+                        s,
+                        r,
+                        lambda: 1e-3,
+                        iteration: 0,
+                    })
+                }
+                None => self.start += 1,
+            }
+        } else if let Some(Start {
+            mut s,
+            mut r,
+            mut lambda,
+            iteration: it,
+        }) = self.current.take()
+        {
+            self.iterations += 1;
+            let mut improved = false;
+            if let Some(j) = jacobian(&mut pb, &s, &r) {
+                let a = normal_matrix(&j);
+                let g: Vec<f64> = j
+                    .iter()
+                    .map(|c| c.iter().zip(&r).map(|(x, y)| x * y).sum())
+                    .collect();
+                for _ in 0..8 {
+                    let mut damped = a.clone();
+                    for k in 0..p {
+                        damped[k][k] += lambda * (a[k][k] + 1e-12);
+                    }
+                    let minus_g: Vec<f64> = g.iter().map(|v| -v).collect();
+                    let Some(step) = solve_dense(&damped, &minus_g) else {
+                        break;
+                    };
+                    let t: Vec<f64> = s
+                        .iter()
+                        .zip(&step)
+                        .map(|(x, d)| (x + d).clamp(0.0, 1.0))
+                        .collect();
+                    if let Some(rt) = pb.residuals(&t) {
+                        if ssr(&rt) < ssr(&r) {
+                            let gain = (ssr(&r) - ssr(&rt)) / ssr(&r).max(1e-300);
+                            s = t;
+                            r = rt;
+                            lambda = (lambda * 0.3).max(1e-9);
+                            improved = gain > 1e-10;
+                            break;
+                        }
+                    }
+                    lambda *= 10.0;
+                }
+            }
+            if improved && it + 1 < self.opt.iterations {
+                self.current = Some(Start {
+                    s,
+                    r,
+                    lambda,
+                    iteration: it + 1,
+                });
+            } else {
+                if ssr(&r) < self.best.ssr {
+                    self.best = Best { ssr: ssr(&r), s, r };
+                }
+                self.start += 1;
+            }
+        }
+        self.sims += pb.sims;
+        if self.current.is_none() && self.start >= starts {
+            self.done = true;
+        }
+        self.done
+    }
+
+    /// The result (the best point found so far, if not finished).
+    pub fn result(&self) -> FitResult {
+        let Best {
+            ssr: best_ssr,
+            s,
+            r,
+        } = self.best.clone();
+        let p = s.len();
+        let mut pb = self.problem();
+        let mut notes = Vec::new();
+        // linearised uncertainty in the parameters' own units
+        let j = jacobian(&mut pb, &s, &r).unwrap_or_default();
+        let dof = (self.n_res as f64 - p as f64).max(1.0);
+        let s2 = best_ssr / dof;
+        let a = normal_matrix(&j);
+        let mut se = alloc::vec![f64::INFINITY; p];
+        for k in 0..p {
+            let mut e = alloc::vec![0.0; p];
+            e[k] = 1.0;
+            if let Some(col) = solve_dense(&a, &e) {
+                if col[k] > 0.0 && col[k].is_finite() {
+                    let (lo, hi) = pb.bounds(k);
+                    se[k] = crate::float::sqrt(s2 * col[k]) * (hi - lo);
+                }
+            }
+        }
+        let mut params = Vec::with_capacity(p);
+        for k in 0..p {
+            let (key, initial) = match self.free.get(k) {
+                Some(f) => (
+                    f.key.clone(),
+                    self.base.config.get(&f.key).unwrap_or(f64::NAN),
+                ),
+                None => ("t_offset".into(), 0.0),
+            };
+            let value = pb.value(k, s[k]);
+            let scale = if key == "t_offset" {
+                1.0
+            } else {
+                value.abs().max(1e-12)
+            };
+            let identifiable = se[k].is_finite() && se[k] / scale < IDENTIFIABLE_REL_SE;
+            if !identifiable {
+                let from = if self.slip.is_some() {
+                    "this table"
+                } else {
+                    "this path"
+                };
+                notes.push(format!(
+                    "`{key}` is not identifiable from {from} (standard error {:.3e} against a value of {:.3e}): do not trust its fitted value",
+                    se[k], value
+                ));
+            }
+            if s[k] <= 1e-9 || s[k] >= 1.0 - 1e-9 {
+                notes.push(format!(
+                    "`{key}` ended on a bound ({value}); widen the bounds if that is not physical"
+                ));
+            }
+            params.push(Fitted {
+                key,
+                initial,
+                value,
+                std_error: se[k],
+                identifiable,
+            });
+        }
+        FitResult {
+            params,
+            rms_before_m: self.rms_before_m,
+            rms_after_m: self.rms_of(best_ssr),
+            iterations: self.iterations,
+            simulations: self.sims + pb.sims,
+            notes,
+        }
+    }
+}

@@ -1,0 +1,141 @@
+//! Calibration: fit chosen parameters of a scenario to a measured path or a slip table, and the
+//! sensitivity of the path to each parameter. `problem.rs` holds what is fitted (residuals,
+//! Jacobian), `lm.rs` the bounded Levenberg-Marquardt job, `sensitivity.rs` the study.
+//!
+//! The fitter minimises the time-aligned position residuals (model.md section 6), or the
+//! path-aligned ones (each measured point to the nearest point of the predicted path) for logs whose
+//! clocks do not line up, with a bounded
+//! Levenberg-Marquardt from several starts (the given values, then points spread through the bounds),
+//! optionally with a free clock offset between the log and the run. Parameters are moved in a
+//! scaled space where each bound maps to [0, 1] and steps are clamped to it. The uncertainty is
+//! the usual linearised one, `cov = s^2 (J^T J)^-1` with `s^2 = SSR / (n - p)`; a parameter whose
+//! relative standard error exceeds [`IDENTIFIABLE_REL_SE`] (or whose column of `J` vanishes) is
+//! reported as not identifiable from this path instead of with a confident number.
+
+use alloc::{string::String, vec::Vec};
+
+use crate::{error::SimError, metrics::PathPoint, scenario::Scenario};
+
+mod lm;
+mod problem;
+mod sensitivity;
+
+pub use lm::FitJob;
+pub use sensitivity::{sensitivity, Sensitivity, SENSITIVITY_KEYS};
+
+/// Relative standard error above which a fitted parameter is called not identifiable.
+pub const IDENTIFIABLE_REL_SE: f64 = 0.25;
+
+/// A parameter to fit: a key of [`crate::config::PARAMS`] with bounds.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct FreeParam {
+    /// The key.
+    pub key: String,
+    /// Lower bound.
+    pub lo: f64,
+    /// Upper bound.
+    pub hi: f64,
+}
+
+impl FreeParam {
+    /// The default bounds of a key around its value in `config`: a quarter to four times the
+    /// value, within the key's valid range; a value of zero or below (cohesion 0, a negative
+    /// speed) gets the key's whole valid range. The one rule the CLI and the app both use.
+    ///
+    /// Offsets along the body, which may be 0 or negative, are bounded by the vehicle instead:
+    /// the centre of pressure `e_cp` within `+-l/3` (the model's own limit), the measurement
+    /// reference point `x_ref` within `+-l` (on the vehicle).
+    pub fn around(key: &str, config: &crate::Config) -> Option<FreeParam> {
+        let spec = crate::config::spec(key)?;
+        let v = (spec.get)(config);
+        let l = config.params.vehicle.half_length_m;
+        let (lo, hi) = match key {
+            "e_cp" => (-l / 3.0, l / 3.0),
+            "x_ref" => (-l, l),
+            _ if v > 0.0 => ((v * 0.25).max(spec.min), (v * 4.0).min(spec.max)),
+            _ => (spec.min, spec.max),
+        };
+        Some(FreeParam {
+            key: key.into(),
+            lo,
+            hi,
+        })
+    }
+}
+
+/// Fitter settings.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct FitOptions {
+    /// Also fit a clock offset (s) added to the measured times, within `[-max, max]`.
+    pub max_time_offset_s: Option<f64>,
+    /// Number of starts (the first is the scenario's own values).
+    pub starts: usize,
+    /// Levenberg-Marquardt iterations per start.
+    pub iterations: usize,
+    /// Minimise the path-aligned error (each measured point to the nearest point of the predicted
+    /// path, whatever the clocks say) instead of the time-aligned one.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub path_aligned: bool,
+}
+
+impl Default for FitOptions {
+    fn default() -> Self {
+        Self {
+            max_time_offset_s: None,
+            starts: 3,
+            iterations: 25,
+            path_aligned: false,
+        }
+    }
+}
+
+/// The largest clock offset a fit may search, in s.
+pub const MAX_TIME_OFFSET_S: f64 = 60.0;
+
+/// One fitted value.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Fitted {
+    /// The key (`t_offset` for the clock offset).
+    pub key: String,
+    /// The value before the fit.
+    pub initial: f64,
+    /// The fitted value.
+    pub value: f64,
+    /// Linearised standard error (infinite when not identifiable).
+    pub std_error: f64,
+    /// Whether the path determines it (relative standard error below [`IDENTIFIABLE_REL_SE`]).
+    pub identifiable: bool,
+}
+
+/// The result of a fit.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct FitResult {
+    /// The fitted values.
+    pub params: Vec<Fitted>,
+    /// RMS position error before the fit (time- or path-aligned, as fitted), m.
+    pub rms_before_m: f64,
+    /// RMS position error after the fit, m.
+    pub rms_after_m: f64,
+    /// Levenberg-Marquardt iterations over all starts.
+    pub iterations: usize,
+    /// Simulations run.
+    pub simulations: usize,
+    /// Warnings (parameters not identifiable, bounds reached).
+    pub notes: Vec<String>,
+}
+
+/// Fit `free` (and the clock offset if asked) of `base` to the measured path `meas` (`[t, x, y]`).
+pub fn fit(
+    base: &Scenario,
+    free: &[FreeParam],
+    meas: &[PathPoint],
+    opt: &FitOptions,
+) -> Result<FitResult, SimError> {
+    let mut job = FitJob::new(base, free, meas, opt)?;
+    while !job.step() {}
+    Ok(job.result())
+}
