@@ -88,16 +88,28 @@ fn run(cmd: Command) -> ExitCode {
         Command::Params => {
             let d = config::Config::default();
             let mut s = format!(
-                "{:<11} {:<9} {:>10}  {:<24} description\n",
-                "key", "unit", "default", "valid range"
+                "{:<11} {:<9} {:>10}  {:<24} {:<18} description\n",
+                "key", "unit", "default", "valid range", "typical"
             );
             for p in config::PARAMS {
+                let t = p.typical();
+                let typical = if p.flag {
+                    String::from("0 or 1")
+                } else {
+                    format!(
+                        "{}..{}{}",
+                        config::num(t.lo),
+                        config::num(t.hi),
+                        if t.decades { " (log)" } else { "" }
+                    )
+                };
                 s += &format!(
-                    "{:<11} {:<9} {:>10}  {:<24} {}\n",
+                    "{:<11} {:<9} {:>10}  {:<24} {:<18} {}\n",
                     p.key,
                     p.unit,
                     config::num((p.get)(&d)),
                     p.range_text(),
+                    typical,
                     p.description
                 );
             }

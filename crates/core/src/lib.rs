@@ -70,6 +70,7 @@ pub mod soil;
 pub mod steady;
 pub mod text_table;
 pub mod thrust;
+pub mod typical;
 pub mod validation;
 pub mod vehicle;
 

@@ -390,16 +390,19 @@ impl TracksimApp {
         });
     }
 
-    fn param(&mut self, ui: &mut egui::Ui, key: &str, label: &str, range: (f64, f64), log: bool) {
+    /// A slider for `key`: its typical range and scale and its unit from the core's registry
+    /// ([`ParamSpec::typical`](tracksim_core::config::ParamSpec::typical)).
+    fn param(&mut self, ui: &mut egui::Ui, key: &str, label: &str) {
         let Some(spec) = config::spec(key) else {
             return;
         };
+        let typical = spec.typical();
         let mut s = self.session.borrow_mut();
         let mut v = (spec.get)(&s.settings.config);
-        // a value outside the slider's comfortable range widens it: the slider never shows (or
+        // a value outside the slider's typical range widens it: the slider never shows (or
         // silently sets) a clamped value
-        let lo = range.0.max(spec.min).min(v);
-        let hi = range.1.min(spec.max).max(v);
+        let lo = typical.lo.min(v);
+        let hi = typical.hi.max(v);
         let unit = if spec.unit == "-" {
             String::new()
         } else {
@@ -408,7 +411,7 @@ impl TracksimApp {
         let r = ui
             .add(
                 egui::Slider::new(&mut v, lo..=hi)
-                    .logarithmic(log)
+                    .logarithmic(typical.decades)
                     .text(label)
                     .suffix(unit),
             )
@@ -553,11 +556,11 @@ impl TracksimApp {
                     }
                 }
             });
-        self.param(ui, "c", "c cohesion", (0.0, 100_000.0), true);
-        self.param(ui, "phi", "φ friction angle", (0.0, 1.2), false);
-        self.param(ui, "K", "K shear modulus", (1e-4, 0.1), true);
-        self.param(ui, "mu_x", "μ_x resistance", (0.0, 1.0), false);
-        self.param(ui, "mu_y", "μ_y lateral friction", (0.0, 1.5), false);
+        self.param(ui, "c", "c cohesion");
+        self.param(ui, "phi", "φ friction angle");
+        self.param(ui, "K", "K shear modulus");
+        self.param(ui, "mu_x", "μ_x resistance");
+        self.param(ui, "mu_y", "μ_y lateral friction");
         if let Some(b) = self.session.borrow().settings.config.params.soil.bekker {
             ui.label(
                 RichText::new(format!(
@@ -570,24 +573,24 @@ impl TracksimApp {
 
         ui.separator();
         ui.heading("Vehicle");
-        self.param(ui, "m", "m mass", (10.0, 2000.0), true);
-        self.param(ui, "I", "I yaw inertia", (1.0, 2000.0), true);
-        self.param(ui, "b", "b half track", (0.1, 2.0), false);
-        self.param(ui, "l", "l half length", (0.1, 3.0), false);
-        self.param(ui, "r", "r sprocket radius", (0.03, 0.5), false);
-        self.param(ui, "A", "A contact area", (0.01, 2.0), true);
-        self.param(ui, "V0", "V0 initial speed", (0.0, 2.0), false);
+        self.param(ui, "m", "m mass");
+        self.param(ui, "I", "I yaw inertia");
+        self.param(ui, "b", "b half track");
+        self.param(ui, "l", "l half length");
+        self.param(ui, "r", "r sprocket radius");
+        self.param(ui, "A", "A contact area");
+        self.param(ui, "V0", "V0 initial speed");
 
         ui.separator();
         ui.heading("Slope");
-        self.param(ui, "grade", "grade (rise/run)", (-0.5, 0.5), false);
-        self.param(ui, "grade_dir", "uphill direction", (-3.2, 3.2), false);
+        self.param(ui, "grade", "grade (rise/run)");
+        self.param(ui, "grade_dir", "uphill direction");
 
         ui.separator();
         ui.heading("Run");
-        self.param(ui, "t_end", "duration", (1.0, 100.0), true);
-        self.param(ui, "dt", "RK4 step", (1e-4, 5e-3), true);
-        self.param(ui, "v_eps", "stick-band speed", (1e-4, 0.05), true);
+        self.param(ui, "t_end", "duration");
+        self.param(ui, "dt", "RK4 step");
+        self.param(ui, "v_eps", "stick-band speed");
         {
             let mut s = self.session.borrow_mut();
             let mut adaptive = s.settings.config.run.integrator == config::IntegratorKind::Adaptive;
@@ -612,13 +615,13 @@ impl TracksimApp {
             }
         }
         egui::CollapsingHeader::new("Drive train (byte and target runs)").show(ui, |ui| {
-            self.param(ui, "V_batt", "battery", (6.0, 96.0), false);
-            self.param(ui, "R_a", "armature resistance", (0.01, 2.0), true);
-            self.param(ui, "k_e", "back-EMF constant", (0.01, 1.0), true);
-            self.param(ui, "k_t", "torque constant", (0.01, 1.0), true);
-            self.param(ui, "N", "gear ratio", (1.0, 100.0), true);
-            self.param(ui, "eta", "gear efficiency", (0.3, 1.0), false);
-            self.param(ui, "dead_band", "channel dead band", (0.0, 20.0), false);
+            self.param(ui, "V_batt", "battery");
+            self.param(ui, "R_a", "armature resistance");
+            self.param(ui, "k_e", "back-EMF constant");
+            self.param(ui, "k_t", "torque constant");
+            self.param(ui, "N", "gear ratio");
+            self.param(ui, "eta", "gear efficiency");
+            self.param(ui, "dead_band", "channel dead band");
         });
 
         ui.separator();
