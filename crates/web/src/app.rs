@@ -4,16 +4,13 @@
 use std::{cell::RefCell, rc::Rc};
 
 use egui::{Color32, RichText};
-use egui_plot::{Arrows, Legend, Line, Plot, PlotPoints, Points, Polygon, VLine};
-use tracksim_core::{config, presets, soil, Sample};
+use tracksim_core::{config, presets, soil};
 
-use crate::plot_axes::readable;
 use crate::{
-    footprint::footprint,
     platform::{self, FileKind, Inbox},
     session::Session,
     settings::InputMode,
-    share,
+    share, views,
 };
 
 /// Storage key of the remembered column choices of measured logs.
@@ -51,8 +48,6 @@ pub struct TracksimApp {
     pub playing: bool,
     /// Presentation zoom (1 = normal).
     pub zoom: f32,
-    /// Draw the force arrows, the lateral friction and the centre of rotation.
-    pub teaching: bool,
     /// Files arriving from dialogs.
     pub inbox: Inbox,
     /// A one-line status (saved, copied).
@@ -61,33 +56,13 @@ pub struct TracksimApp {
     pub controls_open: bool,
     /// Show the recompute time in the playback bar (off in image snapshots: it varies).
     pub show_timing: bool,
-    /// Fit panel: which keys are free, the clock offset, the measurement, the +-% of the study.
-    pub fit_free: Vec<bool>,
-    /// Fit a clock offset too.
-    pub fit_offset: bool,
-    /// Fit the shape alone (path-aligned), ignoring the clocks.
-    pub fit_path_aligned: bool,
-    /// Index of the measurement to fit.
-    pub fit_overlay: usize,
-    /// Sensitivity +-percent.
-    pub sens_percent: f64,
-    /// The slip view's state.
-    pub slip_view: crate::views::slip::SlipViewState,
-    /// Draw the vehicle's outline at every tenth of the run on the X-Y path.
-    pub ghosts: bool,
+    /// The path view's overlays.
+    pub path_view: views::path::PathViewState,
+    /// The fit view's choices.
+    pub fit_view: views::fit::FitViewState,
+    /// The slip view's choices.
+    pub slip_view: views::slip::SlipViewState,
 }
-
-/// Footprints on the X-Y path: the outline at `GHOSTS + 1` evenly spaced times.
-const GHOSTS: usize = 10;
-
-const COLORS: [Color32; 6] = [
-    Color32::from_rgb(230, 120, 20),
-    Color32::from_rgb(40, 160, 90),
-    Color32::from_rgb(200, 60, 160),
-    Color32::from_rgb(20, 150, 200),
-    Color32::from_rgb(160, 120, 40),
-    Color32::from_rgb(120, 90, 220),
-];
 
 impl TracksimApp {
     /// An app showing `session` (tests and the shells).
@@ -97,21 +72,13 @@ impl TracksimApp {
             tab: Tab::Path,
             playing: false,
             zoom: 1.0,
-            teaching: true,
             inbox: Inbox::default(),
             status: String::new(),
             controls_open: false,
             show_timing: true,
-            fit_free: crate::session::FIT_KEYS
-                .iter()
-                .map(|k| matches!(*k, "mu_y" | "K"))
-                .collect(),
-            fit_offset: true,
-            fit_path_aligned: false,
-            fit_overlay: 0,
-            sens_percent: 10.0,
+            path_view: Default::default(),
+            fit_view: Default::default(),
             slip_view: Default::default(),
-            ghosts: true,
         }
     }
 
@@ -232,14 +199,17 @@ impl TracksimApp {
             });
             ui.separator();
             match self.tab {
-                Tab::Path => self.path_view(ui),
-                Tab::TimeSeries => self.time_series(ui),
-                Tab::Terms => self.terms(ui),
-                Tab::Sizing => self.sizing(ui),
-                Tab::Fit => self.fit_view(ui),
+                Tab::Path => {
+                    views::path::show(ui, &mut self.session.borrow_mut(), &mut self.path_view)
+                }
+                Tab::TimeSeries => views::time_series::show(ui, &mut self.session.borrow_mut()),
+                Tab::Terms => views::terms::show(ui, &mut self.session.borrow_mut()),
+                Tab::Sizing => views::sizing::show(ui, &mut self.session.borrow_mut()),
+                Tab::Fit => {
+                    views::fit::show(ui, &mut self.session.borrow_mut(), &mut self.fit_view)
+                }
                 Tab::Slip => {
-                    let mut s = self.session.borrow_mut();
-                    crate::views::slip::show(ui, &mut s, &mut self.slip_view);
+                    views::slip::show(ui, &mut self.session.borrow_mut(), &mut self.slip_view)
                 }
             }
         });
@@ -646,7 +616,7 @@ impl TracksimApp {
             let s = self.session.borrow();
             for (i, o) in s.overlays.iter().enumerate() {
                 ui.horizontal(|ui| {
-                    ui.colored_label(COLORS[i % COLORS.len()], "——");
+                    ui.colored_label(views::COLORS[i % views::COLORS.len()], "——");
                     ui.label(&o.measured.name);
                     if ui.small_button("Remove").clicked() {
                         remove = Some(i);
@@ -801,514 +771,9 @@ impl TracksimApp {
             s.pending_columns = Some(p);
         }
     }
-
-    fn path_view(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal_wrapped(|ui| {
-            ui.checkbox(&mut self.teaching, "forces, lateral friction, centre of rotation");
-            ui.checkbox(&mut self.ghosts, "footprints").on_hover_text("the vehicle's outline at every tenth of the run");
-            ui.label(RichText::new("thrust green, resistance red (1 m per 1000 N); lateral friction orange; centre of rotation violet").small());
-        });
-        let s = self.session.borrow();
-        let Some(run) = &s.run else {
-            ui.label("no run yet");
-            return;
-        };
-        let path = decimate(&run.samples, 2000, |p| [p.x, p.y]);
-        let params = s.settings.config.params;
-        let at = s.playback_sample().copied();
-        let teaching = self.teaching;
-        let ghosts = self.ghosts && !run.samples.is_empty();
-        let plot = readable(Plot::new("xy"), "X (m)", "Y (m)")
-            .data_aspect(1.0)
-            .legend(Legend::default())
-            .show(ui, |p| {
-                p.line(
-                    Line::new("prediction", PlotPoints::from(path))
-                        .color(Color32::from_rgb(60, 110, 220))
-                        .width(2.0),
-                );
-                for (i, o) in s.overlays.iter().enumerate() {
-                    // the decimated path (exact to a pixel), borrowed: no copy per frame
-                    p.line(
-                        Line::new(
-                            o.measured.name.clone(),
-                            PlotPoints::Borrowed(&o.measured.display),
-                        )
-                        .color(COLORS[i % COLORS.len()])
-                        .width(1.5),
-                    );
-                }
-                if let (Some(first), Some(last)) = (run.samples.first(), run.samples.last()) {
-                    p.points(
-                        Points::new("start", vec![[first.x, first.y]])
-                            .radius(5.0)
-                            .color(Color32::from_rgb(40, 170, 40)),
-                    );
-                    p.points(
-                        Points::new("end", vec![[last.x, last.y]])
-                            .radius(5.0)
-                            .color(Color32::from_rgb(200, 40, 40)),
-                    );
-                }
-                if ghosts {
-                    // the vehicle's outline at eleven evenly spaced times: a pivot turn or a
-                    // skid shows at a glance, without scrubbing
-                    let n = run.samples.len();
-                    for k in 0..=GHOSTS {
-                        let sm = &run.samples[k * (n - 1) / GHOSTS];
-                        let f = footprint(&params, sm);
-                        p.polygon(
-                            Polygon::new("footprints", PlotPoints::from(f.body))
-                                .stroke((1.0, Color32::from_rgba_unmultiplied(150, 150, 170, 110)))
-                                .fill_color(Color32::TRANSPARENT),
-                        );
-                        p.line(
-                            Line::new(
-                                "footprints",
-                                PlotPoints::from(vec![f.heading.from, f.heading.to]),
-                            )
-                            .color(Color32::from_rgba_unmultiplied(150, 150, 170, 110)),
-                        );
-                    }
-                }
-                if let Some(sm) = at {
-                    draw_vehicle(p, &params, &sm, teaching);
-                }
-            });
-        drop(s);
-        self.record_rect(ui, "xy-plot", plot.response.rect);
-    }
-
-    fn time_series(&mut self, ui: &mut egui::Ui) {
-        let s = self.session.borrow();
-        let Some(run) = &s.run else { return };
-        let t_now = s.playback_t;
-        let extra = |name: &str| run.extra_columns.iter().position(|c| c == name);
-        let mut panels: Vec<(&str, Vec<Series<'_>>)> = vec![
-            (
-                "speeds (m/s)",
-                vec![
-                    ("u", decimate(&run.samples, 1500, |p| [p.t, p.u])),
-                    ("v", decimate(&run.samples, 1500, |p| [p.t, p.v])),
-                ],
-            ),
-            (
-                "yaw rate w (rad/s)",
-                vec![("w", decimate(&run.samples, 1500, |p| [p.t, p.w]))],
-            ),
-            (
-                "slip",
-                vec![
-                    ("slip_l", decimate(&run.samples, 1500, |p| [p.t, p.slip_l])),
-                    ("slip_r", decimate(&run.samples, 1500, |p| [p.t, p.slip_r])),
-                ],
-            ),
-            (
-                "thrust (N)",
-                vec![
-                    ("F_L", decimate(&run.samples, 1500, |p| [p.t, p.f_l])),
-                    ("F_R", decimate(&run.samples, 1500, |p| [p.t, p.f_r])),
-                ],
-            ),
-            (
-                "turning-centre offset d_s (m)",
-                vec![("d_s", decimate(&run.samples, 1500, |p| [p.t, p.d_s]))],
-            ),
-        ];
-        if let (Some(tl), Some(tr)) = (extra("torque_l"), extra("torque_r")) {
-            panels.push((
-                "driving-wheel torque (N m)",
-                vec![
-                    (
-                        "torque_l",
-                        decimate(&run.samples, 1500, |p| [p.t, p.extra[tl]]),
-                    ),
-                    (
-                        "torque_r",
-                        decimate(&run.samples, 1500, |p| [p.t, p.extra[tr]]),
-                    ),
-                ],
-            ));
-        }
-        if let (Some(il), Some(ir)) = (extra("i_l"), extra("i_r")) {
-            panels.push((
-                "motor currents (A)",
-                vec![
-                    ("i_l", decimate(&run.samples, 1500, |p| [p.t, p.extra[il]])),
-                    ("i_r", decimate(&run.samples, 1500, |p| [p.t, p.extra[ir]])),
-                ],
-            ));
-        }
-        let h = ((ui.available_height() - 10.0) / panels.len() as f32).max(150.0);
-        let link = egui::Id::unique("time-link");
-        egui::ScrollArea::vertical().show(ui, |ui| {
-            for (title, lines) in panels {
-                ui.label(title);
-                // the title above says what it is; the axis says the unit
-                let unit = title
-                    .rsplit_once('(')
-                    .map_or("-", |(_, u)| u.trim_end_matches(')'));
-                readable(Plot::new(title), "t (s)", unit)
-                    .height(h - 20.0)
-                    .legend(Legend::default())
-                    .link_axis(link, [true, false])
-                    .link_cursor(link, [true, false])
-                    .y_axis_min_width(48.0)
-                    .include_y(0.0)
-                    .show(ui, |p| {
-                        for (name, pts) in lines {
-                            p.line(Line::new(name, PlotPoints::from(pts)));
-                        }
-                        p.vline(VLine::new("now", t_now).color(Color32::from_rgb(230, 180, 40)));
-                    });
-            }
-        });
-    }
-
-    fn terms(&mut self, ui: &mut egui::Ui) {
-        let s = self.session.borrow();
-        let Some(sm) = s.playback_sample() else {
-            return;
-        };
-        ui.label(format!("Model terms at t = {:.2} s", sm.t));
-        egui::Grid::new("terms")
-            .striped(true)
-            .num_columns(4)
-            .show(ui, |ui| {
-                for (name, value, unit, eq) in [
-                    (
-                        "slip left i_L",
-                        sm.slip_l,
-                        "",
-                        "i = (r ω − V) / max(|r ω|, |V|, v_ε)",
-                    ),
-                    (
-                        "slip right i_R",
-                        sm.slip_r,
-                        "",
-                        "V_L = u − b w,  V_R = u + b w",
-                    ),
-                    (
-                        "thrust F_L",
-                        sm.f_l,
-                        "N",
-                        "F = F_max sign(i) [1 − K/(|i| L) (1 − e^(−|i| L/K))]",
-                    ),
-                    ("thrust F_R", sm.f_r, "N", "F_max = A c + W_t tan φ"),
-                    (
-                        "resistance R_L",
-                        sm.r_l,
-                        "N",
-                        "R = μ_x W_t, against the track's ground speed",
-                    ),
-                    ("resistance R_R", sm.r_r, "N", ""),
-                    (
-                        "lateral force F_lat",
-                        sm.f_lat,
-                        "N",
-                        "F_lat = 4 f_y d_s (Coulomb limit)",
-                    ),
-                    (
-                        "lateral moment M_lat",
-                        sm.m_lat,
-                        "N m",
-                        "M_lat = −2 f_y (l² − d_s²) sign(w)",
-                    ),
-                    (
-                        "turning-centre offset d_s",
-                        sm.d_s,
-                        "m",
-                        "d_s = clamp(−v / w, −l, l)",
-                    ),
-                    (
-                        "forward speed u",
-                        sm.u,
-                        "m/s",
-                        "m (u' − v w) = F_L + F_R − R_L − R_R",
-                    ),
-                    ("lateral speed v", sm.v, "m/s", "m (v' + u w) = F_lat"),
-                    (
-                        "yaw rate w",
-                        sm.w,
-                        "rad/s",
-                        "I w' = b (F_R − R_R) − b (F_L − R_L) + M_lat",
-                    ),
-                    ("sprocket power P_L", sm.p_l, "W", "P = F r ω"),
-                    ("sprocket power P_R", sm.p_r, "W", ""),
-                ] {
-                    ui.label(name);
-                    ui.label(RichText::new(format!("{value:.4}")).monospace());
-                    ui.label(unit);
-                    ui.label(RichText::new(eq).small());
-                    ui.end_row();
-                }
-            });
-        ui.label(
-            RichText::new(
-                "Why the path bends: the faster track's thrust minus its resistance, times b, turns the vehicle against \
-                 M_lat; the lateral force needed for the turn shifts the turning centre forward by d_s.",
-            )
-            .small(),
-        );
-    }
 }
 
-impl TracksimApp {
-    fn fit_view(&mut self, ui: &mut egui::Ui) {
-        use crate::session::FIT_KEYS;
-        egui::ScrollArea::vertical().show(ui, |ui| {
-            ui.heading("Fit parameters to a measured run");
-            let names: Vec<String> = self.session.borrow().overlays.iter().map(|o| o.measured.name.clone()).collect();
-            if names.is_empty() {
-                ui.label("Load a measured run first (Open CSV… or drop a file).");
-            } else {
-                self.fit_overlay = self.fit_overlay.min(names.len() - 1);
-                egui::ComboBox::from_label("measurement")
-                    .selected_text(names[self.fit_overlay].as_str())
-                    .show_ui(ui, |ui| {
-                        for (i, n) in names.iter().enumerate() {
-                            ui.selectable_value(&mut self.fit_overlay, i, n.as_str());
-                        }
-                    });
-                ui.horizontal_wrapped(|ui| {
-                    ui.label("free:");
-                    for (k, key) in FIT_KEYS.iter().enumerate() {
-                        ui.checkbox(&mut self.fit_free[k], *key);
-                    }
-                    ui.checkbox(&mut self.fit_offset, "clock offset (±1 s)");
-                    ui.checkbox(&mut self.fit_path_aligned, "path-aligned (shape only, no clocks)");
-                    if self.fit_path_aligned {
-                        self.fit_offset = false;
-                    }
-                });
-                ui.label(RichText::new("Bounds: a quarter to four times the current value, within the valid range. Bounded Levenberg-Marquardt from 3 starts on the time-aligned position error; the runs use the adaptive integrator.").small());
-                let running = self.session.borrow().fit_progress();
-                ui.horizontal(|ui| {
-                    if let Some(p) = running {
-                        ui.add(egui::ProgressBar::new(p as f32).text(format!("fitting {:.0} %", 100.0 * p)).desired_width(240.0));
-                        if ui.button("Cancel").clicked() {
-                            self.session.borrow_mut().cancel_fit();
-                        }
-                    } else if ui.button("Fit").clicked() {
-                        let keys: Vec<&str> = FIT_KEYS.iter().zip(&self.fit_free).filter(|(_, f)| **f).map(|(k, _)| *k).collect();
-                        let mut s = self.session.borrow_mut();
-                        if let Err(e) = s.start_fit(self.fit_overlay, &keys, self.fit_offset, self.fit_path_aligned) {
-                            s.last_error = Some(e);
-                        }
-                    }
-                });
-            }
-            let result = self.session.borrow().fit_result.clone();
-            if let Some((r, overlay, path)) = result {
-                egui::Grid::new("fit").striped(true).num_columns(5).show(ui, |ui| {
-                    for h in ["parameter", "before", "fitted", "std error", "identifiable"] {
-                        ui.strong(h);
-                    }
-                    ui.end_row();
-                    for p in &r.params {
-                        ui.label(&p.key);
-                        ui.label(RichText::new(format!("{:.6}", p.initial)).monospace());
-                        ui.label(RichText::new(format!("{:.6}", p.value)).monospace());
-                        ui.label(RichText::new(format!("{:.2e}", p.std_error)).monospace());
-                        ui.label(if p.identifiable { "yes" } else { "NO" });
-                        ui.end_row();
-                    }
-                });
-                ui.label(format!(
-                    "time-aligned RMS position error {:.4} m before, {:.4} m after ({} iterations, {} runs)",
-                    r.rms_before_m, r.rms_after_m, r.iterations, r.simulations
-                ));
-                for n in &r.notes {
-                    ui.label(RichText::new(n).color(Color32::from_rgb(220, 140, 40)));
-                }
-                if ui.button("Apply (put the fitted values on the sliders)").clicked() {
-                    let mut s = self.session.borrow_mut();
-                    if let Err(e) = s.apply_fit() {
-                        s.last_error = Some(e);
-                    }
-                }
-                let s = self.session.borrow();
-                let before = s.run.as_ref().map(|r| decimate(&r.samples, 1500, |p| [p.x, p.y])).unwrap_or_default();
-                let meas: Vec<[f64; 2]> = s.overlays.get(overlay).map(|o| o.measured.path.iter().map(|q| [q[1], q[2]]).collect()).unwrap_or_default();
-                let after: Vec<[f64; 2]> = path.iter().map(|q| [q[1], q[2]]).collect();
-                readable(Plot::new("fit-paths"), "X (m)", "Y (m)").data_aspect(1.0).height(300.0).legend(Legend::default()).show(ui, |p| {
-                    p.line(Line::new("measured", PlotPoints::from(meas)).color(COLORS[0]));
-                    p.line(Line::new("on screen (before applying)", PlotPoints::from(before)).color(Color32::from_rgb(60, 110, 220)));
-                    p.line(Line::new("fitted", PlotPoints::from(after)).color(Color32::from_rgb(40, 170, 40)));
-                });
-            }
-            ui.separator();
-            ui.heading("Sensitivity of the path");
-            ui.horizontal(|ui| {
-                ui.add(egui::Slider::new(&mut self.sens_percent, 1.0..=50.0).text("± percent").suffix(" %"));
-                if ui.button("Compute").clicked() {
-                    let mut s = self.session.borrow_mut();
-                    if let Err(e) = s.run_sensitivity(self.sens_percent) {
-                        s.last_error = Some(e);
-                    }
-                }
-            });
-            let s = self.session.borrow();
-            if let Some((pct, rows)) = &s.sensitivity {
-                ui.label(format!("End-point change for −{pct} % / +{pct} % of each parameter (tornado, largest on top) and the fan of varied paths."));
-                let n = rows.len();
-                let bars_minus: Vec<egui_plot::Bar> = rows.iter().enumerate().map(|(i, r)| egui_plot::Bar::new((n - i) as f64, -r.minus_m).name(format!("{} −", r.key)).width(0.6)).collect();
-                let bars_plus: Vec<egui_plot::Bar> = rows.iter().enumerate().map(|(i, r)| egui_plot::Bar::new((n - i) as f64, r.plus_m).name(format!("{} +", r.key)).width(0.6)).collect();
-                let labels: Vec<(f64, String)> = rows.iter().enumerate().map(|(i, r)| ((n - i) as f64, r.key.clone())).collect();
-                Plot::new("tornado")
-                    .height(260.0)
-                    .x_axis_label("end-point change (m): − side left, + side right")
-                    .y_axis_formatter(move |m, _| labels.iter().find(|(v, _)| (*v - m.value).abs() < 1e-9).map(|(_, k)| k.clone()).unwrap_or_default())
-                    .show(ui, |p| {
-                        p.bar_chart(egui_plot::BarChart::new("−", bars_minus).horizontal().color(Color32::from_rgb(200, 80, 80)));
-                        p.bar_chart(egui_plot::BarChart::new("+", bars_plus).horizontal().color(Color32::from_rgb(60, 140, 200)));
-                    });
-                readable(Plot::new("fan"), "X (m)", "Y (m)").data_aspect(1.0).height(320.0).show(ui, |p| {
-                    if let Some(run) = &s.run {
-                        p.line(Line::new("nominal", PlotPoints::from(decimate(&run.samples, 1500, |q| [q.x, q.y]))).width(2.0).color(Color32::WHITE));
-                    }
-                    for (i, r) in rows.iter().enumerate() {
-                        for path in &r.paths {
-                            let pts: Vec<[f64; 2]> = path.iter().step_by(4).map(|q| [q[1], q[2]]).collect();
-                            p.line(Line::new(r.key.clone(), PlotPoints::from(pts)).color(COLORS[i % COLORS.len()]).width(1.0));
-                        }
-                    }
-                });
-            }
-        });
-    }
-
-    fn sizing(&mut self, ui: &mut egui::Ui) {
-        use tracksim_core::sizing::{size, SIZING_KEYS};
-        ui.label(
-            "Paper B's heavy crawler (a mining spreader): eqs 1-7 with its Table 1. Inputs marked \
-             'not in paper B' are our assumptions; nothing is tuned to hit Table 2.",
-        );
-        let mut s = self.session.borrow_mut();
-        egui::ScrollArea::vertical().show(ui, |ui| {
-            egui::Grid::new("sizing-inputs")
-                .num_columns(3)
-                .striped(true)
-                .show(ui, |ui| {
-                    for (key, unit, what) in SIZING_KEYS {
-                        let mut v = s.sizing.get(key).unwrap_or(f64::NAN);
-                        ui.label(*key);
-                        let speed = v.abs() * 0.005;
-                        let r = ui.add(
-                            egui::DragValue::new(&mut v)
-                                .speed(speed)
-                                .suffix(format!(" {unit}")),
-                        );
-                        if r.changed() {
-                            if let Err(e) = s.sizing.set(key, v) {
-                                s.last_error = Some(e.to_string());
-                            }
-                        }
-                        ui.label(RichText::new(*what).small());
-                        ui.end_row();
-                    }
-                });
-            ui.separator();
-            egui::Grid::new("sizing-results")
-                .num_columns(5)
-                .striped(true)
-                .show(ui, |ui| {
-                    for h in ["result", "tracksim", "paper B Table 2", "ratio", "unit"] {
-                        ui.strong(h);
-                    }
-                    ui.end_row();
-                    for r in size(&s.sizing).rows() {
-                        ui.label(r.name);
-                        ui.label(RichText::new(format!("{:.4}", r.ours)).monospace());
-                        match r.paper {
-                            Some(p) => {
-                                ui.label(RichText::new(format!("{p:.2}")).monospace());
-                                ui.label(RichText::new(format!("{:.3}", r.ours / p)).monospace());
-                            }
-                            None => {
-                                ui.label("");
-                                ui.label("");
-                            }
-                        }
-                        ui.label(r.unit);
-                        ui.end_row();
-                    }
-                });
-        });
-    }
-}
-
-fn draw_vehicle(
-    p: &mut egui_plot::PlotUi<'_>,
-    params: &tracksim_core::Params,
-    sm: &Sample,
-    teaching: bool,
-) {
-    let f = footprint(params, sm);
-    let grey = Color32::from_gray(120);
-    p.polygon(
-        Polygon::new("vehicle", PlotPoints::from(f.body.clone()))
-            .stroke((1.5, grey))
-            .fill_color(Color32::from_rgba_unmultiplied(120, 120, 120, 40)),
-    );
-    for t in &f.tracks {
-        p.polygon(
-            Polygon::new("vehicle", PlotPoints::from(t.clone()))
-                .stroke((1.0, Color32::from_gray(60)))
-                .fill_color(Color32::from_rgba_unmultiplied(60, 60, 60, 90)),
-        );
-    }
-    p.arrows(Arrows::new("heading", vec![f.heading.from], vec![f.heading.to]).color(grey));
-    if !teaching {
-        return;
-    }
-    let arrows = |name: &str, a: &[crate::footprint::Arrow], c: Color32| {
-        Arrows::new(
-            name,
-            a.iter().map(|x| x.from).collect::<Vec<_>>(),
-            a.iter().map(|x| x.to).collect::<Vec<_>>(),
-        )
-        .color(c)
-    };
-    p.arrows(arrows("thrust", &f.thrust, Color32::from_rgb(30, 160, 60)));
-    p.arrows(arrows(
-        "resistance",
-        &f.resistance,
-        Color32::from_rgb(210, 50, 50),
-    ));
-    p.arrows(arrows(
-        "lateral friction",
-        &f.lateral,
-        Color32::from_rgb(240, 150, 30),
-    ));
-    p.points(
-        Points::new("d_s", vec![f.offset_point])
-            .radius(3.0)
-            .color(Color32::from_rgb(140, 70, 200)),
-    );
-    if let Some(icr) = f.icr {
-        p.points(
-            Points::new("centre of rotation", vec![icr])
-                .radius(4.0)
-                .color(Color32::from_rgb(140, 70, 200)),
-        );
-    }
-}
-
-/// A named series of `[t, value]` points.
-type Series<'a> = (&'a str, Vec<[f64; 2]>);
-
-/// At most about `max` points of a series (every k-th sample plus the last).
-fn decimate(samples: &[Sample], max: usize, f: impl Fn(&Sample) -> [f64; 2]) -> Vec<[f64; 2]> {
-    let step = samples.len().div_ceil(max.max(1)).max(1);
-    let mut out: Vec<[f64; 2]> = samples.iter().step_by(step).map(&f).collect();
-    if let Some(last) = samples.last() {
-        if (samples.len() - 1) % step != 0 {
-            out.push(f(last));
-        }
-    }
-    out
-}
+impl TracksimApp {}
 
 impl eframe::App for TracksimApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {

@@ -1,4 +1,45 @@
-//! The central views, each a function of the session and its own UI state (the redesign of
-//! issue 12 moves the other views here one by one; `app.rs` keeps the frame).
+//! The central views, each a function of the session and its own UI state; `app.rs` keeps the
+//! frame (top bar, controls, playback, tabs) and calls them.
 
+use egui::Color32;
+use tracksim_core::Sample;
+
+use crate::session::Session;
+
+pub mod fit;
+pub mod path;
+pub mod sizing;
 pub mod slip;
+pub mod terms;
+pub mod time_series;
+
+/// Colours of the measured overlays, in turn.
+pub const COLORS: [Color32; 6] = [
+    Color32::from_rgb(230, 120, 20),
+    Color32::from_rgb(40, 160, 90),
+    Color32::from_rgb(200, 60, 160),
+    Color32::from_rgb(20, 150, 200),
+    Color32::from_rgb(160, 120, 40),
+    Color32::from_rgb(120, 90, 220),
+];
+
+/// At most about `max` points of a series (every k-th sample plus the last).
+pub fn decimate(samples: &[Sample], max: usize, f: impl Fn(&Sample) -> [f64; 2]) -> Vec<[f64; 2]> {
+    let step = samples.len().div_ceil(max.max(1)).max(1);
+    let mut out: Vec<[f64; 2]> = samples.iter().step_by(step).map(&f).collect();
+    if let Some(last) = samples.last() {
+        if (samples.len() - 1) % step != 0 {
+            out.push(f(last));
+        }
+    }
+    out
+}
+
+/// Remember where a control is on screen (CSS pixels), for automation.
+pub fn record_rect(ui: &egui::Ui, session: &mut Session, name: &str, r: egui::Rect) {
+    let z = ui.ctx().zoom_factor();
+    session.ui_rects.insert(
+        name.into(),
+        [r.min.x * z, r.min.y * z, r.width() * z, r.height() * z],
+    );
+}

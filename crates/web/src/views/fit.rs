@@ -1,0 +1,269 @@
+//! Fit parameters to a measured run, and the sensitivity of the path (tornado and fan).
+
+use egui::{Color32, RichText};
+use egui_plot::{Legend, Line, Plot, PlotPoints};
+
+use super::{decimate, COLORS};
+use crate::{plot_axes::readable, session::Session};
+
+/// The fit view's choices.
+#[derive(Clone, Debug)]
+pub struct FitViewState {
+    /// One flag per [`crate::session::FIT_KEYS`] key.
+    pub free: Vec<bool>,
+    /// Fit a clock offset too.
+    pub offset: bool,
+    /// Fit the shape alone (path-aligned), ignoring the clocks.
+    pub path_aligned: bool,
+    /// Index of the measurement to fit.
+    pub overlay: usize,
+    /// Sensitivity +-percent.
+    pub sens_percent: f64,
+}
+
+impl Default for FitViewState {
+    fn default() -> Self {
+        Self {
+            free: crate::session::FIT_KEYS
+                .iter()
+                .map(|k| matches!(*k, "mu_y" | "K"))
+                .collect(),
+            offset: true,
+            path_aligned: false,
+            overlay: 0,
+            sens_percent: 10.0,
+        }
+    }
+}
+
+/// Draw the view.
+pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut FitViewState) {
+    egui::ScrollArea::vertical().show(ui, |ui| {
+        ui.heading("Fit parameters to a measured run");
+        fit_controls(ui, session, state);
+        fit_result(ui, session);
+        ui.separator();
+        ui.heading("Sensitivity of the path");
+        sensitivity_study(ui, session, state);
+    });
+}
+
+/// The measurement, the free keys and the Fit button.
+fn fit_controls(ui: &mut egui::Ui, session: &mut Session, state: &mut FitViewState) {
+    use crate::session::FIT_KEYS;
+    let names: Vec<String> = session
+        .overlays
+        .iter()
+        .map(|o| o.measured.name.clone())
+        .collect();
+    if names.is_empty() {
+        ui.label("Load a measured run first (Open CSV… or drop a file).");
+        return;
+    }
+    state.overlay = state.overlay.min(names.len() - 1);
+    egui::ComboBox::from_label("measurement")
+        .selected_text(names[state.overlay].as_str())
+        .show_ui(ui, |ui| {
+            for (i, n) in names.iter().enumerate() {
+                ui.selectable_value(&mut state.overlay, i, n.as_str());
+            }
+        });
+    ui.horizontal_wrapped(|ui| {
+        ui.label("free:");
+        for (k, key) in FIT_KEYS.iter().enumerate() {
+            ui.checkbox(&mut state.free[k], *key);
+        }
+        ui.checkbox(&mut state.offset, "clock offset (±1 s)");
+        ui.checkbox(
+            &mut state.path_aligned,
+            "path-aligned (shape only, no clocks)",
+        );
+        if state.path_aligned {
+            state.offset = false;
+        }
+    });
+    ui.label(
+        RichText::new(
+            "Bounds: a quarter to four times the current value, within the valid range. Bounded \
+             Levenberg-Marquardt from 3 starts on the time-aligned position error; the runs use \
+             the adaptive integrator.",
+        )
+        .small(),
+    );
+    let running = session.fit_progress();
+    ui.horizontal(|ui| {
+        if let Some(p) = running {
+            ui.add(
+                egui::ProgressBar::new(p as f32)
+                    .text(format!("fitting {:.0} %", 100.0 * p))
+                    .desired_width(240.0),
+            );
+            if ui.button("Cancel").clicked() {
+                session.cancel_fit();
+            }
+        } else if ui.button("Fit").clicked() {
+            let keys: Vec<&str> = FIT_KEYS
+                .iter()
+                .zip(&state.free)
+                .filter(|(_, f)| **f)
+                .map(|(k, _)| *k)
+                .collect();
+            if let Err(e) =
+                session.start_fit(state.overlay, &keys, state.offset, state.path_aligned)
+            {
+                session.last_error = Some(e);
+            }
+        }
+    });
+}
+
+/// The last fit: its table, notes, Apply, and the measured, current and fitted paths.
+fn fit_result(ui: &mut egui::Ui, session: &mut Session) {
+    let Some((r, overlay, path)) = session.fit_result.clone() else {
+        return;
+    };
+    egui::Grid::new("fit")
+        .striped(true)
+        .num_columns(5)
+        .show(ui, |ui| {
+            for h in ["parameter", "before", "fitted", "std error", "identifiable"] {
+                ui.strong(h);
+            }
+            ui.end_row();
+            for p in &r.params {
+                ui.label(&p.key);
+                ui.label(RichText::new(format!("{:.6}", p.initial)).monospace());
+                ui.label(RichText::new(format!("{:.6}", p.value)).monospace());
+                ui.label(RichText::new(format!("{:.2e}", p.std_error)).monospace());
+                ui.label(if p.identifiable { "yes" } else { "NO" });
+                ui.end_row();
+            }
+        });
+    ui.label(format!(
+        "time-aligned RMS position error {:.4} m before, {:.4} m after ({} iterations, {} runs)",
+        r.rms_before_m, r.rms_after_m, r.iterations, r.simulations
+    ));
+    for n in &r.notes {
+        ui.label(RichText::new(n).color(Color32::from_rgb(220, 140, 40)));
+    }
+    if ui
+        .button("Apply (put the fitted values on the sliders)")
+        .clicked()
+    {
+        if let Err(e) = session.apply_fit() {
+            session.last_error = Some(e);
+        }
+    }
+    let before = session
+        .run
+        .as_ref()
+        .map(|r| decimate(&r.samples, 1500, |p| [p.x, p.y]))
+        .unwrap_or_default();
+    let meas: Vec<[f64; 2]> = session
+        .overlays
+        .get(overlay)
+        .map(|o| o.measured.path.iter().map(|q| [q[1], q[2]]).collect())
+        .unwrap_or_default();
+    let after: Vec<[f64; 2]> = path.iter().map(|q| [q[1], q[2]]).collect();
+    readable(Plot::new("fit-paths"), "X (m)", "Y (m)")
+        .data_aspect(1.0)
+        .height(300.0)
+        .legend(Legend::default())
+        .show(ui, |p| {
+            p.line(Line::new("measured", PlotPoints::from(meas)).color(COLORS[0]));
+            p.line(
+                Line::new("on screen (before applying)", PlotPoints::from(before))
+                    .color(Color32::from_rgb(60, 110, 220)),
+            );
+            p.line(
+                Line::new("fitted", PlotPoints::from(after)).color(Color32::from_rgb(40, 170, 40)),
+            );
+        });
+}
+
+/// The +-percent study: a tornado chart of end-point changes and the fan of varied paths.
+fn sensitivity_study(ui: &mut egui::Ui, session: &mut Session, state: &mut FitViewState) {
+    ui.horizontal(|ui| {
+        ui.add(
+            egui::Slider::new(&mut state.sens_percent, 1.0..=50.0)
+                .text("± percent")
+                .suffix(" %"),
+        );
+        if ui.button("Compute").clicked() {
+            if let Err(e) = session.run_sensitivity(state.sens_percent) {
+                session.last_error = Some(e);
+            }
+        }
+    });
+    let Some((pct, rows)) = &session.sensitivity else {
+        return;
+    };
+    ui.label(format!(
+        "End-point change for −{pct} % / +{pct} % of each parameter (tornado, largest on top) \
+         and the fan of varied paths."
+    ));
+    let n = rows.len();
+    let bar = |i: usize, v: f64, name: String| {
+        egui_plot::Bar::new((n - i) as f64, v).name(name).width(0.6)
+    };
+    let bars_minus: Vec<egui_plot::Bar> = rows
+        .iter()
+        .enumerate()
+        .map(|(i, r)| bar(i, -r.minus_m, format!("{} −", r.key)))
+        .collect();
+    let bars_plus: Vec<egui_plot::Bar> = rows
+        .iter()
+        .enumerate()
+        .map(|(i, r)| bar(i, r.plus_m, format!("{} +", r.key)))
+        .collect();
+    let labels: Vec<(f64, String)> = rows
+        .iter()
+        .enumerate()
+        .map(|(i, r)| ((n - i) as f64, r.key.clone()))
+        .collect();
+    Plot::new("tornado")
+        .height(260.0)
+        .x_axis_label("end-point change (m): − side left, + side right")
+        .y_axis_formatter(move |m, _| {
+            labels
+                .iter()
+                .find(|(v, _)| (*v - m.value).abs() < 1e-9)
+                .map(|(_, k)| k.clone())
+                .unwrap_or_default()
+        })
+        .show(ui, |p| {
+            p.bar_chart(
+                egui_plot::BarChart::new("−", bars_minus)
+                    .horizontal()
+                    .color(Color32::from_rgb(200, 80, 80)),
+            );
+            p.bar_chart(
+                egui_plot::BarChart::new("+", bars_plus)
+                    .horizontal()
+                    .color(Color32::from_rgb(60, 140, 200)),
+            );
+        });
+    readable(Plot::new("fan"), "X (m)", "Y (m)")
+        .data_aspect(1.0)
+        .height(320.0)
+        .show(ui, |p| {
+            if let Some(run) = &session.run {
+                let nominal = decimate(&run.samples, 1500, |q| [q.x, q.y]);
+                p.line(
+                    Line::new("nominal", PlotPoints::from(nominal))
+                        .width(2.0)
+                        .color(Color32::WHITE),
+                );
+            }
+            for (i, r) in rows.iter().enumerate() {
+                for path in &r.paths {
+                    let pts: Vec<[f64; 2]> = path.iter().step_by(4).map(|q| [q[1], q[2]]).collect();
+                    p.line(
+                        Line::new(r.key.clone(), PlotPoints::from(pts))
+                            .color(COLORS[i % COLORS.len()])
+                            .width(1.0),
+                    );
+                }
+            }
+        });
+}

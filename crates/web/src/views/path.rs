@@ -1,0 +1,164 @@
+//! The X-Y path: the prediction with equal axes, the measured runs, start and end, footprints at
+//! every tenth of the run, and the vehicle with the teaching overlay at the playback time.
+
+use egui::{Color32, RichText};
+use egui_plot::{Arrows, Legend, Line, Plot, PlotPoints, Points, Polygon};
+use tracksim_core::Sample;
+
+use super::{decimate, COLORS};
+use crate::{footprint::footprint, plot_axes::readable, session::Session};
+
+/// Footprints on the X-Y path: the outline at `GHOSTS + 1` evenly spaced times.
+const GHOSTS: usize = 10;
+
+/// What the path view shows besides the path.
+#[derive(Clone, Copy, Debug)]
+pub struct PathViewState {
+    /// The forces, the lateral friction and the centre of rotation on the vehicle.
+    pub teaching: bool,
+    /// The vehicle's outline at every tenth of the run.
+    pub ghosts: bool,
+}
+
+impl Default for PathViewState {
+    fn default() -> Self {
+        Self {
+            teaching: true,
+            ghosts: true,
+        }
+    }
+}
+
+/// Draw the view.
+pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState) {
+    ui.horizontal_wrapped(|ui| {
+        ui.checkbox(&mut state.teaching, "forces, lateral friction, centre of rotation");
+        ui.checkbox(&mut state.ghosts, "footprints").on_hover_text("the vehicle's outline at every tenth of the run");
+        ui.label(RichText::new("thrust green, resistance red (1 m per 1000 N); lateral friction orange; centre of rotation violet").small());
+    });
+    let s = &*session;
+    let Some(run) = &s.run else {
+        ui.label("no run yet");
+        return;
+    };
+    let path = decimate(&run.samples, 2000, |p| [p.x, p.y]);
+    let params = s.settings.config.params;
+    let at = s.playback_sample().copied();
+    let teaching = state.teaching;
+    let ghosts = state.ghosts && !run.samples.is_empty();
+    let plot = readable(Plot::new("xy"), "X (m)", "Y (m)")
+        .data_aspect(1.0)
+        .legend(Legend::default())
+        .show(ui, |p| {
+            p.line(
+                Line::new("prediction", PlotPoints::from(path))
+                    .color(Color32::from_rgb(60, 110, 220))
+                    .width(2.0),
+            );
+            for (i, o) in s.overlays.iter().enumerate() {
+                // the decimated path (exact to a pixel), borrowed: no copy per frame
+                p.line(
+                    Line::new(
+                        o.measured.name.clone(),
+                        PlotPoints::Borrowed(&o.measured.display),
+                    )
+                    .color(COLORS[i % COLORS.len()])
+                    .width(1.5),
+                );
+            }
+            if let (Some(first), Some(last)) = (run.samples.first(), run.samples.last()) {
+                p.points(
+                    Points::new("start", vec![[first.x, first.y]])
+                        .radius(5.0)
+                        .color(Color32::from_rgb(40, 170, 40)),
+                );
+                p.points(
+                    Points::new("end", vec![[last.x, last.y]])
+                        .radius(5.0)
+                        .color(Color32::from_rgb(200, 40, 40)),
+                );
+            }
+            if ghosts {
+                // the vehicle's outline at eleven evenly spaced times: a pivot turn or a
+                // skid shows at a glance, without scrubbing
+                let n = run.samples.len();
+                for k in 0..=GHOSTS {
+                    let sm = &run.samples[k * (n - 1) / GHOSTS];
+                    let f = footprint(&params, sm);
+                    p.polygon(
+                        Polygon::new("footprints", PlotPoints::from(f.body))
+                            .stroke((1.0, Color32::from_rgba_unmultiplied(150, 150, 170, 110)))
+                            .fill_color(Color32::TRANSPARENT),
+                    );
+                    p.line(
+                        Line::new(
+                            "footprints",
+                            PlotPoints::from(vec![f.heading.from, f.heading.to]),
+                        )
+                        .color(Color32::from_rgba_unmultiplied(150, 150, 170, 110)),
+                    );
+                }
+            }
+            if let Some(sm) = at {
+                draw_vehicle(p, &params, &sm, teaching);
+            }
+        });
+    super::record_rect(ui, session, "xy-plot", plot.response.rect);
+}
+
+fn draw_vehicle(
+    p: &mut egui_plot::PlotUi<'_>,
+    params: &tracksim_core::Params,
+    sm: &Sample,
+    teaching: bool,
+) {
+    let f = footprint(params, sm);
+    let grey = Color32::from_gray(120);
+    p.polygon(
+        Polygon::new("vehicle", PlotPoints::from(f.body.clone()))
+            .stroke((1.5, grey))
+            .fill_color(Color32::from_rgba_unmultiplied(120, 120, 120, 40)),
+    );
+    for t in &f.tracks {
+        p.polygon(
+            Polygon::new("vehicle", PlotPoints::from(t.clone()))
+                .stroke((1.0, Color32::from_gray(60)))
+                .fill_color(Color32::from_rgba_unmultiplied(60, 60, 60, 90)),
+        );
+    }
+    p.arrows(Arrows::new("heading", vec![f.heading.from], vec![f.heading.to]).color(grey));
+    if !teaching {
+        return;
+    }
+    let arrows = |name: &str, a: &[crate::footprint::Arrow], c: Color32| {
+        Arrows::new(
+            name,
+            a.iter().map(|x| x.from).collect::<Vec<_>>(),
+            a.iter().map(|x| x.to).collect::<Vec<_>>(),
+        )
+        .color(c)
+    };
+    p.arrows(arrows("thrust", &f.thrust, Color32::from_rgb(30, 160, 60)));
+    p.arrows(arrows(
+        "resistance",
+        &f.resistance,
+        Color32::from_rgb(210, 50, 50),
+    ));
+    p.arrows(arrows(
+        "lateral friction",
+        &f.lateral,
+        Color32::from_rgb(240, 150, 30),
+    ));
+    p.points(
+        Points::new("d_s", vec![f.offset_point])
+            .radius(3.0)
+            .color(Color32::from_rgb(140, 70, 200)),
+    );
+    if let Some(icr) = f.icr {
+        p.points(
+            Points::new("centre of rotation", vec![icr])
+                .radius(4.0)
+                .color(Color32::from_rgb(140, 70, 200)),
+        );
+    }
+}
