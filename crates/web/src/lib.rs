@@ -12,6 +12,7 @@ pub mod footprint;
 #[cfg(target_arch = "wasm32")]
 pub mod hook;
 pub mod measured;
+pub mod panels;
 pub mod platform;
 pub mod plot_axes;
 pub mod session;

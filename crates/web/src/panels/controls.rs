@@ -1,0 +1,254 @@
+//! The control panel: input mode and values, soil, vehicle, slope, run and drive-train sliders
+//! (ranges, scales and units from the core's registry), then the measured runs.
+
+use egui::RichText;
+use tracksim_core::{config, soil};
+
+use crate::{session::Session, settings::InputMode};
+
+/// A slider for `key`: its typical range and scale and its unit from the core's registry
+/// ([`ParamSpec::typical`](tracksim_core::config::ParamSpec::typical)).
+fn param(ui: &mut egui::Ui, session: &mut Session, key: &str, label: &str) {
+    let Some(spec) = config::spec(key) else {
+        return;
+    };
+    let typical = spec.typical();
+    let s = &mut *session;
+    let mut v = (spec.get)(&s.settings.config);
+    // a value outside the slider's typical range widens it: the slider never shows (or
+    // silently sets) a clamped value
+    let lo = typical.lo.min(v);
+    let hi = typical.hi.max(v);
+    let unit = if spec.unit == "-" {
+        String::new()
+    } else {
+        format!(" {}", spec.unit)
+    };
+    let r = ui
+        .add(
+            egui::Slider::new(&mut v, lo..=hi)
+                .logarithmic(typical.decades)
+                .text(label)
+                .suffix(unit),
+        )
+        .on_hover_text(format!(
+            "`{key}`: {}; valid range {}",
+            spec.description,
+            spec.range_text()
+        ));
+    if r.changed() {
+        let _ = s.set_param(key, v);
+    }
+}
+
+fn input_slider(
+    ui: &mut egui::Ui,
+    session: &mut Session,
+    key: &str,
+    label: &str,
+    range: (f64, f64),
+    unit: &str,
+    integer: bool,
+) {
+    let s = &mut *session;
+    let mut v = s.settings.get(key).unwrap_or(0.0);
+    let (lo, hi) = (range.0.min(v), range.1.max(v));
+    let mut slider = egui::Slider::new(&mut v, lo..=hi).text(label).suffix(unit);
+    if integer {
+        slider = slider.integer();
+    }
+    if ui.add(slider).changed() {
+        let _ = s.set_param(key, v);
+    }
+}
+
+/// The sliders of input `mode`.
+fn input_sliders(ui: &mut egui::Ui, session: &mut Session, mode: InputMode) {
+    match mode {
+        InputMode::Sprockets => {
+            input_slider(
+                ui,
+                session,
+                "omega_l",
+                "ω_L left sprocket",
+                (-10.0, 10.0),
+                " rad/s",
+                false,
+            );
+            input_slider(
+                ui,
+                session,
+                "omega_r",
+                "ω_R right sprocket",
+                (-10.0, 10.0),
+                " rad/s",
+                false,
+            );
+        }
+        InputMode::Bytes => {
+            input_slider(ui, session, "ch2", "Ch2 throttle", (0.0, 255.0), "", true);
+            input_slider(ui, session, "ch4", "Ch4 steering", (0.0, 255.0), "", true);
+            ui.horizontal(|ui| {
+                ui.label(RichText::new("128 = neutral; Ch4 > 128 turns right").small());
+                if ui.small_button("Ch4 neutral").clicked() {
+                    let _ = session.set_param("ch4", 128.0);
+                }
+            });
+        }
+        InputMode::Induction => {
+            ui.label(
+                RichText::new(
+                    "Paper B's crawler: each side's induction motor under field-oriented speed control; \
+                     the wheel-speed references are the preset's (time series show wheel speeds, torques, currents, powers).",
+                )
+                .small(),
+            );
+        }
+        InputMode::Target => {
+            input_slider(
+                ui,
+                session,
+                "v",
+                "V desired speed",
+                (0.0, 1.5),
+                " m/s",
+                false,
+            );
+            input_slider(
+                ui,
+                session,
+                "rho",
+                "ρ desired radius (+ right)",
+                (-10.0, 10.0),
+                " m",
+                false,
+            );
+        }
+    }
+}
+
+/// The control panel.
+pub fn show(ui: &mut egui::Ui, session: &mut Session) {
+    ui.heading("Input");
+    let mode = session.settings.mode;
+    ui.horizontal_wrapped(|ui| {
+        let has_induction = session.settings.has_induction();
+        for m in [
+            InputMode::Sprockets,
+            InputMode::Bytes,
+            InputMode::Target,
+            InputMode::Induction,
+        ] {
+            if m == InputMode::Induction && !has_induction {
+                continue;
+            }
+            if ui.selectable_label(mode == m, m.label()).clicked() && mode != m {
+                let s = &mut *session;
+                s.settings.mode = m;
+                s.update();
+            }
+        }
+    });
+    let schedule = session
+        .settings
+        .active_schedule()
+        .map(|t| (t.len(), t.last_time_s()));
+    if let Some((rows, last)) = schedule {
+        ui.label(format!(
+            "driven by a timed schedule: {rows} rows, 0 to {last} s (the sliders are not used)"
+        ));
+        if ui.button("Use constant values instead").clicked() {
+            session.clear_schedule();
+        }
+    }
+    ui.add_enabled_ui(schedule.is_none(), |ui| input_sliders(ui, session, mode));
+
+    ui.separator();
+    ui.heading("Soil");
+    let soil_name = session.settings.soil.clone();
+    egui::ComboBox::from_label("soil preset")
+        .selected_text(&soil_name)
+        .show_ui(ui, |ui| {
+            for sp in soil::SOIL_PRESETS {
+                if ui
+                    .selectable_label(sp.name == soil_name, sp.name)
+                    .on_hover_text(sp.description)
+                    .clicked()
+                {
+                    let s = &mut *session;
+                    let _ = s.settings.set_soil(sp.name);
+                    s.update();
+                }
+            }
+        });
+    param(ui, session, "c", "c cohesion");
+    param(ui, session, "phi", "φ friction angle");
+    param(ui, session, "K", "K shear modulus");
+    param(ui, session, "mu_x", "μ_x resistance");
+    param(ui, session, "mu_y", "μ_y lateral friction");
+    if let Some(b) = session.settings.config.params.soil.bekker {
+        ui.label(
+            RichText::new(format!(
+                "Bekker: n {}, k_c {} N/m^(n+1), k_φ {} N/m^(n+2) (not used: no sinkage in this model)",
+                b.n, b.k_c, b.k_phi
+            ))
+            .small(),
+        );
+    }
+
+    ui.separator();
+    ui.heading("Vehicle");
+    param(ui, session, "m", "m mass");
+    param(ui, session, "I", "I yaw inertia");
+    param(ui, session, "b", "b half track");
+    param(ui, session, "l", "l half length");
+    param(ui, session, "r", "r sprocket radius");
+    param(ui, session, "A", "A contact area");
+    param(ui, session, "V0", "V0 initial speed");
+
+    ui.separator();
+    ui.heading("Slope");
+    param(ui, session, "grade", "grade (rise/run)");
+    param(ui, session, "grade_dir", "uphill direction");
+
+    ui.separator();
+    ui.heading("Run");
+    param(ui, session, "t_end", "duration");
+    param(ui, session, "dt", "RK4 step");
+    param(ui, session, "v_eps", "stick-band speed");
+    {
+        let s = &mut *session;
+        let mut adaptive = s.settings.config.run.integrator == config::IntegratorKind::Adaptive;
+        let r = ui.checkbox(
+            &mut adaptive,
+            "adaptive integrator (byte and target runs always use it)",
+        );
+        let mut printed = !s.settings.config.params.velocity_coupling;
+        let r2 = ui
+            .checkbox(&mut printed, "paper A's eqs 1-2 as printed (no v w, u w terms)")
+            .on_hover_text("teaching option: without the coupling terms v stays 0 and the turning centre never shifts");
+        if r.changed() {
+            s.settings.config.run.integrator = if adaptive {
+                config::IntegratorKind::Adaptive
+            } else {
+                config::IntegratorKind::Rk4
+            };
+            s.update();
+        }
+        if r2.changed() {
+            let _ = s.set_param("as_printed", if printed { 1.0 } else { 0.0 });
+        }
+    }
+    egui::CollapsingHeader::new("Drive train (byte and target runs)").show(ui, |ui| {
+        param(ui, session, "V_batt", "battery");
+        param(ui, session, "R_a", "armature resistance");
+        param(ui, session, "k_e", "back-EMF constant");
+        param(ui, session, "k_t", "torque constant");
+        param(ui, session, "N", "gear ratio");
+        param(ui, session, "eta", "gear efficiency");
+        param(ui, session, "dead_band", "channel dead band");
+    });
+
+    ui.separator();
+    super::measurements::show(ui, session);
+}

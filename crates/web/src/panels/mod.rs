@@ -1,0 +1,4 @@
+//! The side panels, each a function of the session (`app.rs` places them).
+
+pub mod controls;
+pub mod measurements;
