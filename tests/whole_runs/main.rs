@@ -4,6 +4,7 @@ mod csv_fuzz;
 mod digest;
 mod drive;
 mod fit;
+mod follower;
 mod invariants;
 mod numerics;
 mod paper_b;

@@ -49,12 +49,18 @@ pub enum InputOverride {
     Omega(f64, f64),
     /// `--schedule FILE`: a `t,w_l,w_r` schedule.
     ScheduleFile(String),
+    /// `--follow FILE [--lookahead M] [--speed M_PER_S]`: follow `x,y` waypoints in closed loop.
+    Follow(String),
 }
 
 /// Options shared by the commands that build a scenario.
 #[derive(Debug, Default)]
 pub struct SimulateArgs {
     pub preset: String,
+    /// `--lookahead M` of `--follow`.
+    pub lookahead: Option<f64>,
+    /// `--speed M_PER_S` of `--follow`.
+    pub speed: Option<f64>,
     pub input: Option<InputOverride>,
     pub table: Option<String>,
     pub soil: Option<String>,
@@ -200,7 +206,12 @@ fn allowed(cmd: &str) -> &'static [(&'static str, bool)] {
         ("--as-printed", false),
     ];
     match cmd {
-        "simulate" => join(&[SCENARIO, INPUT, OUT]),
+        "simulate" => join(&[
+            SCENARIO,
+            INPUT,
+            &[("--follow", true), ("--lookahead", true), ("--speed", true)],
+            OUT,
+        ]),
         "characterise" | "characterize" => join(&[PHYSICS, &[("--out", true)]]),
         "inverse" => join(&[
             PHYSICS,
@@ -399,12 +410,24 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
                 }
                 a.input = Some(InputOverride::Target(sp, rho));
             }
-            "--bytes" | "--schedule" | "--omega" => {
+            "--lookahead" | "--speed" => {
+                let x = number(name, &v)?;
+                if !(x.is_finite() && x > 0.0) {
+                    return Err(bad(format!("{name} = {} must be positive", config::num(x))));
+                }
+                if name == "--lookahead" {
+                    a.lookahead = Some(x);
+                } else {
+                    a.speed = Some(x);
+                }
+            }
+            "--bytes" | "--schedule" | "--omega" | "--follow" => {
                 if a.input.is_some() {
                     return Err(usage(format!("{name}: only one input mode at a time")));
                 }
                 a.input = Some(match name.as_str() {
                     "--bytes" => InputOverride::BytesFile(v),
+                    "--follow" => InputOverride::Follow(v),
                     "--schedule" => InputOverride::ScheduleFile(v),
                     _ => {
                         let (l, r) = v.split_once(',').ok_or_else(|| {
@@ -542,10 +565,22 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
         }
     }
     // flags that would do nothing in the mode given are refused
-    if a.table.is_some() && !matches!(a.input, Some(InputOverride::Target(..))) && cmd != "inverse"
+    if (a.lookahead.is_some() || a.speed.is_some())
+        && !matches!(a.input, Some(InputOverride::Follow(..)))
     {
         return Err(usage(
-            "--table is the characterisation of a target run: it needs --v and --rho",
+            "--lookahead and --speed set the path follower: they need --follow FILE",
+        ));
+    }
+    if a.table.is_some()
+        && !matches!(
+            a.input,
+            Some(InputOverride::Target(..)) | Some(InputOverride::Follow(..))
+        )
+        && cmd != "inverse"
+    {
+        return Err(usage(
+            "--table is the characterisation of a target or follower run: it needs --v and --rho, or --follow",
         ));
     }
     if a.integrator == Some(IntegratorKind::Adaptive) && a.sets.iter().any(|s| s.0 == "dt") {
@@ -665,6 +700,8 @@ impl SimulateArgs {
     fn input_of(&self, o: &InputOverride) -> Result<Input, UsageError> {
         let fail = |e: tracksim_core::SimError, path: &str| bad(format!("{}: {e}", quote(path)));
         Ok(match o {
+            // the follower drives the preset's DC motors with bytes it computes as it goes
+            InputOverride::Follow(_) => Input::Bytes(ByteSchedule::constant(128.0, 128.0)),
             InputOverride::Bytes(c2, c4) => Input::Bytes(ByteSchedule::constant(
                 c2.unwrap_or(128.0),
                 c4.unwrap_or(128.0),

@@ -22,10 +22,14 @@ usage:
                     [--out-dt S] [--integrator rk4|adaptive] [--as-printed]
                     [--out FILE] [--format csv|json]
                     [--ch2 N --ch4 N | --bytes FILE | --v M_PER_S --rho M [--table FILE]
-                     | --omega WL,WR | --schedule FILE]
+                     | --omega WL,WR | --schedule FILE
+                     | --follow WAYPOINTS.csv [--lookahead M] [--speed M_PER_S] [--table FILE]]
                                    run a preset, optionally with another input: constant channel
                                    bytes, a t,ch2,ch4 schedule, a desired speed and radius through
-                                   the inverse database, or sprocket speeds (rad/s)
+                                   the inverse database, sprocket speeds (rad/s), or a path
+                                   of x,y waypoints followed in closed loop (pure pursuit at
+                                   50 Hz through the inverse database; cross-track figures on
+                                   standard error)
   tracksim characterise [--out table.csv] [--set KEY=VALUE]... [--soil NAME]
                                    sweep Ch2 x Ch4 to steady state (paper A Fig. 4) as CSV
   tracksim inverse --v M_PER_S --rho M [--table FILE] [--set KEY=VALUE]...
@@ -714,6 +718,9 @@ fn simulate(a: &SimulateArgs) -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    if let Some(args::InputOverride::Follow(path)) = &a.input {
+        return follow(a, &scenario, path);
+    }
     // the destination first: an unwritable --out is refused before any work
     let (dest, mut sink) = match stream::Destination::open(&a.out) {
         Ok(d) => d,
@@ -774,6 +781,105 @@ fn simulate(a: &SimulateArgs) -> ExitCode {
     });
     if let Err(e) = finished.and_then(|_| dest.commit()) {
         eprintln!("tracksim: {}", dest.abandon(rows));
+        return fail(e, 1);
+    }
+    ExitCode::SUCCESS
+}
+
+/// `simulate --follow FILE`: the path follower's run, its rows written as a run's are, the
+/// cross-track figures on standard error (and in the JSON notes).
+fn follow(a: &SimulateArgs, scenario: &tracksim_core::Scenario, path: &str) -> ExitCode {
+    use tracksim_core::follower::{follow, FollowerSettings, Waypoints};
+    let waypoints = match args::read(path).map_err(|e| e.to_string()).and_then(|t| {
+        Waypoints::from_csv(&t)
+            .map_err(|e| format!("{}: {e}", tracksim_core::text_table::quote(path)))
+    }) {
+        Ok(w) => w,
+        Err(e) => return fail(e, 2),
+    };
+    let mut settings = FollowerSettings::default();
+    if let Some(l) = a.lookahead {
+        settings.lookahead_m = l;
+    }
+    if let Some(v) = a.speed {
+        settings.speed_m_s = v;
+    }
+    if let Err(e) = settings.check() {
+        return fail(e.to_string(), 2);
+    }
+    let (dest, mut sink) = match stream::Destination::open(&a.out) {
+        Ok(d) => d,
+        Err(e) => return fail(e, 2),
+    };
+    let table = match &a.table {
+        Some(p) => match args::read_table(p) {
+            Ok(t) => t,
+            Err(e) => return fail(e.to_string(), 2),
+        },
+        None => match tracksim_core::controller::characterise(
+            &scenario.config,
+            &tracksim_core::controller::Sweep::default(),
+        ) {
+            Ok(t) => t,
+            Err(e) => return sim_fail(e, &scenario.config),
+        },
+    };
+    let f = match follow(&scenario.config, &table, &waypoints, &settings) {
+        Ok(f) => f,
+        Err(e) => {
+            dest.abandon(0);
+            return sim_fail(e, &scenario.config);
+        }
+    };
+    let mut notes = vec![format!(
+        "path follower (pure pursuit, look-ahead {} m, {} m/s, {} Hz, through the inverse database): cross-track error RMS {:.4} m, max {:.4} m; end {:.4} m from the last waypoint{}",
+        settings.lookahead_m,
+        settings.speed_m_s,
+        settings.rate_hz,
+        f.rms_cross_track_m,
+        f.max_cross_track_m,
+        f.end_gap_m,
+        if f.reached_end { "" } else { " (the path was not finished)" }
+    )];
+    notes.extend(f.notes.iter().cloned());
+    for n in &notes {
+        eprintln!("tracksim: note: {n}");
+    }
+    let columns = f.run.columns();
+    let head = match a.format() {
+        args::Format::Csv => columns.join(",") + "\n",
+        args::Format::Json => output::json_head(&a.preset, scenario, &columns, &notes),
+    };
+    let mut text = head;
+    let n = columns.len();
+    let mut row = Vec::with_capacity(n);
+    for (k, smp) in f.run.samples.iter().enumerate() {
+        row.clear();
+        f.run.row_into(smp, &mut row);
+        match a.format() {
+            args::Format::Csv => tracksim_core::sample::push_csv_row(&mut text, &row),
+            args::Format::Json => {
+                text += if k == 0 { "\n    [" } else { ",\n    [" };
+                for (i, v) in row.iter().enumerate() {
+                    if i > 0 {
+                        text.push(',');
+                    }
+                    tracksim_core::sample::push_number(&mut text, *v);
+                }
+                text.push(']');
+            }
+        }
+    }
+    if a.format() == args::Format::Json {
+        text += &output::json_tail(&tracksim_core::integrate::Stats::default());
+    }
+    if let Err(e) = sink
+        .write_all(text.as_bytes())
+        .and_then(|()| sink.flush())
+        .map_err(|e| format!("cannot write: {e}"))
+        .and_then(|()| dest.commit())
+    {
+        eprintln!("tracksim: {}", dest.abandon(0));
         return fail(e, 1);
     }
     ExitCode::SUCCESS

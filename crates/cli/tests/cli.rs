@@ -596,3 +596,75 @@ fn steady_from_every_input_mode() {
     ]);
     assert_eq!(o.status.code(), Some(2));
 }
+
+#[test]
+fn simulate_follows_waypoints_in_closed_loop() {
+    let dir = std::env::temp_dir().join(format!("tracksim-follow-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("lane.csv");
+    let mut csv = String::from("x,y\n");
+    for k in 0..=200 {
+        let x = k as f64 * 0.05;
+        let y = if x < 3.0 {
+            0.0
+        } else if x > 7.0 {
+            1.5
+        } else {
+            0.75 * (1.0 - (std::f64::consts::PI * (x - 3.0) / 4.0).cos())
+        };
+        csv += &format!("{x},{y}\n");
+    }
+    std::fs::write(&path, csv).unwrap();
+    let p = path.to_str().unwrap();
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-a-bytes-right-turn",
+        "--follow",
+        p,
+        "--t-end",
+        "30",
+        "--out-dt",
+        "1",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("cross-track error RMS"), "{err}");
+    let rms: f64 = err
+        .split("RMS ")
+        .nth(1)
+        .unwrap()
+        .split(' ')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(rms < 0.05, "{err}");
+    let text = stdout(&o);
+    let last: Vec<f64> = text
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .take(3)
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert!(
+        (last[1] - 10.0).abs() < 0.2 && (last[2] - 1.5).abs() < 0.1,
+        "ends at the last waypoint: {last:?}"
+    );
+    // flags that only the follower uses are refused without it; a bad path names its line
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-a-straight",
+        "--lookahead",
+        "1",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    std::fs::write(&path, "x,y\n0,0\n1,oops\n").unwrap();
+    let o = tracksim(&["simulate", "--preset", "paper-a-straight", "--follow", p]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("line 3"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -52,6 +52,7 @@ pub mod dynamics;
 pub mod error;
 pub mod fit;
 pub mod float;
+pub mod follower;
 pub mod friction;
 pub mod integrate;
 pub mod kinematics;

@@ -489,6 +489,38 @@ impl Simulation {
         (self.state.t, &self.state.y[..self.state.n], &self.drive)
     }
 
+    /// Advance to simulated time `t_s` exactly (no later than the end), keeping the samples: a
+    /// closed-loop controller's period ends on its own grid, not on sums of periods.
+    pub fn advance_to(&mut self, t_s: f64) -> Result<bool, SimError> {
+        check_in_memory(&self.config)?;
+        let mut samples = core::mem::take(&mut self.state.samples);
+        if samples.capacity() == 0 {
+            samples.reserve(expected_samples(&self.config));
+        }
+        let sys = VehicleOde {
+            model: Model::new(&self.config.params),
+            drive: &self.drive,
+        };
+        let r = run_span(
+            &self.config,
+            &sys,
+            &mut self.state,
+            t_s,
+            &mut keep(&mut samples),
+        );
+        self.state.samples = samples;
+        r.map(|()| self.is_done())
+    }
+
+    /// The channel bytes driving this run, for a controller to change from now on (`None` for
+    /// other drives).
+    pub fn bytes_mut(&mut self) -> Option<&mut crate::drive::ByteSchedule> {
+        match &mut self.drive {
+            OwnedDrive::Channel(d) => Some(&mut d.bytes),
+            _ => None,
+        }
+    }
+
     /// The finished (or partial) run.
     pub fn finish(self) -> Run {
         finish_run(&self.drive, self.state, self.notes)

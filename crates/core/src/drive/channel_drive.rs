@@ -33,6 +33,31 @@ impl ByteSchedule {
         }
     }
 
+    /// Hold `ch2`, `ch4` from `t_s` on: a new last knot, or the last one replaced when it is at
+    /// `t_s` (how a closed-loop controller writes its output each control period). Refused for a
+    /// time before the last knot or a value that is not a byte.
+    pub fn hold_from(&mut self, t_s: f64, ch2: f64, ch4: f64) -> Result<(), SimError> {
+        for (name, v) in [("ch2", ch2), ("ch4", ch4)] {
+            if !(v.is_finite() && (0.0..=255.0).contains(&v)) {
+                return Err(SimError::Input {
+                    what: format!("{name} = {} is not a byte 0..=255", crate::config::num(v)),
+                });
+            }
+        }
+        let last = self.points.len() - 1;
+        let p = BytePoint { t_s, ch2, ch4 };
+        if t_s == self.points[last].t_s {
+            self.points[last] = p;
+        } else if t_s > self.points[last].t_s {
+            self.points.push(p);
+        } else {
+            return Err(SimError::Input {
+                what: format!("byte time {t_s} s is before the last one"),
+            });
+        }
+        Ok(())
+    }
+
     /// A schedule from knots: times finite and strictly increasing, bytes within 0..=255.
     pub fn new(points: Vec<BytePoint>) -> Result<Self, SimError> {
         Self::new_at_lines(points, None)
