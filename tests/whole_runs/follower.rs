@@ -53,6 +53,7 @@ fn follows_circle_figure_eight_and_lane_change_on_two_soils() {
             let open = run(&Scenario {
                 config: c,
                 input: Input::Bytes(bytes),
+                ground: None,
             });
             let (_, open_rms, _) = cross_track_of(&open, &path);
             let (_, closed_rms, _) = cross_track_of(&f.run, &path);
@@ -77,6 +78,7 @@ fn what_the_follower_sent_replays_to_the_same_path() {
     let replay = run(&Scenario {
         config: c,
         input: Input::Bytes(f.bytes.clone()),
+        ground: None,
     });
     let (a, b) = (
         f.run.samples.last().unwrap(),

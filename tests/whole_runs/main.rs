@@ -5,6 +5,7 @@ mod digest;
 mod drive;
 mod fit;
 mod follower;
+mod ground;
 mod invariants;
 mod numerics;
 mod paper_b;

@@ -57,6 +57,8 @@ pub enum InputOverride {
 #[derive(Debug, Default)]
 pub struct SimulateArgs {
     pub preset: String,
+    /// `--ground FILE.json`: regions of other soil.
+    pub ground: Option<String>,
     /// `--lookahead M` of `--follow`.
     pub lookahead: Option<f64>,
     /// `--speed M_PER_S` of `--follow`.
@@ -171,6 +173,7 @@ fn allowed(cmd: &str) -> &'static [(&'static str, bool)] {
         ("--out-dt", true),
         ("--integrator", true),
         ("--as-printed", false),
+        ("--ground", true),
     ];
     const INPUT: &[(&str, bool)] = &[
         ("--ch2", true),
@@ -373,6 +376,7 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
                 })
             }
             "--table" => a.table = Some(v),
+            "--ground" => a.ground = Some(v),
             "--ch2" | "--ch4" => {
                 let x = number(name, &v)?;
                 if !(0.0..=255.0).contains(&x) {
@@ -772,6 +776,13 @@ impl SimulateArgs {
             sc.config.run.integrator = i;
         }
         sc.config.validate().map_err(|e| bad(e.to_string()))?;
+        if let Some(path) = &self.ground {
+            let g: tracksim_core::ground::Ground = serde_json::from_str(&read(path)?)
+                .map_err(|e| bad(format!("{}: {e}", quote(path))))?;
+            g.check()
+                .map_err(|e| bad(format!("{}: {e}", quote(path))))?;
+            sc.ground = Some(g);
+        }
         Ok(sc)
     }
 }

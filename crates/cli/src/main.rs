@@ -18,7 +18,8 @@ usage:
   tracksim presets                 list the preset scenarios
   tracksim params                  list every settable key with unit, default and valid range
   tracksim soils                   list the soil presets
-  tracksim simulate --preset NAME [--set KEY=VALUE]... [--soil NAME] [--t-end S] [--dt S]
+  tracksim simulate --preset NAME [--set KEY=VALUE]... [--soil NAME] [--ground MAP.json]
+                    [--t-end S] [--dt S]
                     [--out-dt S] [--integrator rk4|adaptive] [--as-printed]
                     [--out FILE] [--format csv|json]
                     [--ch2 N --ch4 N | --bytes FILE | --v M_PER_S --rho M [--table FILE]

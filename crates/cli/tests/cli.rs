@@ -668,3 +668,47 @@ fn simulate_follows_waypoints_in_closed_loop() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("line 3"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn simulate_on_a_ground_map() {
+    let dir = std::env::temp_dir().join(format!("tracksim-ground-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let map = dir.join("split.json");
+    std::fs::write(
+        &map,
+        r#"{"regions": [{"name": "sand under the left track", "shape": {"rect": {"x0": -100, "y0": 0, "x1": 100, "y1": 50}}, "soil": "dry-sand"}]}"#,
+    )
+    .unwrap();
+    let m = map.to_str().unwrap();
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-a-straight",
+        "--soil",
+        "heavy-clay",
+        "--ground",
+        m,
+        "--out-dt",
+        "10",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let end: Vec<f64> = stdout(&o)
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .take(4)
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert!(
+        end[3] > 0.01,
+        "pulls toward the sand (left): psi {}",
+        end[3]
+    );
+    // a bad map names the file, the place and what is wrong
+    std::fs::write(&map, r#"{"regions": [{"name": "x", "shape": {"rect": {"x0": 1, "y0": 0, "x1": 0, "y1": 1}}, "soil": "dry-sand"}]}"#).unwrap();
+    let o = tracksim(&["simulate", "--preset", "paper-a-straight", "--ground", m]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("x0 < x1"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -59,6 +59,21 @@ pub struct Forces {
     pub g_y: f64,
 }
 
+/// The ground's constants for one track: what changes when a track runs on another soil.
+#[derive(Clone, Copy, Debug)]
+pub struct Terrain {
+    /// Maximum thrust of one track `F_max = A c + W_t tan(phi)`, in N.
+    pub max_thrust_n: f64,
+    /// Shear deformation modulus `K`, in m.
+    pub shear_modulus_m: f64,
+    /// Lateral friction per unit length of the track `f_y = mu_y W_t / (2 l)`, in N/m.
+    pub lateral_friction_n_per_m: f64,
+    /// Motion resistance magnitude of the track `mu_x W_t`, in N.
+    pub resistance_n: f64,
+    /// The contact patch of the track on this soil (used by `track_model = 1`).
+    pub patch: Patch,
+}
+
 /// A validated parameter set with its derived constants, ready to evaluate forces quickly.
 #[derive(Clone, Copy, Debug)]
 pub struct Model {
@@ -66,14 +81,8 @@ pub struct Model {
     pub params: Params,
     /// Normal load on one track `W_t = m g cos(alpha) / 2`, in N.
     pub normal_load_n: f64,
-    /// Maximum thrust of one track `F_max`, in N.
-    pub max_thrust_n: f64,
-    /// Lateral friction per unit length per track `f_y = mu_y W_t / (2 l)`, in N/m.
-    pub lateral_friction_n_per_m: f64,
-    /// Motion resistance magnitude per track `mu_x W_t`, in N.
-    pub resistance_n: f64,
-    /// The contact patches of this vehicle and soil (used by `track_model = 1`).
-    pub patch: Patch,
+    /// Both tracks' terrain on the configuration's soil.
+    pub terrain: Terrain,
 }
 
 impl Model {
@@ -81,33 +90,65 @@ impl Model {
     pub fn new(params: &Params) -> Self {
         let v = &params.vehicle;
         let normal_load_n = 0.5 * v.mass_kg * params.gravity_m_s2 * params.slope.normal_factor();
-        Self {
+        let mut m = Self {
             params: *params,
             normal_load_n,
+            terrain: Terrain {
+                max_thrust_n: 0.0,
+                shear_modulus_m: 0.0,
+                lateral_friction_n_per_m: 0.0,
+                resistance_n: 0.0,
+                patch: Patch {
+                    half_length_m: v.half_length_m,
+                    area_m2: v.contact_area_m2,
+                    cohesion_pa: 0.0,
+                    tan_phi: 0.0,
+                    shear_modulus_m: 1.0,
+                    stick_speed_m_s: params.friction.stick_speed_m_s,
+                    settings: params.contact,
+                },
+            },
+        };
+        m.terrain = m.terrain_of(&params.soil, params.friction.mu_x, params.friction.mu_y);
+        m
+    }
+
+    /// The terrain constants of one track on `soil` with friction coefficients `mu_x`, `mu_y`.
+    pub fn terrain_of(&self, soil: &crate::soil::Soil, mu_x: f64, mu_y: f64) -> Terrain {
+        let p = &self.params;
+        let v = &p.vehicle;
+        let w_t = self.normal_load_n;
+        Terrain {
             max_thrust_n: max_thrust_n(
                 v.contact_area_m2,
-                params.soil.cohesion_pa,
-                normal_load_n,
-                params.soil.friction_angle_rad,
+                soil.cohesion_pa,
+                w_t,
+                soil.friction_angle_rad,
             ),
-            lateral_friction_n_per_m: params.friction.mu_y * normal_load_n
-                / (2.0 * v.half_length_m),
-            resistance_n: params.friction.mu_x * normal_load_n,
+            shear_modulus_m: soil.shear_modulus_m,
+            lateral_friction_n_per_m: mu_y * w_t / (2.0 * v.half_length_m),
+            resistance_n: mu_x * w_t,
             patch: Patch {
                 half_length_m: v.half_length_m,
                 area_m2: v.contact_area_m2,
-                cohesion_pa: params.soil.cohesion_pa,
-                tan_phi: libm::tan(params.soil.friction_angle_rad),
-                shear_modulus_m: params.soil.shear_modulus_m,
-                stick_speed_m_s: params.friction.stick_speed_m_s,
-                settings: params.contact,
+                cohesion_pa: soil.cohesion_pa,
+                tan_phi: libm::tan(soil.friction_angle_rad),
+                shear_modulus_m: soil.shear_modulus_m,
+                stick_speed_m_s: p.friction.stick_speed_m_s,
+                settings: p.contact,
             },
         }
     }
 
     /// One track's slip, resistance and speeds, with paper A's thrust when `thrust` (the
     /// contact-patch model computes its own).
-    fn track(&self, ground_speed_m_s: f64, omega_rad_s: f64, thrust: bool) -> TrackForces {
+    fn track(
+        &self,
+        ground: &Terrain,
+        ground_speed_m_s: f64,
+        omega_rad_s: f64,
+        thrust: bool,
+    ) -> TrackForces {
         let p = &self.params;
         let eps = p.friction.stick_speed_m_s;
         let sprocket = p.vehicle.sprocket_radius_m * omega_rad_s;
@@ -116,15 +157,15 @@ impl Model {
             slip: i,
             thrust_n: if thrust {
                 thrust_n(
-                    self.max_thrust_n,
+                    ground.max_thrust_n,
                     i,
                     p.vehicle.contact_length_m(),
-                    p.soil.shear_modulus_m,
+                    ground.shear_modulus_m,
                 )
             } else {
                 0.0
             },
-            resistance_n: self.resistance_n * regularised_sign(ground_speed_m_s, eps),
+            resistance_n: ground.resistance_n * regularised_sign(ground_speed_m_s, eps),
             ground_speed_m_s,
             sprocket_speed_m_s: sprocket,
         }
@@ -142,24 +183,47 @@ impl Model {
         omega_l_rad_s: f64,
         omega_r_rad_s: f64,
     ) -> Forces {
+        self.forces_on(
+            [&self.terrain, &self.terrain],
+            psi,
+            u,
+            v,
+            w,
+            omega_l_rad_s,
+            omega_r_rad_s,
+        )
+    }
+
+    /// [`Model::forces`] with each track on its own terrain `[left, right]` (a ground map): each
+    /// track's thrust and resistance from its terrain, the lateral friction
+    /// `F_lat = -(f_yL + f_yR) I0`, `M_lat = -(f_yL + f_yR) I1`, or each patch on its own soil.
+    #[allow(clippy::too_many_arguments)]
+    pub fn forces_on(
+        &self,
+        under: [&Terrain; 2],
+        psi: f64,
+        u: f64,
+        v: f64,
+        w: f64,
+        omega_l_rad_s: f64,
+        omega_r_rad_s: f64,
+    ) -> Forces {
         let p = &self.params;
         let b = p.vehicle.half_track_m;
         let l = p.vehicle.half_length_m;
         let g = p.slope.gravity_body(p.gravity_m_s2, psi);
         let paper_a = p.track_model == TrackModel::PaperA;
-        let mut left = self.track(u - b * w, omega_l_rad_s, paper_a);
-        let mut right = self.track(u + b * w, omega_r_rad_s, paper_a);
+        let mut left = self.track(under[0], u - b * w, omega_l_rad_s, paper_a);
+        let mut right = self.track(under[1], u + b * w, omega_r_rad_s, paper_a);
         let (lateral_n, lateral_moment_n_m) = match p.track_model {
             TrackModel::PaperA => {
                 let (i0, i1) = lateral_integrals(v, w, l, p.friction.stick_speed_m_s);
-                (
-                    -2.0 * self.lateral_friction_n_per_m * i0,
-                    -2.0 * self.lateral_friction_n_per_m * i1,
-                )
+                // f + f is 2 f exactly: on one soil this is paper A's -2 f_y I0 to the bit
+                let f_y = under[0].lateral_friction_n_per_m + under[1].lateral_friction_n_per_m;
+                (-f_y * i0, -f_y * i1)
             }
             TrackModel::ContactPatch => {
-                let patch = &self.patch;
-                let fl = patch.forces(
+                let fl = under[0].patch.forces(
                     &Track {
                         y_m: b,
                         belt_m_s: left.sprocket_speed_m_s,
@@ -169,7 +233,7 @@ impl Model {
                     v,
                     w,
                 );
-                let fr = patch.forces(
+                let fr = under[1].patch.forces(
                     &Track {
                         y_m: -b,
                         belt_m_s: right.sprocket_speed_m_s,

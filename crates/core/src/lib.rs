@@ -54,6 +54,7 @@ pub mod fit;
 pub mod float;
 pub mod follower;
 pub mod friction;
+pub mod ground;
 pub mod integrate;
 pub mod kinematics;
 pub mod lu;

@@ -35,6 +35,7 @@ fn sprockets(omega_l: f64, omega_r: f64, edit: fn(&mut Config)) -> Scenario {
     Scenario {
         config,
         input: Input::Sprockets(SprocketSchedule::constant(omega_l, omega_r)),
+        ground: None,
     }
 }
 
@@ -47,6 +48,7 @@ fn bytes(ch2: f64, ch4: f64) -> Scenario {
     Scenario {
         config,
         input: Input::Bytes(ByteSchedule::constant(ch2, ch4)),
+        ground: None,
     }
 }
 
@@ -136,6 +138,7 @@ fn heavy(level: usize, left: (f64, bool), right: (f64, bool), grade: f64) -> Sce
                 },
             ],
         }),
+        ground: None,
     }
 }
 
@@ -191,8 +194,7 @@ pub const PRESETS: &[Preset] = &[
         description: "the MAXXII rubber-tracked robot of the indoor slip data set (61 kg; Focchi et al. 2024) on the contact-patch model: tracks at 0.1 and 0.2 m/s (w_L 1.17, w_R 2.34 rad/s) for 10 s from rest, turning left",
         build: || Scenario {
             config: maxxii_config(),
-            input: Input::Sprockets(SprocketSchedule::constant(0.1 / 0.0856, 0.2 / 0.0856)),
-        },
+            input: Input::Sprockets(SprocketSchedule::constant(0.1 / 0.0856, 0.2 / 0.0856)), ground: None, },
     },
     paper_b!("paper-b-straight-v1", "paper B's crawler, both induction motors at 0.159 rad/s wheel speed (8 m/min), flat, 10 s from rest", 0, (1.0, true), (1.0, true), 0.0),
     paper_b!("paper-b-straight-v2", "paper B's crawler straight at 0.0994 rad/s (5 m/min)", 1, (1.0, true), (1.0, true), 0.0),

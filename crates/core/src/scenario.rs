@@ -88,6 +88,9 @@ pub struct Scenario {
     pub config: Config,
     /// The input.
     pub input: Input,
+    /// Regions of other soil on the ground (none: the configuration's soil everywhere).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub ground: Option<crate::ground::Ground>,
 }
 
 impl Scenario {
@@ -142,6 +145,10 @@ impl Scenario {
                 ))
             }
         };
-        Simulation::new(config, drive, notes)
+        let sim = Simulation::new(config, drive, notes)?;
+        match &self.ground {
+            Some(g) => sim.on_ground(g),
+            None => Ok(sim),
+        }
     }
 }

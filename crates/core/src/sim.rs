@@ -21,13 +21,27 @@ pub struct VehicleOde<'a, D: Drive + ?Sized> {
     pub model: Model,
     /// The drive.
     pub drive: &'a D,
+    /// Regions of other soil, if any.
+    pub ground: Option<&'a crate::ground::GroundModel>,
 }
 
 impl<D: Drive + ?Sized> VehicleOde<'_, D> {
     /// Sprocket speeds and forces at a state.
     pub fn forces_at(&self, t: f64, y: &[f64]) -> ([f64; 2], crate::dynamics::Forces) {
         let om = self.drive.sprocket_speeds(t, &y[VEHICLE_STATES..]);
-        let f = self.model.forces(y[PSI], y[U], y[V], y[W], om[0], om[1]);
+        let f = match self.ground {
+            None => self.model.forces(y[PSI], y[U], y[V], y[W], om[0], om[1]),
+            Some(g) => {
+                // each track on the soil under its centre (0, +-b) of the body
+                let b = self.model.params.vehicle.half_track_m;
+                let (sn, cs) = libm::sincos(y[PSI]);
+                let base = &self.model.terrain;
+                let left = g.terrain_at([y[0] - b * sn, y[1] + b * cs]).unwrap_or(base);
+                let right = g.terrain_at([y[0] + b * sn, y[1] - b * cs]).unwrap_or(base);
+                self.model
+                    .forces_on([left, right], y[PSI], y[U], y[V], y[W], om[0], om[1])
+            }
+        };
         (om, f)
     }
 
@@ -89,8 +103,9 @@ impl<D: Drive + ?Sized> OdeSystem for VehicleOde<'_, D> {
     }
 
     fn rates_ignore(&self, i: usize) -> bool {
-        // the heading enters the rates only through the slope's gravity
-        i == PSI && self.model.params.slope.grade == 0.0
+        // the heading enters the rates only through the slope's gravity (and where the tracks
+        // are on a ground map)
+        i == PSI && self.model.params.slope.grade == 0.0 && self.ground.is_none()
     }
 
     fn quadrature_rates(&self, _t: f64, y: &[f64], dq: &mut [f64]) {
@@ -314,6 +329,7 @@ pub fn simulate_with<D: Drive + ?Sized>(config: &Config, drive: &D) -> Result<Ru
     let sys = VehicleOde {
         model: Model::new(&config.params),
         drive,
+        ground: None,
     };
     check_in_memory(config)?;
     let mut rs = start_state(config, &sys)?;
@@ -388,6 +404,7 @@ fn expected_samples(config: &Config) -> usize {
 pub struct Simulation {
     config: Config,
     drive: OwnedDrive,
+    ground: Option<crate::ground::GroundModel>,
     state: RunState,
     notes: Vec<alloc::string::String>,
 }
@@ -402,14 +419,40 @@ impl Simulation {
         let sys = VehicleOde {
             model: Model::new(&config.params),
             drive: &drive,
+            ground: None,
         };
         let state = start_state(&config, &sys)?;
         Ok(Simulation {
             config,
             drive,
+            ground: None,
             state,
             notes,
         })
+    }
+
+    /// Run on `ground` (checked): each track on the soil under it. The adaptive step is capped at
+    /// [`GROUND_H_MAX_S`](crate::ground::GROUND_H_MAX_S) so that boundaries are crossed on time.
+    pub fn on_ground(mut self, ground: &crate::ground::Ground) -> Result<Self, SimError> {
+        ground.check()?;
+        if ground.regions.is_empty() {
+            return Ok(self);
+        }
+        self.config.run.h_max_s = self.config.run.h_max_s.min(crate::ground::GROUND_H_MAX_S);
+        let model = Model::new(&self.config.params);
+        self.ground = Some(crate::ground::GroundModel::new(ground, &model));
+        self.notes.push(alloc::format!(
+            "ground map: {} region(s); each track on the soil under its centre",
+            ground.regions.len()
+        ));
+        // the first sample's forces on the ground it starts on
+        let sys = VehicleOde {
+            model,
+            drive: &self.drive,
+            ground: self.ground.as_ref(),
+        };
+        self.state.first = Some(sys.sample(0.0, &self.state.y[..self.state.n]));
+        Ok(self)
     }
 
     /// Advance by up to `span_s` seconds of simulated time, keeping the samples (see
@@ -437,6 +480,7 @@ impl Simulation {
         let sys = VehicleOde {
             model: Model::new(&self.config.params),
             drive: &self.drive,
+            ground: self.ground.as_ref(),
         };
         let t_stop = self.state.t + span_s;
         run_span(&self.config, &sys, &mut self.state, t_stop, emit)?;
@@ -500,6 +544,7 @@ impl Simulation {
         let sys = VehicleOde {
             model: Model::new(&self.config.params),
             drive: &self.drive,
+            ground: self.ground.as_ref(),
         };
         let r = run_span(
             &self.config,

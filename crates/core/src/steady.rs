@@ -147,6 +147,7 @@ pub fn steady_state(
         let run = Scenario {
             config: c,
             input: Input::Sprockets(SprocketSchedule::constant(om[0], om[1])),
+            ground: None,
         }
         .simulate()?;
         let e = run.samples[run.samples.len() - 1];
@@ -237,6 +238,7 @@ pub fn steady_state_of(scenario: &Scenario) -> Result<(SteadyState, Vec<String>)
     let sys = VehicleOde {
         model: Model::new(&sc.config.params),
         drive,
+        ground: None,
     };
     let (y, residual) = polish(&sys, t, y);
     let n = y.len();
@@ -345,6 +347,7 @@ mod tests {
             let run = Scenario {
                 config: cc,
                 input: Input::Sprockets(SprocketSchedule::constant(wl, wr)),
+                ground: None,
             }
             .simulate()
             .unwrap();

@@ -213,11 +213,13 @@ pub fn validate_with(
         let model = Scenario {
             config: c,
             input: Input::Sprockets(SprocketSchedule::constant(wl, wr)),
+            ground: None,
         }
         .simulate()?;
         let actual = Scenario {
             config: c,
             input: Input::Bytes(ByteSchedule::constant(ch2, ch4)),
+            ground: None,
         }
         .simulate()?;
         let e = trajectory_error(&path(&model), &path(&actual));

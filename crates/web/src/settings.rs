@@ -195,7 +195,11 @@ impl Settings {
             config.run.integrator = IntegratorKind::Adaptive;
         }
         config.validate().map_err(|e| e.to_string())?;
-        Ok(Scenario { config, input })
+        Ok(Scenario {
+            config,
+            input,
+            ground: None,
+        })
     }
 
     /// The schedule that drives the current mode, if any.
