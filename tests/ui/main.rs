@@ -355,3 +355,34 @@ fn snapshot_phone_and_pivot_turn_footprints() {
         "the X-Y plot fits the width: {xy:?}"
     );
 }
+
+#[test]
+fn snapshot_a_ground_map_under_the_path() {
+    // a sand strip under the left track of a straight run on heavy clay, dropped as a JSON file:
+    // drawn under the path, listed in the controls, and the path pulls toward it
+    let mut a = app("paper-a-straight");
+    a.show_timing = false;
+    {
+        let mut s = a.session.borrow_mut();
+        s.settings.set_soil("heavy-clay").unwrap();
+        s.settings.config.run.t_end_s = 20.0;
+        s.update();
+    }
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
+    h.run();
+    h.state().inbox.borrow_mut().push(Incoming {
+        kind: FileKind::Params,
+        name: "split.json".into(),
+        text: Ok(r#"{"regions": [{"name": "sand strip", "soil": "dry-sand",
+            "shape": {"rect": {"x0": -2, "y0": 0, "x1": 30, "y1": 3}}}]}"#
+            .into()),
+    });
+    h.run();
+    h.get_by_label_contains("Ground map: 1 region");
+    let psi = h.state().session.borrow().end_point().unwrap().psi;
+    assert!(psi > 0.02, "pulls toward the sand: {psi}");
+    h.snapshot("ground_split");
+}

@@ -361,6 +361,50 @@ impl Session {
         }
     }
 
+    /// Lay a ground map (JSON, `docs/model.md` section 16) under the run; on error nothing changes
+    /// and the message names the region or the place in the file.
+    pub fn load_ground(&mut self, text: &str) -> Result<(), String> {
+        let r = serde_json::from_str::<tracksim_core::ground::Ground>(text)
+            .map_err(|e| format!("ground map: {e}"))
+            .and_then(|g| g.check().map(|()| g).map_err(|e| e.to_string()));
+        match r {
+            Ok(g) => {
+                self.settings.ground = Some(g);
+                self.last_error = None;
+                self.update();
+                Ok(())
+            }
+            Err(e) => {
+                self.last_error = Some(e.clone());
+                Err(e)
+            }
+        }
+    }
+
+    /// Remove region `k` of the ground map (the last one removes the map).
+    pub fn remove_ground_region(&mut self, k: usize) {
+        if let Some(g) = self.settings.ground.as_mut() {
+            if k < g.regions.len() {
+                g.regions.remove(k);
+            }
+            if g.regions.is_empty() {
+                self.settings.ground = None;
+            }
+        }
+        self.update();
+    }
+
+    /// Give region `k` of the ground map a soil preset.
+    pub fn set_ground_soil(&mut self, k: usize, preset: &str) -> Result<(), String> {
+        let soil =
+            tracksim_core::soil::find(preset).ok_or_else(|| format!("unknown soil `{preset}`"))?;
+        let g = self.settings.ground.as_mut().ok_or("no ground map")?;
+        let r = g.regions.get_mut(k).ok_or("no such region")?;
+        r.soil = soil.soil;
+        self.update();
+        Ok(())
+    }
+
     /// Stop driving the run by a schedule: the slider values drive it again.
     pub fn clear_schedule(&mut self) {
         self.settings.schedule = None;
@@ -905,6 +949,14 @@ impl Session {
 
     /// Load parameters exported by [`Session::params_json`].
     pub fn import_params(&mut self, text: &str) -> Result<(), String> {
+        // a ground map file has `regions` at the top
+        let is_ground = serde_json::from_str::<serde_json::Value>(text)
+            .ok()
+            .and_then(|v| v.get("regions").map(|_| ()))
+            .is_some();
+        if is_ground {
+            return self.load_ground(text);
+        }
         let r = serde_json::from_str::<Settings>(text)
             .map_err(|e| format!("parameter file: {e}"))
             .and_then(|s| self.load_settings(s));
@@ -918,6 +970,36 @@ impl Session {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_ground_map_file_lays_soil_under_the_run_and_travels_with_the_link() {
+        let mut s = Session::new(Settings::from_preset("paper-a-straight").unwrap());
+        s.settings.set_soil("heavy-clay").unwrap();
+        s.update();
+        assert!(s.end_point().unwrap().psi.abs() < 1e-9);
+        let map = r#"{"regions": [{"name": "sand", "soil": "dry-sand",
+            "shape": {"rect": {"x0": -100, "y0": 0, "x1": 100, "y1": 50}}}]}"#;
+        s.import_params(map).unwrap();
+        let psi = s.end_point().unwrap().psi;
+        assert!(psi > 0.01, "pulls toward the sand: {psi}");
+        // the share link and the export carry it
+        let back = crate::share::parse_fragment(&crate::share::fragment(&s.settings)).unwrap();
+        assert!(back.ground == s.settings.ground && back.ground.is_some());
+        // a bad map names what is wrong and changes nothing
+        let e = s
+            .import_params(r#"{"regions": [{"name": "x", "soil": "nope", "shape": {"rect": {"x0": 0, "y0": 0, "x1": 1, "y1": 1}}}]}"#)
+            .unwrap_err();
+        assert!(e.contains("unknown soil preset `nope`"), "{e}");
+        assert_eq!(s.settings.ground.as_ref().unwrap().regions.len(), 1);
+        // the region's soil can be changed, and the region removed
+        s.set_ground_soil(0, "heavy-clay").unwrap();
+        assert!(
+            s.end_point().unwrap().psi.abs() < 1e-9,
+            "clay on clay: straight again"
+        );
+        s.remove_ground_region(0);
+        assert!(s.settings.ground.is_none());
+    }
 
     #[test]
     fn a_schedule_file_drives_the_run_until_cleared() {

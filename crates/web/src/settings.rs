@@ -67,6 +67,10 @@ pub struct Settings {
     /// edits, the share link and the exported parameters.
     #[serde(default)]
     pub schedule: Option<TimedInput>,
+    /// Regions of other soil on the ground (a ground map file), kept through edits, the share
+    /// link and the exported JSON.
+    #[serde(default)]
+    pub ground: Option<tracksim_core::ground::Ground>,
 }
 
 /// Keys that are not [`config::PARAMS`] keys: the input values, with unit and range.
@@ -110,6 +114,7 @@ impl Settings {
             radius: 2.0,
             induction: None,
             schedule: TimedInput::of(&sc.input),
+            ground: sc.ground.clone(),
         };
         match sc.input {
             Input::Sprockets(sch) => {
@@ -198,7 +203,7 @@ impl Settings {
         Ok(Scenario {
             config,
             input,
-            ground: None,
+            ground: self.ground.clone(),
         })
     }
 

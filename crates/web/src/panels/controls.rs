@@ -127,6 +127,46 @@ fn input_sliders(ui: &mut egui::Ui, session: &mut Session, mode: InputMode) {
     }
 }
 
+/// The ground map's regions: each one's soil, and removing it.
+fn ground_map(ui: &mut egui::Ui, session: &mut Session) {
+    let Some(g) = session.settings.ground.clone() else {
+        ui.label(
+            RichText::new(
+                "Ground map: none (open or drop a JSON file of regions to lay soil patches)",
+            )
+            .small(),
+        );
+        return;
+    };
+    ui.label(format!(
+        "Ground map: {} region(s) of other soil (each track on the soil under it)",
+        g.regions.len()
+    ));
+    for (k, r) in g.regions.iter().enumerate() {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(&r.name);
+            let now = soil::SOIL_PRESETS
+                .iter()
+                .find(|p| p.soil == r.soil)
+                .map_or("custom", |p| p.name);
+            egui::ComboBox::new(("ground-soil", k), "soil")
+                .selected_text(now)
+                .show_ui(ui, |ui| {
+                    for sp in soil::SOIL_PRESETS {
+                        if ui.selectable_label(sp.name == now, sp.name).clicked() {
+                            if let Err(e) = session.set_ground_soil(k, sp.name) {
+                                session.last_error = Some(e);
+                            }
+                        }
+                    }
+                });
+            if ui.small_button("remove").clicked() {
+                session.remove_ground_region(k);
+            }
+        });
+    }
+}
+
 /// The control panel.
 pub fn show(ui: &mut egui::Ui, session: &mut Session) {
     ui.heading("Input");
@@ -181,6 +221,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
                 }
             }
         });
+    ground_map(ui, session);
     param(ui, session, "c", "c cohesion");
     param(ui, session, "phi", "φ friction angle");
     param(ui, session, "K", "K shear modulus");

@@ -46,10 +46,14 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
     let at = s.playback_sample().copied();
     let teaching = state.teaching;
     let ghosts = state.ghosts && !run.samples.is_empty();
+    let ground = s.settings.ground.clone();
     let plot = readable(Plot::new("xy"), "X (m)", "Y (m)")
         .data_aspect(1.0)
         .legend(Legend::default())
         .show(ui, |p| {
+            if let Some(g) = &ground {
+                draw_ground(p, g);
+            }
             p.line(
                 Line::new("prediction", PlotPoints::from(path))
                     .color(Color32::from_rgb(60, 110, 220))
@@ -104,6 +108,32 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
             }
         });
     super::record_rect(ui, session, "xy-plot", plot.response.rect);
+}
+
+/// The ground map's regions under the path, tinted by soil (named in the legend).
+fn draw_ground(p: &mut egui_plot::PlotUi<'_>, g: &tracksim_core::ground::Ground) {
+    use tracksim_core::ground::Shape;
+    for r in &g.regions {
+        let pts: Vec<[f64; 2]> = match &r.shape {
+            Shape::Rect { x0, y0, x1, y1 } => {
+                vec![[*x0, *y0], [*x1, *y0], [*x1, *y1], [*x0, *y1]]
+            }
+            Shape::Polygon { points } => points.clone(),
+        };
+        // weaker soil lighter: the tint follows the friction angle
+        let shade = (r.soil.friction_angle_rad / 0.8).clamp(0.0, 1.0);
+        let c = Color32::from_rgba_unmultiplied(
+            (200.0 - 90.0 * shade) as u8,
+            (170.0 - 60.0 * shade) as u8,
+            (110.0 - 40.0 * shade) as u8,
+            50,
+        );
+        p.polygon(
+            Polygon::new(format!("ground: {}", r.name), PlotPoints::from(pts))
+                .fill_color(c)
+                .stroke((1.0, c.gamma_multiply(2.0))),
+        );
+    }
 }
 
 fn draw_vehicle(
