@@ -386,3 +386,26 @@ fn snapshot_a_ground_map_under_the_path() {
     assert!(psi > 0.02, "pulls toward the sand: {psi}");
     h.snapshot("ground_split");
 }
+
+#[test]
+fn snapshot_pinned_runs_beside_the_current_one() {
+    // pin the right turn, soften the lateral friction: both paths (the pin dashed) and their
+    // differences; the time series carry the pin too
+    let mut a = app("paper-a-right-turn");
+    a.show_timing = false;
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
+    h.run();
+    h.get_by_label("Pin this run").click();
+    h.run();
+    h.state().session.borrow_mut().set_param("mu_y", 0.3).unwrap();
+    h.run();
+    h.get_by_label_contains("pin 1: end");
+    assert_eq!(h.state().session.borrow().pins().len(), 1);
+    h.snapshot("pinned");
+    h.state_mut().tab = Tab::TimeSeries;
+    h.run();
+    h.get_by_label_contains("u (pin 1)");
+}

@@ -109,6 +109,22 @@ pub struct Session {
     pub sensitivity: Option<(f64, Vec<tracksim_core::fit::Sensitivity>)>,
     /// A loaded slip table (measured steady states of a real robot), its prediction and fit.
     slip: Option<crate::slip_study::SlipStudy>,
+    /// The pinned runs, computed from `settings.pins` (the settings each is for, the run or why
+    /// it failed).
+    pin_runs: Vec<(Settings, Result<Run, String>)>,
+}
+
+/// A pinned run compared with the run on screen.
+#[derive(Clone, Debug)]
+pub struct PinView<'a> {
+    /// Its name.
+    pub name: &'a str,
+    /// Its run.
+    pub run: &'a Run,
+    /// Distance between the two end points, m.
+    pub end_gap_m: f64,
+    /// Time-aligned RMS distance between the two paths, m.
+    pub rms_m: f64,
 }
 
 /// Wall-clock budget of fit work per frame, ms.
@@ -227,6 +243,7 @@ impl Session {
             fit_result: None,
             sensitivity: None,
             slip: None,
+            pin_runs: Vec::new(),
         };
         s.update();
         s
@@ -359,6 +376,80 @@ impl Session {
                 Err(e)
             }
         }
+    }
+
+    /// Pin the run on screen for comparison (named `pin N` unless given a name).
+    pub fn pin_run(&mut self, name: Option<&str>) -> Result<(), String> {
+        if self.run.is_none() {
+            return Err("no run to pin yet".into());
+        }
+        let n = self.settings.pins.len() + 1;
+        let pin = crate::settings::Pin {
+            name: name.map_or_else(|| format!("pin {n}"), str::to_owned),
+            settings: self
+                .run_settings
+                .as_ref()
+                .unwrap_or(&self.settings)
+                .run_key(),
+        };
+        self.settings.pins.push(pin);
+        self.update();
+        Ok(())
+    }
+
+    /// Remove pinned run `k`.
+    pub fn unpin(&mut self, k: usize) {
+        if k < self.settings.pins.len() {
+            self.settings.pins.remove(k);
+        }
+        self.update();
+    }
+
+    /// Compute the pinned runs that are not yet computed (a pin's run is computed once).
+    fn update_pins(&mut self) {
+        let mut runs = Vec::with_capacity(self.settings.pins.len());
+        for pin in &self.settings.pins {
+            let cached = self
+                .pin_runs
+                .iter()
+                .position(|(s, _)| *s == pin.settings)
+                .map(|k| self.pin_runs.swap_remove(k));
+            runs.push(cached.unwrap_or_else(|| {
+                let table = self.table.as_ref().map(|(_, t)| t);
+                let run = pin
+                    .settings
+                    .scenario(table)
+                    .and_then(|sc| sc.simulate().map_err(|e| e.to_string()));
+                (pin.settings.clone(), run)
+            }));
+        }
+        self.pin_runs = runs;
+    }
+
+    /// The pinned runs that ran, with their differences from the run on screen.
+    pub fn pins(&self) -> Vec<PinView<'_>> {
+        let Some(current) = &self.run else {
+            return Vec::new();
+        };
+        let here = current.path();
+        let end = current.samples.last().map_or([0.0; 2], |s| [s.x, s.y]);
+        self.settings
+            .pins
+            .iter()
+            .zip(&self.pin_runs)
+            .filter_map(|(pin, (_, r))| {
+                let run = r.as_ref().ok()?;
+                let e = run.samples.last()?;
+                let rms_m = tracksim_core::metrics::trajectory_error(&here, &run.path())
+                    .map_or(f64::NAN, |t| t.rms_m);
+                Some(PinView {
+                    name: &pin.name,
+                    run,
+                    end_gap_m: (e.x - end[0]).hypot(e.y - end[1]),
+                    rms_m,
+                })
+            })
+            .collect()
     }
 
     /// Lay a ground map (JSON, `docs/model.md` section 16) under the run; on error nothing changes
@@ -614,7 +705,10 @@ impl Session {
     /// a target run first needs the characterisation table, which is computed a few points per
     /// call. Returns true while work remains (call again next frame).
     pub fn update(&mut self) -> bool {
-        if self.run_settings.as_ref() == Some(&self.settings) {
+        self.update_pins();
+        // pins do not change the run on screen
+        if self.run_settings.as_ref().map(Settings::run_key) == Some(self.settings.run_key()) {
+            self.run_settings = Some(self.settings.clone());
             return false;
         }
         let table = if self.settings.needs_table() {
@@ -970,6 +1064,31 @@ impl Session {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn pinned_runs_compare_and_travel_with_the_link() {
+        let mut s = Session::new(Settings::from_preset("paper-a-right-turn").unwrap());
+        s.pin_run(None).unwrap();
+        s.set_param("mu_y", 0.3).unwrap();
+        let pins = s.pins();
+        assert_eq!(pins.len(), 1);
+        assert_eq!(pins[0].name, "pin 1");
+        assert!(pins[0].end_gap_m > 0.05 && pins[0].rms_m > 0.01, "{:?}", (pins[0].end_gap_m, pins[0].rms_m));
+        // the pin is the run before the change
+        let pinned_mu_y = s.settings.pins[0].settings.config.params.friction.mu_y;
+        assert_eq!(pinned_mu_y, 0.55);
+        // pinning twice, then through the share link: recomputed from its settings
+        s.pin_run(Some("soft")).unwrap();
+        let back = crate::share::parse_fragment(&crate::share::fragment(&s.settings)).unwrap();
+        let mut other = Session::new(back);
+        other.update();
+        let names: Vec<&str> = other.pins().iter().map(|p| p.name).collect();
+        assert_eq!(names, ["pin 1", "soft"]);
+        // the second pin is the run on screen: no difference
+        assert!(other.pins()[1].end_gap_m < 1e-9);
+        other.unpin(0);
+        assert_eq!(other.pins().len(), 1);
+    }
 
     #[test]
     fn a_ground_map_file_lays_soil_under_the_run_and_travels_with_the_link() {

@@ -71,6 +71,29 @@ pub struct Settings {
     /// link and the exported JSON.
     #[serde(default)]
     pub ground: Option<tracksim_core::ground::Ground>,
+    /// Runs pinned for comparison: each with its name and its own settings (recomputed from them,
+    /// so they travel with the share link and the exported JSON).
+    #[serde(default)]
+    pub pins: Vec<Pin>,
+}
+
+/// A pinned run: a name and the settings that produce it (without pins of its own).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Pin {
+    /// Its name in the legend.
+    pub name: String,
+    /// What it was run with.
+    pub settings: Settings,
+}
+
+impl Settings {
+    /// These settings without their pins: what a run depends on.
+    pub fn run_key(&self) -> Settings {
+        Settings {
+            pins: Vec::new(),
+            ..self.clone()
+        }
+    }
 }
 
 /// Keys that are not [`config::PARAMS`] keys: the input values, with unit and range.
@@ -115,6 +138,7 @@ impl Settings {
             induction: None,
             schedule: TimedInput::of(&sc.input),
             ground: sc.ground.clone(),
+            pins: Vec::new(),
         };
         match sc.input {
             Input::Sprockets(sch) => {

@@ -13,6 +13,14 @@ pub mod slip;
 pub mod terms;
 pub mod time_series;
 
+/// Colours of the pinned runs, in turn (dashed lines).
+pub const PIN_COLORS: [Color32; 4] = [
+    Color32::from_rgb(230, 230, 230),
+    Color32::from_rgb(250, 200, 60),
+    Color32::from_rgb(120, 220, 220),
+    Color32::from_rgb(240, 120, 120),
+];
+
 /// Colours of the measured overlays, in turn.
 pub const COLORS: [Color32; 6] = [
     Color32::from_rgb(230, 120, 20),

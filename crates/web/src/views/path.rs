@@ -36,7 +36,9 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
         ui.checkbox(&mut state.ghosts, "footprints").on_hover_text("the vehicle's outline at every tenth of the run");
         ui.label(RichText::new("thrust green, resistance red (1 m per 1000 N); lateral friction orange; centre of rotation violet").small());
     });
+    pins_bar(ui, session);
     let s = &*session;
+    let pins = s.pins();
     let Some(run) = &s.run else {
         ui.label("no run yet");
         return;
@@ -53,6 +55,15 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
         .show(ui, |p| {
             if let Some(g) = &ground {
                 draw_ground(p, g);
+            }
+            for (k, pin) in pins.iter().enumerate() {
+                let pts = decimate(&pin.run.samples, 2000, |q| [q.x, q.y]);
+                p.line(
+                    Line::new(pin.name, PlotPoints::from(pts))
+                        .color(super::PIN_COLORS[k % super::PIN_COLORS.len()])
+                        .style(egui_plot::LineStyle::dashed_loose())
+                        .width(1.5),
+                );
             }
             p.line(
                 Line::new("prediction", PlotPoints::from(path))
@@ -108,6 +119,33 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
             }
         });
     super::record_rect(ui, session, "xy-plot", plot.response.rect);
+}
+
+/// Pin the run on screen; each pinned run with its differences from it, and a remove button.
+fn pins_bar(ui: &mut egui::Ui, session: &mut Session) {
+    let rows: Vec<(String, f64, f64)> = session
+        .pins()
+        .iter()
+        .map(|p| (p.name.to_owned(), p.end_gap_m, p.rms_m))
+        .collect();
+    ui.horizontal_wrapped(|ui| {
+        if ui
+            .button("Pin this run")
+            .on_hover_text("keep it on screen to compare: change any parameter and see both")
+            .clicked()
+        {
+            if let Err(e) = session.pin_run(None) {
+                session.last_error = Some(e);
+            }
+        }
+        for (k, (name, gap, rms)) in rows.iter().enumerate() {
+            ui.colored_label(super::PIN_COLORS[k % super::PIN_COLORS.len()], "- -");
+            ui.label(format!("{name}: end {gap:.3} m apart, RMS {rms:.3} m"));
+            if ui.small_button("unpin").clicked() {
+                session.unpin(k);
+            }
+        }
+    });
 }
 
 /// The ground map's regions under the path, tinted by soil (named in the legend).
