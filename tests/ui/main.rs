@@ -400,7 +400,11 @@ fn snapshot_pinned_runs_beside_the_current_one() {
     h.run();
     h.get_by_label("Pin this run").click();
     h.run();
-    h.state().session.borrow_mut().set_param("mu_y", 0.3).unwrap();
+    h.state()
+        .session
+        .borrow_mut()
+        .set_param("mu_y", 0.3)
+        .unwrap();
     h.run();
     h.get_by_label_contains("pin 1: end");
     assert_eq!(h.state().session.borrow().pins().len(), 1);
@@ -408,4 +412,44 @@ fn snapshot_pinned_runs_beside_the_current_one() {
     h.state_mut().tab = Tab::TimeSeries;
     h.run();
     h.get_by_label_contains("u (pin 1)");
+}
+
+#[test]
+fn follow_tab_follows_a_shape_and_clicks_add_waypoints() {
+    let mut a = app("paper-a-bytes-right-turn");
+    a.show_timing = false;
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 1000.0))
+        .wgpu()
+        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
+    h.run();
+    h.get_by_label("Follow a path").click();
+    h.run();
+    h.get_by_label("figure of eight").click();
+    h.run();
+    h.get_by_label("Follow").click();
+    h.run();
+    h.get_by_label_contains("closed loop: cross-track error RMS");
+    let rms = h.state().session.borrow().follow.result.as_ref().unwrap().closed.rms_cross_track_m;
+    assert!(rms < 0.04, "{rms}");
+    h.snapshot("follow_figure_eight");
+    // clear, then two clicks on the plot make a two-waypoint reference
+    h.get_by_label("clear").click();
+    h.run();
+    let r = h.state().session.borrow().ui_rects.get("follow-plot").copied().unwrap();
+    for (fx, fy) in [(0.3, 0.5), (0.7, 0.4)] {
+        let pos = egui::pos2(r[0] + fx * r[2], r[1] + fy * r[3]);
+        h.event(egui::Event::PointerMoved(pos));
+        h.run();
+        for pressed in [true, false] {
+            h.event(egui::Event::PointerButton {
+                pos,
+                button: egui::PointerButton::Primary,
+                pressed,
+                modifiers: egui::Modifiers::NONE,
+            });
+            h.run();
+        }
+    }
+    assert_eq!(h.state().session.borrow().follow.reference.len(), 2);
 }

@@ -75,6 +75,16 @@ impl Waypoints {
         Ok(Self { points: pts, s })
     }
 
+    /// Whether `text`'s header is a waypoint file's: exactly the columns `x` and `y` (or `x_m`,
+    /// `y_m`). A measured log has a time column too (one not recognised by name still counts, so
+    /// the app asks which it is instead of taking the log for waypoints).
+    pub fn looks_like(text: &str) -> bool {
+        let names = crate::text_table::header_names(text);
+        names.len() == 2
+            && names.iter().any(|n| n == "x" || n == "x_m")
+            && names.iter().any(|n| n == "y" || n == "y_m")
+    }
+
     /// Waypoints from CSV text with columns `x` and `y` (m), found by name.
     pub fn from_csv(text: &str) -> Result<Self, SimError> {
         let c = crate::csv::NumericCsv::parse_limited(text, MAX_WAYPOINTS)?;
@@ -484,6 +494,14 @@ mod tests {
         let half = p.length_m() / 2.0;
         let (d, s, _) = p.nearest_ahead([0.0, 0.0], 0, half - 0.3, 1.0);
         assert!(d < 1e-9 && (s - half).abs() < 0.06, "{d} {s} {half}");
+    }
+
+    #[test]
+    fn waypoint_files_are_told_from_logs() {
+        assert!(Waypoints::looks_like("x,y\n0,0\n1,1\n"));
+        assert!(Waypoints::looks_like("# drawn\nX_m;Y_m\n0;0\n"));
+        assert!(!Waypoints::looks_like("t,x,y\n0,0,0\n"));
+        assert!(!Waypoints::looks_like("sec,x,y\n0,0,0\n"));
     }
 
     #[test]

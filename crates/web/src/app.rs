@@ -36,6 +36,8 @@ pub enum Tab {
     Fit,
     /// A real robot's measured steady-state slip against the model, and a fit to it.
     Slip,
+    /// Follow a path in closed loop.
+    Follow,
 }
 
 /// The app.
@@ -200,6 +202,7 @@ impl TracksimApp {
                 ui.selectable_value(&mut self.tab, Tab::Sizing, "Motor sizing (paper B)");
                 ui.selectable_value(&mut self.tab, Tab::Fit, "Fit & sensitivity");
                 ui.selectable_value(&mut self.tab, Tab::Slip, "Slip (real robot)");
+                ui.selectable_value(&mut self.tab, Tab::Follow, "Follow a path");
             });
             ui.separator();
             match self.tab {
@@ -215,6 +218,7 @@ impl TracksimApp {
                 Tab::Slip => {
                     views::slip::show(ui, &mut self.session.borrow_mut(), &mut self.slip_view)
                 }
+                Tab::Follow => views::follow::show(ui, &mut self.session.borrow_mut()),
             }
         });
         // error figures of big overlays: computed at the end of the first frame without a new run

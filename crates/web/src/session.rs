@@ -112,6 +112,8 @@ pub struct Session {
     /// The pinned runs, computed from `settings.pins` (the settings each is for, the run or why
     /// it failed).
     pin_runs: Vec<(Settings, Result<Run, String>)>,
+    /// The path-following study (its reference and last result).
+    pub follow: crate::follow_study::FollowStudy,
 }
 
 /// A pinned run compared with the run on screen.
@@ -244,6 +246,7 @@ impl Session {
             sensitivity: None,
             slip: None,
             pin_runs: Vec::new(),
+            follow: Default::default(),
         };
         s.update();
         s
@@ -299,6 +302,21 @@ impl Session {
         }
         if tracksim_core::drive::TimedInput::looks_like(text) {
             return self.load_schedule(name, text);
+        }
+        if tracksim_core::follower::Waypoints::looks_like(text) {
+            return match tracksim_core::follower::Waypoints::from_csv(text) {
+                Ok(w) => {
+                    self.follow.reference = w.points().to_vec();
+                    self.follow.result = None;
+                    self.last_error = None;
+                    Ok(())
+                }
+                Err(e) => {
+                    let e = format!("{name}: {e}");
+                    self.last_error = Some(e.clone());
+                    Err(e)
+                }
+            };
         }
         let choice = self.remembered_columns(text).unwrap_or_default();
         self.load_csv_with(name, text, &choice)
@@ -376,6 +394,25 @@ impl Session {
                 Err(e)
             }
         }
+    }
+
+    /// Follow the reference path with the current vehicle and drive train (the follower's run and
+    /// the open loop's; the characterisation is computed once per vehicle).
+    pub fn run_follow(&mut self) -> Result<(), String> {
+        let config = self.settings.config;
+        let r = self.follow.run(&config);
+        if let Err(e) = &r {
+            self.last_error = Some(e.clone());
+        }
+        r
+    }
+
+    /// Take measured run `k`'s path as the follower's reference.
+    pub fn follow_measured(&mut self, k: usize) -> Result<(), String> {
+        let o = self.overlays.get(k).ok_or("no such measured run")?;
+        self.follow.reference = o.measured.path.iter().map(|p| [p[1], p[2]]).collect();
+        self.follow.result = None;
+        Ok(())
     }
 
     /// Pin the run on screen for comparison (named `pin N` unless given a name).
@@ -1073,7 +1110,11 @@ mod tests {
         let pins = s.pins();
         assert_eq!(pins.len(), 1);
         assert_eq!(pins[0].name, "pin 1");
-        assert!(pins[0].end_gap_m > 0.05 && pins[0].rms_m > 0.01, "{:?}", (pins[0].end_gap_m, pins[0].rms_m));
+        assert!(
+            pins[0].end_gap_m > 0.05 && pins[0].rms_m > 0.01,
+            "{:?}",
+            (pins[0].end_gap_m, pins[0].rms_m)
+        );
         // the pin is the run before the change
         let pinned_mu_y = s.settings.pins[0].settings.config.params.friction.mu_y;
         assert_eq!(pinned_mu_y, 0.55);

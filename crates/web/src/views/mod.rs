@@ -7,6 +7,7 @@ use tracksim_core::Sample;
 use crate::session::Session;
 
 pub mod fit;
+pub mod follow;
 pub mod path;
 pub mod sizing;
 pub mod slip;
