@@ -430,13 +430,29 @@ fn follow_tab_follows_a_shape_and_clicks_add_waypoints() {
     h.get_by_label("Follow").click();
     h.run();
     h.get_by_label_contains("closed loop: cross-track error RMS");
-    let rms = h.state().session.borrow().follow.result.as_ref().unwrap().closed.rms_cross_track_m;
+    let rms = h
+        .state()
+        .session
+        .borrow()
+        .follow
+        .result
+        .as_ref()
+        .unwrap()
+        .closed
+        .rms_cross_track_m;
     assert!(rms < 0.04, "{rms}");
     h.snapshot("follow_figure_eight");
     // clear, then two clicks on the plot make a two-waypoint reference
     h.get_by_label("clear").click();
     h.run();
-    let r = h.state().session.borrow().ui_rects.get("follow-plot").copied().unwrap();
+    let r = h
+        .state()
+        .session
+        .borrow()
+        .ui_rects
+        .get("follow-plot")
+        .copied()
+        .unwrap();
     for (fx, fy) in [(0.3, 0.5), (0.7, 0.4)] {
         let pos = egui::pos2(r[0] + fx * r[2], r[1] + fy * r[3]);
         h.event(egui::Event::PointerMoved(pos));

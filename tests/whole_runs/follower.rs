@@ -66,7 +66,7 @@ fn follows_circle_figure_eight_and_lane_change_on_two_soils() {
 }
 
 #[test]
-fn what_the_follower_sent_replays_to_the_same_path() {
+fn what_the_follower_sent_replays_to_the_bit() {
     let mut sc = preset("paper-a-bytes-right-turn");
     sc.config.params.initial_speed_m_s = 0.0;
     let table = characterise(&sc.config, &Sweep::default()).unwrap();

@@ -268,11 +268,14 @@ where
             h = (h_used * fac).min(opt.h_max);
             if at_breakpoint {
                 // The next step starts from the rates just after the breakpoint (the input may
-                // have jumped), carefully: the input's slope has changed.
+                // have jumped), afresh: the first step of a new integration, whatever the last
+                // (perhaps shortened) step was. So a run that is stopped at an input's knots and
+                // continued (a controller writing bytes each period, `Simulation::advance_to`)
+                // takes the same steps, to the bit, as one run of the recorded schedule.
                 sys.rhs(t_new, &st.y1[..n], &mut st.f1[..n]);
                 sys.quadrature_rates(t_new, &st.y1[..n], &mut st.f1[..q]);
                 stats.rhs_evals += 1;
-                h = h.min(opt.h_init);
+                h = opt.h_init.min(opt.h_max);
             }
             break;
         }
