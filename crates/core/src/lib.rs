@@ -57,6 +57,7 @@ pub mod friction;
 pub mod ground;
 pub mod integrate;
 pub mod kinematics;
+pub mod live;
 pub mod lu;
 pub mod measurement;
 pub mod metrics;

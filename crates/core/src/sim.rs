@@ -557,6 +557,11 @@ impl Simulation {
         r.map(|()| self.is_done())
     }
 
+    /// The samples kept so far.
+    pub fn samples(&self) -> &[Sample] {
+        &self.state.samples
+    }
+
     /// The channel bytes driving this run, for a controller to change from now on (`None` for
     /// other drives).
     pub fn bytes_mut(&mut self) -> Option<&mut crate::drive::ByteSchedule> {

@@ -8,6 +8,7 @@ pub mod induction;
 pub mod mixer;
 pub mod schedule;
 pub mod schedule_file;
+pub mod transmitter;
 
 pub use channel_drive::{BytePoint, ByteSchedule, ChannelDrive};
 pub use dc_motor::DcMotor;
@@ -15,6 +16,7 @@ pub use induction::{InductionDrive, InductionMotor};
 pub use mixer::Mixer;
 pub use schedule::{SchedulePoint, SprocketSchedule};
 pub use schedule_file::TimedInput;
+pub use transmitter::Transmitter;
 
 /// Most extra output columns a drive may add to each sample.
 pub const MAX_OUTPUTS: usize = 8;
