@@ -469,3 +469,92 @@ fn follow_tab_follows_a_shape_and_clicks_add_waypoints() {
     }
     assert_eq!(h.state().session.borrow().follow.reference.len(), 2);
 }
+
+#[test]
+fn drive_with_keys_export_and_replay_to_the_bit() {
+    // synthetic key presses drive paper A's vehicle live; the recorded bytes, replayed through
+    // the core as a byte schedule, give the same run (equal digests)
+    let mut a = app("paper-a-bytes-right-turn");
+    a.show_timing = false;
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 900.0))
+        .wgpu()
+        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
+    h.run();
+    h.get_by_label("Drive").click();
+    h.run();
+    h.get_by_label("Start").click();
+    // while driving the app keeps repainting: step frame by frame
+    h.step();
+    let key = |h: &mut Harness<'_, TracksimApp>, key: egui::Key, pressed: bool| {
+        h.event(egui::Event::Key {
+            key,
+            physical_key: None,
+            pressed,
+            repeat: false,
+            modifiers: egui::Modifiers::NONE,
+        });
+    };
+    key(&mut h, egui::Key::ArrowUp, true);
+    for _ in 0..90 {
+        h.step();
+    }
+    key(&mut h, egui::Key::ArrowLeft, true);
+    for _ in 0..60 {
+        h.step();
+    }
+    key(&mut h, egui::Key::ArrowLeft, false);
+    key(&mut h, egui::Key::ArrowUp, false);
+    for _ in 0..30 {
+        h.step();
+    }
+    h.get_by_label("Pause").click();
+    h.step();
+    h.run();
+    h.snapshot("drive");
+    let (samples, recorded, t, config) = {
+        let mut s = h.state().session.borrow_mut();
+        let config = s.settings.config;
+        let live = s.drive.live.as_mut().expect("a live run");
+        (
+            live.samples().to_vec(),
+            live.recorded(),
+            live.time_s(),
+            config,
+        )
+    };
+    assert!(t > 2.0, "simulated {t} s");
+    let ch4: Vec<f64> = recorded.iter().map(|p| p.ch4).collect();
+    assert!(
+        ch4.contains(&1.0) && ch4.contains(&128.0),
+        "left turn recorded"
+    );
+    let last = samples.last().unwrap();
+    assert!(
+        last.psi > 0.2 && last.x > 0.5,
+        "drove forward and turned left: {last:?}"
+    );
+    // the export is the replayable schedule
+    let csv = h.state().session.borrow_mut().drive.recorded_csv().unwrap();
+    let schedule = tracksim_core::drive::ByteSchedule::from_csv(&csv).unwrap();
+    let mut c = config;
+    c.run.t_end_s = t;
+    c.run.integrator = tracksim_core::config::IntegratorKind::Adaptive;
+    let replay = tracksim_core::Scenario {
+        config: c,
+        input: tracksim_core::scenario::Input::Bytes(schedule),
+        ground: None,
+    }
+    .simulate()
+    .unwrap();
+    let live_run = tracksim_core::Run {
+        samples,
+        ..replay.clone()
+    };
+    let replayed = replay;
+    assert!(live_run.samples.len() > 100);
+    assert_eq!(
+        tracksim_core::digest::run_digest(&live_run),
+        tracksim_core::digest::run_digest(&replayed)
+    );
+}

@@ -295,6 +295,7 @@ pub fn follow(
         if let Some(b) = sim.bytes_mut() {
             b.hold_from(t, ch2.clamp(0.0, 255.0), ch4.clamp(0.0, 255.0))?;
         }
+        sim.refresh_sample_now();
         k += 1;
         let t_next = (k as f64 * period).min(c.run.t_end_s);
         if sim.advance_to(t_next)? {

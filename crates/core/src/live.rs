@@ -65,6 +65,7 @@ impl LiveRun {
             if let Some(b) = self.sim.bytes_mut() {
                 b.hold_from(t, ch2, ch4)?;
             }
+            self.sim.refresh_sample_now();
             self.tick += 1;
             self.sim.advance_to(self.tick as f64 / self.rate_hz)?;
         }

@@ -557,6 +557,31 @@ impl Simulation {
         r.map(|()| self.is_done())
     }
 
+    /// Recompute the sample at the current time, if one was taken there, with the drive as it is
+    /// now: after a controller changes the bytes from this instant on, the sample at the instant
+    /// shows the new bytes (as one run of the whole schedule does: inputs hold from their knot).
+    pub fn refresh_sample_now(&mut self) {
+        let sys = VehicleOde {
+            model: Model::new(&self.config.params),
+            drive: &self.drive,
+            ground: self.ground.as_ref(),
+        };
+        let (t, y) = (self.state.t, &self.state.y[..self.state.n]);
+        // a grid time within the run loop's tolerance of the step's end was sampled from the
+        // state there (`run_span`): the same test here
+        let tol = 1e-9 * self.config.run.out_dt_s;
+        if let Some(first) = self.state.first.as_mut() {
+            if (first.t - t).abs() <= tol {
+                *first = sys.sample(first.t, y);
+            }
+        }
+        if let Some(last) = self.state.samples.last_mut() {
+            if (last.t - t).abs() <= tol {
+                *last = sys.sample(last.t, y);
+            }
+        }
+    }
+
     /// The samples kept so far.
     pub fn samples(&self) -> &[Sample] {
         &self.state.samples

@@ -38,6 +38,8 @@ pub enum Tab {
     Slip,
     /// Follow a path in closed loop.
     Follow,
+    /// Drive the vehicle live.
+    Drive,
 }
 
 /// The app.
@@ -64,6 +66,8 @@ pub struct TracksimApp {
     pub fit_view: views::fit::FitViewState,
     /// The slip view's choices.
     pub slip_view: views::slip::SlipViewState,
+    /// The drive view's stick.
+    pub drive_view: views::drive::DriveViewState,
 }
 
 impl TracksimApp {
@@ -81,6 +85,7 @@ impl TracksimApp {
             path_view: Default::default(),
             fit_view: Default::default(),
             slip_view: Default::default(),
+            drive_view: Default::default(),
         }
     }
 
@@ -203,6 +208,7 @@ impl TracksimApp {
                 ui.selectable_value(&mut self.tab, Tab::Fit, "Fit & sensitivity");
                 ui.selectable_value(&mut self.tab, Tab::Slip, "Slip (real robot)");
                 ui.selectable_value(&mut self.tab, Tab::Follow, "Follow a path");
+                ui.selectable_value(&mut self.tab, Tab::Drive, "Drive");
             });
             ui.separator();
             match self.tab {
@@ -219,6 +225,9 @@ impl TracksimApp {
                     views::slip::show(ui, &mut self.session.borrow_mut(), &mut self.slip_view)
                 }
                 Tab::Follow => views::follow::show(ui, &mut self.session.borrow_mut()),
+                Tab::Drive => {
+                    views::drive::show(ui, &mut self.session.borrow_mut(), &mut self.drive_view)
+                }
             }
         });
         // error figures of big overlays: computed at the end of the first frame without a new run

@@ -8,6 +8,7 @@
 //! - [`app`]: the egui UI.
 
 pub mod app;
+pub mod drive_study;
 pub mod follow_study;
 pub mod footprint;
 #[cfg(target_arch = "wasm32")]

@@ -114,6 +114,8 @@ pub struct Session {
     pin_runs: Vec<(Settings, Result<Run, String>)>,
     /// The path-following study (its reference and last result).
     pub follow: crate::follow_study::FollowStudy,
+    /// Driving live from the keyboard or the on-screen stick.
+    pub drive: crate::drive_study::DriveStudy,
 }
 
 /// A pinned run compared with the run on screen.
@@ -247,6 +249,7 @@ impl Session {
             slip: None,
             pin_runs: Vec::new(),
             follow: Default::default(),
+            drive: Default::default(),
         };
         s.update();
         s

@@ -6,6 +6,7 @@ use tracksim_core::Sample;
 
 use crate::session::Session;
 
+pub mod drive;
 pub mod fit;
 pub mod follow;
 pub mod path;

@@ -174,7 +174,8 @@ fn draw_ground(p: &mut egui_plot::PlotUi<'_>, g: &tracksim_core::ground::Ground)
     }
 }
 
-fn draw_vehicle(
+/// The vehicle at a sample: body, tracks, heading, and the teaching overlay.
+pub fn draw_vehicle(
     p: &mut egui_plot::PlotUi<'_>,
     params: &tracksim_core::Params,
     sm: &Sample,

@@ -1,0 +1,143 @@
+//! Drive it live: the keyboard (arrows or WASD) or the on-screen stick as a two-channel RC
+//! transmitter (trim, expo, dual rate, dead band), the run advancing in real time (or a quarter of
+//! it) through the mixer and the DC motors, the camera following the vehicle with its trail; what
+//! was driven can be exported as `t,ch2,ch4` and replays to the bit.
+
+use egui::{Color32, Key, RichText};
+use egui_plot::{Legend, Line, Plot, PlotBounds, PlotPoints};
+
+use super::decimate;
+use crate::{plot_axes::readable, session::Session};
+
+/// The on-screen stick's position, `[steering, throttle]` in `[-1, 1]` (held while dragged).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct DriveViewState {
+    /// Stick position.
+    pub stick: [f32; 2],
+}
+
+/// The sticks from the keyboard: arrows or WASD, full throw while held.
+fn keyboard(ui: &egui::Ui) -> Option<(f64, f64)> {
+    ui.input(|i| {
+        let down = |a: Key, b: Key| i.key_down(a) || i.key_down(b);
+        let throttle = f64::from(u8::from(down(Key::ArrowUp, Key::W)))
+            - f64::from(u8::from(down(Key::ArrowDown, Key::S)));
+        let steering = f64::from(u8::from(down(Key::ArrowRight, Key::D)))
+            - f64::from(u8::from(down(Key::ArrowLeft, Key::A)));
+        (throttle != 0.0 || steering != 0.0).then_some((throttle, steering))
+    })
+}
+
+/// Draw the view and advance the live run by this frame's time.
+pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState) {
+    ui.heading("Drive it: keyboard (arrows or WASD) or the stick, as an RC transmitter");
+    let config = session.settings.config;
+    ui.horizontal_wrapped(|ui| {
+        let d = &mut session.drive;
+        let label = if d.running { "Pause" } else { "Start" };
+        if ui.button(label).clicked() {
+            if d.running {
+                d.running = false;
+            } else if let Err(e) = d.start(&config) {
+                session.last_error = Some(e);
+            }
+        }
+        let d = &mut session.drive;
+        if ui.button("Reset").clicked() {
+            d.reset();
+        }
+        ui.checkbox(&mut d.slow_motion, "slow motion (0.25x)");
+        if ui.button("Export driven bytes (t,ch2,ch4)").clicked() {
+            if let Some(csv) = d.recorded_csv() {
+                if let Err(e) = crate::platform::save_file("driven.csv", &csv) {
+                    session.last_error = Some(e);
+                }
+            }
+        }
+    });
+    {
+        let t = &mut session.drive.transmitter;
+        egui::Grid::new("transmitter")
+            .num_columns(3)
+            .show(ui, |ui| {
+                ui.add(egui::Slider::new(&mut t.trim[0], -20.0..=20.0).text("Ch2 trim"));
+                ui.add(egui::Slider::new(&mut t.trim[1], -20.0..=20.0).text("Ch4 trim"));
+                ui.add(egui::Slider::new(&mut t.expo, 0.0..=1.0).text("expo"));
+                ui.end_row();
+                ui.add(egui::Slider::new(&mut t.dual_rate, 0.1..=1.0).text("dual rate"));
+                ui.add(egui::Slider::new(&mut t.dead_band, 0.0..=0.3).text("dead band"));
+                ui.label(format!("receiver {} Hz", crate::drive_study::RECEIVER_HZ));
+                ui.end_row();
+            });
+    }
+    // the on-screen stick: a square pad, dragged
+    let (rect, resp) = ui.allocate_exact_size(egui::vec2(120.0, 120.0), egui::Sense::drag());
+    if let Some(p) = resp.interact_pointer_pos() {
+        let c = rect.center();
+        state.stick = [
+            ((p.x - c.x) / (rect.width() / 2.0)).clamp(-1.0, 1.0),
+            ((c.y - p.y) / (rect.height() / 2.0)).clamp(-1.0, 1.0),
+        ];
+    } else {
+        state.stick = [0.0, 0.0];
+    }
+    let painter = ui.painter_at(rect);
+    painter.rect_stroke(rect, 6.0, (1.0, Color32::GRAY), egui::StrokeKind::Inside);
+    let knob = rect.center()
+        + egui::vec2(
+            state.stick[0] * rect.width() / 2.0,
+            -state.stick[1] * rect.height() / 2.0,
+        );
+    painter.circle_filled(knob, 10.0, Color32::from_rgb(60, 110, 220));
+    let (throttle, steering) =
+        keyboard(ui).unwrap_or((f64::from(state.stick[1]), f64::from(state.stick[0])));
+    let dt = f64::from(ui.input(|i| i.stable_dt));
+    if let Err(e) = session.drive.tick(dt, throttle, steering) {
+        session.drive.running = false;
+        session.last_error = Some(e);
+    }
+    if session.drive.running {
+        ui.ctx().request_repaint();
+    }
+    let d = &session.drive;
+    let (ch2, ch4) = d.bytes;
+    let Some(live) = &d.live else {
+        ui.label("Press Start, then drive.");
+        return;
+    };
+    let samples = live.samples();
+    let Some(now) = samples.last().copied() else {
+        return;
+    };
+    ui.label(
+        RichText::new(format!(
+            "t {:.2} s   Ch2 {ch2:.0}  Ch4 {ch4:.0}   u {:.2} m/s  w {:.2} rad/s   slips {:.3} / {:.3}",
+            live.time_s(),
+            now.u,
+            now.w,
+            now.slip_l,
+            now.slip_r
+        ))
+        .monospace(),
+    );
+    let trail = decimate(samples, 3000, |s| [s.x, s.y]);
+    let params = config.params;
+    readable(Plot::new("drive-xy"), "X (m)", "Y (m)")
+        .data_aspect(1.0)
+        .legend(Legend::default())
+        .allow_drag(false)
+        .allow_zoom(false)
+        .show(ui, |p| {
+            // the camera follows the vehicle
+            p.set_plot_bounds(PlotBounds::from_min_max(
+                [now.x - 5.0, now.y - 5.0],
+                [now.x + 5.0, now.y + 5.0],
+            ));
+            p.line(
+                Line::new("trail", PlotPoints::from(trail))
+                    .color(Color32::from_rgb(60, 110, 220))
+                    .width(2.0),
+            );
+            super::path::draw_vehicle(p, &params, &now, true);
+        });
+}
