@@ -18,6 +18,14 @@ use wasm_bindgen::{prelude::Closure, JsValue};
 
 use crate::{session::Session, share};
 
+/// The keys of a comma-separated list.
+fn key_list(keys: &str) -> Vec<&str> {
+    keys.split(',')
+        .map(str::trim)
+        .filter(|k| !k.is_empty())
+        .collect()
+}
+
 fn result(r: Result<(), String>) -> JsValue {
     match r {
         Ok(()) => JsValue::TRUE,
@@ -86,11 +94,7 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
     let fit = Closure::<dyn Fn(String, JsValue) -> JsValue>::new(
         move |keys: String, overlay: JsValue| {
             let overlay = overlay.as_f64().map_or(0, |v| v as usize);
-            let keys: Vec<&str> = keys
-                .split(',')
-                .map(str::trim)
-                .filter(|k| !k.is_empty())
-                .collect();
+            let keys = key_list(&keys);
             let t0 = crate::platform::now_ms();
             let mut sess = s.borrow_mut();
             if let Err(e) = sess.start_fit(overlay, &keys, true, false) {
@@ -107,11 +111,7 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
 
     let s = session.clone();
     let slip_fit = Closure::<dyn Fn(String) -> JsValue>::new(move |keys: String| {
-        let keys: Vec<&str> = keys
-            .split(',')
-            .map(str::trim)
-            .filter(|k| !k.is_empty())
-            .collect();
+        let keys = key_list(&keys);
         let t0 = crate::platform::now_ms();
         let mut sess = s.borrow_mut();
         if let Err(e) = sess.start_slip_fit(&keys) {

@@ -860,21 +860,14 @@ impl Session {
             .path
             .clone();
         let sc = self.study_scenario()?;
-        let mut free = Vec::new();
-        for &key in keys {
-            let spec = config::spec(key).ok_or_else(|| format!("unknown parameter `{key}`"))?;
-            let v = (spec.get)(&sc.config);
-            let (lo, hi) = if v > 0.0 {
-                ((v * 0.25).max(spec.min), (v * 4.0).min(spec.max))
-            } else {
-                (spec.min, spec.max)
-            };
-            free.push(tracksim_core::fit::FreeParam {
-                key: key.into(),
-                lo,
-                hi,
-            });
-        }
+        // the core's default bounds, the CLI's too
+        let free = keys
+            .iter()
+            .map(|&key| {
+                tracksim_core::fit::FreeParam::around(key, &sc.config)
+                    .ok_or_else(|| format!("unknown parameter `{key}`"))
+            })
+            .collect::<Result<Vec<_>, _>>()?;
         let opt = tracksim_core::fit::FitOptions {
             max_time_offset_s: clock_offset.then_some(1.0),
             path_aligned,

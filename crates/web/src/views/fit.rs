@@ -93,21 +93,11 @@ fn fit_controls(ui: &mut egui::Ui, session: &mut Session, state: &mut FitViewSta
     let running = session.fit_progress();
     ui.horizontal(|ui| {
         if let Some(p) = running {
-            ui.add(
-                egui::ProgressBar::new(p as f32)
-                    .text(format!("fitting {:.0} %", 100.0 * p))
-                    .desired_width(240.0),
-            );
-            if ui.button("Cancel").clicked() {
+            if super::fit_progress(ui, p) {
                 session.cancel_fit();
             }
         } else if ui.button("Fit").clicked() {
-            let keys: Vec<&str> = FIT_KEYS
-                .iter()
-                .zip(&state.free)
-                .filter(|(_, f)| **f)
-                .map(|(k, _)| *k)
-                .collect();
+            let keys = super::chosen_keys(FIT_KEYS, &state.free);
             if let Err(e) =
                 session.start_fit(state.overlay, &keys, state.offset, state.path_aligned)
             {
@@ -122,23 +112,7 @@ fn fit_result(ui: &mut egui::Ui, session: &mut Session) {
     let Some((r, overlay, path)) = session.fit_result.clone() else {
         return;
     };
-    egui::Grid::new("fit")
-        .striped(true)
-        .num_columns(5)
-        .show(ui, |ui| {
-            for h in ["parameter", "before", "fitted", "std error", "identifiable"] {
-                ui.strong(h);
-            }
-            ui.end_row();
-            for p in &r.params {
-                ui.label(&p.key);
-                ui.label(RichText::new(format!("{:.6}", p.initial)).monospace());
-                ui.label(RichText::new(format!("{:.6}", p.value)).monospace());
-                ui.label(RichText::new(format!("{:.2e}", p.std_error)).monospace());
-                ui.label(if p.identifiable { "yes" } else { "NO" });
-                ui.end_row();
-            }
-        });
+    super::fitted_grid(ui, "fit", &r);
     ui.label(format!(
         "time-aligned RMS position error {:.4} m before, {:.4} m after ({} iterations, {} runs)",
         r.rms_before_m, r.rms_after_m, r.iterations, r.simulations

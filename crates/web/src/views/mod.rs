@@ -53,3 +53,44 @@ pub fn record_rect(ui: &egui::Ui, session: &mut Session, name: &str, r: egui::Re
         [r.min.x * z, r.min.y * z, r.width() * z, r.height() * z],
     );
 }
+
+/// The keys of `keys` whose flag in `free` is set.
+pub fn chosen_keys<'a>(keys: &[&'a str], free: &[bool]) -> Vec<&'a str> {
+    keys.iter()
+        .zip(free)
+        .filter(|(_, f)| **f)
+        .map(|(k, _)| *k)
+        .collect()
+}
+
+/// A running fit's progress bar and Cancel button; true when Cancel was clicked.
+pub fn fit_progress(ui: &mut egui::Ui, p: f64) -> bool {
+    ui.add(
+        egui::ProgressBar::new(p as f32)
+            .text(format!("fitting {:.0} %", 100.0 * p))
+            .desired_width(240.0),
+    );
+    ui.button("Cancel").clicked()
+}
+
+/// A fit's table: each key before and after, its standard error and whether it is identifiable.
+pub fn fitted_grid(ui: &mut egui::Ui, id: &str, r: &tracksim_core::fit::FitResult) {
+    use egui::RichText;
+    egui::Grid::new(id)
+        .striped(true)
+        .num_columns(5)
+        .show(ui, |ui| {
+            for h in ["parameter", "before", "fitted", "std error", "identifiable"] {
+                ui.strong(h);
+            }
+            ui.end_row();
+            for p in &r.params {
+                ui.label(&p.key);
+                ui.label(RichText::new(format!("{:.6}", p.initial)).monospace());
+                ui.label(RichText::new(format!("{:.6}", p.value)).monospace());
+                ui.label(RichText::new(format!("{:.2e}", p.std_error)).monospace());
+                ui.label(if p.identifiable { "yes" } else { "NO" });
+                ui.end_row();
+            }
+        });
+}

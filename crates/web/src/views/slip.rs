@@ -100,41 +100,18 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SlipViewState)
         );
         ui.horizontal(|ui| {
             if let Some(p) = progress {
-                ui.add(
-                    egui::ProgressBar::new(p as f32)
-                        .text(format!("fitting {:.0} %", 100.0 * p))
-                        .desired_width(240.0),
-                );
-                if ui.button("Cancel").clicked() {
+                if super::fit_progress(ui, p) {
                     session.cancel_slip_fit();
                 }
             } else if ui.button("Fit to the table").clicked() {
-                let keys: Vec<&str> = SLIP_FIT_KEYS
-                    .iter()
-                    .zip(&state.free)
-                    .filter(|(_, f)| **f)
-                    .map(|(k, _)| *k)
-                    .collect();
+                let keys = super::chosen_keys(SLIP_FIT_KEYS, &state.free);
                 if let Err(e) = session.start_slip_fit(&keys) {
                     session.last_error = Some(e);
                 }
             }
         });
         if let Some((res, _)) = &fitted {
-            egui::Grid::new("slip-fit").striped(true).num_columns(5).show(ui, |ui| {
-                for h in ["parameter", "before", "fitted", "std error", "identifiable"] {
-                    ui.strong(h);
-                }
-                ui.end_row();
-                for p in &res.params {
-                    ui.label(&p.key);
-                    ui.label(RichText::new(format!("{:.6}", p.initial)).monospace());
-                    ui.label(RichText::new(format!("{:.6}", p.value)).monospace());
-                    ui.label(RichText::new(format!("{:.2e}", p.std_error)).monospace());
-                    ui.label(if p.identifiable { "yes" } else { "NO" });
-                    ui.end_row();
-                }
-            });
+            super::fitted_grid(ui, "slip-fit", res);
             if let Some(s) = fitted_score {
                 ui.label(format!("fitted: {}", tracksim_core::slip::describe(&s)));
             }
