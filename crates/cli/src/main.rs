@@ -851,36 +851,39 @@ fn follow(a: &SimulateArgs, scenario: &tracksim_core::Scenario, path: &str) -> E
         args::Format::Csv => columns.join(",") + "\n",
         args::Format::Json => output::json_head(&a.preset, scenario, &columns, &notes),
     };
-    let mut text = head;
-    let n = columns.len();
-    let mut row = Vec::with_capacity(n);
-    for (k, smp) in f.run.samples.iter().enumerate() {
+    if let Err(e) = sink.write_all(head.as_bytes()) {
+        dest.abandon(0);
+        return fail(format!("cannot write: {e}"), 1);
+    }
+    // the rows as a streamed run writes them
+    let style = match a.format() {
+        args::Format::Csv => stream::RowStyle::Csv,
+        args::Format::Json => stream::RowStyle::Json,
+    };
+    let mut writer = stream::RowWriter::start(sink, columns.len(), style);
+    let mut row = Vec::with_capacity(columns.len());
+    for smp in &f.run.samples {
         row.clear();
         f.run.row_into(smp, &mut row);
-        match a.format() {
-            args::Format::Csv => tracksim_core::sample::push_csv_row(&mut text, &row),
-            args::Format::Json => {
-                text += if k == 0 { "\n    [" } else { ",\n    [" };
-                for (i, v) in row.iter().enumerate() {
-                    if i > 0 {
-                        text.push(',');
-                    }
-                    tracksim_core::sample::push_number(&mut text, *v);
-                }
-                text.push(']');
-            }
+        if let Err(e) = writer.push(&row) {
+            let rows = writer.rows;
+            let _ = writer.finish();
+            eprintln!("tracksim: {}", dest.abandon(rows));
+            return fail(e, 1);
         }
     }
-    if a.format() == args::Format::Json {
-        text += &output::json_tail(&tracksim_core::integrate::Stats::default());
-    }
-    if let Err(e) = sink
-        .write_all(text.as_bytes())
-        .and_then(|()| sink.flush())
-        .map_err(|e| format!("cannot write: {e}"))
-        .and_then(|()| dest.commit())
-    {
-        eprintln!("tracksim: {}", dest.abandon(0));
+    let rows = writer.rows;
+    let tail = match a.format() {
+        args::Format::Csv => String::new(),
+        args::Format::Json => output::json_tail(&f.run.stats),
+    };
+    let finished = writer.finish().and_then(|mut w| {
+        w.write_all(tail.as_bytes())
+            .and_then(|_| w.flush())
+            .map_err(|e| format!("cannot write: {e}"))
+    });
+    if let Err(e) = finished.and_then(|_| dest.commit()) {
+        eprintln!("tracksim: {}", dest.abandon(rows));
         return fail(e, 1);
     }
     ExitCode::SUCCESS

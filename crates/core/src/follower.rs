@@ -177,6 +177,25 @@ impl Default for FollowerSettings {
 }
 
 impl FollowerSettings {
+    /// The speed profile and the radius for curvature `kappa` (1/m, left positive) with `left_m`
+    /// of the path to go: `V = min(V_set, sqrt(a_lat / |kappa|), sqrt(2 a_dec d_left))` (at least
+    /// 5 % of `V_set`) and `rho = -1 / kappa` (infinite when straight).
+    pub fn speed_and_radius(&self, kappa: f64, left_m: f64) -> (f64, f64) {
+        let v = self
+            .speed_m_s
+            .min(crate::float::sqrt(
+                self.lateral_accel_m_s2 / kappa.abs().max(1e-9),
+            ))
+            .min(crate::float::sqrt(2.0 * self.decel_m_s2 * left_m))
+            .max(0.05 * self.speed_m_s);
+        let rho = if kappa.abs() < 1e-6 {
+            f64::INFINITY
+        } else {
+            -1.0 / kappa
+        };
+        (v, rho)
+    }
+
     /// Check the settings: every value finite and positive, the rate at most 1 kHz.
     pub fn check(&self) -> Result<(), SimError> {
         for (name, v, unit) in [
@@ -274,18 +293,7 @@ pub fn follow(
             let (xb, yb) = (cs * dx + sn * dy, -sn * dx + cs * dy);
             let l2 = (xb * xb + yb * yb).max(1e-12);
             let kappa = 2.0 * yb / l2;
-            let v = settings
-                .speed_m_s
-                .min(crate::float::sqrt(
-                    settings.lateral_accel_m_s2 / kappa.abs().max(1e-9),
-                ))
-                .min(crate::float::sqrt(2.0 * settings.decel_m_s2 * left))
-                .max(0.05 * settings.speed_m_s);
-            let rho = if kappa.abs() < 1e-6 {
-                f64::INFINITY
-            } else {
-                -1.0 / kappa
-            };
+            let (v, rho) = settings.speed_and_radius(kappa, left);
             let r = db.lookup(v, rho);
             if r.clamped {
                 clamped += 1;
@@ -307,9 +315,7 @@ pub fn follow(
         .map(|b| b.clone())
         .unwrap_or_else(|| ByteSchedule::constant(128.0, 128.0));
     let run = sim.finish();
-    let n = cross_track.len().max(1) as f64;
-    let rms = crate::float::sqrt(cross_track.iter().map(|e| e[1] * e[1]).sum::<f64>() / n);
-    let max = cross_track.iter().map(|e| e[1]).fold(0.0, f64::max);
+    let (rms, max) = rms_and_max(&cross_track);
     let end = run.samples[run.samples.len() - 1];
     let last = path.points()[path.points().len() - 1];
     let mut notes = Vec::new();
@@ -377,19 +383,8 @@ pub fn open_loop_bytes(
             (128.0, 128.0)
         } else {
             let kappa = curvature_at(path, s, 0.25);
-            let v = settings
-                .speed_m_s
-                .min(crate::float::sqrt(
-                    settings.lateral_accel_m_s2 / kappa.abs().max(1e-9),
-                ))
-                .min(crate::float::sqrt(2.0 * settings.decel_m_s2 * left))
-                .max(0.05 * settings.speed_m_s);
+            let (v, rho) = settings.speed_and_radius(kappa, left);
             s += v * period;
-            let rho = if kappa.abs() < 1e-6 {
-                f64::INFINITY
-            } else {
-                -1.0 / kappa
-            };
             let r = db.lookup(v, rho);
             (libm::round(r.ch2), libm::round(r.ch4))
         };
@@ -414,10 +409,16 @@ pub fn cross_track_of(run: &Run, path: &Waypoints) -> (Vec<[f64; 2]>, f64, f64) 
             ]
         })
         .collect();
+    let (rms, max) = rms_and_max(&e);
+    (e, rms, max)
+}
+
+/// RMS and largest value of the errors of `[t, e]` pairs.
+fn rms_and_max(e: &[[f64; 2]]) -> (f64, f64) {
     let n = e.len().max(1) as f64;
     let rms = crate::float::sqrt(e.iter().map(|v| v[1] * v[1]).sum::<f64>() / n);
     let max = e.iter().map(|v| v[1]).fold(0.0, f64::max);
-    (e, rms, max)
+    (rms, max)
 }
 
 /// Reference paths for tests and demos, sampled every 5 cm: a circle of radius `r` (counter-

@@ -109,8 +109,11 @@ pub struct Ground {
     pub regions: Vec<Region>,
 }
 
-/// The most regions of a map, and vertices of a polygon.
+/// The most regions of a map.
 pub const MAX_REGIONS: usize = 1000;
+
+/// The most vertices of a polygon region.
+pub const MAX_POLYGON_VERTICES: usize = 10_000;
 
 impl Ground {
     /// Check every region: finite coordinates, a rectangle with `x0 < x1`, `y0 < y1`, a polygon of
@@ -141,9 +144,9 @@ impl Ground {
                     }
                 }
                 Shape::Polygon { points } => {
-                    if points.len() < 3 || points.len() > 10_000 {
+                    if points.len() < 3 || points.len() > MAX_POLYGON_VERTICES {
                         return Err(bad(format!(
-                            "a polygon needs 3 to 10000 vertices, not {}",
+                            "a polygon needs 3 to {MAX_POLYGON_VERTICES} vertices, not {}",
                             points.len()
                         )));
                     }

@@ -459,14 +459,7 @@ impl Simulation {
     /// [`Simulation::finish`]); true once the run is complete. Refused (before any work) when the
     /// run's samples would not fit in memory ([`MAX_SAMPLES_IN_MEMORY`]).
     pub fn advance(&mut self, span_s: f64) -> Result<bool, SimError> {
-        check_in_memory(&self.config)?;
-        let mut samples = core::mem::take(&mut self.state.samples);
-        if samples.capacity() == 0 {
-            samples.reserve(expected_samples(&self.config));
-        }
-        let r = self.advance_with(span_s, &mut keep(&mut samples));
-        self.state.samples = samples;
-        r
+        self.advance_to(self.state.t + span_s)
     }
 
     /// Advance by up to `span_s` seconds of simulated time, handing each sample to `emit` as it
@@ -477,12 +470,20 @@ impl Simulation {
         span_s: f64,
         emit: &mut dyn FnMut(&Sample) -> Result<(), SimError>,
     ) -> Result<bool, SimError> {
+        self.run_to(self.state.t + span_s, emit)
+    }
+
+    /// Integrate to `t_stop` (at most the end), handing each sample to `emit`.
+    fn run_to(
+        &mut self,
+        t_stop: f64,
+        emit: &mut dyn FnMut(&Sample) -> Result<(), SimError>,
+    ) -> Result<bool, SimError> {
         let sys = VehicleOde {
             model: Model::new(&self.config.params),
             drive: &self.drive,
             ground: self.ground.as_ref(),
         };
-        let t_stop = self.state.t + span_s;
         run_span(&self.config, &sys, &mut self.state, t_stop, emit)?;
         Ok(self.is_done())
     }
@@ -541,20 +542,9 @@ impl Simulation {
         if samples.capacity() == 0 {
             samples.reserve(expected_samples(&self.config));
         }
-        let sys = VehicleOde {
-            model: Model::new(&self.config.params),
-            drive: &self.drive,
-            ground: self.ground.as_ref(),
-        };
-        let r = run_span(
-            &self.config,
-            &sys,
-            &mut self.state,
-            t_s,
-            &mut keep(&mut samples),
-        );
+        let r = self.run_to(t_s, &mut keep(&mut samples));
         self.state.samples = samples;
-        r.map(|()| self.is_done())
+        r
     }
 
     /// Recompute the sample at the current time, if one was taken there, with the drive as it is
