@@ -388,6 +388,77 @@ fn snapshot_a_ground_map_under_the_path() {
 }
 
 #[test]
+fn a_region_drawn_by_clicks_lays_sand_under_the_path() {
+    // "Draw a region", four clicks around the left half of the straight run's path, finish: a
+    // sand polygon on heavy clay, and the run pulls toward it; then it becomes a ramp
+    let mut a = app("paper-a-straight");
+    a.show_timing = false;
+    {
+        let mut s = a.session.borrow_mut();
+        s.settings.set_soil("heavy-clay").unwrap();
+        s.update();
+    }
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
+    h.run();
+    let psi0 = h.state().session.borrow().end_point().unwrap().psi;
+    h.get_by_label("Draw a region").click();
+    h.run();
+    let r = h
+        .state()
+        .session
+        .borrow()
+        .ui_rects
+        .get("xy-plot")
+        .copied()
+        .unwrap();
+    // the plot's corners in screen fractions: the upper half (Y > 0 is up) from left to right
+    for (fx, fy) in [(0.1, 0.15), (0.8, 0.15), (0.8, 0.499), (0.1, 0.499)] {
+        let pos = egui::pos2(r[0] + fx * r[2], r[1] + fy * r[3]);
+        h.event(egui::Event::PointerMoved(pos));
+        h.run();
+        for pressed in [true, false] {
+            h.event(egui::Event::PointerButton {
+                pos,
+                button: egui::PointerButton::Primary,
+                pressed,
+                modifiers: egui::Modifiers::NONE,
+            });
+            h.run();
+        }
+    }
+    h.get_by_label_contains("4 corner(s) clicked");
+    h.get_by_label("Finish region").click();
+    h.run();
+    h.get_by_label_contains("Ground map: 1 region");
+    let s = h.state().session.borrow();
+    let g = s.settings.ground.as_ref().unwrap();
+    assert_eq!(
+        g.regions[0].soil,
+        Some(tracksim_core::soil::find("dry-sand").unwrap().soil)
+    );
+    let psi = s.end_point().unwrap().psi;
+    assert!(
+        psi0.abs() < 1e-9 && psi > 0.01,
+        "pulls toward the drawn sand: {psi0} -> {psi}"
+    );
+    drop(s);
+    // the region becomes a ramp in the controls
+    h.get_by_role_and_label(Role::CheckBox, "ramp").click();
+    h.run();
+    let s = h.state().session.borrow();
+    assert_eq!(
+        s.settings.ground.as_ref().unwrap().regions[0]
+            .slope
+            .unwrap()
+            .grade,
+        0.1
+    );
+}
+
+#[test]
 fn snapshot_pinned_runs_beside_the_current_one() {
     // pin the right turn, soften the lateral friction: both paths (the pin dashed) and their
     // differences; the time series carry the pin too

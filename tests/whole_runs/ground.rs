@@ -24,15 +24,30 @@ fn sand(shape: Shape) -> Region {
     Region {
         name: "sand".into(),
         shape,
-        soil: soil::find("dry-sand").unwrap().soil,
+        soil: Some(soil::find("dry-sand").unwrap().soil),
         mu_x: None,
         mu_y: None,
+        slope: None,
     }
 }
 
 #[test]
 fn a_split_soil_straight_run_yaws_toward_the_weaker_soil() {
+    split_soil_yaws(tracksim_core::params::TrackModel::PaperA);
+}
+
+#[test]
+fn a_split_soil_straight_run_yaws_toward_the_weaker_soil_with_the_contact_patch() {
+    split_soil_yaws(tracksim_core::params::TrackModel::ContactPatch);
+}
+
+fn split_soil_yaws(model: tracksim_core::params::TrackModel) {
     // heavy clay everywhere, dry sand under the left track (y > 0) or the right one (y < 0)
+    let straight_on = |g: Option<Ground>| {
+        let mut s = straight_on(g);
+        s.config.params.track_model = model;
+        s
+    };
     let uniform = run(&straight_on(None));
     let e0 = uniform.samples.last().unwrap();
     assert!(
@@ -54,8 +69,17 @@ fn a_split_soil_straight_run_yaws_toward_the_weaker_soil() {
     // the track in sand slips more, so the vehicle turns toward it: left yaws positive
     assert!(l.psi > 0.05, "left track in sand: psi {}", l.psi);
     assert!(r.psi < -0.05, "right track in sand: psi {}", r.psi);
+    // Paper A's lumped tracks mirror to the integrator's rounding. The contact patch runs
+    // with its lateral sliding inside the stick band (|v + w s| < v_eps) while the right track
+    // crosses onto the sand, a stiff regime in which the finite-difference Jacobian (perturbed
+    // one way in both runs, not mirrored) leaves the two runs 0.7 % apart in heading; the
+    // forces themselves mirror to the bit.
+    let tol = match model {
+        tracksim_core::params::TrackModel::PaperA => 1e-6,
+        tracksim_core::params::TrackModel::ContactPatch => 2e-2,
+    };
     assert!(
-        (l.psi + r.psi).abs() < 1e-6 * l.psi.abs().max(1.0),
+        (l.psi + r.psi).abs() < tol * l.psi.abs().max(1.0),
         "mirror: {} {}",
         l.psi,
         r.psi
@@ -122,6 +146,178 @@ fn bad_ground_maps_are_refused_with_the_region_named() {
     let e = straight_on(Some(bad)).simulate().unwrap_err().to_string();
     assert!(
         e.contains("region 1 `sand`") && e.contains("3 to 10000 vertices"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_contact_patch_entering_a_patch_feels_it_point_by_point() {
+    // contact-patch model: the soil is taken per contact point, so the sand acts from the moment
+    // the front of the left track is on it, not when the track's centre crosses; before the
+    // front reaches it the run is the run without the patch
+    let sand_ahead = Ground {
+        regions: vec![sand(Shape::Rect {
+            x0: 4.0,
+            y0: 0.0,
+            x1: 100.0,
+            y1: 50.0,
+        })],
+    };
+    let contact = |g: Option<Ground>| {
+        let mut sc = straight_on(g);
+        sc.config.params.track_model = tracksim_core::params::TrackModel::ContactPatch;
+        sc.config.run.out_dt_s = 0.01;
+        sc
+    };
+    let on = run(&contact(Some(sand_ahead)));
+    let off = run(&contact(None));
+    let l = on_half_length();
+    let (mut before, mut front_on) = (0, 0);
+    for (a, b) in off.samples.iter().zip(&on.samples) {
+        if a.x + l < 3.99 {
+            assert!(
+                (a.f_l - b.f_l).abs() < 1e-2,
+                "t {}: {} vs {}",
+                a.t,
+                a.f_l,
+                b.f_l
+            );
+            before += 1;
+        } else if a.x + l > 4.2 && a.x < 3.95 {
+            // the front 0.2 m or more on the sand, the centre still on clay
+            assert!(
+                (a.f_l - b.f_l).abs() > 1.0,
+                "t {}: the front on sand changes the thrust: {} vs {}",
+                a.t,
+                a.f_l,
+                b.f_l
+            );
+            front_on += 1;
+        }
+    }
+    assert!(before > 100 && front_on > 20, "{before} {front_on}");
+}
+
+fn on_half_length() -> f64 {
+    straight_on(None).config.params.vehicle.half_length_m
+}
+
+fn ramp(shape: Shape, soil: Option<&str>) -> Region {
+    Region {
+        name: "ramp".into(),
+        shape,
+        soil: soil.map(|s| soil::find(s).unwrap().soil),
+        mu_x: None,
+        mu_y: None,
+        slope: Some(tracksim_core::slope::Slope {
+            grade: 0.1,
+            uphill_dir_rad: 0.0,
+        }),
+    }
+}
+
+#[test]
+fn a_ramp_region_is_the_global_slope_where_the_vehicle_is_on_it() {
+    // a 1:10 ramp rising along +X covering the whole run: the same run as the slope key
+    let all = Shape::Rect {
+        x0: -100.0,
+        y0: -100.0,
+        x1: 100.0,
+        y1: 100.0,
+    };
+    for model in [
+        tracksim_core::params::TrackModel::PaperA,
+        tracksim_core::params::TrackModel::ContactPatch,
+    ] {
+        let mut on_map = straight_on(Some(Ground {
+            regions: vec![ramp(all.clone(), None)],
+        }));
+        on_map.config.params.track_model = model;
+        let mut global = straight_on(None);
+        global.config.params.track_model = model;
+        global.config.params.slope.grade = 0.1;
+        global.config.run.h_max_s = tracksim_core::ground::GROUND_H_MAX_S;
+        let (a, b) = (run(&on_map), run(&global));
+        let (ea, eb) = (a.samples.last().unwrap(), b.samples.last().unwrap());
+        assert!(
+            (ea.x - eb.x).abs() < 1e-6 * eb.x.abs() && (ea.u - eb.u).abs() < 1e-6,
+            "{model:?}: ramp region {} m {} m/s, global slope {} m {} m/s",
+            ea.x,
+            ea.u,
+            eb.x,
+            eb.u
+        );
+        let mut flat = straight_on(None);
+        flat.config.params.track_model = model;
+        let flat = run(&flat);
+        let ef = flat.samples.last().unwrap();
+        // the same sprocket speeds climbing: more slip, less distance
+        assert!(
+            eb.slip_l > 1.2 * ef.slip_l && eb.x < ef.x,
+            "{model:?}: climbing slip {} at {} m, flat {} at {} m",
+            eb.slip_l,
+            eb.x,
+            ef.slip_l,
+            ef.x
+        );
+    }
+}
+
+#[test]
+fn a_ramp_entered_mid_run_slows_the_vehicle_then() {
+    // flat until X = 5 m, then a 1:10 ramp up (on the soil below); a sand patch on top of the
+    // ramp from X = 10.5 m keeps the ramp's slope
+    let g = Ground {
+        regions: vec![
+            ramp(
+                Shape::Rect {
+                    x0: 5.0,
+                    y0: -50.0,
+                    x1: 100.0,
+                    y1: 50.0,
+                },
+                None,
+            ),
+            sand(Shape::Rect {
+                x0: 10.5,
+                y0: -50.0,
+                x1: 100.0,
+                y1: 50.0,
+            }),
+        ],
+    };
+    let base = run(&straight_on(None));
+    let on = run(&straight_on(Some(g)));
+    let mut climbing = 0;
+    for (a, b) in base.samples.iter().zip(&on.samples) {
+        if b.x < 4.9 {
+            assert!((a.u - b.u).abs() < 1e-6, "t {}: flat so far", a.t);
+        } else if b.x > 6.0 && b.x < 9.5 {
+            // gravity along the ramp: g sin(atan 0.1) = 0.976 m/s^2 backwards
+            climbing += 1;
+            assert!(b.u < a.u, "t {}: slower on the ramp", a.t);
+        }
+    }
+    assert!(climbing > 5, "{climbing}");
+    let end = on.samples.last().unwrap();
+    assert!(end.x > 11.0, "reaches the sand on the ramp: {}", end.x);
+}
+
+#[test]
+fn a_region_with_neither_soil_nor_slope_is_refused() {
+    let mut r = sand(Shape::Rect {
+        x0: 0.0,
+        y0: 0.0,
+        x1: 1.0,
+        y1: 1.0,
+    });
+    r.soil = None;
+    let e = straight_on(Some(Ground { regions: vec![r] }))
+        .simulate()
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("region 1 `sand`") && e.contains("a soil or a slope"),
         "{e}"
     );
 }

@@ -188,6 +188,16 @@ impl Patch {
     /// Forces of one track moving with body velocities `(u, v, w)`.
     pub fn forces(&self, t: &Track, u: f64, v: f64, w: f64) -> PatchForces {
         let l = self.half_length_m;
+        self.forces_between(t, u, v, w, -l, l)
+    }
+
+    /// The part of [`Patch::forces`] from the points `s` in `[a, b]` (`-l <= a < b <= l`) with
+    /// this patch's soil: a patch across soils is the sum of its pieces, each point's stress from
+    /// the soil under it with the shear displacement it has gathered since it entered the contact
+    /// (on whatever soil). The quadrature's pieces are those of the whole patch cut at `a` and `b`.
+    pub fn forces_between(&self, t: &Track, u: f64, v: f64, w: f64, a: f64, b: f64) -> PatchForces {
+        let l = self.half_length_m;
+        let (lo, hi) = (a.max(-l), b.min(l));
         let eps = self.stick_speed_m_s;
         let vsx = u - w * t.y_m - t.belt_m_s;
         // belt points enter at the front when the belt runs backwards under the vehicle
@@ -201,7 +211,7 @@ impl Patch {
         let mut cuts = [0.0f64; MAX_CUTS];
         let mut n = 0;
         let add = |x: f64, cuts: &mut [f64; MAX_CUTS], n: &mut usize| {
-            if x > -l && x < l && *n < MAX_CUTS - 2 {
+            if x > lo && x < hi && *n < MAX_CUTS - 2 {
                 cuts[*n] = x;
                 *n += 1;
             }
@@ -243,8 +253,8 @@ impl Patch {
                 }
             }
         }
-        cuts[n] = -l;
-        cuts[n + 1] = l;
+        cuts[n] = lo;
+        cuts[n + 1] = hi;
         n += 2;
         let cuts = &mut cuts[..n];
         cuts.sort_unstable_by(f64::total_cmp);
@@ -320,6 +330,45 @@ mod tests {
             shear_modulus_m: 0.006,
             stick_speed_m_s: 0.01,
             settings: ContactPatch::default(),
+        }
+    }
+
+    #[test]
+    fn pieces_of_a_patch_add_up_to_the_whole() {
+        // a patch cut anywhere (a soil boundary) on one soil integrates to the whole patch, to
+        // the quadrature's tolerance, and the whole patch as one piece is the patch to the bit
+        let p = patch();
+        let l = p.half_length_m;
+        let t = Track {
+            y_m: 0.369,
+            belt_m_s: 1.2,
+            load_n: 735.75,
+        };
+        for (u, v, w) in [
+            (1.0, 0.0, 0.0),
+            (0.9, 0.05, 0.4),
+            (0.2, -0.02, 1.5),
+            (-0.3, 0.1, -0.8),
+        ] {
+            let whole = p.forces(&t, u, v, w);
+            assert_eq!(whole, p.forces_between(&t, u, v, w, -l, l));
+            for c in [-0.5, -0.1, 0.0, 0.2333, 0.57] {
+                let (a, b) = (
+                    p.forces_between(&t, u, v, w, -l, c),
+                    p.forces_between(&t, u, v, w, c, l),
+                );
+                let scale = t.load_n * p.tan_phi;
+                for (x, y) in [
+                    (a.fx_n + b.fx_n, whole.fx_n),
+                    (a.fy_n + b.fy_n, whole.fy_n),
+                    ((a.mz_n_m + b.mz_n_m) / l, whole.mz_n_m / l),
+                ] {
+                    assert!(
+                        (x - y).abs() < 1e-4 * scale,
+                        "cut {c} at {u} {v} {w}: {x} vs {y}"
+                    );
+                }
+            }
         }
     }
 

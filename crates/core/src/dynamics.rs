@@ -4,7 +4,7 @@
 use libm::sincos;
 
 use crate::{
-    contact_patch::{Patch, Track},
+    contact_patch::{Patch, PatchForces, Track},
     friction::{lateral_integrals, regularised_sign, turning_centre_offset_m},
     params::{Params, TrackModel},
     thrust::{max_thrust_n, slip, thrust_n},
@@ -74,6 +74,33 @@ pub struct Terrain {
     pub patch: Patch,
 }
 
+/// A piece `s` in `[from_m, to_m]` (body x, m) of a track's contact patch on one soil.
+#[derive(Clone, Copy, Debug)]
+pub struct Piece<'a> {
+    /// Rear end of the piece, in m.
+    pub from_m: f64,
+    /// Front end of the piece, in m.
+    pub to_m: f64,
+    /// The patch constants of the soil under it.
+    pub patch: &'a Patch,
+}
+
+/// What the vehicle stands on at one instant (a ground map resolved at the pose): each track's
+/// terrain at its centre (paper A's thrust, the motion resistance and the lateral friction), the
+/// pieces of each contact patch on other soils (empty: the whole patch on the centre's soil), the
+/// plane under the centre of gravity and the normal load on each track it gives.
+#[derive(Clone, Copy, Debug)]
+pub struct Footing<'a> {
+    /// Terrain at the centre of `[left, right]`.
+    pub tracks: [&'a Terrain; 2],
+    /// Contact-patch pieces of `[left, right]` (used by `track_model = 1`).
+    pub pieces: [&'a [Piece<'a>]; 2],
+    /// The slope under the centre of gravity.
+    pub slope: &'a crate::slope::Slope,
+    /// Normal load on one track `W_t = m g cos(alpha) / 2` on that slope, in N.
+    pub normal_load_n: f64,
+}
+
 /// A validated parameter set with its derived constants, ready to evaluate forces quickly.
 #[derive(Clone, Copy, Debug)]
 pub struct Model {
@@ -109,15 +136,26 @@ impl Model {
                 },
             },
         };
-        m.terrain = m.terrain_of(&params.soil, params.friction.mu_x, params.friction.mu_y);
+        m.terrain = m.terrain_of(
+            &params.soil,
+            params.friction.mu_x,
+            params.friction.mu_y,
+            normal_load_n,
+        );
         m
     }
 
-    /// The terrain constants of one track on `soil` with friction coefficients `mu_x`, `mu_y`.
-    pub fn terrain_of(&self, soil: &crate::soil::Soil, mu_x: f64, mu_y: f64) -> Terrain {
+    /// Normal load on one track on `slope`, `W_t = m g cos(alpha) / 2`, in N.
+    pub fn normal_load_on(&self, slope: &crate::slope::Slope) -> f64 {
+        let v = &self.params.vehicle;
+        0.5 * v.mass_kg * self.params.gravity_m_s2 * slope.normal_factor()
+    }
+
+    /// The terrain constants of one track on `soil` with friction coefficients `mu_x`, `mu_y`
+    /// under the normal load `w_t` (N).
+    pub fn terrain_of(&self, soil: &crate::soil::Soil, mu_x: f64, mu_y: f64, w_t: f64) -> Terrain {
         let p = &self.params;
         let v = &p.vehicle;
-        let w_t = self.normal_load_n;
         Terrain {
             max_thrust_n: max_thrust_n(
                 v.contact_area_m2,
@@ -184,7 +222,12 @@ impl Model {
         omega_r_rad_s: f64,
     ) -> Forces {
         self.forces_on(
-            [&self.terrain, &self.terrain],
+            &Footing {
+                tracks: [&self.terrain, &self.terrain],
+                pieces: [&[], &[]],
+                slope: &self.params.slope,
+                normal_load_n: self.normal_load_n,
+            },
             psi,
             u,
             v,
@@ -194,13 +237,14 @@ impl Model {
         )
     }
 
-    /// [`Model::forces`] with each track on its own terrain `[left, right]` (a ground map): each
-    /// track's thrust and resistance from its terrain, the lateral friction
-    /// `F_lat = -(f_yL + f_yR) I0`, `M_lat = -(f_yL + f_yR) I1`, or each patch on its own soil.
+    /// [`Model::forces`] on a resolved ground map: each track's thrust and resistance from the
+    /// terrain at its centre, the lateral friction `F_lat = -(f_yL + f_yR) I0`,
+    /// `M_lat = -(f_yL + f_yR) I1`, or each piece of each patch on its own soil; the slope's
+    /// gravity from the plane under the centre of gravity.
     #[allow(clippy::too_many_arguments)]
     pub fn forces_on(
         &self,
-        under: [&Terrain; 2],
+        footing: &Footing<'_>,
         psi: f64,
         u: f64,
         v: f64,
@@ -211,7 +255,8 @@ impl Model {
         let p = &self.params;
         let b = p.vehicle.half_track_m;
         let l = p.vehicle.half_length_m;
-        let g = p.slope.gravity_body(p.gravity_m_s2, psi);
+        let under = footing.tracks;
+        let g = footing.slope.gravity_body(p.gravity_m_s2, psi);
         let paper_a = p.track_model == TrackModel::PaperA;
         let mut left = self.track(under[0], u - b * w, omega_l_rad_s, paper_a);
         let mut right = self.track(under[1], u + b * w, omega_r_rad_s, paper_a);
@@ -223,26 +268,29 @@ impl Model {
                 (-f_y * i0, -f_y * i1)
             }
             TrackModel::ContactPatch => {
-                let fl = under[0].patch.forces(
-                    &Track {
-                        y_m: b,
-                        belt_m_s: left.sprocket_speed_m_s,
-                        load_n: self.normal_load_n,
-                    },
-                    u,
-                    v,
-                    w,
-                );
-                let fr = under[1].patch.forces(
-                    &Track {
-                        y_m: -b,
-                        belt_m_s: right.sprocket_speed_m_s,
-                        load_n: self.normal_load_n,
-                    },
-                    u,
-                    v,
-                    w,
-                );
+                let patch = |k: usize, y_m: f64, belt_m_s: f64| {
+                    let t = Track {
+                        y_m,
+                        belt_m_s,
+                        load_n: footing.normal_load_n,
+                    };
+                    if footing.pieces[k].is_empty() {
+                        under[k].patch.forces(&t, u, v, w)
+                    } else {
+                        footing.pieces[k]
+                            .iter()
+                            .fold(PatchForces::default(), |acc, q| {
+                                let f = q.patch.forces_between(&t, u, v, w, q.from_m, q.to_m);
+                                PatchForces {
+                                    fx_n: acc.fx_n + f.fx_n,
+                                    fy_n: acc.fy_n + f.fy_n,
+                                    mz_n_m: acc.mz_n_m + f.mz_n_m,
+                                }
+                            })
+                    }
+                };
+                let fl = patch(0, b, left.sprocket_speed_m_s);
+                let fr = patch(1, -b, right.sprocket_speed_m_s);
                 left.thrust_n = fl.fx_n;
                 right.thrust_n = fr.fx_n;
                 (fl.fy_n + fr.fy_n, fl.mz_n_m + fr.mz_n_m)

@@ -1,15 +1,28 @@
-//! A ground map: regions of other soil on the ground (a split strip of clay and sand, a mud
-//! patch), each a rectangle or a polygon with a soil preset or its own `c`, `phi`, `K` and
-//! optionally its own `mu_x`, `mu_y`. Each track runs on the soil under its centre (the point
-//! `(0, +-b)` of the body); outside every region the configuration's soil holds; where regions
-//! overlap the later one is on top.
+//! A ground map: regions of other soil or another slope on the ground (a split strip of clay and
+//! sand, a mud patch, a 1:10 ramp), each a rectangle or a polygon with a soil preset or its own
+//! `c`, `phi`, `K`, optionally its own `mu_x`, `mu_y`, and optionally its own plane slope.
+//! Outside every region the configuration's soil and slope hold; where regions overlap the later
+//! one is on top (for the soil among those with a soil, for the slope among those with a slope).
 //!
-//! Departures: the soil is taken at each track's centre, not per contact point (a track half on
-//! a patch counts as on it or off it); slopes stay global (no ramp regions).
+//! Paper A's lumped track runs on the soil under the track's centre (the point `(0, +-b)` of the
+//! body); the contact-patch model integrates each piece of a patch on the soil under it (the
+//! track's line cut where it crosses region boundaries). The slope under the centre of gravity
+//! gives the gravity and the normal load of both tracks.
+//!
+//! Departures: X and Y stay coordinates of one developed plane (a ramp region tilts the gravity,
+//! it does not lift the vehicle: no pitch or transition between planes); the motion resistance
+//! of the contact-patch model is the soil's at the track's centre; a track line crossing more
+//! than [`MAX_PIECES`]` - 1` region boundaries at once keeps the first pieces and runs the rest on
+//! the last one.
 
 use alloc::{format, string::String, vec::Vec};
 
-use crate::{error::SimError, soil::Soil};
+use crate::{
+    dynamics::{Footing, Model, Piece, Terrain},
+    error::SimError,
+    slope::Slope,
+    soil::Soil,
+};
 
 /// Where a region is, in global metres.
 #[derive(Clone, Debug, PartialEq)]
@@ -57,6 +70,43 @@ impl Shape {
             }
         }
     }
+
+    /// The corners in order.
+    pub fn vertices(&self) -> Vec<[f64; 2]> {
+        match self {
+            Shape::Rect { x0, y0, x1, y1 } => {
+                alloc::vec![[*x0, *y0], [*x1, *y0], [*x1, *y1], [*x0, *y1]]
+            }
+            Shape::Polygon { points } => points.clone(),
+        }
+    }
+}
+
+/// Where the segment `c + s d` (`|d| = 1`), `s` in `(lo, hi)`, crosses the polygon `pts`: calls
+/// `hit(s)` for each crossing.
+fn crossings(
+    pts: &[[f64; 2]],
+    c: [f64; 2],
+    d: [f64; 2],
+    lo: f64,
+    hi: f64,
+    hit: &mut impl FnMut(f64),
+) {
+    let n = pts.len();
+    for k in 0..n {
+        let (a, b) = (pts[k], pts[(k + 1) % n]);
+        let e = [b[0] - a[0], b[1] - a[1]];
+        let den = d[0] * e[1] - d[1] * e[0];
+        if den == 0.0 {
+            continue; // parallel: no single crossing
+        }
+        let ac = [a[0] - c[0], a[1] - c[1]];
+        let s = (ac[0] * e[1] - ac[1] * e[0]) / den;
+        let t = (ac[0] * d[1] - ac[1] * d[0]) / den;
+        if (0.0..1.0).contains(&t) && s > lo && s < hi {
+            hit(s);
+        }
+    }
 }
 
 /// One region of the map.
@@ -68,20 +118,34 @@ pub struct Region {
     /// Where it is.
     pub shape: Shape,
     /// Its soil (in a file: a soil preset's name, or `{"cohesion_pa", "friction_angle_rad",
-    /// "shear_modulus_m"}`).
-    #[cfg_attr(feature = "serde", serde(deserialize_with = "soil_or_preset"))]
-    pub soil: Soil,
+    /// "shear_modulus_m"}`); none: the soil below it (a ramp of the same ground).
+    #[cfg_attr(
+        feature = "serde",
+        serde(
+            default,
+            deserialize_with = "soil_or_preset",
+            skip_serializing_if = "Option::is_none"
+        )
+    )]
+    pub soil: Option<Soil>,
     /// Its motion-resistance coefficient, if not the configuration's.
     #[cfg_attr(feature = "serde", serde(default))]
     pub mu_x: Option<f64>,
     /// Its lateral friction coefficient, if not the configuration's.
     #[cfg_attr(feature = "serde", serde(default))]
     pub mu_y: Option<f64>,
+    /// Its plane slope (`{"grade": 0.1, "uphill_dir_rad": 0}`: a 1:10 ramp rising along +X), if
+    /// not the one below it.
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Option::is_none")
+    )]
+    pub slope: Option<Slope>,
 }
 
 /// A soil given by a preset's name or by its values.
 #[cfg(feature = "serde")]
-fn soil_or_preset<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Soil, D::Error> {
+fn soil_or_preset<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<Soil>, D::Error> {
     #[derive(serde::Deserialize)]
     #[serde(untagged)]
     enum Given {
@@ -99,6 +163,7 @@ fn soil_or_preset<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Soil, D::Err
         }),
         Given::Values(s) => Ok(s),
     }
+    .map(Some)
 }
 
 /// The ground map.
@@ -117,8 +182,9 @@ pub const MAX_POLYGON_VERTICES: usize = 10_000;
 
 impl Ground {
     /// Check every region: finite coordinates, a rectangle with `x0 < x1`, `y0 < y1`, a polygon of
-    /// 3 to 10 000 vertices, soil values in their valid ranges (the `c`, `phi`, `K` keys'),
-    /// friction coefficients in `mu_x`'s and `mu_y`'s. Errors name the region.
+    /// 3 to 10 000 vertices, a soil or a slope, soil values in their valid ranges (the `c`, `phi`,
+    /// `K` keys'), friction coefficients in `mu_x`'s and `mu_y`'s, a slope in `grade`'s and
+    /// `grade_dir`'s. Errors name the region.
     pub fn check(&self) -> Result<(), SimError> {
         if self.regions.len() > MAX_REGIONS {
             return Err(SimError::Input {
@@ -155,14 +221,24 @@ impl Ground {
                     }
                 }
             }
-            for (key, v) in [
-                ("c", r.soil.cohesion_pa),
-                ("phi", r.soil.friction_angle_rad),
-                ("K", r.soil.shear_modulus_m),
-            ]
-            .into_iter()
-            .chain(r.mu_x.map(|v| ("mu_x", v)))
-            .chain(r.mu_y.map(|v| ("mu_y", v)))
+            if r.soil.is_none() && r.slope.is_none() {
+                return Err(bad("a region needs a soil or a slope".into()));
+            }
+            let soil = r.soil.iter().flat_map(|s| {
+                [
+                    ("c", s.cohesion_pa),
+                    ("phi", s.friction_angle_rad),
+                    ("K", s.shear_modulus_m),
+                ]
+            });
+            let slope = r
+                .slope
+                .iter()
+                .flat_map(|s| [("grade", s.grade), ("grade_dir", s.uphill_dir_rad)]);
+            for (key, v) in soil
+                .chain(r.mu_x.map(|v| ("mu_x", v)))
+                .chain(r.mu_y.map(|v| ("mu_y", v)))
+                .chain(slope)
             {
                 if let Some(spec) = crate::config::spec(key) {
                     spec.check(v).map_err(|e| bad(format!("{e}")))?;
@@ -176,37 +252,258 @@ impl Ground {
     pub fn region_at(&self, p: [f64; 2]) -> Option<usize> {
         self.regions.iter().rposition(|r| r.shape.contains(p))
     }
+
+    /// The index of the top region with a soil under `p`, if any.
+    pub fn soil_region_at(&self, p: [f64; 2]) -> Option<usize> {
+        self.regions
+            .iter()
+            .rposition(|r| r.soil.is_some() && r.shape.contains(p))
+    }
+
+    /// The slope of the top region with a slope under `p`, if any.
+    pub fn slope_at(&self, p: [f64; 2]) -> Option<&Slope> {
+        self.regions
+            .iter()
+            .rev()
+            .find(|r| r.slope.is_some() && r.shape.contains(p))
+            .and_then(|r| r.slope.as_ref())
+    }
+}
+
+/// The most pieces a track's contact patch is cut into by region boundaries.
+pub const MAX_PIECES: usize = 16;
+
+/// Room for the resolved footing of one instant (what [`GroundModel::footing`] fills).
+#[derive(Clone, Copy, Debug)]
+pub struct FootingStore<'a> {
+    tracks: [Terrain; 2],
+    pieces: [[Piece<'a>; MAX_PIECES]; 2],
+    counts: [usize; 2],
+    slope: Slope,
+    normal_load_n: f64,
+}
+
+impl<'a> FootingStore<'a> {
+    /// The footing it holds.
+    pub fn footing(&self) -> Footing<'_> {
+        Footing {
+            tracks: [&self.tracks[0], &self.tracks[1]],
+            pieces: [
+                &self.pieces[0][..self.counts[0]],
+                &self.pieces[1][..self.counts[1]],
+            ],
+            slope: &self.slope,
+            normal_load_n: self.normal_load_n,
+        }
+    }
 }
 
 /// A ground map with each region's terrain constants for one vehicle (what the run loop uses).
 #[derive(Clone, Debug)]
 pub struct GroundModel {
     ground: Ground,
-    terrain: Vec<crate::dynamics::Terrain>,
+    model: Model,
+    /// Each region's soil on the configuration's slope (none for a region without a soil).
+    terrain: Vec<Option<Terrain>>,
+    /// Each region's bounding box `[x0, y0, x1, y1]`.
+    bbox: Vec<[f64; 4]>,
+    /// Each region's vertices.
+    vertices: Vec<Vec<[f64; 2]>>,
 }
 
-/// The largest adaptive step with a ground map, s: the soil under a track is read at the start of
-/// each step, so a step this long puts a boundary at most 2 cm late at 1 m/s.
+/// The largest adaptive step with a ground map, s: a lumped track's soil and the slope under the
+/// centre of gravity jump at a region's edge, and a step this long finds the jump at most 2 cm
+/// late at 1 m/s.
 pub const GROUND_H_MAX_S: f64 = 0.02;
 
 impl GroundModel {
     /// The terrain of each region for `model`'s vehicle and friction.
-    pub fn new(ground: &Ground, model: &crate::dynamics::Model) -> Self {
+    pub fn new(ground: &Ground, model: &Model) -> Self {
         let f = model.params.friction;
         let terrain = ground
             .regions
             .iter()
-            .map(|r| model.terrain_of(&r.soil, r.mu_x.unwrap_or(f.mu_x), r.mu_y.unwrap_or(f.mu_y)))
+            .map(|r| {
+                r.soil.map(|s| {
+                    model.terrain_of(
+                        &s,
+                        r.mu_x.unwrap_or(f.mu_x),
+                        r.mu_y.unwrap_or(f.mu_y),
+                        model.normal_load_n,
+                    )
+                })
+            })
+            .collect();
+        let vertices: Vec<Vec<[f64; 2]>> =
+            ground.regions.iter().map(|r| r.shape.vertices()).collect();
+        let bbox = vertices
+            .iter()
+            .map(|v| {
+                v.iter().fold(
+                    [
+                        f64::INFINITY,
+                        f64::INFINITY,
+                        f64::NEG_INFINITY,
+                        f64::NEG_INFINITY,
+                    ],
+                    |b, p| {
+                        [
+                            b[0].min(p[0]),
+                            b[1].min(p[1]),
+                            b[2].max(p[0]),
+                            b[3].max(p[1]),
+                        ]
+                    },
+                )
+            })
             .collect();
         Self {
             ground: ground.clone(),
+            model: *model,
             terrain,
+            bbox,
+            vertices,
         }
     }
 
-    /// The terrain under `p`, if a region is there.
-    pub fn terrain_at(&self, p: [f64; 2]) -> Option<&crate::dynamics::Terrain> {
-        self.ground.region_at(p).map(|k| &self.terrain[k])
+    /// The terrain of the top soil region under `p`, if any (on the configuration's slope).
+    pub fn terrain_at(&self, p: [f64; 2]) -> Option<&Terrain> {
+        self.ground
+            .soil_region_at(p)
+            .and_then(|k| self.terrain[k].as_ref())
+    }
+
+    /// What the vehicle at `(X, Y, psi)` stands on: the slope under its centre of gravity, each
+    /// track's terrain at its centre `(X, Y) + R(psi) (0, +-b)` and, when `pieces`, each
+    /// patch's line `s` in `[-l, l]` cut where it crosses a soil region's boundary.
+    pub fn footing<'g>(&'g self, pose: [f64; 3], pieces: bool) -> FootingStore<'g> {
+        let m = &self.model;
+        let base = &m.terrain;
+        let slope = *self
+            .ground
+            .slope_at([pose[0], pose[1]])
+            .unwrap_or(&m.params.slope);
+        let same_slope = slope == m.params.slope;
+        let normal_load_n = if same_slope {
+            m.normal_load_n
+        } else {
+            m.normal_load_on(&slope)
+        };
+        let b = m.params.vehicle.half_track_m;
+        let l = m.params.vehicle.half_length_m;
+        let (sn, cs) = libm::sincos(pose[2]);
+        let centres = [
+            [pose[0] - b * sn, pose[1] + b * cs],
+            [pose[0] + b * sn, pose[1] - b * cs],
+        ];
+        let f = m.params.friction;
+        // the terrain of region k (or the base with k = None) under this slope's normal load
+        let terrain_of = |k: Option<usize>| -> Terrain {
+            let t = k.and_then(|k| self.terrain[k]).unwrap_or(*base);
+            if same_slope {
+                return t;
+            }
+            let (soil, mu_x, mu_y) = match k {
+                Some(k) => {
+                    let r = &self.ground.regions[k];
+                    (
+                        r.soil.unwrap_or(m.params.soil),
+                        r.mu_x.unwrap_or(f.mu_x),
+                        r.mu_y.unwrap_or(f.mu_y),
+                    )
+                }
+                None => (m.params.soil, f.mu_x, f.mu_y),
+            };
+            m.terrain_of(&soil, mu_x, mu_y, normal_load_n)
+        };
+        let empty = Piece {
+            from_m: 0.0,
+            to_m: 0.0,
+            patch: &base.patch,
+        };
+        let mut store = FootingStore {
+            tracks: [
+                terrain_of(self.ground.soil_region_at(centres[0])),
+                terrain_of(self.ground.soil_region_at(centres[1])),
+            ],
+            pieces: [[empty; MAX_PIECES]; 2],
+            counts: [0, 0],
+            slope,
+            normal_load_n,
+        };
+        if pieces {
+            for (k, c) in centres.iter().enumerate() {
+                store.counts[k] = self.pieces_along(*c, [cs, sn], l, &mut store.pieces[k]);
+            }
+        }
+        store
+    }
+
+    /// The pieces of the line `c + s d`, `s` in `[-l, l]`, on each soil (0 when it does not cross
+    /// a soil region's boundary: all on the soil at `c`).
+    fn pieces_along<'g>(
+        &'g self,
+        c: [f64; 2],
+        d: [f64; 2],
+        l: f64,
+        out: &mut [Piece<'g>; MAX_PIECES],
+    ) -> usize {
+        let ends = [
+            [c[0] - l * d[0], c[1] - l * d[1]],
+            [c[0] + l * d[0], c[1] + l * d[1]],
+        ];
+        let lo = [ends[0][0].min(ends[1][0]), ends[0][1].min(ends[1][1])];
+        let hi = [ends[0][0].max(ends[1][0]), ends[0][1].max(ends[1][1])];
+        let mut cuts = [0.0f64; MAX_PIECES + 1];
+        let mut n = 0;
+        for (k, r) in self.ground.regions.iter().enumerate() {
+            let bb = self.bbox[k];
+            if r.soil.is_none() || bb[0] > hi[0] || bb[2] < lo[0] || bb[1] > hi[1] || bb[3] < lo[1]
+            {
+                continue;
+            }
+            crossings(&self.vertices[k], c, d, -l, l, &mut |s| {
+                if n < MAX_PIECES - 1 {
+                    cuts[n] = s;
+                    n += 1;
+                }
+            });
+        }
+        if n == 0 {
+            return 0;
+        }
+        let cuts = &mut cuts[..n];
+        cuts.sort_unstable_by(f64::total_cmp);
+        let base = &self.model.terrain.patch;
+        let mut count = 0;
+        let mut from = -l;
+        for to in cuts.iter().copied().chain(core::iter::once(l)) {
+            if to <= from {
+                continue;
+            }
+            let mid = 0.5 * (from + to);
+            let patch = self
+                .ground
+                .soil_region_at([c[0] + mid * d[0], c[1] + mid * d[1]])
+                .and_then(|r| self.terrain[r].as_ref())
+                .map_or(base, |t| &t.patch);
+            if count > 0 && core::ptr::eq(out[count - 1].patch, patch) {
+                out[count - 1].to_m = to; // the same soil on both sides of a crossing
+            } else {
+                out[count] = Piece {
+                    from_m: from,
+                    to_m: to,
+                    patch,
+                };
+                count += 1;
+            }
+            from = to;
+        }
+        if count == 1 {
+            0
+        } else {
+            count
+        }
     }
 }
 
@@ -218,9 +515,10 @@ mod tests {
         Region {
             name: "sand".into(),
             shape,
-            soil: crate::soil::find("dry-sand").unwrap().soil,
+            soil: Some(crate::soil::find("dry-sand").unwrap().soil),
             mu_x: None,
             mu_y: None,
+            slope: None,
         }
     }
 
@@ -245,6 +543,57 @@ mod tests {
         assert_eq!(g.region_at([5.0, 5.0]), Some(0));
         assert_eq!(g.region_at([-1.0, 5.0]), None);
         g.check().unwrap();
+    }
+
+    #[test]
+    fn a_track_across_a_boundary_is_cut_there() {
+        let mut params = crate::Params::default();
+        params.track_model = crate::params::TrackModel::ContactPatch;
+        let model = Model::new(&params);
+        let l = params.vehicle.half_length_m;
+        let g = Ground {
+            regions: alloc::vec![region(Shape::Rect {
+                x0: 0.0,
+                y0: -10.0,
+                x1: 10.0,
+                y1: 10.0
+            })],
+        };
+        let gm = GroundModel::new(&g, &model);
+        // heading +X with the centre 0.1 m before the sand: both tracks cut at s = 0.1
+        let st = gm.footing([-0.1, 0.0, 0.0], true);
+        let f = st.footing();
+        for k in 0..2 {
+            assert_eq!(f.pieces[k].len(), 2);
+            assert!((f.pieces[k][0].to_m - 0.1).abs() < 1e-12);
+            assert_eq!(f.pieces[k][0].from_m, -l);
+            assert_eq!(f.pieces[k][1].to_m, l);
+            // clay behind the cut, sand ahead of it
+            assert_eq!(f.pieces[k][0].patch.tan_phi, model.terrain.patch.tan_phi);
+            let sand = libm::tan(
+                crate::soil::find("dry-sand")
+                    .unwrap()
+                    .soil
+                    .friction_angle_rad,
+            );
+            assert_eq!(f.pieces[k][1].patch.tan_phi, sand);
+        }
+        // wholly on the sand or off it: no pieces
+        assert!(gm.footing([5.0, 0.0, 0.0], true).footing().pieces[0].is_empty());
+        assert!(gm.footing([-5.0, 0.0, 0.0], true).footing().pieces[0].is_empty());
+        // a ramp region gives its slope and normal load under the centre of gravity
+        let mut g2 = g.clone();
+        g2.regions[0].soil = None;
+        g2.regions[0].slope = Some(Slope {
+            grade: 0.1,
+            uphill_dir_rad: 0.0,
+        });
+        let gm2 = GroundModel::new(&g2, &model);
+        let st = gm2.footing([5.0, 0.0, 0.0], true);
+        let f = st.footing();
+        assert_eq!(f.slope.grade, 0.1);
+        assert!((f.normal_load_n - model.normal_load_n * libm::cos(libm::atan(0.1))).abs() < 1e-9);
+        assert!(f.pieces[0].is_empty());
     }
 
     #[test]

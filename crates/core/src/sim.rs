@@ -32,14 +32,11 @@ impl<D: Drive + ?Sized> VehicleOde<'_, D> {
         let f = match self.ground {
             None => self.model.forces(y[PSI], y[U], y[V], y[W], om[0], om[1]),
             Some(g) => {
-                // each track on the soil under its centre (0, +-b) of the body
-                let b = self.model.params.vehicle.half_track_m;
-                let (sn, cs) = libm::sincos(y[PSI]);
-                let base = &self.model.terrain;
-                let left = g.terrain_at([y[0] - b * sn, y[1] + b * cs]).unwrap_or(base);
-                let right = g.terrain_at([y[0] + b * sn, y[1] - b * cs]).unwrap_or(base);
+                let patch =
+                    self.model.params.track_model == crate::params::TrackModel::ContactPatch;
+                let store = g.footing([y[0], y[1], y[PSI]], patch);
                 self.model
-                    .forces_on([left, right], y[PSI], y[U], y[V], y[W], om[0], om[1])
+                    .forces_on(&store.footing(), y[PSI], y[U], y[V], y[W], om[0], om[1])
             }
         };
         (om, f)
@@ -442,7 +439,7 @@ impl Simulation {
         let model = Model::new(&self.config.params);
         self.ground = Some(crate::ground::GroundModel::new(ground, &model));
         self.notes.push(alloc::format!(
-            "ground map: {} region(s); each track on the soil under its centre",
+            "ground map: {} region(s); each track on the soil under it, the slope under the centre of gravity",
             ground.regions.len()
         ));
         // the first sample's forces on the ground it starts on

@@ -529,9 +529,62 @@ impl Session {
     pub fn set_ground_soil(&mut self, k: usize, preset: &str) -> Result<(), String> {
         let soil =
             tracksim_core::soil::find(preset).ok_or_else(|| format!("unknown soil `{preset}`"))?;
-        let g = self.settings.ground.as_mut().ok_or("no ground map")?;
-        let r = g.regions.get_mut(k).ok_or("no such region")?;
-        r.soil = soil.soil;
+        self.edit_ground(|g| {
+            let r = g.regions.get_mut(k).ok_or("no such region")?;
+            r.soil = Some(soil.soil);
+            Ok(())
+        })
+    }
+
+    /// Give region `k` of the ground map its own plane slope (a ramp), or none (the slope below).
+    pub fn set_ground_slope(
+        &mut self,
+        k: usize,
+        slope: Option<tracksim_core::slope::Slope>,
+    ) -> Result<(), String> {
+        self.edit_ground(|g| {
+            let r = g.regions.get_mut(k).ok_or("no such region")?;
+            r.slope = slope;
+            Ok(())
+        })
+    }
+
+    /// Add a region on top of the ground map (a drawn polygon); refused, with nothing changed,
+    /// when it fails the map's check (fewer than three vertices, neither soil nor slope).
+    pub fn add_ground_region(
+        &mut self,
+        region: tracksim_core::ground::Region,
+    ) -> Result<(), String> {
+        if self.settings.ground.is_none() {
+            self.settings.ground = Some(tracksim_core::ground::Ground::default());
+        }
+        let r = self.edit_ground(|g| {
+            g.regions.push(region);
+            Ok(())
+        });
+        if r.is_err()
+            && self
+                .settings
+                .ground
+                .as_ref()
+                .is_some_and(|g| g.regions.is_empty())
+        {
+            self.settings.ground = None;
+        }
+        r
+    }
+
+    /// Change the ground map; kept only if the changed map passes its check, and the run
+    /// recomputed.
+    fn edit_ground(
+        &mut self,
+        edit: impl FnOnce(&mut tracksim_core::ground::Ground) -> Result<(), &'static str>,
+    ) -> Result<(), String> {
+        let g = self.settings.ground.as_ref().ok_or("no ground map")?;
+        let mut changed = g.clone();
+        edit(&mut changed)?;
+        changed.check().map_err(|e| e.to_string())?;
+        self.settings.ground = Some(changed);
         self.update();
         Ok(())
     }

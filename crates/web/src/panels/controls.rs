@@ -127,28 +127,33 @@ fn input_sliders(ui: &mut egui::Ui, session: &mut Session, mode: InputMode) {
     }
 }
 
-/// The ground map's regions: each one's soil, and removing it.
+/// The ground map's regions: each one's soil and slope, and removing it.
 fn ground_map(ui: &mut egui::Ui, session: &mut Session) {
     let Some(g) = session.settings.ground.clone() else {
         ui.label(
             RichText::new(
-                "Ground map: none (open or drop a JSON file of regions to lay soil patches)",
+                "Ground map: none (draw a region on the X-Y plot, or open or drop a JSON file of \
+                 regions to lay soil patches and ramps)",
             )
             .small(),
         );
         return;
     };
     ui.label(format!(
-        "Ground map: {} region(s) of other soil (each track on the soil under it)",
+        "Ground map: {} region(s) (each track on the soil under it, the slope under the centre \
+         of gravity)",
         g.regions.len()
     ));
     for (k, r) in g.regions.iter().enumerate() {
         ui.horizontal_wrapped(|ui| {
             ui.label(&r.name);
-            let now = soil::SOIL_PRESETS
-                .iter()
-                .find(|p| p.soil == r.soil)
-                .map_or("custom", |p| p.name);
+            let now = match r.soil {
+                None => "(the soil below)",
+                Some(s) => soil::SOIL_PRESETS
+                    .iter()
+                    .find(|p| p.soil == s)
+                    .map_or("custom", |p| p.name),
+            };
             egui::ComboBox::new(("ground-soil", k), "soil")
                 .selected_text(now)
                 .show_ui(ui, |ui| {
@@ -160,6 +165,39 @@ fn ground_map(ui: &mut egui::Ui, session: &mut Session) {
                         }
                     }
                 });
+            let mut ramp = r.slope.is_some();
+            let mut slope = r.slope.unwrap_or(tracksim_core::slope::Slope {
+                grade: 0.1,
+                uphill_dir_rad: 0.0,
+            });
+            let mut changed = ui
+                .checkbox(&mut ramp, "ramp")
+                .on_hover_text("its own plane slope, under the centre of gravity")
+                .changed();
+            if ramp {
+                changed |= ui
+                    .add(
+                        egui::DragValue::new(&mut slope.grade)
+                            .speed(0.005)
+                            .range(-1.0..=1.0)
+                            .prefix("grade "),
+                    )
+                    .changed();
+                changed |= ui
+                    .add(
+                        egui::DragValue::new(&mut slope.uphill_dir_rad)
+                            .speed(0.02)
+                            .range(-7.0..=7.0)
+                            .prefix("rising toward ")
+                            .suffix(" rad"),
+                    )
+                    .changed();
+            }
+            if changed {
+                if let Err(e) = session.set_ground_slope(k, ramp.then_some(slope)) {
+                    session.last_error = Some(e);
+                }
+            }
             if ui.small_button("remove").clicked() {
                 session.remove_ground_region(k);
             }

@@ -12,12 +12,25 @@ use crate::{footprint::footprint, plot_axes::readable, session::Session};
 const GHOSTS: usize = 10;
 
 /// What the path view shows besides the path.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct PathViewState {
     /// The forces, the lateral friction and the centre of rotation on the vehicle.
     pub teaching: bool,
     /// The vehicle's outline at every tenth of the run.
     pub ghosts: bool,
+    /// A ground region being drawn by clicks on the plot, if any.
+    pub drawing: Option<Drawing>,
+}
+
+/// A ground region being drawn: its vertices so far, its soil and its ramp.
+#[derive(Clone, Debug)]
+pub struct Drawing {
+    /// Vertices clicked so far, global m.
+    pub points: Vec<[f64; 2]>,
+    /// A soil preset's name, or none for the soil below (a ramp).
+    pub soil: Option<&'static str>,
+    /// Its own plane slope, if a ramp.
+    pub slope: Option<tracksim_core::slope::Slope>,
 }
 
 impl Default for PathViewState {
@@ -25,6 +38,7 @@ impl Default for PathViewState {
         Self {
             teaching: true,
             ghosts: true,
+            drawing: None,
         }
     }
 }
@@ -37,6 +51,8 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
         ui.label(RichText::new("thrust green, resistance red (1 m per 1000 N); lateral friction orange; centre of rotation violet").small());
     });
     pins_bar(ui, session);
+    drawing_bar(ui, session, state);
+    let drawn = state.drawing.as_ref().map(|d| d.points.clone());
     let s = &*session;
     let pins = s.pins();
     let Some(run) = &s.run else {
@@ -49,7 +65,10 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
     let teaching = state.teaching;
     let ghosts = state.ghosts && !run.samples.is_empty();
     let ground = s.settings.ground.clone();
+    // while a region is drawn a double click does not reset the view (its corners are painted
+    // over the plot below, so they do not move the view either)
     let plot = readable(Plot::new("xy"), "X (m)", "Y (m)")
+        .allow_double_click_reset(drawn.is_none())
         .data_aspect(1.0)
         .legend(Legend::default())
         .show(ui, |p| {
@@ -117,8 +136,105 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
             if let Some(sm) = at {
                 draw_vehicle(p, &params, &sm, teaching);
             }
+            p.pointer_coordinate()
         });
+    if let Some(pts) = &drawn {
+        let c = Color32::from_rgb(230, 120, 20);
+        let painter = ui.painter_at(plot.response.rect);
+        let screen: Vec<egui::Pos2> = pts
+            .iter()
+            .map(|q| {
+                plot.transform
+                    .position_from_point(&egui_plot::PlotPoint::new(q[0], q[1]))
+            })
+            .collect();
+        painter.add(egui::Shape::line(screen.clone(), egui::Stroke::new(1.5, c)));
+        for q in screen {
+            painter.circle_filled(q, 3.0, c);
+        }
+    }
+    // while drawing a region, a click adds a vertex where it lands
+    if let (Some(d), true) = (state.drawing.as_mut(), plot.response.clicked()) {
+        if let Some(pt) = plot.inner {
+            d.points.push([pt.x, pt.y]);
+        }
+    }
     super::record_rect(ui, session, "xy-plot", plot.response.rect);
+}
+
+/// Draw a ground region: start, choose its soil and ramp, finish or cancel.
+fn drawing_bar(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState) {
+    ui.horizontal_wrapped(|ui| {
+        let Some(d) = state.drawing.as_mut() else {
+            if ui
+                .button("Draw a region")
+                .on_hover_text("click its corners on the plot: a soil patch or a ramp")
+                .clicked()
+            {
+                state.drawing = Some(Drawing {
+                    points: Vec::new(),
+                    soil: Some("dry-sand"),
+                    slope: None,
+                });
+            }
+            return;
+        };
+        ui.label(format!("new region: {} corner(s) clicked", d.points.len()));
+        egui::ComboBox::new("draw-soil", "soil")
+            .selected_text(d.soil.unwrap_or("(the soil below)"))
+            .show_ui(ui, |ui| {
+                ui.selectable_value(&mut d.soil, None, "(the soil below)");
+                for sp in tracksim_core::soil::SOIL_PRESETS {
+                    ui.selectable_value(&mut d.soil, Some(sp.name), sp.name);
+                }
+            });
+        let mut ramp = d.slope.is_some();
+        if ui
+            .checkbox(&mut ramp, "ramp 1:10 rising along +X")
+            .changed()
+        {
+            d.slope = ramp.then_some(tracksim_core::slope::Slope {
+                grade: 0.1,
+                uphill_dir_rad: 0.0,
+            });
+        }
+        let enough = d.points.len() >= 3;
+        if ui
+            .add_enabled(enough, egui::Button::new("Finish region"))
+            .on_disabled_hover_text("a region needs three corners")
+            .clicked()
+        {
+            let n = session
+                .settings
+                .ground
+                .as_ref()
+                .map_or(0, |g| g.regions.len())
+                + 1;
+            let soil = d.soil.and_then(tracksim_core::soil::find).map(|p| p.soil);
+            let name = match (d.soil, d.slope) {
+                (Some(s), None) => format!("drawn {n}: {s}"),
+                (None, Some(_)) => format!("drawn {n}: ramp"),
+                (Some(s), Some(_)) => format!("drawn {n}: {s}, ramp"),
+                (None, None) => format!("drawn {n}"),
+            };
+            let region = tracksim_core::ground::Region {
+                name,
+                shape: tracksim_core::ground::Shape::Polygon {
+                    points: d.points.clone(),
+                },
+                soil,
+                mu_x: None,
+                mu_y: None,
+                slope: d.slope,
+            };
+            match session.add_ground_region(region) {
+                Ok(()) => state.drawing = None,
+                Err(e) => session.last_error = Some(e),
+            }
+        } else if ui.button("Cancel").clicked() {
+            state.drawing = None;
+        }
+    });
 }
 
 /// Pin the run on screen; each pinned run with its differences from it, and a remove button.
@@ -150,22 +266,22 @@ fn pins_bar(ui: &mut egui::Ui, session: &mut Session) {
 
 /// The ground map's regions under the path, tinted by soil (named in the legend).
 fn draw_ground(p: &mut egui_plot::PlotUi<'_>, g: &tracksim_core::ground::Ground) {
-    use tracksim_core::ground::Shape;
     for r in &g.regions {
-        let pts: Vec<[f64; 2]> = match &r.shape {
-            Shape::Rect { x0, y0, x1, y1 } => {
-                vec![[*x0, *y0], [*x1, *y0], [*x1, *y1], [*x0, *y1]]
-            }
-            Shape::Polygon { points } => points.clone(),
-        };
+        let pts = r.shape.vertices();
         // weaker soil lighter: the tint follows the friction angle
-        let shade = (r.soil.friction_angle_rad / 0.8).clamp(0.0, 1.0);
-        let c = Color32::from_rgba_unmultiplied(
-            (200.0 - 90.0 * shade) as u8,
-            (170.0 - 60.0 * shade) as u8,
-            (110.0 - 40.0 * shade) as u8,
-            50,
-        );
+        let c = match r.soil {
+            Some(soil) => {
+                let shade = (soil.friction_angle_rad / 0.8).clamp(0.0, 1.0);
+                Color32::from_rgba_unmultiplied(
+                    (200.0 - 90.0 * shade) as u8,
+                    (170.0 - 60.0 * shade) as u8,
+                    (110.0 - 40.0 * shade) as u8,
+                    50,
+                )
+            }
+            // a ramp on the soil below: blue-grey
+            None => Color32::from_rgba_unmultiplied(110, 140, 190, 45),
+        };
         p.polygon(
             Polygon::new(format!("ground: {}", r.name), PlotPoints::from(pts))
                 .fill_color(c)
