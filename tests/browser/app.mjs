@@ -274,6 +274,49 @@ await check('live recompute of paper A stays near 1 ms (median of 40 slider move
   await writeFile(join(artefacts, 'timing.json'), JSON.stringify(timing, null, 1));
 });
 
+await check('driving live: keys and a gamepad steer, frames stay under 16 ms', async () => {
+  // a page of its own: the 1 M-row log of the checks above is not on it
+  const page = await openApp(base);
+  await page.evaluate(() => window.tracksim.loadPreset('paper-a-right-turn'));
+  // a stand-in gamepad the page reads through navigator.getGamepads(), as a real one
+  await page.evaluate(() => { window.__pad = null; navigator.getGamepads = () => [window.__pad]; });
+  const started = await page.evaluate(() => window.tracksim.drive());
+  assert(started === true, 'drive: ' + started);
+  await page.evaluate(() => document.querySelector('canvas').focus());
+  await page.keyboard.down('ArrowUp');
+  const drove = await page.evaluate(async () => {
+    const frames = []; let last = null; const sources = new Set();
+    for (let k = 0; k < 150; k++) {
+      await new Promise(r => requestAnimationFrame(r));
+      const st = JSON.parse(window.tracksim.state());
+      if (k >= 10) frames.push(st.frame_ms);
+      if (st.drive) { last = st.drive; sources.add(st.drive.source); }
+    }
+    return { frames, last, sources: [...sources] };
+  });
+  await page.keyboard.up('ArrowUp');
+  assert(drove.last && drove.last.running, 'not driving: ' + JSON.stringify(drove.last));
+  assert(drove.sources.includes('keyboard'), 'the keys did not reach the transmitter: ' + drove.sources);
+  assert(Math.hypot(drove.last.pose[0], drove.last.pose[1]) > 0.05, 'the vehicle did not move: ' + JSON.stringify(drove.last));
+  console.log('slow frames (index: ms): ' + drove.frames.map((v, k) => [k, v]).filter(x => x[1] > 10).map(x => `${x[0]}: ${x[1].toFixed(1)}`).join(', '));
+  const f = [...drove.frames].sort((x, y) => x - y);
+  const q = p => f[Math.min(f.length - 1, Math.floor(p * f.length))];
+  timing.drive = { median_frame_ms: q(0.5), p95_frame_ms: q(0.95), max_frame_ms: f[f.length - 1], frames: f.length, t_s: drove.last.t };
+  console.log(`timing: frames while driving: median ${q(0.5).toFixed(1)} ms, 95 % ${q(0.95).toFixed(1)} ms, max ${f[f.length - 1].toFixed(1)} ms (${f.length} frames, ${drove.last.t.toFixed(2)} s driven)`);
+  assert(q(0.95) < 16, `95 % of the frames while driving under ${q(0.95).toFixed(1)} ms`);
+  // the gamepad: left stick full forward, right stick full right
+  const pad = await page.evaluate(async () => {
+    window.__pad = { id: 'stand-in', connected: true, mapping: 'standard', axes: [0, -1, 1, 0], buttons: [] };
+    let st;
+    for (let k = 0; k < 30; k++) { await new Promise(r => requestAnimationFrame(r)); st = JSON.parse(window.tracksim.state()); }
+    window.__pad = null;
+    return st.drive;
+  });
+  assert(pad.source === 'gamepad' && pad.bytes[1] !== 128 && pad.bytes[0] !== 128, 'gamepad: ' + JSON.stringify(pad));
+  await writeFile(join(artefacts, 'timing.json'), JSON.stringify(timing, null, 1));
+  await page.close();
+});
+
 await browser.close();
 await rm(userDir, { recursive: true, force: true });
 server.close();

@@ -172,6 +172,9 @@ impl TracksimApp {
             }
             ctx.request_repaint();
         }
+        if std::mem::take(&mut self.session.borrow_mut().drive.show_requested) {
+            self.tab = Tab::Drive;
+        }
         let narrow = ctx.content_rect().width() < NARROW_WIDTH;
 
         egui::Panel::top("top").show(ui, |ui| self.top_bar(ui, narrow));

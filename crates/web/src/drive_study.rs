@@ -20,6 +20,10 @@ pub struct DriveStudy {
     pub slow_motion: bool,
     /// The last bytes sent.
     pub bytes: (f64, f64),
+    /// Where the sticks came from in the last frame: "keyboard", "stick", "gamepad" or "".
+    pub source: &'static str,
+    /// The Drive view was asked for (by the page's hook); the app shows it and clears this.
+    pub show_requested: bool,
 }
 
 impl DriveStudy {

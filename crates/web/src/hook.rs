@@ -10,7 +10,10 @@
 //! - `link()`: the share link for the current settings;
 //! - `fit(keys, overlay?)`: fit the comma-separated keys (and a clock offset) to loaded measurement
 //!   `overlay` (default 0) to the end, in one call (the UI spreads the same work over frames);
-//!   returns JSON `{ms, result}` or the error text.
+//!   returns JSON `{ms, result}` or the error text;
+//! - `drive()`: show the Drive view and start driving (the keys, the stick or a gamepad steer;
+//!   `state().drive` says the time, the bytes, where the sticks came from and the pose); returns
+//!   `true` or the error text.
 
 use std::{cell::RefCell, rc::Rc};
 
@@ -126,6 +129,18 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
     });
     set("slipFit", slip_fit.as_ref());
     slip_fit.forget();
+
+    let (s, c) = (session.clone(), ctx.clone());
+    let drive = Closure::<dyn Fn() -> JsValue>::new(move || {
+        let mut sess = s.borrow_mut();
+        let config = sess.settings.config;
+        sess.drive.show_requested = true;
+        let r = sess.drive.start(&config);
+        c.request_repaint();
+        result(r)
+    });
+    set("drive", drive.as_ref());
+    drive.forget();
 
     let s = session;
     let link = Closure::<dyn Fn() -> JsValue>::new(move || {

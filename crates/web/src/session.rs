@@ -175,6 +175,23 @@ pub struct StateView<'a> {
     pub ui_rects: &'a std::collections::BTreeMap<String, [f32; 4]>,
     /// The loaded slip table, if any.
     pub slip: Option<SlipView>,
+    /// Live driving, once started.
+    pub drive: Option<DriveView>,
+}
+
+/// What `state()` says of live driving.
+#[derive(Serialize, Clone, Debug, PartialEq)]
+pub struct DriveView {
+    /// Time runs.
+    pub running: bool,
+    /// Simulated time, s.
+    pub t: f64,
+    /// The last bytes sent `[ch2, ch4]`.
+    pub bytes: [f64; 2],
+    /// Where the sticks came from in the last frame (`keyboard`, `stick`, `gamepad` or empty).
+    pub source: &'static str,
+    /// The vehicle's pose `[X, Y, psi]` now.
+    pub pose: [f64; 3],
 }
 
 /// What `state()` says of the slip study.
@@ -1104,6 +1121,16 @@ impl Session {
             frame_ms: self.frame_ms,
             ui_rects: &self.ui_rects,
             slip,
+            drive: self.drive.live.as_ref().map(|live| {
+                let now = live.samples().last();
+                DriveView {
+                    running: self.drive.running,
+                    t: live.time_s(),
+                    bytes: [self.drive.bytes.0, self.drive.bytes.1],
+                    source: self.drive.source,
+                    pose: now.map_or([0.0; 3], |s| [s.x, s.y, s.psi]),
+                }
+            }),
         };
 
         serde_json::to_string(&view).unwrap_or_else(|e| format!("{{\"last_error\": \"{e}\"}}"))

@@ -84,6 +84,26 @@ pub fn read_dropped(file: egui::DroppedFileHandle, inbox: &Inbox, ctx: &egui::Co
     imp::read_dropped(file, kind, name, inbox, ctx);
 }
 
+/// The sticks of the first connected gamepad (the browser's Gamepad API; none natively), as
+/// `(throttle, steering)` in `[-1, 1]`: the left stick's vertical axis (up positive) and the right
+/// stick's horizontal axis (an RC transmitter's mode 2), or the left stick's horizontal axis on a
+/// pad with two axes only.
+pub fn gamepad() -> Option<(f64, f64)> {
+    imp::gamepad_axes().map(|axes| sticks_of(&axes))
+}
+
+/// `(throttle, steering)` from a gamepad's axes in the standard mapping.
+fn sticks_of(axes: &[f64]) -> (f64, f64) {
+    let at = |k: usize| {
+        axes.get(k)
+            .copied()
+            .filter(|v| v.is_finite())
+            .unwrap_or(0.0)
+    };
+    let steering = if axes.len() >= 4 { at(2) } else { at(0) };
+    ((-at(1)).clamp(-1.0, 1.0), steering.clamp(-1.0, 1.0))
+}
+
 /// A monotonic clock in milliseconds (for the recompute and frame timings shown to the user).
 pub fn now_ms() -> f64 {
     imp::now_ms()
@@ -92,4 +112,17 @@ pub fn now_ms() -> f64 {
 /// The text of dropped or chosen bytes, or why there is none.
 fn utf8(bytes: Vec<u8>) -> Result<String, String> {
     String::from_utf8(bytes).map_err(|_| "the file is not UTF-8 text".to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn gamepad_axes_map_to_throttle_and_steering() {
+        // standard mapping: left stick up is axis 1 = -1, right stick right is axis 2 = +1
+        assert_eq!(super::sticks_of(&[0.0, -1.0, 0.5, 0.0]), (1.0, 0.5));
+        // two axes only: steering on the same stick
+        assert_eq!(super::sticks_of(&[-0.3, 0.2]), (-0.2, -0.3));
+        assert_eq!(super::sticks_of(&[f64::NAN]), (0.0, 0.0));
+        assert_eq!(super::sticks_of(&[]), (0.0, 0.0));
+    }
 }

@@ -46,6 +46,11 @@ pub fn read_dropped(
     ctx.request_repaint();
 }
 
+/// No gamepads natively (the desktop build has no gamepad library).
+pub fn gamepad_axes() -> Option<Vec<f64>> {
+    None
+}
+
 pub fn now_ms() -> f64 {
     use std::sync::OnceLock;
     static START: OnceLock<std::time::Instant> = OnceLock::new();

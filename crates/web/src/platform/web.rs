@@ -87,6 +87,33 @@ pub fn read_dropped(
     });
 }
 
+/// The axes of the first connected gamepad: `navigator.getGamepads()` read by reflection (so a
+/// test page may stand in a plain object for a gamepad).
+pub fn gamepad_axes() -> Option<Vec<f64>> {
+    use js_sys::{Array, Function, Reflect};
+    use wasm_bindgen::{JsCast, JsValue};
+    let nav = web_sys::window()?.navigator();
+    let get = Reflect::get(&nav, &JsValue::from_str("getGamepads")).ok()?;
+    let pads = get.dyn_ref::<Function>()?.call0(&nav).ok()?;
+    let pads = Array::from(&pads);
+    pads.iter().find_map(|pad| {
+        if pad.is_null() || pad.is_undefined() {
+            return None;
+        }
+        let connected = Reflect::get(&pad, &JsValue::from_str("connected")).ok()?;
+        if connected.as_bool() == Some(false) {
+            return None;
+        }
+        let axes = Reflect::get(&pad, &JsValue::from_str("axes")).ok()?;
+        Some(
+            Array::from(&axes)
+                .iter()
+                .map(|a| a.as_f64().unwrap_or(0.0))
+                .collect(),
+        )
+    })
+}
+
 pub fn now_ms() -> f64 {
     web_sys::window()
         .and_then(|w| w.performance())

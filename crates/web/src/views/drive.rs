@@ -1,4 +1,5 @@
-//! Drive it live: the keyboard (arrows or WASD) or the on-screen stick as a two-channel RC
+//! Drive it live: the keyboard (arrows or WASD), the on-screen stick or a gamepad (the browser's
+//! Gamepad API: left stick throttle, right stick steering) as a two-channel RC
 //! transmitter (trim, expo, dual rate, dead band), the run advancing in real time (or a quarter of
 //! it) through the mixer and the DC motors, the camera following the vehicle with its trail; what
 //! was driven can be exported as `t,ch2,ch4` and replays to the bit.
@@ -30,7 +31,7 @@ fn keyboard(ui: &egui::Ui) -> Option<(f64, f64)> {
 
 /// Draw the view and advance the live run by this frame's time.
 pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState) {
-    ui.heading("Drive it: keyboard (arrows or WASD) or the stick, as an RC transmitter");
+    ui.heading("Drive it: keyboard (arrows or WASD), the stick or a gamepad, as an RC transmitter");
     let config = session.settings.config;
     ui.horizontal_wrapped(|ui| {
         let d = &mut session.drive;
@@ -89,8 +90,21 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState
             -state.stick[1] * rect.height() / 2.0,
         );
     painter.circle_filled(knob, 10.0, Color32::from_rgb(60, 110, 220));
-    let (throttle, steering) =
-        keyboard(ui).unwrap_or((f64::from(state.stick[1]), f64::from(state.stick[0])));
+    // the keys first, then the on-screen stick while it is held, then a gamepad
+    let held = resp.is_pointer_button_down_on();
+    let (source, (throttle, steering)) = if let Some(k) = keyboard(ui) {
+        ("keyboard", k)
+    } else if held {
+        (
+            "stick",
+            (f64::from(state.stick[1]), f64::from(state.stick[0])),
+        )
+    } else if let Some(g) = crate::platform::gamepad() {
+        ("gamepad", g)
+    } else {
+        ("", (0.0, 0.0))
+    };
+    session.drive.source = source;
     let dt = f64::from(ui.input(|i| i.stable_dt));
     if let Err(e) = session.drive.tick(dt, throttle, steering) {
         session.drive.running = false;
