@@ -51,6 +51,13 @@ impl LiveRun {
         })
     }
 
+    /// Drive on `ground` (checked): each track on the soil under it, as
+    /// [`Simulation::on_ground`]; a replay with the same map is the same run to the bit.
+    pub fn on_ground(mut self, ground: &crate::ground::Ground) -> Result<Self, SimError> {
+        self.sim = self.sim.on_ground(ground)?;
+        Ok(self)
+    }
+
     /// Simulated time reached, s.
     pub fn time_s(&self) -> f64 {
         self.tick as f64 / self.rate_hz
@@ -100,11 +107,58 @@ mod tests {
 
     #[test]
     fn a_live_run_replays_to_the_bit_whatever_the_frame_timing() {
+        replays_to_the_bit(None);
+    }
+
+    #[test]
+    fn a_live_run_on_a_ground_map_replays_to_the_bit() {
+        // a sand strip under the left side and a ramp ahead
+        let sand = crate::soil::find("dry-sand").unwrap().soil;
+        let g = crate::ground::Ground {
+            regions: alloc::vec![
+                crate::ground::Region {
+                    name: "sand".into(),
+                    shape: crate::ground::Shape::Rect {
+                        x0: -10.0,
+                        y0: 0.2,
+                        x1: 10.0,
+                        y1: 10.0,
+                    },
+                    soil: Some(sand),
+                    mu_x: None,
+                    mu_y: None,
+                    slope: None,
+                },
+                crate::ground::Region {
+                    name: "ramp".into(),
+                    shape: crate::ground::Shape::Rect {
+                        x0: 1.0,
+                        y0: -10.0,
+                        x1: 10.0,
+                        y1: 10.0,
+                    },
+                    soil: None,
+                    mu_x: None,
+                    mu_y: None,
+                    slope: Some(crate::slope::Slope {
+                        grade: 0.1,
+                        uphill_dir_rad: 0.0,
+                    }),
+                },
+            ],
+        };
+        replays_to_the_bit(Some(g));
+    }
+
+    fn replays_to_the_bit(ground: Option<crate::ground::Ground>) {
         let c = crate::presets::find("paper-a-bytes-right-turn")
             .unwrap()
             .scenario()
             .config;
         let mut live = LiveRun::new(&c, 50.0).unwrap();
+        if let Some(g) = &ground {
+            live = live.on_ground(g).unwrap();
+        }
         // frames of uneven length, the sticks moving between them
         let mut t = 0.0;
         let mut k = 0;
@@ -127,7 +181,7 @@ mod tests {
         let replay = Scenario {
             config: rc,
             input: Input::Bytes(ByteSchedule::new(rec).unwrap()),
-            ground: None,
+            ground: ground.clone(),
         }
         .simulate()
         .unwrap();

@@ -27,10 +27,19 @@ pub struct DriveStudy {
 }
 
 impl DriveStudy {
-    /// Start (or resume) driving `config`'s vehicle; a new run if there is none.
-    pub fn start(&mut self, config: &Config) -> Result<(), String> {
+    /// Start (or resume) driving `config`'s vehicle on `ground` (if any); a new run if there is
+    /// none.
+    pub fn start(
+        &mut self,
+        config: &Config,
+        ground: Option<&tracksim_core::ground::Ground>,
+    ) -> Result<(), String> {
         if self.live.is_none() {
-            self.live = Some(LiveRun::new(config, RECEIVER_HZ).map_err(|e| e.to_string())?);
+            let mut live = LiveRun::new(config, RECEIVER_HZ).map_err(|e| e.to_string())?;
+            if let Some(g) = ground {
+                live = live.on_ground(g).map_err(|e| e.to_string())?;
+            }
+            self.live = Some(live);
         }
         self.running = true;
         Ok(())

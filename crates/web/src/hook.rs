@@ -134,8 +134,9 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
     let drive = Closure::<dyn Fn() -> JsValue>::new(move || {
         let mut sess = s.borrow_mut();
         let config = sess.settings.config;
+        let ground = sess.settings.ground.clone();
         sess.drive.show_requested = true;
-        let r = sess.drive.start(&config);
+        let r = sess.drive.start(&config, ground.as_ref());
         c.request_repaint();
         result(r)
     });

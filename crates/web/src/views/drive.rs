@@ -33,13 +33,14 @@ fn keyboard(ui: &egui::Ui) -> Option<(f64, f64)> {
 pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState) {
     ui.heading("Drive it: keyboard (arrows or WASD), the stick or a gamepad, as an RC transmitter");
     let config = session.settings.config;
+    let ground = session.settings.ground.clone();
     ui.horizontal_wrapped(|ui| {
         let d = &mut session.drive;
         let label = if d.running { "Pause" } else { "Start" };
         if ui.button(label).clicked() {
             if d.running {
                 d.running = false;
-            } else if let Err(e) = d.start(&config) {
+            } else if let Err(e) = d.start(&config, ground.as_ref()) {
                 session.last_error = Some(e);
             }
         }
@@ -147,6 +148,9 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState
                 [now.x - 5.0, now.y - 5.0],
                 [now.x + 5.0, now.y + 5.0],
             ));
+            if let Some(g) = &ground {
+                super::path::draw_ground(p, g);
+            }
             p.line(
                 Line::new("trail", PlotPoints::from(trail))
                     .color(Color32::from_rgb(60, 110, 220))

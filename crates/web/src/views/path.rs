@@ -265,7 +265,7 @@ fn pins_bar(ui: &mut egui::Ui, session: &mut Session) {
 }
 
 /// The ground map's regions under the path, tinted by soil (named in the legend).
-fn draw_ground(p: &mut egui_plot::PlotUi<'_>, g: &tracksim_core::ground::Ground) {
+pub fn draw_ground(p: &mut egui_plot::PlotUi<'_>, g: &tracksim_core::ground::Ground) {
     for r in &g.regions {
         let pts = r.shape.vertices();
         // weaker soil lighter: the tint follows the friction angle
