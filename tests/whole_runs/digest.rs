@@ -17,8 +17,10 @@ pub const GOLDEN: &[(&str, &str, u64)] = &[
         0xda26_fb01_0dbf_cb30,
     ),
     // the contact-patch model (added with its graded quadrature, reviewed in the snapshot
-    // `maxxii-indoor-turn`)
-    ("maxxii-indoor-turn", "adaptive", 0x0670_d9dd_84f6_9523),
+    // `maxxii-indoor-turn`; session 4: the s1 dip graded also when s1 lies just beyond the
+    // patch, and road-wheel pieces capped at a quarter period, after a 16 000-case test found
+    // 2.7e-4 errors: was 0x0670_d9dd_84f6_9523)
+    ("maxxii-indoor-turn", "adaptive", 0xfdcf_a41b_a0c5_5fb2),
 ];
 
 #[test]

@@ -38,11 +38,12 @@
 //! first `K |r w| / |v_s|` of travel; from `s0 = -v / w`, where the lateral sliding changes sign
 //! and the stress direction turns over a width `max(|v_sx|, v_eps) / |w|` (the stick band's kinks
 //! are cut too); and from `s1 = 2 s0 - s_in`, where the lateral displacement returns to zero and,
-//! unless `j_x` keeps it mobilised, the stress dips over `K |r w| / |v_sy(s1)|`. With road-wheel
-//! peaks no piece is longer than half their period. The rule was chosen by a convergence test
-//! (`converges_with_the_number_of_points`): over 400 seeded random patches, pressure shapes and
+//! unless `j_x` keeps it mobilised, the stress dips over `K |r w| / |v_sy(s1)|` (graded also when
+//! `s1` lies just beyond the patch, whose end then sits in the dip's tail). With road-wheel peaks
+//! no piece is longer than a quarter of their period. The rule was chosen by a convergence test
+//! (`converges_with_the_number_of_points`): over 1600 seeded random patches, pressure shapes and
 //! motions it agrees with a 100 000-point midpoint rule to 1e-4 of the largest stress force
-//! (worst 5e-5; 6 points per piece with ratio 4 give 6e-7 at twice the cost).
+//! (16 000 cases over four seeds: worst 7.2e-5).
 //! `1 - exp(-j / K)` uses [`exp_neg`], a polynomial exponential in basic IEEE operations.
 //!
 //! Departures: the displacement uses the current velocities (steady state over the contact time,
@@ -54,15 +55,20 @@ use libm::fabs;
 use crate::float::sqrt;
 
 /// `exp(-x)` for `0 <= x <= 40`, to about 1e-15 relative, in basic IEEE operations only (the same
-/// bits natively and in wasm): `x = k ln 2 + r` (Cody-Waite, `|r| <= ln 2 / 2`), the degree-11
+/// bits natively and in wasm): `x = k ln 2 + r` (`k` the nearest integer, Cody-Waite,
+/// `|r| <= ln 2 / 2`), the degree-11
 /// Taylor polynomial of `exp(-r)` evaluated by Estrin's scheme (four dependent multiply-adds
 /// instead of Horner's eleven: the quadrature's points overlap), scaled by `2^-k`. Several times
 /// faster than `libm::exp` here, where the quadrature calls it most.
 pub fn exp_neg(x: f64) -> f64 {
     const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
     const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
-    let k = (x * core::f64::consts::LOG2_E + 0.5) as i32;
-    let kf = f64::from(k);
+    // k = round(x / ln 2) by the 1.5 2^52 trick: the sum's low mantissa bits are k (integer
+    // operations only, no saturating float-to-int conversion, so the points' loop vectorises)
+    const ROUND: f64 = 6_755_399_441_055_744.0;
+    let t = x * core::f64::consts::LOG2_E + ROUND;
+    let kf = t - ROUND;
+    let k = t.to_bits() & 0xffff;
     let r = -((x - kf * LN2_HI) - kf * LN2_LO);
     let (r2, c) = (r * r, |n: f64| 1.0 / n);
     let r4 = r2 * r2;
@@ -78,7 +84,7 @@ pub fn exp_neg(x: f64) -> f64 {
     let q1 = p45 + p67 * r2;
     let q2 = p89 + p1011 * r2;
     let p = (q0 + q1 * r4) + q2 * r8;
-    p * f64::from_bits(((1023 - k) as u64) << 52)
+    p * f64::from_bits((1023 - k) << 52)
 }
 
 /// Gauss-Legendre points per piece of a patch.
@@ -96,6 +102,83 @@ const GL3: [(f64, f64); 3] = [
 
 /// Growth ratio of the geometric grading of the pieces from each boundary layer.
 const GRADING_RATIO: f64 = 3.0;
+
+/// Quadrature points gathered before their stresses are computed.
+const CHUNK: usize = 48;
+
+/// The constants of one track's stress integrand.
+struct Stress {
+    v: f64,
+    w: f64,
+    s_in: f64,
+    vsx2: f64,
+    inv_kb: f64,
+    eps: f64,
+    cohesion_per_length: f64,
+    load_friction: f64,
+    kv: f64,
+}
+
+/// A chunk of quadrature points: position `s` and signed weight `-w_i h` (then the point's `g`).
+struct Chunk {
+    s: [f64; CHUNK],
+    weight: [f64; CHUNK],
+    shape: [f64; CHUNK],
+    n: usize,
+}
+
+impl Chunk {
+    /// Add a point; true when the chunk is full.
+    fn push(&mut self, s: f64, weight: f64, shape: f64) -> bool {
+        self.s[self.n] = s;
+        self.weight[self.n] = weight;
+        self.shape[self.n] = shape;
+        self.n += 1;
+        self.n == CHUNK
+    }
+
+    /// Each point's `g = -w_i h tau_max (1 - exp(-j / K)) / max(|v_s|, v_eps)`, then the sums
+    /// `[sum g, sum g v_sy, sum g v_sy s]` in the points' order; empties the chunk.
+    fn flush(&mut self, c: &Stress, sums: &mut [f64; 3]) {
+        let n = self.n;
+        for k in 0..n {
+            let s = self.s[k];
+            let vsy = c.v + c.w * s;
+            let vm = c.v + 0.5 * c.w * (c.s_in + s);
+            let x = fabs(c.s_in - s) * sqrt(c.vsx2 + vm * vm) * c.inv_kb;
+            let vs = sqrt(c.vsx2 + vsy * vsy);
+            // regularised direction: below the stick speed the stress fades linearly
+            let inv_vs = if vs > 0.0 { 1.0 / vs.max(c.eps) } else { 0.0 };
+            let tau_max =
+                (c.cohesion_per_length + c.load_friction * self.shape[k]) * (1.0 + c.kv * vs);
+            // exp(-x) < 2^-54 above x = 37.5, where 1 - exp(-x) rounds to 1 exactly
+            let e = 1.0 - exp_neg(x.min(40.0));
+            let mobilised = if x > 37.5 { 1.0 } else { e };
+            self.weight[k] = self.weight[k] * tau_max * mobilised * inv_vs;
+        }
+        for k in 0..n {
+            let (g, s) = (self.weight[k], self.s[k]);
+            let vsy = c.v + c.w * s;
+            sums[0] += g;
+            sums[1] += g * vsy;
+            sums[2] += g * vsy * s;
+        }
+        self.n = 0;
+    }
+}
+
+/// Sort a few numbers in place (insertion sort: the cut points are a dozen or two).
+fn sort_small(a: &mut [f64]) {
+    for i in 1..a.len() {
+        let x = a[i];
+        let mut j = i;
+        while j > 0 && a[j - 1] > x {
+            a[j] = a[j - 1];
+            j -= 1;
+        }
+        a[j] = x;
+    }
+}
 
 /// Settings of the contact-patch model (the soil's `c`, `phi`, `K` come from the soil).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -239,9 +322,12 @@ impl Patch {
                 d *= GRADING_RATIO;
             }
             // the lateral displacement returns to zero at s1 = 2 s0 - s_in (the sliding reversed
-            // at s0): a dip of the stress over K belt / |v_sy(s1)| unless j_x keeps it saturated
+            // at s0): a dip of the stress over K belt / |v_sy(s1)| unless j_x keeps it saturated;
+            // graded also when s1 lies just beyond the patch, whose end then sits in the dip's
+            // tail (cuts outside the patch are dropped)
             let s1 = 2.0 * s0 - s_in;
-            if s1 > -l && s1 < l && fabs(vsx) * fabs(s_in - s1) / belt < 40.0 * self.shear_modulus_m
+            if fabs(s1) < 3.0 * l
+                && fabs(vsx) * fabs(s_in - s1) / belt < 40.0 * self.shear_modulus_m
             {
                 add(s1, &mut cuts, &mut n);
                 let slope = fabs(v + w * s1).max(eps);
@@ -257,14 +343,15 @@ impl Patch {
         cuts[n + 1] = hi;
         n += 2;
         let cuts = &mut cuts[..n];
-        cuts.sort_unstable_by(f64::total_cmp);
+        sort_small(cuts);
         let per_length = t.load_n / (2.0 * l);
         let cohesion_per_length = self.cohesion_pa * self.area_m2 / (2.0 * l);
         let st = &self.settings;
         let peaks = st.road_wheels >= 1.0 && st.peak_amplitude > 0.0;
-        // no piece longer than half a period of the road-wheel peaks
+        // no piece longer than a quarter period of the road-wheel peaks (half a period leaves
+        // 3-point Gauss 7e-4 off on a cosine's arch)
         let h_max = if peaks {
-            l / libm::round(st.road_wheels)
+            0.5 * l / libm::round(st.road_wheels)
         } else {
             2.0 * l
         };
@@ -276,39 +363,58 @@ impl Patch {
         let kv = st.slip_speed_gain_s_m;
         let e = st.cg_offset_m.clamp(-l / 3.0, l / 3.0);
         let lin_gain = 3.0 * e / (l * l);
-        let (mut sum_g, mut fy, mut mz) = (0.0, 0.0, 0.0);
+        // The points in chunks: first each point's stress factor `g` (a loop without
+        // dependencies between points, so the compiler can keep several in flight or in SIMD
+        // lanes), then the sums in the points' order (the same bits as one loop).
+        let stress = Stress {
+            v,
+            w,
+            s_in,
+            vsx2,
+            inv_kb,
+            eps,
+            cohesion_per_length,
+            load_friction,
+            kv,
+        };
+        let mut chunk = Chunk {
+            s: [0.0; CHUNK],
+            weight: [0.0; CHUNK],
+            shape: [0.0; CHUNK],
+            n: 0,
+        };
+        let shape = |s: f64| {
+            if peaks {
+                self.pressure_shape(s)
+            } else {
+                (1.0 + lin_gain * s).max(0.0)
+            }
+        };
+        let mut sums = [0.0f64; 3];
         for k in 0..n - 1 {
             let (a0, b0) = (cuts[k], cuts[k + 1]);
             if b0 <= a0 {
                 continue;
             }
-            let parts = libm::ceil((b0 - a0) / h_max - 1e-9).max(1.0);
+            // without peaks a piece is never longer than the patch: one part
+            let parts = if peaks {
+                libm::ceil((b0 - a0) / h_max - 1e-9).max(1.0)
+            } else {
+                1.0
+            };
             let half = 0.5 * (b0 - a0) / parts;
             for q in 0..parts as usize {
                 let mid = a0 + (2 * q + 1) as f64 * half;
                 for &(x, wgt) in &GL3 {
                     let s = mid + half * x;
-                    let vsy = v + w * s;
-                    let vm = v + 0.5 * w * (s_in + s);
-                    let x = fabs(s_in - s) * sqrt(vsx2 + vm * vm) * inv_kb;
-                    let vs = sqrt(vsx2 + vsy * vsy);
-                    // regularised direction: below the stick speed the stress fades linearly
-                    let inv_vs = if vs > 0.0 { 1.0 / vs.max(eps) } else { 0.0 };
-                    let shape = if peaks {
-                        self.pressure_shape(s)
-                    } else {
-                        (1.0 + lin_gain * s).max(0.0)
-                    };
-                    let tau_max = (cohesion_per_length + load_friction * shape) * (1.0 + kv * vs);
-                    // exp(-x) < 2^-54 above x = 37.5, where 1 - exp(-x) rounds to 1 exactly
-                    let mobilised = if x > 37.5 { 1.0 } else { 1.0 - exp_neg(x) };
-                    let g = -wgt * half * tau_max * mobilised * inv_vs;
-                    sum_g += g;
-                    fy += g * vsy;
-                    mz += g * vsy * s;
+                    if chunk.push(s, -wgt * half, shape(s)) {
+                        chunk.flush(&stress, &mut sums);
+                    }
                 }
             }
         }
+        chunk.flush(&stress, &mut sums);
+        let [sum_g, fy, mz] = sums;
         PatchForces {
             fx_n: sum_g * vsx,
             fy_n: fy,
@@ -487,7 +593,9 @@ mod tests {
     fn converges_with_the_number_of_points() {
         // Seeded random patches, pressure shapes and motions (driving, braking, reversing,
         // turning, pivoting, skidding): the graded 3-point rule agrees with the brute force to
-        // 1e-4 of the largest stress force. (The rule before this test had 1.4e-2: its pieces
+        // 1e-4 of the largest stress force (session 4: 16 000 cases over four seeds, worst
+        // 7.2e-5; 400 cases had hidden a 2.7e-4 tail, the s1 dip beyond the patch's end and the
+        // road-wheel arches). (The rule before this test had 1.4e-2: its pieces
         // missed the road-wheel peaks and the stress dip where the lateral displacement returns
         // to zero.)
         let mut rng = 0x9e37_79b9_7f4a_7c15u64;
@@ -498,7 +606,7 @@ mod tests {
             (rng >> 11) as f64 / (1u64 << 53) as f64
         };
         let mut worst = 0.0f64;
-        for case in 0..400 {
+        for case in 0..1600 {
             let l = 0.1 + 2.0 * next();
             let p = Patch {
                 half_length_m: l,
