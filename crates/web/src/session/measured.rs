@@ -1,0 +1,245 @@
+//! Measured logs: loading (with the column choice and its memory), placement, schedules, and their
+//! error figures against the run (at once, or across frames for big logs).
+
+use super::*;
+
+impl Session {
+    /// Load a measured run from CSV text; on error the message names the line and column and
+    /// every overlay already loaded stays. A log whose time or position columns are not
+    /// recognised by name is kept in [`Session::pending_columns`] so the user can say which
+    /// they are (a choice remembered for logs with the same header).
+    pub fn load_csv(&mut self, name: &str, text: &str) -> Result<(), String> {
+        if tracksim_core::slip::SlipTable::looks_like(text) {
+            return self.load_slip_table(name, text);
+        }
+        if tracksim_core::drive::TimedInput::looks_like(text) {
+            return self.load_schedule(name, text);
+        }
+        if tracksim_core::follower::Waypoints::looks_like(text) {
+            return match tracksim_core::follower::Waypoints::from_csv(text) {
+                Ok(w) => {
+                    self.follow.reference = w.points().to_vec();
+                    self.follow.result = None;
+                    self.last_error = None;
+                    Ok(())
+                }
+                Err(e) => {
+                    let e = format!("{name}: {e}");
+                    self.last_error = Some(e.clone());
+                    Err(e)
+                }
+            };
+        }
+        let choice = self.remembered_columns(text).unwrap_or_default();
+        self.load_csv_with(name, text, &choice)
+    }
+
+    /// [`Session::load_csv`] with the columns chosen by name.
+    pub fn load_csv_with(
+        &mut self,
+        name: &str,
+        text: &str,
+        columns: &tracksim_core::measurement::columns::ColumnChoice,
+    ) -> Result<(), String> {
+        match Measured::read(name, text, columns) {
+            Err(tracksim_core::measurement::ReadError::MissingColumns {
+                missing, header, ..
+            }) => {
+                let e = format!(
+                    "{name}: no column recognised as {}: choose them below",
+                    missing.join(", ")
+                );
+                self.pending_columns = Some(PendingColumns {
+                    name: name.into(),
+                    text: text.into(),
+                    header,
+                    choice: columns.clone(),
+                });
+                self.last_error = Some(e.clone());
+                Err(e)
+            }
+            Err(e) => {
+                let e = format!("{name}: {e}");
+                self.last_error = Some(e.clone());
+                Err(e)
+            }
+            Ok(m) => {
+                if !columns.picks.is_empty() {
+                    let sig = header_signature(text);
+                    self.column_memory.retain(|(h, _)| *h != sig);
+                    self.column_memory.push((sig, columns.clone()));
+                }
+                self.pending_columns = None;
+                let big = m.path.len() + self.overlay_points() > DEFER_ERRORS_ABOVE_POINTS;
+                let error = match &self.run {
+                    Some(r) if !big => m.error_against(r),
+                    _ => MeasuredError {
+                        trajectory: None,
+                        omega_percent: None,
+                    },
+                };
+                self.overlays.push(Overlay { measured: m, error });
+                if big && self.run.is_some() {
+                    // a big log's figures are computed across the next frames
+                    self.errors_dirty = true;
+                    self.error_job = None;
+                }
+                self.last_error = None;
+                Ok(())
+            }
+        }
+    }
+
+    /// Load an input schedule (`t,ch2,ch4` or `t,w_l,w_r`): it drives the run in its mode, the
+    /// duration lengthened to cover it; on error nothing changes and the message names the line.
+    pub fn load_schedule(&mut self, name: &str, text: &str) -> Result<(), String> {
+        match tracksim_core::drive::TimedInput::from_csv(text) {
+            Ok(t) => {
+                self.settings.set_schedule(t);
+                self.last_error = None;
+                self.update();
+                Ok(())
+            }
+            Err(e) => {
+                let e = format!("{name}: {e}");
+                self.last_error = Some(e.clone());
+                Err(e)
+            }
+        }
+    }
+
+    /// Stop driving the run by a schedule: the slider values drive it again.
+    pub fn clear_schedule(&mut self) {
+        self.settings.schedule = None;
+        self.update();
+    }
+
+    /// Measured points on screen, all overlays together.
+    pub fn overlay_points(&self) -> usize {
+        self.overlays.iter().map(|o| o.measured.path.len()).sum()
+    }
+
+    /// Compute the overlays' error figures against the run on screen now, if the run has changed
+    /// since (all at once: for tests and small logs).
+    pub fn refresh_errors(&mut self) {
+        if !self.errors_dirty {
+            return;
+        }
+        if let Some(run) = &self.run {
+            for o in &mut self.overlays {
+                o.error = o.measured.error_against(run);
+            }
+        }
+        self.errors_dirty = false;
+        self.error_job = None;
+    }
+
+    /// Whether error figures are being computed across frames.
+    pub fn errors_pending(&self) -> bool {
+        self.errors_dirty
+    }
+
+    /// Called once per frame after the UI. Big overlays' error figures are computed across
+    /// frames, [`ERROR_POINTS_PER_FRAME`] measured points a frame, starting in the first frame
+    /// without a new run: once per run change, and every frame stays short. True while figures
+    /// wait (ask for another frame).
+    pub fn end_frame(&mut self) -> bool {
+        if std::mem::take(&mut self.recomputed) || !self.errors_dirty {
+            return self.errors_dirty;
+        }
+        let Some(run) = &self.run else {
+            self.errors_dirty = false;
+            return false;
+        };
+        let pred = run.path();
+        let index = tracksim_core::metrics::PathIndex::new(&pred);
+        let (mut i, mut at, mut sums) = self.error_job.take().unwrap_or_default();
+        let mut budget = ERROR_POINTS_PER_FRAME;
+        while i < self.overlays.len() && budget > 0 {
+            let path = &self.overlays[i].measured.path;
+            let end = (at + budget).min(path.len());
+            sums.add(&pred, &index, &path[at..end]);
+            budget -= end - at;
+            at = end;
+            if at >= path.len() {
+                let o = &mut self.overlays[i];
+                let mut e = o.measured.error_against_without_path(run);
+                e.trajectory = sums.finish(tracksim_core::metrics::extent_m(&o.measured.path));
+                o.error = e;
+                i += 1;
+                at = 0;
+                sums = Default::default();
+            }
+        }
+        if i >= self.overlays.len() {
+            self.errors_dirty = false;
+        } else {
+            self.error_job = Some((i, at, sums));
+        }
+        self.errors_dirty
+    }
+
+    /// The column choice remembered for a log with this text's header, if any.
+    pub fn remembered_columns(
+        &self,
+        text: &str,
+    ) -> Option<tracksim_core::measurement::columns::ColumnChoice> {
+        let sig = header_signature(text);
+        self.column_memory
+            .iter()
+            .find(|(h, _)| *h == sig)
+            .map(|(_, c)| c.clone())
+    }
+
+    /// Place overlay `i` as logged or moved to the run's start pose; the error figures follow.
+    pub fn set_placement(
+        &mut self,
+        i: usize,
+        how: tracksim_core::measurement::placement::Placement,
+    ) -> Result<(), String> {
+        let start = self.settings.config.params.initial_pose;
+        let run = self.run.as_ref();
+        let Some(o) = self.overlays.get_mut(i) else {
+            return Err(format!("no measurement {i}"));
+        };
+        o.measured.set_placement(how, start)?;
+        if let Some(r) = run {
+            o.error = o.measured.error_against(r);
+        }
+        Ok(())
+    }
+
+    /// Start the run at overlay `i`'s first pose and speed (sets `X0`, `Y0`, `psi0`, `V0`).
+    pub fn start_run_at_log(&mut self, i: usize) -> Result<(), String> {
+        let Some(o) = self.overlays.get(i) else {
+            return Err(format!("no measurement {i}"));
+        };
+        let (x, y, psi, v) = tracksim_core::measurement::placement::start_from_log(&o.measured.raw)
+            .ok_or(
+                "the log's first heading cannot be told (no heading column and it barely moves)",
+            )?;
+        let mut c = self.settings.config;
+        for (k, val) in [("X0", x), ("Y0", y), ("psi0", psi), ("V0", v)] {
+            c.set(k, val).map_err(|e| e.to_string())?;
+        }
+        self.settings.config = c;
+        for o in &mut self.overlays {
+            if o.measured.placement == tracksim_core::measurement::placement::Placement::AlignStart
+            {
+                let _ = o.measured.set_placement(
+                    tracksim_core::measurement::placement::Placement::AsLogged,
+                    [0.0; 3],
+                );
+            }
+        }
+        self.update();
+        Ok(())
+    }
+
+    /// Remove overlay `i`.
+    pub fn remove_overlay(&mut self, i: usize) {
+        if i < self.overlays.len() {
+            self.overlays.remove(i);
+        }
+    }
+}

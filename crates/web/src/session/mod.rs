@@ -1,0 +1,444 @@
+//! The app's state and every operation on it, free of UI: the UI, the scripting hook and the
+//! tests all call these same functions. One concept per file: the run and the parameters here,
+//! measured logs (`measured.rs`), the ground map (`ground.rs`), the studies over the run (pins,
+//! path following, fits, the slip table: `studies.rs`), what the page's hook reads
+//! (`state.rs`).
+
+mod ground;
+mod measured;
+mod state;
+mod studies;
+#[cfg(test)]
+mod tests;
+
+pub use state::{DriveView, NamedError, SlipView, StateView};
+
+use serde::Serialize;
+use tracksim_core::{
+    config,
+    controller::{characterise::steady_response, CharPoint, CharTable, Sweep},
+    Config, Run,
+};
+
+use crate::{
+    measured::{Measured, MeasuredError},
+    settings::{Settings, INPUT_KEYS},
+};
+
+/// A characterisation table being computed a few points per frame.
+#[derive(Clone, Debug)]
+pub struct TableJob {
+    key: Config,
+    sweep: Sweep,
+    points: Vec<CharPoint>,
+}
+
+/// The characterisation runs done per frame (each is a 15 s run of the motor model).
+pub const TABLE_POINTS_PER_FRAME: usize = 6;
+
+/// A loaded measurement with its error figures against the current run.
+#[derive(Clone, Debug)]
+pub struct Overlay {
+    /// The measurement.
+    pub measured: Measured,
+    /// Errors against the run on screen.
+    pub error: MeasuredError,
+}
+
+/// A log whose columns the user is asked to name.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PendingColumns {
+    /// File name.
+    pub name: String,
+    /// Its text.
+    pub text: String,
+    /// The header's column names.
+    pub header: Vec<String>,
+    /// The choice so far.
+    pub choice: tracksim_core::measurement::columns::ColumnChoice,
+}
+
+/// A log's header line (its first line that is not blank or a comment), to remember a column
+/// choice by.
+pub fn header_signature(text: &str) -> String {
+    tracksim_core::text_table::data_lines(text)
+        .next()
+        .map(|l| l.text.trim().to_string())
+        .unwrap_or_default()
+}
+
+/// Above this many measured points on screen, error figures are computed across frames after a
+/// run change instead of at once.
+pub const DEFER_ERRORS_ABOVE_POINTS: usize = 50_000;
+
+/// Measured points scored per frame by [`Session::end_frame`] (about 1 ms natively, a few in wasm).
+pub const ERROR_POINTS_PER_FRAME: usize = 10_000;
+
+/// The app's state.
+#[derive(Debug)]
+pub struct Session {
+    /// The overlays' error figures are for an older run.
+    errors_dirty: bool,
+    /// A run was computed since the last [`Session::end_frame`].
+    recomputed: bool,
+    /// The error figures being computed across frames: overlay, next point, sums so far.
+    error_job: Option<(usize, usize, tracksim_core::metrics::ErrorSums)>,
+    /// A log waiting for the user to say which column is time, x and y.
+    pub pending_columns: Option<PendingColumns>,
+    /// Column choices remembered by header (persisted with the settings).
+    pub column_memory: Vec<(String, tracksim_core::measurement::columns::ColumnChoice)>,
+    /// What the user has set.
+    pub settings: Settings,
+    /// The last run that succeeded (what is on screen).
+    pub run: Option<Run>,
+    /// The settings that produced `run`.
+    pub run_settings: Option<Settings>,
+    /// The last error message (bad input, failed run), shown inline.
+    pub last_error: Option<String>,
+    /// Loaded measurements.
+    pub overlays: Vec<Overlay>,
+    /// The table for mode (c), with the key it was computed for.
+    pub table: Option<(Config, CharTable)>,
+    /// A table being computed.
+    pub table_job: Option<TableJob>,
+    /// Playback time, s.
+    pub playback_t: f64,
+    /// Wall time of the last recompute, ms.
+    pub recompute_ms: f64,
+    /// CPU time of the last UI frame (layout and tessellation), ms, as eframe reports it.
+    pub frame_ms: f64,
+    /// Screen rectangles (CSS pixels: x, y, width, height) of a few controls, for automation.
+    pub ui_rects: std::collections::BTreeMap<String, [f32; 4]>,
+    /// Inputs of paper B's drive-motor sizing form.
+    pub sizing: tracksim_core::sizing::SizingInputs,
+    /// A long run being computed a slice per frame, with the settings it is for.
+    pub pending: Option<(Settings, tracksim_core::sim::Simulation)>,
+    /// A fit being computed a few iterations per frame, with the overlay it fits.
+    pub fit_job: Option<(usize, tracksim_core::fit::FitJob)>,
+    /// The last finished fit: result, the overlay, and the fitted run's path `[t, x, y]`.
+    pub fit_result: Option<(tracksim_core::fit::FitResult, usize, Vec<[f64; 3]>)>,
+    /// The last sensitivity study (`+-percent`, rows largest first).
+    pub sensitivity: Option<(f64, Vec<tracksim_core::fit::Sensitivity>)>,
+    /// A loaded slip table (measured steady states of a real robot), its prediction and fit.
+    slip: Option<crate::slip_study::SlipStudy>,
+    /// The pinned runs, computed from `settings.pins` (the settings each is for, the run or why
+    /// it failed).
+    pin_runs: Vec<(Settings, Result<Run, String>)>,
+    /// The path-following study (its reference and last result).
+    pub follow: crate::follow_study::FollowStudy,
+    /// Driving live from the keyboard or the on-screen stick.
+    pub drive: crate::drive_study::DriveStudy,
+}
+
+/// A pinned run compared with the run on screen.
+#[derive(Clone, Debug)]
+pub struct PinView<'a> {
+    /// Its name.
+    pub name: &'a str,
+    /// Its run.
+    pub run: &'a Run,
+    /// Distance between the two end points, m.
+    pub end_gap_m: f64,
+    /// Time-aligned RMS distance between the two paths, m.
+    pub rms_m: f64,
+}
+
+/// Wall-clock budget of fit work per frame, ms.
+pub const FIT_BUDGET_MS: f64 = 8.0;
+/// The keys offered for fitting and for the sensitivity study.
+pub const FIT_KEYS: &[&str] = &["mu_x", "mu_y", "K", "c", "phi", "V0"];
+
+/// Runs longer than this many seconds of simulated time, and every induction-motor run, are
+/// computed in slices across frames.
+pub const SLICED_ABOVE_S: f64 = 30.0;
+/// Simulated seconds per slice for induction-motor runs: paper B's 10 s presets in one slice
+/// (5-35 ms of work natively, about twice that in wasm), so they appear at once; longer runs
+/// keep the page responsive.
+pub const INDUCTION_SLICE_S: f64 = 10.0;
+/// Simulated seconds per slice for other long runs.
+pub const LONG_SLICE_S: f64 = 5.0;
+
+/// End point of a run.
+#[derive(Serialize, Clone, Copy, Debug, PartialEq)]
+pub struct EndPoint {
+    /// s.
+    pub t: f64,
+    /// m.
+    pub x: f64,
+    /// m.
+    pub y: f64,
+    /// rad.
+    pub psi: f64,
+}
+
+impl Default for Session {
+    fn default() -> Self {
+        Self::new(Settings::default())
+    }
+}
+
+impl Session {
+    /// A session showing `settings` (the first run is computed by [`Session::update`]).
+    pub fn new(settings: Settings) -> Self {
+        let mut s = Self {
+            settings,
+            run: None,
+            run_settings: None,
+            last_error: None,
+            overlays: Vec::new(),
+            pending_columns: None,
+            column_memory: Vec::new(),
+            errors_dirty: false,
+            recomputed: false,
+            error_job: None,
+            table: None,
+            table_job: None,
+            playback_t: 0.0,
+            recompute_ms: 0.0,
+            frame_ms: 0.0,
+            ui_rects: Default::default(),
+            sizing: Default::default(),
+            pending: None,
+            fit_job: None,
+            fit_result: None,
+            sensitivity: None,
+            slip: None,
+            pin_runs: Vec::new(),
+            follow: Default::default(),
+            drive: Default::default(),
+        };
+        s.update();
+        s
+    }
+
+    /// Set a key (a [`config::PARAMS`] key or an input key); on error nothing changes and the
+    /// message is kept in `last_error`.
+    pub fn set_param(&mut self, key: &str, value: f64) -> Result<(), String> {
+        let r = self.settings.set(key, value);
+        match &r {
+            Ok(()) => {
+                self.last_error = None;
+                self.update();
+            }
+            Err(e) => self.last_error = Some(e.clone()),
+        }
+        r
+    }
+
+    /// Load a preset's settings.
+    pub fn load_preset(&mut self, name: &str) -> Result<(), String> {
+        match Settings::from_preset(name) {
+            Some(s) => {
+                self.settings = s;
+                self.last_error = None;
+                self.update();
+                Ok(())
+            }
+            None => {
+                let e = format!("unknown preset `{name}`");
+                self.last_error = Some(e.clone());
+                Err(e)
+            }
+        }
+    }
+
+    /// Replace the settings (a loaded parameter file or link); checked first.
+    pub fn load_settings(&mut self, settings: Settings) -> Result<(), String> {
+        settings.config.validate().map_err(|e| e.to_string())?;
+        self.settings = settings;
+        self.last_error = None;
+        self.update();
+        Ok(())
+    }
+
+    /// Fraction of the characterisation table done, if one is being computed.
+    pub fn table_progress(&self) -> Option<f64> {
+        self.table_job
+            .as_ref()
+            .map(|j| j.points.len() as f64 / (j.sweep.ch2.len() * j.sweep.ch4.len()) as f64)
+    }
+
+    /// Bring the run up to date with the settings. Sprocket and byte runs are recomputed at once;
+    /// a target run first needs the characterisation table, which is computed a few points per
+    /// call. Returns true while work remains (call again next frame).
+    pub fn update(&mut self) -> bool {
+        self.update_pins();
+        // pins do not change the run on screen
+        if self.run_settings.as_ref().map(Settings::run_key) == Some(self.settings.run_key()) {
+            self.run_settings = Some(self.settings.clone());
+            return false;
+        }
+        let table = if self.settings.needs_table() {
+            let key = self.settings.table_key();
+            match &self.table {
+                Some((k, t)) if *k == key => Some(t.clone()),
+                _ => {
+                    if self.advance_table(key) {
+                        return true;
+                    }
+                    self.table.as_ref().map(|(_, t)| t.clone())
+                }
+            }
+        } else {
+            None
+        };
+        let t0 = crate::platform::now_ms();
+        let sliced = self.settings.mode == crate::settings::InputMode::Induction
+            || self.settings.config.run.t_end_s > SLICED_ABOVE_S;
+        let result = if sliced {
+            match self.advance_pending(table.as_ref()) {
+                Ok(None) => return true,
+                Ok(Some(run)) => Ok(run),
+                Err(e) => Err(e),
+            }
+        } else {
+            self.pending = None;
+            self.settings
+                .scenario(table.as_ref())
+                .and_then(|sc| sc.simulate().map_err(|e| e.to_string()))
+        };
+        self.recompute_ms = crate::platform::now_ms() - t0;
+        match result {
+            Ok(run) => {
+                self.playback_t = self.playback_t.min(run.samples.last().map_or(0.0, |s| s.t));
+                self.run = Some(run);
+                self.errors_dirty = true;
+                self.recomputed = true;
+                self.error_job = None;
+                if self.overlay_points() <= DEFER_ERRORS_ABOVE_POINTS {
+                    self.refresh_errors();
+                }
+                self.last_error = None;
+            }
+            Err(e) => {
+                self.last_error = Some(format!(
+                    "run failed (the last good run stays on screen): {e}"
+                ))
+            }
+        }
+        self.run_settings = Some(self.settings.clone());
+        false
+    }
+
+    /// Advance the sliced run for the current settings by one slice: `Ok(None)` while unfinished.
+    fn advance_pending(&mut self, table: Option<&CharTable>) -> Result<Option<Run>, String> {
+        if self
+            .pending
+            .as_ref()
+            .is_none_or(|(s, _)| *s != self.settings)
+        {
+            let sim = self
+                .settings
+                .scenario(table)?
+                .start()
+                .map_err(|e| e.to_string())?;
+            self.pending = Some((self.settings.clone(), sim));
+        }
+        let slice = if self.settings.mode == crate::settings::InputMode::Induction {
+            INDUCTION_SLICE_S
+        } else {
+            LONG_SLICE_S
+        };
+        let (_, sim) = self.pending.as_mut().expect("set above");
+        match sim.advance(slice) {
+            Ok(false) => Ok(None),
+            Ok(true) => Ok(self.pending.take().map(|(_, sim)| sim.finish())),
+            Err(e) => {
+                self.pending = None;
+                Err(e.to_string())
+            }
+        }
+    }
+
+    /// Fraction of a sliced run done, if one is being computed.
+    pub fn run_progress(&self) -> Option<f64> {
+        self.pending.as_ref().map(|(_, sim)| sim.progress())
+    }
+
+    /// Advance the table job for `key`; true while it is unfinished.
+    fn advance_table(&mut self, key: Config) -> bool {
+        if self.table_job.as_ref().is_none_or(|j| j.key != key) {
+            self.table_job = Some(TableJob {
+                key,
+                sweep: Sweep::default(),
+                points: Vec::new(),
+            });
+        }
+        let job = self.table_job.as_mut().expect("set above");
+        let total = job.sweep.ch2.len() * job.sweep.ch4.len();
+        for _ in 0..TABLE_POINTS_PER_FRAME {
+            let k = job.points.len();
+            if k == total {
+                break;
+            }
+            let (c2, c4) = (
+                job.sweep.ch2[k / job.sweep.ch4.len()],
+                job.sweep.ch4[k % job.sweep.ch4.len()],
+            );
+            match steady_response(&job.key, c2, c4, job.sweep.settle_s) {
+                Ok(p) => job.points.push(p),
+                Err(e) => {
+                    self.last_error = Some(format!(
+                        "characterisation failed at ch2 = {c2}, ch4 = {c4}: {e}"
+                    ));
+                    self.table_job = None;
+                    self.run_settings = Some(self.settings.clone());
+                    return false;
+                }
+            }
+        }
+        if job.points.len() < total {
+            return true;
+        }
+        let job = self.table_job.take().expect("present");
+        match CharTable::from_points(job.points) {
+            Ok(t) => self.table = Some((job.key, t)),
+            Err(e) => self.last_error = Some(e.to_string()),
+        }
+        false
+    }
+
+    /// The sample nearest the playback time.
+    pub fn playback_sample(&self) -> Option<&tracksim_core::Sample> {
+        let run = self.run.as_ref()?;
+        let k = run.samples.partition_point(|s| s.t < self.playback_t);
+        run.samples.get(k.min(run.samples.len().saturating_sub(1)))
+    }
+
+    /// End point of the run on screen.
+    pub fn end_point(&self) -> Option<EndPoint> {
+        self.run
+            .as_ref()
+            .and_then(|r| r.samples.last())
+            .map(|s| EndPoint {
+                t: s.t,
+                x: s.x,
+                y: s.y,
+                psi: s.psi,
+            })
+    }
+
+    /// The parameters as JSON text (the export; [`Session::import_params`] reads it back).
+    pub fn params_json(&self) -> String {
+        serde_json::to_string_pretty(&self.settings).unwrap_or_default()
+    }
+
+    /// Load parameters exported by [`Session::params_json`].
+    pub fn import_params(&mut self, text: &str) -> Result<(), String> {
+        // a ground map file has `regions` at the top
+        let is_ground = serde_json::from_str::<serde_json::Value>(text)
+            .ok()
+            .and_then(|v| v.get("regions").map(|_| ()))
+            .is_some();
+        if is_ground {
+            return self.load_ground(text);
+        }
+        let r = serde_json::from_str::<Settings>(text)
+            .map_err(|e| format!("parameter file: {e}"))
+            .and_then(|s| self.load_settings(s));
+        if let Err(e) = &r {
+            self.last_error = Some(e.clone());
+        }
+        r
+    }
+}

@@ -1,0 +1,141 @@
+//! What `window.tracksim.state()` says: the settings, the end point, error figures, progress,
+//! timings, the slip and driving states.
+
+use super::*;
+
+/// What `window.tracksim.state()` returns.
+#[derive(Serialize)]
+pub struct StateView<'a> {
+    /// The preset the settings started from.
+    pub preset: &'a str,
+    /// Input mode.
+    pub mode: &'a str,
+    /// Every key and its value.
+    pub params: serde_json::Map<String, serde_json::Value>,
+    /// End point of the run on screen.
+    pub end: Option<EndPoint>,
+    /// Error figures of each loaded measurement.
+    pub errors: Vec<NamedError<'a>>,
+    /// Error figures being computed across frames (a big log after a run change).
+    pub errors_pending: bool,
+    /// The last error message.
+    pub last_error: Option<&'a str>,
+    /// Fraction of the characterisation table done, when one is being computed.
+    pub table_progress: Option<f64>,
+    /// Fraction of a sliced (long) run done, when one is being computed.
+    pub run_progress: Option<f64>,
+    /// Wall time of the last recompute, ms.
+    pub recompute_ms: f64,
+    /// CPU time of the last UI frame, ms.
+    pub frame_ms: f64,
+    /// Screen rectangles of a few controls (CSS pixels `[x, y, w, h]`).
+    pub ui_rects: &'a std::collections::BTreeMap<String, [f32; 4]>,
+    /// The loaded slip table, if any.
+    pub slip: Option<SlipView>,
+    /// Live driving, once started.
+    pub drive: Option<DriveView>,
+}
+
+/// What `state()` says of live driving.
+#[derive(Serialize, Clone, Debug, PartialEq)]
+pub struct DriveView {
+    /// Time runs.
+    pub running: bool,
+    /// Simulated time, s.
+    pub t: f64,
+    /// The last bytes sent `[ch2, ch4]`.
+    pub bytes: [f64; 2],
+    /// Where the sticks came from in the last frame (`keyboard`, `stick`, `gamepad` or empty).
+    pub source: &'static str,
+    /// The vehicle's pose `[X, Y, psi]` now.
+    pub pose: [f64; 3],
+}
+
+/// What `state()` says of the slip study.
+#[derive(Serialize, Clone, Debug, PartialEq)]
+pub struct SlipView {
+    /// File name.
+    pub name: String,
+    /// Rows.
+    pub rows: usize,
+    /// RMS errors of the current settings' steady states (`None`: no steady state).
+    pub score: Option<tracksim_core::slip::SlipScore>,
+    /// Fraction of a running fit done.
+    pub fit_progress: Option<f64>,
+    /// RMS of the weighted residuals per row before and after the last fit, m/s.
+    pub fit_rms: Option<[f64; 2]>,
+}
+
+/// A measurement's name with its errors.
+#[derive(Serialize)]
+pub struct NamedError<'a> {
+    /// File name.
+    pub name: &'a str,
+    /// Figures.
+    #[serde(flatten)]
+    pub error: MeasuredError,
+}
+
+impl Session {
+    /// The state as JSON text (for `window.tracksim.state()`).
+    pub fn state_json(&mut self) -> String {
+        let config_now = self.settings.config;
+        let slip = self.slip_predicted().map(|st| {
+            let p = st.prediction(&config_now).clone();
+            SlipView {
+                name: st.name.clone(),
+                rows: st.table.rows.len(),
+                score: st.score(&p),
+                fit_progress: st.progress(),
+                fit_rms: st
+                    .result
+                    .as_ref()
+                    .map(|(r, _)| [r.rms_before_m, r.rms_after_m]),
+            }
+        });
+        let mut params = serde_json::Map::new();
+        for s in config::PARAMS {
+            params.insert(
+                s.key.into(),
+                serde_json::json!((s.get)(&self.settings.config)),
+            );
+        }
+        for (k, ..) in INPUT_KEYS {
+            params.insert((*k).into(), serde_json::json!(self.settings.get(k)));
+        }
+        let view = StateView {
+            preset: &self.settings.preset,
+            mode: self.settings.mode.label(),
+            params,
+            end: self.end_point(),
+            errors: self
+                .overlays
+                .iter()
+                .map(|o| NamedError {
+                    name: &o.measured.name,
+                    error: o.error,
+                })
+                .collect(),
+            errors_pending: self.errors_pending(),
+            last_error: self.last_error.as_deref(),
+            table_progress: self.table_progress(),
+            run_progress: self.run_progress(),
+            recompute_ms: self.recompute_ms,
+            frame_ms: self.frame_ms,
+            ui_rects: &self.ui_rects,
+            slip,
+            drive: self.drive.live.as_ref().map(|live| {
+                let now = live.samples().last();
+                DriveView {
+                    running: self.drive.running,
+                    t: live.time_s(),
+                    bytes: [self.drive.bytes.0, self.drive.bytes.1],
+                    source: self.drive.source,
+                    pose: now.map_or([0.0; 3], |s| [s.x, s.y, s.psi]),
+                }
+            }),
+        };
+
+        serde_json::to_string(&view).unwrap_or_else(|e| format!("{{\"last_error\": \"{e}\"}}"))
+    }
+}

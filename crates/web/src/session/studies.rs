@@ -1,0 +1,278 @@
+//! Studies over the run: pinned runs, path following, the path fit and sensitivity, the slip table
+//! and its fit.
+
+use super::*;
+
+impl Session {
+    /// Follow the reference path with the current vehicle and drive train (the follower's run and
+    /// the open loop's; the characterisation is computed once per vehicle).
+    pub fn run_follow(&mut self) -> Result<(), String> {
+        let config = self.settings.config;
+        let r = self.follow.run(&config);
+        if let Err(e) = &r {
+            self.last_error = Some(e.clone());
+        }
+        r
+    }
+
+    /// Take measured run `k`'s path as the follower's reference.
+    pub fn follow_measured(&mut self, k: usize) -> Result<(), String> {
+        let o = self.overlays.get(k).ok_or("no such measured run")?;
+        self.follow.reference = o.measured.path.iter().map(|p| [p[1], p[2]]).collect();
+        self.follow.result = None;
+        Ok(())
+    }
+
+    /// Pin the run on screen for comparison (named `pin N` unless given a name).
+    pub fn pin_run(&mut self, name: Option<&str>) -> Result<(), String> {
+        if self.run.is_none() {
+            return Err("no run to pin yet".into());
+        }
+        let n = self.settings.pins.len() + 1;
+        let pin = crate::settings::Pin {
+            name: name.map_or_else(|| format!("pin {n}"), str::to_owned),
+            settings: self
+                .run_settings
+                .as_ref()
+                .unwrap_or(&self.settings)
+                .run_key(),
+        };
+        self.settings.pins.push(pin);
+        self.update();
+        Ok(())
+    }
+
+    /// Remove pinned run `k`.
+    pub fn unpin(&mut self, k: usize) {
+        if k < self.settings.pins.len() {
+            self.settings.pins.remove(k);
+        }
+        self.update();
+    }
+
+    /// Compute the pinned runs that are not yet computed (a pin's run is computed once).
+    pub(super) fn update_pins(&mut self) {
+        let mut runs = Vec::with_capacity(self.settings.pins.len());
+        for pin in &self.settings.pins {
+            let cached = self
+                .pin_runs
+                .iter()
+                .position(|(s, _)| *s == pin.settings)
+                .map(|k| self.pin_runs.swap_remove(k));
+            runs.push(cached.unwrap_or_else(|| {
+                let table = self.table.as_ref().map(|(_, t)| t);
+                let run = pin
+                    .settings
+                    .scenario(table)
+                    .and_then(|sc| sc.simulate().map_err(|e| e.to_string()));
+                (pin.settings.clone(), run)
+            }));
+        }
+        self.pin_runs = runs;
+    }
+
+    /// The pinned runs that ran, with their differences from the run on screen.
+    pub fn pins(&self) -> Vec<PinView<'_>> {
+        let Some(current) = &self.run else {
+            return Vec::new();
+        };
+        let here = current.path();
+        let end = current.samples.last().map_or([0.0; 2], |s| [s.x, s.y]);
+        self.settings
+            .pins
+            .iter()
+            .zip(&self.pin_runs)
+            .filter_map(|(pin, (_, r))| {
+                let run = r.as_ref().ok()?;
+                let e = run.samples.last()?;
+                let rms_m = tracksim_core::metrics::trajectory_error(&here, &run.path())
+                    .map_or(f64::NAN, |t| t.rms_m);
+                Some(PinView {
+                    name: &pin.name,
+                    run,
+                    end_gap_m: (e.x - end[0]).hypot(e.y - end[1]),
+                    rms_m,
+                })
+            })
+            .collect()
+    }
+
+    /// Load a slip table (it replaces the one loaded before only if it reads).
+    pub fn load_slip_table(&mut self, name: &str, text: &str) -> Result<(), String> {
+        match crate::slip_study::SlipStudy::read(name, text) {
+            Ok(st) => {
+                self.slip = Some(st);
+                self.last_error = None;
+                Ok(())
+            }
+            Err(e) => {
+                self.last_error = Some(e.clone());
+                Err(e)
+            }
+        }
+    }
+
+    /// The loaded slip table's study, if any.
+    pub fn slip(&self) -> Option<&crate::slip_study::SlipStudy> {
+        self.slip.as_ref()
+    }
+
+    /// The slip table's study with its prediction for the current settings brought up to date.
+    pub fn slip_predicted(&mut self) -> Option<&mut crate::slip_study::SlipStudy> {
+        let config = self.settings.config;
+        let st = self.slip.as_mut()?;
+        st.prediction(&config);
+        Some(st)
+    }
+
+    /// Start a slip fit of `keys` from the current settings.
+    pub fn start_slip_fit(&mut self, keys: &[&str]) -> Result<(), String> {
+        let sc = self.study_scenario()?;
+        let st = self.slip.as_mut().ok_or("load a slip table first")?;
+        st.start_fit(&sc, keys)
+    }
+
+    /// Advance the slip fit within the frame's budget; true while it runs.
+    pub fn update_slip_fit(&mut self) -> bool {
+        self.slip
+            .as_mut()
+            .is_some_and(|st| st.step(FIT_BUDGET_MS, crate::platform::now_ms))
+    }
+
+    /// Stop the slip fit.
+    pub fn cancel_slip_fit(&mut self) {
+        if let Some(st) = self.slip.as_mut() {
+            st.cancel();
+        }
+    }
+
+    /// Put the slip fit's values on the sliders.
+    pub fn apply_slip_fit(&mut self) -> Result<(), String> {
+        let values = self
+            .slip
+            .as_ref()
+            .and_then(|st| st.fitted_values())
+            .ok_or("no slip fit to apply")?;
+        for (k, v) in values {
+            self.settings.set(&k, v)?;
+        }
+        self.update();
+        Ok(())
+    }
+
+    /// The scenario the fitter and the sensitivity study vary: the current settings with the
+    /// adaptive integrator (hundreds of runs: the cheap scheme for the same accuracy).
+    pub(super) fn study_scenario(&self) -> Result<tracksim_core::Scenario, String> {
+        let table = self.table.as_ref().map(|(_, t)| t);
+        let mut sc = self.settings.scenario(table)?;
+        sc.config.run.integrator = tracksim_core::config::IntegratorKind::Adaptive;
+        Ok(sc)
+    }
+
+    /// Start fitting `keys` (bounds 1/4 to 4 times the current values, within their valid ranges)
+    /// and optionally a clock offset of up to 1 s, to overlay `overlay`; `path_aligned` fits the
+    /// shape alone (no clock offset then).
+    pub fn start_fit(
+        &mut self,
+        overlay: usize,
+        keys: &[&str],
+        clock_offset: bool,
+        path_aligned: bool,
+    ) -> Result<(), String> {
+        let meas = self
+            .overlays
+            .get(overlay)
+            .ok_or("no such measured run")?
+            .measured
+            .path
+            .clone();
+        let sc = self.study_scenario()?;
+        // the core's default bounds, the CLI's too
+        let free = keys
+            .iter()
+            .map(|&key| {
+                tracksim_core::fit::FreeParam::around(key, &sc.config)
+                    .ok_or_else(|| format!("unknown parameter `{key}`"))
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let opt = tracksim_core::fit::FitOptions {
+            max_time_offset_s: clock_offset.then_some(1.0),
+            path_aligned,
+            ..Default::default()
+        };
+        let job =
+            tracksim_core::fit::FitJob::new(&sc, &free, &meas, &opt).map_err(|e| e.to_string())?;
+        self.fit_job = Some((overlay, job));
+        self.fit_result = None;
+        Ok(())
+    }
+
+    /// Advance the fit within the frame's budget; true while it runs.
+    pub fn update_fit(&mut self) -> bool {
+        let Some((overlay, job)) = self.fit_job.as_mut() else {
+            return false;
+        };
+        let t0 = crate::platform::now_ms();
+        while !job.step() {
+            if crate::platform::now_ms() - t0 > FIT_BUDGET_MS {
+                return true;
+            }
+        }
+        let overlay = *overlay;
+        let result = job.result();
+        self.fit_job = None;
+        // the fitted run, for the before/after comparison
+        let mut path = Vec::new();
+        if let Ok(mut sc) = self.study_scenario() {
+            for p in result.params.iter().filter(|p| p.key != "t_offset") {
+                let _ = sc.config.set(&p.key, p.value);
+            }
+            if let Ok(run) = sc.simulate() {
+                let off = result
+                    .params
+                    .iter()
+                    .find(|p| p.key == "t_offset")
+                    .map_or(0.0, |p| p.value);
+                path = run.samples.iter().map(|s| [s.t - off, s.x, s.y]).collect();
+            }
+        }
+        self.fit_result = Some((result, overlay, path));
+        false
+    }
+
+    /// Fraction of the fit done, if one runs.
+    pub fn fit_progress(&self) -> Option<f64> {
+        self.fit_job.as_ref().map(|(_, j)| j.progress())
+    }
+
+    /// Stop the fit (nothing changes).
+    pub fn cancel_fit(&mut self) {
+        self.fit_job = None;
+    }
+
+    /// Put the fitted values on the sliders (the clock offset is a property of the log, not applied).
+    pub fn apply_fit(&mut self) -> Result<(), String> {
+        let (result, ..) = self.fit_result.as_ref().ok_or("no fit to apply")?;
+        let values: Vec<(String, f64)> = result
+            .params
+            .iter()
+            .filter(|p| p.key != "t_offset")
+            .map(|p| (p.key.clone(), p.value))
+            .collect();
+        for (k, v) in values {
+            self.settings.set(&k, v)?;
+        }
+        self.update();
+        Ok(())
+    }
+
+    /// Vary each of [`FIT_KEYS`] and the vehicle's m, I, b, l by `+-percent` and keep the fan of paths.
+    pub fn run_sensitivity(&mut self, percent: f64) -> Result<(), String> {
+        let sc = self.study_scenario()?;
+        let keys = tracksim_core::fit::SENSITIVITY_KEYS;
+        let rows =
+            tracksim_core::fit::sensitivity(&sc, &keys, percent).map_err(|e| e.to_string())?;
+        self.sensitivity = Some((percent, rows));
+        Ok(())
+    }
+}

@@ -1,0 +1,228 @@
+//! The session's operations, without a UI.
+
+use super::*;
+
+#[test]
+fn pinned_runs_compare_and_travel_with_the_link() {
+    let mut s = Session::new(Settings::from_preset("paper-a-right-turn").unwrap());
+    s.pin_run(None).unwrap();
+    s.set_param("mu_y", 0.3).unwrap();
+    let pins = s.pins();
+    assert_eq!(pins.len(), 1);
+    assert_eq!(pins[0].name, "pin 1");
+    assert!(
+        pins[0].end_gap_m > 0.05 && pins[0].rms_m > 0.01,
+        "{:?}",
+        (pins[0].end_gap_m, pins[0].rms_m)
+    );
+    // the pin is the run before the change
+    let pinned_mu_y = s.settings.pins[0].settings.config.params.friction.mu_y;
+    assert_eq!(pinned_mu_y, 0.55);
+    // pinning twice, then through the share link: recomputed from its settings
+    s.pin_run(Some("soft")).unwrap();
+    let back = crate::share::parse_fragment(&crate::share::fragment(&s.settings)).unwrap();
+    let mut other = Session::new(back);
+    other.update();
+    let names: Vec<&str> = other.pins().iter().map(|p| p.name).collect();
+    assert_eq!(names, ["pin 1", "soft"]);
+    // the second pin is the run on screen: no difference
+    assert!(other.pins()[1].end_gap_m < 1e-9);
+    other.unpin(0);
+    assert_eq!(other.pins().len(), 1);
+}
+
+#[test]
+fn a_ground_map_file_lays_soil_under_the_run_and_travels_with_the_link() {
+    let mut s = Session::new(Settings::from_preset("paper-a-straight").unwrap());
+    s.settings.set_soil("heavy-clay").unwrap();
+    s.update();
+    assert!(s.end_point().unwrap().psi.abs() < 1e-9);
+    let map = r#"{"regions": [{"name": "sand", "soil": "dry-sand",
+        "shape": {"rect": {"x0": -100, "y0": 0, "x1": 100, "y1": 50}}}]}"#;
+    s.import_params(map).unwrap();
+    let psi = s.end_point().unwrap().psi;
+    assert!(psi > 0.01, "pulls toward the sand: {psi}");
+    // the share link and the export carry it
+    let back = crate::share::parse_fragment(&crate::share::fragment(&s.settings)).unwrap();
+    assert!(back.ground == s.settings.ground && back.ground.is_some());
+    // a bad map names what is wrong and changes nothing
+    let e = s
+        .import_params(r#"{"regions": [{"name": "x", "soil": "nope", "shape": {"rect": {"x0": 0, "y0": 0, "x1": 1, "y1": 1}}}]}"#)
+        .unwrap_err();
+    assert!(e.contains("unknown soil preset `nope`"), "{e}");
+    assert_eq!(s.settings.ground.as_ref().unwrap().regions.len(), 1);
+    // the region's soil can be changed, and the region removed
+    s.set_ground_soil(0, "heavy-clay").unwrap();
+    assert!(
+        s.end_point().unwrap().psi.abs() < 1e-9,
+        "clay on clay: straight again"
+    );
+    s.remove_ground_region(0);
+    assert!(s.settings.ground.is_none());
+}
+
+#[test]
+fn a_schedule_file_drives_the_run_until_cleared() {
+    let mut s = Session::new(Settings::from_preset("paper-a-bytes-right-turn").unwrap());
+    let constant_end = s.end_point().unwrap();
+    // straight for 4 s, then a hard left, then stop: a path no constant input gives
+    s.load_csv("drive.csv", "t,ch2,ch4\n0,200,128\n4,200,60\n8,128,128\n")
+        .unwrap();
+    assert!(s.settings.active_schedule().is_some());
+    assert!(s.settings.config.run.t_end_s >= 8.0);
+    let end = s.end_point().unwrap();
+    assert!((end.x - constant_end.x).abs() + (end.y - constant_end.y).abs() > 0.1);
+    assert!(end.psi > 0.3, "the left turn shows: {end:?}");
+    // an edit of another parameter keeps the schedule
+    s.set_param("mu_y", 0.5).unwrap();
+    assert!(s.settings.active_schedule().is_some());
+    // a broken schedule names its line and changes nothing
+    let e = s
+        .load_csv("bad.csv", "t,ch2,ch4\n0,128,128\n1,999,128\n")
+        .unwrap_err();
+    assert!(e.starts_with("bad.csv") && e.contains("line 3"), "{e}");
+    assert!(s.settings.active_schedule().is_some());
+    s.clear_schedule();
+    assert!(s.settings.active_schedule().is_none());
+}
+
+#[test]
+fn bad_csv_keeps_the_old_overlay() {
+    let mut s = Session::default();
+    s.load_csv("good.csv", "t,x,y\n0,0,0\n1,0.5,-0.1\n2,1,-0.4\n")
+        .unwrap();
+    let e = s
+        .load_csv("bad.csv", "t,x,y\n0,0,0\n1,abc,0\n")
+        .unwrap_err();
+    assert!(e.contains("line 3, column `x`"), "{e}");
+    assert_eq!(s.overlays.len(), 1);
+    assert!(s.overlays[0].error.trajectory.is_some());
+    assert!(s.state_json().contains("line 3"));
+}
+
+#[test]
+fn unknown_columns_are_asked_for_remembered_and_logs_placed() {
+    let mut s = Session::default();
+    let text = "zeit_ms;ost;nord\n0;5;3\n1000;5;3.5\n2000;5;4\n";
+    let e = s.load_csv("robot.csv", text).unwrap_err();
+    assert!(e.contains("choose them"), "{e}");
+    let p = s.pending_columns.clone().unwrap();
+    assert_eq!(p.header.len(), 3);
+    let choice =
+        tracksim_core::measurement::columns::ColumnChoice::parse("t=zeit_ms:ms,x=ost,y=nord")
+            .unwrap();
+    s.load_csv_with(&p.name, &p.text, &choice).unwrap();
+    assert!(s.pending_columns.is_none());
+    assert_eq!(s.overlays[0].measured.path[1], [1.0, 5.0, 3.5]);
+    // the same header again: the choice is remembered
+    s.load_csv("robot2.csv", text).unwrap();
+    assert_eq!(s.overlays.len(), 2);
+    // moved to the run's start: begins at the origin heading +X
+    s.set_placement(
+        0,
+        tracksim_core::measurement::placement::Placement::AlignStart,
+    )
+    .unwrap();
+    let m = &s.overlays[0].measured;
+    assert!(m.path[0][1].abs() < 1e-12 && (m.path[2][1] - 1.0).abs() < 1e-12);
+    assert!(s.overlays[0].error.trajectory.is_some());
+    // or the run starts where the log starts
+    s.start_run_at_log(1).unwrap();
+    let c = s.settings.config;
+    assert_eq!(c.params.initial_pose[0], 5.0);
+    assert!((c.params.initial_pose[2] - core::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    let first = s.run.as_ref().unwrap().samples[0];
+    assert_eq!((first.x, first.y), (5.0, 3.0));
+}
+
+#[test]
+fn failed_run_keeps_the_last_good_one() {
+    let mut s = Session::default();
+    let before = s.end_point().unwrap();
+    s.settings.config.run.integrator = tracksim_core::config::IntegratorKind::Rk4;
+    s.set_param("dt", 0.05).unwrap();
+    s.set_param("K", 1e-4).unwrap();
+    assert!(
+        s.last_error.as_deref().unwrap_or("").contains("stopped at"),
+        "{:?}",
+        s.last_error
+    );
+    assert!(s.run.is_some());
+    assert_ne!(s.end_point(), None);
+    let _ = before;
+}
+
+#[test]
+fn fit_runs_across_frames_and_applies() {
+    // a "measurement": the same preset with mu_y = 0.45
+    let mut truth = Session::default();
+    truth.set_param("mu_y", 0.45).unwrap();
+    let run = truth.run.clone().unwrap();
+    let mut csv = String::from("t,x,y\n");
+    for smp in run.samples.iter().step_by(10) {
+        csv += &format!("{},{},{}\n", smp.t, smp.x, smp.y);
+    }
+    let mut s = Session::default();
+    s.load_csv("log.csv", &csv).unwrap();
+    s.start_fit(0, &["mu_y"], false, false).unwrap();
+    let mut frames = 0;
+    while s.update_fit() {
+        frames += 1;
+        assert!(s.fit_progress().is_some());
+    }
+    let _ = frames;
+    let (r, overlay, path) = s.fit_result.clone().unwrap();
+    assert_eq!(overlay, 0);
+    assert!(!path.is_empty());
+    assert!((r.params[0].value - 0.45).abs() < 0.01, "{:?}", r.params);
+    s.apply_fit().unwrap();
+    assert!((s.settings.config.params.friction.mu_y - r.params[0].value).abs() < 1e-12);
+    assert!(s.overlays[0].error.trajectory.unwrap().rms_m < 0.01);
+    s.run_sensitivity(10.0).unwrap();
+    assert_eq!(
+        s.sensitivity.as_ref().unwrap().1.len(),
+        tracksim_core::fit::SENSITIVITY_KEYS.len()
+    );
+}
+
+#[test]
+fn induction_runs_are_computed_in_slices() {
+    let mut settings = Settings::from_preset("paper-b-straight-v1").unwrap();
+    settings.config.run.t_end_s = 45.0;
+    let mut s = Session::new(settings);
+    let mut frames = 1;
+    while s.update() {
+        frames += 1;
+        let p = s.run_progress().unwrap();
+        assert!(p > 0.0 && p < 1.0);
+    }
+    assert!(frames >= 4, "45 s in 10 s slices: {frames} frames");
+    let e = s.end_point().unwrap();
+    assert!(s.last_error.is_none(), "{:?}", s.last_error);
+    // the sliced run agrees with a single call to within the adaptive tolerance
+    let whole = s.settings.scenario(None).unwrap().simulate().unwrap();
+    let w = whole.samples.last().unwrap();
+    assert!(
+        (w.x - e.x).abs() < 1e-4 && (w.t - e.t).abs() < 1e-12,
+        "{} vs {}",
+        w.x,
+        e.x
+    );
+}
+
+#[test]
+fn target_mode_computes_the_table_in_slices() {
+    let mut s = Session::default();
+    s.settings.mode = crate::settings::InputMode::Target;
+    s.settings.speed = 0.4;
+    s.settings.radius = 2.0;
+    let mut frames = 0;
+    while s.update() {
+        frames += 1;
+        assert!(s.table_progress().unwrap() < 1.0);
+    }
+    assert!(frames >= 77 / TABLE_POINTS_PER_FRAME, "{frames} frames");
+    let e = s.end_point().unwrap();
+    assert!(e.y < 0.0, "turns right");
+    assert!(s.last_error.is_none(), "{:?}", s.last_error);
+}
