@@ -34,17 +34,17 @@ fn moving_ch4_past_neutral_flips_the_turn_of_the_drawn_path() {
     h.get_by_role_and_label(Role::Slider, "Ch4 steering")
         .set_value_accesskit(100.0);
     h.run();
-    assert_eq!(h.state().session.borrow().settings.ch4, 100.0);
+    assert_eq!(h.state().session.borrow().settings().ch4, 100.0);
     assert!(end_y(&h) > 0.1, "now turns left: y = {}", end_y(&h));
     // and back past neutral with the keyboard: focus, then arrow keys step one byte
-    let before = h.state().session.borrow().settings.ch4;
+    let before = h.state().session.borrow().settings().ch4;
     h.get_by_role_and_label(Role::Slider, "Ch4 steering")
         .focus();
     h.run();
     h.key_press(egui::Key::ArrowRight);
     h.run();
     assert_eq!(
-        h.state().session.borrow().settings.ch4,
+        h.state().session.borrow().settings().ch4,
         before + 1.0,
         "arrow key moves the slider"
     );
@@ -75,12 +75,12 @@ fn a_bad_csv_shows_its_error_and_keeps_the_old_overlay() {
         h.query_all_by_label("good.csv").count() >= 1,
         "the overlay is listed"
     );
-    assert_eq!(h.state().session.borrow().overlays.len(), 1);
+    assert_eq!(h.state().session.borrow().overlays().len(), 1);
     load(&mut h, "broken.csv", "t,x,y\n0,0,0\n1,0.5\n");
     // the inline message names the file and the line
     h.get_by_label_contains("broken.csv: line 3: 2 cells");
     assert_eq!(
-        h.state().session.borrow().overlays.len(),
+        h.state().session.borrow().overlays().len(),
         1,
         "the old overlay stays"
     );
@@ -126,7 +126,7 @@ fn snapshot_main_screen_and_time_series() {
         .wgpu()
         .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
     h.run();
-    h.state().session.borrow_mut().playback_t = 6.0;
+    h.state().session.borrow_mut().set_playback_t(6.0);
     h.run();
     h.snapshot("main_screen");
     h.state_mut().tab = Tab::TimeSeries;
@@ -143,10 +143,10 @@ fn measured_csv_reader_never_panics() {
             Ok(()) => ok += 1,
             Err(e) => {
                 err += 1;
-                assert!(e.starts_with("fuzz.csv: "), "{e}");
+                assert!(e.message().starts_with("fuzz.csv: "), "{e}");
             }
         }
-        s.overlays.clear();
+        s.clear_overlays();
     }
     assert!(err > 1000, "ok {ok}, err {err}");
     // and well-formed files still load, in every delimiter
@@ -173,7 +173,7 @@ fn fit_tab_fits_applies_and_shows_the_tornado() {
     let mut truth = Session::default();
     truth.set_param("mu_y", 0.45).unwrap();
     let mut csv = String::from("t,x,y\n");
-    for s in truth.run.as_ref().unwrap().samples.iter().step_by(10) {
+    for s in truth.run().unwrap().samples.iter().step_by(10) {
         csv += &format!("{},{},{}\n", s.t, s.x, s.y);
     }
     let a = app("paper-a-right-turn");
@@ -202,7 +202,7 @@ fn fit_tab_fits_applies_and_shows_the_tornado() {
         .state()
         .session
         .borrow()
-        .settings
+        .settings()
         .config
         .params
         .friction
@@ -244,7 +244,14 @@ fn every_preset_shows_every_slider_at_its_true_value() {
         let mut h = harness(app(p.name), (1280.0, 1400.0));
         h.run();
         for (key, label) in keys {
-            let want = h.state().session.borrow().settings.config.get(key).unwrap();
+            let want = h
+                .state()
+                .session
+                .borrow()
+                .settings()
+                .config
+                .get(key)
+                .unwrap();
             let node = h.get_by_role_and_label(Role::Slider, label);
             let shown = node
                 .accesskit_node()
@@ -284,7 +291,7 @@ fn slip_tab_loads_a_table_fits_and_applies() {
         .state()
         .session
         .borrow()
-        .settings
+        .settings()
         .config
         .params
         .reference_point_m;
@@ -325,7 +332,7 @@ fn slip_tab_loads_a_table_fits_and_applies() {
         .state()
         .session
         .borrow()
-        .settings
+        .settings()
         .config
         .params
         .reference_point_m;
@@ -348,7 +355,7 @@ fn snapshot_phone_and_pivot_turn_footprints() {
         .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
     h.run();
     h.snapshot("phone_pivot_turn");
-    let xy = h.state().session.borrow().ui_rects.get("xy-plot").copied();
+    let xy = h.state().session.borrow().ui_rect("xy-plot");
     let xy = xy.expect("the X-Y plot's rectangle is recorded");
     assert!(
         xy[0] >= 0.0 && xy[0] + xy[2] <= 390.0 + 0.5,
@@ -364,9 +371,8 @@ fn snapshot_a_ground_map_under_the_path() {
     a.show_timing = false;
     {
         let mut s = a.session.borrow_mut();
-        s.settings.set_soil("heavy-clay").unwrap();
-        s.settings.config.run.t_end_s = 20.0;
-        s.update();
+        s.set_soil("heavy-clay").unwrap();
+        s.set_param("t_end", 20.0).unwrap();
     }
     let mut h = Harness::builder()
         .with_size(egui::vec2(1280.0, 800.0))
@@ -395,8 +401,7 @@ fn a_region_drawn_by_clicks_lays_sand_under_the_path() {
     a.show_timing = false;
     {
         let mut s = a.session.borrow_mut();
-        s.settings.set_soil("heavy-clay").unwrap();
-        s.update();
+        s.set_soil("heavy-clay").unwrap();
     }
     let mut h = Harness::builder()
         .with_size(egui::vec2(1280.0, 800.0))
@@ -406,14 +411,7 @@ fn a_region_drawn_by_clicks_lays_sand_under_the_path() {
     let psi0 = h.state().session.borrow().end_point().unwrap().psi;
     h.get_by_label("Draw a region").click();
     h.run();
-    let r = h
-        .state()
-        .session
-        .borrow()
-        .ui_rects
-        .get("xy-plot")
-        .copied()
-        .unwrap();
+    let r = h.state().session.borrow().ui_rect("xy-plot").unwrap();
     // the plot's corners in screen fractions: the upper half (Y > 0 is up) from left to right
     for (fx, fy) in [(0.1, 0.15), (0.8, 0.15), (0.8, 0.499), (0.1, 0.499)] {
         let pos = egui::pos2(r[0] + fx * r[2], r[1] + fy * r[3]);
@@ -434,7 +432,7 @@ fn a_region_drawn_by_clicks_lays_sand_under_the_path() {
     h.run();
     h.get_by_label_contains("Ground map: 1 region");
     let s = h.state().session.borrow();
-    let g = s.settings.ground.as_ref().unwrap();
+    let g = s.settings().ground.as_ref().unwrap();
     assert_eq!(
         g.regions[0].soil,
         Some(tracksim_core::soil::find("dry-sand").unwrap().soil)
@@ -450,7 +448,7 @@ fn a_region_drawn_by_clicks_lays_sand_under_the_path() {
     h.run();
     let s = h.state().session.borrow();
     assert_eq!(
-        s.settings.ground.as_ref().unwrap().regions[0]
+        s.settings().ground.as_ref().unwrap().regions[0]
             .slope
             .unwrap()
             .grade,
@@ -516,14 +514,7 @@ fn follow_tab_follows_a_shape_and_clicks_add_waypoints() {
     // clear, then two clicks on the plot make a two-waypoint reference
     h.get_by_label("clear").click();
     h.run();
-    let r = h
-        .state()
-        .session
-        .borrow()
-        .ui_rects
-        .get("follow-plot")
-        .copied()
-        .unwrap();
+    let r = h.state().session.borrow().ui_rect("follow-plot").unwrap();
     for (fx, fy) in [(0.3, 0.5), (0.7, 0.4)] {
         let pos = egui::pos2(r[0] + fx * r[2], r[1] + fy * r[3]);
         h.event(egui::Event::PointerMoved(pos));
@@ -585,7 +576,7 @@ fn drive_with_keys_export_and_replay_to_the_bit() {
     h.snapshot("drive");
     let (samples, recorded, t, config) = {
         let mut s = h.state().session.borrow_mut();
-        let config = s.settings.config;
+        let config = s.settings().config;
         let live = s.drive.live.as_mut().expect("a live run");
         (
             live.samples().to_vec(),

@@ -9,7 +9,7 @@ use tracksim_core::presets;
 use crate::{
     panels,
     platform::{self, FileKind, Inbox},
-    session::Session,
+    session::{Session, SessionError},
     share, views,
 };
 
@@ -115,7 +115,7 @@ impl TracksimApp {
             app.session.borrow_mut().column_memory = memory;
         }
         if !note.is_empty() {
-            app.session.borrow_mut().last_error = Some(note);
+            app.session.borrow_mut().report(SessionError::File(note));
         }
         app
     }
@@ -128,24 +128,21 @@ impl TracksimApp {
         let incoming: Vec<_> = self.inbox.borrow_mut().drain(..).collect();
         let mut s = self.session.borrow_mut();
         for f in incoming {
-            let r = f.text.and_then(|text| match f.kind {
-                FileKind::Measured => {
-                    if tracksim_core::slip::SlipTable::looks_like(&text) {
-                        self.tab = Tab::Slip;
+            let r = f
+                .text
+                .map_err(SessionError::File)
+                .and_then(|text| match f.kind {
+                    FileKind::Measured => {
+                        if tracksim_core::slip::SlipTable::looks_like(&text) {
+                            self.tab = Tab::Slip;
+                        }
+                        s.load_csv(&f.name, &text)
                     }
-                    s.load_csv(&f.name, &text)
-                }
-                FileKind::Params => s.import_params(&text),
-            });
+                    FileKind::Params => s.import_params(&text),
+                });
             match r {
                 Ok(()) => self.status = format!("loaded {}", f.name),
-                Err(e) => {
-                    s.last_error = Some(if e.starts_with(&f.name) {
-                        e
-                    } else {
-                        format!("{}: {e}", f.name)
-                    })
-                }
+                Err(e) => s.report(e.in_file(&f.name)),
             }
         }
     }
@@ -166,10 +163,8 @@ impl TracksimApp {
             let dt = f64::from(ctx.input(|i| i.stable_dt)).min(0.1);
             let mut s = self.session.borrow_mut();
             let t_end = s.end_point().map_or(0.0, |e| e.t);
-            s.playback_t += dt;
-            if s.playback_t > t_end {
-                s.playback_t = 0.0;
-            }
+            let t = s.playback_t() + dt;
+            s.set_playback_t(if t > t_end { 0.0 } else { t });
             ctx.request_repaint();
         }
         if std::mem::take(&mut self.session.borrow_mut().drive.show_requested) {
@@ -245,7 +240,7 @@ impl TracksimApp {
             if narrow {
                 ui.toggle_value(&mut self.controls_open, "Controls");
             }
-            let current = self.session.borrow().settings.preset.clone();
+            let current = self.session.borrow().settings().preset.clone();
             egui::ComboBox::from_label("preset")
                 .selected_text(current.as_str())
                 .show_ui(ui, |ui| {
@@ -271,12 +266,7 @@ impl TracksimApp {
                 platform::open_file(FileKind::Measured, &self.inbox, ui.ctx());
             }
             if ui.button("Export run CSV").clicked() {
-                let text = self
-                    .session
-                    .borrow()
-                    .run
-                    .as_ref()
-                    .map(tracksim_core::Run::to_csv);
+                let text = self.session.borrow().run().map(tracksim_core::Run::to_csv);
                 if let Some(text) = text {
                     self.report(platform::save_file("tracksim-run.csv", &text));
                 }
@@ -293,7 +283,7 @@ impl TracksimApp {
                 .on_hover_text("a link whose URL holds every parameter")
                 .clicked()
             {
-                let link = platform::share_link(&share::fragment(&self.session.borrow().settings));
+                let link = platform::share_link(&share::fragment(self.session.borrow().settings()));
                 ui.ctx().copy_text(link);
                 self.status = "link copied".into();
             }
@@ -314,8 +304,8 @@ impl TracksimApp {
 
     fn record_rect(&self, ui: &egui::Ui, name: &str, r: egui::Rect) {
         let z = ui.ctx().zoom_factor();
-        self.session.borrow_mut().ui_rects.insert(
-            name.into(),
+        self.session.borrow_mut().record_rect(
+            name,
             [r.min.x * z, r.min.y * z, r.width() * z, r.height() * z],
         );
     }
@@ -323,7 +313,7 @@ impl TracksimApp {
     fn report(&mut self, r: Result<String, String>) {
         match r {
             Ok(m) => self.status = m,
-            Err(e) => self.session.borrow_mut().last_error = Some(e),
+            Err(e) => self.session.borrow_mut().report(SessionError::File(e)),
         }
     }
 
@@ -341,8 +331,15 @@ impl TracksimApp {
                 100.0 * p
             )));
         }
-        if let Some(e) = &s.last_error {
-            ui.label(RichText::new(format!("Error: {e}")).color(Color32::from_rgb(220, 50, 50)));
+        if let Some(e) = s.last_error() {
+            // the kind says where to look: a parameter's slider, the file, the run or a study
+            let head = match e {
+                SessionError::Param(_) => "Parameter",
+                SessionError::File(_) => "File",
+                SessionError::Run(_) => "Run",
+                SessionError::Missing(_) => "Not available",
+            };
+            ui.label(RichText::new(format!("{head}: {e}")).color(Color32::from_rgb(220, 50, 50)));
         }
         if !self.status.is_empty() {
             ui.label(RichText::new(&self.status).weak());
@@ -353,8 +350,11 @@ impl TracksimApp {
         ui.horizontal_wrapped(|ui| {
             if self.show_timing {
                 ui.label(
-                    RichText::new(format!("run {:.1} ms", self.session.borrow().recompute_ms))
-                        .weak(),
+                    RichText::new(format!(
+                        "run {:.1} ms",
+                        self.session.borrow().recompute_ms()
+                    ))
+                    .weak(),
                 )
                 .on_hover_text("wall time of the last recompute");
             }
@@ -366,11 +366,17 @@ impl TracksimApp {
             }
             let mut s = self.session.borrow_mut();
             let t_end = s.end_point().map_or(0.0, |e| e.t);
-            ui.add(
-                egui::Slider::new(&mut s.playback_t, 0.0..=t_end.max(1e-3))
-                    .text("playback time")
-                    .suffix(" s"),
-            );
+            let mut t = s.playback_t();
+            if ui
+                .add(
+                    egui::Slider::new(&mut t, 0.0..=t_end.max(1e-3))
+                        .text("playback time")
+                        .suffix(" s"),
+                )
+                .changed()
+            {
+                s.set_playback_t(t);
+            }
             if let Some(sm) = s.playback_sample() {
                 ui.label(format!(
                     "x {:.3} m  y {:.3} m  ψ {:.3} rad  u {:.3} m/s  w {:.3} rad/s",
@@ -386,13 +392,13 @@ impl TracksimApp {}
 impl eframe::App for TracksimApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         if let Some(cpu) = frame.info().cpu_usage {
-            self.session.borrow_mut().frame_ms = f64::from(cpu) * 1e3;
+            self.session.borrow_mut().set_frame_ms(f64::from(cpu) * 1e3);
         }
         self.show(ui);
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        if let Ok(text) = serde_json::to_string(&self.session.borrow().settings) {
+        if let Ok(text) = serde_json::to_string(&self.session.borrow().settings()) {
             storage.set_string(STORAGE_KEY, text);
         }
         if let Ok(text) = serde_json::to_string(&self.session.borrow().column_memory) {

@@ -29,10 +29,10 @@ fn key_list(keys: &str) -> Vec<&str> {
         .collect()
 }
 
-fn result(r: Result<(), String>) -> JsValue {
+fn result(r: Result<(), crate::session::SessionError>) -> JsValue {
     match r {
         Ok(()) => JsValue::TRUE,
-        Err(e) => JsValue::from_str(&e),
+        Err(e) => JsValue::from_str(e.message()),
     }
 }
 
@@ -101,7 +101,7 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
             let t0 = crate::platform::now_ms();
             let mut sess = s.borrow_mut();
             if let Err(e) = sess.start_fit(overlay, &keys, true, false) {
-                return JsValue::from_str(&e);
+                return JsValue::from_str(e.message());
             }
             while sess.update_fit() {}
             let ms = crate::platform::now_ms() - t0;
@@ -118,7 +118,7 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
         let t0 = crate::platform::now_ms();
         let mut sess = s.borrow_mut();
         if let Err(e) = sess.start_slip_fit(&keys) {
-            return JsValue::from_str(&e);
+            return JsValue::from_str(e.message());
         }
         while sess.update_slip_fit() {}
         let ms = crate::platform::now_ms() - t0;
@@ -133,10 +133,8 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
     let (s, c) = (session.clone(), ctx.clone());
     let drive = Closure::<dyn Fn() -> JsValue>::new(move || {
         let mut sess = s.borrow_mut();
-        let config = sess.settings.config;
-        let ground = sess.settings.ground.clone();
         sess.drive.show_requested = true;
-        let r = sess.drive.start(&config, ground.as_ref());
+        let r = sess.start_driving();
         c.request_repaint();
         result(r)
     });
@@ -146,7 +144,7 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
     let s = session;
     let link = Closure::<dyn Fn() -> JsValue>::new(move || {
         JsValue::from_str(&crate::platform::share_link(&share::fragment(
-            &s.borrow().settings,
+            s.borrow().settings(),
         )))
     });
     set("link", link.as_ref());

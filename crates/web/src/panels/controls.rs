@@ -14,7 +14,7 @@ fn param(ui: &mut egui::Ui, session: &mut Session, key: &str, label: &str) {
     };
     let typical = spec.typical();
     let s = &mut *session;
-    let mut v = (spec.get)(&s.settings.config);
+    let mut v = (spec.get)(&s.settings().config);
     // a value outside the slider's typical range widens it: the slider never shows (or
     // silently sets) a clamped value
     let lo = typical.lo.min(v);
@@ -51,7 +51,7 @@ fn input_slider(
     integer: bool,
 ) {
     let s = &mut *session;
-    let mut v = s.settings.get(key).unwrap_or(0.0);
+    let mut v = s.settings().get(key).unwrap_or(0.0);
     let (lo, hi) = (range.0.min(v), range.1.max(v));
     let mut slider = egui::Slider::new(&mut v, lo..=hi).text(label).suffix(unit);
     if integer {
@@ -129,7 +129,7 @@ fn input_sliders(ui: &mut egui::Ui, session: &mut Session, mode: InputMode) {
 
 /// The ground map's regions: each one's soil and slope, and removing it.
 fn ground_map(ui: &mut egui::Ui, session: &mut Session) {
-    let Some(g) = session.settings.ground.clone() else {
+    let Some(g) = session.settings().ground.clone() else {
         ui.label(
             RichText::new(
                 "Ground map: none (draw a region on the X-Y plot, or open or drop a JSON file of \
@@ -160,7 +160,7 @@ fn ground_map(ui: &mut egui::Ui, session: &mut Session) {
                     for sp in soil::SOIL_PRESETS {
                         if ui.selectable_label(sp.name == now, sp.name).clicked() {
                             if let Err(e) = session.set_ground_soil(k, sp.name) {
-                                session.last_error = Some(e);
+                                session.report(e);
                             }
                         }
                     }
@@ -195,7 +195,7 @@ fn ground_map(ui: &mut egui::Ui, session: &mut Session) {
             }
             if changed {
                 if let Err(e) = session.set_ground_slope(k, ramp.then_some(slope)) {
-                    session.last_error = Some(e);
+                    session.report(e);
                 }
             }
             if ui.small_button("remove").clicked() {
@@ -208,9 +208,9 @@ fn ground_map(ui: &mut egui::Ui, session: &mut Session) {
 /// The control panel.
 pub fn show(ui: &mut egui::Ui, session: &mut Session) {
     ui.heading("Input");
-    let mode = session.settings.mode;
+    let mode = session.settings().mode;
     ui.horizontal_wrapped(|ui| {
-        let has_induction = session.settings.has_induction();
+        let has_induction = session.settings().has_induction();
         for m in [
             InputMode::Sprockets,
             InputMode::Bytes,
@@ -221,14 +221,12 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
                 continue;
             }
             if ui.selectable_label(mode == m, m.label()).clicked() && mode != m {
-                let s = &mut *session;
-                s.settings.mode = m;
-                s.update();
+                session.set_mode(m);
             }
         }
     });
     let schedule = session
-        .settings
+        .settings()
         .active_schedule()
         .map(|t| (t.len(), t.last_time_s()));
     if let Some((rows, last)) = schedule {
@@ -243,7 +241,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
 
     ui.separator();
     ui.heading("Soil");
-    let soil_name = session.settings.soil.clone();
+    let soil_name = session.settings().soil.clone();
     egui::ComboBox::from_label("soil preset")
         .selected_text(&soil_name)
         .show_ui(ui, |ui| {
@@ -253,9 +251,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
                     .on_hover_text(sp.description)
                     .clicked()
                 {
-                    let s = &mut *session;
-                    let _ = s.settings.set_soil(sp.name);
-                    s.update();
+                    let _ = session.set_soil(sp.name);
                 }
             }
         });
@@ -265,7 +261,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
     param(ui, session, "K", "K shear modulus");
     param(ui, session, "mu_x", "μ_x resistance");
     param(ui, session, "mu_y", "μ_y lateral friction");
-    if let Some(b) = session.settings.config.params.soil.bekker {
+    if let Some(b) = session.settings().config.params.soil.bekker {
         ui.label(
             RichText::new(format!(
                 "Bekker: n {}, k_c {} N/m^(n+1), k_φ {} N/m^(n+2) (not used: no sinkage in this model)",
@@ -297,22 +293,21 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
     param(ui, session, "v_eps", "stick-band speed");
     {
         let s = &mut *session;
-        let mut adaptive = s.settings.config.run.integrator == config::IntegratorKind::Adaptive;
+        let mut adaptive = s.settings().config.run.integrator == config::IntegratorKind::Adaptive;
         let r = ui.checkbox(
             &mut adaptive,
             "adaptive integrator (byte and target runs always use it)",
         );
-        let mut printed = !s.settings.config.params.velocity_coupling;
+        let mut printed = !s.settings().config.params.velocity_coupling;
         let r2 = ui
             .checkbox(&mut printed, "paper A's eqs 1-2 as printed (no v w, u w terms)")
             .on_hover_text("teaching option: without the coupling terms v stays 0 and the turning centre never shifts");
         if r.changed() {
-            s.settings.config.run.integrator = if adaptive {
+            s.set_integrator(if adaptive {
                 config::IntegratorKind::Adaptive
             } else {
                 config::IntegratorKind::Rk4
-            };
-            s.update();
+            });
         }
         if r2.changed() {
             let _ = s.set_param("as_printed", if printed { 1.0 } else { 0.0 });

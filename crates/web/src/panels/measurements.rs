@@ -22,7 +22,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
     let mut start_at = None;
     {
         let s = &*session;
-        for (i, o) in s.overlays.iter().enumerate() {
+        for (i, o) in s.overlays().iter().enumerate() {
             ui.horizontal(|ui| {
                 ui.colored_label(COLORS[i % COLORS.len()], "——");
                 ui.label(&o.measured.name);
@@ -80,7 +80,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
                 ));
             }
         }
-        if !s.overlays.is_empty() {
+        if !s.overlays().is_empty() {
             ui.label(
                 RichText::new(
                     "Time-aligned: the prediction at each measured time; path-aligned: each measured point to the nearest \
@@ -96,12 +96,12 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
     }
     if let Some((i, how)) = place {
         if let Err(e) = s.set_placement(i, how) {
-            s.last_error = Some(e);
+            s.report(e);
         }
     }
     if let Some(i) = start_at {
         if let Err(e) = s.start_run_at_log(i) {
-            s.last_error = Some(e);
+            s.report(e);
         }
     }
 }
@@ -172,7 +172,7 @@ fn column_picker(ui: &mut egui::Ui, session: &mut Session) {
     let s = &mut *session;
     if cancel {
         s.pending_columns = None;
-        s.last_error = None;
+        s.dismiss_error();
     } else if load {
         let _ = s.load_csv_with(&p.name.clone(), &p.text.clone(), &p.choice);
     } else {

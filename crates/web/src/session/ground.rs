@@ -5,10 +5,14 @@ use super::*;
 impl Session {
     /// Lay a ground map (JSON, `docs/model.md` section 16) under the run; on error nothing changes
     /// and the message names the region or the place in the file.
-    pub fn load_ground(&mut self, text: &str) -> Result<(), String> {
+    pub fn load_ground(&mut self, text: &str) -> Result<(), SessionError> {
         let r = serde_json::from_str::<tracksim_core::ground::Ground>(text)
-            .map_err(|e| format!("ground map: {e}"))
-            .and_then(|g| g.check().map(|()| g).map_err(|e| e.to_string()));
+            .map_err(|e| SessionError::File(format!("ground map: {e}")))
+            .and_then(|g| {
+                g.check()
+                    .map(|()| g)
+                    .map_err(|e| SessionError::File(e.to_string()))
+            });
         match r {
             Ok(g) => {
                 self.settings.ground = Some(g);
@@ -37,9 +41,9 @@ impl Session {
     }
 
     /// Give region `k` of the ground map a soil preset.
-    pub fn set_ground_soil(&mut self, k: usize, preset: &str) -> Result<(), String> {
-        let soil =
-            tracksim_core::soil::find(preset).ok_or_else(|| format!("unknown soil `{preset}`"))?;
+    pub fn set_ground_soil(&mut self, k: usize, preset: &str) -> Result<(), SessionError> {
+        let soil = tracksim_core::soil::find(preset)
+            .ok_or_else(|| SessionError::Param(format!("unknown soil `{preset}`")))?;
         self.edit_ground(|g| {
             let r = g.regions.get_mut(k).ok_or("no such region")?;
             r.soil = Some(soil.soil);
@@ -52,7 +56,7 @@ impl Session {
         &mut self,
         k: usize,
         slope: Option<tracksim_core::slope::Slope>,
-    ) -> Result<(), String> {
+    ) -> Result<(), SessionError> {
         self.edit_ground(|g| {
             let r = g.regions.get_mut(k).ok_or("no such region")?;
             r.slope = slope;
@@ -65,7 +69,7 @@ impl Session {
     pub fn add_ground_region(
         &mut self,
         region: tracksim_core::ground::Region,
-    ) -> Result<(), String> {
+    ) -> Result<(), SessionError> {
         if self.settings.ground.is_none() {
             self.settings.ground = Some(tracksim_core::ground::Ground::default());
         }
@@ -90,11 +94,17 @@ impl Session {
     pub(super) fn edit_ground(
         &mut self,
         edit: impl FnOnce(&mut tracksim_core::ground::Ground) -> Result<(), &'static str>,
-    ) -> Result<(), String> {
-        let g = self.settings.ground.as_ref().ok_or("no ground map")?;
+    ) -> Result<(), SessionError> {
+        let g = self
+            .settings
+            .ground
+            .as_ref()
+            .ok_or(SessionError::Missing("no ground map"))?;
         let mut changed = g.clone();
-        edit(&mut changed)?;
-        changed.check().map_err(|e| e.to_string())?;
+        edit(&mut changed).map_err(SessionError::Missing)?;
+        changed
+            .check()
+            .map_err(|e| SessionError::Param(e.to_string()))?;
         self.settings.ground = Some(changed);
         self.update();
         Ok(())

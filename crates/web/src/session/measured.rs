@@ -8,7 +8,7 @@ impl Session {
     /// every overlay already loaded stays. A log whose time or position columns are not
     /// recognised by name is kept in [`Session::pending_columns`] so the user can say which
     /// they are (a choice remembered for logs with the same header).
-    pub fn load_csv(&mut self, name: &str, text: &str) -> Result<(), String> {
+    pub fn load_csv(&mut self, name: &str, text: &str) -> Result<(), SessionError> {
         if tracksim_core::slip::SlipTable::looks_like(text) {
             return self.load_slip_table(name, text);
         }
@@ -24,7 +24,7 @@ impl Session {
                     Ok(())
                 }
                 Err(e) => {
-                    let e = format!("{name}: {e}");
+                    let e = SessionError::File(format!("{name}: {e}"));
                     self.last_error = Some(e.clone());
                     Err(e)
                 }
@@ -40,15 +40,15 @@ impl Session {
         name: &str,
         text: &str,
         columns: &tracksim_core::measurement::columns::ColumnChoice,
-    ) -> Result<(), String> {
+    ) -> Result<(), SessionError> {
         match Measured::read(name, text, columns) {
             Err(tracksim_core::measurement::ReadError::MissingColumns {
                 missing, header, ..
             }) => {
-                let e = format!(
+                let e = SessionError::File(format!(
                     "{name}: no column recognised as {}: choose them below",
                     missing.join(", ")
-                );
+                ));
                 self.pending_columns = Some(PendingColumns {
                     name: name.into(),
                     text: text.into(),
@@ -59,7 +59,7 @@ impl Session {
                 Err(e)
             }
             Err(e) => {
-                let e = format!("{name}: {e}");
+                let e = SessionError::File(format!("{name}: {e}"));
                 self.last_error = Some(e.clone());
                 Err(e)
             }
@@ -92,7 +92,7 @@ impl Session {
 
     /// Load an input schedule (`t,ch2,ch4` or `t,w_l,w_r`): it drives the run in its mode, the
     /// duration lengthened to cover it; on error nothing changes and the message names the line.
-    pub fn load_schedule(&mut self, name: &str, text: &str) -> Result<(), String> {
+    pub fn load_schedule(&mut self, name: &str, text: &str) -> Result<(), SessionError> {
         match tracksim_core::drive::TimedInput::from_csv(text) {
             Ok(t) => {
                 self.settings.set_schedule(t);
@@ -101,7 +101,7 @@ impl Session {
                 Ok(())
             }
             Err(e) => {
-                let e = format!("{name}: {e}");
+                let e = SessionError::File(format!("{name}: {e}"));
                 self.last_error = Some(e.clone());
                 Err(e)
             }
@@ -196,13 +196,15 @@ impl Session {
         &mut self,
         i: usize,
         how: tracksim_core::measurement::placement::Placement,
-    ) -> Result<(), String> {
+    ) -> Result<(), SessionError> {
         let start = self.settings.config.params.initial_pose;
         let run = self.run.as_ref();
         let Some(o) = self.overlays.get_mut(i) else {
-            return Err(format!("no measurement {i}"));
+            return Err(SessionError::Missing("no such measured run"));
         };
-        o.measured.set_placement(how, start)?;
+        o.measured
+            .set_placement(how, start)
+            .map_err(SessionError::File)?;
         if let Some(r) = run {
             o.error = o.measured.error_against(r);
         }
@@ -210,17 +212,18 @@ impl Session {
     }
 
     /// Start the run at overlay `i`'s first pose and speed (sets `X0`, `Y0`, `psi0`, `V0`).
-    pub fn start_run_at_log(&mut self, i: usize) -> Result<(), String> {
+    pub fn start_run_at_log(&mut self, i: usize) -> Result<(), SessionError> {
         let Some(o) = self.overlays.get(i) else {
-            return Err(format!("no measurement {i}"));
+            return Err(SessionError::Missing("no such measured run"));
         };
         let (x, y, psi, v) = tracksim_core::measurement::placement::start_from_log(&o.measured.raw)
-            .ok_or(
+            .ok_or(SessionError::Missing(
                 "the log's first heading cannot be told (no heading column and it barely moves)",
-            )?;
+            ))?;
         let mut c = self.settings.config;
         for (k, val) in [("X0", x), ("Y0", y), ("psi0", psi), ("V0", v)] {
-            c.set(k, val).map_err(|e| e.to_string())?;
+            c.set(k, val)
+                .map_err(|e| SessionError::Param(e.to_string()))?;
         }
         self.settings.config = c;
         for o in &mut self.overlays {
@@ -241,5 +244,11 @@ impl Session {
         if i < self.overlays.len() {
             self.overlays.remove(i);
         }
+    }
+
+    /// Remove every loaded measurement.
+    pub fn clear_overlays(&mut self) {
+        self.overlays.clear();
+        self.error_job = None;
     }
 }

@@ -4,6 +4,7 @@
 //! path following, fits, the slip table: `studies.rs`), what the page's hook reads
 //! (`state.rs`).
 
+mod error;
 mod ground;
 mod measured;
 mod state;
@@ -11,6 +12,7 @@ mod studies;
 #[cfg(test)]
 mod tests;
 
+pub use error::SessionError;
 pub use state::{DriveView, NamedError, SlipView, StateView};
 
 use serde::Serialize;
@@ -88,27 +90,27 @@ pub struct Session {
     /// Column choices remembered by header (persisted with the settings).
     pub column_memory: Vec<(String, tracksim_core::measurement::columns::ColumnChoice)>,
     /// What the user has set.
-    pub settings: Settings,
+    settings: Settings,
     /// The last run that succeeded (what is on screen).
-    pub run: Option<Run>,
+    run: Option<Run>,
     /// The settings that produced `run`.
     pub run_settings: Option<Settings>,
     /// The last error message (bad input, failed run), shown inline.
-    pub last_error: Option<String>,
+    last_error: Option<SessionError>,
     /// Loaded measurements.
-    pub overlays: Vec<Overlay>,
+    overlays: Vec<Overlay>,
     /// The table for mode (c), with the key it was computed for.
     pub table: Option<(Config, CharTable)>,
     /// A table being computed.
     pub table_job: Option<TableJob>,
     /// Playback time, s.
-    pub playback_t: f64,
+    playback_t: f64,
     /// Wall time of the last recompute, ms.
-    pub recompute_ms: f64,
+    recompute_ms: f64,
     /// CPU time of the last UI frame (layout and tessellation), ms, as eframe reports it.
-    pub frame_ms: f64,
+    frame_ms: f64,
     /// Screen rectangles (CSS pixels: x, y, width, height) of a few controls, for automation.
-    pub ui_rects: std::collections::BTreeMap<String, [f32; 4]>,
+    ui_rects: std::collections::BTreeMap<String, [f32; 4]>,
     /// Inputs of paper B's drive-motor sizing form.
     pub sizing: tracksim_core::sizing::SizingInputs,
     /// A long run being computed a slice per frame, with the settings it is for.
@@ -211,10 +213,107 @@ impl Session {
         s
     }
 
+    /// The settings (parameters, input, schedule, ground map, pins): change them through the
+    /// operations below, which recompute the run.
+    pub fn settings(&self) -> &Settings {
+        &self.settings
+    }
+
+    /// The run on screen (the last good one), if any.
+    pub fn run(&self) -> Option<&Run> {
+        self.run.as_ref()
+    }
+
+    /// The loaded measurements with their error figures.
+    pub fn overlays(&self) -> &[Overlay] {
+        &self.overlays
+    }
+
+    /// The playback time, s.
+    pub fn playback_t(&self) -> f64 {
+        self.playback_t
+    }
+
+    /// Move the playback time (clamped to the run: 0 to its end).
+    pub fn set_playback_t(&mut self, t_s: f64) {
+        let end = self.end_point().map_or(0.0, |e| e.t);
+        self.playback_t = if t_s.is_finite() {
+            t_s.clamp(0.0, end)
+        } else {
+            0.0
+        };
+    }
+
+    /// Wall time of the last recompute, ms.
+    pub fn recompute_ms(&self) -> f64 {
+        self.recompute_ms
+    }
+
+    /// Note the CPU time of the last UI frame, ms (the hook's `state()` reports it).
+    pub fn set_frame_ms(&mut self, ms: f64) {
+        self.frame_ms = ms;
+    }
+
+    /// Note where a control is on screen (CSS pixels `[x, y, w, h]`; the hook's `state()` reports
+    /// them so that a test can click them).
+    pub fn record_rect(&mut self, name: &str, rect: [f32; 4]) {
+        self.ui_rects.insert(name.into(), rect);
+    }
+
+    /// Where a control was last drawn (see [`Session::record_rect`]).
+    pub fn ui_rect(&self, name: &str) -> Option<[f32; 4]> {
+        self.ui_rects.get(name).copied()
+    }
+
+    /// Choose the input mode (sprocket speeds, channel bytes, desired speed and radius, paper
+    /// B's drive) and recompute.
+    pub fn set_mode(&mut self, mode: crate::settings::InputMode) {
+        if self.settings.mode != mode {
+            self.settings.mode = mode;
+            self.update();
+        }
+    }
+
+    /// Choose the integrator (the adaptive one, or RK4 as a teaching option) and recompute.
+    pub fn set_integrator(&mut self, kind: tracksim_core::config::IntegratorKind) {
+        if self.settings.config.run.integrator != kind {
+            self.settings.config.run.integrator = kind;
+            self.update();
+        }
+    }
+
+    /// Put a soil preset under the vehicle and recompute; an unknown name changes nothing.
+    pub fn set_soil(&mut self, preset: &str) -> Result<(), SessionError> {
+        let r = self.settings.set_soil(preset).map_err(SessionError::Param);
+        match &r {
+            Ok(()) => {
+                self.last_error = None;
+                self.update();
+            }
+            Err(e) => self.last_error = Some(e.clone()),
+        }
+        r
+    }
+
+    /// Report an error to the user (shown until an operation succeeds or it is dismissed).
+    pub fn report(&mut self, e: SessionError) {
+        self.last_error = Some(e);
+    }
+
+    /// The last error, while it stands.
+    pub fn last_error(&self) -> Option<&SessionError> {
+        self.last_error.as_ref()
+    }
+
+    /// Dismiss the error.
+    pub fn dismiss_error(&mut self) {
+        self.last_error = None;
+    }
+
     /// Set a key (a [`config::PARAMS`] key or an input key); on error nothing changes and the
     /// message is kept in `last_error`.
-    pub fn set_param(&mut self, key: &str, value: f64) -> Result<(), String> {
-        let r = self.settings.set(key, value);
+    pub fn set_param(&mut self, key: &str, value: f64) -> Result<(), SessionError> {
+        let r = self.settings.set(key, value).map_err(SessionError::Param);
         match &r {
             Ok(()) => {
                 self.last_error = None;
@@ -226,7 +325,7 @@ impl Session {
     }
 
     /// Load a preset's settings.
-    pub fn load_preset(&mut self, name: &str) -> Result<(), String> {
+    pub fn load_preset(&mut self, name: &str) -> Result<(), SessionError> {
         match Settings::from_preset(name) {
             Some(s) => {
                 self.settings = s;
@@ -235,7 +334,7 @@ impl Session {
                 Ok(())
             }
             None => {
-                let e = format!("unknown preset `{name}`");
+                let e = SessionError::Param(format!("unknown preset `{name}`"));
                 self.last_error = Some(e.clone());
                 Err(e)
             }
@@ -243,8 +342,11 @@ impl Session {
     }
 
     /// Replace the settings (a loaded parameter file or link); checked first.
-    pub fn load_settings(&mut self, settings: Settings) -> Result<(), String> {
-        settings.config.validate().map_err(|e| e.to_string())?;
+    pub fn load_settings(&mut self, settings: Settings) -> Result<(), SessionError> {
+        settings
+            .config
+            .validate()
+            .map_err(|e| SessionError::Param(e.to_string()))?;
         self.settings = settings;
         self.last_error = None;
         self.update();
@@ -296,6 +398,7 @@ impl Session {
             self.settings
                 .scenario(table.as_ref())
                 .and_then(|sc| sc.simulate().map_err(|e| e.to_string()))
+                .map_err(SessionError::Run)
         };
         self.recompute_ms = crate::platform::now_ms() - t0;
         match result {
@@ -311,9 +414,9 @@ impl Session {
                 self.last_error = None;
             }
             Err(e) => {
-                self.last_error = Some(format!(
+                self.last_error = Some(SessionError::Run(format!(
                     "run failed (the last good run stays on screen): {e}"
-                ))
+                )))
             }
         }
         self.run_settings = Some(self.settings.clone());
@@ -321,7 +424,7 @@ impl Session {
     }
 
     /// Advance the sliced run for the current settings by one slice: `Ok(None)` while unfinished.
-    fn advance_pending(&mut self, table: Option<&CharTable>) -> Result<Option<Run>, String> {
+    fn advance_pending(&mut self, table: Option<&CharTable>) -> Result<Option<Run>, SessionError> {
         if self
             .pending
             .as_ref()
@@ -329,9 +432,10 @@ impl Session {
         {
             let sim = self
                 .settings
-                .scenario(table)?
+                .scenario(table)
+                .map_err(SessionError::Run)?
                 .start()
-                .map_err(|e| e.to_string())?;
+                .map_err(|e| SessionError::Run(e.to_string()))?;
             self.pending = Some((self.settings.clone(), sim));
         }
         let slice = if self.settings.mode == crate::settings::InputMode::Induction {
@@ -345,7 +449,7 @@ impl Session {
             Ok(true) => Ok(self.pending.take().map(|(_, sim)| sim.finish())),
             Err(e) => {
                 self.pending = None;
-                Err(e.to_string())
+                Err(SessionError::Run(e.to_string()))
             }
         }
     }
@@ -378,9 +482,9 @@ impl Session {
             match steady_response(&job.key, c2, c4, job.sweep.settle_s) {
                 Ok(p) => job.points.push(p),
                 Err(e) => {
-                    self.last_error = Some(format!(
+                    self.last_error = Some(SessionError::Run(format!(
                         "characterisation failed at ch2 = {c2}, ch4 = {c4}: {e}"
-                    ));
+                    )));
                     self.table_job = None;
                     self.run_settings = Some(self.settings.clone());
                     return false;
@@ -393,7 +497,7 @@ impl Session {
         let job = self.table_job.take().expect("present");
         match CharTable::from_points(job.points) {
             Ok(t) => self.table = Some((job.key, t)),
-            Err(e) => self.last_error = Some(e.to_string()),
+            Err(e) => self.last_error = Some(SessionError::Run(e.to_string())),
         }
         false
     }
@@ -424,7 +528,7 @@ impl Session {
     }
 
     /// Load parameters exported by [`Session::params_json`].
-    pub fn import_params(&mut self, text: &str) -> Result<(), String> {
+    pub fn import_params(&mut self, text: &str) -> Result<(), SessionError> {
         // a ground map file has `regions` at the top
         let is_ground = serde_json::from_str::<serde_json::Value>(text)
             .ok()
@@ -434,7 +538,7 @@ impl Session {
             return self.load_ground(text);
         }
         let r = serde_json::from_str::<Settings>(text)
-            .map_err(|e| format!("parameter file: {e}"))
+            .map_err(|e| SessionError::File(format!("parameter file: {e}")))
             .and_then(|s| self.load_settings(s));
         if let Err(e) = &r {
             self.last_error = Some(e.clone());

@@ -20,6 +20,8 @@ pub struct StateView<'a> {
     pub errors_pending: bool,
     /// The last error message.
     pub last_error: Option<&'a str>,
+    /// Its kind: `parameter`, `file`, `run` or `missing`.
+    pub last_error_kind: Option<&'static str>,
     /// Fraction of the characterisation table done, when one is being computed.
     pub table_progress: Option<f64>,
     /// Fraction of a sliced (long) run done, when one is being computed.
@@ -117,7 +119,8 @@ impl Session {
                 })
                 .collect(),
             errors_pending: self.errors_pending(),
-            last_error: self.last_error.as_deref(),
+            last_error: self.last_error.as_ref().map(SessionError::message),
+            last_error_kind: self.last_error.as_ref().map(SessionError::kind),
             table_progress: self.table_progress(),
             run_progress: self.run_progress(),
             recompute_ms: self.recompute_ms,

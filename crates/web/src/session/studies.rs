@@ -6,9 +6,9 @@ use super::*;
 impl Session {
     /// Follow the reference path with the current vehicle and drive train (the follower's run and
     /// the open loop's; the characterisation is computed once per vehicle).
-    pub fn run_follow(&mut self) -> Result<(), String> {
+    pub fn run_follow(&mut self) -> Result<(), SessionError> {
         let config = self.settings.config;
-        let r = self.follow.run(&config);
+        let r = self.follow.run(&config).map_err(SessionError::Run);
         if let Err(e) = &r {
             self.last_error = Some(e.clone());
         }
@@ -16,17 +16,20 @@ impl Session {
     }
 
     /// Take measured run `k`'s path as the follower's reference.
-    pub fn follow_measured(&mut self, k: usize) -> Result<(), String> {
-        let o = self.overlays.get(k).ok_or("no such measured run")?;
+    pub fn follow_measured(&mut self, k: usize) -> Result<(), SessionError> {
+        let o = self
+            .overlays
+            .get(k)
+            .ok_or(SessionError::Missing("no such measured run"))?;
         self.follow.reference = o.measured.path.iter().map(|p| [p[1], p[2]]).collect();
         self.follow.result = None;
         Ok(())
     }
 
     /// Pin the run on screen for comparison (named `pin N` unless given a name).
-    pub fn pin_run(&mut self, name: Option<&str>) -> Result<(), String> {
+    pub fn pin_run(&mut self, name: Option<&str>) -> Result<(), SessionError> {
         if self.run.is_none() {
-            return Err("no run to pin yet".into());
+            return Err(SessionError::Missing("no run to pin yet"));
         }
         let n = self.settings.pins.len() + 1;
         let pin = crate::settings::Pin {
@@ -98,8 +101,8 @@ impl Session {
     }
 
     /// Load a slip table (it replaces the one loaded before only if it reads).
-    pub fn load_slip_table(&mut self, name: &str, text: &str) -> Result<(), String> {
-        match crate::slip_study::SlipStudy::read(name, text) {
+    pub fn load_slip_table(&mut self, name: &str, text: &str) -> Result<(), SessionError> {
+        match crate::slip_study::SlipStudy::read(name, text).map_err(SessionError::File) {
             Ok(st) => {
                 self.slip = Some(st);
                 self.last_error = None;
@@ -126,10 +129,13 @@ impl Session {
     }
 
     /// Start a slip fit of `keys` from the current settings.
-    pub fn start_slip_fit(&mut self, keys: &[&str]) -> Result<(), String> {
+    pub fn start_slip_fit(&mut self, keys: &[&str]) -> Result<(), SessionError> {
         let sc = self.study_scenario()?;
-        let st = self.slip.as_mut().ok_or("load a slip table first")?;
-        st.start_fit(&sc, keys)
+        let st = self
+            .slip
+            .as_mut()
+            .ok_or(SessionError::Missing("load a slip table first"))?;
+        st.start_fit(&sc, keys).map_err(SessionError::Param)
     }
 
     /// Advance the slip fit within the frame's budget; true while it runs.
@@ -147,14 +153,14 @@ impl Session {
     }
 
     /// Put the slip fit's values on the sliders.
-    pub fn apply_slip_fit(&mut self) -> Result<(), String> {
+    pub fn apply_slip_fit(&mut self) -> Result<(), SessionError> {
         let values = self
             .slip
             .as_ref()
             .and_then(|st| st.fitted_values())
-            .ok_or("no slip fit to apply")?;
+            .ok_or(SessionError::Missing("no slip fit to apply"))?;
         for (k, v) in values {
-            self.settings.set(&k, v)?;
+            self.settings.set(&k, v).map_err(SessionError::Param)?;
         }
         self.update();
         Ok(())
@@ -162,9 +168,9 @@ impl Session {
 
     /// The scenario the fitter and the sensitivity study vary: the current settings with the
     /// adaptive integrator (hundreds of runs: the cheap scheme for the same accuracy).
-    pub(super) fn study_scenario(&self) -> Result<tracksim_core::Scenario, String> {
+    pub(super) fn study_scenario(&self) -> Result<tracksim_core::Scenario, SessionError> {
         let table = self.table.as_ref().map(|(_, t)| t);
-        let mut sc = self.settings.scenario(table)?;
+        let mut sc = self.settings.scenario(table).map_err(SessionError::Run)?;
         sc.config.run.integrator = tracksim_core::config::IntegratorKind::Adaptive;
         Ok(sc)
     }
@@ -178,11 +184,11 @@ impl Session {
         keys: &[&str],
         clock_offset: bool,
         path_aligned: bool,
-    ) -> Result<(), String> {
+    ) -> Result<(), SessionError> {
         let meas = self
             .overlays
             .get(overlay)
-            .ok_or("no such measured run")?
+            .ok_or(SessionError::Missing("no such measured run"))?
             .measured
             .path
             .clone();
@@ -192,7 +198,7 @@ impl Session {
             .iter()
             .map(|&key| {
                 tracksim_core::fit::FreeParam::around(key, &sc.config)
-                    .ok_or_else(|| format!("unknown parameter `{key}`"))
+                    .ok_or_else(|| SessionError::Param(format!("unknown parameter `{key}`")))
             })
             .collect::<Result<Vec<_>, _>>()?;
         let opt = tracksim_core::fit::FitOptions {
@@ -200,8 +206,8 @@ impl Session {
             path_aligned,
             ..Default::default()
         };
-        let job =
-            tracksim_core::fit::FitJob::new(&sc, &free, &meas, &opt).map_err(|e| e.to_string())?;
+        let job = tracksim_core::fit::FitJob::new(&sc, &free, &meas, &opt)
+            .map_err(|e| SessionError::Param(e.to_string()))?;
         self.fit_job = Some((overlay, job));
         self.fit_result = None;
         Ok(())
@@ -251,8 +257,11 @@ impl Session {
     }
 
     /// Put the fitted values on the sliders (the clock offset is a property of the log, not applied).
-    pub fn apply_fit(&mut self) -> Result<(), String> {
-        let (result, ..) = self.fit_result.as_ref().ok_or("no fit to apply")?;
+    pub fn apply_fit(&mut self) -> Result<(), SessionError> {
+        let (result, ..) = self
+            .fit_result
+            .as_ref()
+            .ok_or(SessionError::Missing("no fit to apply"))?;
         let values: Vec<(String, f64)> = result
             .params
             .iter()
@@ -260,19 +269,42 @@ impl Session {
             .map(|p| (p.key.clone(), p.value))
             .collect();
         for (k, v) in values {
-            self.settings.set(&k, v)?;
+            self.settings.set(&k, v).map_err(SessionError::Param)?;
         }
         self.update();
         Ok(())
     }
 
     /// Vary each of [`FIT_KEYS`] and the vehicle's m, I, b, l by `+-percent` and keep the fan of paths.
-    pub fn run_sensitivity(&mut self, percent: f64) -> Result<(), String> {
+    pub fn run_sensitivity(&mut self, percent: f64) -> Result<(), SessionError> {
         let sc = self.study_scenario()?;
         let keys = tracksim_core::fit::SENSITIVITY_KEYS;
-        let rows =
-            tracksim_core::fit::sensitivity(&sc, &keys, percent).map_err(|e| e.to_string())?;
+        let rows = tracksim_core::fit::sensitivity(&sc, &keys, percent)
+            .map_err(|e| SessionError::Run(e.to_string()))?;
         self.sensitivity = Some((percent, rows));
         Ok(())
+    }
+
+    /// Start (or resume) driving live: the current vehicle and drive train on the ground map, if
+    /// any.
+    pub fn start_driving(&mut self) -> Result<(), SessionError> {
+        let config = self.settings.config;
+        let r = self
+            .drive
+            .start(&config, self.settings.ground.as_ref())
+            .map_err(SessionError::Run);
+        if let Err(e) = &r {
+            self.last_error = Some(e.clone());
+        }
+        r
+    }
+
+    /// Drive for `wall_dt_s` of wall-clock time with the sticks at `(throttle, steering)`; a run
+    /// that fails stops driving and says why.
+    pub fn drive_for(&mut self, wall_dt_s: f64, throttle: f64, steering: f64) {
+        if let Err(e) = self.drive.tick(wall_dt_s, throttle, steering) {
+            self.drive.running = false;
+            self.last_error = Some(SessionError::Run(e));
+        }
     }
 }

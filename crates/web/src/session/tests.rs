@@ -80,7 +80,10 @@ fn a_schedule_file_drives_the_run_until_cleared() {
     let e = s
         .load_csv("bad.csv", "t,ch2,ch4\n0,128,128\n1,999,128\n")
         .unwrap_err();
-    assert!(e.starts_with("bad.csv") && e.contains("line 3"), "{e}");
+    assert!(
+        e.message().starts_with("bad.csv") && e.contains("line 3") && e.kind() == "file",
+        "{e:?}"
+    );
     assert!(s.settings.active_schedule().is_some());
     s.clear_schedule();
     assert!(s.settings.active_schedule().is_none());
@@ -143,7 +146,9 @@ fn failed_run_keeps_the_last_good_one() {
     s.set_param("dt", 0.05).unwrap();
     s.set_param("K", 1e-4).unwrap();
     assert!(
-        s.last_error.as_deref().unwrap_or("").contains("stopped at"),
+        s.last_error
+            .as_ref()
+            .is_some_and(|e| e.contains("stopped at") && e.kind() == "run"),
         "{:?}",
         s.last_error
     );
@@ -225,4 +230,34 @@ fn target_mode_computes_the_table_in_slices() {
     let e = s.end_point().unwrap();
     assert!(e.y < 0.0, "turns right");
     assert!(s.last_error.is_none(), "{:?}", s.last_error);
+}
+
+#[test]
+fn errors_are_typed_and_name_what_and_where() {
+    let mut s = Session::new(Settings::from_preset("paper-a-right-turn").unwrap());
+    let e = s.set_param("m", -1.0).unwrap_err();
+    assert_eq!(e.kind(), "parameter");
+    assert!(e.contains("`m`") && !e.contains("--"), "{e}");
+    assert_eq!(s.last_error(), Some(&e));
+    s.set_param("m", 150.0).unwrap();
+    assert!(s.last_error().is_none(), "a success clears it");
+    let e = s.load_ground("{\"regions\": 3}").unwrap_err();
+    assert_eq!(e.kind(), "file");
+    assert!(e.contains("ground map"), "{e}");
+    let e = s.set_ground_soil(0, "dry-sand").unwrap_err();
+    assert_eq!(e, SessionError::Missing("no ground map"));
+    let e = s.set_soil("moon-dust").unwrap_err();
+    assert_eq!(e.kind(), "parameter");
+    let e = s
+        .load_csv("log.csv", "t,x,y\n0,0,0\n1,nope,0\n")
+        .unwrap_err();
+    assert!(
+        e.kind() == "file" && e.message().starts_with("log.csv"),
+        "{e:?}"
+    );
+    // the app's own file-name prefix keeps the kind
+    let e = SessionError::Param("bad value".into()).in_file("p.json");
+    assert_eq!(e, SessionError::Param("p.json: bad value".into()));
+    s.dismiss_error();
+    assert!(s.last_error().is_none());
 }

@@ -32,16 +32,19 @@ fn keyboard(ui: &egui::Ui) -> Option<(f64, f64)> {
 /// Draw the view and advance the live run by this frame's time.
 pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState) {
     ui.heading("Drive it: keyboard (arrows or WASD), the stick or a gamepad, as an RC transmitter");
-    let config = session.settings.config;
-    let ground = session.settings.ground.clone();
+    let config = session.settings().config;
+    let ground = session.settings().ground.clone();
     ui.horizontal_wrapped(|ui| {
-        let d = &mut session.drive;
-        let label = if d.running { "Pause" } else { "Start" };
+        let label = if session.drive.running {
+            "Pause"
+        } else {
+            "Start"
+        };
         if ui.button(label).clicked() {
-            if d.running {
-                d.running = false;
-            } else if let Err(e) = d.start(&config, ground.as_ref()) {
-                session.last_error = Some(e);
+            if session.drive.running {
+                session.drive.running = false;
+            } else {
+                let _ = session.start_driving();
             }
         }
         let d = &mut session.drive;
@@ -52,7 +55,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState
         if ui.button("Export driven bytes (t,ch2,ch4)").clicked() {
             if let Some(csv) = d.recorded_csv() {
                 if let Err(e) = crate::platform::save_file("driven.csv", &csv) {
-                    session.last_error = Some(e);
+                    session.report(crate::session::SessionError::File(e));
                 }
             }
         }
@@ -107,10 +110,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState
     };
     session.drive.source = source;
     let dt = f64::from(ui.input(|i| i.stable_dt));
-    if let Err(e) = session.drive.tick(dt, throttle, steering) {
-        session.drive.running = false;
-        session.last_error = Some(e);
-    }
+    session.drive_for(dt, throttle, steering);
     if session.drive.running {
         ui.ctx().request_repaint();
     }

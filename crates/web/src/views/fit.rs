@@ -52,7 +52,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut FitViewState) 
 fn fit_controls(ui: &mut egui::Ui, session: &mut Session, state: &mut FitViewState) {
     use crate::session::FIT_KEYS;
     let names: Vec<String> = session
-        .overlays
+        .overlays()
         .iter()
         .map(|o| o.measured.name.clone())
         .collect();
@@ -101,7 +101,7 @@ fn fit_controls(ui: &mut egui::Ui, session: &mut Session, state: &mut FitViewSta
             if let Err(e) =
                 session.start_fit(state.overlay, &keys, state.offset, state.path_aligned)
             {
-                session.last_error = Some(e);
+                session.report(e);
             }
         }
     });
@@ -125,16 +125,15 @@ fn fit_result(ui: &mut egui::Ui, session: &mut Session) {
         .clicked()
     {
         if let Err(e) = session.apply_fit() {
-            session.last_error = Some(e);
+            session.report(e);
         }
     }
     let before = session
-        .run
-        .as_ref()
+        .run()
         .map(|r| decimate(&r.samples, 1500, |p| [p.x, p.y]))
         .unwrap_or_default();
     let meas: Vec<[f64; 2]> = session
-        .overlays
+        .overlays()
         .get(overlay)
         .map(|o| o.measured.path.iter().map(|q| [q[1], q[2]]).collect())
         .unwrap_or_default();
@@ -165,7 +164,7 @@ fn sensitivity_study(ui: &mut egui::Ui, session: &mut Session, state: &mut FitVi
         );
         if ui.button("Compute").clicked() {
             if let Err(e) = session.run_sensitivity(state.sens_percent) {
-                session.last_error = Some(e);
+                session.report(e);
             }
         }
     });
@@ -221,7 +220,7 @@ fn sensitivity_study(ui: &mut egui::Ui, session: &mut Session, state: &mut FitVi
         .data_aspect(1.0)
         .height(320.0)
         .show(ui, |p| {
-            if let Some(run) = &session.run {
+            if let Some(run) = &session.run() {
                 let nominal = decimate(&run.samples, 1500, |q| [q.x, q.y]);
                 p.line(
                     Line::new("nominal", PlotPoints::from(nominal))

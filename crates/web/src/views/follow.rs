@@ -70,14 +70,14 @@ fn reference_controls(ui: &mut egui::Ui, session: &mut Session) {
             set(shapes::lane_change(3.0, 4.0, 1.5), session);
         }
         let names: Vec<String> = session
-            .overlays
+            .overlays()
             .iter()
             .map(|o| o.measured.name.clone())
             .collect();
         for (k, n) in names.iter().enumerate() {
             if ui.button(format!("measured: {n}")).clicked() {
                 if let Err(e) = session.follow_measured(k) {
-                    session.last_error = Some(e);
+                    session.report(e);
                 }
             }
         }

@@ -48,8 +48,8 @@ pub fn decimate(samples: &[Sample], max: usize, f: impl Fn(&Sample) -> [f64; 2])
 /// Remember where a control is on screen (CSS pixels), for automation.
 pub fn record_rect(ui: &egui::Ui, session: &mut Session, name: &str, r: egui::Rect) {
     let z = ui.ctx().zoom_factor();
-    session.ui_rects.insert(
-        name.into(),
+    session.record_rect(
+        name,
         [r.min.x * z, r.min.y * z, r.width() * z, r.height() * z],
     );
 }

@@ -55,16 +55,16 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
     let drawn = state.drawing.as_ref().map(|d| d.points.clone());
     let s = &*session;
     let pins = s.pins();
-    let Some(run) = &s.run else {
+    let Some(run) = &s.run() else {
         ui.label("no run yet");
         return;
     };
     let path = decimate(&run.samples, 2000, |p| [p.x, p.y]);
-    let params = s.settings.config.params;
+    let params = s.settings().config.params;
     let at = s.playback_sample().copied();
     let teaching = state.teaching;
     let ghosts = state.ghosts && !run.samples.is_empty();
-    let ground = s.settings.ground.clone();
+    let ground = s.settings().ground.clone();
     // while a region is drawn a double click does not reset the view (its corners are painted
     // over the plot below, so they do not move the view either)
     let plot = readable(Plot::new("xy"), "X (m)", "Y (m)")
@@ -89,7 +89,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
                     .color(Color32::from_rgb(60, 110, 220))
                     .width(2.0),
             );
-            for (i, o) in s.overlays.iter().enumerate() {
+            for (i, o) in s.overlays().iter().enumerate() {
                 // the decimated path (exact to a pixel), borrowed: no copy per frame
                 p.line(
                     Line::new(
@@ -205,7 +205,7 @@ fn drawing_bar(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewSta
             .clicked()
         {
             let n = session
-                .settings
+                .settings()
                 .ground
                 .as_ref()
                 .map_or(0, |g| g.regions.len())
@@ -229,7 +229,7 @@ fn drawing_bar(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewSta
             };
             match session.add_ground_region(region) {
                 Ok(()) => state.drawing = None,
-                Err(e) => session.last_error = Some(e),
+                Err(e) => session.report(e),
             }
         } else if ui.button("Cancel").clicked() {
             state.drawing = None;
@@ -251,7 +251,7 @@ fn pins_bar(ui: &mut egui::Ui, session: &mut Session) {
             .clicked()
         {
             if let Err(e) = session.pin_run(None) {
-                session.last_error = Some(e);
+                session.report(e);
             }
         }
         for (k, (name, gap, rms)) in rows.iter().enumerate() {

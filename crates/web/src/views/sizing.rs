@@ -28,7 +28,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
                     );
                     if r.changed() {
                         if let Err(e) = s.sizing.set(key, v) {
-                            s.last_error = Some(e.to_string());
+                            s.report(crate::session::SessionError::Param(e.to_string()));
                         }
                     }
                     ui.label(RichText::new(*what).small());

@@ -53,7 +53,7 @@ fn fold(a: f64) -> f64 {
 pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SlipViewState) {
     egui::ScrollArea::vertical().show(ui, |ui| {
         ui.heading("Steady-state slip of a real robot: measured against the model");
-        let config = session.settings.config;
+        let config = session.settings().config;
         let (r, b) = (
             config.params.vehicle.sprocket_radius_m,
             config.params.vehicle.half_track_m,
@@ -106,7 +106,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SlipViewState)
             } else if ui.button("Fit to the table").clicked() {
                 let keys = super::chosen_keys(SLIP_FIT_KEYS, &state.free);
                 if let Err(e) = session.start_slip_fit(&keys) {
-                    session.last_error = Some(e);
+                    session.report(e);
                 }
             }
         });
@@ -120,7 +120,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SlipViewState)
             }
             if ui.button("Apply (put the fitted values on the sliders)").clicked() {
                 if let Err(e) = session.apply_slip_fit() {
-                    session.last_error = Some(e);
+                    session.report(e);
                 }
             }
         }

@@ -15,8 +15,8 @@ type Series<'a> = (String, Option<Color32>, Vec<[f64; 2]>);
 /// Draw the view.
 pub fn show(ui: &mut egui::Ui, session: &mut Session) {
     let s = &*session;
-    let Some(run) = &s.run else { return };
-    let t_now = s.playback_t;
+    let Some(run) = &s.run() else { return };
+    let t_now = s.playback_t();
     let pins = s.pins();
     let extra = |name: &str| run.extra_columns.iter().position(|c| c == name);
     // each panel: a title and its quantities, read from a sample
