@@ -118,6 +118,18 @@ fn run(cmd: Command) -> ExitCode {
                     p.description
                 );
             }
+            s += "\ninput keys (the app's sliders and the page's setParam; the CLI gives the same inputs as --omega, --ch2/--ch4, --v/--rho):\n";
+            for k in tracksim_core::input_keys::INPUT_KEYS {
+                s += &format!(
+                    "{:<11} {:<9} {:>10}  {:<24} {:<18} {}\n",
+                    k.key,
+                    k.unit,
+                    "-",
+                    k.range_text(),
+                    format!("{}..{}", config::num(k.typical.0), config::num(k.typical.1)),
+                    k.description
+                );
+            }
             s += &format!(
                 "\nlimits: a run may ask for at most {:e} output samples (t_end / out_dt) and about {:e} integration steps (RK4: t_end / dt; adaptive: estimated from rtol and h_max); a run kept in memory (the app) at most {:e} samples\n",
                 config::MAX_WORK,

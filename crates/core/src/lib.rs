@@ -55,6 +55,7 @@ pub mod float;
 pub mod follower;
 pub mod friction;
 pub mod ground;
+pub mod input_keys;
 pub mod integrate;
 pub mod kinematics;
 pub mod live;

@@ -96,16 +96,6 @@ impl Settings {
     }
 }
 
-/// Keys that are not [`config::PARAMS`] keys: the input values, with unit and range.
-pub const INPUT_KEYS: &[(&str, &str, f64, f64)] = &[
-    ("omega_l", "rad/s", -20.0, 20.0),
-    ("omega_r", "rad/s", -20.0, 20.0),
-    ("ch2", "byte", 0.0, 255.0),
-    ("ch4", "byte", 0.0, 255.0),
-    ("v", "m/s", 0.0, 5.0),
-    ("rho", "m", -100.0, 100.0),
-];
-
 impl Default for Settings {
     fn default() -> Self {
         Self::from_preset("paper-a-right-turn")
@@ -160,15 +150,12 @@ impl Settings {
         s
     }
 
-    /// Set a key: a [`config::PARAMS`] key or an [`INPUT_KEYS`] key; checked, nothing changes on error.
+    /// Set a key: a [`config::PARAMS`] key or an input key
+    /// ([`tracksim_core::input_keys::INPUT_KEYS`]); checked, nothing changes on error.
     pub fn set(&mut self, key: &str, value: f64) -> Result<(), String> {
-        if let Some(&(k, unit, lo, hi)) = INPUT_KEYS.iter().find(|(k, ..)| *k == key) {
-            if !value.is_finite() || value < lo || value > hi {
-                return Err(format!(
-                    "parameter `{k}` = {value} is out of range; valid range [{lo}, {hi}] {unit}"
-                ));
-            }
-            match k {
+        if let Some(spec) = tracksim_core::input_keys::input_key(key) {
+            spec.check(value).map_err(|e| e.to_string())?;
+            match spec.key {
                 "omega_l" => self.omega_l = value,
                 "omega_r" => self.omega_r = value,
                 "ch2" => self.ch2 = value,

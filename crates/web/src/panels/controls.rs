@@ -41,23 +41,25 @@ fn param(ui: &mut egui::Ui, session: &mut Session, key: &str, label: &str) {
     }
 }
 
-fn input_slider(
-    ui: &mut egui::Ui,
-    session: &mut Session,
-    key: &str,
-    label: &str,
-    range: (f64, f64),
-    unit: &str,
-    integer: bool,
-) {
+/// A slider of an input key: its typical range (widened to show the value, never clamped), unit
+/// and whole-number steps from the core's registry.
+fn input_slider(ui: &mut egui::Ui, session: &mut Session, key: &str, label: &str) {
+    let Some(spec) = tracksim_core::input_keys::input_key(key) else {
+        return;
+    };
     let s = &mut *session;
     let mut v = s.settings().get(key).unwrap_or(0.0);
-    let (lo, hi) = (range.0.min(v), range.1.max(v));
+    let (lo, hi) = (spec.typical.0.min(v), spec.typical.1.max(v));
+    let unit = if spec.unit == "byte" {
+        String::new()
+    } else {
+        format!(" {}", spec.unit)
+    };
     let mut slider = egui::Slider::new(&mut v, lo..=hi).text(label).suffix(unit);
-    if integer {
+    if spec.integer {
         slider = slider.integer();
     }
-    if ui.add(slider).changed() {
+    if ui.add(slider).on_hover_text(spec.description).changed() {
         let _ = s.set_param(key, v);
     }
 }
@@ -66,28 +68,12 @@ fn input_slider(
 fn input_sliders(ui: &mut egui::Ui, session: &mut Session, mode: InputMode) {
     match mode {
         InputMode::Sprockets => {
-            input_slider(
-                ui,
-                session,
-                "omega_l",
-                "ω_L left sprocket",
-                (-10.0, 10.0),
-                " rad/s",
-                false,
-            );
-            input_slider(
-                ui,
-                session,
-                "omega_r",
-                "ω_R right sprocket",
-                (-10.0, 10.0),
-                " rad/s",
-                false,
-            );
+            input_slider(ui, session, "omega_l", "ω_L left sprocket");
+            input_slider(ui, session, "omega_r", "ω_R right sprocket");
         }
         InputMode::Bytes => {
-            input_slider(ui, session, "ch2", "Ch2 throttle", (0.0, 255.0), "", true);
-            input_slider(ui, session, "ch4", "Ch4 steering", (0.0, 255.0), "", true);
+            input_slider(ui, session, "ch2", "Ch2 throttle");
+            input_slider(ui, session, "ch4", "Ch4 steering");
             ui.horizontal(|ui| {
                 ui.label(RichText::new("128 = neutral; Ch4 > 128 turns right").small());
                 if ui.small_button("Ch4 neutral").clicked() {
@@ -105,24 +91,8 @@ fn input_sliders(ui: &mut egui::Ui, session: &mut Session, mode: InputMode) {
             );
         }
         InputMode::Target => {
-            input_slider(
-                ui,
-                session,
-                "v",
-                "V desired speed",
-                (0.0, 1.5),
-                " m/s",
-                false,
-            );
-            input_slider(
-                ui,
-                session,
-                "rho",
-                "ρ desired radius (+ right)",
-                (-10.0, 10.0),
-                " m",
-                false,
-            );
+            input_slider(ui, session, "v", "V desired speed");
+            input_slider(ui, session, "rho", "ρ desired radius (+ right)");
         }
     }
 }

@@ -24,7 +24,7 @@ use tracksim_core::{
 
 use crate::{
     measured::{Measured, MeasuredError},
-    settings::{Settings, INPUT_KEYS},
+    settings::Settings,
 };
 
 /// A characterisation table being computed a few points per frame.

@@ -102,8 +102,8 @@ impl Session {
                 serde_json::json!((s.get)(&self.settings.config)),
             );
         }
-        for (k, ..) in INPUT_KEYS {
-            params.insert((*k).into(), serde_json::json!(self.settings.get(k)));
+        for k in tracksim_core::input_keys::INPUT_KEYS {
+            params.insert(k.key.into(), serde_json::json!(self.settings.get(k.key)));
         }
         let view = StateView {
             preset: &self.settings.preset,

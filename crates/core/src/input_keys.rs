@@ -1,0 +1,136 @@
+//! The constant inputs a user sets beside the parameters: the sprocket speeds, the channel bytes,
+//! the desired speed and radius. The app's sliders, the page's `setParam` and `tracksim params`
+//! read them here (the CLI sets the same inputs with `--omega`, `--ch2`/`--ch4`, `--v`/`--rho`).
+
+use alloc::string::String;
+
+use crate::{config::num, error::ParamError};
+
+/// One input key: its unit, meaning, valid range and the range its slider shows.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InputKey {
+    /// The key.
+    pub key: &'static str,
+    /// Unit, as text (`byte` for a channel byte).
+    pub unit: &'static str,
+    /// What it is.
+    pub description: &'static str,
+    /// Smallest valid value.
+    pub min: f64,
+    /// Largest valid value.
+    pub max: f64,
+    /// The range a slider shows (widened to show a value outside it, never clamped).
+    pub typical: (f64, f64),
+    /// Whole numbers only on a slider (a byte).
+    pub integer: bool,
+}
+
+/// Every input key, in the order `tracksim params` lists them.
+pub const INPUT_KEYS: &[InputKey] = &[
+    InputKey {
+        key: "omega_l",
+        unit: "rad/s",
+        description: "left sprocket speed (sprocket-speed input)",
+        min: -100.0,
+        max: 100.0,
+        typical: (-10.0, 10.0),
+        integer: false,
+    },
+    InputKey {
+        key: "omega_r",
+        unit: "rad/s",
+        description: "right sprocket speed (sprocket-speed input)",
+        min: -100.0,
+        max: 100.0,
+        typical: (-10.0, 10.0),
+        integer: false,
+    },
+    InputKey {
+        key: "ch2",
+        unit: "byte",
+        description: "Channel 2, throttle (128 neutral; channel-byte input)",
+        min: 0.0,
+        max: 255.0,
+        typical: (0.0, 255.0),
+        integer: true,
+    },
+    InputKey {
+        key: "ch4",
+        unit: "byte",
+        description: "Channel 4, steering (128 neutral, above turns right)",
+        min: 0.0,
+        max: 255.0,
+        typical: (0.0, 255.0),
+        integer: true,
+    },
+    InputKey {
+        key: "v",
+        unit: "m/s",
+        description: "desired speed (desired-speed-and-radius input, through the inverse database)",
+        min: 0.0,
+        max: 5.0,
+        typical: (0.0, 1.5),
+        integer: false,
+    },
+    InputKey {
+        key: "rho",
+        unit: "m",
+        description: "desired turn radius, + right (0: straight)",
+        min: -100.0,
+        max: 100.0,
+        typical: (-10.0, 10.0),
+        integer: false,
+    },
+];
+
+/// The input key named `key`.
+pub fn input_key(key: &str) -> Option<&'static InputKey> {
+    INPUT_KEYS.iter().find(|k| k.key == key)
+}
+
+impl InputKey {
+    /// The valid range as text, with the unit: `[0, 255] byte`.
+    pub fn range_text(&self) -> String {
+        alloc::format!("[{}, {}] {}", num(self.min), num(self.max), self.unit)
+    }
+
+    /// Check one value against the valid range (the same messages as the parameters').
+    pub fn check(&self, value: f64) -> Result<(), ParamError> {
+        if !value.is_finite() {
+            return Err(ParamError::NotFinite {
+                key: self.key,
+                range: self.range_text(),
+            });
+        }
+        if value < self.min || value > self.max {
+            return Err(ParamError::OutOfRange {
+                key: self.key,
+                value,
+                range: self.range_text(),
+            });
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn input_keys_are_checked_and_distinct_from_the_parameters() {
+        for k in INPUT_KEYS {
+            assert!(
+                crate::config::spec(k.key).is_none(),
+                "{} is also a parameter",
+                k.key
+            );
+            assert!(k.min <= k.typical.0 && k.typical.1 <= k.max, "{}", k.key);
+            k.check(k.min).unwrap();
+            k.check(k.max).unwrap();
+        }
+        let e = alloc::format!("{}", input_key("ch2").unwrap().check(300.0).unwrap_err());
+        assert!(e.contains("`ch2`") && e.contains("[0, 255] byte"), "{e}");
+        assert!(input_key("v").unwrap().check(f64::NAN).is_err());
+    }
+}
