@@ -186,13 +186,13 @@ fn fit_tab_fits_applies_and_shows_the_tornado() {
     // the fit runs a budget of work per frame and asks for the next frame while it is busy
     for _ in 0..400 {
         h.step();
-        if h.state().session.borrow().fit_result.is_some() {
+        if h.state().session.borrow().fit_result().is_some() {
             break;
         }
     }
     h.run();
     assert!(
-        h.state().session.borrow().fit_result.is_some(),
+        h.state().session.borrow().fit_result().is_some(),
         "the fit finished across frames"
     );
     h.get_by_label("Apply (put the fitted values on the sliders)")
@@ -214,7 +214,7 @@ fn fit_tab_fits_applies_and_shows_the_tornado() {
         h.state()
             .session
             .borrow()
-            .sensitivity
+            .sensitivity()
             .as_ref()
             .unwrap()
             .1
@@ -503,7 +503,7 @@ fn follow_tab_follows_a_shape_and_clicks_add_waypoints() {
         .state()
         .session
         .borrow()
-        .follow
+        .follow()
         .result
         .as_ref()
         .unwrap()
@@ -529,7 +529,7 @@ fn follow_tab_follows_a_shape_and_clicks_add_waypoints() {
             h.run();
         }
     }
-    assert_eq!(h.state().session.borrow().follow.reference.len(), 2);
+    assert_eq!(h.state().session.borrow().follow().reference.len(), 2);
 }
 
 #[test]
@@ -577,7 +577,7 @@ fn drive_with_keys_export_and_replay_to_the_bit() {
     let (samples, recorded, t, config) = {
         let mut s = h.state().session.borrow_mut();
         let config = s.settings().config;
-        let live = s.drive.live.as_mut().expect("a live run");
+        let live = s.drive_mut().live.as_mut().expect("a live run");
         (
             live.samples().to_vec(),
             live.recorded(),
@@ -597,7 +597,13 @@ fn drive_with_keys_export_and_replay_to_the_bit() {
         "drove forward and turned left: {last:?}"
     );
     // the export is the replayable schedule
-    let csv = h.state().session.borrow_mut().drive.recorded_csv().unwrap();
+    let csv = h
+        .state()
+        .session
+        .borrow_mut()
+        .drive_mut()
+        .recorded_csv()
+        .unwrap();
     let schedule = tracksim_core::drive::ByteSchedule::from_csv(&csv).unwrap();
     let mut c = config;
     c.run.t_end_s = t;

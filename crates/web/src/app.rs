@@ -112,7 +112,7 @@ impl TracksimApp {
             .and_then(|s| s.get_string(COLUMNS_KEY))
             .and_then(|text| serde_json::from_str(&text).ok())
         {
-            app.session.borrow_mut().column_memory = memory;
+            app.session.borrow_mut().set_column_memory(memory);
         }
         if !note.is_empty() {
             app.session.borrow_mut().report(SessionError::File(note));
@@ -167,7 +167,7 @@ impl TracksimApp {
             s.set_playback_t(if t > t_end { 0.0 } else { t });
             ctx.request_repaint();
         }
-        if std::mem::take(&mut self.session.borrow_mut().drive.show_requested) {
+        if std::mem::take(&mut self.session.borrow_mut().drive_mut().show_requested) {
             self.tab = Tab::Drive;
         }
         let narrow = ctx.content_rect().width() < NARROW_WIDTH;
@@ -401,7 +401,7 @@ impl eframe::App for TracksimApp {
         if let Ok(text) = serde_json::to_string(&self.session.borrow().settings()) {
             storage.set_string(STORAGE_KEY, text);
         }
-        if let Ok(text) = serde_json::to_string(&self.session.borrow().column_memory) {
+        if let Ok(text) = serde_json::to_string(&self.session.borrow().column_memory()) {
             storage.set_string(COLUMNS_KEY, text);
         }
     }

@@ -105,7 +105,7 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
             }
             while sess.update_fit() {}
             let ms = crate::platform::now_ms() - t0;
-            let result = sess.fit_result.as_ref().map(|(r, ..)| r.clone());
+            let result = sess.fit_result().map(|(r, ..)| r.clone());
             JsValue::from_str(&serde_json::json!({ "ms": ms, "result": result }).to_string())
         },
     );
@@ -133,7 +133,7 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
     let (s, c) = (session.clone(), ctx.clone());
     let drive = Closure::<dyn Fn() -> JsValue>::new(move || {
         let mut sess = s.borrow_mut();
-        sess.drive.show_requested = true;
+        sess.drive_mut().show_requested = true;
         let r = sess.start_driving();
         c.request_repaint();
         result(r)

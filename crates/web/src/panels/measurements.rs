@@ -109,7 +109,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
 /// Ask which columns of a log are time, x and y (and their units) when their names are not
 /// recognised; the choice is remembered for logs with the same header.
 fn column_picker(ui: &mut egui::Ui, session: &mut Session) {
-    let Some(mut p) = session.pending_columns.clone() else {
+    let Some(mut p) = session.pending_columns().cloned() else {
         return;
     };
     let mut load = false;
@@ -171,11 +171,10 @@ fn column_picker(ui: &mut egui::Ui, session: &mut Session) {
     });
     let s = &mut *session;
     if cancel {
-        s.pending_columns = None;
-        s.dismiss_error();
+        s.cancel_columns();
     } else if load {
         let _ = s.load_csv_with(&p.name.clone(), &p.text.clone(), &p.choice);
     } else {
-        s.pending_columns = Some(p);
+        s.choose_columns(p.choice);
     }
 }

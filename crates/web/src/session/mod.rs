@@ -86,23 +86,23 @@ pub struct Session {
     /// The error figures being computed across frames: overlay, next point, sums so far.
     error_job: Option<(usize, usize, tracksim_core::metrics::ErrorSums)>,
     /// A log waiting for the user to say which column is time, x and y.
-    pub pending_columns: Option<PendingColumns>,
+    pending_columns: Option<PendingColumns>,
     /// Column choices remembered by header (persisted with the settings).
-    pub column_memory: Vec<(String, tracksim_core::measurement::columns::ColumnChoice)>,
+    column_memory: Vec<(String, tracksim_core::measurement::columns::ColumnChoice)>,
     /// What the user has set.
     settings: Settings,
     /// The last run that succeeded (what is on screen).
     run: Option<Run>,
     /// The settings that produced `run`.
-    pub run_settings: Option<Settings>,
+    run_settings: Option<Settings>,
     /// The last error message (bad input, failed run), shown inline.
     last_error: Option<SessionError>,
     /// Loaded measurements.
     overlays: Vec<Overlay>,
     /// The table for mode (c), with the key it was computed for.
-    pub table: Option<(Config, CharTable)>,
+    table: Option<(Config, CharTable)>,
     /// A table being computed.
-    pub table_job: Option<TableJob>,
+    table_job: Option<TableJob>,
     /// Playback time, s.
     playback_t: f64,
     /// Wall time of the last recompute, ms.
@@ -112,24 +112,24 @@ pub struct Session {
     /// Screen rectangles (CSS pixels: x, y, width, height) of a few controls, for automation.
     ui_rects: std::collections::BTreeMap<String, [f32; 4]>,
     /// Inputs of paper B's drive-motor sizing form.
-    pub sizing: tracksim_core::sizing::SizingInputs,
+    sizing: tracksim_core::sizing::SizingInputs,
     /// A long run being computed a slice per frame, with the settings it is for.
-    pub pending: Option<(Settings, tracksim_core::sim::Simulation)>,
+    pending: Option<(Settings, tracksim_core::sim::Simulation)>,
     /// A fit being computed a few iterations per frame, with the overlay it fits.
-    pub fit_job: Option<(usize, tracksim_core::fit::FitJob)>,
+    fit_job: Option<(usize, tracksim_core::fit::FitJob)>,
     /// The last finished fit: result, the overlay, and the fitted run's path `[t, x, y]`.
-    pub fit_result: Option<(tracksim_core::fit::FitResult, usize, Vec<[f64; 3]>)>,
+    fit_result: Option<(tracksim_core::fit::FitResult, usize, Vec<[f64; 3]>)>,
     /// The last sensitivity study (`+-percent`, rows largest first).
-    pub sensitivity: Option<(f64, Vec<tracksim_core::fit::Sensitivity>)>,
+    sensitivity: Option<(f64, Vec<tracksim_core::fit::Sensitivity>)>,
     /// A loaded slip table (measured steady states of a real robot), its prediction and fit.
     slip: Option<crate::slip_study::SlipStudy>,
     /// The pinned runs, computed from `settings.pins` (the settings each is for, the run or why
     /// it failed).
     pin_runs: Vec<(Settings, Result<Run, String>)>,
     /// The path-following study (its reference and last result).
-    pub follow: crate::follow_study::FollowStudy,
+    follow: crate::follow_study::FollowStudy,
     /// Driving live from the keyboard or the on-screen stick.
-    pub drive: crate::drive_study::DriveStudy,
+    drive: crate::drive_study::DriveStudy,
 }
 
 /// A pinned run compared with the run on screen.
@@ -293,6 +293,85 @@ impl Session {
             Err(e) => self.last_error = Some(e.clone()),
         }
         r
+    }
+
+    /// A log waiting for the user to name its time, x and y columns, if any.
+    pub fn pending_columns(&self) -> Option<&PendingColumns> {
+        self.pending_columns.as_ref()
+    }
+
+    /// Change the column choice of the waiting log (read with [`Session::load_csv_with`]).
+    pub fn choose_columns(&mut self, choice: tracksim_core::measurement::columns::ColumnChoice) {
+        if let Some(p) = self.pending_columns.as_mut() {
+            p.choice = choice;
+        }
+    }
+
+    /// Give up the waiting log (and its message).
+    pub fn cancel_columns(&mut self) {
+        self.pending_columns = None;
+        self.last_error = None;
+    }
+
+    /// The column choices remembered per header (kept by the app between visits).
+    pub fn column_memory(&self) -> &[(String, tracksim_core::measurement::columns::ColumnChoice)] {
+        &self.column_memory
+    }
+
+    /// Restore remembered column choices.
+    pub fn set_column_memory(
+        &mut self,
+        memory: Vec<(String, tracksim_core::measurement::columns::ColumnChoice)>,
+    ) {
+        self.column_memory = memory;
+    }
+
+    /// The inputs of paper B's drive-motor sizing form.
+    pub fn sizing(&self) -> &tracksim_core::sizing::SizingInputs {
+        &self.sizing
+    }
+
+    /// Set one input of the sizing form, checked.
+    pub fn set_sizing(&mut self, key: &str, value: f64) -> Result<(), SessionError> {
+        let r = self
+            .sizing
+            .set(key, value)
+            .map_err(|e| SessionError::Param(e.to_string()));
+        if let Err(e) = &r {
+            self.last_error = Some(e.clone());
+        }
+        r
+    }
+
+    /// The last finished path fit: result, the overlay it fitted and the fitted run's path
+    /// `[t, x, y]`.
+    pub fn fit_result(&self) -> Option<&(tracksim_core::fit::FitResult, usize, Vec<[f64; 3]>)> {
+        self.fit_result.as_ref()
+    }
+
+    /// The last sensitivity study (`+-percent`, rows largest first).
+    pub fn sensitivity(&self) -> Option<&(f64, Vec<tracksim_core::fit::Sensitivity>)> {
+        self.sensitivity.as_ref()
+    }
+
+    /// The path-following study (its reference, settings and last result).
+    pub fn follow(&self) -> &crate::follow_study::FollowStudy {
+        &self.follow
+    }
+
+    /// The path-following study, to edit its reference and settings.
+    pub fn follow_mut(&mut self) -> &mut crate::follow_study::FollowStudy {
+        &mut self.follow
+    }
+
+    /// Live driving (the transmitter, the live run, pause and slow motion).
+    pub fn drive(&self) -> &crate::drive_study::DriveStudy {
+        &self.drive
+    }
+
+    /// Live driving, to change the transmitter's settings, pause or reset.
+    pub fn drive_mut(&mut self) -> &mut crate::drive_study::DriveStudy {
+        &mut self.drive
     }
 
     /// Report an error to the user (shown until an operation succeeds or it is dismissed).

@@ -35,19 +35,19 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState
     let config = session.settings().config;
     let ground = session.settings().ground.clone();
     ui.horizontal_wrapped(|ui| {
-        let label = if session.drive.running {
+        let label = if session.drive_mut().running {
             "Pause"
         } else {
             "Start"
         };
         if ui.button(label).clicked() {
-            if session.drive.running {
-                session.drive.running = false;
+            if session.drive_mut().running {
+                session.drive_mut().running = false;
             } else {
                 let _ = session.start_driving();
             }
         }
-        let d = &mut session.drive;
+        let d = session.drive_mut();
         if ui.button("Reset").clicked() {
             d.reset();
         }
@@ -61,7 +61,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState
         }
     });
     {
-        let t = &mut session.drive.transmitter;
+        let t = &mut session.drive_mut().transmitter;
         egui::Grid::new("transmitter")
             .num_columns(3)
             .show(ui, |ui| {
@@ -108,13 +108,13 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState
     } else {
         ("", (0.0, 0.0))
     };
-    session.drive.source = source;
+    session.drive_mut().source = source;
     let dt = f64::from(ui.input(|i| i.stable_dt));
     session.drive_for(dt, throttle, steering);
-    if session.drive.running {
+    if session.drive_mut().running {
         ui.ctx().request_repaint();
     }
-    let d = &session.drive;
+    let d = session.drive();
     let (ch2, ch4) = d.bytes;
     let Some(live) = &d.live else {
         ui.label("Press Start, then drive.");

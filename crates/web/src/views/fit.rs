@@ -109,7 +109,7 @@ fn fit_controls(ui: &mut egui::Ui, session: &mut Session, state: &mut FitViewSta
 
 /// The last fit: its table, notes, Apply, and the measured, current and fitted paths.
 fn fit_result(ui: &mut egui::Ui, session: &mut Session) {
-    let Some((r, overlay, path)) = session.fit_result.clone() else {
+    let Some((r, overlay, path)) = session.fit_result().cloned() else {
         return;
     };
     super::fitted_grid(ui, "fit", &r);
@@ -168,7 +168,7 @@ fn sensitivity_study(ui: &mut egui::Ui, session: &mut Session, state: &mut FitVi
             }
         }
     });
-    let Some((pct, rows)) = &session.sensitivity else {
+    let Some((pct, rows)) = session.sensitivity() else {
         return;
     };
     ui.label(format!(

@@ -22,7 +22,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
             .small(),
         );
         reference_controls(ui, session);
-        let st = &mut session.follow.settings;
+        let st = &mut session.follow_mut().settings;
         ui.horizontal_wrapped(|ui| {
             ui.add(
                 egui::Slider::new(&mut st.lookahead_m, 0.2..=3.0)
@@ -35,7 +35,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
                     .suffix(" m/s"),
             );
         });
-        let can = session.follow.reference.len() >= 2;
+        let can = session.follow_mut().reference.len() >= 2;
         if ui
             .add_enabled(can, egui::Button::new("Follow"))
             .on_disabled_hover_text("the reference needs two waypoints")
@@ -54,11 +54,11 @@ fn reference_controls(ui: &mut egui::Ui, session: &mut Session) {
     ui.horizontal_wrapped(|ui| {
         ui.label(format!(
             "reference: {} waypoints",
-            session.follow.reference.len()
+            session.follow_mut().reference.len()
         ));
         let set = |pts: Vec<[f64; 2]>, session: &mut Session| {
-            session.follow.reference = pts;
-            session.follow.result = None;
+            session.follow_mut().reference = pts;
+            session.follow_mut().result = None;
         };
         if ui.button("circle 2 m").clicked() {
             set(shapes::circle(2.0), session);
@@ -89,7 +89,7 @@ fn reference_controls(ui: &mut egui::Ui, session: &mut Session) {
 
 /// Cross-track figures, closed loop against open loop.
 fn figures(ui: &mut egui::Ui, session: &Session) {
-    let Some(r) = &session.follow.result else {
+    let Some(r) = &session.follow().result else {
         return;
     };
     let c = &r.closed;
@@ -111,8 +111,8 @@ fn figures(ui: &mut egui::Ui, session: &Session) {
 
 /// The paths and the cross-track error over time.
 fn plots(ui: &mut egui::Ui, session: &mut Session) {
-    let reference = session.follow.reference.clone();
-    let result = session.follow.result.clone();
+    let reference = session.follow_mut().reference.clone();
+    let result = session.follow_mut().result.clone();
     let resp = readable(Plot::new("follow-xy"), "X (m)", "Y (m)")
         .data_aspect(1.0)
         .height(420.0)
@@ -152,8 +152,8 @@ fn plots(ui: &mut egui::Ui, session: &mut Session) {
     // a click adds a waypoint where it lands
     if resp.response.clicked() {
         if let Some(pt) = resp.inner {
-            session.follow.reference.push([pt.x, pt.y]);
-            session.follow.result = None;
+            session.follow_mut().reference.push([pt.x, pt.y]);
+            session.follow_mut().result = None;
         }
     }
     super::record_rect(ui, session, "follow-plot", resp.response.rect);

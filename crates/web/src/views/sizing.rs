@@ -18,7 +18,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
             .striped(true)
             .show(ui, |ui| {
                 for (key, unit, what) in SIZING_KEYS {
-                    let mut v = s.sizing.get(key).unwrap_or(f64::NAN);
+                    let mut v = s.sizing().get(key).unwrap_or(f64::NAN);
                     ui.label(*key);
                     let speed = v.abs() * 0.005;
                     let r = ui.add(
@@ -27,9 +27,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
                             .suffix(format!(" {unit}")),
                     );
                     if r.changed() {
-                        if let Err(e) = s.sizing.set(key, v) {
-                            s.report(crate::session::SessionError::Param(e.to_string()));
-                        }
+                        let _ = s.set_sizing(key, v);
                     }
                     ui.label(RichText::new(*what).small());
                     ui.end_row();
@@ -44,7 +42,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
                     ui.strong(h);
                 }
                 ui.end_row();
-                for r in size(&s.sizing).rows() {
+                for r in size(s.sizing()).rows() {
                     ui.label(r.name);
                     ui.label(RichText::new(format!("{:.4}", r.ours)).monospace());
                     match r.paper {
