@@ -91,13 +91,16 @@ pub fn characterise_with(
     sweep: &Sweep,
     progress: &mut dyn FnMut(f64),
 ) -> Result<CharTable, SimError> {
-    let total = sweep.ch2.len() * sweep.ch4.len();
-    let mut points = Vec::with_capacity(total);
-    for &ch2 in &sweep.ch2 {
-        for &ch4 in &sweep.ch4 {
-            points.push(steady_response(config, ch2, ch4, sweep.settle_s)?);
-            progress(points.len() as f64 / total.max(1) as f64);
+    // the same points, one at a time, as the app's job computes them a few per frame
+    let mut job = super::TableJob::new(config, sweep.clone());
+    loop {
+        match job.step(1) {
+            Ok(Some(table)) => {
+                progress(1.0);
+                return Ok(table);
+            }
+            Ok(None) => progress(job.progress()),
+            Err(e) => return Err(e.error),
         }
     }
-    CharTable::from_points(points)
 }

@@ -5,7 +5,9 @@
 pub mod characterise;
 pub mod inverse;
 pub mod table;
+pub mod table_job;
 
 pub use characterise::{characterise, Sweep};
 pub use inverse::{InverseDatabase, InverseResult};
 pub use table::{CharPoint, CharTable};
+pub use table_job::{TableJob, TableJobError};

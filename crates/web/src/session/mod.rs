@@ -18,7 +18,7 @@ pub use state::{DriveView, NamedError, SlipView, StateView};
 use serde::Serialize;
 use tracksim_core::{
     config,
-    controller::{characterise::steady_response, CharPoint, CharTable, Sweep},
+    controller::{CharTable, Sweep},
     Config, Run,
 };
 
@@ -26,14 +26,6 @@ use crate::{
     measured::{Measured, MeasuredError},
     settings::Settings,
 };
-
-/// A characterisation table being computed a few points per frame.
-#[derive(Clone, Debug)]
-pub struct TableJob {
-    key: Config,
-    sweep: Sweep,
-    points: Vec<CharPoint>,
-}
 
 /// The characterisation runs done per frame (each is a 15 s run of the motor model).
 pub const TABLE_POINTS_PER_FRAME: usize = 6;
@@ -102,7 +94,7 @@ pub struct Session {
     /// The table for mode (c), with the key it was computed for.
     table: Option<(Config, CharTable)>,
     /// A table being computed.
-    table_job: Option<TableJob>,
+    table_job: Option<tracksim_core::controller::TableJob>,
     /// Playback time, s.
     playback_t: f64,
     /// Wall time of the last recompute, ms.
@@ -434,9 +426,7 @@ impl Session {
 
     /// Fraction of the characterisation table done, if one is being computed.
     pub fn table_progress(&self) -> Option<f64> {
-        self.table_job
-            .as_ref()
-            .map(|j| j.points.len() as f64 / (j.sweep.ch2.len() * j.sweep.ch4.len()) as f64)
+        self.table_job.as_ref().map(|j| j.progress())
     }
 
     /// Bring the run up to date with the settings. Sprocket and byte runs are recomputed at once;
@@ -540,45 +530,27 @@ impl Session {
 
     /// Advance the table job for `key`; true while it is unfinished.
     fn advance_table(&mut self, key: Config) -> bool {
-        if self.table_job.as_ref().is_none_or(|j| j.key != key) {
-            self.table_job = Some(TableJob {
-                key,
-                sweep: Sweep::default(),
-                points: Vec::new(),
-            });
+        if self.table_job.as_ref().is_none_or(|j| *j.config() != key) {
+            self.table_job = Some(tracksim_core::controller::TableJob::new(
+                &key,
+                Sweep::default(),
+            ));
         }
         let job = self.table_job.as_mut().expect("set above");
-        let total = job.sweep.ch2.len() * job.sweep.ch4.len();
-        for _ in 0..TABLE_POINTS_PER_FRAME {
-            let k = job.points.len();
-            if k == total {
-                break;
+        match job.step(TABLE_POINTS_PER_FRAME) {
+            Ok(None) => true,
+            Ok(Some(t)) => {
+                self.table_job = None;
+                self.table = Some((key, t));
+                false
             }
-            let (c2, c4) = (
-                job.sweep.ch2[k / job.sweep.ch4.len()],
-                job.sweep.ch4[k % job.sweep.ch4.len()],
-            );
-            match steady_response(&job.key, c2, c4, job.sweep.settle_s) {
-                Ok(p) => job.points.push(p),
-                Err(e) => {
-                    self.last_error = Some(SessionError::Run(format!(
-                        "characterisation failed at ch2 = {c2}, ch4 = {c4}: {e}"
-                    )));
-                    self.table_job = None;
-                    self.run_settings = Some(self.settings.clone());
-                    return false;
-                }
+            Err(e) => {
+                self.last_error = Some(SessionError::Run(e.to_string()));
+                self.table_job = None;
+                self.run_settings = Some(self.settings.clone());
+                false
             }
         }
-        if job.points.len() < total {
-            return true;
-        }
-        let job = self.table_job.take().expect("present");
-        match CharTable::from_points(job.points) {
-            Ok(t) => self.table = Some((job.key, t)),
-            Err(e) => self.last_error = Some(SessionError::Run(e.to_string())),
-        }
-        false
     }
 
     /// The sample nearest the playback time.
