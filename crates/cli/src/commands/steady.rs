@@ -1,0 +1,113 @@
+//! `tracksim steady`: steady states from any input mode, a grid of them, or a slip table scored.
+
+use super::measured_input::read_slip;
+use crate::*;
+
+pub(crate) fn steady(a: &SimulateArgs, ma: &args::MeasuredArgs) -> ExitCode {
+    use tracksim_core::steady::steady_state;
+    let sc = match a.scenario() {
+        Ok(s) => s,
+        Err(e) => return fail(e, 2),
+    };
+    let mut pairs: Vec<[f64; 2]> = Vec::new();
+    let mut table = None;
+    let mut rows = Vec::new();
+    if let Some((lo, hi, n)) = ma.grid {
+        for i in 0..n {
+            for j in 0..n {
+                let f = |k: usize| lo + (hi - lo) * k as f64 / (n - 1) as f64;
+                pairs.push([f(i), f(j)]);
+            }
+        }
+    } else if let Some(p) = &ma.slip {
+        match read_slip(p) {
+            Ok(t) => {
+                pairs = t.rows.iter().map(|r| r.omega_rad_s).collect();
+                table = Some(t);
+            }
+            Err(e) => return fail(e, 2),
+        }
+    } else {
+        // the scenario's own input, or the one given on the command line
+        match tracksim_core::steady::steady_state_of(&sc) {
+            Ok((s, notes)) => {
+                for n in notes {
+                    eprintln!("note: {n}");
+                }
+                rows.push(s);
+            }
+            Err(e) => return sim_fail(e, &sc.config),
+        }
+    }
+    let mut warm = None;
+    for [l, r] in pairs {
+        match steady_state(&sc.config, l, r, warm) {
+            Ok(s) => {
+                warm = Some([s.u_m_s, s.v_m_s, s.w_rad_s]);
+                rows.push(s);
+            }
+            Err(e) => return sim_fail(e, &sc.config),
+        }
+    }
+    let score = match &table {
+        Some(t) => match tracksim_core::slip::score(&sc.config, t) {
+            Ok(s) => Some(s),
+            Err(e) => return sim_fail(e, &sc.config),
+        },
+        None => None,
+    };
+    let text = match a.format() {
+        args::Format::Json => {
+            let doc = serde_json::json!({ "steady_states": rows, "score": score });
+            serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
+        }
+        args::Format::Csv => {
+            let mut s =
+                String::from("w_l,w_r,u,v,w,radius,slip_l,slip_r,beta_l,beta_r,alpha,residual\n");
+            for r in &rows {
+                let mut line = String::new();
+                for (k, v) in [
+                    r.omega_rad_s[0],
+                    r.omega_rad_s[1],
+                    r.u_m_s,
+                    r.v_m_s,
+                    r.w_rad_s,
+                ]
+                .into_iter()
+                .enumerate()
+                {
+                    if k > 0 {
+                        line.push(',');
+                    }
+                    tracksim_core::sample::push_number(&mut line, v);
+                }
+                match r.radius_m {
+                    Some(x) => {
+                        line.push(',');
+                        tracksim_core::sample::push_number(&mut line, x);
+                    }
+                    None => line.push_str(",straight"),
+                }
+                for v in [
+                    r.slip[0],
+                    r.slip[1],
+                    r.beta_m_s[0],
+                    r.beta_m_s[1],
+                    r.alpha_rad,
+                ] {
+                    line.push(',');
+                    tracksim_core::sample::push_number(&mut line, v);
+                }
+                s += &format!("{line},{:e}\n", r.residual);
+            }
+            if let Some(sc) = &score {
+                s += &format!(
+                    "# against the table: {}\n",
+                    tracksim_core::slip::describe(sc)
+                );
+            }
+            s
+        }
+    };
+    emit(&a.out, &text)
+}
