@@ -1,0 +1,56 @@
+//! The files a command names: read with a size limit and a clear message, characterisation tables, measured logs.
+
+use super::*;
+
+/// The largest file a command reads, in bytes (a 10 M-row log is about 400 MB).
+pub const MAX_FILE_BYTES: u64 = 1 << 30;
+
+/// Read a file, bounded in size.
+pub fn read(path: &str) -> Result<String, UsageError> {
+    let meta =
+        std::fs::metadata(path).map_err(|e| bad(format!("cannot read {}: {e}", quote(path))))?;
+    if meta.is_dir() {
+        return Err(bad(format!(
+            "cannot read {}: it is a directory",
+            quote(path)
+        )));
+    }
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(bad(format!(
+            "{}: {} bytes, more than the {MAX_FILE_BYTES} a file may have",
+            quote(path),
+            meta.len()
+        )));
+    }
+    let bytes =
+        std::fs::read(path).map_err(|e| bad(format!("cannot read {}: {e}", quote(path))))?;
+    String::from_utf8(bytes).map_err(|e| {
+        bad(format!(
+            "{}: not UTF-8 text (byte {} is not valid); save it as UTF-8 CSV",
+            quote(path),
+            e.utf8_error().valid_up_to()
+        ))
+    })
+}
+
+/// Read and parse a characterisation table file.
+pub fn read_table(path: &str) -> Result<tracksim_core::controller::CharTable, UsageError> {
+    tracksim_core::controller::CharTable::from_csv(&read(path)?)
+        .map_err(|e| bad(format!("{}: {e}", quote(path))))
+}
+
+/// Read a measured log with the core's reader (the app's reader too).
+pub fn read_measured(
+    path: &str,
+    columns: &ColumnChoice,
+) -> Result<tracksim_core::measurement::Measurement, UsageError> {
+    tracksim_core::measurement::read(&read(path)?, columns).map_err(|e| {
+        let hint = match e {
+            tracksim_core::measurement::ReadError::MissingColumns { .. } => {
+                " (use --columns t=NAME,x=NAME,y=NAME)"
+            }
+            _ => "",
+        };
+        bad(format!("{}: {e}{hint}", quote(path)))
+    })
+}
