@@ -1,0 +1,131 @@
+//! Bad input and failing runs: exit statuses, one-line messages naming what and where, the output file never left half-written.
+
+use super::*;
+
+#[test]
+fn bad_input_exits_2_with_one_line_naming_the_key() {
+    for (args, must) in [
+        (
+            vec!["simulate", "--preset", "pivot-turn", "--set", "m=-5"],
+            "`m`",
+        ),
+        (
+            vec!["simulate", "--preset", "pivot-turn", "--set", "mu_y=NaN"],
+            "`mu_y`",
+        ),
+        (
+            vec!["simulate", "--preset", "pivot-turn", "--set", "bogus=1"],
+            "`bogus`",
+        ),
+        (
+            vec!["simulate", "--preset", "pivot-turn", "--dt", "fast"],
+            "`dt`",
+        ),
+        (vec!["simulate", "--preset", "nope"], "nope"),
+        (
+            vec!["simulate", "--preset", "pivot-turn", "--frobnicate"],
+            "--frobnicate",
+        ),
+        (vec!["simulate"], "--preset"),
+        (
+            vec!["simulate", "--preset", "pivot-turn", "--set", "grade=inf"],
+            "`grade`",
+        ),
+    ] {
+        let o = tracksim(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let err = stderr(&o);
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(must), "{args:?}: {err}");
+        assert!(stdout(&o).is_empty(), "nothing on stdout");
+        if must.starts_with('`') && must != "`bogus`" {
+            assert!(err.contains("valid range"), "{err}");
+        }
+    }
+}
+
+#[test]
+fn a_diverging_run_exits_1_and_names_time_and_state() {
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-a-straight",
+        "--integrator",
+        "rk4",
+        "--dt",
+        "0.05",
+        "--set",
+        "K=0.0001",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(
+        err.contains("stopped at t =") && err.contains("u =") && err.contains("w ="),
+        "{err}"
+    );
+    assert!(!err.contains("panicked"));
+}
+
+#[test]
+fn output_is_written_under_a_temporary_name_and_bad_out_is_refused_first() {
+    let dir = std::env::temp_dir().join(format!("tracksim-out-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let good = dir.join("run.csv");
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-a-straight",
+        "--out",
+        good.to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    assert!(good.exists() && !dir.join("run.csv.partial").exists());
+    // an unwritable --out: exit 2 before any work
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-a-straight",
+        "--out",
+        "/nonexistent/dir/x.csv",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    // a run that fails leaves no complete-looking file, and says what was written
+    let bad = dir.join("bad.csv");
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-a-straight",
+        "--integrator",
+        "rk4",
+        "--dt",
+        "0.05",
+        "--set",
+        "K=0.0001",
+        "--out",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(!bad.exists());
+    assert!(
+        stderr(&o).contains("rows") || stderr(&o).contains("nothing was written"),
+        "{}",
+        stderr(&o)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn out_to_a_device_writes_it_and_leaves_it_a_device() {
+    // a temporary file renamed over /dev/null would replace the device with a plain file
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-a-straight",
+        "--out",
+        "/dev/null",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let meta = std::fs::metadata("/dev/null").unwrap();
+    assert!(!meta.is_file(), "/dev/null is still a device");
+    assert!(!std::path::Path::new("/dev/null.partial").exists());
+}

@@ -1,0 +1,37 @@
+//! `presets`, `params`, `soils`, `digest`: the listings.
+
+use super::*;
+
+#[test]
+fn presets_and_params_list_everything() {
+    let o = tracksim(&["presets"]);
+    assert!(o.status.success());
+    for name in [
+        "paper-a-right-turn",
+        "paper-a-left-turn",
+        "paper-a-straight",
+        "pivot-turn",
+        "slope-climb",
+    ] {
+        assert!(stdout(&o).lines().any(|l| l.starts_with(name)), "{name}");
+    }
+    let o = tracksim(&["params"]);
+    assert!(o.status.success());
+    for key in [
+        "m", "I", "b", "l", "r", "A", "c", "phi", "K", "mu_x", "mu_y", "V0", "grade",
+    ] {
+        let line = stdout(&o)
+            .lines()
+            .find(|l| l.split_whitespace().next() == Some(key))
+            .unwrap_or_else(|| panic!("key {key} listed"))
+            .to_string();
+        assert!(line.contains('['), "{key} shows its range: {line}");
+    }
+}
+
+#[test]
+fn digest_prints_the_golden_digests() {
+    let o = tracksim(&["digest"]);
+    assert!(o.status.success());
+    assert_eq!(stdout(&o).lines().next(), Some("0x34cc149f30dd47d4"));
+}

@@ -1,0 +1,290 @@
+//! The studies: characterisation, inverse database, validation, fits, sensitivity, compare, steady states.
+
+use super::*;
+
+#[test]
+fn characterise_inverse_and_validate() {
+    let o = tracksim(&["characterise"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table = stdout(&o);
+    assert!(table.starts_with("ch2,ch4,v,rho,w_l,w_r\n"));
+    assert_eq!(table.lines().count(), 1 + 7 * 11);
+    let path = temp("table.csv", &table);
+
+    let o = tracksim(&[
+        "inverse",
+        "--v",
+        "0.5",
+        "--rho",
+        "2",
+        "--table",
+        path.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("clamped: no"), "{}", stdout(&o));
+    let o = tracksim(&[
+        "inverse",
+        "--v",
+        "3",
+        "--rho",
+        "2",
+        "--table",
+        path.to_str().unwrap(),
+    ]);
+    assert!(stdout(&o).contains("clamped: yes"));
+    let o = tracksim(&["inverse", "--v", "0.5"]);
+    assert_eq!(o.status.code(), Some(2));
+
+    let o = tracksim(&["validate"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    for fig in [
+        "1.80%", "3.70%", "7.10%", "8.14%", "5.46%", "3.11%", "7.72%", "10.60%", "12.66%",
+    ] {
+        assert!(out.contains(fig), "paper A's {fig} shown:\n{out}");
+    }
+}
+
+#[test]
+fn fit_and_sensitivity() {
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-a-right-turn",
+        "--set",
+        "mu_y=0.45",
+        "--out-dt",
+        "0.1",
+    ]);
+    let mut csv = String::from("t,x,y\n");
+    for l in stdout(&o).lines().skip(1) {
+        let v: Vec<&str> = l.split(',').collect();
+        csv += &format!("{},{},{}\n", v[0], v[1], v[2]);
+    }
+    let path = temp("meas.csv", &csv);
+    let o = tracksim(&[
+        "fit",
+        "--preset",
+        "paper-a-right-turn",
+        "--measured",
+        path.to_str().unwrap(),
+        "--free",
+        "mu_y",
+        "--integrator",
+        "adaptive",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let doc: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let v = doc["params"][0]["value"].as_f64().unwrap();
+    assert!((v - 0.45).abs() < 0.01, "{v}");
+    let o = tracksim(&[
+        "fit",
+        "--preset",
+        "paper-a-right-turn",
+        "--measured",
+        path.to_str().unwrap(),
+        "--free",
+        "bogus",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("`bogus`"));
+    let o = tracksim(&[
+        "sensitivity",
+        "--preset",
+        "paper-a-straight",
+        "--integrator",
+        "adaptive",
+        "--percent",
+        "5",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).lines().count() > 10);
+}
+
+#[test]
+fn fit_path_aligned_overlap_compare_and_real_log_formats() {
+    // a log made by the binary itself, shifted in time by 2 s: the clocks disagree
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-a-right-turn",
+        "--out-dt",
+        "0.1",
+    ]);
+    let mut csv = String::from("\u{feff}time [ms];x [cm];y [cm]\r\n");
+    for l in stdout(&o).lines().skip(1) {
+        let v: Vec<f64> = l.split(',').take(3).map(|c| c.parse().unwrap()).collect();
+        csv += &format!(
+            "{};{};{}\r\n",
+            (v[0] + 2.0) * 1000.0,
+            v[1] * 100.0,
+            v[2] * 100.0
+        );
+    }
+    let path = temp("shifted.csv", &csv);
+    let p = path.to_str().unwrap();
+    // time-aligned: the log runs past the run's 10 s: refused, naming the overlap
+    let o = tracksim(&[
+        "fit",
+        "--preset",
+        "paper-a-right-turn",
+        "--measured",
+        p,
+        "--free",
+        "mu_y",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("overlap from 2 s to 10 s"),
+        "{}",
+        stderr(&o)
+    );
+    // path-aligned: the shape alone fits, whatever the clocks
+    let o = tracksim(&[
+        "fit",
+        "--preset",
+        "paper-a-right-turn",
+        "--measured",
+        p,
+        "--free",
+        "mu_y",
+        "--path-aligned",
+        "--t-end",
+        "12",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let doc: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert!(doc["rms_after_m"].as_f64().unwrap() < 0.01, "{doc}");
+    // compare states the figures and the placement
+    let o = tracksim(&[
+        "compare",
+        "--preset",
+        "paper-a-right-turn",
+        "--measured",
+        p,
+        "--align",
+        "align-start",
+        "--t-end",
+        "12",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(
+        out.contains("path-aligned RMS position error") && out.contains("moved to start"),
+        "{out}"
+    );
+    // a GPS log and a ROS odometry export are read
+    let gps = temp(
+        "gps.csv",
+        "time,lat,lon\n0,45.0,7.0\n1,45.000005,7.0\n2,45.00001,7.000001\n",
+    );
+    let o = tracksim(&[
+        "compare",
+        "--preset",
+        "paper-a-straight",
+        "--measured",
+        gps.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("projection error"), "{}", stdout(&o));
+    let ros = temp(
+        "odom.csv",
+        "%time,field.pose.pose.position.x,field.pose.pose.position.y,field.pose.pose.orientation.z,field.pose.pose.orientation.w\n1734180000000000000,0,0,0,1\n1734180000500000000,0.4,0,0,1\n1734180001000000000,0.8,0,0,1\n",
+    );
+    let o = tracksim(&[
+        "compare",
+        "--preset",
+        "paper-a-straight",
+        "--measured",
+        ros.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("ROS odometry"), "{}", stdout(&o));
+    // unknown names: asked for, then given
+    let odd = temp("odd.csv", "zeit;ost;nord\n0;0;0\n1;0.7;0\n");
+    let o = tracksim(&[
+        "compare",
+        "--preset",
+        "paper-a-straight",
+        "--measured",
+        odd.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--columns"), "{}", stderr(&o));
+    let o = tracksim(&[
+        "compare",
+        "--preset",
+        "paper-a-straight",
+        "--measured",
+        odd.to_str().unwrap(),
+        "--columns",
+        "t=zeit,x=ost,y=nord",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn steady_from_every_input_mode() {
+    // sprocket speeds, channel bytes through the motors, a target through the inverse database,
+    // the preset's own input, paper B's induction drive: one row each, settled (residual tiny)
+    for args in [
+        &["--preset", "paper-a-right-turn", "--omega", "7.65,2.83"][..],
+        &[
+            "--preset",
+            "paper-a-right-turn",
+            "--ch2",
+            "200",
+            "--ch4",
+            "100",
+        ][..],
+        &["--preset", "paper-a-right-turn", "--v", "0.5", "--rho", "3"][..],
+        &["--preset", "paper-a-right-turn"][..],
+        &["--preset", "paper-b-pivot-turn-v1"][..],
+    ] {
+        let o = tracksim(&[&["steady"][..], args].concat());
+        assert!(
+            o.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let text = stdout(&o);
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines.len(), 2, "{args:?}: {text}");
+        let residual: f64 = lines[1].rsplit(',').next().unwrap().parse().unwrap();
+        assert!(residual < 1e-6, "{args:?}: {text}");
+    }
+    // a turn to the left from bytes: the right track is faster, w > 0
+    let o = tracksim(&[
+        "steady",
+        "--preset",
+        "paper-a-right-turn",
+        "--ch2",
+        "200",
+        "--ch4",
+        "100",
+    ]);
+    let row: Vec<f64> = stdout(&o)
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .take(5)
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert!(row[1] > row[0] && row[4] > 0.0, "{row:?}");
+    // two modes at once are refused
+    let o = tracksim(&[
+        "steady",
+        "--preset",
+        "paper-a-straight",
+        "--omega-grid",
+        "1:3:2",
+        "--ch2",
+        "100",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+}
