@@ -1,4 +1,5 @@
-//! Float functions the core needs beyond `libm`'s defaults.
+//! Float functions the core needs beyond `libm`'s defaults: a square root that is an instruction
+//! on wasm, and a fast `exp(-x)` for the contact patch's quadrature.
 //!
 //! `libm` computes `sqrt` in software on wasm32 unless built with a nightly feature, which made
 //! the contact-patch model three times slower in the browser than natively (a quarter of its time
@@ -20,8 +21,52 @@ pub fn sqrt(x: f64) -> f64 {
     }
 }
 
+/// `exp(-x)` for `0 <= x <= 40`, to about 1e-15 relative, in basic IEEE operations only (the same
+/// bits natively and in wasm): `x = k ln 2 + r` (`k` the nearest integer, Cody-Waite,
+/// `|r| <= ln 2 / 2`), the degree-11
+/// Taylor polynomial of `exp(-r)` evaluated by Estrin's scheme (four dependent multiply-adds
+/// instead of Horner's eleven: the quadrature's points overlap), scaled by `2^-k`. Several times
+/// faster than `libm::exp` here, where the quadrature calls it most.
+pub fn exp_neg(x: f64) -> f64 {
+    const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
+    const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
+    // k = round(x / ln 2) by the 1.5 2^52 trick: the sum's low mantissa bits are k (integer
+    // operations only, no saturating float-to-int conversion, so the points' loop vectorises)
+    const ROUND: f64 = 6_755_399_441_055_744.0;
+    let t = x * core::f64::consts::LOG2_E + ROUND;
+    let kf = t - ROUND;
+    let k = t.to_bits() & 0xffff;
+    let r = -((x - kf * LN2_HI) - kf * LN2_LO);
+    let (r2, c) = (r * r, |n: f64| 1.0 / n);
+    let r4 = r2 * r2;
+    let r8 = r4 * r4;
+    // pairs c_i + c_{i+1} r, with c_i = 1 / i!
+    let p01 = 1.0 + r;
+    let p23 = 0.5 + c(6.0) * r;
+    let p45 = c(24.0) + c(120.0) * r;
+    let p67 = c(720.0) + c(5040.0) * r;
+    let p89 = c(40_320.0) + c(362_880.0) * r;
+    let p1011 = c(3_628_800.0) + c(39_916_800.0) * r;
+    let q0 = p01 + p23 * r2;
+    let q1 = p45 + p67 * r2;
+    let q2 = p89 + p1011 * r2;
+    let p = (q0 + q1 * r4) + q2 * r8;
+    p * f64::from_bits((1023 - k) << 52)
+}
+
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn exp_neg_agrees_with_libm() {
+        let mut worst = 0.0f64;
+        for k in 0..400_000 {
+            let x = k as f64 * 1e-4;
+            let (a, b) = (super::exp_neg(x), libm::exp(-x));
+            worst = worst.max(((a - b) / b).abs());
+        }
+        assert!(worst < 1e-14, "{worst:e}");
+    }
+
     #[test]
     fn agrees_with_libm() {
         for k in 0..10_000 {
