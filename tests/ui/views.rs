@@ -1,0 +1,211 @@
+//! The views: the X-Y path and time series, footprints, pins, the sizing table, the fit and the slip view.
+
+use super::*;
+
+#[test]
+fn snapshot_main_screen_and_time_series() {
+    let mut a = app("paper-a-right-turn");
+    a.show_timing = false; // a wall-clock figure would differ from run to run
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
+    h.run();
+    h.state().session.borrow_mut().set_playback_t(6.0);
+    h.run();
+    h.snapshot("main_screen");
+    h.state_mut().tab = Tab::TimeSeries;
+    h.run();
+    h.snapshot("time_series");
+}
+
+#[test]
+fn sizing_tab_shows_paper_b_table_2() {
+    let mut h = harness(app("paper-a-right-turn"), (1280.0, 900.0));
+    h.run();
+    h.get_by_label("Motor sizing (paper B)").click();
+    h.run();
+    assert_eq!(h.state().tab, Tab::Sizing);
+    h.get_by_label("P_e rated power per motor (eq 1)");
+    h.get_by_label("35.53");
+    h.get_by_label("1035.00");
+}
+
+#[test]
+fn fit_tab_fits_applies_and_shows_the_tornado() {
+    let mut truth = Session::default();
+    truth.set_param("mu_y", 0.45).unwrap();
+    let mut csv = String::from("t,x,y\n");
+    for s in truth.run().unwrap().samples.iter().step_by(10) {
+        csv += &format!("{},{},{}\n", s.t, s.x, s.y);
+    }
+    let a = app("paper-a-right-turn");
+    a.session.borrow_mut().load_csv("log.csv", &csv).unwrap();
+    let mut h = harness(a, (1280.0, 1000.0));
+    h.run();
+    h.get_by_label("Fit & sensitivity").click();
+    h.run();
+    h.get_by_label("Fit").click();
+    // the fit runs a budget of work per frame and asks for the next frame while it is busy
+    for _ in 0..400 {
+        h.step();
+        if h.state().session.borrow().fit_result().is_some() {
+            break;
+        }
+    }
+    h.run();
+    assert!(
+        h.state().session.borrow().fit_result().is_some(),
+        "the fit finished across frames"
+    );
+    h.get_by_label("Apply (put the fitted values on the sliders)")
+        .click();
+    h.run();
+    let mu_y = h
+        .state()
+        .session
+        .borrow()
+        .settings()
+        .config
+        .params
+        .friction
+        .mu_y;
+    assert!((mu_y - 0.45).abs() < 0.02, "applied mu_y {mu_y}");
+    h.get_by_label("Compute").click();
+    h.run();
+    assert_eq!(
+        h.state()
+            .session
+            .borrow()
+            .sensitivity()
+            .as_ref()
+            .unwrap()
+            .1
+            .len(),
+        tracksim_core::fit::SENSITIVITY_KEYS.len()
+    );
+}
+
+#[test]
+fn slip_tab_loads_a_table_fits_and_applies() {
+    // the real robot's slip table, dropped on the app: the slip view opens with the measured and
+    // predicted points; a fit of two keys runs across frames and applies to the sliders
+    let mut a = app("maxxii-indoor-turn");
+    a.show_timing = false;
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 1100.0))
+        .wgpu()
+        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
+    h.run();
+    h.state().inbox.borrow_mut().push(Incoming {
+        kind: FileKind::Measured,
+        name: "slip-train.csv".into(),
+        text: Ok(include_str!("../../data/maxxii-indoor/slip-train.csv").into()),
+    });
+    h.run();
+    assert_eq!(h.state().tab, Tab::Slip);
+    h.get_by_label_contains("slip-train.csv: 135 rows");
+    h.get_by_label_contains("current settings: RMS beta_l");
+    h.snapshot("slip_view");
+    let before = h
+        .state()
+        .session
+        .borrow()
+        .settings()
+        .config
+        .params
+        .reference_point_m;
+    // free k_v and x_ref only
+    for key in ["phi", "e_cp"] {
+        h.get_by_role_and_label(Role::CheckBox, key).click();
+    }
+    h.run();
+    h.get_by_label("Fit to the table").click();
+    for _ in 0..2000 {
+        h.step();
+        if h.state()
+            .session
+            .borrow()
+            .slip()
+            .is_some_and(|s| s.result.is_some())
+        {
+            break;
+        }
+    }
+    h.run();
+    let fitted = h
+        .state()
+        .session
+        .borrow()
+        .slip()
+        .and_then(|s| s.fitted_values())
+        .expect("the fit finished across frames");
+    assert_eq!(
+        fitted.iter().map(|(k, _)| k.as_str()).collect::<Vec<_>>(),
+        ["k_v", "x_ref"]
+    );
+    h.get_by_label_contains("fitted: RMS beta_l");
+    h.get_by_label("Apply (put the fitted values on the sliders)")
+        .click();
+    h.run();
+    let after = h
+        .state()
+        .session
+        .borrow()
+        .settings()
+        .config
+        .params
+        .reference_point_m;
+    let x_ref = fitted[1].1;
+    assert!(
+        after == x_ref && after != before,
+        "x_ref {before} -> {after} (fitted {x_ref})"
+    );
+}
+
+#[test]
+fn snapshot_phone_and_pivot_turn_footprints() {
+    // a phone, 390 points wide: the top bar wraps, the controls fold, and the X-Y plot fits the
+    // width; paper B's pivot turn shows its rotation as footprints
+    let mut a = app("paper-b-pivot-turn-v1");
+    a.show_timing = false;
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(390.0, 844.0))
+        .wgpu()
+        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
+    h.run();
+    h.snapshot("phone_pivot_turn");
+    let xy = h.state().session.borrow().ui_rect("xy-plot");
+    let xy = xy.expect("the X-Y plot's rectangle is recorded");
+    assert!(
+        xy[0] >= 0.0 && xy[0] + xy[2] <= 390.0 + 0.5,
+        "the X-Y plot fits the width: {xy:?}"
+    );
+}
+
+#[test]
+fn snapshot_pinned_runs_beside_the_current_one() {
+    // pin the right turn, soften the lateral friction: both paths (the pin dashed) and their
+    // differences; the time series carry the pin too
+    let mut a = app("paper-a-right-turn");
+    a.show_timing = false;
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
+    h.run();
+    h.get_by_label("Pin this run").click();
+    h.run();
+    h.state()
+        .session
+        .borrow_mut()
+        .set_param("mu_y", 0.3)
+        .unwrap();
+    h.run();
+    h.get_by_label_contains("pin 1: end");
+    assert_eq!(h.state().session.borrow().pins().len(), 1);
+    h.snapshot("pinned");
+    h.state_mut().tab = Tab::TimeSeries;
+    h.run();
+    h.get_by_label_contains("u (pin 1)");
+}
