@@ -1,0 +1,182 @@
+//! What the views and the hook read of the session, and the small changes they ask for (the
+//! input mode, the integrator, the soil, the playback time, the column choice, the error).
+
+use super::*;
+
+impl Session {
+    /// The settings (parameters, input, schedule, ground map, pins): change them through the
+    /// operations below, which recompute the run.
+    pub fn settings(&self) -> &Settings {
+        &self.settings
+    }
+
+    /// The run on screen (the last good one), if any.
+    pub fn run(&self) -> Option<&Run> {
+        self.run.as_ref()
+    }
+
+    /// The loaded measurements with their error figures.
+    pub fn overlays(&self) -> &[Overlay] {
+        &self.overlays
+    }
+
+    /// The playback time, s.
+    pub fn playback_t(&self) -> f64 {
+        self.playback_t
+    }
+
+    /// Move the playback time (clamped to the run: 0 to its end).
+    pub fn set_playback_t(&mut self, t_s: f64) {
+        let end = self.end_point().map_or(0.0, |e| e.t);
+        self.playback_t = if t_s.is_finite() {
+            t_s.clamp(0.0, end)
+        } else {
+            0.0
+        };
+    }
+
+    /// Wall time of the last recompute, ms.
+    pub fn recompute_ms(&self) -> f64 {
+        self.recompute_ms
+    }
+
+    /// Note the CPU time of the last UI frame, ms (the hook's `state()` reports it).
+    pub fn set_frame_ms(&mut self, ms: f64) {
+        self.frame_ms = ms;
+    }
+
+    /// Note where a control is on screen (CSS pixels `[x, y, w, h]`; the hook's `state()` reports
+    /// them so that a test can click them).
+    pub fn record_rect(&mut self, name: &str, rect: [f32; 4]) {
+        self.ui_rects.insert(name.into(), rect);
+    }
+
+    /// Where a control was last drawn (see [`Session::record_rect`]).
+    pub fn ui_rect(&self, name: &str) -> Option<[f32; 4]> {
+        self.ui_rects.get(name).copied()
+    }
+
+    /// Choose the input mode (sprocket speeds, channel bytes, desired speed and radius, paper
+    /// B's drive) and recompute.
+    pub fn set_mode(&mut self, mode: crate::settings::InputMode) {
+        if self.settings.mode != mode {
+            self.settings.mode = mode;
+            self.update();
+        }
+    }
+
+    /// Choose the integrator (the adaptive one, or RK4 as a teaching option) and recompute.
+    pub fn set_integrator(&mut self, kind: tracksim_core::config::IntegratorKind) {
+        if self.settings.config.run.integrator != kind {
+            self.settings.config.run.integrator = kind;
+            self.update();
+        }
+    }
+
+    /// Put a soil preset under the vehicle and recompute; an unknown name changes nothing.
+    pub fn set_soil(&mut self, preset: &str) -> Result<(), SessionError> {
+        let r = self.settings.set_soil(preset).map_err(SessionError::Param);
+        match &r {
+            Ok(()) => {
+                self.last_error = None;
+                self.update();
+            }
+            Err(e) => self.last_error = Some(e.clone()),
+        }
+        r
+    }
+
+    /// A log waiting for the user to name its time, x and y columns, if any.
+    pub fn pending_columns(&self) -> Option<&PendingColumns> {
+        self.pending_columns.as_ref()
+    }
+
+    /// Change the column choice of the waiting log (read with [`Session::load_csv_with`]).
+    pub fn choose_columns(&mut self, choice: tracksim_core::measurement::columns::ColumnChoice) {
+        if let Some(p) = self.pending_columns.as_mut() {
+            p.choice = choice;
+        }
+    }
+
+    /// Give up the waiting log (and its message).
+    pub fn cancel_columns(&mut self) {
+        self.pending_columns = None;
+        self.last_error = None;
+    }
+
+    /// The column choices remembered per header (kept by the app between visits).
+    pub fn column_memory(&self) -> &[(String, tracksim_core::measurement::columns::ColumnChoice)] {
+        &self.column_memory
+    }
+
+    /// Restore remembered column choices.
+    pub fn set_column_memory(
+        &mut self,
+        memory: Vec<(String, tracksim_core::measurement::columns::ColumnChoice)>,
+    ) {
+        self.column_memory = memory;
+    }
+
+    /// The inputs of paper B's drive-motor sizing form.
+    pub fn sizing(&self) -> &tracksim_core::sizing::SizingInputs {
+        &self.sizing
+    }
+
+    /// Set one input of the sizing form, checked.
+    pub fn set_sizing(&mut self, key: &str, value: f64) -> Result<(), SessionError> {
+        let r = self
+            .sizing
+            .set(key, value)
+            .map_err(|e| SessionError::Param(e.to_string()));
+        if let Err(e) = &r {
+            self.last_error = Some(e.clone());
+        }
+        r
+    }
+
+    /// The last finished path fit: result, the overlay it fitted and the fitted run's path
+    /// `[t, x, y]`.
+    pub fn fit_result(&self) -> Option<&(tracksim_core::fit::FitResult, usize, Vec<[f64; 3]>)> {
+        self.fit_result.as_ref()
+    }
+
+    /// The last sensitivity study (`+-percent`, rows largest first).
+    pub fn sensitivity(&self) -> Option<&(f64, Vec<tracksim_core::fit::Sensitivity>)> {
+        self.sensitivity.as_ref()
+    }
+
+    /// The path-following study (its reference, settings and last result).
+    pub fn follow(&self) -> &crate::follow_study::FollowStudy {
+        &self.follow
+    }
+
+    /// The path-following study, to edit its reference and settings.
+    pub fn follow_mut(&mut self) -> &mut crate::follow_study::FollowStudy {
+        &mut self.follow
+    }
+
+    /// Live driving (the transmitter, the live run, pause and slow motion).
+    pub fn drive(&self) -> &crate::drive_study::DriveStudy {
+        &self.drive
+    }
+
+    /// Live driving, to change the transmitter's settings, pause or reset.
+    pub fn drive_mut(&mut self) -> &mut crate::drive_study::DriveStudy {
+        &mut self.drive
+    }
+
+    /// Report an error to the user (shown until an operation succeeds or it is dismissed).
+    pub fn report(&mut self, e: SessionError) {
+        self.last_error = Some(e);
+    }
+
+    /// The last error, while it stands.
+    pub fn last_error(&self) -> Option<&SessionError> {
+        self.last_error.as_ref()
+    }
+
+    /// Dismiss the error.
+    pub fn dismiss_error(&mut self) {
+        self.last_error = None;
+    }
+}
