@@ -96,20 +96,8 @@ impl InputKey {
 
     /// Check one value against the valid range (the same messages as the parameters').
     pub fn check(&self, value: f64) -> Result<(), ParamError> {
-        if !value.is_finite() {
-            return Err(ParamError::NotFinite {
-                key: self.key,
-                range: self.range_text(),
-            });
-        }
-        if value < self.min || value > self.max {
-            return Err(ParamError::OutOfRange {
-                key: self.key,
-                value,
-                range: self.range_text(),
-            });
-        }
-        Ok(())
+        let ok = value >= self.min && value <= self.max;
+        crate::config::check_value(self.key, value, ok, || self.range_text())
     }
 }
 

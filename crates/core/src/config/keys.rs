@@ -50,26 +50,37 @@ impl ParamSpec {
 
     /// Check one value against this key's range.
     pub fn check(&self, value: f64) -> Result<(), ParamError> {
-        if !value.is_finite() {
-            return Err(ParamError::NotFinite {
-                key: self.key,
-                range: self.range_text(),
-            });
-        }
         let ok = if self.flag {
             value == 0.0 || value == 1.0
         } else {
             value >= self.min && value <= self.max
         };
-        if ok {
-            Ok(())
-        } else {
-            Err(ParamError::OutOfRange {
-                key: self.key,
-                value,
-                range: self.range_text(),
-            })
-        }
+        check_value(self.key, value, ok, || self.range_text())
+    }
+}
+
+/// The check of every key's value (a parameter's or an input's): finite, and `in_range`; the
+/// error names the key and its valid range.
+pub fn check_value(
+    key: &'static str,
+    value: f64,
+    in_range: bool,
+    range: impl FnOnce() -> String,
+) -> Result<(), ParamError> {
+    if !value.is_finite() {
+        return Err(ParamError::NotFinite {
+            key,
+            range: range(),
+        });
+    }
+    if in_range {
+        Ok(())
+    } else {
+        Err(ParamError::OutOfRange {
+            key,
+            value,
+            range: range(),
+        })
     }
 }
 

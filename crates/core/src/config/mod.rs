@@ -6,7 +6,7 @@
 
 mod keys;
 
-pub use keys::{spec, ParamSpec, PARAMS};
+pub use keys::{check_value, spec, ParamSpec, PARAMS};
 
 use alloc::{format, string::String};
 
