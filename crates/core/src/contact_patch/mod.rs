@@ -44,7 +44,7 @@
 //! (`converges_with_the_number_of_points`): over 1600 seeded random patches, pressure shapes and
 //! motions it agrees with a 100 000-point midpoint rule to 1e-4 of the largest stress force
 //! (16 000 cases over four seeds: worst 7.2e-5).
-//! `1 - exp(-j / K)` uses [`exp_neg`](crate::float::exp_neg), a polynomial exponential in basic
+//! `1 - exp(-j / K)` uses [`exp_neg`], a polynomial exponential in basic
 //! IEEE operations.
 //!
 //! Departures: the displacement uses the current velocities (steady state over the contact time,
