@@ -8,13 +8,18 @@ use tracksim_tests::{preset, run};
 
 /// `(preset, integrator, digest)` in the order of [`GOLDEN_CASES`]; change only with a reviewed
 /// physics change.
+///
+/// Session 4: the Janosi-Hanamoto bracket's `expm1` is the core's own (`float::expm1_neg`, basic
+/// IEEE operations, 2e-14 relative; libm's was a fifth of a paper A run), which moved the last
+/// bits of paper A's three runs (were 0x34cc_149f_30dd_47d4, 0xfe22_07ba_7450_c9d2,
+/// 0xda26_fb01_0dbf_cb30; the whole-run snapshots are unchanged to their printed digits).
 pub const GOLDEN: &[(&str, &str, u64)] = &[
-    ("paper-a-right-turn", "rk4", 0x34cc_149f_30dd_47d4),
-    ("paper-a-right-turn", "adaptive", 0xfe22_07ba_7450_c9d2),
+    ("paper-a-right-turn", "rk4", 0xd265_ec30_4b43_5d49),
+    ("paper-a-right-turn", "adaptive", 0x4b44_c3ae_5b82_2df5),
     (
         "paper-a-bytes-right-turn",
         "adaptive",
-        0xda26_fb01_0dbf_cb30,
+        0x6d7a_6fe6_60e0_09fc,
     ),
     // the contact-patch model (added with its graded quadrature, reviewed in the snapshot
     // `maxxii-indoor-turn`; session 4: the s1 dip graded also when s1 lies just beyond the

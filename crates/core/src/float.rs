@@ -54,8 +54,53 @@ pub fn exp_neg(x: f64) -> f64 {
     p * f64::from_bits((1023 - k) << 52)
 }
 
+/// `expm1(-x) = exp(-x) - 1` for `x >= 0`, to 2e-14 relative, in basic IEEE operations
+/// (the Janosi-Hanamoto bracket calls it for each track at each evaluation; `libm::expm1` was a
+/// fifth of a paper A run with dense output): below 0.35 the series
+/// `-x (1 - x/2! + x^2/3! - ... + x^12/13!)` by Estrin's scheme (no cancellation near 0); up to 40
+/// `exp_neg(x) - 1` (its 6e-15 at the edge of its reduced range, and two bits lost to the
+/// subtraction just above 0.35: 1e-14 there); beyond, -1.
+pub fn expm1_neg(x: f64) -> f64 {
+    if x >= 40.0 {
+        return -1.0;
+    }
+    if x >= 0.35 {
+        return exp_neg(x) - 1.0;
+    }
+    // coefficients (-1)^k / (k + 1)!, k = 0..12
+    let y = -x;
+    let c = |n: f64| 1.0 / n;
+    let (y2, y4) = (y * y, y * y * y * y);
+    let y8 = y4 * y4;
+    let p01 = 1.0 + c(2.0) * y;
+    let p23 = c(6.0) + c(24.0) * y;
+    let p45 = c(120.0) + c(720.0) * y;
+    let p67 = c(5040.0) + c(40_320.0) * y;
+    let p89 = c(362_880.0) + c(3_628_800.0) * y;
+    let p1011 = c(39_916_800.0) + c(479_001_600.0) * y;
+    let p12 = c(6_227_020_800.0);
+    let q0 = p01 + p23 * y2;
+    let q1 = p45 + p67 * y2;
+    let q2 = p89 + p1011 * y2;
+    let p = (q0 + q1 * y4) + (q2 + p12 * y4) * y8;
+    y * p
+}
+
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn expm1_neg_agrees_with_libm() {
+        let mut worst = 0.0f64;
+        let mut x = 1e-6;
+        while x < 60.0 {
+            let (a, b) = (super::expm1_neg(x), libm::expm1(-x));
+            worst = worst.max(((a - b) / b).abs());
+            x *= 1.0 + 1e-4;
+        }
+        assert!(worst < 2e-14, "{worst:e}");
+        assert_eq!(super::expm1_neg(0.0), 0.0);
+    }
+
     #[test]
     fn exp_neg_agrees_with_libm() {
         let mut worst = 0.0f64;

@@ -1,6 +1,6 @@
 //! Track slip and the Janosi-Hanamoto thrust (paper A eqs 4-8, as read by model.md section 2).
 
-use libm::{exp, expm1, tan};
+use libm::{exp, tan};
 
 /// Slip of one track, driving positive: `i = (r w - V) / max(|r w|, |V|, v_eps)`, bounded to [-1, 1].
 ///
@@ -22,13 +22,13 @@ pub fn slip(sprocket_speed_m_s: f64, ground_speed_m_s: f64, stick_speed_m_s: f64
 /// with shear displacement `j = i x`, integrated over the contact length `L`).
 ///
 /// For small `x = |i| L / K` it uses the series `x/2 - x^2/6 + x^3/24 - x^4/120`, so the value is
-/// exact to rounding near zero slip.
+/// exact to rounding near zero slip; elsewhere [`expm1_neg`](crate::float::expm1_neg).
 pub fn janosi_bracket(slip_abs: f64, contact_length_m: f64, shear_modulus_m: f64) -> f64 {
     let x = slip_abs * contact_length_m / shear_modulus_m;
     if x < 1e-3 {
         x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0 - x / 120.0)))
     } else {
-        1.0 + expm1(-x) / x
+        1.0 + crate::float::expm1_neg(x) / x
     }
 }
 

@@ -33,5 +33,5 @@ fn presets_and_params_list_everything() {
 fn digest_prints_the_golden_digests() {
     let o = tracksim(&["digest"]);
     assert!(o.status.success());
-    assert_eq!(stdout(&o).lines().next(), Some("0x34cc149f30dd47d4"));
+    assert_eq!(stdout(&o).lines().next(), Some("0xd265ec304b435d49"));
 }
