@@ -62,20 +62,7 @@ pub(crate) fn simulate(a: &SimulateArgs) -> ExitCode {
         eprintln!("tracksim: {}", dest.abandon(rows));
         return sim_fail(e, &scenario.config);
     }
-    let tail = match a.format() {
-        args::Format::Csv => String::new(),
-        args::Format::Json => output::json_tail(&sim.stats()),
-    };
-    let finished = writer.finish().and_then(|mut w| {
-        w.write_all(tail.as_bytes())
-            .and_then(|_| w.flush())
-            .map_err(|e| format!("cannot write: {e}"))
-    });
-    if let Err(e) = finished.and_then(|_| dest.commit()) {
-        eprintln!("tracksim: {}", dest.abandon(rows));
-        return fail(e, 1);
-    }
-    ExitCode::SUCCESS
+    finish_rows(a, writer, dest, rows, &sim.stats())
 }
 
 /// `simulate --follow FILE`: the path follower's run, its rows written as a run's are, the
@@ -164,9 +151,21 @@ pub(crate) fn follow(a: &SimulateArgs, scenario: &tracksim_core::Scenario, path:
         }
     }
     let rows = writer.rows;
+    finish_rows(a, writer, dest, rows, &f.run.stats)
+}
+
+/// Finish the streamed rows: the JSON tail with the integrator's `stats` (nothing for CSV), then
+/// the file renamed into place; on failure say what was written and exit 1.
+fn finish_rows(
+    a: &SimulateArgs,
+    writer: stream::RowWriter,
+    dest: stream::Destination,
+    rows: u64,
+    stats: &tracksim_core::integrate::Stats,
+) -> ExitCode {
     let tail = match a.format() {
         args::Format::Csv => String::new(),
-        args::Format::Json => output::json_tail(&f.run.stats),
+        args::Format::Json => output::json_tail(stats),
     };
     let finished = writer.finish().and_then(|mut w| {
         w.write_all(tail.as_bytes())
