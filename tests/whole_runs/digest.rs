@@ -13,19 +13,25 @@ use tracksim_tests::{preset, run};
 /// IEEE operations, 2e-14 relative; libm's was a fifth of a paper A run), which moved the last
 /// bits of paper A's three runs (were 0x34cc_149f_30dd_47d4, 0xfe22_07ba_7450_c9d2,
 /// 0xda26_fb01_0dbf_cb30; the whole-run snapshots are unchanged to their printed digits).
+///
+/// Session 5: the adaptive integrator's samples between steps continue the pose by the two-point
+/// Hermite (Obreshkov) rule over the pose rates' jet instead of 2-point Gauss (one evaluation a
+/// sample instead of two; `integrate::dense`), which moved the last bits of the three adaptive
+/// runs' sampled poses (were 0x4b44_c3ae_5b82_2df5, 0x6d7a_6fe6_60e0_09fc,
+/// 0xfdcf_a41b_a0c5_5fb2; RK4's is unchanged; the whole-run snapshots unchanged).
 pub const GOLDEN: &[(&str, &str, u64)] = &[
     ("paper-a-right-turn", "rk4", 0xd265_ec30_4b43_5d49),
-    ("paper-a-right-turn", "adaptive", 0x4b44_c3ae_5b82_2df5),
+    ("paper-a-right-turn", "adaptive", 0x90fb_4c8a_6dc1_2b99),
     (
         "paper-a-bytes-right-turn",
         "adaptive",
-        0x6d7a_6fe6_60e0_09fc,
+        0x7da6_8aef_47c5_0272,
     ),
     // the contact-patch model (added with its graded quadrature, reviewed in the snapshot
     // `maxxii-indoor-turn`; session 4: the s1 dip graded also when s1 lies just beyond the
     // patch, and road-wheel pieces capped at a quarter period, after a 16 000-case test found
     // 2.7e-4 errors: was 0x0670_d9dd_84f6_9523)
-    ("maxxii-indoor-turn", "adaptive", 0xfdcf_a41b_a0c5_5fb2),
+    ("maxxii-indoor-turn", "adaptive", 0x9825_9068_9cb4_411d),
 ];
 
 #[test]

@@ -1,12 +1,19 @@
-//! Streamed output of a run: rows are formatted on a second thread while the run goes, into a
+//! Streamed output of a run: rows are formatted and written on a second thread while the run goes
+//! (and on the run's own when that thread is behind), into a
 //! temporary file that is renamed to the requested name only when the run succeeds. Memory stays
 //! flat (a few chunks of rows in flight) however long the run.
 
-use std::{fs::File, io::Write, path::PathBuf, sync::mpsc, thread};
+use std::{
+    fs::File,
+    io::Write,
+    path::PathBuf,
+    sync::{mpsc, Arc, Mutex},
+    thread,
+};
 
 use tracksim_core::sample::{format_number, NUMBER_BYTES};
 
-/// Rows per chunk handed to the formatter threads (small enough that formatting starts early
+/// Rows per chunk handed to the writer thread (small enough that formatting starts early
 /// and the pipeline stays full on a short run).
 const CHUNK_ROWS: usize = 256;
 
@@ -112,20 +119,38 @@ pub fn short(s: &str) -> String {
     }
 }
 
-/// Formatter threads: chunks go to them in turn, and the writer takes their texts in the same
-/// turn, so rows stay in order while two cores format.
-const FORMATTERS: usize = 2;
+/// One chunk for the writer thread, in order: rows it formats itself, or a text the producer
+/// formatted while the writer was busy.
+enum Job {
+    Rows { rows: Vec<f64>, first: bool },
+    Text(Vec<u8>),
+}
 
-/// The writer: chunks of rows (row-major, `columns` values per row) are formatted on
-/// [`FORMATTERS`] threads and written in order by one more. `finish` returns the sink or the first
-/// write error. Buffers go round (rows back to the producer, texts back to their formatter), so
-/// a long run allocates (and the kernel zeroes) a handful of chunks, not one per chunk.
+/// Spare buffers shared by the producer and the writer (rows back to the producer, texts to
+/// whoever formats next), so a long run allocates, and the kernel zeroes, a handful of chunks.
+#[derive(Default)]
+struct Spares {
+    rows: Vec<Vec<f64>>,
+    texts: Vec<Vec<u8>>,
+}
+
+/// Chunks queued for the writer at most (memory stays flat: a few chunks in flight). When the
+/// queue is full the producer formats the next chunk itself instead of waiting.
+const QUEUE: usize = 2;
+
+/// The writer: rows (row-major, `columns` values per row) are collected in chunks, formatted and
+/// written in order by one more thread. When that thread is still busy with earlier chunks, the
+/// producer formats the next chunk itself and hands over its text, so the two cores share the
+/// formatting (most of the work) whatever the run costs, with two threads and few wake-ups (with
+/// more threads than cores the scheduler kept the producer and a formatter on one core).
+/// `finish` returns the sink or the first write error.
 pub struct RowWriter {
-    txs: Vec<mpsc::SyncSender<Vec<f64>>>,
-    spare_rows: mpsc::Receiver<Vec<f64>>,
+    tx: Option<mpsc::SyncSender<Job>>,
+    spares: Arc<Mutex<Spares>>,
     handle: Option<thread::JoinHandle<Result<Box<dyn Write + Send>, String>>>,
     buf: Vec<f64>,
     columns: usize,
+    style: RowStyle,
     sent: usize,
     /// Rows handed over so far.
     pub rows: u64,
@@ -150,60 +175,54 @@ fn format_chunk(chunk: &[f64], columns: usize, style: RowStyle, first: bool, tex
     }
 }
 
+fn spare_text(spares: &Mutex<Spares>, rows: usize) -> Vec<u8> {
+    let spare = spares.lock().ok().and_then(|mut s| s.texts.pop());
+    spare.unwrap_or_else(|| Vec::with_capacity(rows * 20))
+}
+
 impl RowWriter {
-    /// Start the threads on `sink`, which already holds whatever comes before the rows.
+    /// Start the writer thread on `sink`, which already holds whatever comes before the rows.
     pub fn start(sink: Box<dyn Write + Send>, columns: usize, style: RowStyle) -> Self {
-        let mut txs = Vec::new();
-        let mut texts = Vec::new();
-        let mut recycles = Vec::new();
-        let (spare_tx, spare_rows) = mpsc::sync_channel::<Vec<f64>>(2 * FORMATTERS + 2);
-        for k in 0..FORMATTERS {
-            let (tx, rx) = mpsc::sync_channel::<Vec<f64>>(2);
-            let (ttx, trx) = mpsc::sync_channel::<Vec<u8>>(2);
-            let (recycle_tx, recycle_rx) = mpsc::sync_channel::<Vec<u8>>(4);
-            txs.push(tx);
-            texts.push(trx);
-            recycles.push(recycle_tx);
-            let spare_tx = spare_tx.clone();
+        let (tx, rx) = mpsc::sync_channel::<Job>(QUEUE);
+        let spares = Arc::new(Mutex::new(Spares::default()));
+        let handle = {
+            let spares = spares.clone();
+            let elsewhere = other_cores();
             thread::spawn(move || {
-                let mut first = k == 0;
-                for mut chunk in rx {
-                    let mut text = recycle_rx
-                        .try_recv()
-                        .unwrap_or_else(|_| Vec::with_capacity(chunk.len() * 20));
-                    text.clear();
-                    format_chunk(&chunk, columns, style, first, &mut text);
-                    first = false;
-                    chunk.clear();
-                    let _ = spare_tx.try_send(chunk);
-                    if ttx.send(text).is_err() {
-                        break;
-                    }
-                }
-            });
-        }
-        let handle = thread::spawn(move || {
-            // chunks are large already: write them straight through (a BufWriter would copy)
-            let mut w = sink;
-            'rows: loop {
-                for (rx, recycle) in texts.iter().zip(&recycles) {
-                    let Ok(text) = rx.recv() else {
-                        break 'rows;
+                elsewhere.apply();
+                // chunks are large already: write them straight through (a BufWriter would copy)
+                let mut w = sink;
+                for job in rx {
+                    let mut text = match job {
+                        Job::Text(t) => t,
+                        Job::Rows { mut rows, first } => {
+                            let mut t = spare_text(&spares, rows.len());
+                            format_chunk(&rows, columns, style, first, &mut t);
+                            rows.clear();
+                            if let Ok(mut s) = spares.lock() {
+                                s.rows.push(rows);
+                            }
+                            t
+                        }
                     };
                     w.write_all(&text)
                         .map_err(|e| format!("cannot write: {e}"))?;
-                    let _ = recycle.try_send(text);
+                    text.clear();
+                    if let Ok(mut s) = spares.lock() {
+                        s.texts.push(text);
+                    }
                 }
-            }
-            w.flush().map_err(|e| format!("cannot write: {e}"))?;
-            Ok(w)
-        });
+                w.flush().map_err(|e| format!("cannot write: {e}"))?;
+                Ok(w)
+            })
+        };
         Self {
-            txs,
-            spare_rows,
+            tx: Some(tx),
+            spares,
             handle: Some(handle),
             buf: Vec::with_capacity(CHUNK_ROWS * columns),
             columns,
+            style,
             sent: 0,
             rows: 0,
         }
@@ -224,34 +243,80 @@ impl RowWriter {
         if self.buf.is_empty() {
             return Ok(());
         }
-        let fresh = self
-            .spare_rows
-            .try_recv()
-            .unwrap_or_else(|_| Vec::with_capacity(CHUNK_ROWS * self.columns));
-        let chunk = std::mem::replace(&mut self.buf, fresh);
-        let k = self.sent % FORMATTERS;
+        let first = self.sent == 0;
         self.sent += 1;
-        if self.txs.is_empty() || self.txs[k].send(chunk).is_err() {
+        let spare = self.spares.lock().ok().and_then(|mut s| s.rows.pop());
+        let fresh = spare.unwrap_or_else(|| Vec::with_capacity(CHUNK_ROWS * self.columns));
+        let rows = std::mem::replace(&mut self.buf, fresh);
+        let Some(tx) = &self.tx else {
             return Err(self.stopped());
-        }
-        Ok(())
+        };
+        let sent = match tx.try_send(Job::Rows { rows, first }) {
+            Ok(()) => Ok(()),
+            // the writer is behind (its queue full): format the chunk here instead of waiting
+            Err(mpsc::TrySendError::Full(Job::Rows { mut rows, first })) => {
+                let mut text = spare_text(&self.spares, CHUNK_ROWS * self.columns);
+                format_chunk(&rows, self.columns, self.style, first, &mut text);
+                // keep these rows' buffer for the next chunk, the fresh one for later
+                rows.clear();
+                let fresh = std::mem::replace(&mut self.buf, rows);
+                if let Ok(mut s) = self.spares.lock() {
+                    s.rows.push(fresh);
+                }
+                tx.send(Job::Text(text)).map_err(|_| ())
+            }
+            Err(_) => Err(()),
+        };
+        sent.map_err(|()| self.stopped())
     }
 
     fn stopped(&mut self) -> String {
-        self.txs.clear();
+        self.tx = None;
         match self.handle.take().map(|h| h.join()) {
             Some(Ok(Err(e))) => e,
             _ => "the writer stopped".into(),
         }
     }
 
-    /// Write what is queued, stop the threads and hand back the sink for what follows the rows.
+    /// Write what is queued, stop the thread and hand back the sink for what follows the rows.
     pub fn finish(mut self) -> Result<Box<dyn Write + Send>, String> {
         self.flush_chunk()?;
-        self.txs.clear();
+        self.tx = None;
         match self.handle.take().map(|h| h.join()) {
             Some(Ok(r)) => r,
             _ => Err("the writer thread failed".into()),
+        }
+    }
+}
+
+/// The cores other than the calling thread's (Linux, two or more cores allowed): the writer
+/// thread runs there. Without it the scheduler woke the writer on the producer's core and left
+/// it there for the whole run (both threads on one core, the other idle: measured with `perf
+/// sched` on the 2-core VM), so formatting did not overlap the run.
+struct OtherCores(#[cfg(target_os = "linux")] Option<rustix::thread::CpuSet>);
+
+fn other_cores() -> OtherCores {
+    #[cfg(target_os = "linux")]
+    {
+        use rustix::thread::{sched_getaffinity, sched_getcpu};
+        let set = sched_getaffinity(None).ok().and_then(|mut set| {
+            (set.count() >= 2).then(|| {
+                set.unset(sched_getcpu());
+                set
+            })
+        });
+        OtherCores(set)
+    }
+    #[cfg(not(target_os = "linux"))]
+    OtherCores()
+}
+
+impl OtherCores {
+    /// Restrict the calling thread to those cores (nothing elsewhere, or if refused).
+    fn apply(&self) {
+        #[cfg(target_os = "linux")]
+        if let Some(set) = &self.0 {
+            let _ = rustix::thread::sched_setaffinity(None, set);
         }
     }
 }

@@ -156,14 +156,25 @@ pub fn push_number(out: &mut String, v: f64) {
 /// The most bytes [`format_number`] writes.
 pub const NUMBER_BYTES: usize = 24;
 
-/// Write `v` as [`push_number`] does into `text`, returning its length (ASCII).
+/// Write `v` as [`push_number`] does into `text`, returning its length (ASCII). The digits are
+/// Żmij's (`zmij`, Schubfach's shortest round-trip digits, twice as fast as Ryū here); a positive
+/// exponent is written without its `+` (`1e16`), as Ryū did.
 pub fn format_number(v: f64, text: &mut [u8; NUMBER_BYTES]) -> usize {
     let v = v + 0.0; // -0 -> 0
-    let mut b = ryu::Buffer::new();
+    let mut b = zmij::Buffer::new();
     let t = b.format(v);
-    let t = t.strip_suffix(".0").unwrap_or(t);
+    let t = t.strip_suffix(".0").unwrap_or(t).as_bytes();
+    if v.abs() >= 1e15 {
+        // exponent form from 1e16 on: drop the exponent's '+'
+        let mut n = 0;
+        for &c in t.iter().filter(|&&c| c != b'+').take(NUMBER_BYTES) {
+            text[n] = c;
+            n += 1;
+        }
+        return n;
+    }
     let n = t.len().min(NUMBER_BYTES);
-    text[..n].copy_from_slice(&t.as_bytes()[..n]);
+    text[..n].copy_from_slice(&t[..n]);
     n
 }
 
@@ -176,4 +187,57 @@ pub fn push_csv_row(out: &mut String, values: &[f64]) {
         push_number(out, *v);
     }
     out.push('\n');
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn text(v: f64) -> alloc::string::String {
+        let mut s = alloc::string::String::new();
+        push_number(&mut s, v);
+        s
+    }
+
+    #[test]
+    fn numbers_are_shortest_round_trip_text() {
+        for (v, want) in [
+            (0.0, "0"),
+            (-0.0, "0"),
+            (1.0, "1"),
+            (-2.5, "-2.5"),
+            (7.65, "7.65"),
+            (3.2046424451178063e-7, "3.2046424451178063e-7"),
+            (1e16, "1e16"),
+            (-1.7976931348623157e308, "-1.7976931348623157e308"),
+            (5e-324, "5e-324"),
+            (123456.0, "123456"),
+            (f64::NAN, "NaN"),
+            (f64::INFINITY, "inf"),
+            (f64::NEG_INFINITY, "-inf"),
+        ] {
+            assert_eq!(text(v), want, "{v:e}");
+        }
+        // a seeded walk over all bit patterns and over decimal magnitudes: parsed back to the
+        // same bits, never a '+', never more than NUMBER_BYTES
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        for _ in 0..200_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let u = (state >> 11) as f64 / (1u64 << 53) as f64;
+            for v in [
+                f64::from_bits(state),
+                (u - 0.5) * libm::pow(10.0, 60.0 * u - 30.0),
+            ] {
+                if !v.is_finite() {
+                    continue;
+                }
+                let t = text(v);
+                assert!(t.len() <= NUMBER_BYTES && !t.contains('+'), "{t}");
+                let back: f64 = t.parse().unwrap();
+                assert_eq!(back.to_bits(), (v + 0.0).to_bits(), "{v:e} -> {t}");
+            }
+        }
+    }
 }

@@ -210,7 +210,8 @@ where
                 continue;
             }
             // step-size factor from the third-order error estimate
-            let fac = if err == 0.0 {
+            // (below 0.004 the factor is over 5: the clamp's, without the power)
+            let fac = if err < 0.004 {
                 5.0
             } else {
                 (0.8 * libm::pow(err, -1.0 / 3.0)).clamp(0.2, 5.0)
@@ -247,7 +248,8 @@ where
                 continue;
             }
             // 3-point Gauss is of order 6: the error estimate scales as h^7
-            let qfac = if qe == 0.0 {
+            // (below 2.6e-6 the factor is over 5)
+            let qfac = if qe < 2.6e-6 {
                 5.0
             } else {
                 (0.8 * libm::pow(qe, -1.0 / 7.0)).clamp(0.2, 5.0)

@@ -123,10 +123,10 @@ fn run_span<D: Drive + ?Sized>(
     sys: &VehicleOde<'_, D>,
     rs: &mut RunState,
     t_stop: f64,
-    emit: &mut dyn FnMut(&Sample) -> Result<(), SimError>,
+    sink: &mut Sink<'_>,
 ) -> Result<(), SimError> {
     if let Some(first) = rs.first.take() {
-        emit(&first)?;
+        sink.put(&first)?;
     }
     let r = &config.run;
     let (out_dt, t_end, n) = (r.out_dt_s, r.t_end_s, rs.n);
@@ -143,26 +143,24 @@ fn run_span<D: Drive + ?Sized>(
         last = st.y1;
         let tol = 1e-9 * out_dt;
         // the pose of the last sample inside this step: the next one continues from it
-        let mut from_t = st.t0;
-        let mut from = st.y0;
+        let mut cursor = None;
         while *next <= n_grid {
             let ts = *next as f64 * out_dt;
             if ts > st.t1 + tol {
                 break;
             }
             if (ts - st.t1).abs() <= tol {
-                emit(&sys.sample(ts, &st.y1[..n]))?;
+                sink.sample(sys, ts, &st.y1[..n])?;
             } else {
-                st.eval_continued(sys, from_t, &from, ts, &mut yi);
-                emit(&sys.sample(ts, &yi[..n]))?;
-                from_t = ts;
-                from = yi;
+                let cur = cursor.get_or_insert_with(|| st.sampler(sys));
+                st.sample(sys, cur, ts, &mut yi);
+                sink.sample(sys, ts, &yi[..n])?;
             }
             *last_t = ts;
             *next += 1;
         }
         if st.t1 >= t_end && *last_t < t_end - tol {
-            emit(&sys.sample(t_end, &st.y1[..n]))?;
+            sink.sample(sys, t_end, &st.y1[..n])?;
             *last_t = t_end;
         }
         Ok(())
@@ -203,11 +201,48 @@ fn check_in_memory(config: &Config) -> Result<(), SimError> {
     Ok(())
 }
 
-/// Collect samples into a vector.
-fn keep(samples: &mut Vec<Sample>) -> impl FnMut(&Sample) -> Result<(), SimError> + '_ {
-    |s: &Sample| {
-        samples.push(*s);
-        Ok(())
+/// Where a run's samples go: kept in memory (each written in place at the end of the vector) or
+/// handed to a closure as they are computed.
+pub(super) enum Sink<'a> {
+    Keep(&'a mut Vec<Sample>),
+    /// The closure, and the sample it is shown (written in place too).
+    Stream(
+        &'a mut dyn FnMut(&Sample) -> Result<(), SimError>,
+        &'a mut Sample,
+    ),
+}
+
+impl Sink<'_> {
+    fn put(&mut self, s: &Sample) -> Result<(), SimError> {
+        match self {
+            Sink::Keep(v) => {
+                v.push(*s);
+                Ok(())
+            }
+            Sink::Stream(f, _) => f(s),
+        }
+    }
+
+    /// The sample of `sys` at state `y`, time `t`.
+    fn sample<D: Drive + ?Sized>(
+        &mut self,
+        sys: &VehicleOde<'_, D>,
+        t: f64,
+        y: &[f64],
+    ) -> Result<(), SimError> {
+        match self {
+            Sink::Keep(v) => {
+                v.push(Sample::default());
+                if let Some(last) = v.last_mut() {
+                    sys.sample_into(t, y, last);
+                }
+                Ok(())
+            }
+            Sink::Stream(f, scratch) => {
+                sys.sample_into(t, y, scratch);
+                f(scratch)
+            }
+        }
     }
 }
 
@@ -239,7 +274,7 @@ pub fn simulate_with<D: Drive + ?Sized>(config: &Config, drive: &D) -> Result<Ru
         &sys,
         &mut rs,
         config.run.t_end_s,
-        &mut keep(&mut samples),
+        &mut Sink::Keep(&mut samples),
     )?;
     rs.samples = samples;
     Ok(finish_run(drive, rs, Vec::new()))

@@ -32,10 +32,19 @@ impl<D: Drive + ?Sized> VehicleOde<'_, D> {
 
     /// The output sample at a state.
     pub fn sample(&self, t: f64, y: &[f64]) -> Sample {
+        let mut s = Sample::default();
+        self.sample_into(t, y, &mut s);
+        s
+    }
+
+    /// The output sample at a state, written into `out` (a run kept in memory writes it in
+    /// place: building it aside and copying it in cost a sixth of a paper A run with dense
+    /// output).
+    pub fn sample_into(&self, t: f64, y: &[f64], out: &mut Sample) {
         let (om, f) = self.forces_at(t, y);
         let mut extra = [0.0; crate::drive::MAX_OUTPUTS];
         self.drive.outputs(t, &y[VEHICLE_STATES..], &mut extra);
-        Sample {
+        *out = Sample {
             t,
             x: y[0],
             y: y[1],
@@ -57,7 +66,7 @@ impl<D: Drive + ?Sized> VehicleOde<'_, D> {
             p_l: f.left.thrust_n * f.left.sprocket_speed_m_s,
             p_r: f.right.thrust_n * f.right.sprocket_speed_m_s,
             extra,
-        }
+        };
     }
 }
 
@@ -97,6 +106,35 @@ impl<D: Drive + ?Sized> OdeSystem for VehicleOde<'_, D> {
         let p = pose_rates(y[PSI], y[U], y[V]);
         dq[0] = p[0];
         dq[1] = p[1];
+    }
+
+    /// `X' = u c - v s`, `Y' = u s + v c` (`c, s = cos, sin psi`) and, with `p = psi'`,
+    /// `X'' = u' c - v' s - p Y'`, `Y'' = u' s + v' c + p X'`,
+    /// `X''' = u'' c - v'' s - p (u' s + v' c) - p' Y' - p Y''`,
+    /// `Y''' = u'' s + v'' c + p (u' c - v' s) + p' X' + p X''`.
+    fn quadrature_jet(
+        &self,
+        _t: f64,
+        y: &[f64],
+        dy: &[f64],
+        ddy: &[f64],
+        g: &mut [[f64; 3]],
+    ) -> bool {
+        let (s, c) = libm::sincos(y[PSI]);
+        let (u, v, p) = (y[U], y[V], dy[PSI]);
+        let x1 = u * c - v * s;
+        let y1 = u * s + v * c;
+        let (au, av) = (dy[U], dy[V]);
+        let rx1 = au * c - av * s;
+        let ry1 = au * s + av * c;
+        let x2 = rx1 - p * y1;
+        let y2 = ry1 + p * x1;
+        let (bu, bv, pp) = (ddy[U], ddy[V], ddy[PSI]);
+        let x3 = (bu * c - bv * s) - p * ry1 - pp * y1 - p * y2;
+        let y3 = (bu * s + bv * c) + p * rx1 + pp * x1 + p * x2;
+        g[0] = [x1, x2, x3];
+        g[1] = [y1, y2, y3];
+        true
     }
 
     fn time_dependent(&self) -> bool {

@@ -128,21 +128,18 @@ impl Simulation {
         span_s: f64,
         emit: &mut dyn FnMut(&Sample) -> Result<(), SimError>,
     ) -> Result<bool, SimError> {
-        self.run_to(self.state.t + span_s, emit)
+        let mut shown = Sample::default();
+        self.run_to(self.state.t + span_s, &mut Sink::Stream(emit, &mut shown))
     }
 
-    /// Integrate to `t_stop` (at most the end), handing each sample to `emit`.
-    fn run_to(
-        &mut self,
-        t_stop: f64,
-        emit: &mut dyn FnMut(&Sample) -> Result<(), SimError>,
-    ) -> Result<bool, SimError> {
+    /// Integrate to `t_stop` (at most the end), handing each sample to `sink`.
+    fn run_to(&mut self, t_stop: f64, sink: &mut Sink<'_>) -> Result<bool, SimError> {
         let sys = VehicleOde {
             model: Model::new(&self.config.params),
             drive: &self.drive,
             ground: self.ground.as_ref(),
         };
-        run_span(&self.config, &sys, &mut self.state, t_stop, emit)?;
+        run_span(&self.config, &sys, &mut self.state, t_stop, sink)?;
         Ok(self.is_done())
     }
 
@@ -200,7 +197,7 @@ impl Simulation {
         if samples.capacity() == 0 {
             samples.reserve(expected_samples(&self.config));
         }
-        let r = self.run_to(t_s, &mut keep(&mut samples));
+        let r = self.run_to(t_s, &mut Sink::Keep(&mut samples));
         self.state.samples = samples;
         r
     }
