@@ -59,7 +59,9 @@ pub fn exp_neg(x: f64) -> f64 {
 /// fifth of a paper A run with dense output): below 0.35 the series
 /// `-x (1 - x/2! + x^2/3! - ... + x^12/13!)` by Estrin's scheme (no cancellation near 0); up to 40
 /// `exp_neg(x) - 1` (its 6e-15 at the edge of its reduced range, and two bits lost to the
-/// subtraction just above 0.35: 1e-14 there); beyond, -1.
+/// subtraction just above 0.35: 1e-14 there); beyond, -1. Inlined: called as a function it
+/// cost a spill and reload of a dozen registers around each call in the forces.
+#[inline(always)]
 pub fn expm1_neg(x: f64) -> f64 {
     if x >= 40.0 {
         return -1.0;

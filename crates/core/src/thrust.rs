@@ -10,10 +10,13 @@ use libm::{exp, tan};
 /// about 1 cm/s) in the denominator makes the slip go smoothly to 0 when both speeds are near 0,
 /// so a locked track on a slope behaves like regularised Coulomb friction instead of a sign jump.
 pub fn slip(sprocket_speed_m_s: f64, ground_speed_m_s: f64, stick_speed_m_s: f64) -> f64 {
-    let den = sprocket_speed_m_s
-        .abs()
-        .max(ground_speed_m_s.abs())
-        .max(stick_speed_m_s);
+    // plain comparisons, not `f64::max` (whose NaN rule costs a dozen instructions a call at every
+    // evaluation of the forces): the same value for any input, a NaN speed still gives NaN
+    let larger = |a: f64, b: f64| if a > b { a } else { b };
+    let den = larger(
+        larger(sprocket_speed_m_s.abs(), ground_speed_m_s.abs()),
+        stick_speed_m_s,
+    );
     ((sprocket_speed_m_s - ground_speed_m_s) / den).clamp(-1.0, 1.0)
 }
 

@@ -95,11 +95,18 @@ impl DenseStep {
     ) -> bool {
         let q = self.quadrature;
         let h = self.t1 - self.t0;
-        self.hermite(t, q, y);
         if h <= 0.0 {
+            self.hermite(t, q, y);
             return false;
         }
         let s = (t - self.t0) / h;
+        // the value's basis exactly as in `hermite` (the same bits), its derivatives' beside it
+        let s2 = s * s;
+        let s3 = s2 * s;
+        let h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
+        let h10 = s3 - 2.0 * s2 + s;
+        let h01 = -2.0 * s3 + 3.0 * s2;
+        let h11 = s3 - s2;
         let (a1, b1, c1) = (
             6.0 * s * (s - 1.0) / h,
             (3.0 * s - 4.0) * s + 1.0,
@@ -111,9 +118,11 @@ impl DenseStep {
             (6.0 * s - 2.0) / h,
         );
         for i in q..self.n {
-            let d = self.y0[i] - self.y1[i];
-            work.dy[i] = a1 * d + b1 * self.f0[i] + c1 * self.f1[i];
-            work.ddy[i] = a2 * d + b2 * self.f0[i] + c2 * self.f1[i];
+            let (y0, f0, y1, f1) = (self.y0[i], self.f0[i], self.y1[i], self.f1[i]);
+            y[i] = h00 * y0 + h10 * h * f0 + h01 * y1 + h11 * h * f1;
+            let d = y0 - y1;
+            work.dy[i] = a1 * d + b1 * f0 + c1 * f1;
+            work.ddy[i] = a2 * d + b2 * f0 + c2 * f1;
         }
         let n = self.n;
         sys.quadrature_jet(t, &y[..n], &work.dy[..n], &work.ddy[..n], &mut work.g[..q])
