@@ -273,7 +273,8 @@ fn value(rng: &mut Rng, flag: &str, dir: &std::path::Path, k: usize) -> String {
 
 #[test]
 fn every_command_and_reader_fails_cleanly_or_succeeds_finitely() {
-    let dir: PathBuf = std::env::temp_dir().join(format!("tracksim-fuzz-{}", std::process::id()));
+    let dir: PathBuf = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("tracksim-fuzz-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let exe = env!("CARGO_BIN_EXE_tracksim");
     let seed = std::env::var("TRACKSIM_FUZZ_SEED")

@@ -16,10 +16,12 @@ pub(crate) type Matrix = [[f64; MAX_STATES]; MAX_STATES];
 /// Factor the leading `m x m` block of `a` in place (`L` below the diagonal, unit diagonal implied;
 /// `U` on and above). Returns `false` if the matrix is singular or not finite.
 pub(crate) fn factor(a: &mut Matrix, m: usize, piv: &mut [usize; MAX_STATES]) -> bool {
+    // (rows and columns as slices of the leading block: the loops then run without bounds checks)
+    let a = &mut a[..m];
     for k in 0..m {
         let mut p = k;
         let mut best = a[k][k].abs();
-        for (i, row) in a.iter().enumerate().take(m).skip(k + 1) {
+        for (i, row) in a.iter().enumerate().skip(k + 1) {
             if row[k].abs() > best {
                 best = row[k].abs();
                 p = i;
@@ -32,13 +34,16 @@ pub(crate) fn factor(a: &mut Matrix, m: usize, piv: &mut [usize; MAX_STATES]) ->
         if p != k {
             a.swap(p, k);
         }
-        let inv = 1.0 / a[k][k];
-        for i in k + 1..m {
-            let f = a[i][k] * inv;
-            a[i][k] = f;
+        let (top, below) = a.split_at_mut(k + 1);
+        let pivot = &top[k][..m];
+        let inv = 1.0 / pivot[k];
+        for row in below.iter_mut() {
+            let row = &mut row[..m];
+            let f = row[k] * inv;
+            row[k] = f;
             if f != 0.0 {
-                for j in k + 1..m {
-                    a[i][j] -= f * a[k][j];
+                for (x, &u) in row[k + 1..].iter_mut().zip(&pivot[k + 1..]) {
+                    *x -= f * u;
                 }
             }
         }
@@ -48,22 +53,24 @@ pub(crate) fn factor(a: &mut Matrix, m: usize, piv: &mut [usize; MAX_STATES]) ->
 
 /// Solve `A x = b` in place with the factors from [`factor`].
 pub(crate) fn solve(a: &Matrix, m: usize, piv: &[usize; MAX_STATES], b: &mut [f64]) {
+    let b = &mut b[..m];
     for k in 0..m {
         b.swap(k, piv[k]);
     }
     for i in 0..m {
-        let mut s = b[i];
-        for j in 0..i {
-            s -= a[i][j] * b[j];
-        }
-        b[i] = s;
+        let (done, rest) = b.split_at_mut(i);
+        rest[0] = a[i][..i]
+            .iter()
+            .zip(done.iter())
+            .fold(rest[0], |s, (l, x)| s - l * x);
     }
     for i in (0..m).rev() {
-        let mut s = b[i];
-        for j in i + 1..m {
-            s -= a[i][j] * b[j];
-        }
-        b[i] = s / a[i][i];
+        let (head, done) = b.split_at_mut(i + 1);
+        let s = a[i][i + 1..m]
+            .iter()
+            .zip(done.iter())
+            .fold(head[i], |s, (u, x)| s - u * x);
+        head[i] = s / a[i][i];
     }
 }
 

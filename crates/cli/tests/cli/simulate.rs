@@ -24,7 +24,8 @@ fn simulate_writes_csv_with_the_required_header() {
 
 #[test]
 fn simulate_options_and_json() {
-    let dir = std::env::temp_dir().join(format!("tracksim-cli-{}", std::process::id()));
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("tracksim-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("run.json");
     let o = tracksim(&[
@@ -127,7 +128,8 @@ fn byte_runs_add_drive_columns() {
 
 #[test]
 fn simulate_follows_waypoints_in_closed_loop() {
-    let dir = std::env::temp_dir().join(format!("tracksim-follow-{}", std::process::id()));
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("tracksim-follow-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("lane.csv");
     let mut csv = String::from("x,y\n");
@@ -199,7 +201,8 @@ fn simulate_follows_waypoints_in_closed_loop() {
 
 #[test]
 fn simulate_on_a_ground_map() {
-    let dir = std::env::temp_dir().join(format!("tracksim-ground-{}", std::process::id()));
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("tracksim-ground-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let map = dir.join("split.json");
     std::fs::write(

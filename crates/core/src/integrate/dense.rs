@@ -67,6 +67,11 @@ const GAUSS3: [(f64, f64); 3] = [
 
 impl DenseStep {
     fn hermite(&self, t: f64, from: usize, out: &mut [f64]) {
+        self.hermite_of(t, from..self.n, out);
+    }
+
+    /// The Hermite interpolant of components `range` at `t` into `out[range]`.
+    fn hermite_of(&self, t: f64, range: core::ops::Range<usize>, out: &mut [f64]) {
         let h = self.t1 - self.t0;
         let s = if h > 0.0 { (t - self.t0) / h } else { 1.0 };
         let s2 = s * s;
@@ -75,7 +80,7 @@ impl DenseStep {
         let h10 = s3 - 2.0 * s2 + s;
         let h01 = -2.0 * s3 + 3.0 * s2;
         let h11 = s3 - s2;
-        for i in from..self.n {
+        for i in range {
             out[i] =
                 h00 * self.y0[i] + h10 * h * self.f0[i] + h01 * self.y1[i] + h11 * h * self.f1[i];
         }
@@ -120,6 +125,10 @@ impl DenseStep {
         for i in q..self.n {
             let (y0, f0, y1, f1) = (self.y0[i], self.f0[i], self.y1[i], self.f1[i]);
             y[i] = h00 * y0 + h10 * h * f0 + h01 * y1 + h11 * h * f1;
+        }
+        // the derivatives of what the quadrature rates read only
+        for i in sys.quadrature_inputs() {
+            let (y0, f0, y1, f1) = (self.y0[i], self.f0[i], self.y1[i], self.f1[i]);
             let d = y0 - y1;
             work.dy[i] = a1 * d + b1 * f0 + c1 * f1;
             work.ddy[i] = a2 * d + b2 * f0 + c2 * f1;
@@ -242,7 +251,7 @@ impl DenseStep {
         let mut dq = [0.0; MAX_STATES];
         for &(x, wgt) in &GAUSS3 {
             let tau = mid + half * x;
-            self.hermite(tau, q, &mut yi);
+            self.hermite_of(tau, sys.quadrature_inputs(), &mut yi);
             sys.quadrature_rates(tau, &yi[..self.n], &mut dq[..q]);
             for i in 0..q {
                 acc[i] += wgt * half * dq[i];

@@ -28,10 +28,17 @@ pub trait OdeSystem {
     fn quadrature_len(&self) -> usize;
     /// Rates of the dynamic components: fill `dy[q..dim]` (the rest is ignored).
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]);
-    /// Rates of the quadrature components: fill `dq[..q]` from `y[q..]`.
+    /// Rates of the quadrature components: fill `dq[..q]` from `y`'s [`OdeSystem::quadrature_inputs`].
     fn quadrature_rates(&self, t: f64, y: &[f64], dq: &mut [f64]);
+    /// The components (inside `quadrature_len()..dim()`) the quadrature rates read: the dense
+    /// output interpolates only these at the quadrature's nodes (a drive's states need not be).
+    /// All dynamic components unless known.
+    fn quadrature_inputs(&self) -> core::ops::Range<usize> {
+        self.quadrature_len()..self.dim()
+    }
     /// The quadrature rates and their first two time derivatives along a trajectory through
-    /// `y` with rates `dy` and second derivatives `ddy` (their components `q..`): fill
+    /// `y` with rates `dy` and second derivatives `ddy` (their components `q..`; of `dy` and `ddy`
+    /// only the [`OdeSystem::quadrature_inputs`] are set): fill
     /// `g[i] = [g_i, g_i', g_i'']` for `i < q` and return true. Samples between steps then cost one
     /// evaluation each ([`DenseStep::sample`]). The default provides none (false): samples use
     /// 3-point Gauss over [`OdeSystem::quadrature_rates`].

@@ -97,7 +97,9 @@ where
                 t_stop = bp;
             }
         }
-        // Jacobian of the dynamic block by forward differences (columns of the quadratures are zero).
+        // Jacobian of the dynamic block by forward differences (columns of the quadratures are zero);
+        // each column perturbs one component of a copy of the state and puts it back
+        ytmp = y;
         for j in 0..m {
             if sys.rates_ignore(q + j) {
                 for row in jac.iter_mut().take(m) {
@@ -111,9 +113,9 @@ where
             // 1 (as for states of order one) makes the columns of slow speeds (a few cm/s on
             // very stiff soil) so inaccurate that the step collapses to microseconds.
             let del = 1.5e-8 * yj.abs().max(1e-3);
-            ytmp = y;
             ytmp[q + j] = yj + del;
             sys.rhs(t, &ytmp[..n], &mut fa[..n]);
+            ytmp[q + j] = yj;
             for i in 0..m {
                 jac[i][j] = (fa[q + i] - f0[q + i]) / del;
             }

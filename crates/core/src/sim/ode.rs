@@ -102,6 +102,11 @@ impl<D: Drive + ?Sized> OdeSystem for VehicleOde<'_, D> {
         i == PSI && self.model.params.slope.grade == 0.0 && self.ground.is_none()
     }
 
+    fn quadrature_inputs(&self) -> core::ops::Range<usize> {
+        // X' and Y' read psi, u and v
+        PSI..V + 1
+    }
+
     fn quadrature_rates(&self, _t: f64, y: &[f64], dq: &mut [f64]) {
         let p = pose_rates(y[PSI], y[U], y[V]);
         dq[0] = p[0];
