@@ -65,6 +65,19 @@ const GAUSS3: [(f64, f64); 3] = [
     (0.774_596_669_241_483_4, 5.0 / 9.0),
 ];
 
+/// The cubic Hermite basis at `s` in [0, 1]: `[h00, h10, h01, h11]`, the weights of `y0`,
+/// `h f0`, `y1` and `h f1`.
+fn hermite_basis(s: f64) -> [f64; 4] {
+    let s2 = s * s;
+    let s3 = s2 * s;
+    [
+        2.0 * s3 - 3.0 * s2 + 1.0,
+        s3 - 2.0 * s2 + s,
+        -2.0 * s3 + 3.0 * s2,
+        s3 - s2,
+    ]
+}
+
 impl DenseStep {
     fn hermite(&self, t: f64, from: usize, out: &mut [f64]) {
         self.hermite_of(t, from..self.n, out);
@@ -74,12 +87,7 @@ impl DenseStep {
     fn hermite_of(&self, t: f64, range: core::ops::Range<usize>, out: &mut [f64]) {
         let h = self.t1 - self.t0;
         let s = if h > 0.0 { (t - self.t0) / h } else { 1.0 };
-        let s2 = s * s;
-        let s3 = s2 * s;
-        let h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
-        let h10 = s3 - 2.0 * s2 + s;
-        let h01 = -2.0 * s3 + 3.0 * s2;
-        let h11 = s3 - s2;
+        let [h00, h10, h01, h11] = hermite_basis(s);
         for i in range {
             out[i] =
                 h00 * self.y0[i] + h10 * h * self.f0[i] + h01 * self.y1[i] + h11 * h * self.f1[i];
@@ -105,13 +113,8 @@ impl DenseStep {
             return false;
         }
         let s = (t - self.t0) / h;
-        // the value's basis exactly as in `hermite` (the same bits), its derivatives' beside it
-        let s2 = s * s;
-        let s3 = s2 * s;
-        let h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
-        let h10 = s3 - 2.0 * s2 + s;
-        let h01 = -2.0 * s3 + 3.0 * s2;
-        let h11 = s3 - s2;
+        // the value's basis as in `hermite` (the same bits), its derivatives' beside it
+        let [h00, h10, h01, h11] = hermite_basis(s);
         let (a1, b1, c1) = (
             6.0 * s * (s - 1.0) / h,
             (3.0 * s - 4.0) * s + 1.0,
@@ -316,16 +319,16 @@ mod tests {
             ddy: &[f64],
             g: &mut [[f64; 3]],
         ) -> bool {
-            // the vehicle's formulas (sim/ode.rs) with psi = y[2], u = y[3], v = y[4]
-            let (s, c) = libm::sincos(y[2]);
-            let (u, v, p) = (y[3], y[4], dy[2]);
-            let (x1, y1) = (u * c - v * s, u * s + v * c);
-            let (rx1, ry1) = (dy[3] * c - dy[4] * s, dy[3] * s + dy[4] * c);
-            let (x2, y2) = (rx1 - p * y1, ry1 + p * x1);
-            let x3 = (ddy[3] * c - ddy[4] * s) - p * ry1 - ddy[2] * y1 - p * y2;
-            let y3 = (ddy[3] * s + ddy[4] * c) + p * rx1 + ddy[2] * x1 + p * x2;
-            g[0] = [x1, x2, x3];
-            g[1] = [y1, y2, y3];
+            // the vehicle's formulas with psi = y[2], u = y[3], v = y[4]
+            let [gx, gy] = crate::dynamics::pose_jet(
+                y[2],
+                y[3],
+                y[4],
+                [dy[2], dy[3], dy[4]],
+                [ddy[2], ddy[3], ddy[4]],
+            );
+            g[0] = gx;
+            g[1] = gy;
             true
         }
         fn time_dependent(&self) -> bool {

@@ -113,10 +113,7 @@ impl<D: Drive + ?Sized> OdeSystem for VehicleOde<'_, D> {
         dq[1] = p[1];
     }
 
-    /// `X' = u c - v s`, `Y' = u s + v c` (`c, s = cos, sin psi`) and, with `p = psi'`,
-    /// `X'' = u' c - v' s - p Y'`, `Y'' = u' s + v' c + p X'`,
-    /// `X''' = u'' c - v'' s - p (u' s + v' c) - p' Y' - p Y''`,
-    /// `Y''' = u'' s + v'' c + p (u' c - v' s) + p' X' + p X''`.
+    /// The pose rates' jet: [`crate::dynamics::pose_jet`].
     fn quadrature_jet(
         &self,
         _t: f64,
@@ -125,20 +122,15 @@ impl<D: Drive + ?Sized> OdeSystem for VehicleOde<'_, D> {
         ddy: &[f64],
         g: &mut [[f64; 3]],
     ) -> bool {
-        let (s, c) = libm::sincos(y[PSI]);
-        let (u, v, p) = (y[U], y[V], dy[PSI]);
-        let x1 = u * c - v * s;
-        let y1 = u * s + v * c;
-        let (au, av) = (dy[U], dy[V]);
-        let rx1 = au * c - av * s;
-        let ry1 = au * s + av * c;
-        let x2 = rx1 - p * y1;
-        let y2 = ry1 + p * x1;
-        let (bu, bv, pp) = (ddy[U], ddy[V], ddy[PSI]);
-        let x3 = (bu * c - bv * s) - p * ry1 - pp * y1 - p * y2;
-        let y3 = (bu * s + bv * c) + p * rx1 + pp * x1 + p * x2;
-        g[0] = [x1, x2, x3];
-        g[1] = [y1, y2, y3];
+        let [gx, gy] = crate::dynamics::pose_jet(
+            y[PSI],
+            y[U],
+            y[V],
+            [dy[PSI], dy[U], dy[V]],
+            [ddy[PSI], ddy[U], ddy[V]],
+        );
+        g[0] = gx;
+        g[1] = gy;
         true
     }
 
