@@ -13,10 +13,7 @@ fn snapshot_a_ground_map_under_the_path() {
         s.set_soil("heavy-clay").unwrap();
         s.set_param("t_end", 20.0).unwrap();
     }
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .wgpu()
-        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
+    let mut h = gpu_harness(a, (1280.0, 800.0));
     h.run();
     h.state().inbox.borrow_mut().push(Incoming {
         kind: FileKind::Params,
@@ -42,10 +39,7 @@ fn a_region_drawn_by_clicks_lays_sand_under_the_path() {
         let mut s = a.session.borrow_mut();
         s.set_soil("heavy-clay").unwrap();
     }
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .wgpu()
-        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
+    let mut h = gpu_harness(a, (1280.0, 800.0));
     h.run();
     let psi0 = h.state().session.borrow().end_point().unwrap().psi;
     h.get_by_label("Draw a region").click();
@@ -88,10 +82,7 @@ fn a_region_drawn_by_clicks_lays_sand_under_the_path() {
 fn follow_tab_follows_a_shape_and_clicks_add_waypoints() {
     let mut a = app("paper-a-bytes-right-turn");
     a.show_timing = false;
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 1000.0))
-        .wgpu()
-        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
+    let mut h = gpu_harness(a, (1280.0, 1000.0));
     h.run();
     h.get_by_label("Follow a path").click();
     h.run();
@@ -128,10 +119,7 @@ fn drive_with_keys_export_and_replay_to_the_bit() {
     // the core as a byte schedule, give the same run (equal digests)
     let mut a = app("paper-a-bytes-right-turn");
     a.show_timing = false;
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 900.0))
-        .wgpu()
-        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
+    let mut h = gpu_harness(a, (1280.0, 900.0));
     h.run();
     h.get_by_label("Drive").click();
     h.run();

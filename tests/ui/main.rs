@@ -27,6 +27,14 @@ pub fn harness(app: TracksimApp, size: (f32, f32)) -> Harness<'static, TracksimA
         .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), app)
 }
 
+/// A harness of `size` rendering through wgpu (for snapshots).
+pub fn gpu_harness(app: TracksimApp, size: (f32, f32)) -> Harness<'static, TracksimApp> {
+    Harness::builder()
+        .with_size(egui::vec2(size.0, size.1))
+        .wgpu()
+        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), app)
+}
+
 /// The end point's Y of the run on screen.
 pub fn end_y(h: &Harness<'_, TracksimApp>) -> f64 {
     h.state().session.borrow().end_point().expect("a run").y

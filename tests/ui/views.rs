@@ -6,10 +6,7 @@ use super::*;
 fn snapshot_main_screen_and_time_series() {
     let mut a = app("paper-a-right-turn");
     a.show_timing = false; // a wall-clock figure would differ from run to run
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .wgpu()
-        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
+    let mut h = gpu_harness(a, (1280.0, 800.0));
     h.run();
     h.state().session.borrow_mut().set_playback_t(6.0);
     h.run();
@@ -92,10 +89,7 @@ fn slip_tab_loads_a_table_fits_and_applies() {
     // predicted points; a fit of two keys runs across frames and applies to the sliders
     let mut a = app("maxxii-indoor-turn");
     a.show_timing = false;
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 1100.0))
-        .wgpu()
-        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
+    let mut h = gpu_harness(a, (1280.0, 1100.0));
     h.run();
     h.state().inbox.borrow_mut().push(Incoming {
         kind: FileKind::Measured,
@@ -169,10 +163,7 @@ fn snapshot_phone_and_pivot_turn_footprints() {
     // width; paper B's pivot turn shows its rotation as footprints
     let mut a = app("paper-b-pivot-turn-v1");
     a.show_timing = false;
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(390.0, 844.0))
-        .wgpu()
-        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
+    let mut h = gpu_harness(a, (390.0, 844.0));
     h.run();
     h.snapshot("phone_pivot_turn");
     let xy = h.state().session.borrow().ui_rect("xy-plot");
@@ -189,10 +180,7 @@ fn snapshot_pinned_runs_beside_the_current_one() {
     // differences; the time series carry the pin too
     let mut a = app("paper-a-right-turn");
     a.show_timing = false;
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .wgpu()
-        .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), a);
+    let mut h = gpu_harness(a, (1280.0, 800.0));
     h.run();
     h.get_by_label("Pin this run").click();
     h.run();

@@ -175,9 +175,10 @@ fn format_chunk(chunk: &[f64], columns: usize, style: RowStyle, first: bool, tex
     }
 }
 
-fn spare_text(spares: &Mutex<Spares>, rows: usize) -> Vec<u8> {
+/// A spare text buffer, or a new one for a chunk of `values` numbers.
+fn spare_text(spares: &Mutex<Spares>, values: usize) -> Vec<u8> {
     let spare = spares.lock().ok().and_then(|mut s| s.texts.pop());
-    spare.unwrap_or_else(|| Vec::with_capacity(rows * 20))
+    spare.unwrap_or_else(|| Vec::with_capacity(values * 20))
 }
 
 impl RowWriter {
@@ -245,24 +246,23 @@ impl RowWriter {
         }
         let first = self.sent == 0;
         self.sent += 1;
-        let spare = self.spares.lock().ok().and_then(|mut s| s.rows.pop());
-        let fresh = spare.unwrap_or_else(|| Vec::with_capacity(CHUNK_ROWS * self.columns));
-        let rows = std::mem::replace(&mut self.buf, fresh);
+        let rows = std::mem::take(&mut self.buf);
         let Some(tx) = &self.tx else {
             return Err(self.stopped());
         };
         let sent = match tx.try_send(Job::Rows { rows, first }) {
-            Ok(()) => Ok(()),
-            // the writer is behind (its queue full): format the chunk here instead of waiting
+            Ok(()) => {
+                let spare = self.spares.lock().ok().and_then(|mut s| s.rows.pop());
+                self.buf = spare.unwrap_or_else(|| Vec::with_capacity(CHUNK_ROWS * self.columns));
+                Ok(())
+            }
+            // the writer is behind (its queue full): format the chunk here instead of waiting,
+            // and keep its buffer for the next one
             Err(mpsc::TrySendError::Full(Job::Rows { mut rows, first })) => {
                 let mut text = spare_text(&self.spares, CHUNK_ROWS * self.columns);
                 format_chunk(&rows, self.columns, self.style, first, &mut text);
-                // keep these rows' buffer for the next chunk, the fresh one for later
                 rows.clear();
-                let fresh = std::mem::replace(&mut self.buf, rows);
-                if let Ok(mut s) = self.spares.lock() {
-                    s.rows.push(fresh);
-                }
+                self.buf = rows;
                 tx.send(Job::Text(text)).map_err(|_| ())
             }
             Err(_) => Err(()),

@@ -140,34 +140,6 @@ impl DenseStep {
         sys.quadrature_jet(t, &y[..n], &work.dy[..n], &work.ddy[..n], &mut work.g[..q])
     }
 
-    /// The state at `t` (within `[t0, t1]`) into `out[..n]`; exactly `y1` at `t1`. Its
-    /// quadratures by 3-point Gauss from `t0`.
-    pub fn eval<S: OdeSystem + ?Sized>(&self, sys: &S, t: f64, out: &mut [f64]) {
-        if t >= self.t1 {
-            out[..self.n].copy_from_slice(&self.y1[..self.n]);
-            return;
-        }
-        let q = self.quadrature;
-        self.hermite(t, q, out);
-        if q > 0 {
-            let acc = self.quadrature_increment(sys, t);
-            for i in 0..q {
-                out[i] = self.y0[i] + acc[i];
-            }
-        }
-    }
-
-    /// Integral of the quadrature rates from `t0` to `t` by 3-point Gauss over the dense output.
-    pub fn quadrature_increment<S: OdeSystem + ?Sized>(
-        &self,
-        sys: &S,
-        t: f64,
-    ) -> [f64; MAX_STATES] {
-        let mut acc = [0.0; MAX_STATES];
-        self.gauss3_into(sys, self.t0, t, &mut acc);
-        acc
-    }
-
     /// Start sampling inside this step: the cursor at `t0`.
     pub fn sampler<S: OdeSystem + ?Sized>(&self, sys: &S) -> Sampler {
         let mut cur = Sampler {
