@@ -19,13 +19,21 @@ use tracksim_tests::{preset, run};
 /// sample instead of two; `integrate::dense`), which moved the last bits of the three adaptive
 /// runs' sampled poses (were 0x4b44_c3ae_5b82_2df5, 0x6d7a_6fe6_60e0_09fc,
 /// 0xfdcf_a41b_a0c5_5fb2; RK4's is unchanged; the whole-run snapshots unchanged).
+///
+/// Session 6: the forces multiply by reciprocals where they divided by constants (the thrust's
+/// `|i| L / K` by the soil's `L / K`, the stick band's `1 / v_eps`, one division for the lateral
+/// integrals' two cut points) and the samples' Hermite derivatives by `1 / h` (fewer divisions on
+/// the critical path: 4 % of a paper A run with dense output). This moved the last bits of paper
+/// A's three runs (were 0xd265_ec30_4b43_5d49, 0x90fb_4c8a_6dc1_2b99, 0x7da6_8aef_47c5_0272; the
+/// contact-patch run's is unchanged; one whole-run snapshot moved by one unit in its last printed
+/// digit: a thrust of 213890.235 N printed to two decimals).
 pub const GOLDEN: &[(&str, &str, u64)] = &[
-    ("paper-a-right-turn", "rk4", 0xd265_ec30_4b43_5d49),
-    ("paper-a-right-turn", "adaptive", 0x90fb_4c8a_6dc1_2b99),
+    ("paper-a-right-turn", "rk4", 0x97af_64b5_b6c2_757c),
+    ("paper-a-right-turn", "adaptive", 0x5d03_0ae8_01b0_92d6),
     (
         "paper-a-bytes-right-turn",
         "adaptive",
-        0x7da6_8aef_47c5_0272,
+        0xbf33_caeb_8b9f_867e,
     ),
     // the contact-patch model (added with its graded quadrature, reviewed in the snapshot
     // `maxxii-indoor-turn`; session 4: the s1 dip graded also when s1 lies just beyond the

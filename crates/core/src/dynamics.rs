@@ -7,7 +7,7 @@ use crate::{
     contact_patch::{Patch, PatchForces, Track},
     friction::{lateral_integrals, regularised_sign, turning_centre_offset_m},
     params::{Params, TrackModel},
-    thrust::{max_thrust_n, slip, thrust_n},
+    thrust::{max_thrust_n, slip, thrust_at_n},
 };
 
 /// Index of global X (m) in the state vector.
@@ -66,6 +66,8 @@ pub struct Terrain {
     pub max_thrust_n: f64,
     /// Shear deformation modulus `K`, in m.
     pub shear_modulus_m: f64,
+    /// The contact length over the shear modulus, `L / K` (the thrust's shear ratio per unit slip).
+    pub length_over_shear_modulus: f64,
     /// Lateral friction per unit length of the track `f_y = mu_y W_t / (2 l)`, in N/m.
     pub lateral_friction_n_per_m: f64,
     /// Motion resistance magnitude of the track `mu_x W_t`, in N.
@@ -123,6 +125,7 @@ impl Model {
             terrain: Terrain {
                 max_thrust_n: 0.0,
                 shear_modulus_m: 0.0,
+                length_over_shear_modulus: 0.0,
                 lateral_friction_n_per_m: 0.0,
                 resistance_n: 0.0,
                 patch: Patch {
@@ -164,6 +167,7 @@ impl Model {
                 soil.friction_angle_rad,
             ),
             shear_modulus_m: soil.shear_modulus_m,
+            length_over_shear_modulus: v.contact_length_m() / soil.shear_modulus_m,
             lateral_friction_n_per_m: mu_y * w_t / (2.0 * v.half_length_m),
             resistance_n: mu_x * w_t,
             patch: Patch {
@@ -180,6 +184,7 @@ impl Model {
 
     /// One track's slip, resistance and speeds, with paper A's thrust when `thrust` (the
     /// contact-patch model computes its own).
+    #[inline(always)]
     fn track(
         &self,
         ground: &Terrain,
@@ -194,12 +199,7 @@ impl Model {
         TrackForces {
             slip: i,
             thrust_n: if thrust {
-                thrust_n(
-                    ground.max_thrust_n,
-                    i,
-                    p.vehicle.contact_length_m(),
-                    ground.shear_modulus_m,
-                )
+                thrust_at_n(ground.max_thrust_n, i, ground.length_over_shear_modulus)
             } else {
                 0.0
             },

@@ -5,8 +5,10 @@
 ///
 /// This is the stick band that stands in for paper A's eq 16: inside `|speed| < v_eps` friction acts
 /// like a stiff viscous damper, outside it is Coulomb's constant magnitude.
+#[inline]
 pub fn regularised_sign(speed_m_s: f64, stick_speed_m_s: f64) -> f64 {
-    (speed_m_s / stick_speed_m_s).clamp(-1.0, 1.0)
+    // by the reciprocal: the constant's division is off the forces' critical path
+    (speed_m_s * (1.0 / stick_speed_m_s)).clamp(-1.0, 1.0)
 }
 
 /// Integrals of the regularised sign of the lateral sliding speed `v + w s` along a track,
@@ -25,15 +27,19 @@ pub fn lateral_integrals(
 ) -> (f64, f64) {
     let l = half_length_m;
     // z(s) = a + k s is the sliding speed in units of the stick speed.
-    let a = v_m_s / stick_speed_m_s;
-    let k = w_rad_s / stick_speed_m_s;
+    // (by reciprocals: the constant's is off the critical path, and one division of the state
+    // instead of four)
+    let inv_eps = 1.0 / stick_speed_m_s;
+    let a = v_m_s * inv_eps;
+    let k = w_rad_s * inv_eps;
     if k == 0.0 {
         let c = a.clamp(-1.0, 1.0);
         return (2.0 * l * c, 0.0);
     }
     // Where z = -1 and z = +1, ordered along s and clamped to the track.
-    let s_m = (-1.0 - a) / k;
-    let s_p = (1.0 - a) / k;
+    let inv_k = 1.0 / k;
+    let s_m = (-1.0 - a) * inv_k;
+    let s_p = (1.0 - a) * inv_k;
     let (lo, hi, first, last) = if k > 0.0 {
         (s_m, s_p, -1.0, 1.0)
     } else {
@@ -51,7 +57,7 @@ pub fn lateral_integrals(
     let d2 = hi * hi - lo * lo;
     let d3 = hi * hi * hi - lo * lo * lo;
     i0 += a * d1 + 0.5 * k * d2;
-    i1 += 0.5 * a * d2 + k * d3 / 3.0;
+    i1 += 0.5 * a * d2 + k * d3 * (1.0 / 3.0);
     // saturated piece [hi, l]
     i0 += last * (l - hi);
     i1 += last * 0.5 * (l * l - hi * hi);

@@ -23,13 +23,19 @@ pub fn slip(sprocket_speed_m_s: f64, ground_speed_m_s: f64, stick_speed_m_s: f64
 /// Janosi-Hanamoto thrust bracket `1 - K/(|i| L) (1 - exp(-|i| L / K))`, the fraction of `F_max`
 /// that a track develops at slip magnitude `|i|` (the shear stress law `tau = tau_max (1 - exp(-j/K))`
 /// with shear displacement `j = i x`, integrated over the contact length `L`).
-///
-/// For small `x = |i| L / K` it uses the series `x/2 - x^2/6 + x^3/24 - x^4/120`, so the value is
-/// exact to rounding near zero slip; elsewhere [`expm1_neg`](crate::float::expm1_neg).
 pub fn janosi_bracket(slip_abs: f64, contact_length_m: f64, shear_modulus_m: f64) -> f64 {
-    let x = slip_abs * contact_length_m / shear_modulus_m;
+    janosi_bracket_at(slip_abs * contact_length_m / shear_modulus_m)
+}
+
+/// [`janosi_bracket`] as a function of `x = |i| L / K` (the shear displacement at the track's
+/// rear end over `K`): `1 - (1 - exp(-x)) / x`.
+///
+/// For small `x` it uses the series `x/2 - x^2/6 + x^3/24 - x^4/120`, so the value is
+/// exact to rounding near zero slip; elsewhere [`expm1_neg`](crate::float::expm1_neg).
+#[inline(always)]
+pub fn janosi_bracket_at(x: f64) -> f64 {
     if x < 1e-3 {
-        x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0 - x / 120.0)))
+        x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0 - x * (1.0 / 120.0))))
     } else {
         1.0 + crate::float::expm1_neg(x) / x
     }
@@ -47,7 +53,14 @@ pub fn max_thrust_n(
 
 /// Thrust of one track `F = F_max sign(i) bracket(|i|)` (model.md's reading of paper A eq 4), in N.
 pub fn thrust_n(max_thrust_n: f64, slip: f64, contact_length_m: f64, shear_modulus_m: f64) -> f64 {
-    let b = janosi_bracket(slip.abs(), contact_length_m, shear_modulus_m);
+    thrust_at_n(max_thrust_n, slip, contact_length_m / shear_modulus_m)
+}
+
+/// [`thrust_n`] with the ratio `L / K` of the contact length to the shear modulus given (a
+/// soil's constant: one multiplication a call instead of a division on the forces' critical path).
+#[inline(always)]
+pub fn thrust_at_n(max_thrust_n: f64, slip: f64, length_over_shear_modulus: f64) -> f64 {
+    let b = janosi_bracket_at(slip.abs() * length_over_shear_modulus);
     if slip < 0.0 {
         -max_thrust_n * b
     } else {

@@ -33,5 +33,5 @@ fn presets_and_params_list_everything() {
 fn digest_prints_the_golden_digests() {
     let o = tracksim(&["digest"]);
     assert!(o.status.success());
-    assert_eq!(stdout(&o).lines().next(), Some("0xd265ec304b435d49"));
+    assert_eq!(stdout(&o).lines().next(), Some("0x97af64b5b6c2757c"));
 }

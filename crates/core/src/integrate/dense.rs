@@ -115,15 +115,17 @@ impl DenseStep {
         let s = (t - self.t0) / h;
         // the value's basis as in `hermite` (the same bits), its derivatives' beside it
         let [h00, h10, h01, h11] = hermite_basis(s);
+        // (by the reciprocal of h: one division a sample instead of four)
+        let inv_h = 1.0 / h;
         let (a1, b1, c1) = (
-            6.0 * s * (s - 1.0) / h,
+            6.0 * s * (s - 1.0) * inv_h,
             (3.0 * s - 4.0) * s + 1.0,
             (3.0 * s - 2.0) * s,
         );
         let (a2, b2, c2) = (
-            (12.0 * s - 6.0) / (h * h),
-            (6.0 * s - 4.0) / h,
-            (6.0 * s - 2.0) / h,
+            (12.0 * s - 6.0) * (inv_h * inv_h),
+            (6.0 * s - 4.0) * inv_h,
+            (6.0 * s - 2.0) * inv_h,
         );
         for i in q..self.n {
             let (y0, f0, y1, f1) = (self.y0[i], self.f0[i], self.y1[i], self.f1[i]);
@@ -195,7 +197,7 @@ impl DenseStep {
         let d = t - cur.t;
         let has_jet = cur.has_jet && self.jet_at(sys, t, out, &mut cur.work);
         if has_jet && 2.0 * d <= self.t1 - self.t0 {
-            let (c1, c2, c3) = (0.5 * d, d * d / 10.0, d * d * d / 120.0);
+            let (c1, c2, c3) = (0.5 * d, d * d * 0.1, d * d * d * (1.0 / 120.0));
             for i in 0..q.min(MAX_JET) {
                 let (a, b) = (cur.g[i], cur.work.g[i]);
                 out[i] = cur.q[i] + (c1 * (a[0] + b[0]) + c2 * (a[1] - b[1]) + c3 * (a[2] + b[2]));
