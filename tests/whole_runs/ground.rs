@@ -172,7 +172,7 @@ fn a_contact_patch_entering_a_patch_feels_it_point_by_point() {
     let on = run(&contact(Some(sand_ahead)));
     let off = run(&contact(None));
     let l = on_half_length();
-    let (mut before, mut front_on) = (0, 0);
+    let (mut before, mut front_on, mut last_deficit) = (0, 0, 0.0);
     for (a, b) in off.samples.iter().zip(&on.samples) {
         if a.x + l < 3.99 {
             assert!(
@@ -184,14 +184,19 @@ fn a_contact_patch_entering_a_patch_feels_it_point_by_point() {
             );
             before += 1;
         } else if a.x + l > 4.2 && a.x < 3.95 {
-            // the front 0.2 m or more on the sand, the centre still on clay
+            // the front 0.2 m or more on the sand, the centre still on clay: the weaker sand
+            // lowers the thrust, by ten times the tolerance above or more (half a newton at
+            // 0.2 m: the front carries the least stress, its shear displacement the smallest),
+            // and the more the longer the piece on sand
+            let deficit = a.f_l - b.f_l;
             assert!(
-                (a.f_l - b.f_l).abs() > 1.0,
-                "t {}: the front on sand changes the thrust: {} vs {}",
+                deficit > 0.1 && deficit > last_deficit - 1e-2,
+                "t {}: the front on sand lowers the thrust: {} vs {} (deficit before {last_deficit})",
                 a.t,
                 a.f_l,
                 b.f_l
             );
+            last_deficit = deficit;
             front_on += 1;
         }
     }
@@ -319,5 +324,47 @@ fn a_region_with_neither_soil_nor_slope_is_refused() {
     assert!(
         e.contains("region 1 `sand`") && e.contains("a soil or a slope"),
         "{e}"
+    );
+}
+
+#[test]
+fn samples_on_a_ground_map_follow_the_ground_between_steps() {
+    // The adaptive integrator evaluates its stages with the pose predicted to the stage's time
+    // (`OdeSystem::rates_read_quadratures`). With the pose of the step's start, the end rates
+    // saw the ground 16 mm behind the vehicle (a 20 ms step at 0.79 m/s), and the samples
+    // between steps (Hermite over those rates) swung w by 6e-5 rad/s and the left thrust
+    // between -13 and 510 N at 50 Hz, one period a step, while the track crossed into the
+    // sand; the steps' own ends were right. A fine RK4 run (all states in its stages) is the
+    // reference.
+    let sand_ahead = Ground {
+        regions: vec![sand(Shape::Rect {
+            x0: 4.0,
+            y0: 0.0,
+            x1: 100.0,
+            y1: 50.0,
+        })],
+    };
+    let mut sc = straight_on(Some(sand_ahead));
+    sc.config.params.track_model = tracksim_core::params::TrackModel::ContactPatch;
+    sc.config.run.out_dt_s = 0.002;
+    sc.config.run.t_end_s = 6.5;
+    let adaptive = run(&sc);
+    sc.config.run.integrator = tracksim_core::config::IntegratorKind::Rk4;
+    sc.config.run.dt_s = 1e-4;
+    let reference = run(&sc);
+    assert_eq!(adaptive.samples.len(), reference.samples.len());
+    let (mut worst_w, mut worst_f): (f64, f64) = (0.0, 0.0);
+    for (a, b) in adaptive.samples.iter().zip(&reference.samples) {
+        assert!((a.x - b.x).abs() < 1e-6, "t {}: x {} vs {}", a.t, a.x, b.x);
+        worst_w = worst_w.max((a.w - b.w).abs());
+        worst_f = worst_f
+            .max((a.f_l - b.f_l).abs())
+            .max((a.f_r - b.f_r).abs());
+    }
+    // (seen: 3e-7 rad/s and 0.06 N; the thrusts range 34-260 N. Before: x off by 1e-6 m, the
+    // thrust by 100 N)
+    assert!(
+        worst_w < 1e-6 && worst_f < 0.5,
+        "w {worst_w:e} rad/s, thrust {worst_f:e} N"
     );
 }

@@ -57,6 +57,13 @@ pub trait OdeSystem {
     fn time_dependent(&self) -> bool;
     /// The first input breakpoint after `t`, which the adaptive integrator steps onto exactly.
     fn next_breakpoint(&self, t: f64) -> Option<f64>;
+    /// Whether the dynamic rates read the quadratures (a vehicle on a ground map: the soil under
+    /// it depends on where it is). The adaptive integrator then evaluates its stages with the
+    /// quadratures predicted to the stage's time (the dynamic states alone are implicit); without
+    /// it they would see the ground where the step began. False unless known.
+    fn rates_read_quadratures(&self) -> bool {
+        false
+    }
     /// Whether no rate depends on component `i` (its Jacobian column is zero, so the implicit
     /// integrator need not difference it: the heading on level ground). False unless known.
     fn rates_ignore(&self, i: usize) -> bool {

@@ -60,6 +60,7 @@ where
     let q = sys.quadrature_len();
     let m = n - q;
     let timed = sys.time_dependent();
+    let reads_q = q > 0 && sys.rates_read_quadratures();
     let mut st = DenseStep {
         t0,
         t1: t0,
@@ -166,6 +167,12 @@ where
             for i in 0..m {
                 ytmp[q + i] = y[q + i] + 0.5 * h * k1[i];
             }
+            if reads_q {
+                // the quadratures at the stage's time, from their rates at the step's start
+                for i in 0..q {
+                    ytmp[i] = y[i] + 0.5 * h * f0[i];
+                }
+            }
             let mut f1 = [0.0; MAX_STATES];
             sys.rhs(t + 0.5 * h, &ytmp[..n], &mut f1[..n]);
             let mut k2 = [0.0; MAX_STATES];
@@ -179,6 +186,16 @@ where
             let mut ynew = y;
             for i in 0..m {
                 ynew[q + i] = y[q + i] + h * k2[i];
+            }
+            if reads_q {
+                // the quadratures at the step's end by the trapezoidal rule over their rates at
+                // both ends (the end rates then see the ground where the step ends; the kept
+                // value is the Gauss quadrature's below)
+                let mut g1 = [0.0; MAX_STATES];
+                sys.quadrature_rates(t + h, &ynew[..n], &mut g1[..q]);
+                for i in 0..q {
+                    ynew[i] = y[i] + 0.5 * h * (f0[i] + g1[i]);
+                }
             }
             let t_new = if last { t_stop } else { t + h };
             // At a breakpoint the end rates belong to this segment: evaluate just before it.

@@ -96,6 +96,11 @@ impl<D: Drive + ?Sized> OdeSystem for VehicleOde<'_, D> {
         }
     }
 
+    fn rates_read_quadratures(&self) -> bool {
+        // the soil and slope under the tracks depend on X, Y
+        self.ground.is_some()
+    }
+
     fn rates_ignore(&self, i: usize) -> bool {
         // the heading enters the rates only through the slope's gravity (and where the tracks
         // are on a ground map)
