@@ -301,7 +301,7 @@ impl Model {
             right,
             lateral_n,
             lateral_moment_n_m,
-            turning_centre_offset_m: turning_centre_offset_m(v, w, l),
+            turning_centre_offset_m: turning_centre_offset_m(u, v, w, l),
             g_x: g.g_x,
             g_y: g.g_y,
         }

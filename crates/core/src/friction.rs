@@ -65,10 +65,13 @@ pub fn lateral_integrals(
 }
 
 /// Turning-centre offset `d_s = clamp(-v / w, -l, l)` (paper A's `d_s`, model.md section 2), in m:
-/// the x-coordinate of the instantaneous centre of rotation, clamped to the track. At `w = 0`
-/// there is no centre and the function returns 0.
-pub fn turning_centre_offset_m(v_m_s: f64, w_rad_s: f64, half_length_m: f64) -> f64 {
-    if w_rad_s == 0.0 {
+/// the x-coordinate of the instantaneous centre of rotation, clamped to the track. Without a turn
+/// there is no centre and the function returns 0: at `w = 0`, and where the yaw rate is rounding
+/// noise, `|w| l <= 1e-9 max(|u|, |v|)` (a radius over a billion half-lengths). A straight run
+/// whose yaw rate is 1e-14 rad/s from the rounding of its two sides otherwise reported `-v / w`
+/// of two noises, anything up to `l` (4.3 m in paper B's slope run).
+pub fn turning_centre_offset_m(u_m_s: f64, v_m_s: f64, w_rad_s: f64, half_length_m: f64) -> f64 {
+    if w_rad_s.abs() * half_length_m <= 1e-9 * u_m_s.abs().max(v_m_s.abs()) || w_rad_s == 0.0 {
         0.0
     } else {
         (-v_m_s / w_rad_s).clamp(-half_length_m, half_length_m)
@@ -120,9 +123,13 @@ mod tests {
         let (i0, i1) = lateral_integrals(v, w, l, 1e-9);
         assert!((i0 - (-2.0 * ds)).abs() < 1e-8);
         assert!((i1 - (l * l - ds * ds)).abs() < 1e-8);
-        assert!((turning_centre_offset_m(v, w, l) - ds).abs() < 1e-15);
-        assert_eq!(turning_centre_offset_m(0.3, 0.0, l), 0.0);
-        assert_eq!(turning_centre_offset_m(-10.0, 0.5, l), l);
+        assert!((turning_centre_offset_m(0.5, v, w, l) - ds).abs() < 1e-15);
+        assert_eq!(turning_centre_offset_m(0.5, 0.3, 0.0, l), 0.0);
+        // a yaw rate of rounding noise is no turn
+        assert_eq!(turning_centre_offset_m(0.13, 2e-22, 1e-14, l), 0.0);
+        // a gentle turn (radius 500 km) still has its centre
+        assert!(turning_centre_offset_m(0.13, -1e-8, 0.13 / 5e5, l) > 0.0);
+        assert_eq!(turning_centre_offset_m(0.5, -10.0, 0.5, l), l);
     }
 
     #[test]
