@@ -71,7 +71,10 @@ pub fn lateral_integrals(
 /// whose yaw rate is 1e-14 rad/s from the rounding of its two sides otherwise reported `-v / w`
 /// of two noises, anything up to `l` (4.3 m in paper B's slope run).
 pub fn turning_centre_offset_m(u_m_s: f64, v_m_s: f64, w_rad_s: f64, half_length_m: f64) -> f64 {
-    if w_rad_s.abs() * half_length_m <= 1e-9 * u_m_s.abs().max(v_m_s.abs()) || w_rad_s == 0.0 {
+    // (plain comparisons: `f64::max`'s NaN rule costs a dozen instructions at every sample)
+    let (au, av) = (u_m_s.abs(), v_m_s.abs());
+    let speed = if au > av { au } else { av };
+    if w_rad_s.abs() * half_length_m <= 1e-9 * speed || w_rad_s == 0.0 {
         0.0
     } else {
         (-v_m_s / w_rad_s).clamp(-half_length_m, half_length_m)
