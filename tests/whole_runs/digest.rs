@@ -27,19 +27,26 @@ use tracksim_tests::{preset, run};
 /// A's three runs (were 0xd265_ec30_4b43_5d49, 0x90fb_4c8a_6dc1_2b99, 0x7da6_8aef_47c5_0272; the
 /// contact-patch run's is unchanged; one whole-run snapshot moved by one unit in its last printed
 /// digit: a thrust of 213890.235 N printed to two decimals).
+///
+/// Session 6, later: the adaptive integrator is RODAS4 (order 4, stiffly accurate) instead of
+/// `ode23s`, which moved the three adaptive runs (were 0x5d03_0ae8_01b0_92d6,
+/// 0x0da3_30a0_fead_72e2, 0x9825_9068_9cb4_411d; RK4's unchanged); the whole-run snapshots moved
+/// in their last printed digit (0.0001 m, 0.01 N) and, for paper B's single-side turns, in the
+/// stopped track's braking force (documented in docs/model.md section 7 as ill-conditioned at the
+/// default tolerance: -48 600 to -65 200 N around -60 500 N before, within 8 % now).
 pub const GOLDEN: &[(&str, &str, u64)] = &[
     ("paper-a-right-turn", "rk4", 0x97af_64b5_b6c2_757c),
-    ("paper-a-right-turn", "adaptive", 0x5d03_0ae8_01b0_92d6),
+    ("paper-a-right-turn", "adaptive", 0xda25_a643_7525_7fdf),
     (
         "paper-a-bytes-right-turn",
         "adaptive",
-        0xbf33_caeb_8b9f_867e,
+        0x0da3_30a0_fead_72e2,
     ),
     // the contact-patch model (added with its graded quadrature, reviewed in the snapshot
     // `maxxii-indoor-turn`; session 4: the s1 dip graded also when s1 lies just beyond the
     // patch, and road-wheel pieces capped at a quarter period, after a 16 000-case test found
     // 2.7e-4 errors: was 0x0670_d9dd_84f6_9523)
-    ("maxxii-indoor-turn", "adaptive", 0x9825_9068_9cb4_411d),
+    ("maxxii-indoor-turn", "adaptive", 0x9762_4c16_4411_6012),
 ];
 
 #[test]

@@ -64,7 +64,13 @@ pub fn nice_grid_y(input: GridInput) -> Vec<GridMark> {
 /// never `-0`.
 pub fn tick_label(mark: GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
     let decimals = (-mark.step_size.log10() - 1e-9).ceil().clamp(0.0, 12.0) as usize;
-    let v = mark.value + 0.0;
+    fixed(mark.value, decimals)
+}
+
+/// `v` with `decimals` decimals, never `-0.00`: a value that rounds to zero shows as zero
+/// (a stopped vehicle's speed of -1e-12 m/s reads `0.00`, not `-0.00`).
+pub fn fixed(v: f64, decimals: usize) -> String {
+    let v = v + 0.0;
     let text = format!("{v:.decimals$}");
     if text.starts_with('-') && text[1..].chars().all(|c| c == '0' || c == '.') {
         text[1..].to_owned()
@@ -130,6 +136,8 @@ mod tests {
         assert_eq!(l(-0.5, 0.5), "-0.5");
         assert_eq!(l(0.4, 0.2), "0.4");
         assert_eq!(l(-0.0, 0.2), "0.0");
+        assert_eq!(fixed(-1e-12, 2), "0.00");
+        assert_eq!(fixed(-0.004, 3), "-0.004");
         assert_eq!(l(-1e-17, 0.05), "0.00");
         assert_eq!(l(500.0, 500.0), "500");
         assert_eq!(l(0.15, 0.05), "0.15");

@@ -17,12 +17,12 @@ use crate::{error::ParamError, params::Params};
 /// `tracksim params` prints this limit with the keys.
 pub const MAX_WORK: f64 = 1.0e8;
 
-/// Lower-bound estimate of the adaptive integrator's steps per second of simulated time at
-/// relative tolerance `rtol` (an order-2 method: the step scales as `rtol^(1/3)`; at the default
-/// `1e-6` this says 10 steps per second, 100 ms steps, which a steady turn reaches), never fewer
-/// than `1 / h_max`.
+/// Estimate (a lower bound for turns and transients; a steady straight run takes fewer) of the
+/// adaptive integrator's steps per second of simulated time at relative tolerance `rtol` (an
+/// order-4 method: the step scales as `rtol^(1/4)`; at the default `1e-6` this says 3 steps per
+/// second, where paper A's turn takes 25 and its straight run 2), never fewer than `1 / h_max`.
 pub fn adaptive_steps_per_s(rtol: f64, h_max_s: f64) -> f64 {
-    (1.0 / (libm::cbrt(rtol) * 10.0)).max(1.0 / h_max_s)
+    (1.0 / (libm::sqrt(libm::sqrt(rtol)) * 10.0)).max(1.0 / h_max_s)
 }
 
 /// Which time integrator runs the model.
@@ -33,7 +33,7 @@ pub enum IntegratorKind {
     /// Classical fixed-step Runge-Kutta 4 with step `dt`: a teaching option (it shows what a fixed
     /// step does to a stiff model); a run it cannot resolve is refused, never silently wrong.
     Rk4,
-    /// Adaptive L-stable Rosenbrock 2(3) (Shampine's ode23s) with error control `rtol`/`atol` on
+    /// Adaptive stiffly accurate, L-stable Rosenbrock 4(3) (RODAS4) with error control `rtol`/`atol` on
     /// every state, the pose included, step at most `h_max` (the default for every input mode).
     #[default]
     Adaptive,

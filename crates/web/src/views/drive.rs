@@ -8,7 +8,10 @@ use egui::{Color32, Key, RichText};
 use egui_plot::{Legend, Line, Plot, PlotBounds, PlotPoints};
 
 use super::decimate;
-use crate::{plot_axes::readable, session::Session};
+use crate::{
+    plot_axes::{fixed, readable},
+    session::Session,
+};
 
 /// The on-screen stick's position, `[steering, throttle]` in `[-1, 1]` (held while dragged).
 #[derive(Clone, Copy, Debug, Default)]
@@ -126,12 +129,12 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState
     };
     ui.label(
         RichText::new(format!(
-            "t {:.2} s   Ch2 {ch2:.0}  Ch4 {ch4:.0}   u {:.2} m/s  w {:.2} rad/s   slips {:.3} / {:.3}",
+            "t {:.2} s   Ch2 {ch2:.0}  Ch4 {ch4:.0}   u {} m/s  w {} rad/s   slips {} / {}",
             live.time_s(),
-            now.u,
-            now.w,
-            now.slip_l,
-            now.slip_r
+            fixed(now.u, 2),
+            fixed(now.w, 2),
+            fixed(now.slip_l, 3),
+            fixed(now.slip_r, 3)
         ))
         .monospace(),
     );
