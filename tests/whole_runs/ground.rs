@@ -155,22 +155,8 @@ fn a_contact_patch_entering_a_patch_feels_it_point_by_point() {
     // contact-patch model: the soil is taken per contact point, so the sand acts from the moment
     // the front of the left track is on it, not when the track's centre crosses; before the
     // front reaches it the run is the run without the patch
-    let sand_ahead = Ground {
-        regions: vec![sand(Shape::Rect {
-            x0: 4.0,
-            y0: 0.0,
-            x1: 100.0,
-            y1: 50.0,
-        })],
-    };
-    let contact = |g: Option<Ground>| {
-        let mut sc = straight_on(g);
-        sc.config.params.track_model = tracksim_core::params::TrackModel::ContactPatch;
-        sc.config.run.out_dt_s = 0.01;
-        sc
-    };
-    let on = run(&contact(Some(sand_ahead)));
-    let off = run(&contact(None));
+    let on = run(&on_contact_patch(Some(sand_ahead()), 0.01));
+    let off = run(&on_contact_patch(None, 0.01));
     let l = on_half_length();
     let (mut before, mut front_on, mut last_deficit) = (0, 0, 0.0);
     for (a, b) in off.samples.iter().zip(&on.samples) {
@@ -201,6 +187,26 @@ fn a_contact_patch_entering_a_patch_feels_it_point_by_point() {
         }
     }
     assert!(before > 100 && front_on > 20, "{before} {front_on}");
+}
+
+/// Sand ahead of the left track (the region `y >= 0` from `X = 4 m`).
+fn sand_ahead() -> Ground {
+    Ground {
+        regions: vec![sand(Shape::Rect {
+            x0: 4.0,
+            y0: 0.0,
+            x1: 100.0,
+            y1: 50.0,
+        })],
+    }
+}
+
+/// The straight run on the contact-patch model, sampled every `out_dt_s`.
+fn on_contact_patch(ground: Option<Ground>, out_dt_s: f64) -> Scenario {
+    let mut sc = straight_on(ground);
+    sc.config.params.track_model = tracksim_core::params::TrackModel::ContactPatch;
+    sc.config.run.out_dt_s = out_dt_s;
+    sc
 }
 
 fn on_half_length() -> f64 {
@@ -336,17 +342,7 @@ fn samples_on_a_ground_map_follow_the_ground_between_steps() {
     // between -13 and 510 N at 50 Hz, one period a step, while the track crossed into the
     // sand; the steps' own ends were right. A fine RK4 run (all states in its stages) is the
     // reference.
-    let sand_ahead = Ground {
-        regions: vec![sand(Shape::Rect {
-            x0: 4.0,
-            y0: 0.0,
-            x1: 100.0,
-            y1: 50.0,
-        })],
-    };
-    let mut sc = straight_on(Some(sand_ahead));
-    sc.config.params.track_model = tracksim_core::params::TrackModel::ContactPatch;
-    sc.config.run.out_dt_s = 0.002;
+    let mut sc = on_contact_patch(Some(sand_ahead()), 0.002);
     sc.config.run.t_end_s = 6.5;
     let adaptive = run(&sc);
     sc.config.run.integrator = tracksim_core::config::IntegratorKind::Rk4;
