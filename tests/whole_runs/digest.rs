@@ -30,23 +30,26 @@ use tracksim_tests::{preset, run};
 ///
 /// Session 6, later: the adaptive integrator is RODAS4 (order 4, stiffly accurate) instead of
 /// `ode23s`, which moved the three adaptive runs (were 0x5d03_0ae8_01b0_92d6,
-/// 0x0da3_30a0_fead_72e2, 0x9825_9068_9cb4_411d; RK4's unchanged); the whole-run snapshots moved
+/// 0xbf33_caeb_8b9f_867e, 0x9825_9068_9cb4_411d; RK4's unchanged); the whole-run snapshots moved
 /// in their last printed digit (0.0001 m, 0.01 N) and, for paper B's single-side turns, in the
-/// stopped track's braking force (documented in docs/model.md section 7 as ill-conditioned at the
-/// default tolerance: -48 600 to -65 200 N around -60 500 N before, within 8 % now).
+/// stopped track's braking force (docs/model.md section 7: -48 600 to -65 200 N around
+/// -60 500 N before, within 8 % now). Then its
+/// samples between steps from RODAS4's own continuous extension instead of the Hermite cubic over
+/// the end rates (were 0xda25_a643_7525_7fdf, 0x0da3_30a0_fead_72e2, 0x9762_4c16_4411_6012): that
+/// braking force within 0.2 % of a converged run, the paper A snapshots unchanged.
 pub const GOLDEN: &[(&str, &str, u64)] = &[
     ("paper-a-right-turn", "rk4", 0x97af_64b5_b6c2_757c),
-    ("paper-a-right-turn", "adaptive", 0xda25_a643_7525_7fdf),
+    ("paper-a-right-turn", "adaptive", 0x65ed_a274_f3a7_37a6),
     (
         "paper-a-bytes-right-turn",
         "adaptive",
-        0x0da3_30a0_fead_72e2,
+        0x6798_cfd7_6532_ff89,
     ),
     // the contact-patch model (added with its graded quadrature, reviewed in the snapshot
     // `maxxii-indoor-turn`; session 4: the s1 dip graded also when s1 lies just beyond the
     // patch, and road-wheel pieces capped at a quarter period, after a 16 000-case test found
     // 2.7e-4 errors: was 0x0670_d9dd_84f6_9523)
-    ("maxxii-indoor-turn", "adaptive", 0x9762_4c16_4411_6012),
+    ("maxxii-indoor-turn", "adaptive", 0x21ca_80ad_31c9_1780),
 ];
 
 #[test]

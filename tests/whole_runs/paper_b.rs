@@ -192,3 +192,33 @@ fn motor_on_a_test_bench_no_load_rated_torque_and_slip() {
     assert!((slip - m.l_m_h * i_rated / (m.t_r_s() * m.rated_flux_wb)).abs() < 1e-3 * slip);
     assert!(z[2].abs() < 1e-6, "psi_rq stays 0 under load: {}", z[2]);
 }
+
+#[test]
+fn the_rolling_unpowered_tracks_force_between_steps_is_the_converged_one() {
+    // The unpowered track of a single-side turn rolls with slip -0.0006, its force a stiff
+    // function of belt and ground speeds that agree to 3e-5 m/s. The step ends were always
+    // right; samples between steps by the Hermite cubic over the end rates put it between
+    // -48 600 and -65 200 N around -60 500 N (a stiff state's rate bends that cubic by |lambda| h
+    // times its distance from equilibrium, here 1e4 times). RODAS4's continuous extension:
+    // within 0.2 % (docs/model.md section 7).
+    for name in [
+        "paper-b-single-side-turn-v1",
+        "paper-b-single-side-turn-v2",
+        "paper-b-single-side-turn-v3",
+    ] {
+        let mut sc = preset(name);
+        sc.config.run.out_dt_s = 0.05;
+        let default = run(&sc);
+        sc.config.run.rtol = 1e-10;
+        let converged = run(&sc);
+        let mut worst: f64 = 0.0;
+        for (a, b) in default.samples.iter().zip(&converged.samples) {
+            worst = worst.max((a.f_r - b.f_r).abs() / 60_000.0);
+        }
+        // (seen: 1.6e-3 of the force's 60 kN scale; 0.08 with the Hermite samples)
+        assert!(
+            worst < 5e-3,
+            "{name}: the unpowered track's force off by {worst:e} of 60 kN"
+        );
+    }
+}

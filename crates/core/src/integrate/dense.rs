@@ -1,6 +1,7 @@
-//! Dense output of one accepted step: the dynamic states by cubic Hermite interpolation, the
-//! quadratures (the pose) by integrating their rates over that interpolant, so that samples can
-//! fall anywhere inside a step.
+//! Dense output of one accepted step: the dynamic states by a cubic given by its values and end
+//! slopes (the rates for RK4, the continuous extension's slopes for RODAS4: see
+//! [`DenseStep::f0`]), the quadratures (the pose) by integrating their rates over that cubic, so
+//! that samples can fall anywhere inside a step.
 
 // Index loops over several parallel state arrays read more plainly than zipped iterators here.
 #![allow(clippy::needless_range_loop)]
@@ -23,11 +24,13 @@ pub struct DenseStep {
     pub quadrature: usize,
     /// State at `t0`.
     pub y0: [f64; MAX_STATES],
-    /// Rates at `t0`.
+    /// The interpolant's slopes at `t0`: the rates for RK4; for the adaptive method the dynamic
+    /// states' are its continuous extension's (a stiff state's rate would bend a Hermite cubic by
+    /// `|lambda| h` times its distance from equilibrium), the quadratures' their rates.
     pub f0: [f64; MAX_STATES],
     /// State at `t1`.
     pub y1: [f64; MAX_STATES],
-    /// Rates at `t1`.
+    /// The interpolant's slopes at `t1` (as [`DenseStep::f0`]).
     pub f1: [f64; MAX_STATES],
 }
 

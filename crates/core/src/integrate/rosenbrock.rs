@@ -128,6 +128,23 @@ const C: [[f64; STAGES]; STAGES] = [
         0.0,
     ],
 ];
+/// The continuous extension's `d2j`, `d3j` (weights of `K_1..K_5`; Hairer & Wanner's RODAS).
+const DENSE: [[f64; STAGES - 1]; 2] = [
+    [
+        10.126_235_083_445_86,
+        -7.487_995_877_610_167,
+        -34.800_918_615_557_47,
+        -7.992_771_707_568_823,
+        1.025_137_723_295_662,
+    ],
+    [
+        -0.676_280_339_280_125_3,
+        6.087_714_651_680_015,
+        16.430_843_208_924_78,
+        24.767_225_114_183_86,
+        -6.594_389_125_716_872,
+    ],
+];
 /// `m_i`: the last stage's argument plus `K_6` (stiffly accurate).
 const M: [f64; STAGES] = [
     1.221_224_509_226_641,
@@ -172,6 +189,8 @@ where
     st.y1[..n].copy_from_slice(&y0[..n]);
     sys.rhs(t0, &st.y1[..n], &mut st.f1[..n]);
     sys.quadrature_rates(t0, &st.y1[..n], &mut st.f1[..q]);
+    // the rates at the step's start (the step's own dense output keeps its interpolant's slopes)
+    let mut rates = st.f1;
     let mut stats = Stats {
         rhs_evals: 1,
         ..Stats::default()
@@ -188,7 +207,7 @@ where
     let mut piv = [0usize; MAX_STATES];
     while t < t_end {
         let y = st.y1;
-        let f0 = st.f1;
+        let f0 = rates;
         // Stop exactly at the end and at input breakpoints.
         let mut t_stop = t_end;
         if let Some(bp) = sys.next_breakpoint(t) {
@@ -364,13 +383,32 @@ where
             sys.rhs(t_rates, &ynew[..n], &mut f2[..n]);
             stats.rhs_evals += 1;
             // the pose: quadrature over the candidate step, with its error
+            sys.quadrature_rates(t_rates, &ynew[..n], &mut f2[..q]);
             st.t0 = t;
             st.t1 = t_new;
             st.y0 = y;
             st.f0 = f0;
             st.y1 = ynew;
             st.f1 = f2;
-            sys.quadrature_rates(t_rates, &ynew[..n], &mut st.f1[..q]);
+            // The dynamic states between the step's ends: RODAS4's own continuous extension
+            // `y(s) = (1 - s) y0 + s (y1 + (1 - s) (a + s b))`, `a = sum_j d2j K_j`,
+            // `b = sum_j d3j K_j`, a cubic built from the stages, written as the Hermite cubic
+            // with the same values and end slopes (`y'(0) = (y1 - y0 + a) / h`,
+            // `y'(1) = (y1 - y0 - a - b) / h`). Not the Hermite cubic over the end rates: a
+            // stiff state's rate is `lambda` times its distance from equilibrium, so rates
+            // within the tolerance of it still bent the interpolant by `|lambda| h / 4` times
+            // that (a free-rolling heavy track, `|lambda| h` about 1e4, showed a braking force
+            // 8 % off between steps that were right).
+            for i in 0..m {
+                let (mut a, mut b) = (0.0, 0.0);
+                for j in 0..STAGES - 1 {
+                    a += DENSE[0][j] * ks[j][i];
+                    b += DENSE[1][j] * ks[j][i];
+                }
+                let dy = ynew[q + i] - y[q + i];
+                st.f0[q + i] = (dy + a) * inv_h;
+                st.f1[q + i] = (dy - a - b) * inv_h;
+            }
             let (inc, qerr) = st.quadrature_with_error(sys);
             let mut disp2 = 0.0;
             for i in 0..q {
@@ -406,6 +444,7 @@ where
                 st.y1[i] = y[i] + inc[i];
             }
             stats.steps += 1;
+            rates = f2;
             on_step(&st)?;
             t = t_new;
             let h_used = h;
@@ -416,8 +455,8 @@ where
                 // (perhaps shortened) step was. So a run that is stopped at an input's knots and
                 // continued (a controller writing bytes each period, `Simulation::advance_to`)
                 // takes the same steps, to the bit, as one run of the recorded schedule.
-                sys.rhs(t_new, &st.y1[..n], &mut st.f1[..n]);
-                sys.quadrature_rates(t_new, &st.y1[..n], &mut st.f1[..q]);
+                sys.rhs(t_new, &st.y1[..n], &mut rates[..n]);
+                sys.quadrature_rates(t_new, &st.y1[..n], &mut rates[..q]);
                 stats.rhs_evals += 1;
                 h = opt.h_init.min(opt.h_max);
             }
