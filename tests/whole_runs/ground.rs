@@ -357,7 +357,7 @@ fn samples_on_a_ground_map_follow_the_ground_between_steps() {
             .max((a.f_l - b.f_l).abs())
             .max((a.f_r - b.f_r).abs());
     }
-    // (seen: 3e-7 rad/s and 0.06 N; the thrusts range 34-260 N. Before: x off by 1e-6 m, the
+    // (seen: 2e-7 rad/s and 0.05 N; the thrusts range 34-260 N. Before: x off by 1e-6 m, the
     // thrust by 100 N)
     assert!(
         worst_w < 1e-6 && worst_f < 0.5,
