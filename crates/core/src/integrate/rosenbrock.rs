@@ -361,8 +361,8 @@ where
                 stats.rejected += 1;
                 continue;
             }
-            // the end rates, for the interpolant and the next step (at a breakpoint, just before
-            // it: they belong to this segment)
+            // the end rates, for the next step and the pose's rates there (at a breakpoint, just
+            // before it: they belong to this segment)
             let at_breakpoint = last && t_stop < t_end;
             let t_rates = if at_breakpoint {
                 just_before(t_new)
