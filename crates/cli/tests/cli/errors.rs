@@ -68,9 +68,7 @@ fn a_diverging_run_exits_1_and_names_time_and_state() {
 
 #[test]
 fn output_is_written_under_a_temporary_name_and_bad_out_is_refused_first() {
-    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("tracksim-out-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = temp_dir("out");
     let good = dir.join("run.csv");
     let o = tracksim(&[
         "simulate",

@@ -26,12 +26,17 @@ pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
-/// A file `name` with `text` in a directory of this test process.
-pub fn temp(name: &str, text: &str) -> std::path::PathBuf {
+/// A directory `name` of this test process under Cargo's temporary directory for tests.
+pub fn temp_dir(name: &str) -> std::path::PathBuf {
     let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
         .join(format!("tracksim-cli-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let p = dir.join(name);
+    dir
+}
+
+/// A file `name` with `text` in a directory of this test process.
+pub fn temp(name: &str, text: &str) -> std::path::PathBuf {
+    let p = temp_dir(name).join(name);
     std::fs::write(&p, text).unwrap();
     p
 }

@@ -24,9 +24,7 @@ fn simulate_writes_csv_with_the_required_header() {
 
 #[test]
 fn simulate_options_and_json() {
-    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("tracksim-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = temp_dir("json");
     let path = dir.join("run.json");
     let o = tracksim(&[
         "simulate",
@@ -128,9 +126,7 @@ fn byte_runs_add_drive_columns() {
 
 #[test]
 fn simulate_follows_waypoints_in_closed_loop() {
-    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("tracksim-follow-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = temp_dir("follow");
     let path = dir.join("lane.csv");
     let mut csv = String::from("x,y\n");
     for k in 0..=200 {
@@ -201,9 +197,7 @@ fn simulate_follows_waypoints_in_closed_loop() {
 
 #[test]
 fn simulate_on_a_ground_map() {
-    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("tracksim-ground-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = temp_dir("ground");
     let map = dir.join("split.json");
     std::fs::write(
         &map,
