@@ -64,9 +64,8 @@ pub struct Forces {
 pub struct Terrain {
     /// Maximum thrust of one track `F_max = A c + W_t tan(phi)`, in N.
     pub max_thrust_n: f64,
-    /// Shear deformation modulus `K`, in m.
-    pub shear_modulus_m: f64,
-    /// The contact length over the shear modulus, `L / K` (the thrust's shear ratio per unit slip).
+    /// The contact length over the soil's shear deformation modulus, `L / K` (the thrust's shear
+    /// ratio per unit slip; `K` itself is in [`Terrain::patch`]).
     pub length_over_shear_modulus: f64,
     /// Lateral friction per unit length of the track `f_y = mu_y W_t / (2 l)`, in N/m.
     pub lateral_friction_n_per_m: f64,
@@ -124,7 +123,6 @@ impl Model {
             normal_load_n,
             terrain: Terrain {
                 max_thrust_n: 0.0,
-                shear_modulus_m: 0.0,
                 length_over_shear_modulus: 0.0,
                 lateral_friction_n_per_m: 0.0,
                 resistance_n: 0.0,
@@ -166,7 +164,6 @@ impl Model {
                 w_t,
                 soil.friction_angle_rad,
             ),
-            shear_modulus_m: soil.shear_modulus_m,
             length_over_shear_modulus: v.contact_length_m() / soil.shear_modulus_m,
             lateral_friction_n_per_m: mu_y * w_t / (2.0 * v.half_length_m),
             resistance_n: mu_x * w_t,

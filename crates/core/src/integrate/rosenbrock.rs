@@ -54,7 +54,15 @@ const GAMMA: f64 = 0.25;
 const ALPHA: [f64; STAGES] = [0.0, 0.386, 0.21, 0.63, 1.0, 1.0];
 /// `gamma_i = sum_j gamma_ij`, the weights of `h f_t`.
 const GAMMA_SUM: [f64; STAGES] = [0.25, -0.1043, 0.1035, -0.036_200_000_000_000_23, 0.0, 0.0];
-/// `a_ij` (strictly lower triangular; the last row is the solution's `m_i` but `m_6`).
+/// `a_5j`, which stages 5 and 6 and the solution share (stage 6 adds `K_5`, the solution `K_5` and
+/// `K_6`: stiffly accurate).
+const A5: [f64; 4] = [
+    1.221_224_509_226_641,
+    6.019_134_481_288_629,
+    12.537_083_329_320_87,
+    -0.687_886_036_105_895,
+];
+/// `a_ij` (strictly lower triangular).
 const A: [[f64; STAGES]; STAGES] = [
     [0.0; STAGES],
     [1.544, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -74,22 +82,8 @@ const A: [[f64; STAGES]; STAGES] = [
         0.0,
         0.0,
     ],
-    [
-        1.221_224_509_226_641,
-        6.019_134_481_288_629,
-        12.537_083_329_320_87,
-        -0.687_886_036_105_895,
-        0.0,
-        0.0,
-    ],
-    [
-        1.221_224_509_226_641,
-        6.019_134_481_288_629,
-        12.537_083_329_320_87,
-        -0.687_886_036_105_895,
-        1.0,
-        0.0,
-    ],
+    [A5[0], A5[1], A5[2], A5[3], 0.0, 0.0],
+    [A5[0], A5[1], A5[2], A5[3], 1.0, 0.0],
 ];
 /// `c_ij` (strictly lower triangular).
 const C: [[f64; STAGES]; STAGES] = [
@@ -146,14 +140,7 @@ const DENSE: [[f64; STAGES - 1]; 2] = [
     ],
 ];
 /// `m_i`: the last stage's argument plus `K_6` (stiffly accurate).
-const M: [f64; STAGES] = [
-    1.221_224_509_226_641,
-    6.019_134_481_288_629,
-    12.537_083_329_320_87,
-    -0.687_886_036_105_895,
-    1.0,
-    1.0,
-];
+const M: [f64; STAGES] = [A5[0], A5[1], A5[2], A5[3], 1.0, 1.0];
 
 /// Integrate from `t0` to `t_end`, calling `on_step` after every accepted step.
 /// Integration fails (with the state reached) when the step falls below `h_min` or the error
