@@ -11,7 +11,7 @@ use std::{
     thread,
 };
 
-use tracksim_core::sample::{format_number, NUMBER_BYTES};
+use tracksim_core::sample::{copy_number, with_number, NUMBER_BYTES};
 
 /// Rows per chunk handed to the writer thread (small enough that formatting starts early
 /// and the pipeline stays full on a short run).
@@ -156,29 +156,51 @@ pub struct RowWriter {
     pub rows: u64,
 }
 
+/// Append the rows of `chunk` (`columns` values each) to `text` in `style`, numbers as
+/// [`tracksim_core::sample::push_number`] writes them (`first`: the chunk holds the run's first row).
 fn format_chunk(chunk: &[f64], columns: usize, style: RowStyle, first: bool, text: &mut Vec<u8>) {
     let mut cache = ColumnCache::new(columns);
+    // room for the longest row, so numbers are written into the text in place: a number and its
+    // separator take at most NUMBER_BYTES + 1 bytes, a row's opening and closing at most 8
+    let row_most = columns * (NUMBER_BYTES + 1) + 8;
+    let mut end = text.len();
+    text.resize(end + chunk.len() / columns.max(1) * row_most, 0);
     for (r, row) in chunk.chunks_exact(columns).enumerate() {
         let (open, sep, close): (&[u8], u8, &[u8]) = match style {
             RowStyle::Csv => (b"", b',', b"\n"),
             RowStyle::Json if first && r == 0 => (b"\n    [", b',', b"]"),
             RowStyle::Json => (b",\n    [", b',', b"]"),
         };
-        text.extend_from_slice(open);
-        for (k, v) in row.iter().enumerate() {
-            if k > 0 {
-                text.push(sep);
-            }
-            cache.push(text, k, *v);
+        // (short copies by hand: the general copy is a call, with a length only known here)
+        for &c in open {
+            text[end] = c;
+            end += 1;
         }
-        text.extend_from_slice(close);
+        for (k, v) in row.iter().enumerate() {
+            let slot: &mut [u8; NUMBER_BYTES + 1] = (&mut text[end..end + NUMBER_BYTES + 1])
+                .try_into()
+                .expect("room for a number was reserved");
+            let n = cache.write(slot, k, *v);
+            // a separator after each number; the row's last is replaced by its closing
+            slot[n] = sep;
+            end += n + 1;
+        }
+        if !row.is_empty() {
+            end -= 1;
+        }
+        for &c in close {
+            text[end] = c;
+            end += 1;
+        }
     }
+    text.truncate(end);
 }
 
 /// A spare text buffer, or a new one for a chunk of `values` numbers.
 fn spare_text(spares: &Mutex<Spares>, values: usize) -> Vec<u8> {
     let spare = spares.lock().ok().and_then(|mut s| s.texts.pop());
-    spare.unwrap_or_else(|| Vec::with_capacity(values * 20))
+    // (what `format_chunk` reserves: a number, its separator and a row's ends)
+    spare.unwrap_or_else(|| Vec::with_capacity(values * (NUMBER_BYTES + 2)))
 }
 
 impl RowWriter {
@@ -188,9 +210,7 @@ impl RowWriter {
         let spares = Arc::new(Mutex::new(Spares::default()));
         let handle = {
             let spares = spares.clone();
-            let elsewhere = other_cores();
-            thread::spawn(move || {
-                elsewhere.apply();
+            spawn_elsewhere(move || {
                 // chunks are large already: write them straight through (a BufWriter would copy)
                 let mut w = sink;
                 for job in rx {
@@ -231,8 +251,15 @@ impl RowWriter {
 
     /// Queue one row; an error if the writer has stopped (a write failed).
     pub fn push(&mut self, row: &[f64]) -> Result<(), String> {
-        debug_assert_eq!(row.len(), self.columns);
-        self.buf.extend_from_slice(row);
+        self.push_parts(row, &[])
+    }
+
+    /// Queue one row given as its leading values and the rest (a sample's columns and its drive's
+    /// extra columns: copied once, into the chunk).
+    pub fn push_parts(&mut self, head: &[f64], tail: &[f64]) -> Result<(), String> {
+        debug_assert_eq!(head.len() + tail.len(), self.columns);
+        self.buf.extend_from_slice(head);
+        self.buf.extend_from_slice(tail);
         self.rows += 1;
         if self.buf.len() >= CHUNK_ROWS * self.columns {
             self.flush_chunk()?;
@@ -289,42 +316,43 @@ impl RowWriter {
     }
 }
 
-/// The cores other than the calling thread's (Linux, two or more cores allowed): the writer
-/// thread runs there. Without it the scheduler woke the writer on the producer's core and left
-/// it there for the whole run (both threads on one core, the other idle: measured with `perf
-/// sched` on the 2-core VM), so formatting did not overlap the run.
-struct OtherCores(#[cfg(target_os = "linux")] Option<rustix::thread::CpuSet>);
-
-fn other_cores() -> OtherCores {
+/// Start `f` on a thread that runs on the cores other than the calling thread's (Linux, two or
+/// more cores allowed; a plain thread elsewhere, or if the affinity calls are refused). A new
+/// thread is queued on its parent's core and waits there until the parent blocks (0.65 ms,
+/// measured with `perf sched` on the 2-core VM: the producer formatted alone until then); a
+/// thread that sets its own affinity only does so once it runs, and left alone it ran beside the
+/// producer on one core for the whole run. So the thread inherits the other cores' mask at its
+/// creation: the caller takes that mask for the moment of the spawn, then its own core back.
+fn spawn_elsewhere<T: Send + 'static>(
+    f: impl FnOnce() -> T + Send + 'static,
+) -> thread::JoinHandle<T> {
     #[cfg(target_os = "linux")]
     {
-        use rustix::thread::{sched_getaffinity, sched_getcpu};
-        let set = sched_getaffinity(None).ok().and_then(|mut set| {
-            (set.count() >= 2).then(|| {
-                set.unset(sched_getcpu());
-                set
-            })
-        });
-        OtherCores(set)
-    }
-    #[cfg(not(target_os = "linux"))]
-    OtherCores()
-}
-
-impl OtherCores {
-    /// Restrict the calling thread to those cores (nothing elsewhere, or if refused).
-    fn apply(&self) {
-        #[cfg(target_os = "linux")]
-        if let Some(set) = &self.0 {
-            let _ = rustix::thread::sched_setaffinity(None, set);
+        use rustix::thread::{sched_getaffinity, sched_getcpu, sched_setaffinity, CpuSet};
+        if let Ok(own) = sched_getaffinity(None) {
+            let here = sched_getcpu();
+            let mut others = own;
+            others.unset(here);
+            if own.count() >= 2 && sched_setaffinity(None, &others).is_ok() {
+                let handle = thread::spawn(f);
+                // back to this core first (with the whole mask at once the caller would stay
+                // beside the new thread), then the whole mask again
+                let mut this_core = CpuSet::new();
+                this_core.set(here);
+                let _ = sched_setaffinity(None, &this_core);
+                let _ = sched_setaffinity(None, &own);
+                return handle;
+            }
         }
     }
+    thread::spawn(f)
 }
 
 /// The text of each column's last value: a value equal to the one above it (constant sprocket
 /// speeds, resistances, a steady turn's forces) is copied instead of formatted again. Texts are
-/// copied as whole fixed-size arrays and the output cut back to length, which compiles to a few
-/// register moves instead of a `memmove` call per number.
+/// copied by [`copy_number`]'s fixed-size moves, from the formatter's stack straight to the output
+/// and to the cache, never read back from either while the stores are in flight (which stalled
+/// the processor for half the time formatting took).
 struct ColumnCache {
     last: Vec<(u64, usize, [u8; NUMBER_BYTES])>,
 }
@@ -336,15 +364,93 @@ impl ColumnCache {
         }
     }
 
-    fn push(&mut self, out: &mut Vec<u8>, column: usize, v: f64) {
+    /// Write `v`, column `column`'s next value, at the start of `out`; its length.
+    #[inline]
+    fn write(&mut self, out: &mut [u8; NUMBER_BYTES + 1], column: usize, v: f64) -> usize {
+        let out: &mut [u8; NUMBER_BYTES] =
+            (&mut out[..NUMBER_BYTES]).try_into().expect("NUMBER_BYTES");
         let (bits, len, text) = &mut self.last[column];
         let v = v + 0.0;
         if *bits != v.to_bits() {
             *bits = v.to_bits();
-            *len = format_number(v, text);
+            *len = with_number(v, |t| {
+                copy_number(t, out);
+                copy_number(t, text);
+                t.len()
+            });
+        } else {
+            copy_number(&text[..*len], out);
         }
-        let start = out.len();
-        out.extend_from_slice(text);
-        out.truncate(start + *len);
+        *len
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Rows of seeded values of every kind: decimal magnitudes, raw bit patterns, repeats of the
+    /// row above (the cache), integers, zeros of both signs, huge and tiny, non-finite.
+    fn rows(columns: usize, count: usize, seed: u64) -> Vec<f64> {
+        let mut state = seed;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut out: Vec<f64> = Vec::new();
+        for r in 0..count {
+            for k in 0..columns {
+                let bits = next();
+                let u = (bits >> 11) as f64 / (1u64 << 53) as f64;
+                let v = match bits % 9 {
+                    0 if r > 0 => out[out.len() - columns],
+                    1 => f64::from_bits(next()),
+                    2 => (u * 2000.0).round() - 1000.0,
+                    3 => [0.0, -0.0, 1e16, -1e22, 5e-324, 1e15, 0.1][k % 7],
+                    4 => [f64::NAN, f64::INFINITY, f64::NEG_INFINITY][k % 3],
+                    _ => (u - 0.5) * 10f64.powf(40.0 * u - 20.0),
+                };
+                out.push(v);
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn a_chunk_is_the_rows_as_the_core_writes_them() {
+        for (columns, seed) in [(1, 1u64), (20, 2), (26, 3), (3, 4)] {
+            let values = rows(columns, 300, 0x9e37_79b9_7f4a_7c15 ^ seed);
+            let mut want = String::new();
+            for row in values.chunks_exact(columns) {
+                tracksim_core::sample::push_csv_row(&mut want, row);
+            }
+            let mut text = b"head\n".to_vec();
+            format_chunk(&values, columns, RowStyle::Csv, true, &mut text);
+            assert_eq!(String::from_utf8(text).unwrap(), format!("head\n{want}"));
+
+            let mut json = Vec::new();
+            format_chunk(&values, columns, RowStyle::Json, true, &mut json);
+            format_chunk(
+                &values[..columns],
+                columns,
+                RowStyle::Json,
+                false,
+                &mut json,
+            );
+            let mut want = String::new();
+            for (r, row) in values
+                .chunks_exact(columns)
+                .chain([&values[..columns]])
+                .enumerate()
+            {
+                let mut line = String::new();
+                tracksim_core::sample::push_csv_row(&mut line, row);
+                let sep = if r == 0 { "" } else { "," };
+                want.push_str(&format!("{sep}\n    [{}]", line.trim_end()));
+            }
+            assert_eq!(String::from_utf8(json).unwrap(), want);
+        }
     }
 }

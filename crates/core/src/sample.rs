@@ -156,26 +156,66 @@ pub fn push_number(out: &mut String, v: f64) {
 /// The most bytes [`format_number`] writes.
 pub const NUMBER_BYTES: usize = 24;
 
-/// Write `v` as [`push_number`] does into `text`, returning its length (ASCII). The digits are
-/// Żmij's (`zmij`, Schubfach's shortest round-trip digits, twice as fast as Ryū here); a positive
-/// exponent is written without its `+` (`1e16`), as Ryū did.
+/// Write `v` as [`push_number`] does into `text`, returning its length (ASCII).
 pub fn format_number(v: f64, text: &mut [u8; NUMBER_BYTES]) -> usize {
+    with_number(v, |t| {
+        copy_number(t, text);
+        t.len()
+    })
+}
+
+/// Call `f` with the text of `v` as [`push_number`] writes it (at most [`NUMBER_BYTES`] bytes),
+/// formatted on the stack: a caller that copies it to several places reads it once each, with no
+/// copy in between. The digits are Żmij's (`zmij`, Schubfach's shortest round-trip digits, twice
+/// as fast as Ryū here); a positive exponent is written without its `+` (`1e16`), as Ryū did.
+#[inline]
+pub fn with_number<R>(v: f64, f: impl FnOnce(&[u8]) -> R) -> R {
     let v = v + 0.0; // -0 -> 0
     let mut b = zmij::Buffer::new();
     let t = b.format(v);
     let t = t.strip_suffix(".0").unwrap_or(t).as_bytes();
     if v.abs() >= 1e15 {
         // exponent form from 1e16 on: drop the exponent's '+'
+        let mut text = [0u8; NUMBER_BYTES];
         let mut n = 0;
         for &c in t.iter().filter(|&&c| c != b'+').take(NUMBER_BYTES) {
             text[n] = c;
             n += 1;
         }
-        return n;
+        return f(&text[..n]);
     }
-    let n = t.len().min(NUMBER_BYTES);
-    text[..n].copy_from_slice(&t[..n]);
-    n
+    f(&t[..t.len().min(NUMBER_BYTES)])
+}
+
+/// `text[..src.len()] = src` for a number's at most [`NUMBER_BYTES`] bytes, by two overlapping
+/// fixed-size copies: a few register moves, where the general copy's call and dispatch cost as
+/// much as the digits. Copying a text this wrote back out with the same call reads it in the
+/// pieces it was written in (the processor forwards each store to its load instead of stalling).
+#[inline(always)]
+pub fn copy_number(src: &[u8], text: &mut [u8; NUMBER_BYTES]) {
+    // through integers: copies of slices the compiler merged into one general copy of a length
+    // chosen at run time, the call this avoids
+    macro_rules! pair {
+        ($t:ty, $w:literal, $n:expr) => {{
+            let n = $n;
+            let head = <$t>::from_ne_bytes(src[..$w].try_into().expect("width"));
+            let tail = <$t>::from_ne_bytes(src[n - $w..n].try_into().expect("width"));
+            text[..$w].copy_from_slice(&head.to_ne_bytes());
+            text[n - $w..n].copy_from_slice(&tail.to_ne_bytes());
+        }};
+    }
+    let n = src.len().min(NUMBER_BYTES);
+    if n >= 16 {
+        pair!(u128, 16, n);
+    } else if n >= 8 {
+        pair!(u64, 8, n);
+    } else if n >= 4 {
+        pair!(u32, 4, n);
+    } else {
+        for (d, s) in text.iter_mut().zip(&src[..n]) {
+            *d = *s;
+        }
+    }
 }
 
 /// Append one CSV row (comma separated, newline terminated) of `values`.
@@ -238,6 +278,20 @@ mod tests {
                 let back: f64 = t.parse().unwrap();
                 assert_eq!(back.to_bits(), (v + 0.0).to_bits(), "{v:e} -> {t}");
             }
+        }
+    }
+
+    #[test]
+    fn a_number_is_copied_whole_whatever_its_length() {
+        let src: [u8; NUMBER_BYTES] = core::array::from_fn(|i| b'a' + i as u8);
+        for n in 0..=NUMBER_BYTES {
+            let mut text = [b'.'; NUMBER_BYTES];
+            copy_number(&src[..n], &mut text);
+            assert_eq!(&text[..n], &src[..n], "length {n}");
+            assert!(
+                text[n..].iter().all(|&c| c == b'.'),
+                "length {n} wrote past its end"
+            );
         }
     }
 }

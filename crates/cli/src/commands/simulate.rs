@@ -45,14 +45,10 @@ pub(crate) fn simulate(a: &SimulateArgs) -> ExitCode {
     let n_extra = sim.extra_columns().len();
     let t_end = scenario.config.run.t_end_s;
     let mut progress = output::Progress::new("the run");
-    let mut row = Vec::with_capacity(columns.len());
     let result = sim.advance_with(f64::INFINITY, &mut |smp| {
-        row.clear();
-        row.extend_from_slice(&smp.values());
-        row.extend_from_slice(&smp.extra[..n_extra]);
         progress.update(smp.t / t_end);
         writer
-            .push(&row)
+            .push_parts(&smp.values(), &smp.extra[..n_extra])
             .map_err(|what| tracksim_core::SimError::Output { what })
     });
     progress.done();
