@@ -37,19 +37,27 @@ use tracksim_tests::{preset, run};
 /// samples between steps from RODAS4's own continuous extension instead of the Hermite cubic over
 /// the end rates (were 0xda25_a643_7525_7fdf, 0x0da3_30a0_fead_72e2, 0x9762_4c16_4411_6012): that
 /// braking force within 0.2 % of a converged run, the paper A snapshots unchanged.
+///
+/// Session 7: samples between adaptive steps take the pose from the integral of the polynomial
+/// through the pose rates at the step's eleven nodes (its ends and the Gauss nodes where the
+/// step's error control evaluates them anyway; `integrate::step_nodes`) instead of the two-point
+/// Hermite rule over the rates' jet at every sample, which moved the last bits of the three
+/// adaptive runs' sampled poses (were 0x65ed_a274_f3a7_37a6, 0x6798_cfd7_6532_ff89,
+/// 0x21ca_80ad_31c9_1780; RK4's unchanged; the whole-run snapshots unchanged; the step ends
+/// unchanged to the bit).
 pub const GOLDEN: &[(&str, &str, u64)] = &[
     ("paper-a-right-turn", "rk4", 0x97af_64b5_b6c2_757c),
-    ("paper-a-right-turn", "adaptive", 0x65ed_a274_f3a7_37a6),
+    ("paper-a-right-turn", "adaptive", 0x50d4_940c_fe6c_a329),
     (
         "paper-a-bytes-right-turn",
         "adaptive",
-        0x6798_cfd7_6532_ff89,
+        0x6684_a657_f751_359e,
     ),
     // the contact-patch model (added with its graded quadrature, reviewed in the snapshot
     // `maxxii-indoor-turn`; session 4: the s1 dip graded also when s1 lies just beyond the
     // patch, and road-wheel pieces capped at a quarter period, after a 16 000-case test found
     // 2.7e-4 errors: was 0x0670_d9dd_84f6_9523)
-    ("maxxii-indoor-turn", "adaptive", 0x21ca_80ad_31c9_1780),
+    ("maxxii-indoor-turn", "adaptive", 0x8e7d_ccab_5670_5f74),
 ];
 
 #[test]

@@ -332,25 +332,3 @@ pub fn pose_rates(psi: f64, u: f64, v: f64) -> [f64; 2] {
     let (s, c) = sincos(psi);
     [u * c - v * s, u * s + v * c]
 }
-
-/// The pose rates and their first two time derivatives along a motion with heading `psi` and
-/// body speeds `u, v`, given `[psi', u', v']` and `[psi'', u'', v'']`: `[[X', X'', X'''],
-/// [Y', Y'', Y''']]` with `c, s = cos, sin psi`, `p = psi'`:
-/// `X'' = u' c - v' s - p Y'`, `Y'' = u' s + v' c + p X'`,
-/// `X''' = u'' c - v'' s - p (u' s + v' c) - p' Y' - p Y''`,
-/// `Y''' = u'' s + v'' c + p (u' c - v' s) + p' X' + p X''`
-/// (what the integrator's samples continue the pose with, `integrate::dense`).
-pub fn pose_jet(psi: f64, u: f64, v: f64, d1: [f64; 3], d2: [f64; 3]) -> [[f64; 3]; 2] {
-    let (s, c) = sincos(psi);
-    let [p, au, av] = d1;
-    let [pp, bu, bv] = d2;
-    let x1 = u * c - v * s;
-    let y1 = u * s + v * c;
-    let rx1 = au * c - av * s;
-    let ry1 = au * s + av * c;
-    let x2 = rx1 - p * y1;
-    let y2 = ry1 + p * x1;
-    let x3 = (bu * c - bv * s) - p * ry1 - pp * y1 - p * y2;
-    let y3 = (bu * s + bv * c) + p * rx1 + pp * x1 + p * x2;
-    [[x1, x2, x3], [y1, y2, y3]]
-}

@@ -1,15 +1,21 @@
 //! Dense output of one accepted step: the dynamic states by a cubic given by its values and end
 //! slopes (the rates for RK4, the continuous extension's slopes for RODAS4: see
-//! [`DenseStep::f0`]), the quadratures (the pose) by integrating their rates over that cubic, so
-//! that samples can fall anywhere inside a step.
+//! [`DenseStep::f0`]), the quadratures (the pose) by integrating their rates' interpolant over
+//! the step's nodes ([`super::step_nodes`]), so that samples can fall anywhere inside a step.
 
 // Index loops over several parallel state arrays read more plainly than zipped iterators here.
 #![allow(clippy::needless_range_loop)]
 
+use super::step_nodes::{integral_at, integral_coefficients, NODES};
 use super::{OdeSystem, MAX_STATES};
 
-/// The most quadratures whose jet a [`Sampler`] carries (more: samples by 3-point Gauss).
-pub const MAX_JET: usize = 4;
+/// The most quadratures whose rates a [`DenseStep`] keeps at its nodes (more: samples by 3-point
+/// Gauss from the step's start).
+pub const MAX_NODE_QUADRATURES: usize = 4;
+
+/// The quadrature rates at a step's nodes, `[quadrature][node]` in
+/// [`super::step_nodes::NODE_Z`]'s order.
+pub type NodeRates = [[f64; NODES]; MAX_NODE_QUADRATURES];
 
 /// One accepted step with what is needed to evaluate the state anywhere inside it.
 #[derive(Clone, Copy, Debug)]
@@ -32,33 +38,21 @@ pub struct DenseStep {
     pub y1: [f64; MAX_STATES],
     /// The interpolant's slopes at `t1` (as [`DenseStep::f0`]).
     pub f1: [f64; MAX_STATES],
+    /// The quadrature rates at the step's nodes, recorded by
+    /// [`DenseStep::quadrature_with_error`] (None: [`DenseStep::sampler`] evaluates them).
+    pub node_rates: Option<NodeRates>,
 }
 
-/// The quadrature rates and their first two derivatives, `g[i] = [g_i, g_i', g_i'']`.
-type QuadratureJet = [[f64; 3]; MAX_JET];
-
-/// Derivatives of the interpolant at one instant (`y'`, `y''`) and the quadrature rates' jet
-/// there: scratch space of a [`Sampler`].
-#[derive(Clone, Copy, Debug)]
-struct Slopes {
-    dy: [f64; MAX_STATES],
-    ddy: [f64; MAX_STATES],
-    g: QuadratureJet,
-}
-
-/// Samples inside one step, each continuing the quadratures from the last
-/// ([`DenseStep::sampler`], [`DenseStep::sample`]).
+/// Samples inside one step ([`DenseStep::sampler`], [`DenseStep::sample`]): the integrated
+/// interpolant of each quadrature's rates.
 #[derive(Clone, Copy, Debug)]
 pub struct Sampler {
-    /// Time of the last sample (the step's start at first), in s.
-    t: f64,
-    /// The quadratures there.
-    q: [f64; MAX_STATES],
-    /// The quadrature rates' jet there.
-    g: QuadratureJet,
-    /// Whether the system provides the jet ([`OdeSystem::quadrature_jet`]).
-    has_jet: bool,
-    work: Slopes,
+    /// `Q`'s coefficients for each quadrature ([`super::step_nodes::integral_coefficients`]).
+    coefficients: NodeRates,
+    /// `Q(-1)`, where the step starts.
+    start: [f64; MAX_NODE_QUADRATURES],
+    /// Whether the coefficients are set (false: more quadratures than a step keeps).
+    by_nodes: bool,
 }
 
 /// 3-point Gauss-Legendre nodes on [-1, 1] and their weights.
@@ -97,141 +91,80 @@ impl DenseStep {
         }
     }
 
-    /// The Hermite interpolant of the dynamic components at `t` into `y[q..n]`, its first two
-    /// derivatives (`y' = 6 s (s - 1) (y0 - y1) / h + (3 s^2 - 4 s + 1) f0 + (3 s^2 - 2 s) f1`,
-    /// `y'' = (12 s - 6) (y0 - y1) / h^2 + ((6 s - 4) f0 + (6 s - 2) f1) / h`, `s = (t - t0) / h`)
-    /// and the quadrature rates' jet there into `jet`. False when the system does not provide
-    /// the jet.
-    fn jet_at<S: OdeSystem + ?Sized>(
-        &self,
-        sys: &S,
-        t: f64,
-        y: &mut [f64],
-        work: &mut Slopes,
-    ) -> bool {
-        let q = self.quadrature;
-        let h = self.t1 - self.t0;
-        if h <= 0.0 {
-            self.hermite(t, q, y);
-            return false;
-        }
-        let s = (t - self.t0) / h;
-        // the value's basis as in `hermite` (the same bits), its derivatives' beside it
-        let [h00, h10, h01, h11] = hermite_basis(s);
-        // (by the reciprocal of h: one division a sample instead of four)
-        let inv_h = 1.0 / h;
-        let (a1, b1, c1) = (
-            6.0 * s * (s - 1.0) * inv_h,
-            (3.0 * s - 4.0) * s + 1.0,
-            (3.0 * s - 2.0) * s,
-        );
-        let (a2, b2, c2) = (
-            (12.0 * s - 6.0) * (inv_h * inv_h),
-            (6.0 * s - 4.0) * inv_h,
-            (6.0 * s - 2.0) * inv_h,
-        );
-        for i in q..self.n {
-            let (y0, f0, y1, f1) = (self.y0[i], self.f0[i], self.y1[i], self.f1[i]);
-            y[i] = h00 * y0 + h10 * h * f0 + h01 * y1 + h11 * h * f1;
-        }
-        // the derivatives of what the quadrature rates read only
-        for i in sys.quadrature_inputs() {
-            let (y0, f0, y1, f1) = (self.y0[i], self.f0[i], self.y1[i], self.f1[i]);
-            let d = y0 - y1;
-            work.dy[i] = a1 * d + b1 * f0 + c1 * f1;
-            work.ddy[i] = a2 * d + b2 * f0 + c2 * f1;
-        }
-        let n = self.n;
-        sys.quadrature_jet(t, &y[..n], &work.dy[..n], &work.ddy[..n], &mut work.g[..q])
-    }
-
-    /// Start sampling inside this step: the cursor at `t0`.
+    /// Start sampling inside this step: the quadrature rates' interpolant integrated once, from
+    /// the rates recorded at the nodes (or evaluated now, for a step that has none).
     pub fn sampler<S: OdeSystem + ?Sized>(&self, sys: &S) -> Sampler {
-        let mut cur = Sampler {
-            t: self.t0,
-            q: self.y0,
-            g: [[0.0; 3]; MAX_JET],
-            has_jet: false,
-            work: Slopes {
-                dy: [0.0; MAX_STATES],
-                ddy: [0.0; MAX_STATES],
-                g: [[0.0; 3]; MAX_JET],
-            },
-        };
         let q = self.quadrature;
-        if q > 0 && q <= MAX_JET {
-            let mut y = [0.0; MAX_STATES];
-            cur.has_jet = self.jet_at(sys, self.t0, &mut y, &mut cur.work);
-            cur.g = cur.work.g;
+        let mut cur = Sampler {
+            coefficients: [[0.0; NODES]; MAX_NODE_QUADRATURES],
+            start: [0.0; MAX_NODE_QUADRATURES],
+            by_nodes: q <= MAX_NODE_QUADRATURES,
+        };
+        if q == 0 || !cur.by_nodes {
+            return cur;
+        }
+        let rates = match self.node_rates {
+            Some(r) => r,
+            None => {
+                let mut sums = [0.0; MAX_STATES];
+                self.node_rates_of(sys, &mut sums, &mut [0.0; MAX_STATES])
+            }
+        };
+        for i in 0..q {
+            cur.coefficients[i] = integral_coefficients(&rates[i]);
+            cur.start[i] = integral_at(&cur.coefficients[i], -1.0);
         }
         cur
     }
 
-    /// The state at `t` (inside the step, not before the cursor's time) into `out[..n]`, its
-    /// quadratures continued from the cursor's last sample, which moves to `t`.
-    ///
-    /// Over a span `d = t - t_a` of at most half the step, with the quadrature rates' jet
-    /// (`g, g', g''`) at both ends, the two-point Hermite (Obreshkov) rule
-    /// `int g = d/2 (g_a + g_b) + d^2/10 (g'_a - g'_b) + d^3/120 (g''_a + g''_b)`, whose error
-    /// `d^7 g^(6) / 100800`, summed over the spans of a step, is at most
-    /// `(1/2)^6 2016000 / 100800 = 0.31` times the 3-point Gauss rule's over the whole step
-    /// (`h^7 g^(6) / 2016000`, which the step's error control bounds). One evaluation of the jet
-    /// a sample, shared with the next. Longer spans (and systems without the jet) use 3-point
-    /// Gauss over the span.
-    pub fn sample<S: OdeSystem + ?Sized>(
-        &self,
-        sys: &S,
-        cur: &mut Sampler,
-        t: f64,
-        out: &mut [f64],
-    ) {
+    /// The state at `t` (inside the step) into `out[..n]`: the dynamic states by the Hermite
+    /// interpolant, each quadrature by `q0 + h/2 (Q(z) - Q(-1))`, `z = 2 (t - t0) / h - 1`,
+    /// `Q` the integral of the degree-10 polynomial through its rates at the step's eleven nodes
+    /// ([`super::step_nodes`]). For rates as smooth as a turning vehicle's pose rates that
+    /// polynomial is far more accurate than the 3-point Gauss rule whose error the step's
+    /// control bounds (a unit test: within 1e-2 of the step's estimate for turns of up to 8 rad a
+    /// step). At `t1` the sample is the step's end state.
+    pub fn sample<S: OdeSystem + ?Sized>(&self, sys: &S, cur: &Sampler, t: f64, out: &mut [f64]) {
         let q = self.quadrature;
-        if t >= self.t1 {
+        let h = self.t1 - self.t0;
+        if t >= self.t1 || h <= 0.0 {
             out[..self.n].copy_from_slice(&self.y1[..self.n]);
-            cur.t = self.t1;
-            cur.q[..q].copy_from_slice(&self.y1[..q]);
             return;
         }
-        if q == 0 {
-            self.hermite(t, 0, out);
-            cur.t = t;
-            return;
-        }
-        let d = t - cur.t;
-        let has_jet = cur.has_jet && self.jet_at(sys, t, out, &mut cur.work);
-        if has_jet && 2.0 * d <= self.t1 - self.t0 {
-            let (c1, c2, c3) = (0.5 * d, d * d * 0.1, d * d * d * (1.0 / 120.0));
-            for i in 0..q.min(MAX_JET) {
-                let (a, b) = (cur.g[i], cur.work.g[i]);
-                out[i] = cur.q[i] + (c1 * (a[0] + b[0]) + c2 * (a[1] - b[1]) + c3 * (a[2] + b[2]));
-                cur.q[i] = out[i];
+        self.hermite(t, q, out);
+        if cur.by_nodes {
+            let z = 2.0 * ((t - self.t0) / h) - 1.0;
+            for i in 0..q {
+                out[i] =
+                    self.y0[i] + 0.5 * h * (integral_at(&cur.coefficients[i], z) - cur.start[i]);
             }
         } else {
-            if !cur.has_jet {
-                self.hermite(t, q, out);
-            }
             let mut acc = [0.0; MAX_STATES];
-            self.gauss3_into(sys, cur.t, t, &mut acc);
+            self.gauss3_into(sys, self.t0, t, &mut acc);
             for i in 0..q {
-                out[i] = cur.q[i] + acc[i];
-                cur.q[i] = out[i];
+                out[i] = self.y0[i] + acc[i];
             }
         }
-        cur.t = t;
-        cur.g = cur.work.g;
-        cur.has_jet = has_jet;
     }
 
-    /// Add the 3-point Gauss integral of the quadrature rates over `[a, b]` (inside the step) to `acc`.
-    fn gauss3_into<S: OdeSystem + ?Sized>(&self, sys: &S, a: f64, b: f64, acc: &mut [f64]) {
+    /// Add the 3-point Gauss integral of the quadrature rates over `[a, b]` (inside the step) to
+    /// `acc`; the rates at the three nodes into `at[node][quadrature]`.
+    fn gauss3_rates_into<S: OdeSystem + ?Sized>(
+        &self,
+        sys: &S,
+        a: f64,
+        b: f64,
+        acc: &mut [f64],
+        at: &mut [[f64; MAX_STATES]; 3],
+    ) {
         let q = self.quadrature;
         let half = 0.5 * (b - a);
         let mid = a + half;
         let mut yi = [0.0; MAX_STATES];
-        let mut dq = [0.0; MAX_STATES];
-        for &(x, wgt) in &GAUSS3 {
+        for (k, &(x, wgt)) in GAUSS3.iter().enumerate() {
             let tau = mid + half * x;
             self.hermite_of(tau, sys.quadrature_inputs(), &mut yi);
+            let dq = &mut at[k];
             sys.quadrature_rates(tau, &yi[..self.n], &mut dq[..q]);
             for i in 0..q {
                 acc[i] += wgt * half * dq[i];
@@ -239,21 +172,53 @@ impl DenseStep {
         }
     }
 
+    /// Add the 3-point Gauss integral of the quadrature rates over `[a, b]` (inside the step) to `acc`.
+    fn gauss3_into<S: OdeSystem + ?Sized>(&self, sys: &S, a: f64, b: f64, acc: &mut [f64]) {
+        self.gauss3_rates_into(sys, a, b, acc, &mut [[0.0; MAX_STATES]; 3]);
+    }
+
+    /// 3-point Gauss over the whole step into `whole` and over its two halves into `halves`,
+    /// and the quadrature rates at the step's nodes (the ends' from [`DenseStep::f0`] and
+    /// [`DenseStep::f1`]).
+    fn node_rates_of<S: OdeSystem + ?Sized>(
+        &self,
+        sys: &S,
+        halves: &mut [f64; MAX_STATES],
+        whole: &mut [f64; MAX_STATES],
+    ) -> NodeRates {
+        let mid = 0.5 * (self.t0 + self.t1);
+        let mut at = [[[0.0; MAX_STATES]; 3]; 3];
+        self.gauss3_rates_into(sys, self.t0, self.t1, whole, &mut at[0]);
+        self.gauss3_rates_into(sys, self.t0, mid, halves, &mut at[1]);
+        self.gauss3_rates_into(sys, mid, self.t1, halves, &mut at[2]);
+        let mut rates = [[0.0; NODES]; MAX_NODE_QUADRATURES];
+        for i in 0..self.quadrature.min(MAX_NODE_QUADRATURES) {
+            let r = &mut rates[i];
+            r[0] = self.f0[i];
+            for (piece, nodes) in at.iter().enumerate() {
+                for (k, node) in nodes.iter().enumerate() {
+                    r[1 + 3 * piece + k] = node[i];
+                }
+            }
+            r[NODES - 1] = self.f1[i];
+        }
+        rates
+    }
+
     /// The quadrature increment over the whole step by composite 3-point Gauss on its two halves,
     /// and an estimate of the error of the plain 3-point rule over the whole step (the difference
     /// of the two). The composite value is at least as accurate as the estimate says (its own error
     /// is about 1/64 of it for a smooth integrand), so the estimate bounds the error of the value
-    /// kept and of any sample inside the step ([`DenseStep::sample`]).
+    /// kept and of any sample inside the step ([`DenseStep::sample`]). The rates at the nodes are
+    /// kept for the samples ([`DenseStep::node_rates`]).
     pub fn quadrature_with_error<S: OdeSystem + ?Sized>(
-        &self,
+        &mut self,
         sys: &S,
     ) -> ([f64; MAX_STATES], [f64; MAX_STATES]) {
-        let mid = 0.5 * (self.t0 + self.t1);
         let mut whole = [0.0; MAX_STATES];
-        self.gauss3_into(sys, self.t0, self.t1, &mut whole);
         let mut halves = [0.0; MAX_STATES];
-        self.gauss3_into(sys, self.t0, mid, &mut halves);
-        self.gauss3_into(sys, mid, self.t1, &mut halves);
+        let rates = self.node_rates_of(sys, &mut halves, &mut whole);
+        self.node_rates = (self.quadrature <= MAX_NODE_QUADRATURES).then_some(rates);
         let mut err = [0.0; MAX_STATES];
         for i in 0..self.quadrature {
             err[i] = halves[i] - whole[i];
@@ -288,26 +253,6 @@ mod tests {
             dq[0] = y[3] * c - y[4] * s;
             dq[1] = y[3] * s + y[4] * c;
         }
-        fn quadrature_jet(
-            &self,
-            _t: f64,
-            y: &[f64],
-            dy: &[f64],
-            ddy: &[f64],
-            g: &mut [[f64; 3]],
-        ) -> bool {
-            // the vehicle's formulas with psi = y[2], u = y[3], v = y[4]
-            let [gx, gy] = crate::dynamics::pose_jet(
-                y[2],
-                y[3],
-                y[4],
-                [dy[2], dy[3], dy[4]],
-                [ddy[2], ddy[3], ddy[4]],
-            );
-            g[0] = gx;
-            g[1] = gy;
-            true
-        }
         fn time_dependent(&self) -> bool {
             false
         }
@@ -326,12 +271,16 @@ mod tests {
             f0: [0.0; MAX_STATES],
             y1: [0.0; MAX_STATES],
             f1: [0.0; MAX_STATES],
+            node_rates: None,
         };
         st.y0[..5].copy_from_slice(&[1.0, -2.0, 0.7, 0.8, 0.05]);
         // any end state will do: the samples integrate the step's own interpolant
         st.y1[..5].copy_from_slice(&[0.0, 0.0, 0.7 + sys.omega * h * 1.15, 0.75, 0.06]);
         sys.rhs(st.t0, &st.y0[..5], &mut st.f0[..5]);
         sys.rhs(st.t1, &st.y1[..5], &mut st.f1[..5]);
+        // the quadratures' slopes are their rates
+        sys.quadrature_rates(st.t0, &st.y0[..5], &mut st.f0[..2]);
+        sys.quadrature_rates(st.t1, &st.y1[..5], &mut st.f1[..2]);
         st
     }
 
@@ -349,50 +298,73 @@ mod tests {
 
     #[test]
     fn samples_are_within_the_steps_own_error_estimate() {
-        for (omega, h) in [(0.5, 0.2), (0.5, 1.0), (3.0, 0.3), (3.0, 1.0), (8.0, 0.1)] {
+        for (omega, h) in [
+            (0.5, 0.2),
+            (0.5, 1.0),
+            (3.0, 0.3),
+            (3.0, 1.0),
+            (8.0, 0.1),
+            (8.0, 1.0),
+        ] {
             let sys = Turn { omega };
-            let st = step(&sys, h);
+            let unrecorded = step(&sys, h);
+            let mut st = unrecorded;
             let (_, est) = st.quadrature_with_error(&sys);
+            assert!(st.node_rates.is_some() && unrecorded.node_rates.is_none());
             let bound = est[0].abs().max(est[1].abs());
-            // spans of a half, a third, a tenth, a hundredth of the step; 0.8 of it (3-point
-            // Gauss, then the jet continued from there)
-            for times in [
-                &[0.5][..],
-                &[1.0 / 3.0, 2.0 / 3.0],
-                &[0.8, 0.9],
-                &[0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9],
-                &(1..100)
-                    .map(|k| k as f64 / 100.0)
-                    .collect::<alloc::vec::Vec<_>>()[..],
-            ] {
-                let samples = times.len();
-                let mut cur = st.sampler(&sys);
-                let mut worst: f64 = 0.0;
-                for &f in times {
-                    let t = st.t0 + h * f;
-                    let mut out = [0.0; MAX_STATES];
-                    st.sample(&sys, &mut cur, t, &mut out);
-                    let want = reference(&st, &sys, t);
-                    worst = worst
-                        .max((out[0] - want[0]).abs())
-                        .max((out[1] - want[1]).abs());
-                    // the dynamic states are the interpolant's
-                    let mut y = [0.0; MAX_STATES];
-                    st.hermite(t, 2, &mut y);
-                    assert_eq!(&out[2..5], &y[2..5]);
+            let cur = st.sampler(&sys);
+            // a step without recorded rates evaluates them: the same samples
+            let cur_unrecorded = unrecorded.sampler(&sys);
+            let mut worst: f64 = 0.0;
+            for k in 0..=200 {
+                let t = st.t0 + h * k as f64 / 200.0;
+                let mut out = [0.0; MAX_STATES];
+                st.sample(&sys, &cur, t, &mut out);
+                let mut again = [0.0; MAX_STATES];
+                unrecorded.sample(&sys, &cur_unrecorded, t, &mut again);
+                assert_eq!(out, again);
+                if k == 200 {
+                    // at the step's end the sample is the step's end state
+                    assert_eq!(&out[..5], &st.y1[..5]);
+                    continue;
                 }
-                // (0.31: the rule's bound for spans of half the step, docs of `sample`; seen:
-                // at most 0.02 of the estimate)
-                assert!(
-                    worst <= 0.31 * bound + 1e-15,
-                    "omega {omega}, h {h}, {samples} samples: {worst:e} against the step's estimate {bound:e}"
-                );
+                let want = reference(&st, &sys, t);
+                worst = worst
+                    .max((out[0] - want[0]).abs())
+                    .max((out[1] - want[1]).abs());
+                // the dynamic states are the interpolant's
+                let mut y = [0.0; MAX_STATES];
+                st.hermite(t, 2, &mut y);
+                assert_eq!(&out[2..5], &y[2..5]);
             }
-            // at the step's end the sample is the step's end state
-            let mut cur = st.sampler(&sys);
-            let mut out = [0.0; MAX_STATES];
-            st.sample(&sys, &mut cur, st.t1, &mut out);
-            assert_eq!(&out[..5], &st.y1[..5]);
+            // (the rates' polynomial is far more accurate than the 3-point rule whose error
+            // the estimate bounds; seen: at most 4.3e-4 of it, 9 rad in a step, the old jet rule
+            // 0.02)
+            assert!(
+                worst <= 1e-2 * bound + 1e-14,
+                "omega {omega}, h {h}: {worst:e} against the step's estimate {bound:e}"
+            );
+        }
+    }
+
+    #[test]
+    fn with_more_quadratures_than_a_step_keeps_samples_take_gauss_from_the_start() {
+        let sys = Turn { omega: 3.0 };
+        let mut st = step(&sys, 0.3);
+        st.quadrature_with_error(&sys);
+        let cur = st.sampler(&sys);
+        let mut many = st;
+        many.quadrature = MAX_NODE_QUADRATURES + 1;
+        let wide = many.sampler(&sys);
+        let t = st.t0 + 0.1;
+        let (mut a, mut b) = ([0.0; MAX_STATES], [0.0; MAX_STATES]);
+        st.sample(&sys, &cur, t, &mut a);
+        // (the Turn's rates fill two quadratures; the rest stay at their start)
+        many.sample(&sys, &wide, t, &mut b);
+        let want = reference(&st, &sys, t);
+        for i in 0..2 {
+            assert!((a[i] - want[i]).abs() < 1e-12, "{} {}", a[i], want[i]);
+            assert!((b[i] - want[i]).abs() < 1e-6, "{} {}", b[i], want[i]);
         }
     }
 }

@@ -6,7 +6,8 @@
 //! rest are the dynamic states. RK4 integrates everything together; the Rosenbrock method integrates
 //! the dynamic states and then the quadratures by 3-point Gauss-Legendre over its dense output, so
 //! that a steady turn (constant body velocities) costs a few large steps yet traces exact circles;
-//! samples between its steps continue them by the two-point Hermite rule ([`dense`]).
+//! samples between its steps integrate the interpolant of the rates at the step's nodes
+//! ([`dense`], [`step_nodes`]).
 
 // Index loops over several parallel state arrays read more plainly than zipped iterators here.
 #![allow(clippy::needless_range_loop)]
@@ -14,6 +15,7 @@
 pub mod dense;
 pub mod rk4;
 pub mod rosenbrock;
+pub mod step_nodes;
 
 pub use dense::{DenseStep, Sampler};
 
@@ -35,23 +37,6 @@ pub trait OdeSystem {
     /// All dynamic components unless known.
     fn quadrature_inputs(&self) -> core::ops::Range<usize> {
         self.quadrature_len()..self.dim()
-    }
-    /// The quadrature rates and their first two time derivatives along a trajectory through
-    /// `y` with rates `dy` and second derivatives `ddy` (their components `q..`; of `dy` and `ddy`
-    /// only the [`OdeSystem::quadrature_inputs`] are set): fill
-    /// `g[i] = [g_i, g_i', g_i'']` for `i < q` and return true. Samples between steps then cost one
-    /// evaluation each ([`DenseStep::sample`]). The default provides none (false): samples use
-    /// 3-point Gauss over [`OdeSystem::quadrature_rates`].
-    fn quadrature_jet(
-        &self,
-        t: f64,
-        y: &[f64],
-        dy: &[f64],
-        ddy: &[f64],
-        g: &mut [[f64; 3]],
-    ) -> bool {
-        let _ = (t, y, dy, ddy, g);
-        false
     }
     /// Whether `f` depends on `t` explicitly (inside a segment between breakpoints).
     fn time_dependent(&self) -> bool;

@@ -58,6 +58,7 @@ where
         f0: [0.0; MAX_STATES],
         y1: [0.0; MAX_STATES],
         f1: [0.0; MAX_STATES],
+        node_rates: None,
     };
     st.y1[..n].copy_from_slice(&y0[..n]);
     full_rhs(sys, t0, &st.y1[..n], &mut st.f1[..n]);

@@ -118,27 +118,6 @@ impl<D: Drive + ?Sized> OdeSystem for VehicleOde<'_, D> {
         dq[1] = p[1];
     }
 
-    /// The pose rates' jet: [`crate::dynamics::pose_jet`].
-    fn quadrature_jet(
-        &self,
-        _t: f64,
-        y: &[f64],
-        dy: &[f64],
-        ddy: &[f64],
-        g: &mut [[f64; 3]],
-    ) -> bool {
-        let [gx, gy] = crate::dynamics::pose_jet(
-            y[PSI],
-            y[U],
-            y[V],
-            [dy[PSI], dy[U], dy[V]],
-            [ddy[PSI], ddy[U], ddy[V]],
-        );
-        g[0] = gx;
-        g[1] = gy;
-        true
-    }
-
     fn time_dependent(&self) -> bool {
         self.drive.time_dependent()
     }
