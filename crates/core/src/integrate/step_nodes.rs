@@ -180,14 +180,23 @@ pub fn integral_coefficients(g: &[f64; NODES]) -> [f64; NODES] {
     c
 }
 
-/// `Q(z) = sum_k c_k z^(k+1)` (Horner's scheme).
+/// `Q(z) = sum_k c_k z^(k+1)`, by Estrin's scheme (pairs `c_k + c_(k+1) z`, combined with `z^2`,
+/// `z^4`, `z^8`: four rounds of dependent operations instead of Horner's eleven, which held a
+/// sample up on its latency).
 #[inline]
 pub fn integral_at(c: &[f64; NODES], z: f64) -> f64 {
-    let mut acc = 0.0;
-    for ck in c.iter().rev() {
-        acc = acc * z + ck;
-    }
-    acc * z
+    let z2 = z * z;
+    let z4 = z2 * z2;
+    let z8 = z4 * z4;
+    let p01 = c[0] + c[1] * z;
+    let p23 = c[2] + c[3] * z;
+    let p45 = c[4] + c[5] * z;
+    let p67 = c[6] + c[7] * z;
+    let p89 = c[8] + c[9] * z;
+    let p0_3 = p01 + p23 * z2;
+    let p4_7 = p45 + p67 * z2;
+    let p8_10 = p89 + c[10] * z2;
+    ((p0_3 + p4_7 * z4) + p8_10 * z8) * z
 }
 
 #[cfg(test)]
