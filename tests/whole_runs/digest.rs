@@ -45,20 +45,24 @@ use tracksim_tests::{preset, run};
 /// adaptive runs' sampled poses (were 0x65ed_a274_f3a7_37a6, 0x6798_cfd7_6532_ff89,
 /// 0x21ca_80ad_31c9_1780; RK4's unchanged; the whole-run snapshots unchanged; the step ends
 /// unchanged to the bit). The polynomial is evaluated by Estrin's scheme (first pinned with
-/// Horner's: 0x50d4_940c_fe6c_a329, 0x6684_a657_f751_359e, 0x8e7d_ccab_5670_5f74).
+/// Horner's: 0x50d4_940c_fe6c_a329, 0x6684_a657_f751_359e, 0x8e7d_ccab_5670_5f74). Then the LU
+/// factors keep the reciprocals of `U`'s diagonal, and the solves multiply by them instead of
+/// dividing (the back substitution's chain of divisions was a sixth of a run of many short
+/// steps), which moved the three adaptive runs' last bits (were 0xc901_5e0e_fd1a_ee88,
+/// 0xd293_3f3f_b7b4_3283, 0xe710_51cf_3fe9_fdeb; the whole-run snapshots unchanged).
 pub const GOLDEN: &[(&str, &str, u64)] = &[
     ("paper-a-right-turn", "rk4", 0x97af_64b5_b6c2_757c),
-    ("paper-a-right-turn", "adaptive", 0xc901_5e0e_fd1a_ee88),
+    ("paper-a-right-turn", "adaptive", 0x3331_d61d_52d3_0082),
     (
         "paper-a-bytes-right-turn",
         "adaptive",
-        0xd293_3f3f_b7b4_3283,
+        0xafd9_a907_4817_4a0d,
     ),
     // the contact-patch model (added with its graded quadrature, reviewed in the snapshot
     // `maxxii-indoor-turn`; session 4: the s1 dip graded also when s1 lies just beyond the
     // patch, and road-wheel pieces capped at a quarter period, after a 16 000-case test found
     // 2.7e-4 errors: was 0x0670_d9dd_84f6_9523)
-    ("maxxii-indoor-turn", "adaptive", 0xe710_51cf_3fe9_fdeb),
+    ("maxxii-indoor-turn", "adaptive", 0xa853_e89a_43b3_ad40),
 ];
 
 #[test]

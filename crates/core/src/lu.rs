@@ -14,7 +14,9 @@ use MAX_DIM as MAX_STATES;
 pub(crate) type Matrix = [[f64; MAX_STATES]; MAX_STATES];
 
 /// Factor the leading `m x m` block of `a` in place (`L` below the diagonal, unit diagonal implied;
-/// `U` on and above). Returns `false` if the matrix is singular or not finite.
+/// `U` above it, and on it the reciprocals of `U`'s diagonal, so that [`solve`] multiplies instead
+/// of dividing: its back substitution is a chain, each division waiting for the last). Returns
+/// `false` if the matrix is singular or not finite.
 pub(crate) fn factor(a: &mut Matrix, m: usize, piv: &mut [usize; MAX_STATES]) -> bool {
     // (rows and columns as slices of the leading block: the loops then run without bounds checks)
     let a = &mut a[..m];
@@ -47,11 +49,13 @@ pub(crate) fn factor(a: &mut Matrix, m: usize, piv: &mut [usize; MAX_STATES]) ->
                 }
             }
         }
+        top[k][k] = inv;
     }
     true
 }
 
-/// Solve `A x = b` in place with the factors from [`factor`].
+/// Solve `A x = b` in place with the factors from [`factor`] (`x_i = (b_i - sum_j u_ij x_j) / u_ii`
+/// by the reciprocal [`factor`] keeps).
 pub(crate) fn solve(a: &Matrix, m: usize, piv: &[usize; MAX_STATES], b: &mut [f64]) {
     let b = &mut b[..m];
     for k in 0..m {
@@ -70,7 +74,7 @@ pub(crate) fn solve(a: &Matrix, m: usize, piv: &[usize; MAX_STATES], b: &mut [f6
             .iter()
             .zip(done.iter())
             .fold(head[i], |s, (u, x)| s - u * x);
-        head[i] = s / a[i][i];
+        head[i] = s * a[i][i];
     }
 }
 

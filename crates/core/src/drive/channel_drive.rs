@@ -23,6 +23,9 @@ pub struct BytePoint {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct ByteSchedule {
     points: Vec<BytePoint>,
+    /// Where the last lookup ended.
+    #[cfg_attr(feature = "serde", serde(skip))]
+    cursor: super::knot_cursor::KnotCursor,
 }
 
 impl ByteSchedule {
@@ -30,6 +33,7 @@ impl ByteSchedule {
     pub fn constant(ch2: f64, ch4: f64) -> Self {
         Self {
             points: alloc::vec![BytePoint { t_s: 0.0, ch2, ch4 }],
+            cursor: Default::default(),
         }
     }
 
@@ -96,7 +100,10 @@ impl ByteSchedule {
                 });
             }
         }
-        Ok(Self { points })
+        Ok(Self {
+            points,
+            cursor: Default::default(),
+        })
     }
 
     /// A schedule from CSV text with columns `t` (or `time`, s), `ch2`, `ch4`.
@@ -127,7 +134,7 @@ impl ByteSchedule {
 
     /// Bytes `[ch2, ch4]` at time `t_s`.
     pub fn at(&self, t_s: f64) -> [f64; 2] {
-        let k = self.points.partition_point(|p| p.t_s <= t_s);
+        let k = self.cursor.after(&self.points, |p| p.t_s, t_s);
         let p = self.points[k.saturating_sub(1)];
         [p.ch2, p.ch4]
     }
@@ -222,7 +229,8 @@ impl Drive for ChannelDrive {
 
     fn next_breakpoint(&self, t_s: f64) -> Option<f64> {
         let p = &self.bytes.points;
-        p.get(p.partition_point(|q| q.t_s <= t_s)).map(|q| q.t_s)
+        p.get(self.bytes.cursor.after(p, |q| q.t_s, t_s))
+            .map(|q| q.t_s)
     }
 
     fn output_names(&self) -> &'static [&'static str] {

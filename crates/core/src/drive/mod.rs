@@ -5,6 +5,7 @@
 pub mod channel_drive;
 pub mod dc_motor;
 pub mod induction;
+pub mod knot_cursor;
 pub mod mixer;
 pub mod schedule;
 pub mod schedule_file;

@@ -2,7 +2,7 @@
 
 use alloc::{format, vec::Vec};
 
-use super::Drive;
+use super::{knot_cursor::KnotCursor, Drive};
 use crate::error::SimError;
 
 /// The largest sprocket speed a schedule may ask for, in rad/s (a 5 mm sprocket at 50 m/s).
@@ -22,8 +22,8 @@ pub struct SchedulePoint {
 
 /// Sprocket speeds, linear between knots, held constant before the first and after the last.
 ///
-/// Lookups are binary searches (`O(log n)` per call), so a schedule of a million rows costs the
-/// integrator no more per step than one of ten.
+/// Lookups start where the last one ended ([`KnotCursor`]; a binary search when the time jumped),
+/// so a schedule of a million rows costs the integrator no more per step than one of ten.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(
@@ -34,6 +34,8 @@ pub struct SprocketSchedule {
     points: Vec<SchedulePoint>,
     /// Whether any two knots differ (computed once).
     ramps: bool,
+    /// Where the last lookup ended.
+    cursor: KnotCursor,
 }
 
 /// The serialised form of a [`SprocketSchedule`] (`{"points": [...]}`), checked on the way in.
@@ -73,6 +75,7 @@ impl SprocketSchedule {
                 omega_r_rad_s
             }],
             ramps: false,
+            cursor: KnotCursor::default(),
         }
     }
 
@@ -122,7 +125,11 @@ impl SprocketSchedule {
             }
         }
         let ramps = has_ramps(&points);
-        Ok(Self { points, ramps })
+        Ok(Self {
+            points,
+            ramps,
+            cursor: KnotCursor::default(),
+        })
     }
 
     /// A schedule from CSV text with columns `t` (or `time`, s), `w_l`, `w_r` (rad/s; `omega_l`,
@@ -156,6 +163,7 @@ impl SprocketSchedule {
     pub fn mirrored(&self) -> Self {
         Self {
             ramps: self.ramps,
+            cursor: KnotCursor::default(),
             points: self
                 .points
                 .iter()
@@ -175,7 +183,7 @@ impl SprocketSchedule {
         if t_s <= first.t_s || p.len() == 1 {
             return [first.omega_l_rad_s, first.omega_r_rad_s];
         }
-        let k = p.partition_point(|q| q.t_s <= t_s);
+        let k = self.cursor.after(p, |q| q.t_s, t_s);
         if k >= p.len() {
             let last = p[p.len() - 1];
             return [last.omega_l_rad_s, last.omega_r_rad_s];
@@ -199,7 +207,7 @@ impl Drive for SprocketSchedule {
     }
 
     fn next_breakpoint(&self, t_s: f64) -> Option<f64> {
-        let k = self.points.partition_point(|p| p.t_s <= t_s);
+        let k = self.cursor.after(&self.points, |p| p.t_s, t_s);
         self.points.get(k).map(|p| p.t_s)
     }
 }
