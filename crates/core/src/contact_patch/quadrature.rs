@@ -42,7 +42,10 @@ impl Chunk {
     }
 
     /// Each point's `g = -w_i h tau_max (1 - exp(-j / K)) / max(|v_s|, v_eps)`, then the sums
-    /// `[sum g, sum g v_sy, sum g v_sy s]` in the points' order; empties the chunk.
+    /// `[sum g, sum g v_sy, sum g v_sy s]` in the points' order; empties the chunk. Never inlined:
+    /// inlined into [`super::Patch::forces_between`] (as the compiler chose after an unrelated
+    /// change elsewhere) its first loop ran 20 % slower.
+    #[inline(never)]
     pub(super) fn flush(&mut self, c: &Stress, sums: &mut [f64; 3]) {
         let n = self.n;
         for k in 0..n {
