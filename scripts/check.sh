@@ -19,6 +19,8 @@ cargo clippy --locked -p tracksim-web --target wasm32-unknown-unknown -- -D warn
 
 step "docs (-D warnings)"
 RUSTDOCFLAGS="-D warnings" cargo doc --locked -p tracksim-core --no-deps --all-features
+# the tool and the app: their private items too (broken links in their docs fail here)
+RUSTDOCFLAGS="-D warnings" cargo doc --locked -p tracksim-cli -p tracksim-web --no-deps --document-private-items
 
 step "benches compile"
 cargo bench --locked -p tracksim-core --no-run

@@ -136,8 +136,8 @@ pub(crate) fn fit_slip(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
     emit(&a.out, &text)
 }
 
-/// The free keys of `--free`, each with its default bounds ([`FreeParam::around`]) unless
-/// `--bounds` gives them.
+/// The free keys of `--free`, each with its default bounds
+/// ([`FreeParam::around`](tracksim_core::fit::FreeParam::around)) unless `--bounds` gives them.
 pub(crate) fn free_params(
     fa: &args::MeasuredArgs,
     config: &tracksim_core::Config,
