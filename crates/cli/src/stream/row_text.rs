@@ -28,10 +28,10 @@ pub(super) fn format_chunk(
     let mut end = text.len();
     text.resize(end + chunk.len() / columns.max(1) * row_most, 0);
     for (r, row) in chunk.chunks_exact(columns).enumerate() {
-        let (open, sep, close): (&[u8], u8, &[u8]) = match style {
-            RowStyle::Csv => (b"", b',', b"\n"),
-            RowStyle::Json if first && r == 0 => (b"\n    [", b',', b"]"),
-            RowStyle::Json => (b",\n    [", b',', b"]"),
+        let (open, close): (&[u8], &[u8]) = match style {
+            RowStyle::Csv => (b"", b"\n"),
+            RowStyle::Json if first && r == 0 => (b"\n    [", b"]"),
+            RowStyle::Json => (b",\n    [", b"]"),
         };
         // (short copies by hand: the general copy is a call, with a length only known here)
         for &c in open {
@@ -44,7 +44,7 @@ pub(super) fn format_chunk(
                 .expect("room for a number was reserved");
             let n = cache.write(slot, k, *v);
             // a separator after each number; the row's last is replaced by its closing
-            slot[n] = sep;
+            slot[n] = b',';
             end += n + 1;
         }
         if !row.is_empty() {

@@ -51,8 +51,6 @@ pub struct Sampler {
     coefficients: NodeRates,
     /// `Q(-1)`, where the step starts.
     start: [f64; MAX_NODE_QUADRATURES],
-    /// Whether the coefficients are set (false: more quadratures than a step keeps).
-    by_nodes: bool,
 }
 
 /// 3-point Gauss-Legendre nodes on [-1, 1] and their weights.
@@ -76,14 +74,16 @@ fn hermite_basis(s: f64) -> [f64; 4] {
 }
 
 impl DenseStep {
-    fn hermite(&self, t: f64, from: usize, out: &mut [f64]) {
-        self.hermite_of(t, from..self.n, out);
-    }
-
     /// The Hermite interpolant of components `range` at `t` into `out[range]`.
     fn hermite_of(&self, t: f64, range: core::ops::Range<usize>, out: &mut [f64]) {
         let h = self.t1 - self.t0;
         let s = if h > 0.0 { (t - self.t0) / h } else { 1.0 };
+        self.hermite_at(s, range, out);
+    }
+
+    /// [`DenseStep::hermite_of`] at the step's fraction `s = (t - t0) / h`.
+    fn hermite_at(&self, s: f64, range: core::ops::Range<usize>, out: &mut [f64]) {
+        let h = self.t1 - self.t0;
         let [h00, h10, h01, h11] = hermite_basis(s);
         for i in range {
             out[i] =
@@ -98,9 +98,8 @@ impl DenseStep {
         let mut cur = Sampler {
             coefficients: [[0.0; NODES]; MAX_NODE_QUADRATURES],
             start: [0.0; MAX_NODE_QUADRATURES],
-            by_nodes: q <= MAX_NODE_QUADRATURES,
         };
-        if q == 0 || !cur.by_nodes {
+        if q == 0 || q > MAX_NODE_QUADRATURES {
             return cur;
         }
         let rates = match self.node_rates {
@@ -122,8 +121,9 @@ impl DenseStep {
     /// `Q` the integral of the degree-10 polynomial through its rates at the step's eleven nodes
     /// ([`super::step_nodes`]). For rates as smooth as a turning vehicle's pose rates that
     /// polynomial is far more accurate than the 3-point Gauss rule whose error the step's
-    /// control bounds (a unit test: within 1e-2 of the step's estimate for turns of up to 8 rad a
-    /// step). At `t1` the sample is the step's end state.
+    /// control bounds (a unit test: within 1e-2 of the step's estimate, 4.3e-4 seen, for turns of
+    /// up to 9 rad a step). More quadratures than a step keeps ([`MAX_NODE_QUADRATURES`]): 3-point
+    /// Gauss from the step's start. At `t1` the sample is the step's end state.
     pub fn sample<S: OdeSystem + ?Sized>(&self, sys: &S, cur: &Sampler, t: f64, out: &mut [f64]) {
         let q = self.quadrature;
         let h = self.t1 - self.t0;
@@ -131,9 +131,10 @@ impl DenseStep {
             out[..self.n].copy_from_slice(&self.y1[..self.n]);
             return;
         }
-        self.hermite(t, q, out);
-        if cur.by_nodes {
-            let z = 2.0 * ((t - self.t0) / h) - 1.0;
+        let s = (t - self.t0) / h;
+        self.hermite_at(s, q..self.n, out);
+        if q <= MAX_NODE_QUADRATURES {
+            let z = 2.0 * s - 1.0;
             for i in 0..q {
                 out[i] =
                     self.y0[i] + 0.5 * h * (integral_at(&cur.coefficients[i], z) - cur.start[i]);
@@ -334,7 +335,7 @@ mod tests {
                     .max((out[1] - want[1]).abs());
                 // the dynamic states are the interpolant's
                 let mut y = [0.0; MAX_STATES];
-                st.hermite(t, 2, &mut y);
+                st.hermite_of(t, 2..5, &mut y);
                 assert_eq!(&out[2..5], &y[2..5]);
             }
             // (the rates' polynomial is far more accurate than the 3-point rule whose error
