@@ -57,7 +57,8 @@ fn fit_tab_fits_applies_and_shows_the_tornado() {
     );
     h.get_by_label("Apply (put the fitted values on the sliders)")
         .click();
-    h.run();
+    // the figures are computed again for the new values, across frames
+    h.run_steps(3);
     let mu_y = h
         .state()
         .session
@@ -141,7 +142,8 @@ fn slip_tab_loads_a_table_fits_and_applies() {
     h.get_by_label_contains("fitted: RMS beta_l");
     h.get_by_label("Apply (put the fitted values on the sliders)")
         .click();
-    h.run();
+    // the figures are computed again for the new values, across frames
+    h.run_steps(3);
     let after = h
         .state()
         .session
@@ -196,4 +198,92 @@ fn snapshot_pinned_runs_beside_the_current_one() {
     h.state_mut().tab = Tab::TimeSeries;
     h.run();
     h.get_by_label_contains("u (pin 1)");
+}
+
+/// The first `n` windows of the Warthog's training log (its header and their rows).
+fn warthog_windows(n: usize) -> String {
+    let text = include_str!("../../data/warthog-drive/windows-train.csv");
+    text.lines()
+        .take(1 + 40 * n)
+        .map(|l| format!("{l}\n"))
+        .collect()
+}
+
+#[test]
+fn segments_tab_opens_a_segmented_log_and_fits_all_segments() {
+    // a log of many runs, dropped on the app: the segments view opens split by its `window`
+    // column, the runs driven by their measured wheel speeds; every segment's figures come in
+    // across frames, and a fit over all segments runs across frames and applies to the sliders
+    let mut h = harness(app("warthog"), (1280.0, 1400.0));
+    h.run();
+    h.state().inbox.borrow_mut().push(Incoming {
+        kind: FileKind::Measured,
+        name: "windows.csv".into(),
+        text: Ok(warthog_windows(4)),
+    });
+    h.run();
+    assert_eq!(h.state().tab, Tab::Segments);
+    h.get_by_label_contains("windows.csv: 4 segments by `window`");
+    for _ in 0..200 {
+        h.step();
+        if h.state()
+            .session
+            .borrow()
+            .segments()
+            .is_some_and(|s| s.figures_done() >= 1.0)
+        {
+            break;
+        }
+    }
+    h.run();
+    h.get_by_label_contains("end error: median");
+    {
+        let s = h.state().session.borrow();
+        let st = s.segments().unwrap();
+        assert_eq!(st.rows().len(), 4);
+        assert!(st.rows().iter().all(|r| r.is_ok()), "{:?}", st.rows());
+        assert_eq!(st.drive, tracksim_core::log_run::DriveFromLog::Measured);
+    }
+    h.get_by_label_contains("segment `6`: measured and predicted");
+    // the preset names the keys: fit the friction alone
+    for key in ["K", "mu_x", "k_v"] {
+        h.get_by_role_and_label(Role::CheckBox, key).click();
+    }
+    h.run();
+    h.get_by_label("Fit over all segments").click();
+    for _ in 0..2000 {
+        h.step();
+        if h.state()
+            .session
+            .borrow()
+            .segments()
+            .is_some_and(|s| s.result.is_some())
+        {
+            break;
+        }
+    }
+    h.run();
+    let fitted = h
+        .state()
+        .session
+        .borrow()
+        .segments()
+        .and_then(|s| s.fitted_values())
+        .expect("the fit finished across frames");
+    assert_eq!(fitted.len(), 1);
+    assert_eq!(fitted[0].0, "phi");
+    h.get_by_label("Apply (put the fitted values on the sliders)")
+        .click();
+    // the figures are computed again for the new values, across frames
+    h.run_steps(3);
+    let phi = h
+        .state()
+        .session
+        .borrow()
+        .settings()
+        .config
+        .params
+        .soil
+        .friction_angle_rad;
+    assert_eq!(phi, fitted[0].1);
 }

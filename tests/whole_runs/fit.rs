@@ -110,7 +110,7 @@ fn an_unidentifiable_parameter_is_reported_not_trusted() {
         max_time_offset_s: Some(1.0),
         starts: 1,
         iterations: 10,
-        path_aligned: false,
+        ..FitOptions::default()
     };
     let r = fit(&sc, &free, &meas, &opt).unwrap();
     let c = r.params.iter().find(|p| p.key == "c").unwrap();

@@ -7,6 +7,7 @@ mod fit;
 mod follower;
 mod ground;
 mod invariants;
+mod log_runs;
 mod numerics;
 mod paper_b;
 mod snapshots;

@@ -74,6 +74,17 @@ pub struct Params {
     pub drive_train: DriveTrain,
     /// Initial forward speed `u(0) = V0`, in m/s (paper A Table 1: 0.79 m/s).
     pub initial_speed_m_s: f64,
+    /// Initial lateral speed `v(0) = Vy0`, in m/s (body frame, positive left): a run started
+    /// from a log's state begins sliding sideways as the log does.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub initial_lateral_m_s: f64,
+    /// Initial yaw rate `w(0) = w0`, in rad/s (counter-clockwise positive).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub initial_yaw_rate_rad_s: f64,
+    /// The wheel-speed loop that turns commanded sprocket speeds into actual ones
+    /// ([`crate::drive::SpeedLoop`]; used only by runs driven by commanded speeds).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub speed_loop: crate::drive::SpeedLoop,
     /// Initial pose `[X0 (m), Y0 (m), psi0 (rad)]`: where the run starts (the origin heading +X by
     /// default; a measured log's first pose when a run is started from it).
     #[cfg_attr(feature = "serde", serde(default))]
@@ -104,6 +115,9 @@ impl Default for Params {
             gravity_m_s2: 9.81,
             drive_train: DriveTrain::default(),
             initial_speed_m_s: 0.79,
+            initial_lateral_m_s: 0.0,
+            initial_yaw_rate_rad_s: 0.0,
+            speed_loop: crate::drive::SpeedLoop::default(),
             initial_pose: [0.0; 3],
             reference_point_m: 0.0,
             track_model: TrackModel::PaperA,

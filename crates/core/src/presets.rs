@@ -13,6 +13,9 @@ pub struct Preset {
     pub name: &'static str,
     /// What it does.
     pub description: &'static str,
+    /// The keys a fit to this vehicle's logs calibrates when none are named, with their bounds
+    /// (`tracksim fit` without `--free`); empty where the preset is no real vehicle's.
+    pub calibrate: &'static [(&'static str, f64, f64)],
     build: fn() -> Scenario,
 }
 
@@ -23,6 +26,32 @@ impl core::fmt::Debug for Preset {
 }
 
 impl Preset {
+    /// The free parameters of [`Preset::calibrate`].
+    pub fn calibration(&self) -> alloc::vec::Vec<crate::fit::FreeParam> {
+        self.calibrate
+            .iter()
+            .map(|&(key, lo, hi)| crate::fit::FreeParam {
+                key: key.into(),
+                lo,
+                hi,
+            })
+            .collect()
+    }
+
+    /// The free parameters of [`Preset::calibrate`] that a run driven as `drive` feels: the
+    /// wheel-speed loop's keys (`tau_w`, `delay_w`, `w_max`) only where it is driven by commanded
+    /// speeds.
+    pub fn calibration_for(
+        &self,
+        drive: crate::log_run::DriveFromLog,
+    ) -> alloc::vec::Vec<crate::fit::FreeParam> {
+        let commanded = drive == crate::log_run::DriveFromLog::Commanded;
+        self.calibration()
+            .into_iter()
+            .filter(|f| commanded || !crate::drive::speed_loop::KEYS.contains(&f.key.as_str()))
+            .collect()
+    }
+
     /// A fresh copy of the scenario.
     pub fn scenario(&self) -> Scenario {
         (self.build)()
@@ -111,6 +140,57 @@ pub fn maxxii_config() -> Config {
     c
 }
 
+/// The Clearpath Warthog of the DRIVE data set (`shared/data/warthog-drive/`; Baril et al.,
+/// "DRIVE: Data-driven Robot Input Vector Exploration", arXiv:2309.10718): a wheeled skid-steer
+/// robot, four wheels, two a side. Stated there: mass 280 kg (Clearpath's figure), wheel radius
+/// 0.3 m, wheel separation 1.08 m (`b` 0.54 m), wheel speed limit 13 rad/s (`w_max`), body about
+/// 1.52 m long and 1.38 m wide. Assumed: the yaw inertia of a uniform box of that footprint,
+/// `I = m (L^2 + W^2) / 12` = 98 kg m^2; the wheelbase the body's length less one wheel
+/// diameter, 0.92 m. On the contact-patch model with the load concentrated under the wheels
+/// (docs/model.md): two pressure peaks a side (`n_wheels` 2, `peak` 1, zero pressure between and
+/// at the ends) at `+-l/2`, so `l` = 0.92 m puts them under the axles at `+-0.46 m`. No cohesion;
+/// the ground's friction, shear modulus and rolling resistance are starting values for a fit (the
+/// terrain is not stated), as are the wheel-speed loop's lag and dead time.
+pub fn warthog_config() -> Config {
+    let mut c = Config::default();
+    let p = &mut c.params;
+    p.vehicle.mass_kg = 280.0;
+    p.vehicle.yaw_inertia_kg_m2 = 280.0 * (1.52 * 1.52 + 1.38 * 1.38) / 12.0;
+    p.vehicle.half_track_m = 0.54;
+    p.vehicle.half_length_m = 0.92;
+    p.vehicle.sprocket_radius_m = 0.3;
+    p.vehicle.contact_area_m2 = 0.1;
+    // the ground and the loop as fitted to the 178 training windows of the DRIVE data
+    // (docs/validation-real.md): measured wheel speeds for the ground, commanded for the loop
+    p.soil = crate::soil::Soil {
+        cohesion_pa: 0.0,
+        friction_angle_rad: 0.2143,
+        shear_modulus_m: 0.0164,
+        bekker: None,
+    };
+    p.friction.mu_x = 0.0;
+    p.initial_speed_m_s = 0.0;
+    p.track_model = crate::params::TrackModel::ContactPatch;
+    p.contact.road_wheels = 2.0;
+    p.contact.peak_amplitude = 1.0;
+    p.contact.slip_speed_gain_s_m = 1.21;
+    p.speed_loop = crate::drive::SpeedLoop {
+        tau_s: 1.91,
+        delay_s: 0.0,
+        limit_rad_s: 13.0,
+        accel_max_rad_s2: crate::drive::speed_loop::NO_ACCEL_LIMIT_RAD_S2,
+    };
+    c.run.t_end_s = 2.0;
+    c.run.out_dt_s = 0.05;
+    // a log's positions are good to centimetres: tolerances of 1e-4 relative and 1e-5 absolute
+    // move a 2 s run's end by micrometres and halve its steps; the first step after each of a
+    // log's many wheel-speed knots need not start at a millisecond
+    c.run.rtol = 1e-4;
+    c.run.atol = 1e-5;
+    c.run.dt_s = 0.02;
+    c
+}
+
 /// Paper B's driving-wheel speeds for v1, v2, v3 (8, 5, 3 m/min), rad/s.
 pub const PAPER_B_WHEEL_SPEEDS: [f64; 3] = [0.159, 0.0994, 0.0596];
 
@@ -147,54 +227,98 @@ macro_rules! paper_b {
         Preset {
             name: $name,
             description: $desc,
+            calibrate: &[],
             build: || heavy($level, $l, $r, $grade),
         }
     };
 }
+
+/// What a fit of the MAXXII calibrates: the contact patch's friction, shear modulus, rolling
+/// resistance, slip-speed friction, centre of pressure and the side slip's reference point
+/// (docs/validation-real.md).
+pub const MAXXII_CALIBRATION: &[(&str, f64, f64)] = &[
+    ("phi", 0.05, 1.4),
+    ("K", 1e-4, 0.1),
+    ("mu_x", 0.0, 0.5),
+    ("k_v", 0.0, 50.0),
+    ("e_cp", -0.11, 0.11),
+    ("x_ref", -0.3, 0.3),
+];
+
+/// What a fit of the Warthog calibrates (chosen by cross-validation, docs/validation-real.md):
+/// the ground's friction, shear modulus, rolling resistance and slip-speed friction, and the
+/// wheel-speed loop's lag and dead time (which only commanded-speed runs see;
+/// [`Preset::calibration_for`]).
+pub const WARTHOG_CALIBRATION: &[(&str, f64, f64)] = &[
+    ("phi", 0.05, 1.2),
+    ("K", 1e-3, 0.3),
+    ("mu_x", 0.0, 0.5),
+    ("k_v", 0.0, 5.0),
+    ("tau_w", 0.02, 5.0),
+    ("delay_w", 0.0, 0.5),
+];
 
 /// Every preset.
 pub const PRESETS: &[Preset] = &[
     Preset {
         name: "paper-a-right-turn",
         description: "w_L 7.65, w_R 2.83 rad/s for 10 s from u = 0.79 m/s: turns right (clockwise); paper A calls it its left manoeuvre",
+        calibrate: &[],
         build: || sprockets(7.65, 2.83, |_| {}),
     },
     Preset {
         name: "paper-a-left-turn",
         description: "w_L 3.07, w_R 7.47 rad/s for 10 s from u = 0.79 m/s: turns left (counter-clockwise); paper A calls it its right manoeuvre",
+        calibrate: &[],
         build: || sprockets(3.07, 7.47, |_| {}),
     },
     Preset {
         name: "paper-a-straight",
         description: "w_L = w_R = 5.27 rad/s (r w = 0.79 m/s) for 10 s from u = 0.79 m/s: straight ahead",
+        calibrate: &[],
         build: || sprockets(5.27, 5.27, |_| {}),
     },
     Preset {
         name: "pivot-turn",
         description: "w_L 3, w_R -3 rad/s for 10 s from rest: turns on the spot, clockwise",
+        calibrate: &[],
         build: || sprockets(3.0, -3.0, |c| c.params.initial_speed_m_s = 0.0),
     },
     Preset {
         name: "slope-climb",
         description: "w_L = w_R = 5.27 rad/s for 10 s from u = 0.79 m/s straight up a 1:10 grade rising along +X",
+        calibrate: &[],
         build: || sprockets(5.27, 5.27, |c| c.params.slope.grade = 0.1),
     },
     Preset {
         name: "paper-a-bytes-right-turn",
         description: "Ch2 236, Ch4 208 for 10 s from u = 0.79 m/s: the inverse database's bytes for paper-a-right-turn's V and rho (clamped to 0.71 m/s at the table's Ch4 edge; the default motors make the 0.8 m turn, 10 % slower than paper A)",
+        calibrate: &[],
         build: || bytes(236.0, 208.0),
     },
     Preset {
         name: "paper-a-bytes-left-turn",
         description: "Ch2 225, Ch4 64 for 10 s from u = 0.79 m/s: the inverse database's bytes for paper-a-left-turn's V and rho (clamped likewise)",
+        calibrate: &[],
         build: || bytes(225.0, 64.0),
     },
     Preset {
         name: "maxxii-indoor-turn",
         description: "the MAXXII rubber-tracked robot of the indoor slip data set (61 kg; Focchi et al. 2024) on the contact-patch model: tracks at 0.1 and 0.2 m/s (w_L 1.17, w_R 2.34 rad/s) for 10 s from rest, turning left",
+        calibrate: MAXXII_CALIBRATION,
         build: || Scenario {
             config: maxxii_config(),
             input: Input::Sprockets(SprocketSchedule::constant(0.1 / 0.0856, 0.2 / 0.0856)), ground: None, },
+    },
+    Preset {
+        name: "warthog",
+        description: "the Clearpath Warthog of the DRIVE data set (280 kg, four wheels, skid steering) on the contact-patch model with the load under its wheels: both sides at 5 rad/s for 2 s from rest; fit it to a log with --segment-by, --align run-from-log and --drive-from-log",
+        calibrate: WARTHOG_CALIBRATION,
+        build: || Scenario {
+            config: warthog_config(),
+            input: Input::Sprockets(SprocketSchedule::constant(5.0, 5.0)),
+            ground: None,
+        },
     },
     paper_b!("paper-b-straight-v1", "paper B's crawler, both induction motors at 0.159 rad/s wheel speed (8 m/min), flat, 10 s from rest", 0, (1.0, true), (1.0, true), 0.0),
     paper_b!("paper-b-straight-v2", "paper B's crawler straight at 0.0994 rad/s (5 m/min)", 1, (1.0, true), (1.0, true), 0.0),

@@ -14,7 +14,7 @@ use crate::{
     sim::{OwnedDrive, Simulation},
 };
 
-/// What drives the sprockets (model.md section 4's three input modes).
+/// What drives the sprockets (model.md section 4's input modes, and a robot's commanded speeds).
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Input {
@@ -27,6 +27,9 @@ pub enum Input {
     /// Paper B's drive: speed-controlled induction motors per side (the drive's wheel radius is
     /// replaced by the vehicle's `r`).
     Induction(crate::drive::InductionDrive),
+    /// Commanded sprocket speeds (a robot's logged wheel-speed commands) through the wheel-speed
+    /// loop of `params.speed_loop` ([`crate::drive::speed_loop`]).
+    Commanded(crate::drive::Commanded),
 }
 
 impl Input {
@@ -35,7 +38,7 @@ impl Input {
     /// with steps of microseconds (it refuses, naming the step, when it cannot). The one rule the
     /// app (which then always uses the adaptive integrator) and the CLI's hints share.
     pub fn needs_implicit(&self) -> bool {
-        !matches!(self, Input::Sprockets(_))
+        !matches!(self, Input::Sprockets(_) | Input::Commanded(_))
     }
 }
 
@@ -109,6 +112,10 @@ impl Scenario {
         let drive = match &self.input {
             Input::Sprockets(s) => OwnedDrive::Sprockets(s.clone()),
             Input::Bytes(b) => OwnedDrive::Channel(ChannelDrive::for_config(&config, b.clone())),
+            Input::Commanded(c) => OwnedDrive::SpeedLoop(crate::drive::SpeedLoopDrive {
+                input: c.clone(),
+                speed_loop: config.params.speed_loop,
+            }),
             Input::Induction(d) => {
                 let mut d = d.clone();
                 d.wheel_radius_m = config.params.vehicle.sprocket_radius_m;

@@ -226,6 +226,22 @@ pub fn steady_state_of(scenario: &Scenario) -> Result<(SteadyState, Vec<String>)
             }
             sc.input = Input::Bytes(ByteSchedule::constant(last.ch2, last.ch4));
         }
+        Input::Commanded(c) => {
+            // a settled loop turns the wheels at the saturated last command
+            let pts = c.commands.points();
+            let last = pts[pts.len() - 1];
+            let lp = scenario.config.params.speed_loop;
+            let (l, r) = (
+                lp.saturate(last.omega_l_rad_s),
+                lp.saturate(last.omega_r_rad_s),
+            );
+            notes.push(alloc::format!(
+                "the commanded speeds held at their last row (t = {} s) through the speed loop: w_L = {l} rad/s, w_R = {r} rad/s",
+                last.t_s
+            ));
+            let st = steady_state(&scenario.config, l, r, None)?;
+            return Ok((st, notes));
+        }
         Input::Induction(_) | Input::Target(_) => {}
     }
     sc.config.params.initial_speed_m_s = 0.0;

@@ -36,6 +36,8 @@ pub enum Tab {
     Fit,
     /// A real robot's measured steady-state slip against the model, and a fit to it.
     Slip,
+    /// A log of many runs, each predicted from its own start, and a fit over all of them.
+    Segments,
     /// Follow a path in closed loop.
     Follow,
     /// Drive the vehicle live.
@@ -66,6 +68,8 @@ pub struct TracksimApp {
     pub fit_view: views::fit::FitViewState,
     /// The slip view's choices.
     pub slip_view: views::slip::SlipViewState,
+    /// The segments view's state.
+    pub segments_view: views::segments::SegmentsViewState,
     /// The drive view's stick.
     pub drive_view: views::drive::DriveViewState,
 }
@@ -85,6 +89,7 @@ impl TracksimApp {
             path_view: Default::default(),
             fit_view: Default::default(),
             slip_view: Default::default(),
+            segments_view: Default::default(),
             drive_view: Default::default(),
         }
     }
@@ -135,6 +140,9 @@ impl TracksimApp {
                     FileKind::Measured => {
                         if tracksim_core::slip::SlipTable::looks_like(&text) {
                             self.tab = Tab::Slip;
+                        } else if s.segment_column_of(&text).is_some() {
+                            self.tab = Tab::Segments;
+                            self.segments_view = Default::default();
                         }
                         s.load_csv(&f.name, &text)
                     }
@@ -205,6 +213,7 @@ impl TracksimApp {
                 ui.selectable_value(&mut self.tab, Tab::Sizing, "Motor sizing (paper B)");
                 ui.selectable_value(&mut self.tab, Tab::Fit, "Fit & sensitivity");
                 ui.selectable_value(&mut self.tab, Tab::Slip, "Slip (real robot)");
+                ui.selectable_value(&mut self.tab, Tab::Segments, "Segments (real robot)");
                 ui.selectable_value(&mut self.tab, Tab::Follow, "Follow a path");
                 ui.selectable_value(&mut self.tab, Tab::Drive, "Drive");
             });
@@ -217,8 +226,17 @@ impl TracksimApp {
                 Tab::Terms => views::terms::show(ui, &mut self.session.borrow_mut()),
                 Tab::Sizing => views::sizing::show(ui, &mut self.session.borrow_mut()),
                 Tab::Fit => {
-                    views::fit::show(ui, &mut self.session.borrow_mut(), &mut self.fit_view)
+                    let mut s = self.session.borrow_mut();
+                    views::fit::show(ui, &mut s, &mut self.fit_view);
+                    if s.segments().is_some() {
+                        views::segments::fit(ui, &mut s, &mut self.segments_view);
+                    }
                 }
+                Tab::Segments => views::segments::show(
+                    ui,
+                    &mut self.session.borrow_mut(),
+                    &mut self.segments_view,
+                ),
                 Tab::Slip => {
                     views::slip::show(ui, &mut self.session.borrow_mut(), &mut self.slip_view)
                 }

@@ -17,6 +17,7 @@ pub mod measured;
 pub mod panels;
 pub mod platform;
 pub mod plot_axes;
+pub mod segment_study;
 pub mod session;
 pub mod settings;
 pub mod share;

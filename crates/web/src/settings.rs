@@ -135,6 +135,11 @@ impl Settings {
                 let [l, r] = sch.at(0.0);
                 (s.omega_l, s.omega_r) = (l, r);
             }
+            Input::Commanded(c) => {
+                let lp = sc.config.params.speed_loop;
+                let [l, r] = c.commands.at(0.0);
+                (s.omega_l, s.omega_r) = (lp.saturate(l), lp.saturate(r));
+            }
             Input::Bytes(b) => {
                 let [c2, c4] = b.at(0.0);
                 (s.mode, s.ch2, s.ch4) = (InputMode::Bytes, c2, c4);

@@ -39,8 +39,13 @@ pub(super) fn allowed(cmd: &str) -> &'static [(&'static str, bool)] {
         ("--omega", true),
         ("--schedule", true),
     ];
-    const MEASURED: &[(&str, bool)] =
-        &[("--measured", true), ("--columns", true), ("--align", true)];
+    const MEASURED: &[(&str, bool)] = &[
+        ("--measured", true),
+        ("--columns", true),
+        ("--align", true),
+        ("--segment-by", true),
+        ("--drive-from-log", true),
+    ];
     const FIT: &[(&str, bool)] = &[
         ("--slip", true),
         ("--weights", true),

@@ -105,6 +105,10 @@ pub struct MeasuredArgs {
     pub weights: tracksim_core::slip::SlipWeights,
     /// `--omega-grid LO:HI:N` of `steady`, rad/s.
     pub grid: Option<(f64, f64, usize)>,
+    /// `--segment-by COLUMN`: each value of the column is a run of its own.
+    pub segment_by: Option<String>,
+    /// `--drive-from-log measured|commanded`.
+    pub drive_from_log: tracksim_core::log_run::DriveFromLog,
 }
 
 /// A parsed command.
@@ -366,6 +370,21 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
                 m.max_offset_s = Some(o);
             }
             "--path-aligned" => m.path_aligned = true,
+            "--segment-by" => {
+                if v.trim().is_empty() {
+                    return Err(usage("--segment-by needs a column name"));
+                }
+                m.segment_by = Some(v.trim().into())
+            }
+            "--drive-from-log" => {
+                m.drive_from_log =
+                    tracksim_core::log_run::DriveFromLog::parse(&v).ok_or_else(|| {
+                        usage(format!(
+                            "--drive-from-log: `{}` is not one of measured, commanded",
+                            quote(&v)
+                        ))
+                    })?
+            }
             "--slip" => m.slip = Some(v),
             "--weights" => {
                 for part in v.split(',').map(str::trim).filter(|p| !p.is_empty()) {
@@ -490,17 +509,46 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
             } else if m.measured.is_empty() {
                 return Err(usage(format!("{cmd} needs --measured FILE.csv")));
             }
+            let from_log = m.segment_by.is_some()
+                || m.drive_from_log != tracksim_core::log_run::DriveFromLog::Scenario;
+            if from_log && (m.slip.is_some() || m.max_offset_s.is_some() || m.path_aligned) {
+                return Err(usage(
+                    "--segment-by and --drive-from-log compare each run at its own times: no --slip, --time-offset or --path-aligned",
+                ));
+            }
+            if m.drive_from_log != tracksim_core::log_run::DriveFromLog::Scenario
+                && a.input.is_some()
+            {
+                return Err(usage(
+                    "--drive-from-log is the run's input: no other input flag with it",
+                ));
+            }
             if cmd == "fit" {
-                if m.free.is_empty() && (m.max_offset_s.is_none() || m.slip.is_some()) {
-                    return Err(usage("fit needs --free KEY[,KEY...] (or --time-offset S)"));
+                let preset_calibrates = tracksim_core::presets::find(&a.preset)
+                    .is_some_and(|p| !p.calibrate.is_empty());
+                if m.free.is_empty()
+                    && (m.max_offset_s.is_none() || m.slip.is_some())
+                    && !preset_calibrates
+                {
+                    return Err(usage(
+                        "fit needs --free KEY[,KEY...] (or --time-offset S; presets of real vehicles name their own)",
+                    ));
                 }
                 if m.path_aligned && m.max_offset_s.is_some() {
                     return Err(usage(
                         "--path-aligned ignores the clocks: it cannot fit a --time-offset",
                     ));
                 }
+                let calibrated: Vec<&str> = tracksim_core::presets::find(&a.preset)
+                    .map(|p| p.calibrate.iter().map(|c| c.0).collect())
+                    .unwrap_or_default();
                 for (k, lo, hi) in &m.bounds {
-                    if !m.free.iter().any(|f| f == k) {
+                    let known = if m.free.is_empty() {
+                        calibrated.contains(&k.as_str())
+                    } else {
+                        m.free.iter().any(|f| f == k)
+                    };
+                    if !known {
                         return Err(bad(format!(
                             "--bounds: `{}` is not among the --free keys",
                             quote(k)

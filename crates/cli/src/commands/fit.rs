@@ -11,6 +11,9 @@ pub(crate) fn fit(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
     if fa.slip.is_some() {
         return fit_slip(a, fa);
     }
+    if super::log_runs::wanted(fa) {
+        return super::log_runs::fit(a, fa);
+    }
     let mut sc = match a.scenario() {
         Ok(s) => s,
         Err(e) => return fail(e, 2),

@@ -1,6 +1,7 @@
 //! One file per command (or family of commands); `main.rs` parses, dispatches and reports.
 
 pub(crate) mod fit;
+pub(crate) mod log_runs;
 pub(crate) mod measured_input;
 pub(crate) mod paper;
 pub(crate) mod simulate;

@@ -4,6 +4,9 @@ use super::measured_input::placed_measurement;
 use crate::*;
 
 pub(crate) fn compare(a: &SimulateArgs, ma: &args::MeasuredArgs) -> ExitCode {
+    if super::log_runs::wanted(ma) {
+        return super::log_runs::compare(a, ma);
+    }
     let mut sc = match a.scenario() {
         Ok(s) => s,
         Err(e) => return fail(e, 2),

@@ -3,6 +3,7 @@
 
 mod errors;
 mod listing;
+mod segments;
 mod simulate;
 mod studies;
 

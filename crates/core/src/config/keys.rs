@@ -205,6 +205,22 @@ pub const PARAMS: &[ParamSpec] = &[
         |c| c.params.initial_speed_m_s
     ),
     spec!(
+        "Vy0",
+        "m/s",
+        "initial lateral speed v(0), body frame, positive left",
+        -20.0,
+        20.0,
+        |c| c.params.initial_lateral_m_s
+    ),
+    spec!(
+        "w0",
+        "rad/s",
+        "initial yaw rate w(0), counter-clockwise positive",
+        -20.0,
+        20.0,
+        |c| c.params.initial_yaw_rate_rad_s
+    ),
+    spec!(
         "X0",
         "m",
         "initial global X of the centre of gravity",
@@ -302,6 +318,38 @@ pub const PARAMS: &[ParamSpec] = &[
         .drive_train
         .motor
         .gear_efficiency),
+    spec!(
+        "tau_w",
+        "s",
+        "wheel-speed loop: time constant of the first-order lag (commanded-speed runs)",
+        1.0e-3,
+        10.0,
+        |c| c.params.speed_loop.tau_s
+    ),
+    spec!(
+        "delay_w",
+        "s",
+        "wheel-speed loop: dead time between a command and the wheel's response",
+        0.0,
+        2.0,
+        |c| c.params.speed_loop.delay_s
+    ),
+    spec!(
+        "w_max",
+        "rad/s",
+        "wheel-speed loop: largest sprocket speed it reaches (saturation)",
+        0.01,
+        1.0e4,
+        |c| c.params.speed_loop.limit_rad_s
+    ),
+    spec!(
+        "acc_w",
+        "rad/s^2",
+        "wheel-speed loop: largest wheel acceleration it asks for (1e9: no limit)",
+        0.01,
+        1.0e9,
+        |c| c.params.speed_loop.accel_max_rad_s2
+    ),
     spec!(
         "dead_band",
         "byte",

@@ -9,6 +9,7 @@ pub mod knot_cursor;
 pub mod mixer;
 pub mod schedule;
 pub mod schedule_file;
+pub mod speed_loop;
 pub mod transmitter;
 
 pub use channel_drive::{BytePoint, ByteSchedule, ChannelDrive};
@@ -17,6 +18,7 @@ pub use induction::{InductionDrive, InductionMotor};
 pub use mixer::Mixer;
 pub use schedule::{SchedulePoint, SprocketSchedule};
 pub use schedule_file::TimedInput;
+pub use speed_loop::{Commanded, SpeedLoop, SpeedLoopDrive};
 pub use transmitter::Transmitter;
 
 /// Most extra output columns a drive may add to each sample.

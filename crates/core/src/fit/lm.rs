@@ -5,6 +5,7 @@ use alloc::{format, string::String, vec::Vec};
 
 use super::{
     problem::{check_free, jacobian, normal_matrix, ssr, Problem, SlipFit},
+    segments::{SegmentRun, SegmentsFit},
     FitOptions, FitResult, Fitted, FreeParam, IDENTIFIABLE_REL_SE, MAX_TIME_OFFSET_S,
 };
 use crate::{error::SimError, lu::solve_dense, metrics::PathPoint, scenario::Scenario};
@@ -34,6 +35,7 @@ pub struct FitJob {
     free: Vec<FreeParam>,
     meas: Vec<PathPoint>,
     slip: Option<SlipFit>,
+    segments: Option<SegmentsFit>,
     opt: FitOptions,
     sims: usize,
     n_res: usize,
@@ -53,6 +55,7 @@ impl FitJob {
             &self.free,
             &self.meas,
             self.slip.as_ref(),
+            self.segments.as_ref(),
             &self.opt,
         )
     }
@@ -123,6 +126,55 @@ impl FitJob {
         )
     }
 
+    /// A fit of `free` over many runs at once ([`super::segments`]): the sum of every segment's
+    /// squared residuals, each run started and driven from its own segment. The first segment's
+    /// scenario gives the starting values (the free keys are common to all); its RMS figures are
+    /// of the residuals per measured sample (m; a heading residual counts
+    /// [`super::segments::YAW_WEIGHT_M_PER_RAD`] m per rad).
+    pub fn new_segments(
+        runs: Vec<SegmentRun>,
+        free: &[FreeParam],
+        opt: &FitOptions,
+    ) -> Result<Self, SimError> {
+        let bad = |what: String| SimError::Input { what };
+        let Some(first) = runs.first() else {
+            return Err(bad("no segment to fit".into()));
+        };
+        if free.is_empty() {
+            return Err(bad("no parameter to fit".into()));
+        }
+        if opt.max_time_offset_s.is_some() || opt.path_aligned {
+            return Err(bad(
+                "a fit over segments compares each at its own times: no time offset, not path-aligned".into(),
+            ));
+        }
+        check_free(free)?;
+        for (k, r) in runs.iter().enumerate() {
+            let t_end = r.scenario.config.run.t_end_s;
+            if r.path.is_empty()
+                || r.path.windows(2).any(|w| w[1][0] <= w[0][0])
+                || r.path[0][0] < 0.0
+                || r.path[r.path.len() - 1][0] > t_end + 1e-9
+                || r.psi.as_ref().is_some_and(|p| p.len() != r.path.len())
+            {
+                return Err(bad(format!(
+                    "segment {}: its samples must increase in time inside its run (0 to {t_end} s), one heading per sample",
+                    k + 1
+                )));
+            }
+        }
+        let base = first.scenario.clone();
+        Self::start_with(
+            &base,
+            free,
+            Vec::new(),
+            None,
+            Some(SegmentsFit { runs }),
+            opt,
+            "a segment's run at the starting values fails",
+        )
+    }
+
     /// A fit of `free` to a table of measured steady states (slip velocities and side-slip
     /// angles, weighted by `weights`) with the same Levenberg-Marquardt, bounds, standard errors
     /// and identifiability report as the path fit. Its RMS figures are of the weighted residuals
@@ -178,11 +230,25 @@ impl FitJob {
         opt: &FitOptions,
         fails: &str,
     ) -> Result<Self, SimError> {
+        Self::start_with(base, free, meas, slip, None, opt, fails)
+    }
+
+    /// [`FitJob::start`] with the segments of a fit over many runs.
+    fn start_with(
+        base: &Scenario,
+        free: &[FreeParam],
+        meas: Vec<PathPoint>,
+        slip: Option<SlipFit>,
+        segments: Option<SegmentsFit>,
+        opt: &FitOptions,
+        fails: &str,
+    ) -> Result<Self, SimError> {
         let mut job = Self {
             base: base.clone(),
             free: free.to_vec(),
             meas,
             slip,
+            segments,
             opt: opt.clone(),
             sims: 0,
             n_res: 0,
@@ -227,7 +293,11 @@ impl FitJob {
     /// The RMS per measured point (two residuals per path point, three per slip-table row) of a
     /// sum of squared residuals.
     fn rms_of(&self, ssr: f64) -> f64 {
-        let per_point = if self.slip.is_some() { 3 } else { 2 };
+        let per_point = match (&self.slip, &self.segments) {
+            (Some(_), _) => 3,
+            (None, Some(s)) => s.per_point(),
+            (None, None) => 2,
+        };
         crate::float::sqrt(ssr / (self.n_res / per_point).max(1) as f64)
     }
 
@@ -270,6 +340,7 @@ impl FitJob {
             &self.free,
             &self.meas,
             self.slip.as_ref(),
+            self.segments.as_ref(),
             &self.opt,
         );
         if self.current.is_none() {
@@ -332,7 +403,7 @@ impl FitJob {
                             s = t;
                             r = rt;
                             lambda = (lambda * 0.3).max(1e-9);
-                            improved = gain > 1e-10;
+                            improved = gain > self.opt.min_gain;
                             break;
                         }
                     }
@@ -403,10 +474,10 @@ impl FitJob {
             };
             let identifiable = se[k].is_finite() && se[k] / scale < IDENTIFIABLE_REL_SE;
             if !identifiable {
-                let from = if self.slip.is_some() {
-                    "this table"
-                } else {
-                    "this path"
+                let from = match (&self.slip, &self.segments) {
+                    (Some(_), _) => "this table",
+                    (None, Some(_)) => "these segments",
+                    (None, None) => "this path",
                 };
                 notes.push(format!(
                     "`{key}` is not identifiable from {from} (standard error {:.3e} against a value of {:.3e}): do not trust its fitted value",

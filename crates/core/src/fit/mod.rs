@@ -18,9 +18,11 @@ use crate::{error::SimError, metrics::PathPoint, scenario::Scenario};
 
 mod lm;
 mod problem;
+pub mod segments;
 mod sensitivity;
 
 pub use lm::FitJob;
+pub use segments::SegmentRun;
 pub use sensitivity::{sensitivity, Sensitivity, SENSITIVITY_KEYS};
 
 /// Relative standard error above which a fitted parameter is called not identifiable.
@@ -78,6 +80,30 @@ pub struct FitOptions {
     /// path, whatever the clocks say) instead of the time-aligned one.
     #[cfg_attr(feature = "serde", serde(default))]
     pub path_aligned: bool,
+    /// A start stops when an iteration lowers the sum of squared residuals by less than this
+    /// fraction of it.
+    #[cfg_attr(feature = "serde", serde(default = "default_min_gain"))]
+    pub min_gain: f64,
+}
+
+#[cfg(feature = "serde")]
+fn default_min_gain() -> f64 {
+    1e-10
+}
+
+impl FitOptions {
+    /// The settings of a fit over many segments: one start (the preset's values; the sum over
+    /// many runs is a smoother surface than one run's, and every start costs every run), at most
+    /// 20 iterations, stopping once an iteration gains less than 1e-5 of the sum (the runs'
+    /// tolerance makes smaller gains noise).
+    pub fn for_segments() -> Self {
+        Self {
+            starts: 1,
+            iterations: 20,
+            min_gain: 1e-5,
+            ..Self::default()
+        }
+    }
 }
 
 impl Default for FitOptions {
@@ -87,6 +113,7 @@ impl Default for FitOptions {
             starts: 3,
             iterations: 25,
             path_aligned: false,
+            min_gain: 1e-10,
         }
     }
 }

@@ -3,7 +3,7 @@
 
 use alloc::{format, string::String, vec::Vec};
 
-use super::{FitOptions, FreeParam};
+use super::{segments::SegmentsFit, FitOptions, FreeParam};
 use crate::{
     error::SimError,
     metrics::{position_at, PathPoint},
@@ -18,6 +18,7 @@ pub(super) struct Problem<'a> {
     pub(super) free: &'a [FreeParam],
     pub(super) meas: &'a [PathPoint],
     pub(super) slip: Option<&'a SlipFit>,
+    pub(super) segments: Option<&'a SegmentsFit>,
     pub(super) offset: Option<f64>,
     pub(super) path_aligned: bool,
     pub(super) sims: usize,
@@ -56,6 +57,11 @@ impl Problem<'_> {
             let mut warm = f.warm.borrow_mut();
             return crate::slip::residuals_from(&sc.config, &f.table, &f.weights, &mut warm);
         }
+        if let Some(segs) = self.segments {
+            self.sims += segs.runs.len() - 1;
+            let values: Vec<f64> = (0..self.free.len()).map(|k| self.value(k, s[k])).collect();
+            return segs.residuals(self.free, &values);
+        }
         let run = sc.simulate().ok()?;
         let pred: Vec<PathPoint> = run.samples.iter().map(|p| [p.t, p.x, p.y]).collect();
         let mut r = Vec::with_capacity(2 * self.meas.len());
@@ -91,10 +97,22 @@ pub(super) fn ssr(r: &[f64]) -> f64 {
 pub(super) fn jacobian(pb: &mut Problem<'_>, s: &[f64], r0: &[f64]) -> Option<Vec<Vec<f64>>> {
     let mut cols = Vec::with_capacity(s.len());
     for k in 0..s.len() {
-        let h = if s[k] > 0.5 { -1e-4 } else { 1e-4 };
+        // a step into the box; where the run fails there (a stiff corner), the other side
+        let mut h = if s[k] > 0.5 { -1e-4 } else { 1e-4 };
         let mut t = s.to_vec();
         t[k] += h;
-        let r = pb.residuals(&t)?;
+        let r = match pb.residuals(&t) {
+            Some(r) => r,
+            None => {
+                h = -h;
+                t[k] = (s[k] + h).clamp(0.0, 1.0);
+                h = t[k] - s[k];
+                if h == 0.0 {
+                    return None;
+                }
+                pb.residuals(&t)?
+            }
+        };
         cols.push(
             r.iter()
                 .zip(r0)
@@ -132,6 +150,7 @@ impl<'a> Problem<'a> {
         free: &'a [FreeParam],
         meas: &'a [PathPoint],
         slip: Option<&'a SlipFit>,
+        segments: Option<&'a SegmentsFit>,
         opt: &FitOptions,
     ) -> Self {
         Problem {
@@ -139,6 +158,7 @@ impl<'a> Problem<'a> {
             free,
             meas,
             slip,
+            segments,
             offset: opt.max_time_offset_s,
             path_aligned: opt.path_aligned,
             sims: 0,

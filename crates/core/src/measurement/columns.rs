@@ -32,6 +32,10 @@ pub enum Role {
     OmegaL,
     /// Right track or wheel speed.
     OmegaR,
+    /// Commanded left track or wheel speed (a speed loop's set point).
+    CmdL,
+    /// Commanded right track or wheel speed.
+    CmdR,
     /// Latitude.
     Lat,
     /// Longitude.
@@ -55,6 +59,8 @@ impl Role {
             Role::YawRate => "yaw_rate",
             Role::OmegaL => "w_l",
             Role::OmegaR => "w_r",
+            Role::CmdL => "cmd_l",
+            Role::CmdR => "cmd_r",
             Role::Lat => "lat",
             Role::Lon => "lon",
         }
@@ -67,7 +73,7 @@ impl Role {
 }
 
 /// Every role, in the order columns are looked for.
-pub const ROLES: [Role; 15] = [
+pub const ROLES: [Role; 17] = [
     Role::Time,
     Role::StampSec,
     Role::StampNanosec,
@@ -81,6 +87,8 @@ pub const ROLES: [Role; 15] = [
     Role::YawRate,
     Role::OmegaL,
     Role::OmegaR,
+    Role::CmdL,
+    Role::CmdR,
     Role::Lat,
     Role::Lon,
 ];
@@ -136,8 +144,32 @@ fn aliases(role: Role) -> &'static [&'static str] {
             "twist.angular.z",
             "angular.z",
         ],
-        Role::OmegaL => &["w_l", "omega_l", "left_speed", "wheel_l", "speed_l"],
-        Role::OmegaR => &["w_r", "omega_r", "right_speed", "wheel_r", "speed_r"],
+        Role::OmegaL => &[
+            "w_l",
+            "omega_l",
+            "left_speed",
+            "wheel_l",
+            "speed_l",
+            "meas_l",
+            "meas_left",
+        ],
+        Role::OmegaR => &[
+            "w_r",
+            "omega_r",
+            "right_speed",
+            "wheel_r",
+            "speed_r",
+            "meas_r",
+            "meas_right",
+        ],
+        Role::CmdL => &["cmd_l", "cmd_left", "cmd_w_l", "command_l", "command_left"],
+        Role::CmdR => &[
+            "cmd_r",
+            "cmd_right",
+            "cmd_w_r",
+            "command_r",
+            "command_right",
+        ],
         Role::Lat => &["lat", "latitude", "lat_deg"],
         Role::Lon => &["lon", "lng", "long", "longitude", "lon_deg"],
     }
@@ -228,7 +260,9 @@ pub fn factor(role: Role, unit: &str) -> Result<f64, String> {
         Role::Time | Role::StampSec | Role::StampNanosec => "s, ms, us or ns",
         Role::X | Role::Y => "m, cm or mm",
         Role::Psi => "rad or deg",
-        Role::YawRate | Role::OmegaL | Role::OmegaR => "rad/s, deg/s or rpm",
+        Role::YawRate | Role::OmegaL | Role::OmegaR | Role::CmdL | Role::CmdR => {
+            "rad/s, deg/s or rpm"
+        }
         Role::Lat | Role::Lon => "deg",
         Role::Qx | Role::Qy | Role::Qz | Role::Qw => "no unit",
     };
@@ -243,7 +277,10 @@ pub fn factor(role: Role, unit: &str) -> Result<f64, String> {
         (Role::Time | Role::StampSec, Some(Unit::Time(f))) => Some(f),
         (Role::X | Role::Y, Some(Unit::Length(f))) => Some(f),
         (Role::Psi, Some(Unit::Angle(f))) => Some(f),
-        (Role::YawRate | Role::OmegaL | Role::OmegaR, Some(Unit::AngularSpeed(f))) => Some(f),
+        (
+            Role::YawRate | Role::OmegaL | Role::OmegaR | Role::CmdL | Role::CmdR,
+            Some(Unit::AngularSpeed(f)),
+        ) => Some(f),
         (Role::Lat | Role::Lon, Some(Unit::Angle(f))) if (f - 1.0).abs() > 0.5 => Some(1.0),
         _ => None,
     };
@@ -263,6 +300,10 @@ pub fn factor(role: Role, unit: &str) -> Result<f64, String> {
 pub struct ColumnChoice {
     /// `(role key, column name as in the header, unit or "")`.
     pub picks: Vec<(String, String, String)>,
+    /// The column that tells the log's runs apart ([`super::segments`]): `Some("")` says the log
+    /// is one run whatever its header; `None` leaves it to the header's names.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub segment_by: Option<String>,
 }
 
 impl ColumnChoice {
@@ -272,14 +313,14 @@ impl ColumnChoice {
         for part in spec.split(',').map(str::trim).filter(|p| !p.is_empty()) {
             let (k, v) = part.split_once('=').ok_or_else(|| {
                 format!(
-                    "`{}`: expected ROLE=COLUMN (roles: t, x, y, psi, yaw_rate, w_l, w_r, lat, lon)",
+                    "`{}`: expected ROLE=COLUMN (roles: t, x, y, psi, yaw_rate, w_l, w_r, cmd_l, cmd_r, lat, lon)",
                     crate::text_table::quote(part)
                 )
             })?;
             let k = k.trim();
             if Role::from_key(k).is_none() {
                 return Err(format!(
-                    "`{}` is not a column role (roles: t, x, y, psi, yaw_rate, w_l, w_r, lat, lon, qx, qy, qz, qw)",
+                    "`{}` is not a column role (roles: t, x, y, psi, yaw_rate, w_l, w_r, cmd_l, cmd_r, lat, lon, qx, qy, qz, qw)",
                     crate::text_table::quote(k)
                 ));
             }
@@ -292,7 +333,10 @@ impl ColumnChoice {
             }
             picks.push((k.into(), name.trim().into(), unit.trim().into()));
         }
-        Ok(Self { picks })
+        Ok(Self {
+            picks,
+            segment_by: None,
+        })
     }
 
     /// The pick of a role.

@@ -18,7 +18,9 @@
 
 pub mod columns;
 pub mod geo;
+pub mod held;
 pub mod placement;
+pub mod segments;
 
 use alloc::{borrow::Cow, format, string::String, vec::Vec};
 
@@ -55,6 +57,8 @@ pub struct Measurement {
     pub yaw_rate: Option<Vec<f64>>,
     /// Left and right track or wheel speeds per row, rad/s, where the log has them.
     pub omega: Option<(Vec<f64>, Vec<f64>)>,
+    /// Left and right commanded track or wheel speeds per row, rad/s, where the log has them.
+    pub commanded: Option<(Vec<f64>, Vec<f64>)>,
     /// File line of each row.
     pub lines: Vec<usize>,
     /// What was recognised.
@@ -426,6 +430,10 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
         (Some(l), Some(r)) => Some((l, r)),
         _ => None,
     };
+    let commanded = match (scaled(Role::CmdL), scaled(Role::CmdR)) {
+        (Some(l), Some(r)) => Some((l, r)),
+        _ => None,
+    };
     let used: Vec<String> = wanted
         .iter()
         .map(|c| {
@@ -459,6 +467,7 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
         psi,
         yaw_rate,
         omega,
+        commanded,
         lines: line_nos,
         layout,
         notes,

@@ -99,6 +99,8 @@ fn start_state<D: Drive + ?Sized>(
     }
     let mut y = [0.0; MAX_STATES];
     y[U] = config.params.initial_speed_m_s;
+    y[V] = config.params.initial_lateral_m_s;
+    y[W] = config.params.initial_yaw_rate_rad_s;
     let [x0, y0, psi0] = config.params.initial_pose;
     y[0] = x0;
     y[1] = y0;

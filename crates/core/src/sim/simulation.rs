@@ -12,6 +12,8 @@ pub enum OwnedDrive {
     Channel(crate::drive::ChannelDrive),
     /// Paper B's induction motors.
     Induction(crate::drive::InductionDrive),
+    /// Commanded speeds through a wheel-speed loop.
+    SpeedLoop(crate::drive::SpeedLoopDrive),
 }
 
 macro_rules! delegate {
@@ -20,6 +22,7 @@ macro_rules! delegate {
             OwnedDrive::Sprockets($d) => $e,
             OwnedDrive::Channel($d) => $e,
             OwnedDrive::Induction($d) => $e,
+            OwnedDrive::SpeedLoop($d) => $e,
         }
     };
 }

@@ -30,6 +30,9 @@ impl Session {
                 }
             };
         }
+        if let Some(column) = self.segment_column_of(text) {
+            return self.load_segments(name, text, &column);
+        }
         let choice = self.remembered_columns(text).unwrap_or_default();
         self.load_csv_with(name, text, &choice)
     }

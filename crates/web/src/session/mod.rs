@@ -9,6 +9,7 @@ mod access;
 mod error;
 mod ground;
 mod measured;
+mod segments;
 mod state;
 mod studies;
 #[cfg(test)]
@@ -124,6 +125,8 @@ pub struct Session {
     follow: crate::follow_study::FollowStudy,
     /// Driving live from the keyboard or the on-screen stick.
     drive: crate::drive_study::DriveStudy,
+    /// A loaded log of many runs, its figures and its fit.
+    segments: Option<crate::segment_study::SegmentStudy>,
 }
 
 /// A pinned run compared with the run on screen.
@@ -202,6 +205,7 @@ impl Session {
             pin_runs: Vec::new(),
             follow: Default::default(),
             drive: Default::default(),
+            segments: None,
         };
         s.update();
         s

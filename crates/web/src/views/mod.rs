@@ -10,6 +10,7 @@ pub mod drive;
 pub mod fit;
 pub mod follow;
 pub mod path;
+pub mod segments;
 pub mod sizing;
 pub mod slip;
 pub mod terms;

@@ -1,0 +1,268 @@
+//! `fit` and `compare` on runs made from a log ([`tracksim_core::log_run`]): with `--segment-by`
+//! every segment is its own run; with `--drive-from-log` alone the whole log is one. Each run is
+//! started as `--align` says and driven as `--drive-from-log` says; the runs are spread over all
+//! cores; the figures are per segment with their summary.
+
+use super::fit::run_fit;
+use crate::*;
+use tracksim_core::{
+    fit::{FitJob, FitOptions, FreeParam, SegmentRun},
+    log_run::LogRun,
+    segment_errors::{segment_errors, summarise, SegmentErrors, SegmentSummary},
+};
+
+/// Whether the measured arguments ask for runs made from the log.
+pub(crate) fn wanted(m: &args::MeasuredArgs) -> bool {
+    m.segment_by.is_some() || m.drive_from_log != tracksim_core::log_run::DriveFromLog::Scenario
+}
+
+/// The log's runs, each with its segment's id.
+type Runs = Vec<(String, LogRun)>;
+
+/// The runs of the log, with their ids, and the notes of how they were made.
+fn log_runs(
+    sc: &tracksim_core::Scenario,
+    m: &args::MeasuredArgs,
+) -> Result<(Runs, Vec<String>), String> {
+    let parts: Vec<(String, tracksim_core::measurement::Measurement)> = match &m.segment_by {
+        Some(col) => {
+            let text = args::read(&m.measured).map_err(|e| e.to_string())?;
+            tracksim_core::measurement::segments::read_segments(&text, &m.columns, col)
+                .map_err(|e| format!("{}: {e}", tracksim_core::text_table::quote(&m.measured)))?
+                .into_iter()
+                .map(|s| (s.id, s.measurement))
+                .collect()
+        }
+        None => vec![(
+            "log".to_string(),
+            args::read_measured(&m.measured, &m.columns).map_err(|e| e.to_string())?,
+        )],
+    };
+    let mut runs = Vec::with_capacity(parts.len());
+    let mut notes = Vec::new();
+    for (id, meas) in parts {
+        let lr = LogRun::new(sc, &meas, m.placement, m.drive_from_log, true).map_err(|e| {
+            if m.segment_by.is_some() {
+                format!("segment `{}`: {e}", tracksim_core::text_table::quote(&id))
+            } else {
+                e
+            }
+        })?;
+        if notes.is_empty() {
+            notes.extend(meas.notes.iter().cloned());
+            if m.segment_by.is_some() {
+                notes.push(format!(
+                    "segment `{}` (the first of the log's segments):",
+                    tracksim_core::text_table::quote(&id)
+                ));
+            }
+            notes.extend(lr.notes.iter().cloned());
+        }
+        runs.push((id, lr));
+    }
+    if m.segment_by.is_some() {
+        notes.insert(
+            0,
+            format!(
+                "{} segments by `{}`",
+                runs.len(),
+                m.segment_by.as_deref().unwrap_or_default()
+            ),
+        );
+    }
+    Ok((runs, notes))
+}
+
+/// Every run's figures (in the log's order); a run that fails is an error naming its segment.
+fn figures(runs: &[(String, LogRun)]) -> Result<Vec<SegmentErrors>, String> {
+    let out = tracksim_core::parallel::map(runs, |(id, lr)| {
+        let run = lr
+            .scenario
+            .simulate()
+            .map_err(|e| format!("segment `{id}`: {e}"))?;
+        segment_errors(id, &run, &lr.measurement)
+            .ok_or_else(|| format!("segment `{id}`: no measured sample falls inside its run"))
+    });
+    out.into_iter().collect()
+}
+
+fn num_or_dash(v: Option<f64>) -> String {
+    v.map_or_else(|| "-".into(), |v| format!("{v:.4}"))
+}
+
+/// The text table of the figures and their summary.
+fn figures_text(rows: &[SegmentErrors], summary: &Option<SegmentSummary>) -> String {
+    let mut s = format!(
+        "{:<12} {:>12} {:>18} {:>10} {:>7}\n",
+        "id", "end_error_m", "end_yaw_error_rad", "rms_m", "points"
+    );
+    for r in rows {
+        s += &format!(
+            "{:<12} {:>12.4} {:>18} {:>10.4} {:>7}\n",
+            r.id,
+            r.end_error_m,
+            num_or_dash(r.end_yaw_error_rad),
+            r.rms_m,
+            r.points
+        );
+    }
+    if let Some(sm) = summary {
+        s += &format!(
+            "summary over {} segments: end error median {:.4} m, mean {:.4} m; end heading error median {}, mean {} rad; RMS median {:.4} m, mean {:.4} m\n",
+            sm.segments,
+            sm.end_error_m.median,
+            sm.end_error_m.mean,
+            num_or_dash(sm.end_yaw_error_rad.map(|y| y.median)),
+            num_or_dash(sm.end_yaw_error_rad.map(|y| y.mean)),
+            sm.rms_m.median,
+            sm.rms_m.mean
+        );
+    }
+    s
+}
+
+/// `compare` on runs made from the log.
+pub(crate) fn compare(a: &SimulateArgs, m: &args::MeasuredArgs) -> ExitCode {
+    let sc = match a.scenario() {
+        Ok(s) => s,
+        Err(e) => return fail(e, 2),
+    };
+    let (runs, notes) = match log_runs(&sc, m) {
+        Ok(r) => r,
+        Err(e) => return fail(e, 2),
+    };
+    let rows = match figures(&runs) {
+        Ok(r) => r,
+        Err(e) => return fail(e, 1),
+    };
+    let summary = summarise(&rows);
+    let text = match a.format() {
+        args::Format::Json => {
+            let doc = serde_json::json!({ "segments": rows, "summary": summary, "notes": notes });
+            serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
+        }
+        args::Format::Csv => {
+            let mut s = figures_text(&rows, &summary);
+            for n in &notes {
+                s += &format!("note: {n}\n");
+            }
+            s
+        }
+    };
+    emit(&a.out, &text)
+}
+
+/// `fit` over runs made from the log: the free keys (`--free`, else the preset's calibration for
+/// this drive), one fit over all runs, then every run's figures with the fitted values.
+pub(crate) fn fit(a: &SimulateArgs, m: &args::MeasuredArgs) -> ExitCode {
+    let sc = match a.scenario() {
+        Ok(s) => s,
+        Err(e) => return fail(e, 2),
+    };
+    let (runs, mut notes) = match log_runs(&sc, m) {
+        Ok(r) => r,
+        Err(e) => return fail(e, 2),
+    };
+    let free: Vec<FreeParam> = if m.free.is_empty() {
+        let Some(p) = tracksim_core::presets::find(&a.preset) else {
+            return fail("fit needs --free KEY[,KEY...]".to_string(), 2);
+        };
+        let mut f = p.calibration_for(m.drive_from_log);
+        for fp in f.iter_mut() {
+            if let Some(b) = m.bounds.iter().find(|b| b.0 == fp.key) {
+                (fp.lo, fp.hi) = (b.1, b.2);
+            }
+        }
+        notes.push(format!(
+            "free keys from the preset `{}`: {}",
+            p.name,
+            f.iter()
+                .map(|f| format!("{} in [{}, {}]", f.key, f.lo, f.hi))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+        f
+    } else {
+        match super::fit::free_params(m, &sc.config) {
+            Ok(f) => f,
+            Err(e) => return fail(e, 2),
+        }
+    };
+    let before = figures(&runs).ok().and_then(|r| summarise(&r));
+    let segment_runs: Vec<SegmentRun> = runs
+        .iter()
+        .map(|(_, lr)| SegmentRun {
+            scenario: lr.scenario.clone(),
+            path: lr.measurement.path.clone(),
+            psi: lr.measurement.psi.clone(),
+        })
+        .collect();
+    let opt = FitOptions::for_segments();
+    let started = std::time::Instant::now();
+    let mut job = match FitJob::new_segments(segment_runs, &free, &opt) {
+        Ok(j) => j,
+        Err(e) => return sim_fail(e, &sc.config),
+    };
+    let r = match run_fit(
+        &mut job,
+        &opt,
+        free.len(),
+        started,
+        "the fit over the segments",
+        "fewer segments or fewer --free keys make it faster",
+    ) {
+        Ok(r) => r,
+        Err(e) => return fail(e, 2),
+    };
+    // every run again with the fitted values
+    let fitted: Vec<(String, LogRun)> = runs
+        .into_iter()
+        .map(|(id, mut lr)| {
+            for p in &r.params {
+                let _ = lr.scenario.config.set(&p.key, p.value);
+            }
+            (id, lr)
+        })
+        .collect();
+    let rows = figures(&fitted).unwrap_or_default();
+    let after = summarise(&rows);
+    let text = match a.format() {
+        args::Format::Json => {
+            let mut doc = serde_json::to_value(&r).unwrap_or_default();
+            doc["summary_before"] = serde_json::json!(before);
+            doc["summary"] = serde_json::json!(after);
+            doc["segments"] = serde_json::json!(rows);
+            doc["notes_of_runs"] = serde_json::json!(notes);
+            serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n"
+        }
+        args::Format::Csv => {
+            let mut s = output::fitted_table(&r);
+            s += &format!(
+                "RMS residual per sample over {} segments: {:.4} m before, {:.4} m after ({} iterations, {} runs)\n",
+                fitted.len(),
+                r.rms_before_m,
+                r.rms_after_m,
+                r.iterations,
+                r.simulations
+            );
+            let med = |s: &Option<SegmentSummary>| match s {
+                Some(s) => format!(
+                    "{:.4} m, {} rad",
+                    s.end_error_m.median,
+                    num_or_dash(s.end_yaw_error_rad.map(|y| y.median))
+                ),
+                None => "n/a".into(),
+            };
+            s += &format!(
+                "median end error: {} before, {} after\n",
+                med(&before),
+                med(&after)
+            );
+            for n in notes.iter().chain(&r.notes) {
+                s += &format!("note: {n}\n");
+            }
+            s
+        }
+    };
+    emit(&a.out, &text)
+}

@@ -1,0 +1,203 @@
+//! Logs that hold many runs: `--segment-by`, `--align run-from-log`, `--drive-from-log`, the fit
+//! over all segments and the per-segment figures.
+
+use super::*;
+
+/// A log of three 2 s runs of the Warthog preset (its own output: poses and wheel speeds), told
+/// apart by a `run` column, each with its own clock (the second starts at t = 100 s).
+fn three_runs() -> std::path::PathBuf {
+    let mut text = String::from("run,t,x,y,yaw,meas_left,meas_right,cmd_left,cmd_right\n");
+    for (k, (wl, wr, v0)) in [(6.0, 6.0, 1.8), (9.0, 3.0, 1.0), (-4.0, 4.0, 0.0)]
+        .into_iter()
+        .enumerate()
+    {
+        let o = tracksim(&[
+            "simulate",
+            "--preset",
+            "warthog",
+            "--omega",
+            &format!("{wl},{wr}"),
+            "--set",
+            &format!("V0={v0}"),
+            "--t-end",
+            "1.95",
+            "--out-dt",
+            "0.05",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let out = stdout(&o);
+        let mut lines = out.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let col = |n: &str| header.iter().position(|h| *h == n).unwrap();
+        for l in lines {
+            let c: Vec<&str> = l.split(',').collect();
+            let t: f64 = c[col("t")].parse().unwrap();
+            text += &format!(
+                "r{k},{},{},{},{},{},{},{wl},{wr}\n",
+                t + 100.0 * k as f64,
+                c[col("x")],
+                c[col("y")],
+                c[col("psi")],
+                c[col("omega_l")],
+                c[col("omega_r")]
+            );
+        }
+    }
+    temp("three-runs.csv", &text)
+}
+
+#[test]
+fn compare_by_segment_prints_every_segments_figures_and_their_summary() {
+    let log = three_runs();
+    let args = [
+        "compare",
+        "--preset",
+        "warthog",
+        "--measured",
+        log.to_str().unwrap(),
+        "--segment-by",
+        "run",
+        "--align",
+        "run-from-log",
+        "--drive-from-log",
+        "measured",
+    ];
+    let o = tracksim(&[&args[..], &["--format", "json"]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let doc: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let segs = doc["segments"].as_array().unwrap();
+    assert_eq!(segs.len(), 3);
+    assert_eq!(segs[1]["id"], "r1");
+    for s in segs {
+        // the preset's own runs, started from their own first samples: the start estimate's
+        // error carried over 2 s (largest where the run accelerates hardest at its start, r1:
+        // 0.065 m, 0.041 rad)
+        let end = s["end_error_m"].as_f64().unwrap();
+        assert!(end < 0.1, "{s}");
+        assert!(s["end_yaw_error_rad"].as_f64().unwrap() < 0.06, "{s}");
+        assert!(s["rms_m"].as_f64().unwrap() <= end + 0.05, "{s}");
+    }
+    for k in ["end_error_m", "end_yaw_error_rad", "rms_m"] {
+        let m = &doc["summary"][k];
+        assert!(m["median"].is_f64() && m["mean"].is_f64(), "{doc}");
+    }
+    let o = tracksim(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(text.starts_with("id "), "{text}");
+    assert!(text.contains("summary over 3 segments"), "{text}");
+    assert!(text.contains("note: 3 segments by `run`"), "{text}");
+}
+
+#[test]
+fn fit_by_segment_takes_the_presets_keys_and_fits_all_segments_at_once() {
+    let log = three_runs();
+    let o = tracksim(&[
+        "fit",
+        "--preset",
+        "warthog",
+        "--measured",
+        log.to_str().unwrap(),
+        "--segment-by",
+        "run",
+        "--align",
+        "run-from-log",
+        "--drive-from-log",
+        "measured",
+        "--set",
+        "phi=0.3",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let doc: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let keys: Vec<&str> = doc["params"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["key"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        keys,
+        ["phi", "K", "mu_x", "k_v"],
+        "the preset's keys for measured speeds"
+    );
+    let notes = doc["notes_of_runs"].to_string();
+    assert!(
+        notes.contains("free keys from the preset `warthog`"),
+        "{notes}"
+    );
+    // three short runs do not tell the friction from its slip-speed part (tests/whole_runs
+    // recovers the ground from six): the fit must still bring the runs back to their logs
+    let (before, after) = (
+        doc["rms_before_m"].as_f64().unwrap(),
+        doc["rms_after_m"].as_f64().unwrap(),
+    );
+    assert!(after < 0.5 * before, "{before} -> {after}");
+    assert!(
+        doc["summary"]["end_error_m"]["median"].as_f64().unwrap() < 0.1,
+        "{doc}"
+    );
+}
+
+#[test]
+fn segment_flags_are_checked() {
+    let log = three_runs();
+    let p = log.to_str().unwrap();
+    let base = ["compare", "--preset", "warthog", "--measured", p];
+    let o = tracksim(&[&base[..], &["--segment-by", "lap"]].concat());
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("segment column `lap` is not in the header"),
+        "{}",
+        stderr(&o)
+    );
+    let o = tracksim(&[&base[..], &["--drive-from-log", "wished"]].concat());
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("not one of measured, commanded"),
+        "{}",
+        stderr(&o)
+    );
+    let o = tracksim(
+        &[
+            &base[..],
+            &["--drive-from-log", "measured", "--omega", "1,1"],
+        ]
+        .concat(),
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("no other input flag"), "{}", stderr(&o));
+    // commanded speeds need their columns
+    let plain = temp(
+        "plain.csv",
+        "t,x,y,yaw\n0,0,0,0\n0.1,0.1,0,0\n0.2,0.2,0,0\n",
+    );
+    let o = tracksim(&[
+        "compare",
+        "--preset",
+        "warthog",
+        "--measured",
+        plain.to_str().unwrap(),
+        "--drive-from-log",
+        "commanded",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("no commanded wheel or track speeds"),
+        "{}",
+        stderr(&o)
+    );
+    // a preset without a calibration still needs --free
+    let o = tracksim(&[
+        "fit",
+        "--preset",
+        "paper-a-right-turn",
+        "--measured",
+        p,
+        "--segment-by",
+        "run",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("fit needs --free"), "{}", stderr(&o));
+}

@@ -1,0 +1,159 @@
+//! The error figures of one run against its log segment, and their summary over many segments:
+//! what `compare --segment-by` prints and what a model's validation on windows is judged by.
+//!
+//! - `end_error_m`: the distance between the predicted and the measured centre position at the
+//!   segment's last sample (the prediction interpolated linearly to that time);
+//! - `end_yaw_error_rad`: the size of the heading difference there, wrapped into `[0, pi]`;
+//! - `rms_m`: the time-aligned RMS position error over the segment's samples.
+
+use alloc::{string::String, vec::Vec};
+
+use crate::{measurement::Measurement, metrics::position_at, sample::Run};
+
+/// One segment's figures.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct SegmentErrors {
+    /// The segment's id (its segment column's value).
+    pub id: String,
+    /// Position error at the segment's last sample, m.
+    pub end_error_m: f64,
+    /// Heading error at the segment's last sample, rad (`None`: the log has no heading).
+    pub end_yaw_error_rad: Option<f64>,
+    /// Time-aligned RMS position error over the segment, m.
+    pub rms_m: f64,
+    /// Samples compared.
+    pub points: usize,
+}
+
+/// The median and mean of one figure over the segments.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Spread {
+    /// Median (the mean of the middle two for an even count).
+    pub median: f64,
+    /// Mean.
+    pub mean: f64,
+}
+
+impl Spread {
+    /// The spread of `values`; `None` if there are none.
+    pub fn of(values: &[f64]) -> Option<Self> {
+        if values.is_empty() {
+            return None;
+        }
+        let mut v = values.to_vec();
+        v.sort_by(f64::total_cmp);
+        let n = v.len();
+        let median = if n % 2 == 1 {
+            v[n / 2]
+        } else {
+            0.5 * (v[n / 2 - 1] + v[n / 2])
+        };
+        Some(Spread {
+            median,
+            mean: v.iter().sum::<f64>() / n as f64,
+        })
+    }
+}
+
+/// The figures over all segments.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct SegmentSummary {
+    /// Segments summarised.
+    pub segments: usize,
+    /// Of `end_error_m`.
+    pub end_error_m: Spread,
+    /// Of `end_yaw_error_rad`, over the segments that have one.
+    pub end_yaw_error_rad: Option<Spread>,
+    /// Of `rms_m`.
+    pub rms_m: Spread,
+}
+
+/// Wrap an angle into `(-pi, pi]`.
+pub fn wrap_angle(a: f64) -> f64 {
+    use core::f64::consts::{PI, TAU};
+    let w = a - TAU * libm::floor((a + PI) / TAU);
+    if w <= -PI {
+        w + TAU
+    } else {
+        w
+    }
+}
+
+/// The predicted heading at `t`, linear between samples; `None` outside the run.
+fn heading_at(run: &Run, t: f64) -> Option<f64> {
+    let s = &run.samples;
+    let (first, last) = (s.first()?, s.last()?);
+    if t < first.t || t > last.t {
+        return None;
+    }
+    let k = s.partition_point(|p| p.t < t);
+    if k == 0 {
+        return Some(first.psi);
+    }
+    let (a, b) = (&s[k - 1], &s[k]);
+    let f = if b.t > a.t {
+        (t - a.t) / (b.t - a.t)
+    } else {
+        1.0
+    };
+    Some(a.psi + f * (b.psi - a.psi))
+}
+
+/// The figures of `run` against the log `m` (placed as the run was started); `None` if no
+/// measured sample falls inside the run.
+pub fn segment_errors(id: &str, run: &Run, m: &Measurement) -> Option<SegmentErrors> {
+    let pred = run.path();
+    let mut sum = 0.0;
+    let mut n = 0usize;
+    let mut end: Option<(f64, usize)> = None;
+    for (i, p) in m.path.iter().enumerate() {
+        if let Some(q) = position_at(&pred, p[0]) {
+            let d = libm::hypot(q[0] - p[1], q[1] - p[2]);
+            sum += d * d;
+            n += 1;
+            end = Some((d, i));
+        }
+    }
+    let (end_error_m, last) = end?;
+    let end_yaw_error_rad = match &m.psi {
+        Some(psi) => heading_at(run, m.path[last][0]).map(|h| wrap_angle(h - psi[last]).abs()),
+        None => None,
+    };
+    Some(SegmentErrors {
+        id: id.into(),
+        end_error_m,
+        end_yaw_error_rad,
+        rms_m: crate::float::sqrt(sum / n as f64),
+        points: n,
+    })
+}
+
+/// The summary of `rows`; `None` if there are none.
+pub fn summarise(rows: &[SegmentErrors]) -> Option<SegmentSummary> {
+    let end: Vec<f64> = rows.iter().map(|r| r.end_error_m).collect();
+    let yaw: Vec<f64> = rows.iter().filter_map(|r| r.end_yaw_error_rad).collect();
+    let rms: Vec<f64> = rows.iter().map(|r| r.rms_m).collect();
+    Some(SegmentSummary {
+        segments: rows.len(),
+        end_error_m: Spread::of(&end)?,
+        end_yaw_error_rad: Spread::of(&yaw),
+        rms_m: Spread::of(&rms)?,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spread_and_wrap() {
+        let s = Spread::of(&[3.0, 1.0, 2.0, 10.0]).unwrap();
+        assert_eq!((s.median, s.mean), (2.5, 4.0));
+        assert!(Spread::of(&[]).is_none());
+        assert!((wrap_angle(3.0 * core::f64::consts::PI) - core::f64::consts::PI).abs() < 1e-12);
+        assert!((wrap_angle(-0.1 - core::f64::consts::TAU) + 0.1).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,228 @@
+//! The segment study: a log of many runs (one per value of a segment column, the Warthog's 2 s
+//! windows), each run started at its segment's state and driven by its own wheel speeds
+//! ([`tracksim_core::log_run`]), their error figures computed a few segments per frame, one
+//! segment chosen to overlay with its prediction, and a fit over all segments advanced a few
+//! iterations per frame. No UI here (`views/segments.rs` draws it) and no physics (the core does).
+
+use tracksim_core::{
+    fit::{FitJob, FitOptions, FitResult, FreeParam, SegmentRun},
+    log_run::{DriveFromLog, LogRun},
+    measurement::{
+        columns::ColumnChoice, placement::Placement, segments::read_segments, Measurement,
+    },
+    segment_errors::{segment_errors, summarise, SegmentErrors, SegmentSummary},
+    Run, Scenario,
+};
+
+/// The figures of every segment for one scenario, filled a few segments per frame.
+#[derive(Debug)]
+struct Figures {
+    /// The scenario they are for.
+    scenario: Scenario,
+    /// One entry per segment computed so far: its figures, or why its run failed.
+    rows: Vec<Result<SegmentErrors, String>>,
+}
+
+/// A loaded segmented log.
+#[derive(Debug)]
+pub struct SegmentStudy {
+    /// File name.
+    pub name: String,
+    /// The file's text (split again when the segment column changes).
+    text: String,
+    /// The header's column names (the choices for the segment column).
+    pub header: Vec<String>,
+    /// The column the log is split by.
+    pub column: String,
+    /// The segments: id and rows.
+    segments: Vec<(String, Measurement)>,
+    /// What drives each run.
+    pub drive: DriveFromLog,
+    /// The segment shown with its prediction.
+    pub selected: usize,
+    figures: Option<Figures>,
+    job: Option<FitJob>,
+    /// The last finished fit over all segments.
+    pub result: Option<FitResult>,
+}
+
+impl SegmentStudy {
+    /// Split `text` by `column`; the error names the line and column (or the missing column).
+    pub fn read(name: &str, text: &str, column: &str) -> Result<Self, String> {
+        let segments = read_segments(text, &ColumnChoice::default(), column)
+            .map_err(|e| format!("{name}: {e}"))?
+            .into_iter()
+            .map(|s| (s.id, s.measurement))
+            .collect::<Vec<_>>();
+        let first = &segments[0].1;
+        let drive = if first.omega.is_some() {
+            DriveFromLog::Measured
+        } else if first.commanded.is_some() {
+            DriveFromLog::Commanded
+        } else {
+            DriveFromLog::Scenario
+        };
+        Ok(Self {
+            name: name.into(),
+            text: text.into(),
+            header: tracksim_core::text_table::header_names(text),
+            column: column.into(),
+            segments,
+            drive,
+            selected: 0,
+            figures: None,
+            job: None,
+            result: None,
+        })
+    }
+
+    /// Split the log by another column (nothing changes if it does not split).
+    pub fn set_column(&mut self, column: &str) -> Result<(), String> {
+        let mut next = Self::read(&self.name, &self.text, column)?;
+        next.drive = self.drive;
+        *self = next;
+        Ok(())
+    }
+
+    /// Drive the runs as `drive` says (refused, nothing changed, if the log lacks its columns).
+    pub fn set_drive(&mut self, drive: DriveFromLog) -> Result<(), String> {
+        drive.series(&self.segments[0].1)?;
+        self.drive = drive;
+        self.figures = None;
+        Ok(())
+    }
+
+    /// The file's text.
+    pub fn text(&self) -> &str {
+        &self.text
+    }
+
+    /// Number of segments.
+    pub fn len(&self) -> usize {
+        self.segments.len()
+    }
+
+    /// Whether the log has no segment (never: reading refuses an empty log).
+    pub fn is_empty(&self) -> bool {
+        self.segments.is_empty()
+    }
+
+    /// The id of segment `k`.
+    pub fn id(&self, k: usize) -> &str {
+        &self.segments[k].0
+    }
+
+    fn log_run(&self, base: &Scenario, k: usize) -> Result<LogRun, String> {
+        LogRun::new(
+            base,
+            &self.segments[k].1,
+            Placement::RunFromLog,
+            self.drive,
+            true,
+        )
+    }
+
+    /// Compute the figures for `base` until `now_ms()` passes `budget_ms` from the call (they
+    /// start afresh when `base` changes); true while some are left.
+    pub fn step_figures(&mut self, base: &Scenario, budget_ms: f64, now_ms: fn() -> f64) -> bool {
+        if self.figures.as_ref().is_none_or(|f| f.scenario != *base) {
+            self.figures = Some(Figures {
+                scenario: base.clone(),
+                rows: Vec::new(),
+            });
+        }
+        let t0 = now_ms();
+        loop {
+            let k = self.figures.as_ref().map_or(0, |f| f.rows.len());
+            if k >= self.segments.len() {
+                return false;
+            }
+            let row = self.log_run(base, k).and_then(|lr| {
+                let run = lr.scenario.simulate().map_err(|e| e.to_string())?;
+                segment_errors(&self.segments[k].0, &run, &lr.measurement)
+                    .ok_or_else(|| "no measured sample inside the run".to_string())
+            });
+            if let Some(f) = self.figures.as_mut() {
+                f.rows.push(row);
+            }
+            if now_ms() - t0 > budget_ms {
+                return true;
+            }
+        }
+    }
+
+    /// The figures computed so far (one per segment from the first).
+    pub fn rows(&self) -> &[Result<SegmentErrors, String>] {
+        self.figures.as_ref().map_or(&[], |f| &f.rows)
+    }
+
+    /// Fraction of the segments whose figures are computed.
+    pub fn figures_done(&self) -> f64 {
+        self.rows().len() as f64 / self.segments.len().max(1) as f64
+    }
+
+    /// The summary of the figures computed so far.
+    pub fn summary(&self) -> Option<SegmentSummary> {
+        let ok: Vec<SegmentErrors> = self.rows().iter().filter_map(|r| r.clone().ok()).collect();
+        summarise(&ok)
+    }
+
+    /// The selected segment's run for `base` and its log as compared.
+    pub fn selected_run(&self, base: &Scenario) -> Result<(Run, Measurement), String> {
+        let k = self.selected.min(self.segments.len() - 1);
+        let lr = self.log_run(base, k)?;
+        let run = lr.scenario.simulate().map_err(|e| e.to_string())?;
+        Ok((run, lr.measurement))
+    }
+
+    /// Start a fit of `free` over all segments from `base`.
+    pub fn start_fit(&mut self, base: &Scenario, free: &[FreeParam]) -> Result<(), String> {
+        let runs = (0..self.segments.len())
+            .map(|k| {
+                self.log_run(base, k).map(|lr| SegmentRun {
+                    scenario: lr.scenario,
+                    path: lr.measurement.path.clone(),
+                    psi: lr.measurement.psi.clone(),
+                })
+            })
+            .collect::<Result<Vec<_>, String>>()?;
+        let job = FitJob::new_segments(runs, free, &FitOptions::for_segments())
+            .map_err(|e| e.to_string())?;
+        self.job = Some(job);
+        self.result = None;
+        Ok(())
+    }
+
+    /// Advance the fit until `now_ms()` passes `budget_ms` from the call; true while it runs.
+    pub fn step_fit(&mut self, budget_ms: f64, now_ms: fn() -> f64) -> bool {
+        let Some(job) = self.job.as_mut() else {
+            return false;
+        };
+        let t0 = now_ms();
+        while !job.step() {
+            if now_ms() - t0 > budget_ms {
+                return true;
+            }
+        }
+        self.result = Some(job.result());
+        self.job = None;
+        false
+    }
+
+    /// Fraction of the fit done, while one runs.
+    pub fn fit_progress(&self) -> Option<f64> {
+        self.job.as_ref().map(FitJob::progress)
+    }
+
+    /// Stop the fit (nothing changes).
+    pub fn cancel_fit(&mut self) {
+        self.job = None;
+    }
+
+    /// The fitted keys and values of the last fit.
+    pub fn fitted_values(&self) -> Option<Vec<(String, f64)>> {
+        self.result
+            .as_ref()
+            .map(|r| r.params.iter().map(|p| (p.key.clone(), p.value)).collect())
+    }
+}

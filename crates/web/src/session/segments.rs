@@ -1,0 +1,174 @@
+//! Segmented logs: loading one (its segment column found by name, or the one remembered for its
+//! header), choosing the column and the drive, the figures a few segments per frame, and the fit
+//! over all segments with "apply".
+
+use super::*;
+use crate::segment_study::SegmentStudy;
+
+impl Session {
+    /// The segment column of a log: the one remembered for its header, else the first the core
+    /// knows by name ([`tracksim_core::measurement::segments::segment_column`]); `None` for a log
+    /// of one run.
+    pub fn segment_column_of(&self, text: &str) -> Option<String> {
+        match self.remembered_columns(text).and_then(|c| c.segment_by) {
+            Some(c) if c.is_empty() => None,
+            Some(c) => Some(c),
+            None => tracksim_core::measurement::segments::segment_column(
+                &tracksim_core::text_table::header_names(text),
+            ),
+        }
+    }
+
+    /// Load a segmented log split by `column` (it replaces the one loaded before only if it
+    /// reads).
+    pub fn load_segments(
+        &mut self,
+        name: &str,
+        text: &str,
+        column: &str,
+    ) -> Result<(), SessionError> {
+        match SegmentStudy::read(name, text, column) {
+            Ok(st) => {
+                self.segments = Some(st);
+                self.last_error = None;
+                Ok(())
+            }
+            Err(e) => self.fail(SessionError::File(e)),
+        }
+    }
+
+    /// The loaded segmented log's study, if any.
+    pub fn segments(&self) -> Option<&SegmentStudy> {
+        self.segments.as_ref()
+    }
+
+    /// Split the loaded log by another column, remembered for logs with its header; an empty
+    /// name loads it as one run.
+    pub fn set_segment_column(&mut self, column: &str) -> Result<(), SessionError> {
+        let Some(st) = self.segments.as_ref() else {
+            return self.fail(SessionError::Missing("load a segmented log first"));
+        };
+        let (name, text) = (st.name.clone(), st.text().to_string());
+        let sig = header_signature(&text);
+        let mut choice = self.remembered_columns(&text).unwrap_or_default();
+        choice.segment_by = Some(column.into());
+        self.column_memory.retain(|(h, _)| *h != sig);
+        self.column_memory.push((sig, choice));
+        if column.is_empty() {
+            self.segments = None;
+            return self.load_csv(&name, &text);
+        }
+        let r = self
+            .segments
+            .as_mut()
+            .map(|st| st.set_column(column))
+            .unwrap_or(Ok(()));
+        match r {
+            Ok(()) => {
+                self.last_error = None;
+                Ok(())
+            }
+            Err(e) => self.fail(SessionError::File(e)),
+        }
+    }
+
+    /// Drive the segments' runs as `drive` says.
+    pub fn set_segment_drive(
+        &mut self,
+        drive: tracksim_core::log_run::DriveFromLog,
+    ) -> Result<(), SessionError> {
+        let r = match self.segments.as_mut() {
+            Some(st) => st.set_drive(drive),
+            None => return self.fail(SessionError::Missing("load a segmented log first")),
+        };
+        r.map_err(|e| SessionError::File(e.to_string()))
+            .or_else(|e| self.fail(e))
+    }
+
+    /// Choose the segment shown with its prediction.
+    pub fn select_segment(&mut self, k: usize) {
+        if let Some(st) = self.segments.as_mut() {
+            st.selected = k.min(st.len().saturating_sub(1));
+        }
+    }
+
+    /// Compute the segments' figures for the current settings within the frame's budget; true
+    /// while some are left.
+    pub fn update_segment_figures(&mut self) -> bool {
+        let Ok(sc) = self.study_scenario() else {
+            return false;
+        };
+        self.segments
+            .as_mut()
+            .is_some_and(|st| st.step_figures(&sc, FIT_BUDGET_MS, crate::platform::now_ms))
+    }
+
+    /// The selected segment's run for the current settings, and its log as compared.
+    pub fn selected_segment_run(
+        &self,
+    ) -> Option<Result<(tracksim_core::Run, tracksim_core::measurement::Measurement), String>> {
+        let st = self.segments.as_ref()?;
+        Some(
+            self.study_scenario()
+                .map_err(|e| e.to_string())
+                .and_then(|sc| st.selected_run(&sc)),
+        )
+    }
+
+    /// Start a fit over all segments of `keys` (the preset's bounds where it names them, else the
+    /// core's default bounds around the current values).
+    pub fn start_segment_fit(&mut self, keys: &[&str]) -> Result<(), SessionError> {
+        let sc = self.study_scenario()?;
+        let preset = tracksim_core::presets::find(&self.settings.preset);
+        let free: Vec<tracksim_core::fit::FreeParam> = keys
+            .iter()
+            .filter_map(|k| {
+                preset
+                    .and_then(|p| p.calibration().into_iter().find(|f| f.key == *k))
+                    .or_else(|| tracksim_core::fit::FreeParam::around(k, &sc.config))
+            })
+            .collect();
+        if free.is_empty() {
+            return self.fail(SessionError::Missing("choose at least one key to fit"));
+        }
+        let r = match self.segments.as_mut() {
+            Some(st) => st.start_fit(&sc, &free),
+            None => return self.fail(SessionError::Missing("load a segmented log first")),
+        };
+        r.map_err(SessionError::File).or_else(|e| self.fail(e))
+    }
+
+    /// Advance the fit over the segments within the frame's budget; true while it runs.
+    pub fn update_segment_fit(&mut self) -> bool {
+        self.segments
+            .as_mut()
+            .is_some_and(|st| st.step_fit(FIT_BUDGET_MS, crate::platform::now_ms))
+    }
+
+    /// Stop the fit over the segments.
+    pub fn cancel_segment_fit(&mut self) {
+        if let Some(st) = self.segments.as_mut() {
+            st.cancel_fit();
+        }
+    }
+
+    /// Put the fit over the segments' values on the sliders.
+    pub fn apply_segment_fit(&mut self) -> Result<(), SessionError> {
+        let Some(values) = self.segments.as_ref().and_then(|st| st.fitted_values()) else {
+            return self.fail(SessionError::Missing("no fit over the segments to apply"));
+        };
+        for (k, v) in values {
+            if let Err(e) = self.settings.set(&k, v) {
+                return self.fail(SessionError::Param(e));
+            }
+        }
+        self.update();
+        Ok(())
+    }
+
+    /// Record `e` as the message shown, and return it.
+    fn fail<T>(&mut self, e: SessionError) -> Result<T, SessionError> {
+        self.last_error = Some(e.clone());
+        Err(e)
+    }
+}

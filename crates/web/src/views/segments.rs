@@ -1,0 +1,282 @@
+//! The segments view: a log of many runs (the Warthog's 2 s windows), each run started at its
+//! segment's state and driven by its own wheel speeds; every segment's error figures with their
+//! summary and a histogram of the end errors, one segment overlaid with its prediction, and the
+//! fit over all segments with "apply".
+
+use egui::{Color32, RichText};
+use egui_plot::{Bar, BarChart, Legend, Line, Plot, PlotPoints};
+use tracksim_core::log_run::DriveFromLog;
+
+use crate::{plot_axes::readable, session::Session};
+
+/// The view's own state: which keys are free.
+#[derive(Clone, Debug, Default)]
+pub struct SegmentsViewState {
+    /// Keys offered and whether each is free (filled from the preset on first use).
+    pub free: Vec<(String, bool)>,
+}
+
+const MEASURED: Color32 = Color32::from_rgb(230, 120, 20);
+const PREDICTED: Color32 = Color32::from_rgb(60, 110, 220);
+
+/// Keys offered for a fit over the segments: the preset's calibration for this drive, else the
+/// ground's.
+fn offered(preset: &str, drive: DriveFromLog) -> Vec<(String, bool)> {
+    match tracksim_core::presets::find(preset).filter(|p| !p.calibrate.is_empty()) {
+        Some(p) => p
+            .calibration_for(drive)
+            .into_iter()
+            .map(|f| (f.key, true))
+            .collect(),
+        None => ["phi", "K", "mu_x", "mu_y"]
+            .iter()
+            .map(|k| (k.to_string(), true))
+            .collect(),
+    }
+}
+
+/// The bars of a histogram of `values` in bins of `width` from 0.
+fn histogram(values: &[f64], width: f64) -> Vec<Bar> {
+    let top = values.iter().copied().fold(0.0f64, f64::max);
+    let n = ((top / width).floor() as usize + 1).min(200);
+    let mut counts = vec![0usize; n];
+    for v in values {
+        counts[((v / width).floor() as usize).min(n - 1)] += 1;
+    }
+    counts
+        .iter()
+        .enumerate()
+        .map(|(k, &c)| Bar::new((k as f64 + 0.5) * width, c as f64).width(width * 0.9))
+        .collect()
+}
+
+/// Draw the view.
+pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewState) {
+    egui::ScrollArea::vertical().show(ui, |ui| {
+        let Some(st) = session.segments() else {
+            ui.label(
+                "Load a log of many runs (Open CSV… or drop a file) with a column that tells them apart \
+                 (window, segment, run, episode, trial, lap, ...), as in data/warthog-drive/windows-train.csv. \
+                 Each run is started at its own first pose and velocity and driven by its own wheel speeds; \
+                 the preset warthog is that robot.",
+            );
+            return;
+        };
+        let (name, n, column, header, drive) = (
+            st.name.clone(),
+            st.len(),
+            st.column.clone(),
+            st.header.clone(),
+            st.drive,
+        );
+        ui.label(format!("{name}: {n} segments by `{column}`"));
+        let mut new_column = None;
+        let mut new_drive = None;
+        ui.horizontal_wrapped(|ui| {
+            egui::ComboBox::from_label("segment column")
+                .selected_text(column.as_str())
+                .show_ui(ui, |ui| {
+                    for h in &header {
+                        if ui.selectable_label(*h == column, h.as_str()).clicked() {
+                            new_column = Some(h.clone());
+                        }
+                    }
+                    if ui.selectable_label(false, "none (one run)").clicked() {
+                        new_column = Some(String::new());
+                    }
+                });
+            ui.label("driven by");
+            for (d, label) in [
+                (DriveFromLog::Measured, "measured wheel speeds"),
+                (DriveFromLog::Commanded, "commanded speeds"),
+                (DriveFromLog::Scenario, "the controls' input"),
+            ] {
+                if ui.selectable_label(drive == d, label).clicked() && drive != d {
+                    new_drive = Some(d);
+                }
+            }
+        });
+        if let Some(c) = new_column {
+            if let Err(e) = session.set_segment_column(&c) {
+                session.report(e);
+            }
+            return;
+        }
+        if let Some(d) = new_drive {
+            if let Err(e) = session.set_segment_drive(d) {
+                session.report(e);
+            }
+            state.free.clear();
+        }
+        if session.update_segment_figures() {
+            ui.ctx().request_repaint();
+        }
+        let Some(st) = session.segments() else {
+            return;
+        };
+        let done = st.figures_done();
+        if done < 1.0 {
+            ui.label(format!("error figures: {:.0} % of the segments", 100.0 * done));
+        }
+        if let Some(s) = st.summary() {
+            ui.label(
+                RichText::new(format!(
+                    "end error: median {:.3} m, mean {:.3} m; end heading error: {}; RMS: median {:.3} m ({} segments)",
+                    s.end_error_m.median,
+                    s.end_error_m.mean,
+                    s.end_yaw_error_rad.map_or("-".to_string(), |y| format!(
+                        "median {:.3} rad, mean {:.3} rad",
+                        y.median, y.mean
+                    )),
+                    s.rms_m.median,
+                    s.segments
+                ))
+                .strong(),
+            );
+        }
+        let rows = st.rows().to_vec();
+        let selected = st.selected;
+        let ends: Vec<f64> = rows
+            .iter()
+            .filter_map(|r| r.as_ref().ok().map(|e| e.end_error_m))
+            .collect();
+        let width = ui.available_width();
+        readable(Plot::new("segments-histogram"), "end position error (m)", "segments")
+            .height(160.0)
+            .width(width)
+            .show(ui, |p| {
+                p.bar_chart(BarChart::new("end errors", histogram(&ends, 0.05)).color(PREDICTED));
+            });
+        let mut pick = None;
+        ui.collapsing(format!("the {} segments", rows.len()), |ui| {
+            egui::ScrollArea::vertical()
+                .id_salt("segments-list")
+                .max_height(220.0)
+                .show(ui, |ui| {
+                    egui::Grid::new("segments-grid").striped(true).show(ui, |ui| {
+                        for h in ["id", "end error (m)", "end heading (rad)", "RMS (m)"] {
+                            ui.label(RichText::new(h).strong());
+                        }
+                        ui.end_row();
+                        for (k, r) in rows.iter().enumerate() {
+                            match r {
+                                Ok(e) => {
+                                    if ui.selectable_label(k == selected, e.id.as_str()).clicked() {
+                                        pick = Some(k);
+                                    }
+                                    ui.label(format!("{:.3}", e.end_error_m));
+                                    ui.label(
+                                        e.end_yaw_error_rad
+                                            .map_or("-".into(), |y| format!("{y:.3}")),
+                                    );
+                                    ui.label(format!("{:.3}", e.rms_m));
+                                }
+                                Err(why) => {
+                                    ui.label(format!("{}", k + 1));
+                                    ui.colored_label(Color32::from_rgb(220, 80, 60), why);
+                                    ui.label("");
+                                    ui.label("");
+                                }
+                            }
+                            ui.end_row();
+                        }
+                    });
+                });
+        });
+        if let Some(k) = pick {
+            session.select_segment(k);
+        }
+        overlay(ui, session, width);
+        fit(ui, session, state);
+    });
+}
+
+/// The selected segment, measured and predicted.
+fn overlay(ui: &mut egui::Ui, session: &mut Session, width: f32) {
+    let Some(st) = session.segments() else {
+        return;
+    };
+    let id = st.id(st.selected.min(st.len() - 1)).to_string();
+    match session.selected_segment_run() {
+        Some(Ok((run, m))) => {
+            ui.label(format!("segment `{id}`: measured and predicted"));
+            let measured: Vec<[f64; 2]> = m.path.iter().map(|p| [p[1], p[2]]).collect();
+            let predicted: Vec<[f64; 2]> = run.samples.iter().map(|s| [s.x, s.y]).collect();
+            readable(Plot::new("segments-plot"), "X (m)", "Y (m)")
+                .data_aspect(1.0)
+                .height(300.0)
+                .width(width)
+                .legend(Legend::default())
+                .show(ui, |p| {
+                    p.line(Line::new("measured", PlotPoints::from(measured)).color(MEASURED));
+                    p.line(Line::new("predicted", PlotPoints::from(predicted)).color(PREDICTED));
+                });
+        }
+        Some(Err(e)) => {
+            ui.colored_label(
+                Color32::from_rgb(220, 80, 60),
+                format!("segment `{id}`: {e}"),
+            );
+        }
+        None => {}
+    }
+}
+
+/// The fit over all segments (also shown in the Fit tab while a segmented log is loaded).
+pub fn fit(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewState) {
+    let Some(st) = session.segments() else {
+        return;
+    };
+    let drive = st.drive;
+    let progress = st.fit_progress();
+    let result = st.result.clone();
+    if state.free.is_empty() {
+        state.free = offered(&session.settings().preset, drive);
+    }
+    ui.separator();
+    ui.label(RichText::new("Calibrate on every segment at once").strong());
+    ui.horizontal_wrapped(|ui| {
+        ui.label("free:");
+        for (k, on) in state.free.iter_mut() {
+            ui.checkbox(on, k.as_str());
+        }
+    });
+    ui.horizontal(|ui| {
+        if let Some(p) = progress {
+            if super::fit_progress(ui, p) {
+                session.cancel_segment_fit();
+            }
+        } else if ui.button("Fit over all segments").clicked() {
+            let keys: Vec<&str> = state
+                .free
+                .iter()
+                .filter(|(_, on)| *on)
+                .map(|(k, _)| k.as_str())
+                .collect();
+            if let Err(e) = session.start_segment_fit(&keys) {
+                session.report(e);
+            }
+        }
+    });
+    if progress.is_some() && session.update_segment_fit() {
+        ui.ctx().request_repaint();
+    }
+    if let Some(res) = &result {
+        super::fitted_grid(ui, "segments-fit", res);
+        ui.label(format!(
+            "RMS residual per sample {:.4} -> {:.4} m ({} iterations, {} runs)",
+            res.rms_before_m, res.rms_after_m, res.iterations, res.simulations
+        ));
+        for n in &res.notes {
+            ui.label(RichText::new(n).color(Color32::from_rgb(220, 140, 40)));
+        }
+        if ui
+            .button("Apply (put the fitted values on the sliders)")
+            .clicked()
+        {
+            if let Err(e) = session.apply_segment_fit() {
+                session.report(e);
+            }
+        }
+    }
+}
