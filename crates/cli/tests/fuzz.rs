@@ -1,4 +1,4 @@
-//! Seeded fuzzing of every command and reader of the `tracksim` binary (issue 10): random flags,
+//! Seeded fuzzing of every command and reader of the `tracksim` binary: random flags,
 //! values (extreme, non-finite, garbage, huge) and input files (broken CSV of every shape, real
 //! formats with one thing wrong). Each case runs under a 3 GB address-space limit and a
 //! wall-clock limit. It must end with exit 0 and finite output, or exit 1 or 2 with a short
@@ -77,6 +77,8 @@ const FLAGS: &[&str] = &[
     "--measured",
     "--columns",
     "--align",
+    "--segment-by",
+    "--drive-from-log",
     "--free",
     "--bounds",
     "--time-offset",
@@ -231,6 +233,7 @@ fn value(rng: &mut Rng, flag: &str, dir: &std::path::Path, k: usize) -> String {
             "pivot-turn",
             "paper-a-bytes-right-turn",
             "paper-b-straight-v1",
+            "warthog",
             "nope",
             "",
         ]))
@@ -245,6 +248,8 @@ fn value(rng: &mut Rng, flag: &str, dir: &std::path::Path, k: usize) -> String {
             (*rng.pick(&["t=t,x=x,y=y", "t=a", "speed=x", "x=x:kg", "t=t:ms,t=t"])).into()
         }
         "--align" => (*rng.pick(&["as-logged", "align-start", "run-from-log", "sideways"])).into(),
+        "--segment-by" => (*rng.pick(&["t", "x", "window", "", "nope"])).into(),
+        "--drive-from-log" => (*rng.pick(&["measured", "commanded", "scenario", "wished"])).into(),
         "--free" => (*rng.pick(&["mu_y", "mu_y,K", "mu_y,mu_y", "bogus", "c", ""])).into(),
         "--bounds" => format!(
             "{}={}:{}",

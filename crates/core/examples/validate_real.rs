@@ -1,10 +1,16 @@
-//! k-fold cross-validation of the models on the MAXXII slip table (docs/validation-real.md):
+//! Repeated and nested k-fold cross-validation of the models on the MAXXII slip table
+//! (docs/validation-real.md):
 //!
-//!     cargo run --release -p tracksim-core --example validate_real -- data/maxxii-indoor/slip-train.csv
+//!     cargo run --release -p tracksim-core --example validate_real -- data/maxxii-indoor/slip-train.csv [REPEATS]
 //!
 //! Each model's parameters are fitted on four fifths of the rows and scored on the fifth it was
-//! not fitted on; the table prints the RMS over all held-out rows (m/s for beta, rad for alpha
-//! over the rows moving at >= 0.05 m/s), and the fit on all rows.
+//! not fitted on; the RMS is over all held-out rows (m/s for beta, rad for alpha over the rows
+//! moving at >= 0.05 m/s). Every repeat shuffles the rows into other folds (REPEATS, default 5):
+//! the table prints the mean over the repeats and their range. The last line is the nested
+//! cross-validation of the choice itself: in every outer fold the model is chosen by an inner
+//! 5-fold cross-validation on the outer training rows alone (by the fit's own weighted score),
+//! then fitted there and scored on the outer fold, so that the figure does not flatter the
+//! choice.
 #![allow(missing_docs)]
 
 use tracksim_core::{
@@ -16,13 +22,14 @@ use tracksim_core::{
 
 const FOLDS: usize = 5;
 
-/// A model to cross-validate: its name, base scenario and free keys with bounds.
-type Variant<'a> = (&'a str, Scenario, Vec<(&'a str, f64, f64)>);
+/// A model to cross-validate: its name, base scenario, free keys with bounds and the fit's weight
+/// of the slip velocities' common part ([`SlipWeights::common`]).
+type Variant<'a> = (&'a str, Scenario, Vec<(&'a str, f64, f64)>, f64);
 
-fn folds(n: usize) -> Vec<Vec<usize>> {
-    // a fixed shuffle (xorshift), then round-robin
+fn folds(n: usize, seed: u64) -> Vec<Vec<usize>> {
+    // a seeded shuffle (xorshift), then round-robin
     let mut idx: Vec<usize> = (0..n).collect();
-    let mut s = 0x2545_f491_4f6c_dd1du64;
+    let mut s = 0x2545_f491_4f6c_dd1du64 ^ seed.wrapping_mul(0x9e37_79b9_7f4a_7c15);
     for i in (1..n).rev() {
         s ^= s << 13;
         s ^= s >> 7;
@@ -61,13 +68,12 @@ impl Sums {
             self.na += 1;
         }
     }
-    fn text(&self) -> String {
-        format!(
-            "{:.4} | {:.4} | {:.3}",
+    fn rms(&self) -> [f64; 3] {
+        [
             (self.l / self.n as f64).sqrt(),
             (self.r / self.n as f64).sqrt(),
-            (self.a / self.na.max(1) as f64).sqrt()
-        )
+            (self.a / self.na.max(1) as f64).sqrt(),
+        ]
     }
 }
 
@@ -107,7 +113,7 @@ fn fit_chi(c: &Config, rows: &[SlipRow]) -> f64 {
     num / den
 }
 
-fn fitted(base: &Scenario, keys: &[(&str, f64, f64)], train: &SlipTable) -> Scenario {
+fn fitted(base: &Scenario, keys: &[(&str, f64, f64)], common: f64, train: &SlipTable) -> Scenario {
     let free: Vec<FreeParam> = keys
         .iter()
         .map(|&(k, lo, hi)| FreeParam {
@@ -121,9 +127,58 @@ fn fitted(base: &Scenario, keys: &[(&str, f64, f64)], train: &SlipTable) -> Scen
         iterations: 15,
         ..FitOptions::default()
     };
-    let mut job = FitJob::new_slip(base, &free, train, &SlipWeights::default(), &opt).unwrap();
+    let weights = SlipWeights {
+        common,
+        ..SlipWeights::default()
+    };
+    let mut job = FitJob::new_slip(base, &free, train, &weights, &opt).unwrap();
     while !job.step() {}
     job.best_scenario()
+}
+
+/// Held-out RMS of a model over the folds `parts` of `table`.
+fn cv(
+    sc: &Scenario,
+    keys: &[(&str, f64, f64)],
+    common: f64,
+    table: &SlipTable,
+    parts: &[Vec<usize>],
+) -> [f64; 3] {
+    let mut s = Sums::new();
+    for f in parts {
+        let test = table.subset(f);
+        let train_idx: Vec<usize> = (0..table.rows.len()).filter(|k| !f.contains(k)).collect();
+        let train = table.subset(&train_idx);
+        let fit = fitted(sc, keys, common, &train);
+        let pred = tracksim_core::slip::predict(&fit.config, &test).unwrap();
+        for (row, p) in test.rows.iter().zip(&pred) {
+            s.add(&fit.config, row, p.beta_m_s, p.alpha_rad);
+        }
+    }
+    s.rms()
+}
+
+/// The fit's own weighted score of three RMS figures (beta in m/s, alpha at 0.1 m/s per rad).
+fn weighted(r: [f64; 3]) -> f64 {
+    let w = SlipWeights::default();
+    (w.beta * (r[0] * r[0] + r[1] * r[1]) + (w.alpha_m_s_per_rad * r[2]).powi(2)).sqrt()
+}
+
+/// Mean and range over the repeats, as table cells.
+fn cells(runs: &[[f64; 3]]) -> String {
+    (0..3)
+        .map(|k| {
+            let v: Vec<f64> = runs.iter().map(|r| r[k]).collect();
+            let mean = v.iter().sum::<f64>() / v.len() as f64;
+            let (lo, hi) = (
+                v.iter().copied().fold(f64::INFINITY, f64::min),
+                v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            );
+            let d = if k == 2 { 3 } else { 4 };
+            format!("{mean:.d$} ({lo:.d$}-{hi:.d$})")
+        })
+        .collect::<Vec<_>>()
+        .join(" | ")
 }
 
 fn main() {
@@ -131,7 +186,9 @@ fn main() {
     let table = SlipTable::from_csv(&std::fs::read_to_string(path).unwrap()).unwrap();
     let base = presets::find("maxxii-indoor-turn").unwrap().scenario();
     let c = base.config;
-    let parts = folds(table.rows.len());
+    // mu_x goes to 0 in every fit of the contact patch to these rows: the variants without it
+    let mut no_rolling = base.clone();
+    no_rolling.config.set("mu_x", 0.0).unwrap();
     let mut paper_a = base.clone();
     paper_a.config.set("track_model", 0.0).unwrap();
     let variants: Vec<Variant> = vec![
@@ -144,11 +201,13 @@ fn main() {
                 ("mu_x", 0.0, 0.5),
                 ("phi", 0.05, 1.4),
             ],
+            1.0,
         ),
         (
             "contact patch: phi, K, mu_x",
             base.clone(),
             vec![("phi", 0.05, 1.4), ("K", 1e-4, 0.1), ("mu_x", 0.0, 0.5)],
+            1.0,
         ),
         (
             "contact patch + slip-speed friction k_v",
@@ -159,6 +218,7 @@ fn main() {
                 ("mu_x", 0.0, 0.5),
                 ("k_v", 0.0, 50.0),
             ],
+            1.0,
         ),
         (
             "contact patch + k_v + centre of pressure e_cp",
@@ -170,6 +230,30 @@ fn main() {
                 ("k_v", 0.0, 50.0),
                 ("e_cp", -0.11, 0.11),
             ],
+            1.0,
+        ),
+        (
+            "contact patch + e_cp + x_ref (no k_v, mu_x 0)",
+            no_rolling.clone(),
+            vec![
+                ("phi", 0.05, 1.4),
+                ("K", 1e-4, 0.1),
+                ("e_cp", -0.11, 0.11),
+                ("x_ref", -0.3, 0.3),
+            ],
+            1.0,
+        ),
+        (
+            "contact patch + k_v + e_cp + x_ref (mu_x 0)",
+            no_rolling.clone(),
+            vec![
+                ("phi", 0.05, 1.4),
+                ("K", 1e-4, 0.1),
+                ("k_v", 0.0, 50.0),
+                ("e_cp", -0.11, 0.11),
+                ("x_ref", -0.3, 0.3),
+            ],
+            1.0,
         ),
         (
             "contact patch + k_v + e_cp + reference point x_ref",
@@ -182,62 +266,127 @@ fn main() {
                 ("e_cp", -0.11, 0.11),
                 ("x_ref", -0.3, 0.3),
             ],
+            1.0,
         ),
     ];
-    println!("| model | fitted | CV beta_l m/s | CV beta_r m/s | CV alpha rad |");
+    // the same two richest models, fitted trusting the slip velocities' difference over their
+    // common part (the data README: the difference is the reliable signal)
+    let mut variants = variants;
+    for (name, common) in [
+        (
+            "contact patch + k_v + e_cp + x_ref (mu_x 0), common part at 0.3",
+            0.3,
+        ),
+        (
+            "contact patch + k_v + e_cp + x_ref, common part at 0.3",
+            0.3,
+        ),
+    ] {
+        let of = if name.contains("(mu_x 0)") {
+            "contact patch + k_v + e_cp + x_ref (mu_x 0)"
+        } else {
+            "contact patch + k_v + e_cp + reference point x_ref"
+        };
+        let like = variants.iter().find(|v| v.0 == of).unwrap();
+        let v = (name, like.1.clone(), like.2.clone(), common);
+        variants.push(v);
+    }
+    let repeats: u64 = std::env::args()
+        .nth(2)
+        .map_or(5, |v| v.parse().expect("REPEATS is a count"));
+    println!(
+        "{FOLDS}-fold cross-validation, {repeats} repeats: mean over the repeats (their range)"
+    );
+    println!("| model | fitted on all rows | CV beta_l m/s | CV beta_r m/s | CV alpha rad |");
     println!("|---|---|---|---|---|");
     // baselines
-    let mut zero = Sums::new();
-    let mut chi = Sums::new();
-    let mut chis = Vec::new();
-    for f in &parts {
-        let test: Vec<SlipRow> = f.iter().map(|&k| table.rows[k]).collect();
-        let train: Vec<SlipRow> = (0..table.rows.len())
-            .filter(|k| !f.contains(k))
-            .map(|k| table.rows[k])
-            .collect();
-        let x = fit_chi(&c, &train);
-        chis.push(x);
-        for row in &test {
-            let (b0, a0) = kinematic(&c, row, 1.0);
-            zero.add(&c, row, b0, a0);
-            let (b1, a1) = kinematic(&c, row, x);
-            chi.add(&c, row, b1, a1);
-        }
-    }
-    println!("| zero slip (kinematic) | - | {} |", zero.text());
-    println!(
-        "| one-parameter yaw efficiency | chi = {:.3} | {} |",
-        chis.iter().sum::<f64>() / chis.len() as f64,
-        chi.text()
-    );
-    for (name, sc, keys) in &variants {
-        let t0 = std::time::Instant::now();
-        let mut s = Sums::new();
-        for f in &parts {
-            let test = table.subset(f);
-            let train_idx: Vec<usize> = (0..table.rows.len()).filter(|k| !f.contains(k)).collect();
-            let train = table.subset(&train_idx);
-            let fit = fitted(sc, keys, &train);
-            let pred = tracksim_core::slip::predict(&fit.config, &test).unwrap();
-            for (row, p) in test.rows.iter().zip(&pred) {
-                s.add(&fit.config, row, p.beta_m_s, p.alpha_rad);
+    let (mut zeros, mut chis) = (Vec::new(), Vec::new());
+    for rep in 0..repeats {
+        let mut zero = Sums::new();
+        let mut chi = Sums::new();
+        for f in &folds(table.rows.len(), rep) {
+            let test: Vec<SlipRow> = f.iter().map(|&k| table.rows[k]).collect();
+            let train: Vec<SlipRow> = (0..table.rows.len())
+                .filter(|k| !f.contains(k))
+                .map(|k| table.rows[k])
+                .collect();
+            let x = fit_chi(&c, &train);
+            for row in &test {
+                let (b0, a0) = kinematic(&c, row, 1.0);
+                zero.add(&c, row, b0, a0);
+                let (b1, a1) = kinematic(&c, row, x);
+                chi.add(&c, row, b1, a1);
             }
         }
-        let all = fitted(sc, keys, &table);
+        zeros.push(zero.rms());
+        chis.push(chi.rms());
+    }
+    println!("| zero slip (kinematic) | - | {} |", cells(&zeros));
+    println!(
+        "| one-parameter yaw efficiency | chi = {:.3} | {} |",
+        fit_chi(&c, &table.rows),
+        cells(&chis)
+    );
+    for (name, sc, keys, common) in &variants {
+        let t0 = std::time::Instant::now();
+        let runs: Vec<[f64; 3]> = (0..repeats)
+            .map(|rep| cv(sc, keys, *common, &table, &folds(table.rows.len(), rep)))
+            .collect();
+        let all = fitted(sc, keys, *common, &table);
         let values: Vec<String> = keys
             .iter()
             .map(|(k, ..)| format!("{k} {:.4}", all.config.get(k).unwrap()))
             .collect();
         let whole = score(&all.config, &table).unwrap();
         println!(
-            "| {name} | {} (all rows: {:.4} / {:.4} / {:.3}) | {} |",
+            "| {name} | {} (in-sample {:.4} / {:.4} / {:.3}) | {} |",
             values.join(", "),
             whole.beta_l_m_s,
             whole.beta_r_m_s,
             whole.alpha_rad.unwrap_or(f64::NAN),
-            s.text()
+            cells(&runs)
         );
         eprintln!("{name}: {:.1} s", t0.elapsed().as_secs_f64());
     }
+    // nested: the choice among the contact-patch variants made inside each outer training part
+    let candidates = &variants[1..];
+    let mut nested = Vec::new();
+    let mut chosen: Vec<&str> = Vec::new();
+    for rep in 0..repeats {
+        let mut s = Sums::new();
+        for f in &folds(table.rows.len(), 100 + rep) {
+            let train_idx: Vec<usize> = (0..table.rows.len()).filter(|k| !f.contains(k)).collect();
+            let train = table.subset(&train_idx);
+            let inner = folds(train.rows.len(), 200 + rep);
+            let (best, _) = candidates
+                .iter()
+                .map(|(name, sc, keys, common)| {
+                    (name, weighted(cv(sc, keys, *common, &train, &inner)))
+                })
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .unwrap();
+            let (name, sc, keys, common) = candidates.iter().find(|v| v.0 == *best).unwrap();
+            chosen.push(name);
+            let fit = fitted(sc, keys, *common, &train);
+            let test = table.subset(f);
+            let pred = tracksim_core::slip::predict(&fit.config, &test).unwrap();
+            for (row, p) in test.rows.iter().zip(&pred) {
+                s.add(&fit.config, row, p.beta_m_s, p.alpha_rad);
+            }
+        }
+        nested.push(s.rms());
+    }
+    let mut counts: Vec<(&str, usize)> = Vec::new();
+    for c in &chosen {
+        match counts.iter_mut().find(|x| x.0 == *c) {
+            Some(x) => x.1 += 1,
+            None => counts.push((c, 1)),
+        }
+    }
+    let picks: Vec<String> = counts.iter().map(|(n, k)| format!("{n} x{k}")).collect();
+    println!(
+        "| nested: the contact-patch variant chosen by inner CV | chosen: {} | {} |",
+        picks.join("; "),
+        cells(&nested)
+    );
 }

@@ -1,7 +1,7 @@
 //! # tracksim-core
 //!
 //! The dynamics core of tracksim: a 3-DOF (longitudinal, lateral, yaw) model of a tracked vehicle
-//! on soil, after paper A (a 150 kg vehicle with in-track DC motors) as read by `shared/model.md`.
+//! on soil, after paper A (a 150 kg vehicle with in-track DC motors) as docs/model.md reads it.
 //!
 //! The model in five lines:
 //! 1. Body frame x forward, y left, yaw `psi` counter-clockwise; left track at `y = +b`, right at `-b`.

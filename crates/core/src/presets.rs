@@ -338,3 +338,15 @@ pub const PRESETS: &[Preset] = &[
 pub fn find(name: &str) -> Option<&'static Preset> {
     PRESETS.iter().find(|p| p.name == name)
 }
+
+/// The preset with this name, or the message that lists the presets.
+pub fn lookup(name: &str) -> Result<&'static Preset, alloc::string::String> {
+    find(name).ok_or_else(|| {
+        let names: alloc::vec::Vec<_> = PRESETS.iter().map(|p| p.name).collect();
+        alloc::format!(
+            "unknown preset `{}`; presets: {}",
+            crate::text_table::quote(name),
+            names.join(", ")
+        )
+    })
+}

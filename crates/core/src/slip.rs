@@ -214,6 +214,17 @@ pub struct SlipWeights {
     pub beta: f64,
     /// Weight of the side-slip angle error, m/s per rad.
     pub alpha_m_s_per_rad: f64,
+    /// Weight of the common part of the two slip velocities against their difference: the pair
+    /// of errors `(e_l, e_r)` counts as `(e_r - e_l) / sqrt 2` and `common (e_l + e_r) / sqrt 2`
+    /// (times `beta`). At 1 this is `e_l^2 + e_r^2`; below 1 the fit trusts the difference more, as
+    /// a data set whose common part is noisier asks (the MAXXII's README says so of its sweep).
+    #[cfg_attr(feature = "serde", serde(default = "one"))]
+    pub common: f64,
+}
+
+#[cfg(feature = "serde")]
+fn one() -> f64 {
+    1.0
 }
 
 impl Default for SlipWeights {
@@ -222,11 +233,13 @@ impl Default for SlipWeights {
         Self {
             beta: 1.0,
             alpha_m_s_per_rad: 0.1,
+            common: 1.0,
         }
     }
 }
 
-/// Weighted residuals `[w_b dbeta_l, w_b dbeta_r, w_a dalpha]` per row (the angle 0 for rows that
+/// Weighted residuals `[w_b dbeta_l, w_b dbeta_r, w_a dalpha]` per row (with a common weight
+/// other than 1, the first two are the weighted difference and common part, [`SlipWeights`]) (the angle 0 for rows that
 /// do not count); `None` if a steady state cannot be found.
 pub fn residuals(config: &Config, table: &SlipTable, weights: &SlipWeights) -> Option<Vec<f64>> {
     residuals_from(
@@ -247,8 +260,18 @@ pub fn residuals_from(
     let pred = predict_from(config, table, warm).ok()?;
     let mut r = Vec::with_capacity(3 * pred.len());
     for (row, p) in table.rows.iter().zip(&pred) {
-        r.push(weights.beta * (p.beta_m_s[0] - row.beta_m_s[0]));
-        r.push(weights.beta * (p.beta_m_s[1] - row.beta_m_s[1]));
+        let (el, er) = (
+            p.beta_m_s[0] - row.beta_m_s[0],
+            p.beta_m_s[1] - row.beta_m_s[1],
+        );
+        if weights.common == 1.0 {
+            r.push(weights.beta * el);
+            r.push(weights.beta * er);
+        } else {
+            let k = weights.beta * core::f64::consts::FRAC_1_SQRT_2;
+            r.push(k * (er - el));
+            r.push(k * weights.common * (el + er));
+        }
         r.push(if alpha_counts(config, row) {
             weights.alpha_m_s_per_rad * angle_diff(p.alpha_rad, row.alpha_rad)
         } else {

@@ -1,7 +1,7 @@
 //! Soil: shear strength (Mohr-Coulomb `c`, `phi`), the Janosi-Hanamoto shear deformation modulus `K`,
 //! and, where known, the Bekker pressure-sinkage terms.
 //!
-//! The presets are those of `shared/model.md` section 3 (Wong, *Theory of Ground Vehicles*, Table 2.3)
+//! The presets are those of docs/model.md (Wong, *Theory of Ground Vehicles*, Table 2.3)
 //! plus paper A's own soil as printed.
 
 /// Bekker pressure-sinkage terms `p = (k_c / b + k_phi) z^n`.
@@ -120,6 +120,18 @@ pub const SOIL_PRESETS: &[SoilPreset] = &[
 /// The soil preset with this name.
 pub fn find(name: &str) -> Option<&'static SoilPreset> {
     SOIL_PRESETS.iter().find(|p| p.name == name)
+}
+
+/// The soil preset with this name, or the message that lists them.
+pub fn lookup(name: &str) -> Result<&'static SoilPreset, alloc::string::String> {
+    find(name).ok_or_else(|| {
+        let names: alloc::vec::Vec<_> = SOIL_PRESETS.iter().map(|p| p.name).collect();
+        alloc::format!(
+            "unknown soil `{}`; soils: {}",
+            crate::text_table::quote(name),
+            names.join(", ")
+        )
+    })
 }
 
 #[cfg(test)]

@@ -390,7 +390,7 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
                 for part in v.split(',').map(str::trim).filter(|p| !p.is_empty()) {
                     let (k, x) = part.split_once('=').ok_or_else(|| {
                         usage(format!(
-                            "--weights `{}`: expected beta=W,alpha=W",
+                            "--weights `{}`: expected beta=W,alpha=W,common=W",
                             quote(part)
                         ))
                     })?;
@@ -404,9 +404,10 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
                     match k.trim() {
                         "beta" => m.weights.beta = x,
                         "alpha" => m.weights.alpha_m_s_per_rad = x,
+                        "common" => m.weights.common = x,
                         other => {
                             return Err(bad(format!(
-                                "--weights: `{}` is not beta or alpha",
+                                "--weights: `{}` is not beta, alpha or common",
                                 quote(other)
                             )))
                         }

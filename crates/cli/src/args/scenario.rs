@@ -48,25 +48,10 @@ impl SimulateArgs {
         } else {
             &self.preset
         };
-        let preset = presets::find(name).ok_or_else(|| {
-            let names: Vec<_> = presets::PRESETS.iter().map(|p| p.name).collect();
-            bad(format!(
-                "unknown preset `{}`; presets: {}",
-                quote(&self.preset),
-                names.join(", ")
-            ))
-        })?;
+        let preset = presets::lookup(name).map_err(bad)?;
         let mut sc = preset.scenario();
         if let Some(name) = &self.soil {
-            let s = soil::find(name).ok_or_else(|| {
-                let names: Vec<_> = soil::SOIL_PRESETS.iter().map(|p| p.name).collect();
-                bad(format!(
-                    "unknown soil `{}`; soils: {}",
-                    quote(name),
-                    names.join(", ")
-                ))
-            })?;
-            sc.config.params.soil = s.soil;
+            sc.config.params.soil = soil::lookup(name).map_err(bad)?.soil;
         }
         for (k, v) in &self.sets {
             sc.config.set(k, *v).map_err(|e| bad(e.to_string()))?;

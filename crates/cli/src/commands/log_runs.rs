@@ -6,9 +6,9 @@
 use super::fit::run_fit;
 use crate::*;
 use tracksim_core::{
-    fit::{FitJob, FitOptions, FreeParam, SegmentRun},
-    log_run::LogRun,
-    segment_errors::{segment_errors, summarise, SegmentErrors, SegmentSummary},
+    fit::{FitJob, FitOptions},
+    log_run::{free_keys, LogRuns},
+    segment_errors::{summarise, SegmentErrors, SegmentSummary},
 };
 
 /// Whether the measured arguments ask for runs made from the log.
@@ -16,74 +16,26 @@ pub(crate) fn wanted(m: &args::MeasuredArgs) -> bool {
     m.segment_by.is_some() || m.drive_from_log != tracksim_core::log_run::DriveFromLog::Scenario
 }
 
-/// The log's runs, each with its segment's id.
-type Runs = Vec<(String, LogRun)>;
-
-/// The runs of the log, with their ids, and the notes of how they were made.
-fn log_runs(
-    sc: &tracksim_core::Scenario,
-    m: &args::MeasuredArgs,
-) -> Result<(Runs, Vec<String>), String> {
-    let parts: Vec<(String, tracksim_core::measurement::Measurement)> = match &m.segment_by {
+/// The runs of the log (`--segment-by`'s segments, or the whole log as one).
+fn log_runs(sc: &tracksim_core::Scenario, m: &args::MeasuredArgs) -> Result<LogRuns, String> {
+    let segments = match &m.segment_by {
         Some(col) => {
             let text = args::read(&m.measured).map_err(|e| e.to_string())?;
             tracksim_core::measurement::segments::read_segments(&text, &m.columns, col)
                 .map_err(|e| format!("{}: {e}", tracksim_core::text_table::quote(&m.measured)))?
-                .into_iter()
-                .map(|s| (s.id, s.measurement))
-                .collect()
         }
-        None => vec![(
-            "log".to_string(),
-            args::read_measured(&m.measured, &m.columns).map_err(|e| e.to_string())?,
-        )],
+        None => {
+            let meas = args::read_measured(&m.measured, &m.columns).map_err(|e| e.to_string())?;
+            return LogRuns::whole(sc, meas, m.placement, m.drive_from_log);
+        }
     };
-    let mut runs = Vec::with_capacity(parts.len());
-    let mut notes = Vec::new();
-    for (id, meas) in parts {
-        let lr = LogRun::new(sc, &meas, m.placement, m.drive_from_log, true).map_err(|e| {
-            if m.segment_by.is_some() {
-                format!("segment `{}`: {e}", tracksim_core::text_table::quote(&id))
-            } else {
-                e
-            }
-        })?;
-        if notes.is_empty() {
-            notes.extend(meas.notes.iter().cloned());
-            if m.segment_by.is_some() {
-                notes.push(format!(
-                    "segment `{}` (the first of the log's segments):",
-                    tracksim_core::text_table::quote(&id)
-                ));
-            }
-            notes.extend(lr.notes.iter().cloned());
-        }
-        runs.push((id, lr));
-    }
-    if m.segment_by.is_some() {
-        notes.insert(
-            0,
-            format!(
-                "{} segments by `{}`",
-                runs.len(),
-                m.segment_by.as_deref().unwrap_or_default()
-            ),
-        );
-    }
-    Ok((runs, notes))
-}
-
-/// Every run's figures (in the log's order); a run that fails is an error naming its segment.
-fn figures(runs: &[(String, LogRun)]) -> Result<Vec<SegmentErrors>, String> {
-    let out = tracksim_core::parallel::map(runs, |(id, lr)| {
-        let run = lr
-            .scenario
-            .simulate()
-            .map_err(|e| format!("segment `{id}`: {e}"))?;
-        segment_errors(id, &run, &lr.measurement)
-            .ok_or_else(|| format!("segment `{id}`: no measured sample falls inside its run"))
-    });
-    out.into_iter().collect()
+    LogRuns::new(
+        sc,
+        segments,
+        m.segment_by.as_deref(),
+        m.placement,
+        m.drive_from_log,
+    )
 }
 
 fn num_or_dash(v: Option<f64>) -> String {
@@ -127,11 +79,12 @@ pub(crate) fn compare(a: &SimulateArgs, m: &args::MeasuredArgs) -> ExitCode {
         Ok(s) => s,
         Err(e) => return fail(e, 2),
     };
-    let (runs, notes) = match log_runs(&sc, m) {
+    let runs = match log_runs(&sc, m) {
         Ok(r) => r,
         Err(e) => return fail(e, 2),
     };
-    let rows = match figures(&runs) {
+    let notes = &runs.notes;
+    let rows = match runs.figures() {
         Ok(r) => r,
         Err(e) => return fail(e, 1),
     };
@@ -143,7 +96,7 @@ pub(crate) fn compare(a: &SimulateArgs, m: &args::MeasuredArgs) -> ExitCode {
         }
         args::Format::Csv => {
             let mut s = figures_text(&rows, &summary);
-            for n in &notes {
+            for n in notes {
                 s += &format!("note: {n}\n");
             }
             s
@@ -159,44 +112,21 @@ pub(crate) fn fit(a: &SimulateArgs, m: &args::MeasuredArgs) -> ExitCode {
         Ok(s) => s,
         Err(e) => return fail(e, 2),
     };
-    let (runs, mut notes) = match log_runs(&sc, m) {
+    let runs = match log_runs(&sc, m) {
         Ok(r) => r,
         Err(e) => return fail(e, 2),
     };
-    let free: Vec<FreeParam> = if m.free.is_empty() {
-        let Some(p) = tracksim_core::presets::find(&a.preset) else {
-            return fail("fit needs --free KEY[,KEY...]".to_string(), 2);
-        };
-        let mut f = p.calibration_for(m.drive_from_log);
-        for fp in f.iter_mut() {
-            if let Some(b) = m.bounds.iter().find(|b| b.0 == fp.key) {
-                (fp.lo, fp.hi) = (b.1, b.2);
-            }
+    let mut notes = runs.notes.clone();
+    let preset = tracksim_core::presets::find(&a.preset);
+    let free = match free_keys(&m.free, &m.bounds, &sc.config, preset, m.drive_from_log) {
+        Ok((f, note)) => {
+            notes.extend(note);
+            f
         }
-        notes.push(format!(
-            "free keys from the preset `{}`: {}",
-            p.name,
-            f.iter()
-                .map(|f| format!("{} in [{}, {}]", f.key, f.lo, f.hi))
-                .collect::<Vec<_>>()
-                .join(", ")
-        ));
-        f
-    } else {
-        match super::fit::free_params(m, &sc.config) {
-            Ok(f) => f,
-            Err(e) => return fail(e, 2),
-        }
+        Err(e) => return fail(e, 2),
     };
-    let before = figures(&runs).ok().and_then(|r| summarise(&r));
-    let segment_runs: Vec<SegmentRun> = runs
-        .iter()
-        .map(|(_, lr)| SegmentRun {
-            scenario: lr.scenario.clone(),
-            path: lr.measurement.path.clone(),
-            psi: lr.measurement.psi.clone(),
-        })
-        .collect();
+    let before = runs.figures().ok().and_then(|r| summarise(&r));
+    let segment_runs = runs.segment_runs();
     let opt = FitOptions::for_segments();
     let started = std::time::Instant::now();
     let mut job = match FitJob::new_segments(segment_runs, &free, &opt) {
@@ -215,16 +145,11 @@ pub(crate) fn fit(a: &SimulateArgs, m: &args::MeasuredArgs) -> ExitCode {
         Err(e) => return fail(e, 2),
     };
     // every run again with the fitted values
-    let fitted: Vec<(String, LogRun)> = runs
-        .into_iter()
-        .map(|(id, mut lr)| {
-            for p in &r.params {
-                let _ = lr.scenario.config.set(&p.key, p.value);
-            }
-            (id, lr)
-        })
-        .collect();
-    let rows = figures(&fitted).unwrap_or_default();
+    let values: Vec<(String, f64)> = r.params.iter().map(|p| (p.key.clone(), p.value)).collect();
+    let rows = runs
+        .with_values(&values)
+        .and_then(|f| f.figures())
+        .unwrap_or_default();
     let after = summarise(&rows);
     let text = match a.format() {
         args::Format::Json => {
@@ -239,7 +164,7 @@ pub(crate) fn fit(a: &SimulateArgs, m: &args::MeasuredArgs) -> ExitCode {
             let mut s = output::fitted_table(&r);
             s += &format!(
                 "RMS residual per sample over {} segments: {:.4} m before, {:.4} m after ({} iterations, {} runs)\n",
-                fitted.len(),
+                runs.runs.len(),
                 r.rms_before_m,
                 r.rms_after_m,
                 r.iterations,

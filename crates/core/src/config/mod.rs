@@ -1,6 +1,6 @@
 //! A run's configuration (physical parameters + solver settings) and the registry of settable keys.
 //!
-//! Keys are the symbols of `shared/model.md` (`m`, `I`, `b`, `l`, `r`, `A`, `c`, `phi`, `K`, `mu_x`,
+//! Keys are the symbols of docs/model.md (`m`, `I`, `b`, `l`, `r`, `A`, `c`, `phi`, `K`, `mu_x`,
 //! `mu_y`, `V0`, `grade`, ...). Each has a unit, a default and a valid range; [`Config::set`] and
 //! [`Config::validate`] return an error naming the key, never panic.
 

@@ -198,12 +198,14 @@ impl FitJob {
         check_free(free)?;
         if !(weights.beta.is_finite()
             && weights.alpha_m_s_per_rad.is_finite()
+            && weights.common.is_finite()
             && weights.beta >= 0.0
             && weights.alpha_m_s_per_rad >= 0.0
+            && weights.common >= 0.0
             && weights.beta + weights.alpha_m_s_per_rad > 0.0)
         {
             return Err(bad(
-                "slip weights must be finite, non-negative and not both 0".into(),
+                "slip weights must be finite, non-negative and beta and alpha not both 0".into(),
             ));
         }
         Self::start(

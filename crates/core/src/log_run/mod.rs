@@ -12,6 +12,10 @@
 //!   they change.
 //! - The length: a segment's run lasts to its last row ([`LogRun::new`] with `own_length`).
 
+mod runs;
+
+pub use runs::{free_keys, LogRuns};
+
 use alloc::{format, string::String, vec::Vec};
 
 use crate::{

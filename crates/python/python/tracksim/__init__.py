@@ -1,0 +1,230 @@
+"""tracksim: a tracked (and skid-steer) vehicle model with soil, fitted to logs.
+
+The same Rust core as the `tracksim` command-line tool and the web app: runs come back as NumPy
+arrays, fits and comparisons as dicts, bad input as ``ValueError`` with the tool's one-line
+message. Names follow the command-line tool (``--drive-from-log`` is ``drive_from_log=``).
+
+    >>> import tracksim
+    >>> run = tracksim.simulate("paper-a-right-turn", set={"mu_y": 0.5}, t_end=10)
+    >>> run["y"][-1] < 0          # it turns right
+    True
+
+Runs release the interpreter while they compute, so a ``ThreadPoolExecutor`` (or
+``simulate_many``) keeps every core busy.
+"""
+
+import json
+import os
+
+import numpy as np
+
+from . import _tracksim as _native
+
+__all__ = [
+    "Run",
+    "presets",
+    "params",
+    "simulate",
+    "simulate_many",
+    "fit",
+    "compare",
+    "predict",
+    "steady",
+    "fit_slip",
+]
+
+
+class Run:
+    """One run: its columns as NumPy arrays (``run["x"]``), ``columns`` in the tool's order, the
+    configuration it ran (``config``, a dict), the solver's work (``stats``) and its notes."""
+
+    def __init__(self, parts):
+        columns, data, meta = parts
+        self.columns = list(columns)
+        values = np.frombuffer(data, dtype="<f8").reshape(len(self.columns), -1)
+        self._data = dict(zip(self.columns, values))
+        self._meta_text = meta
+        self._meta = None
+
+    def _meta_dict(self):
+        if self._meta is None:
+            self._meta = json.loads(self._meta_text)
+        return self._meta
+
+    @property
+    def config(self):
+        """The configuration the run used (parameters and solver settings), a dict."""
+        return self._meta_dict()["config"]
+
+    @property
+    def stats(self):
+        """The solver's work: ``steps``, ``rejected``, ``rhs_evals``."""
+        return self._meta_dict()["stats"]
+
+    @property
+    def notes(self):
+        """What the run said of itself (clamped requests, held schedules), a list."""
+        return self._meta_dict()["notes"]
+
+    def __getitem__(self, column):
+        try:
+            return self._data[column]
+        except KeyError:
+            raise KeyError(f"no column `{column}`; columns: {', '.join(self.columns)}") from None
+
+    def __contains__(self, column):
+        return column in self._data
+
+    def __len__(self):
+        return len(self._data[self.columns[0]]) if self.columns else 0
+
+    def to_numpy(self):
+        """The samples as a 2-D array, one column per name in ``columns``."""
+        return np.column_stack([self._data[c] for c in self.columns])
+
+    def to_pandas(self):
+        """The samples as a ``pandas.DataFrame`` (pandas must be installed)."""
+        import pandas as pd
+
+        return pd.DataFrame({c: self._data[c] for c in self.columns}, columns=self.columns)
+
+    def __repr__(self):
+        return f"<tracksim.Run {len(self)} samples of {', '.join(self.columns[:7])}, ...>"
+
+
+def presets():
+    """Every preset: ``name``, ``description`` and the keys a fit calibrates (``calibrate``)."""
+    return json.loads(_native.presets_json())
+
+
+def params():
+    """The registry of keys: ``key``, ``unit``, ``default``, ``min``, ``max``, ``description``."""
+    return json.loads(_native.params_json())
+
+
+def _numbers(x):
+    if x is None:
+        return None
+    return np.asarray(x, dtype=float).tolist()
+
+
+def _request(preset, set=None, soil=None, omega=None, bytes=None, schedule=None, v=None,
+             rho=None, t_end=None, out_dt=None, dt=None, integrator=None, ground=None, **extra):
+    req = {
+        "preset": preset,
+        "set": None if set is None else {k: float(x) for k, x in dict(set).items()},
+        "soil": soil,
+        "omega": _numbers(omega),
+        "bytes": _numbers(bytes),
+        "schedule": _numbers(schedule),
+        "v": None if v is None else float(v),
+        "rho": None if rho is None else float(rho),
+        "t_end": t_end,
+        "out_dt": out_dt,
+        "dt": dt,
+        "integrator": integrator,
+        "ground": ground,
+    }
+    req.update(extra)
+    return json.dumps(req)
+
+
+def simulate(preset, **kw):
+    """Run ``preset`` with keys ``set={key: value}``, ``soil=``, one input (``omega=(wl, wr)``,
+    ``bytes=(ch2, ch4)`` or rows ``(t, ch2, ch4)``, ``schedule=`` rows ``(t, w_l, w_r)``, or
+    ``v=``, ``rho=``), ``t_end=``, ``out_dt=``, ``integrator=`` and a ground map ``ground=``
+    (the dict of ``--ground``). Returns a :class:`Run`."""
+    return Run(_native.simulate(_request(preset, **kw)))
+
+
+def simulate_many(configs, threads=None):
+    """Run every dict of :func:`simulate`'s arguments (``preset`` included) on ``threads``
+    threads (every core when ``None``); the runs in the same order."""
+    reqs = [_request(**dict(c)) for c in configs]
+    return [Run(p) for p in _native.simulate_many(reqs, threads)]
+
+
+def _measured_text(measured):
+    """A log as the reader's text: a path, CSV text, a ``pandas.DataFrame``, or a dict of
+    columns."""
+    if isinstance(measured, (str, os.PathLike)) and os.path.exists(measured):
+        with open(measured, encoding="utf-8-sig") as f:
+            return f.read()
+    if isinstance(measured, str):
+        return measured
+    if hasattr(measured, "to_csv"):
+        return measured.to_csv(index=False)
+    if isinstance(measured, dict):
+        names = list(measured)
+        cols = [np.asarray(measured[n]).ravel() for n in names]
+        lines = [",".join(names)]
+        lines += [",".join(repr(float(c[i])) for c in cols) for i in range(len(cols[0]))]
+        return "\n".join(lines) + "\n"
+    raise ValueError("measured: expected a path, CSV text, a pandas DataFrame or a dict of columns")
+
+
+def compare(preset, measured, segment_by=None, drive_from_log=None, align=None, columns=None,
+            **kw):
+    """The figures of runs of ``preset`` against a log (``measured``: a path, CSV text, a
+    DataFrame or a dict of columns). With ``segment_by`` or ``drive_from_log`` every segment's
+    ``id``, ``end_error_m``, ``end_yaw_error_rad``, ``rms_m`` and their ``summary``; else the
+    time- and path-aligned errors (``trajectory``)."""
+    req = _request(preset, segment_by=segment_by, drive_from_log=drive_from_log, align=align,
+                   columns=columns, **kw)
+    return json.loads(_native.compare(req, _measured_text(measured)))
+
+
+def predict(preset, measured, segment_by=None, drive_from_log=None, align=None, columns=None,
+            **kw):
+    """The runs :func:`compare` makes from a log, to look at: a list of ``(id, run, log)`` per
+    segment, ``run`` a :class:`Run` and ``log`` a dict of the samples it is compared with
+    (``t``, ``x``, ``y`` and ``psi`` where the log has a heading, placed as ``align`` says)."""
+    req = _request(preset, segment_by=segment_by, drive_from_log=drive_from_log, align=align,
+                   columns=columns, **kw)
+    out = []
+    for seg, parts, logged, has_heading in _native.predict(req, _measured_text(measured)):
+        names = ["t", "x", "y", "psi"] if has_heading else ["t", "x", "y"]
+        values = np.frombuffer(logged, dtype="<f8").reshape(len(names), -1)
+        out.append((seg, Run(parts), dict(zip(names, values))))
+    return out
+
+
+def fit(preset, measured, free=None, bounds=None, segment_by=None, drive_from_log=None,
+        align=None, columns=None, time_offset=None, path_aligned=False, **kw):
+    """Calibrate the keys ``free`` (default bounds, or ``bounds={key: (lo, hi)}``; the preset's
+    own calibration when ``free`` is ``None`` and it names one) to a log, as ``tracksim fit``:
+    one fit over all segments with ``segment_by`` / ``drive_from_log``. Returns the fitted
+    values with standard errors and identifiability (``params``), the RMS before and after, and
+    with segments their figures and ``summary``."""
+    req = _request(
+        preset,
+        free=None if free is None else list(free),
+        bounds=None if bounds is None else {k: list(map(float, b)) for k, b in bounds.items()},
+        segment_by=segment_by,
+        drive_from_log=drive_from_log,
+        align=align,
+        columns=columns,
+        time_offset=time_offset,
+        path_aligned=bool(path_aligned),
+        **kw,
+    )
+    return json.loads(_native.fit(req, _measured_text(measured)))
+
+
+def steady(preset, **kw):
+    """The steady state of ``preset``'s input (or the one given, as in :func:`simulate`)."""
+    return json.loads(_native.steady(_request(preset, **kw)))
+
+
+def fit_slip(preset, table, free=None, bounds=None, weights=None, **kw):
+    """Fit the keys ``free`` to a table of measured steady-state slip (a path, CSV text or a
+    DataFrame with ``omega_l, omega_r, beta_l, beta_r, alpha``), ``weights={"beta": ...,
+    "alpha": ..., "common": ...}`` as ``--weights``."""
+    req = _request(
+        preset,
+        free=None if free is None else list(free),
+        bounds=None if bounds is None else {k: list(map(float, b)) for k, b in bounds.items()},
+        weights=weights,
+        **kw,
+    )
+    return json.loads(_native.fit_slip(req, _measured_text(table)))
