@@ -32,6 +32,11 @@ cargo test --workspace --locked 2>&1 | tee "$log"
 step "independent SciPy re-implementation of the model agrees with tracksim (tests/scipy)"
 /usr/bin/python3 tests/scipy/crosscheck.py target/debug/tracksim 24 | tee -a "$log"
 
+step "Python package: pip install ./crates/python, pytest (crates/python/tests)"
+python3 -m pip install --quiet --disable-pip-version-check ./crates/python pytest 2>&1 | grep -v "WARNING: Running pip as the 'root' user" || true
+python3 -c "import tracksim" # fails the step if the install did
+TRACKSIM_CLI=target/debug/tracksim python3 -m pytest -q -p no:cacheprovider crates/python/tests | tee -a "$log"
+
 step "wasm32 digests equal native"
 bash scripts/wasm-digest.sh
 
@@ -51,6 +56,6 @@ step "browser test (headless Chromium, playwright-core)"
 node tests/browser/app.mjs dist | tee -a "$log"
 
 # one closing line for the whole suite (cargo prints one per test binary, the last often "0 passed")
-awk '/^test result:|^browser:|^scipy cross-check:/ { for (i = 1; i <= NF; i++) { if ($(i+1) ~ /^passed/) p += $i; if ($(i+1) ~ /^failed/) f += $i } }
+awk '/^test result:|^browser:|^scipy cross-check:| passed in / { for (i = 1; i <= NF; i++) { if ($(i+1) ~ /^passed/) p += $i; if ($(i+1) ~ /^failed/) f += $i } }
      END { printf "\nall checks passed\ntests: %d passed, %d failed\n", p, f }' "$log"
 rm -f "$log"

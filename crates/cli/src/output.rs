@@ -155,13 +155,19 @@ pub fn fitted_table(r: &tracksim_core::fit::FitResult) -> String {
         "key", "initial", "fitted", "std error"
     );
     for p in &r.params {
+        // a standard error that cannot be computed (a flat direction) says so in words
+        let se = if p.std_error.is_finite() {
+            format!("{:.3e}", p.std_error)
+        } else {
+            "n/a".into()
+        };
         let _ = writeln!(
             s,
-            "{:<10} {:>12.6} {:>14.6} {:>12.3e}  {}",
+            "{:<10} {:>12.6} {:>14.6} {:>12}  {}",
             p.key,
             p.initial,
             p.value,
-            p.std_error,
+            se,
             if p.identifiable { "yes" } else { "NO" }
         );
     }

@@ -22,10 +22,11 @@ pub(crate) fn fit(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
         Ok(m) => m,
         Err((e, code)) => return fail(e, code),
     };
-    let free = match free_params(fa, &sc.config) {
+    let (free, free_note) = match free_params(a, fa, &sc.config) {
         Ok(f) => f,
         Err(e) => return fail(e, 2),
     };
+    let notes: Vec<String> = notes.into_iter().chain(free_note).collect();
     let opt = FitOptions {
         max_time_offset_s: fa.max_offset_s,
         path_aligned: fa.path_aligned,
@@ -87,7 +88,7 @@ pub(crate) fn fit_slip(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
         Ok(t) => t,
         Err(e) => return fail(e, 2),
     };
-    let free = match free_params(fa, &sc.config) {
+    let (free, free_note) = match free_params(a, fa, &sc.config) {
         Ok(f) => f,
         Err(e) => return fail(e, 2),
     };
@@ -130,7 +131,7 @@ pub(crate) fn fit_slip(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
                 "weighted RMS residual per row {:.5} -> {:.5} m/s ({} iterations, {} solves of the table)\n",
                 r.rms_before_m, r.rms_after_m, r.iterations, r.simulations
             );
-            for n in &r.notes {
+            for n in free_note.iter().chain(&r.notes) {
                 s += &format!("note: {n}\n");
             }
             s
@@ -139,24 +140,21 @@ pub(crate) fn fit_slip(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
     emit(&a.out, &text)
 }
 
-/// The free keys of `--free`, each with its default bounds
-/// ([`FreeParam::around`](tracksim_core::fit::FreeParam::around)) unless `--bounds` gives them.
+/// The free keys of `--free` (or the preset's calibration where `--free` is left out), as the
+/// core's [`free_keys`](tracksim_core::log_run::free_keys) resolves them; the note says where
+/// they came from.
 pub(crate) fn free_params(
+    a: &SimulateArgs,
     fa: &args::MeasuredArgs,
     config: &tracksim_core::Config,
-) -> Result<Vec<tracksim_core::fit::FreeParam>, String> {
-    fa.free
-        .iter()
-        .map(|key| {
-            let mut f = tracksim_core::fit::FreeParam::around(key, config)
-                .ok_or_else(|| format!("unknown parameter `{key}`"))?;
-            if let Some(b) = fa.bounds.iter().find(|b| &b.0 == key) {
-                f.lo = b.1;
-                f.hi = b.2;
-            }
-            Ok(f)
-        })
-        .collect()
+) -> Result<(Vec<tracksim_core::fit::FreeParam>, Option<String>), String> {
+    tracksim_core::log_run::free_keys(
+        &fa.free,
+        &fa.bounds,
+        config,
+        tracksim_core::presets::find(&a.preset),
+        fa.drive_from_log,
+    )
 }
 
 /// Run a fit whose starting point took `started.elapsed()` to evaluate: refused up front when

@@ -7,7 +7,7 @@ use super::fit::run_fit;
 use crate::*;
 use tracksim_core::{
     fit::{FitJob, FitOptions},
-    log_run::{free_keys, LogRuns},
+    log_run::LogRuns,
     segment_errors::{summarise, SegmentErrors, SegmentSummary},
 };
 
@@ -117,8 +117,7 @@ pub(crate) fn fit(a: &SimulateArgs, m: &args::MeasuredArgs) -> ExitCode {
         Err(e) => return fail(e, 2),
     };
     let mut notes = runs.notes.clone();
-    let preset = tracksim_core::presets::find(&a.preset);
-    let free = match free_keys(&m.free, &m.bounds, &sc.config, preset, m.drive_from_log) {
+    let free = match super::fit::free_params(a, m, &sc.config) {
         Ok((f, note)) => {
             notes.extend(note);
             f

@@ -481,9 +481,16 @@ impl FitJob {
                     (None, Some(_)) => "these segments",
                     (None, None) => "this path",
                 };
+                let why = if se[k].is_finite() {
+                    format!(
+                        "standard error {:.3e} against a value of {value:.3e}",
+                        se[k]
+                    )
+                } else {
+                    "the residuals do not change with it: no standard error".into()
+                };
                 notes.push(format!(
-                    "`{key}` is not identifiable from {from} (standard error {:.3e} against a value of {:.3e}): do not trust its fitted value",
-                    se[k], value
+                    "`{key}` is not identifiable from {from} ({why}): do not trust its fitted value"
                 ));
             }
             if s[k] <= 1e-9 || s[k] >= 1.0 - 1e-9 {
