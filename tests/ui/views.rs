@@ -221,7 +221,8 @@ fn segments_tab_opens_a_segmented_log_and_fits_all_segments() {
         name: "windows.csv".into(),
         text: Ok(warthog_windows(4)),
     });
-    h.run();
+    // the figures come in a few segments a frame
+    h.run_steps(2);
     assert_eq!(h.state().tab, Tab::Segments);
     h.get_by_label_contains("windows.csv: 4 segments by `window`");
     for _ in 0..200 {

@@ -7,6 +7,7 @@ use alloc::{format, string::String, vec::Vec};
 
 use crate::{
     error::SimError,
+    measurement::columns::name_and_unit,
     text_table::{data_lines, detect_delimiter, number, quote, split},
 };
 
@@ -26,33 +27,6 @@ pub struct NumericCsv {
     pub lines: Vec<usize>,
 }
 
-const UNITS: &[&str] = &[
-    "rad_s", "m_s", "rad", "deg", "s", "m", "a", "n", "w", "v", "ms",
-];
-
-/// Split a header cell into (name, unit): `x [m]`, `time (s)`, `t_s`, `psi_deg`.
-pub fn normalise(cell: &str) -> (String, String) {
-    let c = cell.trim().trim_matches('"').to_ascii_lowercase();
-    for (open, close) in [('[', ']'), ('(', ')')] {
-        if let (Some(a), Some(b)) = (c.find(open), c.rfind(close)) {
-            if a < b {
-                let unit = c[a + 1..b].trim().replace('/', "_");
-                return (String::from(c[..a].trim()), unit);
-            }
-        }
-    }
-    for u in UNITS {
-        if let Some(stem) = c.strip_suffix(u).and_then(|s| s.strip_suffix('_')) {
-            // keep short names whole: `w_l` is a name, not `w` in litres
-            let short_name_letter = stem.len() == 1 && u.len() == 1 && !matches!(*u, "s" | "m");
-            if !stem.is_empty() && !short_name_letter {
-                return (String::from(stem), String::from(*u));
-            }
-        }
-    }
-    (c, String::new())
-}
-
 impl NumericCsv {
     /// Parse `text` (at most [`MAX_ROWS`] rows).
     pub fn parse(text: &str) -> Result<Self, SimError> {
@@ -66,11 +40,14 @@ impl NumericCsv {
         let header = lines.next().ok_or_else(|| {
             err("the file is empty: expected a header row such as `t,x,y`".into())
         })?;
+        crate::text_table::check_header(&header)
+            .map_err(|e| err(format!("line {}: {e}", header.number)))?;
         let delim = detect_delimiter(header.text);
         let mut cells = Vec::new();
         split(header.text, delim, &mut cells)
             .map_err(|e| err(format!("line {}: {e}", header.number)))?;
-        let (names, units): (Vec<String>, Vec<String>) = cells.iter().map(|c| normalise(c)).unzip();
+        let (names, units): (Vec<String>, Vec<String>) =
+            cells.iter().map(|c| name_and_unit(c)).unzip();
         if names.iter().any(|n| n.parse::<f64>().is_ok()) {
             return Err(err(format!(
                 "line {}: expected a header row of column names, found numbers: `{}`",
@@ -111,6 +88,24 @@ impl NumericCsv {
             }
             rows.push(row);
             nums.push(n);
+        }
+        // two columns of one name must say the same: which one a reader took would be a guess
+        for a in 0..names.len() {
+            for b in a + 1..names.len() {
+                if names[a].is_empty() || names[a] != names[b] {
+                    continue;
+                }
+                if let Some((row, line)) = rows.iter().zip(&nums).find(|(r, _)| r[a] != r[b]) {
+                    return Err(err(format!(
+                        "line {line}: columns {} and {} are both `{}` but hold different values ({} and {}): rename one",
+                        a + 1,
+                        b + 1,
+                        quote(&names[a]),
+                        row[a],
+                        row[b]
+                    )));
+                }
+            }
         }
         Ok(Self {
             names,

@@ -56,6 +56,21 @@ pub struct Line<'a> {
     pub text: &'a str,
 }
 
+/// The longest header line a reader takes, in bytes (a thousand columns of long names).
+pub const MAX_HEADER_BYTES: usize = 65_536;
+
+/// Refuse an over-long header line at once, with its length (a file that is one line of
+/// megabytes is not a table).
+pub fn check_header(line: &Line<'_>) -> Result<(), String> {
+    if line.text.len() > MAX_HEADER_BYTES {
+        return Err(alloc::format!(
+            "the header line is {} bytes long, more than the {MAX_HEADER_BYTES} a header may have",
+            line.text.len()
+        ));
+    }
+    Ok(())
+}
+
 /// The lines that carry data: blank lines and `#` comments skipped, BOM and `\r` removed.
 pub fn data_lines(text: &str) -> impl Iterator<Item = Line<'_>> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);

@@ -170,47 +170,56 @@ fn scenario(req: &Map<String, Value>) -> Result<Scenario, String> {
     Ok(sc)
 }
 
-/// A run's columns: their names, their values column after column as little-endian f64 bytes,
-/// and the run's metadata as JSON.
-type RunParts = (Vec<String>, Vec<u8>, String);
+/// What Python receives of a run: its column names, its values column after column as
+/// little-endian f64 bytes, the solver's work `(steps, rejected, rhs_evals)` and its notes. The
+/// configuration is not sent: [`config`] gives it from the same request when it is asked for.
+type PyRun = (Vec<String>, Py<PyBytes>, (u64, u64, u64), Vec<String>);
 
-fn run_parts(sc: &Scenario, run: &Run) -> RunParts {
-    let columns = run.columns();
+/// Write `run`'s values column after column into `out` (8 bytes a value).
+fn write_columns(run: &Run, ncols: usize, out: &mut [u8]) {
     let n = run.samples.len();
-    let mut data = vec![0u8; 8 * n * columns.len()];
-    let mut row = Vec::with_capacity(columns.len());
+    let mut row = Vec::with_capacity(ncols);
     for (i, s) in run.samples.iter().enumerate() {
         row.clear();
         run.row_into(s, &mut row);
         for (k, v) in row.iter().enumerate() {
             let at = 8 * (k * n + i);
-            data[at..at + 8].copy_from_slice(&v.to_le_bytes());
+            out[at..at + 8].copy_from_slice(&v.to_le_bytes());
         }
     }
-    let meta = json!({
-        "config": sc.config,
-        "stats": {"steps": run.stats.steps, "rejected": run.stats.rejected, "rhs_evals": run.stats.rhs_evals},
-        "notes": run.notes,
-    });
-    (columns, data, meta.to_string())
 }
 
-/// What Python receives of a run.
-type PyRun = (Vec<String>, Py<PyBytes>, String);
+/// A run as Python receives it: one bytes object written in place.
+fn to_python(py: Python<'_>, run: &Run) -> PyResult<PyRun> {
+    let columns = run.columns();
+    let ncols = columns.len();
+    let data = PyBytes::new_with(py, 8 * ncols * run.samples.len(), |buf| {
+        write_columns(run, ncols, buf);
+        Ok(())
+    })?
+    .unbind();
+    let st = &run.stats;
+    Ok((
+        columns,
+        data,
+        (st.steps, st.rejected, st.rhs_evals),
+        run.notes.clone(),
+    ))
+}
 
-fn to_python(py: Python<'_>, parts: RunParts) -> PyRun {
-    let (columns, data, meta) = parts;
-    (columns, PyBytes::new(py, &data).unbind(), meta)
+/// `config(request)`: the configuration a request runs, as JSON (what `Run.config` shows).
+#[pyfunction]
+fn config(request: &str) -> PyResult<String> {
+    let sc = parse(request).and_then(|r| scenario(&r)).map_err(err)?;
+    serde_json::to_string(&sc.config).map_err(err)
 }
 
 /// `simulate(request)`: one run.
 #[pyfunction]
 fn simulate(py: Python<'_>, request: &str) -> PyResult<PyRun> {
     let sc = parse(request).and_then(|r| scenario(&r)).map_err(err)?;
-    let parts = py
-        .detach(|| sc.simulate().map(|run| run_parts(&sc, &run)))
-        .map_err(err)?;
-    Ok(to_python(py, parts))
+    let run = py.detach(|| sc.simulate()).map_err(err)?;
+    to_python(py, &run)
 }
 
 /// `simulate_many(requests, threads)`: the runs spread over `threads` threads (all cores when
@@ -235,9 +244,9 @@ fn simulate_many(
     let n = threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
         .clamp(1, scenarios.len().max(1));
-    let results: Vec<Result<RunParts, String>> = py.detach(|| {
+    let results: Vec<Result<Run, String>> = py.detach(|| {
         let next = std::sync::atomic::AtomicUsize::new(0);
-        let slots: Vec<std::sync::Mutex<Option<Result<RunParts, String>>>> = scenarios
+        let slots: Vec<std::sync::Mutex<Option<Result<Run, String>>>> = scenarios
             .iter()
             .map(|_| std::sync::Mutex::new(None))
             .collect();
@@ -248,10 +257,7 @@ fn simulate_many(
                     let Some(sc) = scenarios.get(k) else {
                         break;
                     };
-                    let r = sc
-                        .simulate()
-                        .map(|run| run_parts(sc, &run))
-                        .map_err(|e| format!("run {k}: {e}"));
+                    let r = sc.simulate().map_err(|e| format!("run {k}: {e}"));
                     if let Ok(mut slot) = slots[k].lock() {
                         *slot = Some(r);
                     }
@@ -270,7 +276,7 @@ fn simulate_many(
     });
     results
         .into_iter()
-        .map(|r| r.map(|p| to_python(py, p)).map_err(err))
+        .map(|r| r.map_err(err).and_then(|run| to_python(py, &run)))
         .collect()
 }
 
@@ -399,7 +405,7 @@ fn predict(py: Python<'_>, request: &str, measured: &str) -> PyResult<Vec<Predic
     let req = parse(request).map_err(err)?;
     let sc = scenario(&req).map_err(err)?;
     let o = log_options(&req).map_err(err)?;
-    let parts: Vec<(String, RunParts, Vec<u8>, bool)> = py
+    let parts: Vec<(String, Run, Vec<u8>, bool)> = py
         .detach(|| {
             let runs = log_runs(&sc, &o, measured)?;
             tracksim_core::parallel::map(&runs.runs, |(id, lr)| {
@@ -415,22 +421,17 @@ fn predict(py: Python<'_>, request: &str, measured: &str) -> PyResult<Vec<Predic
                 if let Some(psi) = &m.psi {
                     cols.extend_from_slice(psi);
                 }
-                let bytes = cols.iter().flat_map(|v| v.to_le_bytes()).collect();
-                Ok((
-                    id.clone(),
-                    run_parts(&lr.scenario, &run),
-                    bytes,
-                    m.psi.is_some(),
-                ))
+                let bytes: Vec<u8> = cols.iter().flat_map(|v| v.to_le_bytes()).collect();
+                Ok((id.clone(), run, bytes, m.psi.is_some()))
             })
             .into_iter()
             .collect::<Result<Vec<_>, String>>()
         })
         .map_err(err)?;
-    Ok(parts
+    parts
         .into_iter()
-        .map(|(id, run, m, psi)| (id, to_python(py, run), PyBytes::new(py, &m).unbind(), psi))
-        .collect())
+        .map(|(id, run, m, psi)| Ok((id, to_python(py, &run)?, PyBytes::new(py, &m).unbind(), psi)))
+        .collect()
 }
 
 fn run_job(mut job: FitJob) -> tracksim_core::fit::FitResult {
@@ -600,25 +601,47 @@ fn default_bounds(request: &str, key: &str) -> PyResult<(f64, f64)> {
 /// timed inside the native code (no interpreter, no conversion): what `bench.py` sets the call
 /// overhead of `simulate` against.
 #[pyfunction]
-fn bench_native(py: Python<'_>, request: &str, repeats: usize) -> PyResult<f64> {
+#[pyo3(signature = (request, repeats, whole=false))]
+fn bench_native(py: Python<'_>, request: &str, repeats: usize, whole: bool) -> PyResult<f64> {
     let sc = parse(request).and_then(|r| scenario(&r)).map_err(err)?;
-    py.detach(|| {
-        let mut best = f64::INFINITY;
-        for _ in 0..repeats.max(1) {
-            let t0 = std::time::Instant::now();
-            let run = sc.simulate().map_err(|e| e.to_string())?;
-            best = best.min(t0.elapsed().as_secs_f64());
+    let mut best = f64::INFINITY;
+    for _ in 0..repeats.max(1) {
+        let t0 = std::time::Instant::now();
+        if whole {
+            // the request read, the run, and its columns written for Python
+            let sc = parse(request).and_then(|r| scenario(&r)).map_err(err)?;
+            let run = py.detach(|| sc.simulate()).map_err(err)?;
+            std::hint::black_box(to_python(py, &run)?);
+        } else {
+            let run = py.detach(|| sc.simulate()).map_err(err)?;
             std::hint::black_box(run);
         }
-        Ok(best)
-    })
-    .map_err(|e: String| err(e))
+        best = best.min(t0.elapsed().as_secs_f64());
+    }
+    Ok(best)
+}
+
+/// Keep freed memory in the process for reuse (glibc). A run's samples and the bytes handed to
+/// NumPy are a few hundred kB each, just above glibc's default thresholds for giving memory back
+/// to the system, so every call would fault fresh pages in: about 200 us of a 350 us run on a
+/// 2-core VM. Freed blocks of up to 64 MB now stay in the heap (the process keeps at most that
+/// much more than it uses); other allocators are left alone.
+fn keep_freed_memory() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: mallopt only sets two tuning parameters of glibc's allocator; it is called once, at
+    // import, before this module allocates.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 32 << 20);
+        libc::mallopt(libc::M_TRIM_THRESHOLD, 64 << 20);
+    }
 }
 
 /// The native module.
 #[pymodule]
 fn _tracksim(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    keep_freed_memory();
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(config, m)?)?;
     m.add_function(wrap_pyfunction!(simulate_many, m)?)?;
     m.add_function(wrap_pyfunction!(compare, m)?)?;
     m.add_function(wrap_pyfunction!(predict, m)?)?;

@@ -53,6 +53,8 @@ def test_a_fit_recovers_known_parameters():
     truth = tracksim.simulate("paper-a-right-turn", set={"mu_y": 0.45}, out_dt=0.1)
     log = {"t": truth["t"], "x": truth["x"], "y": truth["y"]}
     r = tracksim.fit("paper-a-right-turn", log, free=["mu_y"], out_dt=0.1)
+    array = np.column_stack([truth["t"], truth["x"], truth["y"]])
+    assert tracksim.fit("paper-a-right-turn", array, free=["mu_y"], out_dt=0.1) == r
     (p,) = r["params"]
     assert p["key"] == "mu_y" and p["identifiable"]
     assert abs(p["value"] - 0.45) < 1e-3, r

@@ -218,7 +218,28 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
                     ))
                 })?)
             }
-            "--out" => a.out = Some(v),
+            "--out" => {
+                // refused before any work: every command writes its output only at the end
+                if v.trim().is_empty() {
+                    return Err(usage("--out needs a file name"));
+                }
+                let path = std::path::Path::new(&v);
+                if path.is_dir() {
+                    return Err(bad(format!("--out {}: is a directory", quote(&v))));
+                }
+                let parent = path
+                    .parent()
+                    .filter(|p| !p.as_os_str().is_empty())
+                    .unwrap_or(std::path::Path::new("."));
+                if !parent.is_dir() {
+                    return Err(bad(format!(
+                        "--out {}: cannot write there: no directory `{}`",
+                        quote(&v),
+                        quote(&parent.to_string_lossy())
+                    )));
+                }
+                a.out = Some(v)
+            }
             "--format" => {
                 a.format = Some(match v.as_str() {
                     "csv" => Format::Csv,

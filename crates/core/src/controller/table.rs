@@ -60,6 +60,39 @@ impl CharTable {
                 )));
             }
         }
+        for (k, p) in points.iter().enumerate() {
+            if p.radius_m == 0.0 {
+                return Err(input(format!(
+                    "table point {} (ch2 = {}, ch4 = {}): a radius of 0 m has no curvature to look up (a pivot turn has a small radius; inf is straight)",
+                    k + 1,
+                    p.ch2,
+                    p.ch4
+                )));
+            }
+        }
+        // a table that spans no speed or no turning cannot be inverted: every request would
+        // divide by its zero span
+        let span = |f: &dyn Fn(&CharPoint) -> f64| {
+            let (lo, hi) = points
+                .iter()
+                .map(f)
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                    (a.min(v), b.max(v))
+                });
+            hi - lo
+        };
+        if !points.is_empty() && span(&|p| p.speed_m_s) <= 0.0 {
+            return Err(input(format!(
+                "table's speeds are all {} m/s: it spans no speed, so no request can be looked up",
+                points[0].speed_m_s
+            )));
+        }
+        if !points.is_empty() && span(&|p| crate::kinematics::curvature_1_m(p.radius_m)) <= 0.0 {
+            return Err(input(
+                "table's radii are all the same: it spans no turning, so no request can be looked up"
+                    .into(),
+            ));
+        }
         if points.len() > MAX_TABLE_POINTS {
             return Err(input(format!(
                 "table has {} points, more than the {MAX_TABLE_POINTS} a table may have",
@@ -241,14 +274,27 @@ impl CharTable {
         use crate::text_table::{data_lines, detect_delimiter, number, quote, split};
         let mut lines = data_lines(text);
         let header = lines.next().ok_or_else(|| input("table is empty".into()))?;
+        crate::text_table::check_header(&header)
+            .map_err(|e| input(format!("table line {}: {e}", header.number)))?;
         let delim = detect_delimiter(header.text);
         let mut cells = Vec::new();
         split(header.text, delim, &mut cells)
             .map_err(|e| input(format!("table line {}: {e}", header.number)))?;
         let names: Vec<String> = cells
             .iter()
-            .map(|h| h.trim().to_ascii_lowercase())
+            .map(|h| crate::measurement::columns::name_and_unit(h).0)
             .collect();
+        for (a, n) in names.iter().enumerate() {
+            if let Some(b) = names[a + 1..].iter().position(|m| m == n) {
+                return Err(input(format!(
+                    "table line {}: columns {} and {} are both `{}`: rename one",
+                    header.number,
+                    a + 1,
+                    a + b + 2,
+                    quote(n)
+                )));
+            }
+        }
         let find = |alias: &[&str]| names.iter().position(|n| alias.contains(&n.as_str()));
         let hline = header.number;
         let col = |alias: &[&str], name: &str| {

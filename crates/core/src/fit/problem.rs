@@ -179,6 +179,12 @@ pub(super) fn check_free(free: &[FreeParam]) -> Result<(), SimError> {
     for f in free {
         let spec = crate::config::spec(&f.key)
             .ok_or_else(|| bad(format!("unknown parameter `{}`", f.key)))?;
+        if spec.flag {
+            return Err(bad(format!(
+                "`{}` is a switch (0 or 1), not a value a fit can move",
+                f.key
+            )));
+        }
         spec.check(f.lo)
             .and_then(|()| spec.check(f.hi))
             .map_err(SimError::Param)?;

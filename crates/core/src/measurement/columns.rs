@@ -66,6 +66,24 @@ impl Role {
         }
     }
 
+    /// The largest size a value of this role may have in SI units, with the unit's text, where
+    /// it has a bound: positions within the start pose's range (`X0`, `Y0`: 1e7 m), headings
+    /// within 1e6 rad, quaternion components within 1, rates and wheel speeds within a sprocket
+    /// schedule's 1e4 rad/s. Times and GPS fixes are checked where they are read.
+    pub fn limit(self) -> Option<(f64, &'static str)> {
+        let pose = crate::config::spec("X0").map_or(1.0e7, |s| s.max);
+        let speed = crate::drive::schedule::MAX_SPROCKET_RAD_S;
+        match self {
+            Role::X | Role::Y => Some((pose, "m")),
+            Role::Psi => Some((1.0e6, "rad")),
+            Role::Qx | Role::Qy | Role::Qz | Role::Qw => Some((1.0 + 1e-6, "")),
+            Role::YawRate | Role::OmegaL | Role::OmegaR | Role::CmdL | Role::CmdR => {
+                Some((speed, "rad/s"))
+            }
+            Role::Time | Role::StampSec | Role::StampNanosec | Role::Lat | Role::Lon => None,
+        }
+    }
+
     /// The role of a `--columns` key.
     pub fn from_key(k: &str) -> Option<Role> {
         ROLES.iter().copied().find(|r| r.key() == k)
@@ -175,8 +193,9 @@ fn aliases(role: Role) -> &'static [&'static str] {
     }
 }
 
-/// A header cell split into its name and unit: `x [m]`, `time (ms)`, `t_s`, `psi_deg`,
-/// `%time`, `field.pose.pose.position.x`.
+/// A header cell split into its name and unit: `x [m]`, `time (ms)`, `t_s`, `y_m`, `psi_deg`,
+/// `%time`, `field.pose.pose.position.x`. The one rule of every reader (measured logs, schedules,
+/// tables).
 pub fn name_and_unit(cell: &str) -> (String, String) {
     let c = cell.trim().trim_matches('"').to_ascii_lowercase();
     let c = c.strip_prefix('%').unwrap_or(&c);
@@ -189,13 +208,15 @@ pub fn name_and_unit(cell: &str) -> (String, String) {
             }
         }
     }
-    // suffix units: `t_s`, `t_ms`, `psi_deg`, `x_mm`, `w_l_rpm`; not `w_l` (a name)
+    // suffix units: `t_s`, `x_m`, `t_ms`, `psi_deg`, `x_mm`, `w_l_rpm`, `p_l_w`; a one-letter
+    // name keeps a one-letter suffix other than s or m whole (`w_l` is a name, not `w` in litres)
     for u in [
-        "rad_s", "deg_s", "rpm", "ms", "us", "ns", "mm", "cm", "deg", "rad", "s", "m",
+        "rad_s", "deg_s", "m_s", "rpm", "ms", "us", "ns", "mm", "cm", "deg", "rad", "s", "m", "a",
+        "n", "w", "v",
     ] {
         if let Some(stem) = c.strip_suffix(u).and_then(|s| s.strip_suffix('_')) {
-            let single_letter_name = stem.len() == 1 && u.len() == 1 && stem != "t";
-            if !stem.is_empty() && !single_letter_name {
+            let name_letter = stem.len() == 1 && u.len() == 1 && !matches!(u, "s" | "m");
+            if !stem.is_empty() && !name_letter {
                 return (String::from(stem), String::from(u));
             }
         }

@@ -30,6 +30,9 @@ use crate::{
 };
 use columns::{factor, name_and_unit, role_of, ColumnChoice, Role, ROLES};
 
+/// The longest span of a log's times, in s (thirty years; epoch stamps are made relative first).
+pub const MAX_LOG_S: f64 = 1.0e9;
+
 /// The most rows a measured log may have (about 240 MB of path in memory).
 pub const MAX_ROWS: usize = 10_000_000;
 
@@ -148,6 +151,7 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
             "the file is empty: expected a header row such as `t,x,y`".into(),
         )
     })?;
+    crate::text_table::check_header(&header).map_err(|e| at(header.number, None, e))?;
     let delim = detect_delimiter(header.text);
     let mut cells: Vec<Cow<str>> = Vec::new();
     split(header.text, delim, &mut cells).map_err(|e| at(header.number, None, e))?;
@@ -250,6 +254,19 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
         })
         .cloned()
         .collect();
+    // columns read by name whose name another column shares: both must hold the same values
+    let twins: Vec<(usize, usize)> = wanted
+        .iter()
+        .filter(|c| choice.get(c.role).is_none())
+        .flat_map(|c| {
+            let name = name_and_unit(&raw[c.index]).0;
+            raw.iter()
+                .enumerate()
+                .filter(move |(k, h)| *k != c.index && name_and_unit(h).0 == name)
+                .map(move |(k, _)| (c.index.min(k), c.index.max(k)))
+                .collect::<Vec<_>>()
+        })
+        .collect();
     // the rows: only the wanted columns are parsed
     let ncols = raw.len();
     let mut data: Vec<Vec<f64>> = wanted.iter().map(|_| Vec::new()).collect();
@@ -282,7 +299,37 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
                         format!("expected a finite number, got `{}`", quote(cell)),
                     )
                 })?;
+            if let Some((limit, unit)) = c.role.limit() {
+                if (v * c.factor).abs() > limit {
+                    return Err(at(
+                        n,
+                        Some(&c.name),
+                        format!(
+                            "{} is out of range for {}: at most {limit:e} {unit} in size",
+                            quote(cell),
+                            c.role.key()
+                        ),
+                    ));
+                }
+            }
             out.push(v);
+        }
+        for (a, b) in &twins {
+            let (x, y) = (number(&cells[*a], delim), number(&cells[*b], delim));
+            if x != y {
+                return Err(at(
+                    n,
+                    None,
+                    format!(
+                        "columns {} and {} are both `{}` but hold different values ({} and {}): rename one, or choose with --columns",
+                        a + 1,
+                        b + 1,
+                        quote(&name_and_unit(&raw[*a]).0),
+                        quote(&cells[*a]),
+                        quote(&cells[*b])
+                    ),
+                ));
+            }
         }
         line_nos.push(n);
     }
@@ -355,6 +402,17 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
                     "time {rel} s is not after the previous row's {} s (times must increase)",
                     path[i - 1usize][0]
                 ),
+            ));
+        }
+        if rel.abs() > MAX_LOG_S {
+            let name = wanted
+                .iter()
+                .find(|c| matches!(c.role, Role::Time | Role::StampSec))
+                .map(|c| c.name.as_str());
+            return Err(at(
+                line_nos[i],
+                name,
+                format!("time {rel} s is out of range: a log spans at most {MAX_LOG_S:e} s from its first row"),
             ));
         }
         path.push([rel, 0.0, 0.0]);

@@ -62,6 +62,7 @@ pub fn read_segments(
             "the file is empty: expected a header row such as `t,x,y`".into(),
         )
     })?;
+    crate::text_table::check_header(&header).map_err(|e| at(header.number, e))?;
     let delim = detect_delimiter(header.text);
     let mut cells: Vec<Cow<str>> = Vec::new();
     split(header.text, delim, &mut cells).map_err(|e| at(header.number, e))?;

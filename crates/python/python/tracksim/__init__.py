@@ -38,33 +38,26 @@ class Run:
     """One run: its columns as NumPy arrays (``run["x"]``), ``columns`` in the tool's order, the
     configuration it ran (``config``, a dict), the solver's work (``stats``) and its notes."""
 
-    def __init__(self, parts):
-        columns, data, meta = parts
+    def __init__(self, parts, request=None):
+        columns, data, stats, notes = parts
         self.columns = list(columns)
         values = np.frombuffer(data, dtype="<f8").reshape(len(self.columns), -1)
         self._data = dict(zip(self.columns, values))
-        self._meta_text = meta
-        self._meta = None
-
-    def _meta_dict(self):
-        if self._meta is None:
-            self._meta = json.loads(self._meta_text)
-        return self._meta
+        steps, rejected, rhs_evals = stats
+        #: The solver's work: ``steps``, ``rejected``, ``rhs_evals``.
+        self.stats = {"steps": steps, "rejected": rejected, "rhs_evals": rhs_evals}
+        #: What the run said of itself (clamped requests, held schedules).
+        self.notes = list(notes)
+        self._request = request
+        self._config = None
 
     @property
     def config(self):
-        """The configuration the run used (parameters and solver settings), a dict."""
-        return self._meta_dict()["config"]
-
-    @property
-    def stats(self):
-        """The solver's work: ``steps``, ``rejected``, ``rhs_evals``."""
-        return self._meta_dict()["stats"]
-
-    @property
-    def notes(self):
-        """What the run said of itself (clamped requests, held schedules), a list."""
-        return self._meta_dict()["notes"]
+        """The configuration the run used (parameters and solver settings), a dict (None for
+        the runs of :func:`predict`, each started from its own segment)."""
+        if self._config is None and self._request is not None:
+            self._config = json.loads(_native.config(self._request))
+        return self._config
 
     def __getitem__(self, column):
         try:
@@ -134,19 +127,20 @@ def simulate(preset, **kw):
     ``bytes=(ch2, ch4)`` or rows ``(t, ch2, ch4)``, ``schedule=`` rows ``(t, w_l, w_r)``, or
     ``v=``, ``rho=``), ``t_end=``, ``out_dt=``, ``integrator=`` and a ground map ``ground=``
     (the dict of ``--ground``). Returns a :class:`Run`."""
-    return Run(_native.simulate(_request(preset, **kw)))
+    req = _request(preset, **kw)
+    return Run(_native.simulate(req), req)
 
 
 def simulate_many(configs, threads=None):
     """Run every dict of :func:`simulate`'s arguments (``preset`` included) on ``threads``
     threads (every core when ``None``); the runs in the same order."""
     reqs = [_request(**dict(c)) for c in configs]
-    return [Run(p) for p in _native.simulate_many(reqs, threads)]
+    return [Run(p, r) for p, r in zip(_native.simulate_many(reqs, threads), reqs)]
 
 
 def _measured_text(measured):
-    """A log as the reader's text: a path, CSV text, a ``pandas.DataFrame``, or a dict of
-    columns."""
+    """A log as the reader's text: a path, CSV text, a ``pandas.DataFrame``, a dict of columns, a
+    NumPy structured array, or a 2-D array of columns ``t, x, y[, psi]``."""
     if isinstance(measured, (str, os.PathLike)) and os.path.exists(measured):
         with open(measured, encoding="utf-8-sig") as f:
             return f.read()
@@ -154,13 +148,21 @@ def _measured_text(measured):
         return measured
     if hasattr(measured, "to_csv"):
         return measured.to_csv(index=False)
+    if isinstance(measured, np.ndarray) and measured.dtype.names:
+        measured = {n: measured[n] for n in measured.dtype.names}
+    elif isinstance(measured, np.ndarray) and measured.ndim == 2 and measured.shape[1] in (3, 4):
+        names = ["t", "x", "y", "psi"][: measured.shape[1]]
+        measured = {n: measured[:, k] for k, n in enumerate(names)}
     if isinstance(measured, dict):
         names = list(measured)
         cols = [np.asarray(measured[n]).ravel() for n in names]
         lines = [",".join(names)]
         lines += [",".join(repr(float(c[i])) for c in cols) for i in range(len(cols[0]))]
         return "\n".join(lines) + "\n"
-    raise ValueError("measured: expected a path, CSV text, a pandas DataFrame or a dict of columns")
+    raise ValueError(
+        "measured: expected a path, CSV text, a pandas DataFrame, a dict of columns or an array "
+        "of columns t, x, y[, psi]"
+    )
 
 
 def compare(preset, measured, segment_by=None, drive_from_log=None, align=None, columns=None,
