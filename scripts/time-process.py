@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Time the whole `tracksim simulate` process, as a user waits for it: the numerics issue's
+"""Time the whole `tracksim simulate` process, as a user waits for it:
 `tracksim simulate --preset paper-a-right-turn --t-end T --out-dt 0.01 --out FILE` (README,
 Speed). Each run writes a new file (over an existing one the filesystem frees the old blocks on
 the rename, which is not the tool's time), is timed from the spawn to the exit, and the file is

@@ -5,7 +5,7 @@ NumPy/SciPy, checked against the `tracksim` binary on seeded random vehicles and
 Nothing here is shared with the Rust code: the lateral friction integrals are done by
 Gauss-Legendre quadrature between the kinks of the regularised sign (the Rust core uses closed
 forms), the thrust bracket by its own series/exp, and the ODE by SciPy's Radau at tight
-tolerances. The contract checked is the one of the numerics issue: the default tracksim run lies
+tolerances. The contract checked is the project's numerics contract: the default tracksim run lies
 within max(0.1 % of the path's extent, 1 mm) of the converged solution at every output time.
 
 usage: crosscheck.py TRACKSIM_BINARY [N_CASES] [SEED]

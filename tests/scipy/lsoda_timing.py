@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Time SciPy's LSODA on paper-a-right-turn (the model of crosscheck.py), the baseline of the
-numerics issue's speed targets, on this machine and at this moment: the solve alone, and the
+README's speed targets (LSODA against tracksim), on this machine and at this moment: the solve alone, and the
 solve plus writing the samples every 0.01 s as CSV (the states, with `repr` round-trip text).
 The interpreter's start and the imports are not counted (in LSODA's favour). Not run by CI.
 

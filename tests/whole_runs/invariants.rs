@@ -1,4 +1,4 @@
-//! Physics invariants of the vehicle model (model.md section 2; issue: the dynamics core).
+//! Physics invariants of the vehicle model (docs/model.md section 2).
 
 use tracksim_core::{config::IntegratorKind, drive::SprocketSchedule, scenario::Input, Scenario};
 use tracksim_tests::{end, end_distance, path_length, preset, run};

@@ -1,4 +1,4 @@
-//! The numerics contract (issue 9): at the default tolerances any run inside the parameter ranges
+//! The numerics contract: at the default tolerances any run inside the parameter ranges
 //! agrees with a converged run of the same code to 0.1 % of its path extent or 1 mm, whichever is
 //! larger. Seeded random vehicles from 20 kg to 200 t and every kind of manoeuvre, plus the cases
 //! that broke before (named after what broke).

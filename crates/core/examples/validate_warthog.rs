@@ -106,6 +106,7 @@ fn models() -> Vec<Model> {
     ];
     let patch_keys = [("phi", 0.05, 1.2), ("K", 1e-3, 0.3), ("mu_x", 0.0, 0.5)];
     let lag = [("tau_w", 0.02, 5.0), ("delay_w", 0.0, 0.5)];
+    let turn = [("dw_max", 1.0, 13.0)];
     let k_v = [("k_v", 0.0, 5.0)];
     let cat = |parts: &[&[(&'static str, f64, f64)]]| free(&parts.concat());
     vec![
@@ -141,9 +142,15 @@ fn models() -> Vec<Model> {
         },
         Model {
             name: "contact patch + k_v, commanded speeds + lag",
-            base: patch,
+            base: patch.clone(),
             drive: DriveFromLog::Commanded,
             free: cat(&[&patch_keys, &k_v, &lag]),
+        },
+        Model {
+            name: "contact patch + k_v, commanded speeds + lag + turn limit",
+            base: patch,
+            drive: DriveFromLog::Commanded,
+            free: cat(&[&patch_keys, &k_v, &lag, &turn]),
         },
     ]
 }

@@ -178,6 +178,7 @@ pub fn warthog_config() -> Config {
         tau_s: 1.91,
         delay_s: 0.0,
         limit_rad_s: 13.0,
+        turn_limit_rad_s: crate::drive::speed_loop::NO_ACCEL_LIMIT_RAD_S2,
         accel_max_rad_s2: crate::drive::speed_loop::NO_ACCEL_LIMIT_RAD_S2,
     };
     c.run.t_end_s = 2.0;

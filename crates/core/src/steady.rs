@@ -230,11 +230,11 @@ pub fn steady_state_of(scenario: &Scenario) -> Result<(SteadyState, Vec<String>)
             // a settled loop turns the wheels at the saturated last command
             let pts = c.commands.points();
             let last = pts[pts.len() - 1];
-            let lp = scenario.config.params.speed_loop;
-            let (l, r) = (
-                lp.saturate(last.omega_l_rad_s),
-                lp.saturate(last.omega_r_rad_s),
-            );
+            let [l, r] = scenario
+                .config
+                .params
+                .speed_loop
+                .targets([last.omega_l_rad_s, last.omega_r_rad_s]);
             notes.push(alloc::format!(
                 "the commanded speeds held at their last row (t = {} s) through the speed loop: w_L = {l} rad/s, w_R = {r} rad/s",
                 last.t_s

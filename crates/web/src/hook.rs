@@ -11,6 +11,8 @@
 //! - `fit(keys, overlay?)`: fit the comma-separated keys (and a clock offset) to loaded measurement
 //!   `overlay` (default 0) to the end, in one call (the UI spreads the same work over frames);
 //!   returns JSON `{ms, result}` or the error text;
+//! - `slipFit(keys)`: fit the comma-separated keys to the loaded slip table to the end, in one
+//!   call; returns JSON `{ms, result}` or the error text;
 //! - `drive()`: show the Drive view and start driving (the keys, the stick or a gamepad steer;
 //!   `state().drive` says the time, the bytes, where the sticks came from and the pose); returns
 //!   `true` or the error text.

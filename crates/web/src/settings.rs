@@ -11,7 +11,8 @@ use tracksim_core::{
     soil, Scenario,
 };
 
-/// Which of model.md's three input modes drives the run.
+/// Which input drives the run: paper A's three modes (docs/model.md section 10) or paper B's
+/// drive.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum InputMode {
     /// (a) Sprocket speeds `w_L`, `w_R`.
@@ -136,9 +137,8 @@ impl Settings {
                 (s.omega_l, s.omega_r) = (l, r);
             }
             Input::Commanded(c) => {
-                let lp = sc.config.params.speed_loop;
-                let [l, r] = c.commands.at(0.0);
-                (s.omega_l, s.omega_r) = (lp.saturate(l), lp.saturate(r));
+                let [l, r] = sc.config.params.speed_loop.targets(c.commands.at(0.0));
+                (s.omega_l, s.omega_r) = (l, r);
             }
             Input::Bytes(b) => {
                 let [c2, c4] = b.at(0.0);

@@ -343,6 +343,14 @@ pub const PARAMS: &[ParamSpec] = &[
         |c| c.params.speed_loop.limit_rad_s
     ),
     spec!(
+        "dw_max",
+        "rad/s",
+        "wheel-speed loop: largest half-difference of the two sides' targets (1e9: no limit)",
+        0.01,
+        1.0e9,
+        |c| c.params.speed_loop.turn_limit_rad_s
+    ),
+    spec!(
         "acc_w",
         "rad/s^2",
         "wheel-speed loop: largest wheel acceleration it asks for (1e9: no limit)",

@@ -157,11 +157,9 @@ fn brute_force(p: &Patch, t: &Track, u: f64, v: f64, w: f64) -> PatchForces {
 fn converges_with_the_number_of_points() {
     // Seeded random patches, pressure shapes and motions (driving, braking, reversing,
     // turning, pivoting, skidding): the graded 3-point rule agrees with the brute force to
-    // 1e-4 of the largest stress force (session 4: 16 000 cases over four seeds, worst
-    // 7.2e-5; 400 cases had hidden a 2.7e-4 tail, the s1 dip beyond the patch's end and the
-    // road-wheel arches). (The rule before this test had 1.4e-2: its pieces
-    // missed the road-wheel peaks and the stress dip where the lateral displacement returns
-    // to zero.)
+    // 1e-4 of the largest stress force (over 16 000 cases and four seeds the worst is 7.2e-5;
+    // the cases that need the grading are the s1 dip just beyond the patch's end, the
+    // road-wheel arches and the stress dip where the lateral displacement returns to zero)
     let mut rng = 0x9e37_79b9_7f4a_7c15u64;
     let mut next = || {
         rng ^= rng << 13;

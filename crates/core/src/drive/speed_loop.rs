@@ -1,13 +1,16 @@
-//! A speed-controlled wheel or sprocket: commanded speeds through a dead time, a saturation, a
-//! first-order lag and an acceleration limit, the usual reduced model of a closed wheel-speed loop
-//! (a PI loop around a motor whose electrical and mechanical poles are faster than the loop's
-//! bandwidth, behind the command smoothing of a robot's velocity controller):
+//! A speed-controlled wheel or sprocket: commanded speeds through a dead time, the limits of a
+//! robot's velocity controller, a first-order lag and an acceleration limit, the usual reduced
+//! model of a closed wheel-speed loop (a PI loop around a motor whose electrical and mechanical
+//! poles are faster than the loop's bandwidth):
 //!
-//! `w' = clamp((sat(w_cmd(t - T_d)) - w) / tau, -a_max, a_max)`, `sat(x) = clamp(x, -w_max, w_max)`,
+//! `w' = clamp((target(w_cmd(t - T_d)) - w) / tau, -a_max, a_max)` per side, where the target
+//! pair is each command clamped to `+-w_max`, then their half-difference `d = (w_R - w_L) / 2`
+//! clamped to `+-d_max` about their mean (a limit on the turn, as a skid-steer robot's controller
+//! limits its yaw rate, keeping the speed),
 //!
-//! per side, with `tau` ([`SpeedLoop::tau_s`], key `tau_w`), `T_d` ([`SpeedLoop::delay_s`],
-//! `delay_w`), `w_max` ([`SpeedLoop::limit_rad_s`], `w_max`) and `a_max`
-//! ([`SpeedLoop::accel_max_rad_s2`], `acc_w`). Before the first command the first command holds
+//! with `tau` ([`SpeedLoop::tau_s`], key `tau_w`), `T_d` ([`SpeedLoop::delay_s`], `delay_w`),
+//! `w_max` ([`SpeedLoop::limit_rad_s`], `w_max`), `d_max` ([`SpeedLoop::turn_limit_rad_s`],
+//! `dw_max`) and `a_max` ([`SpeedLoop::accel_max_rad_s2`], `acc_w`). Before the first command the first command holds
 //! (a log that starts in motion was commanded as it starts). The loop does not see the track
 //! loads: a stiff loop holds its speed whatever the ground asks, up to its limits. Neither paper
 //! has it; it is how a robot's logged commands reach its wheels.
@@ -15,7 +18,7 @@
 use super::{Drive, SprocketSchedule};
 
 /// The configuration keys of the loop's settings.
-pub const KEYS: [&str; 4] = ["tau_w", "delay_w", "w_max", "acc_w"];
+pub const KEYS: [&str; 5] = ["tau_w", "delay_w", "w_max", "dw_max", "acc_w"];
 
 /// The settings of the wheel-speed loop.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -27,6 +30,9 @@ pub struct SpeedLoop {
     pub delay_s: f64,
     /// Largest sprocket speed `w_max` the loop reaches, in rad/s.
     pub limit_rad_s: f64,
+    /// Largest half-difference `d_max` of the two sides' targets, in rad/s.
+    #[cfg_attr(feature = "serde", serde(default = "no_limit"))]
+    pub turn_limit_rad_s: f64,
     /// Largest wheel acceleration `a_max` the loop asks for, in rad/s^2.
     #[cfg_attr(feature = "serde", serde(default = "no_limit"))]
     pub accel_max_rad_s2: f64,
@@ -48,6 +54,7 @@ impl Default for SpeedLoop {
             tau_s: 0.1,
             delay_s: 0.0,
             limit_rad_s: super::schedule::MAX_SPROCKET_RAD_S,
+            turn_limit_rad_s: NO_ACCEL_LIMIT_RAD_S2,
             accel_max_rad_s2: NO_ACCEL_LIMIT_RAD_S2,
         }
     }
@@ -57,6 +64,15 @@ impl SpeedLoop {
     /// A command through the saturation.
     pub fn saturate(&self, w_cmd_rad_s: f64) -> f64 {
         w_cmd_rad_s.clamp(-self.limit_rad_s, self.limit_rad_s)
+    }
+
+    /// The pair of targets a pair of commands `[w_L, w_R]` becomes: each saturated, then the
+    /// half-difference limited about their mean.
+    pub fn targets(&self, cmd: [f64; 2]) -> [f64; 2] {
+        let (l, r) = (self.saturate(cmd[0]), self.saturate(cmd[1]));
+        let (m, d) = (0.5 * (l + r), 0.5 * (r - l));
+        let d = d.clamp(-self.turn_limit_rad_s, self.turn_limit_rad_s);
+        [m - d, m + d]
     }
 }
 
@@ -85,10 +101,7 @@ impl SpeedLoopDrive {
     /// The saturated command that acts at `t_s`.
     fn acting(&self, t_s: f64) -> [f64; 2] {
         let c = self.input.commands.at(t_s - self.speed_loop.delay_s);
-        [
-            self.speed_loop.saturate(c[0]),
-            self.speed_loop.saturate(c[1]),
-        ]
+        self.speed_loop.targets(c)
     }
 }
 
@@ -207,6 +220,14 @@ mod tests {
         };
         limited.derivatives(1.2, &z, &loads, &mut dz);
         assert_eq!(dz, [20.0, -20.0]);
+        // the turn limit: targets 13 and -5 (half-difference -9) held to a half-difference of 3
+        // about their mean 4
+        let turning = SpeedLoop {
+            turn_limit_rad_s: 3.0,
+            ..d.speed_loop
+        };
+        assert_eq!(turning.targets([20.0, -5.0]), [7.0, 1.0]);
+        assert_eq!(turning.targets([2.0, 4.0]), [2.0, 4.0]);
     }
 
     #[test]

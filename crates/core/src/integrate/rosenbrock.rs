@@ -2,8 +2,8 @@
 //! per step, a numerical Jacobian, an embedded third-order error estimate. Suited to this model's
 //! stiffness (the thrust-slip slope and the stick band give time constants of a millisecond and
 //! less while the manoeuvre evolves over seconds), and it takes large steps once a turn is steady.
-//! Session 6 replaced Shampine's order-2 `ode23s` with it: a paper A turn takes 140 steps in 10 s
-//! instead of 330, a paper B run half the evaluations.
+//! Being stiffly accurate it keeps its order where the stick band holds the lateral speed like an
+//! algebraic constraint: a paper A turn takes 140 steps in 10 s (an order-2 method, 330).
 //!
 //! Error control covers every state: the dynamic states by the embedded estimate, the
 //! quadratures (the pose X, Y) by the difference between 3-point Gauss over the whole step and

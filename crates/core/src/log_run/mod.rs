@@ -28,6 +28,17 @@ use crate::{
     scenario::{Input, Scenario},
 };
 
+/// Where a run started from `m` begins: its first pose and body velocity, estimated from the
+/// rows where each pose first appears ([`held`], [`placement::start_state`]); `None` if its
+/// first heading cannot be told. The one rule `--align run-from-log`, the app's "start the run
+/// at the log" and the fits share.
+pub fn start_of(m: &Measurement) -> Option<placement::StartState> {
+    match held::without_held_poses(m) {
+        Some(h) => placement::start_state(&h),
+        None => placement::start_state(m),
+    }
+}
+
 /// A left and a right series of a log, rad/s per row.
 pub type Sides<'a> = (&'a [f64], &'a [f64]);
 
@@ -160,7 +171,7 @@ impl LogRun {
         }
         let m_fresh = thinned.as_ref().unwrap_or(m);
         if placement == Placement::RunFromLog {
-            let s = placement::start_state(m_fresh).ok_or(
+            let s = start_of(m).ok_or(
                 "--align run-from-log: the log's first heading cannot be told (no heading column and it barely moves)",
             )?;
             for (k, v) in s.keys() {

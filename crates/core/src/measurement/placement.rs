@@ -142,7 +142,7 @@ pub enum Placement {
     AsLogged,
     /// The log moved so that it starts at the run's start pose.
     AlignStart,
-    /// The run started at the log's first pose and speed.
+    /// The run started at the log's first pose and body velocity.
     RunFromLog,
 }
 
@@ -171,7 +171,7 @@ impl Placement {
         match self {
             Self::AsLogged => "the log in its own frame",
             Self::AlignStart => "the log moved to start at the run's start pose",
-            Self::RunFromLog => "the run started at the log's first pose and speed",
+            Self::RunFromLog => "the run started at the log's first pose and velocity",
         }
     }
 }
@@ -189,21 +189,6 @@ pub fn initial_heading(m: &Measurement) -> Option<f64> {
         let (dx, dy) = (p[1] - p0[1], p[2] - p0[2]);
         (libm::hypot(dx, dy) >= base).then(|| libm::atan2(dy, dx))
     })
-}
-
-/// The log's speed over its first [`HEADING_BASELINE_M`] of travel (or first 0.5 s), in m/s.
-pub fn initial_speed(m: &Measurement) -> f64 {
-    let Some(p0) = m.path.first() else {
-        return 0.0;
-    };
-    for p in &m.path[1..] {
-        let d = libm::hypot(p[1] - p0[1], p[2] - p0[2]);
-        let dt = p[0] - p0[0];
-        if (d >= HEADING_BASELINE_M || dt >= 0.5) && dt > 0.0 {
-            return d / dt;
-        }
-    }
-    0.0
 }
 
 /// The log moved rigidly so that its first pose is `start = [x, y, psi]`; `None` if its first
@@ -225,13 +210,6 @@ pub fn align_start(m: &Measurement, start: [f64; 3]) -> Option<Measurement> {
         }
     }
     Some(out)
-}
-
-/// The start pose and speed a run needs to begin where the log begins: `(x, y, psi, V0)`.
-/// `None` if the log's first heading cannot be told.
-pub fn start_from_log(m: &Measurement) -> Option<(f64, f64, f64, f64)> {
-    let p0 = m.path.first()?;
-    Some((p0[1], p0[2], initial_heading(m)?, initial_speed(m)))
 }
 
 /// The log placed for comparison with a run that starts at `start` (`[x, y, psi]`); an error

@@ -164,10 +164,14 @@ fn align_start_moves_the_log_onto_the_run() {
         "{:?}",
         a.path
     );
-    let (x, y, psi, v) = placement::start_from_log(&m).unwrap();
-    assert_eq!((x, y), (5.0, 3.0));
-    assert!((psi - core::f64::consts::FRAC_PI_2).abs() < 1e-12);
-    assert!((v - 0.5).abs() < 1e-12);
+    let s = placement::start_state(&m).unwrap();
+    assert!((s.pose[0] - 5.0).abs() < 1e-12 && (s.pose[1] - 3.0).abs() < 1e-12);
+    assert!((s.pose[2] - core::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    // no heading column: it moves along its travel direction, at the speed of its first metre
+    assert!(
+        (s.u_m_s - 0.5).abs() < 1e-12 && s.v_m_s == 0.0 && s.w_rad_s == 0.0,
+        "{s:?}"
+    );
     let still = ok("t,x,y\n0,1,1\n1,1,1\n");
     assert!(placement::align_start(&still, [0.0; 3]).is_none());
 }

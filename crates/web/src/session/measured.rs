@@ -214,17 +214,18 @@ impl Session {
         Ok(())
     }
 
-    /// Start the run at overlay `i`'s first pose and speed (sets `X0`, `Y0`, `psi0`, `V0`).
+    /// Start the run at overlay `i`'s first pose and body velocity (sets `X0`, `Y0`, `psi0`, `V0`,
+    /// `Vy0`, `w0`; [`tracksim_core::log_run::start_of`]).
     pub fn start_run_at_log(&mut self, i: usize) -> Result<(), SessionError> {
         let Some(o) = self.overlays.get(i) else {
             return Err(SessionError::Missing("no such measured run"));
         };
-        let (x, y, psi, v) = tracksim_core::measurement::placement::start_from_log(&o.measured.raw)
-            .ok_or(SessionError::Missing(
+        let start =
+            tracksim_core::log_run::start_of(&o.measured.raw).ok_or(SessionError::Missing(
                 "the log's first heading cannot be told (no heading column and it barely moves)",
             ))?;
         let mut c = self.settings.config;
-        for (k, val) in [("X0", x), ("Y0", y), ("psi0", psi), ("V0", v)] {
+        for (k, val) in start.keys() {
             c.set(k, val)
                 .map_err(|e| SessionError::Param(e.to_string()))?;
         }
