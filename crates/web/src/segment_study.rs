@@ -199,10 +199,8 @@ impl SegmentStudy {
             return false;
         };
         let t0 = now_ms();
-        while !job.step() {
-            if now_ms() - t0 > budget_ms {
-                return true;
-            }
+        if !job.step_while(|| now_ms() - t0 <= budget_ms) {
+            return true;
         }
         self.result = Some(job.result());
         self.job = None;

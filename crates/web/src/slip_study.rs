@@ -106,10 +106,8 @@ impl SlipStudy {
             return false;
         };
         let t0 = now_ms();
-        while !job.step() {
-            if now_ms() - t0 > budget_ms {
-                return true;
-            }
+        if !job.step_while(|| now_ms() - t0 <= budget_ms) {
+            return true;
         }
         let result = job.result();
         let fitted = job.best_scenario().config;

@@ -330,6 +330,17 @@ impl FitJob {
         self.done
     }
 
+    /// Iterate while `more()` says so (checked after each iteration: a frame's time budget);
+    /// true once the fit has finished.
+    pub fn step_while(&mut self, mut more: impl FnMut() -> bool) -> bool {
+        while !self.step() {
+            if !more() {
+                return false;
+            }
+        }
+        true
+    }
+
     /// One Levenberg-Marquardt iteration (or the next start); true once the fit has finished.
     pub fn step(&mut self) -> bool {
         if self.done {

@@ -219,10 +219,8 @@ impl Session {
             return false;
         };
         let t0 = crate::platform::now_ms();
-        while !job.step() {
-            if crate::platform::now_ms() - t0 > FIT_BUDGET_MS {
-                return true;
-            }
+        if !job.step_while(|| crate::platform::now_ms() - t0 <= FIT_BUDGET_MS) {
+            return true;
         }
         let overlay = *overlay;
         let result = job.result();
