@@ -19,7 +19,7 @@ use tracksim_core::{
         columns::ColumnChoice, placement::Placement, segments::read_segments, Measurement,
     },
     presets,
-    segment_errors::{segment_errors, wrap_angle, SegmentErrors, Spread},
+    segment_errors::{wrap_angle, SegmentErrors, Spread},
     Scenario,
 };
 
@@ -158,12 +158,9 @@ fn models() -> Vec<Model> {
 fn runs(base: &Scenario, ws: &[&Window], drive: DriveFromLog) -> Vec<SegmentRun> {
     ws.iter()
         .map(|w| {
-            let lr = LogRun::new(base, &w.m, Placement::RunFromLog, drive, true).unwrap();
-            SegmentRun {
-                scenario: lr.scenario,
-                path: lr.measurement.path.clone(),
-                psi: lr.measurement.psi.clone(),
-            }
+            LogRun::new(base, &w.m, Placement::RunFromLog, drive, true)
+                .unwrap()
+                .segment_run()
         })
         .collect()
 }
@@ -187,8 +184,8 @@ fn score(base: &Scenario, ws: &[&Window], drive: DriveFromLog) -> Vec<SegmentErr
     ws.iter()
         .map(|w| {
             let lr = LogRun::new(base, &w.m, Placement::RunFromLog, drive, true).unwrap();
-            match lr.scenario.simulate() {
-                Ok(run) => segment_errors(&w.id, &run, &lr.measurement).unwrap(),
+            match lr.figures(&w.id) {
+                Ok(e) => e,
                 Err(_) => SegmentErrors {
                     id: w.id.clone(),
                     end_error_m: f64::INFINITY,

@@ -227,6 +227,25 @@ fn one() -> f64 {
     1.0
 }
 
+impl SlipWeights {
+    /// Set the weight named `key` (`beta`, `alpha`, `common`: `--weights`' and the Python
+    /// package's names); the error says which names there are.
+    pub fn set(&mut self, key: &str, value: f64) -> Result<(), String> {
+        match key.trim() {
+            "beta" => self.beta = value,
+            "alpha" => self.alpha_m_s_per_rad = value,
+            "common" => self.common = value,
+            other => {
+                return Err(alloc::format!(
+                    "`{}` is not beta, alpha or common",
+                    crate::text_table::quote(other)
+                ))
+            }
+        }
+        Ok(())
+    }
+}
+
 impl Default for SlipWeights {
     /// Both slip velocities at 1, the angle at 0.1 m/s per rad (0.1 rad weighs like 1 cm/s).
     fn default() -> Self {

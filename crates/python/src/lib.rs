@@ -352,16 +352,8 @@ fn free_and_bounds(req: &Map<String, Value>) -> Result<(Vec<String>, Bounds), St
             .ok_or("bounds: expected a dict of key: (lo, hi)")?;
         for (k, v) in b {
             let r = rows(&json!([v]), &format!("bounds {k}"), 2)?;
-            let (lo, hi) = (r[0][0], r[0][1]);
-            let spec = tracksim_core::config::spec(k)
-                .ok_or_else(|| format!("bounds: unknown parameter `{k}`"))?;
-            for x in [lo, hi] {
-                spec.check(x).map_err(|e| format!("bounds {k}: {e}"))?;
-            }
-            if lo >= hi {
-                return Err(format!("bounds {k}: {lo} is not below {hi}"));
-            }
-            bounds.push((k.clone(), lo, hi));
+            // their ranges and order are checked by the fit (`fit::FitJob`), as the tool's are
+            bounds.push((k.clone(), r[0][0], r[0][1]));
         }
     }
     Ok((free, bounds))
@@ -517,16 +509,9 @@ fn fit_slip(py: Python<'_>, request: &str, table: &str) -> PyResult<String> {
     if let Some(w) = req.get("weights").and_then(Value::as_object) {
         for (k, v) in w {
             let x = number(v, &format!("weights {k}")).map_err(err)?;
-            match k.as_str() {
-                "beta" => weights.beta = x,
-                "alpha" => weights.alpha_m_s_per_rad = x,
-                "common" => weights.common = x,
-                other => {
-                    return Err(err(format!(
-                        "weights: `{other}` is not beta, alpha or common"
-                    )))
-                }
-            }
+            weights
+                .set(k, x)
+                .map_err(|e| err(format!("weights: {e}")))?;
         }
     }
     let preset = req

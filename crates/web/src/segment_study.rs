@@ -5,12 +5,12 @@
 //! iterations per frame. No UI here (`views/segments.rs` draws it) and no physics (the core does).
 
 use tracksim_core::{
-    fit::{FitJob, FitOptions, FitResult, FreeParam, SegmentRun},
+    fit::{FitJob, FitOptions, FitResult, FreeParam},
     log_run::{DriveFromLog, LogRun},
     measurement::{
         columns::ColumnChoice, placement::Placement, segments::read_segments, Measurement,
     },
-    segment_errors::{segment_errors, summarise, SegmentErrors, SegmentSummary},
+    segment_errors::{summarise, SegmentErrors, SegmentSummary},
     Run, Scenario,
 };
 
@@ -137,11 +137,9 @@ impl SegmentStudy {
             if k >= self.segments.len() {
                 return false;
             }
-            let row = self.log_run(base, k).and_then(|lr| {
-                let run = lr.scenario.simulate().map_err(|e| e.to_string())?;
-                segment_errors(&self.segments[k].0, &run, &lr.measurement)
-                    .ok_or_else(|| "no measured sample inside the run".to_string())
-            });
+            let row = self
+                .log_run(base, k)
+                .and_then(|lr| lr.figures(&self.segments[k].0));
             if let Some(f) = self.figures.as_mut() {
                 f.rows.push(row);
             }
@@ -178,13 +176,7 @@ impl SegmentStudy {
     /// Start a fit of `free` over all segments from `base`.
     pub fn start_fit(&mut self, base: &Scenario, free: &[FreeParam]) -> Result<(), String> {
         let runs = (0..self.segments.len())
-            .map(|k| {
-                self.log_run(base, k).map(|lr| SegmentRun {
-                    scenario: lr.scenario,
-                    path: lr.measurement.path.clone(),
-                    psi: lr.measurement.psi.clone(),
-                })
-            })
+            .map(|k| self.log_run(base, k).map(|lr| lr.segment_run()))
             .collect::<Result<Vec<_>, String>>()?;
         let job = FitJob::new_segments(runs, free, &FitOptions::for_segments())
             .map_err(|e| e.to_string())?;

@@ -422,17 +422,9 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
                             config::num(x)
                         )));
                     }
-                    match k.trim() {
-                        "beta" => m.weights.beta = x,
-                        "alpha" => m.weights.alpha_m_s_per_rad = x,
-                        "common" => m.weights.common = x,
-                        other => {
-                            return Err(bad(format!(
-                                "--weights: `{}` is not beta, alpha or common",
-                                quote(other)
-                            )))
-                        }
-                    }
+                    m.weights
+                        .set(k, x)
+                        .map_err(|e| bad(format!("--weights: {e}")))?;
                 }
             }
             "--omega-grid" => {

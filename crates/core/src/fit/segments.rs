@@ -77,9 +77,6 @@ impl SegmentsFit {
     /// Every segment's residuals, in segment order; `None` if any run fails.
     pub(super) fn residuals(&self, free: &[FreeParam], values: &[f64]) -> Option<Vec<f64>> {
         let parts = crate::parallel::map(&self.runs, |run| run.residuals(free, values));
-        if parts.len() != self.runs.len() {
-            return None;
-        }
         let mut out = Vec::new();
         for p in parts {
             out.extend(p?);

@@ -171,7 +171,7 @@ impl LogRun {
         }
         let m_fresh = thinned.as_ref().unwrap_or(m);
         if placement == Placement::RunFromLog {
-            let s = start_of(m).ok_or(
+            let s = placement::start_state(m_fresh).ok_or(
                 "--align run-from-log: the log's first heading cannot be told (no heading column and it barely moves)",
             )?;
             for (k, v) in s.keys() {
@@ -198,5 +198,25 @@ impl LogRun {
             measurement,
             notes,
         })
+    }
+
+    /// The run's figures against its log, as segment `id`; the error names the segment.
+    pub fn figures(&self, id: &str) -> Result<crate::segment_errors::SegmentErrors, String> {
+        let id_text = crate::text_table::quote(id);
+        let run = self
+            .scenario
+            .simulate()
+            .map_err(|e| format!("segment `{id_text}`: {e}"))?;
+        crate::segment_errors::segment_errors(id, &run, &self.measurement)
+            .ok_or_else(|| format!("segment `{id_text}`: no measured sample falls inside its run"))
+    }
+
+    /// The run as a segment of a fit over many.
+    pub fn segment_run(&self) -> crate::fit::SegmentRun {
+        crate::fit::SegmentRun {
+            scenario: self.scenario.clone(),
+            path: self.measurement.path.clone(),
+            psi: self.measurement.psi.clone(),
+        }
     }
 }

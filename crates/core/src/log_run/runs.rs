@@ -10,7 +10,7 @@ use crate::{
     fit::{FreeParam, SegmentRun},
     measurement::{placement::Placement, segments::Segment, Measurement},
     scenario::Scenario,
-    segment_errors::{segment_errors, SegmentErrors},
+    segment_errors::SegmentErrors,
     text_table::quote,
 };
 
@@ -79,32 +79,14 @@ impl LogRuns {
     /// Every run's figures, in the log's order, the runs spread over all cores; a run that fails
     /// is an error naming its segment.
     pub fn figures(&self) -> Result<Vec<SegmentErrors>, String> {
-        crate::parallel::map(&self.runs, |(id, lr)| {
-            let run = lr
-                .scenario
-                .simulate()
-                .map_err(|e| format!("segment `{}`: {e}", quote(id)))?;
-            segment_errors(id, &run, &lr.measurement).ok_or_else(|| {
-                format!(
-                    "segment `{}`: no measured sample falls inside its run",
-                    quote(id)
-                )
-            })
-        })
-        .into_iter()
-        .collect()
+        crate::parallel::map(&self.runs, |(id, lr)| lr.figures(id))
+            .into_iter()
+            .collect()
     }
 
     /// The segments of a fit over all runs.
     pub fn segment_runs(&self) -> Vec<SegmentRun> {
-        self.runs
-            .iter()
-            .map(|(_, lr)| SegmentRun {
-                scenario: lr.scenario.clone(),
-                path: lr.measurement.path.clone(),
-                psi: lr.measurement.psi.clone(),
-            })
-            .collect()
+        self.runs.iter().map(|(_, lr)| lr.segment_run()).collect()
     }
 
     /// The same runs with `values` set (a fit's result); a value a key refuses is an error.
