@@ -110,8 +110,8 @@ fn slip_tab_loads_a_table_fits_and_applies() {
         .config
         .params
         .reference_point_m;
-    // free k_v and x_ref only
-    for key in ["phi", "e_cp"] {
+    // free k_v and x_ref only (from the robot's calibration: phi, K, mu_x, e_cp, x_ref, y_ref)
+    for key in ["phi", "K", "mu_x", "e_cp", "y_ref", "k_v"] {
         h.get_by_role_and_label(Role::CheckBox, key).click();
     }
     h.run();

@@ -330,8 +330,9 @@ fn issue_9_long_schedules_cost_log_time_per_step() {
 
 #[test]
 fn the_robot_preset_predicts_the_slip_table_better_than_no_slip() {
-    // the contact-patch model with the docs' 6-key fit against the training table: beta errors
-    // below the kinematic (zero-slip) baseline's 0.033 / 0.024 m/s
+    // the contact-patch model with the docs' fit of the preset's calibration against the training
+    // table: beta errors well below the kinematic (zero-slip) baseline's 0.033 / 0.024 m/s and the
+    // one-parameter yaw efficiency's 0.012 / 0.014
     let table = tracksim_core::slip::SlipTable::from_csv(include_str!(
         "../../data/maxxii-indoor/slip-train.csv"
     ))
@@ -339,16 +340,16 @@ fn the_robot_preset_predicts_the_slip_table_better_than_no_slip() {
     assert_eq!(table.rows.len(), 135);
     let mut c = preset("maxxii-indoor-turn").config;
     for (k, v) in [
-        ("phi", 0.4679),
+        ("phi", 0.4437),
         ("K", 1e-4),
         ("mu_x", 0.0),
-        ("k_v", 1.2496),
-        ("e_cp", -0.1003),
-        ("x_ref", -0.1668),
+        ("e_cp", 0.0885),
+        ("x_ref", 0.0705),
+        ("y_ref", -0.0141),
     ] {
         c.set(k, v).unwrap();
     }
     let s = tracksim_core::slip::score(&c, &table).unwrap();
-    assert!(s.beta_l_m_s < 0.02 && s.beta_r_m_s < 0.02, "{s:?}");
-    assert!(s.alpha_rad.unwrap() < 0.06, "{s:?}");
+    assert!(s.beta_l_m_s < 0.0105 && s.beta_r_m_s < 0.0135, "{s:?}");
+    assert!(s.alpha_rad.unwrap() < 0.035, "{s:?}");
 }

@@ -77,8 +77,9 @@ impl Sums {
     }
 }
 
-/// Kinematic prediction with a yaw efficiency `chi` (1: no slip at all).
-fn kinematic(c: &Config, row: &SlipRow, chi: f64) -> ([f64; 2], f64) {
+/// Kinematic prediction with a yaw efficiency `chi` (1: no slip at all), the forward speed taken
+/// at a point `y_ref` left of the centre line.
+fn kinematic(c: &Config, row: &SlipRow, [chi, y_ref]: [f64; 2]) -> ([f64; 2], f64) {
     let (r, b) = (
         c.params.vehicle.sprocket_radius_m,
         c.params.vehicle.half_track_m,
@@ -86,10 +87,33 @@ fn kinematic(c: &Config, row: &SlipRow, chi: f64) -> ([f64; 2], f64) {
     let [wl, wr] = row.omega_rad_s;
     let u = r * (wl + wr) / 2.0;
     let w = chi * r * (wr - wl) / (2.0 * b);
+    let u_p = u - w * y_ref;
     (
-        [r * wl - (u - b * w), r * wr - (u + b * w)],
-        (0.0f64).atan2(u),
+        [r * wl - (u_p - b * w), r * wr - (u_p + b * w)],
+        (0.0f64).atan2(u_p),
     )
+}
+
+/// The yaw efficiency and the measured point's lateral offset by least squares: with
+/// `w_k = r (w_R - w_L) / 2b`, `beta_l - (r w_L - u) = chi w_k (b + y_ref)` and
+/// `beta_r - (r w_R - u) = chi w_k (y_ref - b)`, linear in `chi b` and `chi y_ref`.
+fn fit_chi_y(c: &Config, rows: &[SlipRow]) -> [f64; 2] {
+    let (r, b) = (
+        c.params.vehicle.sprocket_radius_m,
+        c.params.vehicle.half_track_m,
+    );
+    let (mut sl, mut sr, mut den) = (0.0, 0.0, 0.0);
+    for row in rows {
+        let [wl, wr] = row.omega_rad_s;
+        let u = r * (wl + wr) / 2.0;
+        let wk = r * (wr - wl) / (2.0 * b);
+        sl += (row.beta_m_s[0] - (r * wl - u)) * wk;
+        sr += (row.beta_m_s[1] - (r * wr - u)) * wk;
+        den += wk * wk;
+    }
+    let (pl, pr) = (sl / den, sr / den);
+    let chi = (pl - pr) / (2.0 * b);
+    [chi, (pl + pr) / (2.0 * chi)]
 }
 
 fn fit_chi(c: &Config, rows: &[SlipRow]) -> f64 {
@@ -244,7 +268,19 @@ fn main() {
             1.0,
         ),
         (
-            "contact patch + k_v + e_cp + x_ref (mu_x 0)",
+            "contact patch + e_cp + x_ref + y_ref (no k_v, mu_x 0)",
+            no_rolling.clone(),
+            vec![
+                ("phi", 0.05, 1.4),
+                ("K", 1e-4, 0.1),
+                ("e_cp", -0.11, 0.11),
+                ("x_ref", -0.3, 0.3),
+                ("y_ref", -0.1, 0.1),
+            ],
+            1.0,
+        ),
+        (
+            "contact patch + k_v + e_cp + x_ref + y_ref (mu_x 0)",
             no_rolling.clone(),
             vec![
                 ("phi", 0.05, 1.4),
@@ -252,11 +288,25 @@ fn main() {
                 ("k_v", 0.0, 50.0),
                 ("e_cp", -0.11, 0.11),
                 ("x_ref", -0.3, 0.3),
+                ("y_ref", -0.1, 0.1),
             ],
             1.0,
         ),
         (
-            "contact patch + k_v + e_cp + reference point x_ref",
+            "contact patch + mu_x + e_cp + x_ref + y_ref",
+            base.clone(),
+            vec![
+                ("phi", 0.05, 1.4),
+                ("K", 1e-4, 0.1),
+                ("mu_x", 0.0, 0.5),
+                ("e_cp", -0.11, 0.11),
+                ("x_ref", -0.3, 0.3),
+                ("y_ref", -0.1, 0.1),
+            ],
+            1.0,
+        ),
+        (
+            "contact patch, all seven keys",
             base.clone(),
             vec![
                 ("phi", 0.05, 1.4),
@@ -265,32 +315,11 @@ fn main() {
                 ("k_v", 0.0, 50.0),
                 ("e_cp", -0.11, 0.11),
                 ("x_ref", -0.3, 0.3),
+                ("y_ref", -0.1, 0.1),
             ],
             1.0,
         ),
     ];
-    // the same two richest models, fitted trusting the slip velocities' difference over their
-    // common part (the data README: the difference is the reliable signal)
-    let mut variants = variants;
-    for (name, common) in [
-        (
-            "contact patch + k_v + e_cp + x_ref (mu_x 0), common part at 0.3",
-            0.3,
-        ),
-        (
-            "contact patch + k_v + e_cp + x_ref, common part at 0.3",
-            0.3,
-        ),
-    ] {
-        let of = if name.contains("(mu_x 0)") {
-            "contact patch + k_v + e_cp + x_ref (mu_x 0)"
-        } else {
-            "contact patch + k_v + e_cp + reference point x_ref"
-        };
-        let like = variants.iter().find(|v| v.0 == of).unwrap();
-        let v = (name, like.1.clone(), like.2.clone(), common);
-        variants.push(v);
-    }
     let repeats: u64 = std::env::args()
         .nth(2)
         .map_or(5, |v| v.parse().expect("REPEATS is a count"));
@@ -300,10 +329,11 @@ fn main() {
     println!("| model | fitted on all rows | CV beta_l m/s | CV beta_r m/s | CV alpha rad |");
     println!("|---|---|---|---|---|");
     // baselines
-    let (mut zeros, mut chis) = (Vec::new(), Vec::new());
+    let (mut zeros, mut chis, mut chis_y) = (Vec::new(), Vec::new(), Vec::new());
     for rep in 0..repeats {
         let mut zero = Sums::new();
         let mut chi = Sums::new();
+        let mut chi_y = Sums::new();
         for f in &folds(table.rows.len(), rep) {
             let test: Vec<SlipRow> = f.iter().map(|&k| table.rows[k]).collect();
             let train: Vec<SlipRow> = (0..table.rows.len())
@@ -311,21 +341,30 @@ fn main() {
                 .map(|k| table.rows[k])
                 .collect();
             let x = fit_chi(&c, &train);
+            let xy = fit_chi_y(&c, &train);
             for row in &test {
-                let (b0, a0) = kinematic(&c, row, 1.0);
+                let (b0, a0) = kinematic(&c, row, [1.0, 0.0]);
                 zero.add(&c, row, b0, a0);
-                let (b1, a1) = kinematic(&c, row, x);
+                let (b1, a1) = kinematic(&c, row, [x, 0.0]);
                 chi.add(&c, row, b1, a1);
+                let (b2, a2) = kinematic(&c, row, xy);
+                chi_y.add(&c, row, b2, a2);
             }
         }
         zeros.push(zero.rms());
         chis.push(chi.rms());
+        chis_y.push(chi_y.rms());
     }
     println!("| zero slip (kinematic) | - | {} |", cells(&zeros));
     println!(
         "| one-parameter yaw efficiency | chi = {:.3} | {} |",
         fit_chi(&c, &table.rows),
         cells(&chis)
+    );
+    let [chi, y_ref] = fit_chi_y(&c, &table.rows);
+    println!(
+        "| yaw efficiency + lateral point y_ref | chi = {chi:.3}, y_ref {y_ref:.4} m | {} |",
+        cells(&chis_y)
     );
     for (name, sc, keys, common) in &variants {
         let t0 = std::time::Instant::now();

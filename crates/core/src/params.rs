@@ -93,6 +93,10 @@ pub struct Params {
     /// ahead of the centre of gravity; only the reported side-slip angle uses it.
     #[cfg_attr(feature = "serde", serde(default))]
     pub reference_point_m: f64,
+    /// Where across the body side slip and slip velocities are measured, m left of the centre
+    /// of gravity (`y_ref`): the measured velocity there is `(u - w y_ref, v + w x_ref)`.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub reference_lateral_m: f64,
     /// Which track-terrain model gives the track forces.
     #[cfg_attr(feature = "serde", serde(default))]
     pub track_model: TrackModel,
@@ -120,6 +124,7 @@ impl Default for Params {
             speed_loop: crate::drive::SpeedLoop::default(),
             initial_pose: [0.0; 3],
             reference_point_m: 0.0,
+            reference_lateral_m: 0.0,
             track_model: TrackModel::PaperA,
             contact: crate::contact_patch::ContactPatch::default(),
             velocity_coupling: true,

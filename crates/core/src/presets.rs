@@ -235,14 +235,16 @@ macro_rules! paper_b {
 }
 
 /// What a fit of the MAXXII calibrates: the contact patch's friction, shear modulus and rolling
-/// resistance, the centre of pressure and the side slip's reference point (the slip-speed friction
-/// left out: nested cross-validation prefers the model without it, docs/validation-real.md).
+/// resistance, the centre of pressure and the measurement reference point, along and across the
+/// body (the slip-speed friction left out: cross-validation gains nothing from it,
+/// docs/validation-real.md).
 pub const MAXXII_CALIBRATION: &[(&str, f64, f64)] = &[
     ("phi", 0.05, 1.4),
     ("K", 1e-4, 0.1),
     ("mu_x", 0.0, 0.5),
     ("e_cp", -0.11, 0.11),
     ("x_ref", -0.3, 0.3),
+    ("y_ref", -0.1, 0.1),
 ];
 
 /// What a fit of the Warthog calibrates (chosen by cross-validation, docs/validation-real.md):

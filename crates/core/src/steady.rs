@@ -41,10 +41,12 @@ pub struct SteadyState {
     pub radius_m: Option<f64>,
     /// Each track's slip `i` (driving positive, paper A's definition).
     pub slip: [f64; 2],
-    /// Each track's slip velocity `beta = r w_sprocket - (u -/+ b w)`, m/s (positive when the
-    /// track runs faster than the ground under it).
+    /// Each track's slip velocity `beta = r w_sprocket - (u_p -/+ b w)`, m/s (positive when the
+    /// track runs faster than the ground under it), with `u_p = u - w y_ref` the forward speed at
+    /// the measurement reference point.
     pub beta_m_s: [f64; 2],
-    /// Side-slip angle `atan2(v + w x_ref, u)` at the measurement reference point `x_ref`, rad.
+    /// Side-slip angle `atan2(v + w x_ref, u - w y_ref)` at the measurement reference point
+    /// `(x_ref, y_ref)`, rad.
     pub alpha_rad: f64,
     /// Largest acceleration left, m/s^2 (or rad/s^2): how steady it is.
     pub residual: f64,
@@ -167,6 +169,8 @@ fn describe(model: &Model, om: [f64; 2], x: [f64; 3], residual: f64) -> SteadySt
     let [u, v, w] = x;
     let f = model.forces(0.0, u, v, w, om[0], om[1]);
     let speed = libm::hypot(u, v);
+    // the forward speed at the measurement reference point
+    let u_p = u - w * p.reference_lateral_m;
     SteadyState {
         omega_rad_s: om,
         u_m_s: u,
@@ -174,8 +178,8 @@ fn describe(model: &Model, om: [f64; 2], x: [f64; 3], residual: f64) -> SteadySt
         w_rad_s: w,
         radius_m: (w.abs() > 1e-9).then(|| -speed / w),
         slip: [f.left.slip, f.right.slip],
-        beta_m_s: [r * om[0] - (u - b * w), r * om[1] - (u + b * w)],
-        alpha_rad: libm::atan2(v + w * p.reference_point_m, u),
+        beta_m_s: [r * om[0] - (u_p - b * w), r * om[1] - (u_p + b * w)],
+        alpha_rad: libm::atan2(v + w * p.reference_point_m, u_p),
         residual,
     }
 }
@@ -345,6 +349,28 @@ fn polish<S: OdeSystem>(sys: &S, t: f64, y0: &[f64]) -> (Vec<f64>, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_reference_point_moves_only_what_is_measured_there() {
+        // the point (x_ref, y_ref) changes the reported slip velocities and side slip by the
+        // rigid-body velocity there, never the motion itself
+        let c = Config::default();
+        let at = |x: f64, y: f64| {
+            let mut cc = c;
+            cc.set("x_ref", x).unwrap();
+            cc.set("y_ref", y).unwrap();
+            steady_state(&cc, 7.65, 2.83, None).unwrap()
+        };
+        let (o, p) = (at(0.0, 0.0), at(0.2, -0.05));
+        assert_eq!([o.u_m_s, o.v_m_s, o.w_rad_s], [p.u_m_s, p.v_m_s, p.w_rad_s]);
+        let w = o.w_rad_s;
+        for k in 0..2 {
+            // u_p = u - w y_ref, so every slip velocity grows by w y_ref
+            assert!((p.beta_m_s[k] - o.beta_m_s[k] - w * -0.05).abs() < 1e-12);
+        }
+        let expect = libm::atan2(o.v_m_s + w * 0.2, o.u_m_s - w * -0.05);
+        assert!((p.alpha_rad - expect).abs() < 1e-12);
+    }
 
     #[test]
     fn agrees_with_a_long_run() {

@@ -50,6 +50,7 @@ const TYPICAL: &[(&str, f64, f64, bool)] = &[
     ("e_cp", -0.5, 0.5, false),
     ("k_v", 0.0, 10.0, false),
     ("x_ref", -1.0, 1.0, false),
+    ("y_ref", -0.5, 0.5, false),
 ];
 
 impl ParamSpec {

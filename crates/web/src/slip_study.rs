@@ -11,7 +11,7 @@ use tracksim_core::{
 };
 
 /// The keys offered for a slip fit: the contact-patch model's and the soil's.
-pub const SLIP_FIT_KEYS: &[&str] = &["phi", "K", "mu_x", "mu_y", "k_v", "e_cp", "x_ref"];
+pub const SLIP_FIT_KEYS: &[&str] = &["phi", "K", "mu_x", "mu_y", "k_v", "e_cp", "x_ref", "y_ref"];
 
 /// The model's steady states for one configuration.
 #[derive(Clone, Debug)]

@@ -426,6 +426,14 @@ pub const PARAMS: &[ParamSpec] = &[
         20.0,
         |c| c.params.reference_point_m
     ),
+    spec!(
+        "y_ref",
+        "m",
+        "measurement reference point left of the centre of gravity (slip velocities and side slip there)",
+        -20.0,
+        20.0,
+        |c| c.params.reference_lateral_m
+    ),
     ParamSpec {
         key: "as_printed",
         unit: "-",

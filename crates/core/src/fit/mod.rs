@@ -47,7 +47,7 @@ impl FreeParam {
     ///
     /// Offsets along the body, which may be 0 or negative, are bounded by the vehicle instead:
     /// the centre of pressure `e_cp` within `+-l/3` (the model's own limit), the measurement
-    /// reference point `x_ref` within `+-l` (on the vehicle).
+    /// reference point `x_ref` within `+-l` and `y_ref` within `+-b` (on the vehicle).
     pub fn around(key: &str, config: &crate::Config) -> Option<FreeParam> {
         let spec = crate::config::spec(key)?;
         let v = (spec.get)(config);
@@ -55,6 +55,10 @@ impl FreeParam {
         let (lo, hi) = match key {
             "e_cp" => (-l / 3.0, l / 3.0),
             "x_ref" => (-l, l),
+            "y_ref" => {
+                let b = config.params.vehicle.half_track_m;
+                (-b, b)
+            }
             _ if v > 0.0 => ((v * 0.25).max(spec.min), (v * 4.0).min(spec.max)),
             _ => (spec.min, spec.max),
         };

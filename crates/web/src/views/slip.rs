@@ -10,7 +10,7 @@ use crate::{
     slip_study::{Prediction, SLIP_FIT_KEYS},
 };
 
-/// The view's own state: which keys are free.
+/// The view's own state: which keys are free (at first the robot preset's calibration).
 #[derive(Clone, Debug)]
 pub struct SlipViewState {
     /// One flag per [`SLIP_FIT_KEYS`] key.
@@ -22,7 +22,11 @@ impl Default for SlipViewState {
         Self {
             free: SLIP_FIT_KEYS
                 .iter()
-                .map(|k| matches!(*k, "phi" | "k_v" | "e_cp" | "x_ref"))
+                .map(|k| {
+                    tracksim_core::presets::MAXXII_CALIBRATION
+                        .iter()
+                        .any(|c| c.0 == *k)
+                })
                 .collect(),
         }
     }
@@ -93,7 +97,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SlipViewState)
         ui.label(
             RichText::new(
                 "Bounds: a quarter to four times the current value within the valid range (e_cp within ±l/3, \
-                 x_ref within ±l). Levenberg-Marquardt on both slip velocities (m/s) and the side-slip angle \
+                 x_ref within ±l, y_ref within ±b). Levenberg-Marquardt on both slip velocities (m/s) and the side-slip angle \
                  at 0.1 m/s per rad over the moving rows.",
             )
             .small(),
