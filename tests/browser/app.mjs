@@ -35,6 +35,42 @@ async function check(name, fn) {
 }
 function assert(cond, msg) { if (!cond) throw new Error(msg); }
 
+// The RGBA pixels of an 8-bit RGB or RGBA PNG (a page screenshot): { width, height, at(x, y) }.
+function pngPixels(png) {
+  let off = 8; const idat = []; let width = 0, height = 0, type = 6;
+  while (off < png.length) {
+    const len = png.readUInt32BE(off); const kind = png.toString('ascii', off + 4, off + 8);
+    if (kind === 'IHDR') { width = png.readUInt32BE(off + 8); height = png.readUInt32BE(off + 12); type = png[off + 17]; }
+    if (kind === 'IDAT') idat.push(png.subarray(off + 8, off + 8 + len));
+    off += 12 + len;
+  }
+  const raw = inflateSync(Buffer.concat(idat));
+  const bpp = type === 6 ? 4 : 3, stride = width * bpp;
+  const out = Buffer.alloc(height * stride);
+  for (let y = 0; y < height; y++) {
+    const f = raw[y * (stride + 1)];
+    for (let i = 0; i < stride; i++) {
+      const x = raw[y * (stride + 1) + 1 + i];
+      const a = i >= bpp ? out[y * stride + i - bpp] : 0;
+      const b = y > 0 ? out[(y - 1) * stride + i] : 0;
+      const c = i >= bpp && y > 0 ? out[(y - 1) * stride + i - bpp] : 0;
+      let v;
+      if (f === 0) v = x; else if (f === 1) v = x + a; else if (f === 2) v = x + b;
+      else if (f === 3) v = x + ((a + b) >> 1);
+      else { const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c); v = x + (pa <= pb && pa <= pc ? a : pb <= pc ? b : c); }
+      out[y * stride + i] = v & 255;
+    }
+  }
+  return { width, height, at: (x, y) => [out[y * stride + x * bpp], out[y * stride + x * bpp + 1], out[y * stride + x * bpp + 2]] };
+}
+
+// WCAG contrast of two [r, g, b] colours.
+function contrast(a, b) {
+  const lum = c => { const l = c.map(v => { v /= 255; return v <= 0.04045 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4; }); return 0.2126 * l[0] + 0.7152 * l[1] + 0.0722 * l[2]; };
+  const [x, y] = [lum(a), lum(b)];
+  return (Math.max(x, y) + 0.05) / (Math.min(x, y) + 0.05);
+}
+
 // Fraction of non-zero bytes in a PNG's filtered scanlines: ~0 for a blank, single-colour image.
 function pngBusyness(png) {
   let off = 8; const idat = [];
@@ -58,12 +94,16 @@ const browser = await chromium.launchPersistentContext(userDir, {
 await mkdir(artefacts, { recursive: true });
 
 const consoleErrors = [];
+const firstFrames = [];
 async function openApp(url) {
   const page = await browser.newPage();
   page.on('console', m => { if (m.type() === 'error') consoleErrors.push(m.text()); });
   page.on('pageerror', e => consoleErrors.push(String(e)));
+  const t0 = Date.now();
   await page.goto(url);
   await page.waitForFunction(() => window.tracksim && JSON.parse(window.tracksim.state()).end, null, { timeout: 120000 });
+  firstFrames.push(Date.now() - t0);
+  console.log(`timing: first frame with a run ${Date.now() - t0} ms after the page was asked for`);
   return page;
 }
 const state = page => page.evaluate(() => JSON.parse(window.tracksim.state()));
@@ -143,6 +183,80 @@ await check('a CSV dropped on the canvas is overlaid too', async () => {
   assert(e.name === 'dropped.csv' && e.trajectory, 'figures: ' + JSON.stringify(e));
 });
 
+await check('loading a log keeps the controls panel as wide as it was', async () => {
+  await page.evaluate(() => window.tracksim.loadPreset('paper-a-right-turn'));
+  await page.waitForTimeout(300);
+  const before = (await state(page)).ui_rects.controls;
+  assert(before, 'no rect for the controls panel');
+  const csv = 't,x,y\n0,0,0\n1,0.6,-0.05\n2,1.1,-0.4\n3,1.3,-1.0\n';
+  const r = await page.evaluate(t => window.tracksim.loadCsv(t, 'a-log-with-a-rather-long-file-name-of-a-field-trial.csv'), csv);
+  assert(r === true, 'load: ' + r);
+  await page.waitForTimeout(300);
+  const after = (await state(page)).ui_rects.controls;
+  assert(Math.abs(after[2] - before[2]) < 1, `the controls panel went from ${before[2]} to ${after[2]} px wide`);
+});
+
+await check('a pinned run is drawn in a colour that reads on the light theme', async () => {
+  await page.evaluate(() => window.tracksim.loadPreset('paper-a-right-turn'));
+  assert(await page.evaluate(() => window.tracksim.setTheme('light')) === true, 'setTheme');
+  assert(await page.evaluate(() => window.tracksim.pin('before')) === true, 'pin');
+  assert(await page.evaluate(() => window.tracksim.setParam('mu_y', 0.3)) === true, 'setParam');
+  await page.waitForTimeout(500);
+  const st = await state(page);
+  assert(st.theme === 'light', 'theme ' + st.theme);
+  const pin = st.colours.before, bg = st.colours.background;
+  assert(pin && bg, 'colours ' + JSON.stringify(st.colours));
+  assert(contrast(pin, bg) >= 3, `pin ${pin} on ${bg}: contrast ${contrast(pin, bg).toFixed(2)}`);
+  // and it is on screen: pixels of the pin's colour inside the X-Y plot
+  const rect = st.ui_rects['path-plot'];
+  assert(rect, 'no path-plot rect');
+  const shot = pngPixels(await page.screenshot({ path: join(artefacts, 'pinned-light.png') }));
+  const dpr = shot.width / 1280;
+  let hits = 0;
+  for (let y = Math.ceil(rect[1] * dpr); y < (rect[1] + rect[3]) * dpr && y < shot.height; y += 1)
+    for (let x = Math.ceil(rect[0] * dpr); x < (rect[0] + rect[2]) * dpr && x < shot.width; x += 1) {
+      const c = shot.at(x, y);
+      if (Math.abs(c[0] - pin[0]) + Math.abs(c[1] - pin[1]) + Math.abs(c[2] - pin[2]) < 60) hits++;
+    }
+  assert(hits > 50, `only ${hits} pixels of the pin's colour in the plot`);
+  // measured runs and teaching overlays never share a colour
+  const teaching = ['thrust', 'resistance', 'lateral friction', 'd_s', 'centre of rotation'].map(k => String(st.colours[k]));
+  for (const e of st.errors) assert(!teaching.includes(String(st.colours[e.name])), `${e.name} in a teaching colour`);
+  await page.evaluate(() => window.tracksim.setTheme('dark'));
+});
+
+await check('tabs, lessons and presenter mode through the hook', async () => {
+  const tabs = await page.evaluate(() => window.tracksim.tabs());
+  assert(tabs.length === 10 && tabs.includes('time-series') && tabs.includes('patch'), 'tabs ' + tabs);
+  for (const t of tabs) {
+    assert(await page.evaluate(n => window.tracksim.setTab(n), t) === true, 'setTab ' + t);
+    await page.waitForTimeout(150);
+    const st = await state(page);
+    assert(st.tab === t, `tab ${st.tab} after setTab(${t})`);
+    assert(st.ui_rects[`${t}-plot`], `no ${t}-plot rect`);
+  }
+  assert(typeof await page.evaluate(() => window.tracksim.setTab('nope')) === 'string', 'a bad tab is refused');
+  const lessons = await page.evaluate(() => window.tracksim.lessons());
+  assert(lessons.length >= 8, 'lessons ' + lessons);
+  assert(await page.evaluate(n => window.tracksim.startLesson(n), lessons[0]) === true, 'startLesson');
+  let st = await state(page);
+  assert(st.lesson && st.lesson.name === lessons[0] && st.lesson.step === 0 && st.lesson.steps >= 3, 'lesson ' + JSON.stringify(st.lesson));
+  assert(await page.evaluate(() => window.tracksim.lessonStep(1)) === true, 'lessonStep');
+  await page.waitForTimeout(200);
+  st = await state(page);
+  assert(st.lesson.step === 1 && st.ui_rects['control:' + st.lesson.control], 'step 1 and its control ' + JSON.stringify(st.lesson));
+  assert(typeof await page.evaluate(() => window.tracksim.lessonStep(99)) === 'string', 'a step past the end is refused');
+  assert(await page.evaluate(() => window.tracksim.presenter(true)) === true, 'presenter');
+  await page.waitForTimeout(300);
+  st = await state(page);
+  assert(st.presenter && st.text_px >= 20, `presenter text ${st.text_px} px`);
+  await page.screenshot({ path: join(artefacts, 'presenter.png') });
+  await page.evaluate(() => window.tracksim.presenter(false));
+  await page.waitForTimeout(200);
+  st = await state(page);
+  assert(!st.presenter && st.text_px < 20, 'presenter off: ' + st.text_px);
+});
+
 await check('a shared link restores the same end point', async () => {
   await page.evaluate(() => window.tracksim.loadPreset('paper-a-left-turn'));
   await page.evaluate(() => window.tracksim.setParam('K', 0.01));
@@ -188,7 +302,7 @@ await check('a slip table loads and a six-key slip fit finishes under 5 s (timed
   assert(doc.ms < 5000, `the slip fit took ${doc.ms.toFixed(0)} ms`);
 });
 
-const timing = { recompute_ms: [], frame_ms: [], fit: fitTiming, slip_fit: slipTiming, paper_b_ms: {}, big_log: {} };
+const timing = { first_frame_ms: firstFrames, recompute_ms: [], frame_ms: [], fit: fitTiming, slip_fit: slipTiming, paper_b_ms: {}, big_log: {} };
 await check('paper B presets appear within 0.3 s', async () => {
   for (const name of ['paper-b-pivot-turn-v1', 'paper-b-single-side-turn-v1', 'paper-b-straight-v3']) {
     const ms = await page.evaluate(async n => {

@@ -73,11 +73,11 @@ fn presets_and_tabs_respond() {
     h.run();
     h.get_by_label("Model terms").click();
     h.run();
-    assert_eq!(h.state().tab, Tab::Terms);
+    assert_eq!(h.state().session.borrow().ui().tab, Tab::Terms);
     h.get_by_label("turning-centre offset d_s");
     h.get_by_label("Time series").click();
     h.run();
-    assert_eq!(h.state().tab, Tab::TimeSeries);
+    assert_eq!(h.state().session.borrow().ui().tab, Tab::TimeSeries);
 }
 
 #[test]

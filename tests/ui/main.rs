@@ -5,6 +5,8 @@
 
 mod controls;
 mod demos;
+mod lessons;
+mod tabs;
 mod views;
 
 use egui::accesskit::Role;

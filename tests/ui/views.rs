@@ -11,7 +11,7 @@ fn snapshot_main_screen_and_time_series() {
     h.state().session.borrow_mut().set_playback_t(6.0);
     h.run();
     h.snapshot("main_screen");
-    h.state_mut().tab = Tab::TimeSeries;
+    h.state().session.borrow_mut().ui_mut().tab = Tab::TimeSeries;
     h.run();
     h.snapshot("time_series");
 }
@@ -22,7 +22,7 @@ fn sizing_tab_shows_paper_b_table_2() {
     h.run();
     h.get_by_label("Motor sizing (paper B)").click();
     h.run();
-    assert_eq!(h.state().tab, Tab::Sizing);
+    assert_eq!(h.state().session.borrow().ui().tab, Tab::Sizing);
     h.get_by_label("P_e rated power per motor (eq 1)");
     h.get_by_label("35.53");
     h.get_by_label("1035.00");
@@ -98,7 +98,7 @@ fn slip_tab_loads_a_table_fits_and_applies() {
         text: Ok(include_str!("../../data/maxxii-indoor/slip-train.csv").into()),
     });
     h.run();
-    assert_eq!(h.state().tab, Tab::Slip);
+    assert_eq!(h.state().session.borrow().ui().tab, Tab::Slip);
     h.get_by_label_contains("slip-train.csv: 135 rows");
     h.get_by_label_contains("current settings: RMS beta_l");
     h.snapshot("slip_view");
@@ -195,7 +195,7 @@ fn snapshot_pinned_runs_beside_the_current_one() {
     h.get_by_label_contains("pin 1: end");
     assert_eq!(h.state().session.borrow().pins().len(), 1);
     h.snapshot("pinned");
-    h.state_mut().tab = Tab::TimeSeries;
+    h.state().session.borrow_mut().ui_mut().tab = Tab::TimeSeries;
     h.run();
     h.get_by_label_contains("u (pin 1)");
 }
@@ -223,7 +223,7 @@ fn segments_tab_opens_a_segmented_log_and_fits_all_segments() {
     });
     // the figures come in a few segments a frame
     h.run_steps(2);
-    assert_eq!(h.state().tab, Tab::Segments);
+    assert_eq!(h.state().session.borrow().ui().tab, Tab::Segments);
     h.get_by_label_contains("windows.csv: 4 segments by `window`");
     for _ in 0..200 {
         h.step();
@@ -287,4 +287,44 @@ fn segments_tab_opens_a_segmented_log_and_fits_all_segments() {
         .soil
         .friction_angle_rad;
     assert_eq!(phi, fitted[0].1);
+}
+
+#[test]
+fn snapshot_the_no_slip_path_and_the_centres_of_rotation() {
+    // the right turn at 5 s: the kinematic circle inside the simulated path, the three centres
+    // on their line with their distances, the heading in degrees
+    let mut a = app("paper-a-right-turn");
+    a.show_timing = false;
+    a.path_view.centres = true;
+    let mut h = gpu_harness(a, (1280.0, 800.0));
+    h.state().session.borrow_mut().set_playback_t(5.0);
+    h.state().session.borrow_mut().ui_mut().degrees = true;
+    h.run();
+    // (plot text is painted, not in the accessibility tree: the snapshot shows the labels)
+    h.get_by_label_contains("°/s");
+    h.snapshot("teaching_overlays");
+}
+
+#[test]
+fn snapshot_inside_the_contact_patch() {
+    // the MAXXII turning left at 5 s on the contact-patch model: both patches' stress and
+    // sliding, and the resultants; on paper A's lumped model the view offers the switch
+    let mut a = app("maxxii-indoor-turn");
+    a.show_timing = false;
+    let mut h = gpu_harness(a, (1280.0, 800.0));
+    h.state().session.borrow_mut().set_playback_t(5.0);
+    h.state().session.borrow_mut().ui_mut().tab = Tab::Patch;
+    h.run();
+    h.get_by_label_contains("left track: thrust F_x");
+    assert!(h.state().session.borrow().ui_rect("patch-plot").is_some());
+    h.snapshot("contact_patch");
+    h.state().session.borrow_mut().load_preset("paper-a-right-turn").unwrap();
+    h.run();
+    h.get_by_label("Use the contact-patch model (track_model = 1)").click();
+    h.run();
+    assert_eq!(
+        h.state().session.borrow().settings().config.params.track_model,
+        tracksim_core::params::TrackModel::ContactPatch
+    );
+    h.get_by_label_contains("left track: thrust F_x");
 }

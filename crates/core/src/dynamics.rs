@@ -146,6 +146,43 @@ impl Model {
         m
     }
 
+    /// Both patches of the contact-patch model at one state, for showing them: `n` points of each
+    /// track (`[left, right]`, rear to front) with their sliding and stress
+    /// ([`Patch::point`]), and each track's resultant ([`Patch::forces`]), on the configuration's
+    /// own soil (a ground map's pieces are not resolved here).
+    pub fn patch_points(
+        &self,
+        u: f64,
+        v: f64,
+        w: f64,
+        omega_l_rad_s: f64,
+        omega_r_rad_s: f64,
+        n: usize,
+    ) -> [(alloc::vec::Vec<crate::contact_patch::PointState>, crate::contact_patch::PatchForces); 2] {
+        let p = &self.params;
+        let (b, l, r) = (
+            p.vehicle.half_track_m,
+            p.vehicle.half_length_m,
+            p.vehicle.sprocket_radius_m,
+        );
+        let patch = &self.terrain.patch;
+        let side = |y_m: f64, omega: f64| {
+            let t = Track {
+                y_m,
+                belt_m_s: r * omega,
+                load_n: self.normal_load_n,
+            };
+            let pts = (0..n.max(1))
+                .map(|k| {
+                    let s = -l + (k as f64 + 0.5) * 2.0 * l / n.max(1) as f64;
+                    patch.point(&t, u, v, w, s)
+                })
+                .collect();
+            (pts, patch.forces(&t, u, v, w))
+        };
+        [side(b, omega_l_rad_s), side(-b, omega_r_rad_s)]
+    }
+
     /// Normal load on one track on `slope`, `W_t = m g cos(alpha) / 2`, in N.
     pub fn normal_load_on(&self, slope: &crate::slope::Slope) -> f64 {
         let v = &self.params.vehicle;

@@ -3,7 +3,7 @@
 
 use std::{cell::RefCell, rc::Rc};
 
-use egui::{Color32, RichText};
+use egui::RichText;
 use tracksim_core::presets;
 
 use crate::{
@@ -21,35 +21,20 @@ pub const STORAGE_KEY: &str = "tracksim-settings";
 /// Below this width (points) the controls fold into a collapsible panel above the views.
 pub const NARROW_WIDTH: f32 = 720.0;
 
-/// Which view the central panel shows.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Tab {
-    /// The X-Y path.
-    Path,
-    /// Signals over time.
-    TimeSeries,
-    /// The model's terms at the playback time.
-    Terms,
-    /// Paper B's drive-motor sizing beside its Table 2.
-    Sizing,
-    /// Fit to a measurement, and the sensitivity of the path.
-    Fit,
-    /// A real robot's measured steady-state slip against the model, and a fit to it.
-    Slip,
-    /// A log of many runs, each predicted from its own start, and a fit over all of them.
-    Segments,
-    /// Follow a path in closed loop.
-    Follow,
-    /// Drive the vehicle live.
-    Drive,
-}
+pub use crate::ui_state::Tab;
+
+/// Storage key of the remembered page choices (theme, presenter mode, the tour seen).
+const UI_KEY: &str = "tracksim.ui";
+
+/// Body text size (points) at zoom 1 (egui's default body font).
+pub const BODY_TEXT_PT: f32 = 12.5;
+/// The smallest body text presenter mode shows, in CSS pixels.
+pub const PRESENTER_TEXT_PX: f32 = 20.0;
 
 /// The app.
 pub struct TracksimApp {
     /// The state, shared with the scripting hook on the web.
     pub session: Rc<RefCell<Session>>,
-    /// The view shown.
-    pub tab: Tab,
     /// Playback running.
     pub playing: bool,
     /// Presentation zoom (1 = normal).
@@ -79,7 +64,6 @@ impl TracksimApp {
     pub fn with_session(session: Session) -> Self {
         Self {
             session: Rc::new(RefCell::new(session)),
-            tab: Tab::Path,
             playing: false,
             zoom: 1.0,
             inbox: Inbox::default(),
@@ -111,7 +95,32 @@ impl TracksimApp {
                 .and_then(|text| serde_json::from_str::<crate::Settings>(&text).ok())
                 .filter(|s| s.config.validate().is_ok());
         }
+        let lesson = platform::url_fragment().and_then(|f| crate::lesson::from_fragment(&f));
         let app = Self::with_session(Session::new(settings.unwrap_or_default()));
+        let remembered = cc
+            .storage
+            .and_then(|s| s.get_string(UI_KEY))
+            .and_then(|text| serde_json::from_str(&text).ok());
+        {
+            let mut s = app.session.borrow_mut();
+            if let Some(r) = remembered {
+                s.ui_mut().remembered = r;
+            }
+            // a first visit gets the tour (not when a link opens a lesson, nor for a test's
+            // automated browser)
+            if !s.ui().remembered.tour_done && lesson.is_none() && !platform::automated() {
+                s.start_tour();
+            }
+            match lesson {
+                Some(Ok(l)) => {
+                    if let Ok(text) = serde_json::to_string(&l) {
+                        let _ = s.load_lesson(&text);
+                    }
+                }
+                Some(Err(e)) => s.report(SessionError::File(e)),
+                None => {}
+            }
+        }
         if let Some(memory) = cc
             .storage
             .and_then(|s| s.get_string(COLUMNS_KEY))
@@ -138,10 +147,7 @@ impl TracksimApp {
                 .map_err(SessionError::File)
                 .and_then(|text| match f.kind {
                     FileKind::Measured => {
-                        if tracksim_core::slip::SlipTable::looks_like(&text) {
-                            self.tab = Tab::Slip;
-                        } else if s.segment_column_of(&text).is_some() {
-                            self.tab = Tab::Segments;
+                        if s.segment_column_of(&text).is_some() {
                             self.segments_view = Default::default();
                         }
                         s.load_csv(&f.name, &text)
@@ -158,7 +164,8 @@ impl TracksimApp {
     /// The whole UI for one frame.
     pub fn show(&mut self, ui: &mut egui::Ui) {
         let ctx = ui.ctx().clone();
-        ctx.set_zoom_factor(self.zoom);
+        self.session.borrow_mut().clear_rects();
+        self.apply_page_choices(&ctx);
         self.take_incoming(&ctx);
         let busy_run = self.session.borrow_mut().update();
         let busy_fit = self.session.borrow_mut().update_fit();
@@ -176,54 +183,85 @@ impl TracksimApp {
             ctx.request_repaint();
         }
         if std::mem::take(&mut self.session.borrow_mut().drive_mut().show_requested) {
-            self.tab = Tab::Drive;
+            self.session.borrow_mut().ui_mut().tab = Tab::Drive;
         }
         let narrow = ctx.content_rect().width() < NARROW_WIDTH;
+        let presenter = self.session.borrow().ui().remembered.presenter;
 
         egui::Panel::top("top").show(ui, |ui| self.top_bar(ui, narrow));
         egui::Panel::bottom("playback").show(ui, |ui| self.playback_bar(ui));
+        if self.session.borrow().lesson().is_some() {
+            egui::Panel::bottom("lesson").show(ui, |ui| {
+                panels::lesson::show(ui, &mut self.session.borrow_mut())
+            });
+        }
+        let controls = |ui: &mut egui::Ui, s: &mut Session| {
+            if presenter {
+                panels::controls::show_chosen(ui, s)
+            } else {
+                panels::controls::show(ui, s)
+            }
+        };
         if narrow {
             if self.controls_open {
                 egui::Panel::top("controls_narrow")
                     .resizable(true)
                     .default_size(280.0)
                     .show(ui, |ui| {
-                        egui::ScrollArea::vertical().show(ui, |ui| {
-                            panels::controls::show(ui, &mut self.session.borrow_mut())
-                        });
+                        egui::ScrollArea::vertical()
+                            .show(ui, |ui| controls(ui, &mut self.session.borrow_mut()));
                     });
             }
         } else {
-            egui::Panel::left("controls")
-                .resizable(true)
-                .default_size(330.0)
+            // a fixed width: what is loaded never moves the tabs
+            let r = egui::Panel::left("controls")
+                .resizable(false)
+                .exact_size(if presenter { 300.0 } else { 330.0 })
                 .show(ui, |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| {
-                        panels::controls::show(ui, &mut self.session.borrow_mut())
-                    });
+                    egui::ScrollArea::vertical()
+                        .show(ui, |ui| controls(ui, &mut self.session.borrow_mut()));
                 });
+            self.record_rect(ui, "controls", r.response.rect);
         }
         egui::CentralPanel::default().show(ui, |ui| {
             self.messages(ui);
+            let mut tab = self.session.borrow().ui().tab;
             // wrapped, so that on a phone the tabs take two lines instead of widening the view
             ui.horizontal_wrapped(|ui| {
-                ui.selectable_value(&mut self.tab, Tab::Path, "X-Y path");
-                ui.selectable_value(&mut self.tab, Tab::TimeSeries, "Time series");
-                ui.selectable_value(&mut self.tab, Tab::Terms, "Model terms");
-                ui.selectable_value(&mut self.tab, Tab::Sizing, "Motor sizing (paper B)");
-                ui.selectable_value(&mut self.tab, Tab::Fit, "Fit & sensitivity");
-                ui.selectable_value(&mut self.tab, Tab::Slip, "Slip (real robot)");
-                ui.selectable_value(&mut self.tab, Tab::Segments, "Segments (real robot)");
-                ui.selectable_value(&mut self.tab, Tab::Follow, "Follow a path");
-                ui.selectable_value(&mut self.tab, Tab::Drive, "Drive");
+                for t in Tab::ALL {
+                    ui.selectable_value(&mut tab, t, t.label());
+                }
             });
+            self.session.borrow_mut().ui_mut().tab = tab;
             ui.separator();
-            match self.tab {
+            // each tab its own id space: a view's scroll offset does not carry into the next
+            let view = ui
+                .push_id(tab.name(), |ui| self.view(ui, tab))
+                .response
+                .rect;
+            let name = format!("{}-plot", tab.name());
+            // a view that drew a main plot recorded it this frame; otherwise its whole area
+            if self.session.borrow().ui_rect(&name).is_none() {
+                self.record_rect(ui, &name, view);
+            }
+        });
+        panels::tour::show(&ctx, &mut self.session.borrow_mut());
+        // error figures of big overlays: computed at the end of the first frame without a new run
+        if self.session.borrow_mut().end_frame() {
+            ctx.request_repaint();
+        }
+    }
+
+    /// The view of `tab`.
+    fn view(&mut self, ui: &mut egui::Ui, tab: Tab) {
+        {
+            match tab {
                 Tab::Path => {
                     views::path::show(ui, &mut self.session.borrow_mut(), &mut self.path_view)
                 }
                 Tab::TimeSeries => views::time_series::show(ui, &mut self.session.borrow_mut()),
                 Tab::Terms => views::terms::show(ui, &mut self.session.borrow_mut()),
+                Tab::Patch => views::contact::show(ui, &mut self.session.borrow_mut()),
                 Tab::Sizing => views::sizing::show(ui, &mut self.session.borrow_mut()),
                 Tab::Fit => {
                     let mut s = self.session.borrow_mut();
@@ -245,11 +283,48 @@ impl TracksimApp {
                     views::drive::show(ui, &mut self.session.borrow_mut(), &mut self.drive_view)
                 }
             }
-        });
-        // error figures of big overlays: computed at the end of the first frame without a new run
-        if self.session.borrow_mut().end_frame() {
-            ctx.request_repaint();
         }
+    }
+
+    /// Apply the theme, the zoom (presenter mode's large text) and high contrast; say what they
+    /// give in CSS pixels.
+    fn apply_page_choices(&mut self, ctx: &egui::Context) {
+        let (theme, presenter) = {
+            let s = self.session.borrow();
+            (s.ui().remembered.theme, s.ui().remembered.presenter)
+        };
+        let mut visuals = match theme {
+            crate::ui_state::Theme::Dark => egui::Visuals::dark(),
+            crate::ui_state::Theme::Light => egui::Visuals::light(),
+        };
+        let zoom = if presenter {
+            self.zoom.max(PRESENTER_TEXT_PX / BODY_TEXT_PT)
+        } else {
+            self.zoom
+        };
+        if presenter {
+            // high contrast: pure text colour, stronger lines
+            visuals.override_text_color = Some(match theme {
+                crate::ui_state::Theme::Dark => egui::Color32::WHITE,
+                crate::ui_state::Theme::Light => egui::Color32::BLACK,
+            });
+            visuals.widgets.noninteractive.bg_stroke.width = 1.5;
+            visuals.widgets.inactive.fg_stroke.width = 2.0;
+        }
+        let egui_theme = match theme {
+            crate::ui_state::Theme::Dark => egui::Theme::Dark,
+            crate::ui_state::Theme::Light => egui::Theme::Light,
+        };
+        if ctx.theme() != egui_theme {
+            ctx.set_theme(egui_theme);
+        }
+        if ctx.global_style().visuals != visuals {
+            ctx.set_visuals_of(egui_theme, visuals);
+        }
+        ctx.set_zoom_factor(zoom);
+        let mut s = self.session.borrow_mut();
+        s.ui_mut().zoom = zoom;
+        s.ui_mut().text_px = BODY_TEXT_PT * zoom;
     }
 
     fn top_bar(&mut self, ui: &mut egui::Ui, narrow: bool) {
@@ -259,7 +334,7 @@ impl TracksimApp {
                 ui.toggle_value(&mut self.controls_open, "Controls");
             }
             let current = self.session.borrow().settings().preset.clone();
-            egui::ComboBox::from_label("preset")
+            let preset = egui::ComboBox::from_label("preset")
                 .selected_text(current.as_str())
                 .show_ui(ui, |ui| {
                     for p in presets::PRESETS {
@@ -272,6 +347,7 @@ impl TracksimApp {
                         }
                     }
                 });
+            self.record_rect(ui, "preset", preset.response.rect);
             if ui.button("Reset to preset").clicked() {
                 let _ = self.session.borrow_mut().load_preset(&current);
             }
@@ -283,19 +359,27 @@ impl TracksimApp {
             if open.clicked() {
                 platform::open_file(FileKind::Measured, &self.inbox, ui.ctx());
             }
-            if ui.button("Export run CSV").clicked() {
-                let text = self.session.borrow().run().map(tracksim_core::Run::to_csv);
-                if let Some(text) = text {
-                    self.report(platform::save_file("tracksim-run.csv", &text));
+            ui.menu_button("File", |ui| {
+                if ui.button("Export run CSV").clicked() {
+                    let text = self.session.borrow().run().map(tracksim_core::Run::to_csv);
+                    if let Some(text) = text {
+                        self.report(platform::save_file("tracksim-run.csv", &text));
+                    }
+                    ui.close();
                 }
-            }
-            if ui.button("Export parameters").clicked() {
-                let text = self.session.borrow().params_json();
-                self.report(platform::save_file("tracksim-parameters.json", &text));
-            }
-            if ui.button("Load parameters…").clicked() {
-                platform::open_file(FileKind::Params, &self.inbox, ui.ctx());
-            }
+                if ui.button("Export parameters").clicked() {
+                    let text = self.session.borrow().params_json();
+                    self.report(platform::save_file("tracksim-parameters.json", &text));
+                    ui.close();
+                }
+                if ui
+                    .button("Load parameters, a ground map or a lesson…")
+                    .clicked()
+                {
+                    platform::open_file(FileKind::Params, &self.inbox, ui.ctx());
+                    ui.close();
+                }
+            });
             if ui
                 .button("Copy link")
                 .on_hover_text("a link whose URL holds every parameter")
@@ -306,8 +390,39 @@ impl TracksimApp {
                 self.status = "link copied".into();
             }
             ui.separator();
-            ui.label("Text size");
-            if ui.button("A−").clicked() {
+            let lessons = ui
+                .menu_button("Lessons", |ui| self.lessons_menu(ui))
+                .response;
+            self.record_rect(ui, "lessons", lessons.rect);
+            let mut presenter = self.session.borrow().ui().remembered.presenter;
+            if ui
+                .toggle_value(&mut presenter, "Presenter")
+                .on_hover_text("large text, the plot and only the chosen controls, high contrast")
+                .changed()
+            {
+                self.session.borrow_mut().set_presenter(presenter);
+            }
+            let light =
+                self.session.borrow().ui().remembered.theme == crate::ui_state::Theme::Light;
+            if ui
+                .button(if light { "Dark" } else { "Light" })
+                .on_hover_text("switch the colour theme")
+                .clicked()
+            {
+                let _ = self
+                    .session
+                    .borrow_mut()
+                    .set_theme(if light { "dark" } else { "light" });
+            }
+            if ui
+                .button("?")
+                .on_hover_text("the tour of the page")
+                .clicked()
+            {
+                self.session.borrow_mut().start_tour();
+            }
+            ui.separator();
+            if ui.button("A−").on_hover_text("smaller text").clicked() {
                 self.zoom = (self.zoom - 0.25).max(0.75);
             }
             if ui
@@ -318,6 +433,39 @@ impl TracksimApp {
                 self.zoom = (self.zoom + 0.25).min(3.0);
             }
         });
+    }
+
+    /// The Lessons menu: every lesson, opening a lesson file, and the link to the one in progress.
+    fn lessons_menu(&mut self, ui: &mut egui::Ui) {
+        let names = self.session.borrow().lesson_names();
+        for name in names {
+            if ui.button(&name).clicked() {
+                let _ = self.session.borrow_mut().start_lesson(&name);
+                ui.close();
+            }
+        }
+        ui.separator();
+        if ui
+            .button("Open a lesson file…")
+            .on_hover_text("a lesson in JSON (docs/lessons.md); dropping it on the page works too")
+            .clicked()
+        {
+            platform::open_file(FileKind::Params, &self.inbox, ui.ctx());
+            ui.close();
+        }
+        let lesson = self.session.borrow().lesson().map(|p| p.lesson.clone());
+        if let Some(l) = lesson {
+            if ui
+                .button("Copy a link to this lesson")
+                .on_hover_text("the link holds the whole lesson: send it to the class")
+                .clicked()
+            {
+                ui.ctx()
+                    .copy_text(platform::share_link(&crate::lesson::fragment(&l)));
+                self.status = "lesson link copied".into();
+                ui.close();
+            }
+        }
     }
 
     fn record_rect(&self, ui: &egui::Ui, name: &str, r: egui::Rect) {
@@ -357,7 +505,7 @@ impl TracksimApp {
                 SessionError::Run(_) => "Run",
                 SessionError::Missing(_) => "Not available",
             };
-            ui.label(RichText::new(format!("{head}: {e}")).color(Color32::from_rgb(220, 50, 50)));
+            ui.label(RichText::new(format!("{head}: {e}")).color(crate::palette::ERROR));
         }
         if !self.status.is_empty() {
             ui.label(RichText::new(&self.status).weak());
@@ -383,8 +531,25 @@ impl TracksimApp {
                 self.playing = !self.playing;
             }
             let mut s = self.session.borrow_mut();
+            // while driving, the bar says where the driven vehicle is, not the static run
+            let driving = s.ui().tab == Tab::Drive;
+            if let (true, Some(live)) = (driving, s.drive().live.as_ref()) {
+                if let Some(sm) = live.samples().last() {
+                    ui.label(format!(
+                        "driving: t {:.2} s  x {:.3} m  y {:.3} m  ψ {:.3} rad  u {:.3} m/s  w {:.3} rad/s",
+                        sm.t, sm.x, sm.y, sm.psi, sm.u, sm.w
+                    ));
+                }
+                return;
+            }
             let t_end = s.end_point().map_or(0.0, |e| e.t);
             let mut t = s.playback_t();
+            if !self.playing && t == 0.0 {
+                ui.label(
+                    RichText::new("press Play to watch the vehicle drive the run")
+                        .color(crate::palette::NOTE),
+                );
+            }
             if ui
                 .add(
                     egui::Slider::new(&mut t, 0.0..=t_end.max(1e-3))
@@ -395,10 +560,21 @@ impl TracksimApp {
             {
                 s.set_playback_t(t);
             }
+            let degrees = s.ui().degrees;
             if let Some(sm) = s.playback_sample() {
+                let heading = if degrees {
+                    format!("{:.1}°", sm.psi.to_degrees())
+                } else {
+                    format!("{:.3} rad", sm.psi)
+                };
+                let rate = if degrees {
+                    format!("{:.1} °/s", sm.w.to_degrees())
+                } else {
+                    format!("{:.3} rad/s", sm.w)
+                };
                 ui.label(format!(
-                    "x {:.3} m  y {:.3} m  ψ {:.3} rad  u {:.3} m/s  w {:.3} rad/s",
-                    sm.x, sm.y, sm.psi, sm.u, sm.w
+                    "x {:.3} m  y {:.3} m  ψ {heading}  u {:.3} m/s  w {rate}",
+                    sm.x, sm.y, sm.u
                 ));
             }
         });
@@ -421,6 +597,9 @@ impl eframe::App for TracksimApp {
         }
         if let Ok(text) = serde_json::to_string(&self.session.borrow().column_memory()) {
             storage.set_string(COLUMNS_KEY, text);
+        }
+        if let Ok(text) = serde_json::to_string(&self.session.borrow().ui().remembered) {
+            storage.set_string(UI_KEY, text);
         }
     }
 

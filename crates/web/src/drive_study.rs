@@ -7,6 +7,10 @@ use tracksim_core::{drive::Transmitter, live::LiveRun, Config};
 /// The receiver's frame rate, Hz.
 pub const RECEIVER_HZ: f64 = 50.0;
 
+/// The most wall-clock time one frame advances the run by, s: a machine slower than 4 frames a
+/// second drives slower than real time, and says so ([`DriveStudy::realtime`]).
+pub const MAX_FRAME_S: f64 = 0.25;
+
 /// The live-driving state.
 #[derive(Clone, Debug, Default)]
 pub struct DriveStudy {
@@ -24,6 +28,9 @@ pub struct DriveStudy {
     pub source: &'static str,
     /// The Drive view was asked for (by the page's hook); the app shows it and clears this.
     pub show_requested: bool,
+    /// The real-time factor of the last frames (simulated time over the time asked for,
+    /// smoothed): below 1 when frames come slower than [`MAX_FRAME_S`].
+    pub realtime: f64,
 }
 
 impl DriveStudy {
@@ -60,7 +67,18 @@ impl DriveStudy {
             return Ok(());
         };
         let speed = if self.slow_motion { 0.25 } else { 1.0 };
-        let dt = wall_dt_s.clamp(0.0, 0.1) * speed;
+        let wall = wall_dt_s.max(0.0);
+        let dt = wall.min(MAX_FRAME_S) * speed;
+        let factor = if wall > 0.0 {
+            wall.min(MAX_FRAME_S) / wall
+        } else {
+            1.0
+        };
+        self.realtime = if self.realtime > 0.0 {
+            0.8 * self.realtime + 0.2 * factor
+        } else {
+            factor
+        };
         self.bytes = self.transmitter.bytes(throttle, steering);
         let target = live.time_s() + dt;
         live.drive_until(target, self.bytes.0, self.bytes.1)

@@ -64,8 +64,18 @@ pub struct Footprint {
     pub icr: Option<[f64; 2]>,
 }
 
-/// Metres of arrow per newton of thrust or resistance.
-pub const FORCE_SCALE_M_PER_N: f64 = 1.0 / 1000.0;
+/// Metres of arrow per newton of thrust or resistance, scaled to the vehicle: a force equal to
+/// one track's share of the weight, `W / 2`, draws as the half length `l`. Light robots and
+/// 60 t crawlers then show arrows of the same size against their outline.
+pub fn force_scale_m_per_n(params: &Params) -> f64 {
+    let v = &params.vehicle;
+    let half_weight = 0.5 * v.mass_kg * params.gravity_m_s2 * params.slope.normal_factor();
+    if half_weight > 0.0 {
+        v.half_length_m / half_weight
+    } else {
+        0.0
+    }
+}
 
 fn rect(p: &Pose, cx: f64, cy: f64, half_l: f64, half_w: f64) -> Vec<[f64; 2]> {
     [
@@ -87,9 +97,10 @@ pub fn footprint(params: &Params, s: &Sample) -> Footprint {
     // track width from the contact area of one track: A = width * 2 l
     let half_w = 0.5 * (v.contact_area_m2 / (2.0 * l)).min(b);
     let p = Pose::of(s);
+    let scale = force_scale_m_per_n(params);
     let arrow_x = |by: f64, force: f64| Arrow {
         from: p.to_global(0.0, by),
-        to: p.to_global(force * FORCE_SCALE_M_PER_N, by),
+        to: p.to_global(force * scale, by),
     };
     // lateral friction per unit length on each track: -f_y sign_eps(v + w s)
     let w_t = 0.5 * v.mass_kg * params.gravity_m_s2 * params.slope.normal_factor();
@@ -133,9 +144,11 @@ mod tests {
     #[test]
     fn heading_and_sides() {
         let params = Params::default();
+        // a thrust of W / 2 draws as the half length
+        let half_weight = 0.5 * params.vehicle.mass_kg * params.gravity_m_s2;
         let s = Sample {
             psi: core::f64::consts::FRAC_PI_2,
-            f_l: 500.0,
+            f_l: half_weight,
             u: 0.5,
             w: -0.5,
             d_s: 0.05,
@@ -145,7 +158,8 @@ mod tests {
         // heading +Y: the arrow points up, the left track is at -X
         assert!(f.heading.to[1] > 0.5 && f.heading.to[0].abs() < 1e-12);
         assert!(f.tracks[0][0][0] < 0.0 && f.tracks[1][0][0] > 0.0);
-        assert!((f.thrust[0].to[1] - 0.5).abs() < 1e-12);
+        let l = params.vehicle.half_length_m;
+        assert!((f.thrust[0].to[1] - l).abs() < 1e-12);
         // turning right: the centre of rotation is on the right (+X here), 1 m away
         let icr = f.icr.unwrap();
         assert!((icr[0] - 1.0).abs() < 1e-12 && (icr[1] - 0.05).abs() < 1e-12);

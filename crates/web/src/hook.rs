@@ -15,7 +15,20 @@
 //!   call; returns JSON `{ms, result}` or the error text;
 //! - `drive()`: show the Drive view and start driving (the keys, the stick or a gamepad steer;
 //!   `state().drive` says the time, the bytes, where the sticks came from and the pose); returns
-//!   `true` or the error text.
+//!   `true` or the error text;
+//! - `tabs()`: the tab names (array of strings); `setTab(name)`: show one, `true` or the error;
+//! - `lessons()`: the names of the bundled and loaded lessons; `startLesson(name)`: start one at
+//!   its first step; `lessonStep(k)`: go to step `k` (0-based) of the lesson in progress; each
+//!   returns `true` or the error text;
+//! - `presenter(on)`: presenter mode on or off (`true`);
+//! - `setTheme('light' | 'dark')`: `true` or the error text;
+//! - `pin(name?)`: pin the run on screen (named, or numbered); `true` or the error text.
+//!
+//! `state()` also says the `tab`, the `lesson` (`{name, step, steps, control}` or null),
+//! `presenter`, `theme`, `text_px` (the body text's size in CSS pixels), `colours` (`[r, g, b]`
+//! by name: the prediction and teaching overlays, every pin and measured run, the plot's
+//! `background`), and in `ui_rects` every tab's main plot (`<tab>-plot`), the controls panel
+//! (`controls`) and every slider (`control:<key>`).
 
 use std::{cell::RefCell, rc::Rc};
 
@@ -142,6 +155,85 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
     });
     set("drive", drive.as_ref());
     drive.forget();
+
+    let tabs = Closure::<dyn Fn() -> JsValue>::new(|| {
+        let arr = js_sys::Array::new();
+        for t in crate::ui_state::Tab::ALL {
+            arr.push(&JsValue::from_str(t.name()));
+        }
+        arr.into()
+    });
+    set("tabs", tabs.as_ref());
+    tabs.forget();
+
+    let (s, c) = (session.clone(), ctx.clone());
+    let set_tab = Closure::<dyn Fn(String) -> JsValue>::new(move |name: String| {
+        let r = s.borrow_mut().set_tab(&name);
+        c.request_repaint();
+        result(r)
+    });
+    set("setTab", set_tab.as_ref());
+    set_tab.forget();
+
+    let s = session.clone();
+    let lessons = Closure::<dyn Fn() -> JsValue>::new(move || {
+        let arr = js_sys::Array::new();
+        for n in s.borrow().lesson_names() {
+            arr.push(&JsValue::from_str(&n));
+        }
+        arr.into()
+    });
+    set("lessons", lessons.as_ref());
+    lessons.forget();
+
+    let (s, c) = (session.clone(), ctx.clone());
+    let start_lesson = Closure::<dyn Fn(String) -> JsValue>::new(move |name: String| {
+        let r = s.borrow_mut().start_lesson(&name);
+        c.request_repaint();
+        result(r)
+    });
+    set("startLesson", start_lesson.as_ref());
+    start_lesson.forget();
+
+    let (s, c) = (session.clone(), ctx.clone());
+    let lesson_step = Closure::<dyn Fn(f64) -> JsValue>::new(move |k: f64| {
+        if !(k.is_finite() && k >= 0.0 && k.fract() == 0.0) {
+            return JsValue::from_str(&format!("lessonStep: a step number 0, 1, 2, ... (got {k})"));
+        }
+        let r = s.borrow_mut().lesson_step(k as usize);
+        c.request_repaint();
+        result(r)
+    });
+    set("lessonStep", lesson_step.as_ref());
+    lesson_step.forget();
+
+    let (s, c) = (session.clone(), ctx.clone());
+    let presenter = Closure::<dyn Fn(JsValue) -> JsValue>::new(move |on: JsValue| {
+        s.borrow_mut().set_presenter(on.is_truthy());
+        c.request_repaint();
+        JsValue::TRUE
+    });
+    set("presenter", presenter.as_ref());
+    presenter.forget();
+
+    let (s, c) = (session.clone(), ctx.clone());
+    let set_theme = Closure::<dyn Fn(String) -> JsValue>::new(move |name: String| {
+        let r = s.borrow_mut().set_theme(&name);
+        c.request_repaint();
+        result(r)
+    });
+    set("setTheme", set_theme.as_ref());
+    set_theme.forget();
+
+    let (s, c) = (session.clone(), ctx.clone());
+    let pin = Closure::<dyn Fn(JsValue) -> JsValue>::new(move |name: JsValue| {
+        let name = name.as_string();
+        let r = s.borrow_mut().pin_run(name.as_deref());
+        c.request_repaint();
+        result(r)
+    });
+    set("pin", pin.as_ref());
+    pin.forget();
 
     let s = session;
     let link = Closure::<dyn Fn() -> JsValue>::new(move || {

@@ -13,7 +13,9 @@ pub mod follow_study;
 pub mod footprint;
 #[cfg(target_arch = "wasm32")]
 pub mod hook;
+pub mod lesson;
 pub mod measured;
+pub mod palette;
 pub mod panels;
 pub mod platform;
 pub mod plot_axes;
@@ -22,6 +24,7 @@ pub mod session;
 pub mod settings;
 pub mod share;
 pub mod slip_study;
+pub mod ui_state;
 pub mod views;
 
 pub use app::TracksimApp;

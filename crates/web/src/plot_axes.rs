@@ -79,10 +79,13 @@ pub fn fixed(v: f64, decimals: usize) -> String {
     }
 }
 
-/// `plot` with readable axes: labels with units, 1-2-5 grid lines, and the cursor's value.
+/// `plot` with readable axes: labels with units, 1-2-5 grid lines, and the cursor's value. The
+/// mouse wheel scrolls the page, not the plot (drag to pan, ctrl and the wheel or a pinch to zoom,
+/// double click to reset).
 pub fn readable<'a>(plot: Plot<'a>, x_label: &str, y_label: &str) -> Plot<'a> {
     let (xl, yl) = (x_label.to_owned(), y_label.to_owned());
-    plot.x_axis_label(x_label)
+    plot.allow_scroll(false)
+        .x_axis_label(x_label)
         .y_axis_label(y_label)
         .x_axis_formatter(tick_label)
         .y_axis_formatter(tick_label)

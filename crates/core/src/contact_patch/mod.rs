@@ -112,6 +112,19 @@ pub struct PatchForces {
     pub mz_n_m: f64,
 }
 
+/// What one contact point of a patch carries: where it is, how it slides and the stress on it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PointState {
+    /// Position along the body x axis, m (`-l` rear to `l` front).
+    pub s_m: f64,
+    /// Sliding velocity of the belt over the ground `[v_sx, v_sy]`, m/s.
+    pub sliding_m_s: [f64; 2],
+    /// Shear displacement gathered since entry `[j_x, j_y]`, m.
+    pub displacement_m: [f64; 2],
+    /// Shear stress of the ground on the track `[tau_x, tau_y]`, Pa (against the sliding).
+    pub stress_pa: [f64; 2],
+}
+
 /// The inputs of one track's patch.
 #[derive(Clone, Copy, Debug)]
 pub struct Track {
@@ -161,6 +174,35 @@ impl Patch {
             1.0
         };
         (lin * peaks).max(0.0)
+    }
+
+    /// The state of the contact point at `s` (in `[-l, l]`) of track `t` moving with body
+    /// velocities `(u, v, w)`: the integrand of [`Patch::forces`] at one point, for showing it
+    /// (`tau = (c + p(s) tan(phi)) (1 + k_v |v_s|) (1 - exp(-|j| / K))` against
+    /// `v_s / max(|v_s|, v_eps)`, the module's equations).
+    pub fn point(&self, t: &Track, u: f64, v: f64, w: f64, s: f64) -> PointState {
+        let l = self.half_length_m;
+        let eps = self.stick_speed_m_s;
+        let vsx = u - w * t.y_m - t.belt_m_s;
+        let vsy = v + w * s;
+        let s_in = if t.belt_m_s >= 0.0 { l } else { -l };
+        let belt = fabs(t.belt_m_s).max(eps);
+        let jx = vsx * fabs(s_in - s) / belt;
+        let jy = (v * (s_in - s) + w * (s_in * s_in - s * s) / 2.0) / belt;
+        let j = sqrt(jx * jx + jy * jy);
+        let width_m = self.area_m2 / (2.0 * l);
+        let pressure_pa = t.load_n / (2.0 * l) * self.pressure_shape(s) / width_m;
+        let vs = sqrt(vsx * vsx + vsy * vsy);
+        let tau = (self.cohesion_pa + pressure_pa * self.tan_phi)
+            * (1.0 + self.settings.slip_speed_gain_s_m * vs)
+            * (1.0 - exp_neg((j / self.shear_modulus_m).min(40.0)));
+        let inv = if vs > 0.0 { 1.0 / vs.max(eps) } else { 0.0 };
+        PointState {
+            s_m: s,
+            sliding_m_s: [vsx, vsy],
+            displacement_m: [jx, jy],
+            stress_pa: [-tau * vsx * inv, -tau * vsy * inv],
+        }
     }
 
     /// Forces of one track moving with body velocities `(u, v, w)`.

@@ -216,3 +216,51 @@ fn converges_with_the_number_of_points() {
     }
     assert!(worst > 0.0);
 }
+
+#[test]
+fn the_points_integrate_to_the_patch_forces() {
+    // a fine midpoint rule over the points' stresses (times the belt width) gives the forces the
+    // quadrature does, for driving, braking, pivoting and reversing tracks
+    let patch = Patch {
+        half_length_m: 0.58,
+        area_m2: 0.129,
+        cohesion_pa: 800.0,
+        tan_phi: 0.6,
+        shear_modulus_m: 0.02,
+        stick_speed_m_s: 0.01,
+        settings: ContactPatch {
+            cg_offset_m: 0.05,
+            slip_speed_gain_s_m: 0.3,
+            ..ContactPatch::default()
+        },
+    };
+    let l = patch.half_length_m;
+    let width = patch.area_m2 / (2.0 * l);
+    for (belt, u, v, w) in [
+        (1.1, 0.8, 0.02, -0.6),
+        (0.3, 0.5, -0.05, 0.4),
+        (-0.7, 0.0, 0.0, 1.2),
+        (-0.9, -0.8, 0.03, -0.2),
+    ] {
+        let t = Track {
+            y_m: 0.369,
+            belt_m_s: belt,
+            load_n: 735.0,
+        };
+        let f = patch.forces(&t, u, v, w);
+        let n = 200_000;
+        let (mut fx, mut fy, mut mz) = (0.0, 0.0, 0.0);
+        for k in 0..n {
+            let s = -l + (k as f64 + 0.5) * 2.0 * l / n as f64;
+            let p = patch.point(&t, u, v, w, s);
+            let ds = 2.0 * l / n as f64;
+            fx += p.stress_pa[0] * width * ds;
+            fy += p.stress_pa[1] * width * ds;
+            mz += s * p.stress_pa[1] * width * ds;
+        }
+        let scale = f.fx_n.abs().max(f.fy_n.abs()).max(1.0);
+        assert!((fx - f.fx_n).abs() < 1e-3 * scale, "{belt} {u} {v} {w}: fx {fx} against {}", f.fx_n);
+        assert!((fy - f.fy_n).abs() < 1e-3 * scale, "fy {fy} against {}", f.fy_n);
+        assert!((mz - f.mz_n_m).abs() < 1e-3 * scale * l, "mz {mz} against {}", f.mz_n_m);
+    }
+}

@@ -195,10 +195,17 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
             };
             Some((idx, unit))
         } else {
-            raw.iter().enumerate().find_map(|(k, h)| {
-                let (n, u) = name_and_unit(h);
-                (role_of(&n) == Some(role) && !cols.iter().any(|c| c.index == k)).then_some((k, u))
-            })
+            let of_role = |k: &usize| {
+                role_of(&name_and_unit(&raw[*k]).0) == Some(role)
+                    && !cols.iter().any(|c| c.index == *k)
+            };
+            let mut found: Vec<usize> = (0..raw.len()).filter(of_role).collect();
+            // a message's own stamp is when it was measured; a recorder's `%time` only when it
+            // was written down
+            if role == Role::Time {
+                found.sort_by_key(|k| !name_and_unit(&raw[*k]).0.ends_with("stamp"));
+            }
+            found.first().map(|&k| (k, name_and_unit(&raw[k]).1))
         };
         if let Some((index, unit)) = found {
             let f = factor(role, &unit).map_err(|e| at(header.number, Some(&raw[index]), e))?;
@@ -233,9 +240,8 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
             line: header.number,
         });
     }
-    let quat = [Role::Qx, Role::Qy, Role::Qz, Role::Qw]
-        .iter()
-        .all(|&r| has(r));
+    // a yaw-only quaternion (`orientation.z`, `orientation.w`: planar robots' exports) is enough
+    let quat = has(Role::Qz) && has(Role::Qw);
     let layout = if gps {
         Layout::Gps
     } else if quat || cols.iter().any(|c| c.name.contains("pose.")) {
@@ -462,14 +468,19 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
     let psi = if let Some(k) = col(Role::Psi) {
         let f = wanted[k].factor;
         Some(unwrap(data[k].iter().map(|v| v * f).collect()))
-    } else if let (Some(x), Some(y), Some(z), Some(w)) =
-        (col(Role::Qx), col(Role::Qy), col(Role::Qz), col(Role::Qw))
-    {
-        notes.push("heading from the orientation quaternion (yaw about z)".into());
+    } else if let (Some(z), Some(w)) = (col(Role::Qz), col(Role::Qw)) {
+        let (x, y) = (col(Role::Qx), col(Role::Qy));
+        notes.push(if x.is_some() && y.is_some() {
+            "heading from the orientation quaternion (yaw about z)".into()
+        } else {
+            "heading from the orientation quaternion's z and w (a yaw-only quaternion: x = y = 0)"
+                .into()
+        });
+        let part = |k: Option<usize>, i: usize| k.map_or(0.0, |k| data[k][i]);
         Some(unwrap(
             (0..path.len())
                 .map(|i| {
-                    let (qx, qy, qz, qw) = (data[x][i], data[y][i], data[z][i], data[w][i]);
+                    let (qx, qy, qz, qw) = (part(x, i), part(y, i), data[z][i], data[w][i]);
                     libm::atan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))
                 })
                 .collect(),

@@ -188,3 +188,30 @@ fn a_million_rows_parse() {
     assert_eq!(m.path.len(), 1_000_000);
     let _: Vec<_> = m.lines;
 }
+
+#[test]
+fn ros_export_prefers_the_message_stamp_and_reads_a_yaw_only_quaternion() {
+    // the recorder wrote each message 30 ms after its stamp; the orientation has only z and w
+    let yaw: f64 = -0.7;
+    let (qz, qw) = (libm::sin(yaw / 2.0), libm::cos(yaw / 2.0));
+    let mut text = String::from(
+        "%time,field.header.stamp,field.pose.pose.position.x,field.pose.pose.position.y,field.pose.pose.orientation.z,field.pose.pose.orientation.w\n",
+    );
+    for k in 0..5u64 {
+        let stamp =
+            1_734_180_000_000_000_000u64 + k * 20_000_000 + if k == 0 { 0 } else { 5_000_000 };
+        let written = stamp + 30_000_000;
+        text += &format!("{written},{stamp},{},0,{qz},{qw}\n", 0.01 * k as f64);
+    }
+    let m = read(&text, &ColumnChoice::default()).unwrap_or_else(|e| panic!("{e}"));
+    // times from the stamps: 0, 25, 45, 65, 85 ms
+    // (an epoch in ns as f64 resolves 256 ns)
+    assert!((m.path[1][0] - 0.025).abs() < 1e-6, "{:?}", m.path[1]);
+    let psi = m.psi.as_ref().expect("a heading from z and w");
+    assert!((psi[0] - yaw).abs() < 1e-12);
+    assert!(
+        m.notes.iter().any(|n| n.contains("z and w")),
+        "{:?}",
+        m.notes
+    );
+}

@@ -39,6 +39,21 @@ fn param(ui: &mut egui::Ui, session: &mut Session, key: &str, label: &str) {
     if r.changed() {
         let _ = s.set_param(key, v);
     }
+    mark(ui, s, key, r.rect);
+}
+
+/// Record where the control of `key` is (`control:KEY` in the page's rectangles) and frame it
+/// when the lesson's step asks to move it.
+fn mark(ui: &egui::Ui, session: &mut Session, key: &str, rect: egui::Rect) {
+    crate::views::record_rect(ui, session, &format!("control:{key}"), rect);
+    if session.lesson().is_some_and(|p| p.current().control == key) {
+        ui.painter().rect_stroke(
+            rect.expand(3.0),
+            3.0,
+            (2.5, crate::palette::HIGHLIGHT),
+            egui::StrokeKind::Outside,
+        );
+    }
 }
 
 /// A slider of an input key: its typical range (widened to show the value, never clamped), unit
@@ -59,8 +74,39 @@ fn input_slider(ui: &mut egui::Ui, session: &mut Session, key: &str, label: &str
     if spec.integer {
         slider = slider.integer();
     }
-    if ui.add(slider).on_hover_text(spec.description).changed() {
+    let r = ui.add(slider).on_hover_text(spec.description);
+    if r.changed() {
         let _ = s.set_param(key, v);
+    }
+    mark(ui, s, key, r.rect);
+}
+
+/// The keys presenter mode shows without a lesson.
+pub const PRESENTER_KEYS: [&str; 6] = ["omega_l", "omega_r", "ch2", "ch4", "mu_y", "phi"];
+
+/// Presenter mode's controls: only the lesson's (or, without one, [`PRESENTER_KEYS`] of the
+/// input mode), each labelled with its key.
+pub fn show_chosen(ui: &mut egui::Ui, session: &mut Session) {
+    let keys: Vec<String> = match session.lesson() {
+        Some(p) => p.shown_keys().into_iter().map(String::from).collect(),
+        None => PRESENTER_KEYS.iter().map(|k| k.to_string()).collect(),
+    };
+    let mode = session.settings().mode;
+    for key in keys {
+        if let Some(spec) = tracksim_core::input_keys::input_key(&key) {
+            // only the current mode's inputs move the run
+            let of_mode = match mode {
+                InputMode::Sprockets => matches!(spec.key, "omega_l" | "omega_r"),
+                InputMode::Bytes => matches!(spec.key, "ch2" | "ch4"),
+                InputMode::Target => matches!(spec.key, "v" | "rho"),
+                InputMode::Induction => false,
+            };
+            if of_mode {
+                input_slider(ui, session, &key, &key);
+            }
+        } else {
+            param(ui, session, &key, &key);
+        }
     }
 }
 
@@ -283,15 +329,22 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
             let _ = s.set_param("as_printed", if printed { 1.0 } else { 0.0 });
         }
     }
-    egui::CollapsingHeader::new("Drive train (byte and target runs)").show(ui, |ui| {
-        param(ui, session, "V_batt", "battery");
-        param(ui, session, "R_a", "armature resistance");
-        param(ui, session, "k_e", "back-EMF constant");
-        param(ui, session, "k_t", "torque constant");
-        param(ui, session, "N", "gear ratio");
-        param(ui, session, "eta", "gear efficiency");
-        param(ui, session, "dead_band", "channel dead band");
-    });
+    // open while a lesson's step asks to move one of its controls
+    const DRIVE_TRAIN: [&str; 7] = ["V_batt", "R_a", "k_e", "k_t", "N", "eta", "dead_band"];
+    let wanted = session
+        .lesson()
+        .is_some_and(|p| DRIVE_TRAIN.contains(&p.current().control.as_str()));
+    egui::CollapsingHeader::new("Drive train (byte and target runs)")
+        .open(wanted.then_some(true))
+        .show(ui, |ui| {
+            param(ui, session, "V_batt", "battery");
+            param(ui, session, "R_a", "armature resistance");
+            param(ui, session, "k_e", "back-EMF constant");
+            param(ui, session, "k_t", "torque constant");
+            param(ui, session, "N", "gear ratio");
+            param(ui, session, "eta", "gear efficiency");
+            param(ui, session, "dead_band", "channel dead band");
+        });
 
     ui.separator();
     super::measurements::show(ui, session);

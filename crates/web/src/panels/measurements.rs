@@ -3,7 +3,7 @@
 
 use egui::RichText;
 
-use crate::{session::Session, views::COLORS};
+use crate::{palette, session::Session};
 
 /// Draw the panel.
 pub fn show(ui: &mut egui::Ui, session: &mut Session) {
@@ -24,7 +24,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
         let s = &*session;
         for (i, o) in s.overlays().iter().enumerate() {
             ui.horizontal(|ui| {
-                ui.colored_label(COLORS[i % COLORS.len()], "——");
+                ui.colored_label(palette::measured(i), "——");
                 ui.label(&o.measured.name);
                 if ui.small_button("Remove").clicked() {
                     remove = Some(i);
@@ -55,25 +55,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
                     start_at = Some(i);
                 }
             });
-            match o.error.trajectory {
-                Some(t) => {
-                    let pct = |p: Option<f64>| {
-                        p.map(|p| format!("{p:.2} % of extent"))
-                            .unwrap_or_else(|| "no extent for a %".into())
-                    };
-                    ui.label(format!(
-                        "time-aligned RMS {:.3} m = {}; path-aligned RMS {:.3} m = {} ({})",
-                        t.rms_m,
-                        pct(t.rms_percent),
-                        t.path_rms_m,
-                        pct(t.path_rms_percent),
-                        o.measured.placement.describe()
-                    ));
-                }
-                None => {
-                    ui.label("no overlap in time with the run");
-                }
-            }
+            ui.label(figures(o));
             if let Some((l, r)) = o.error.omega_percent {
                 ui.label(format!(
                     "sprocket speed RMS % error: left {l:.2} %, right {r:.2} %"
@@ -103,6 +85,27 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
         if let Err(e) = s.start_run_at_log(i) {
             s.report(e);
         }
+    }
+}
+
+/// A measured run's error figures against the run on screen, one line.
+pub fn figures(o: &crate::session::Overlay) -> String {
+    match o.error.trajectory {
+        Some(t) => {
+            let pct = |p: Option<f64>| {
+                p.map(|p| format!("{p:.2} % of extent"))
+                    .unwrap_or_else(|| "no extent for a %".into())
+            };
+            format!(
+                "time-aligned RMS {:.3} m = {}; path-aligned RMS {:.3} m = {} ({})",
+                t.rms_m,
+                pct(t.rms_percent),
+                t.path_rms_m,
+                pct(t.path_rms_percent),
+                o.measured.placement.describe()
+            )
+        }
+        None => "no overlap in time with the run".into(),
     }
 }
 

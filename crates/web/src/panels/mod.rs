@@ -1,4 +1,6 @@
 //! The side panels, each a function of the session (`app.rs` places them).
 
 pub mod controls;
+pub mod lesson;
 pub mod measurements;
+pub mod tour;

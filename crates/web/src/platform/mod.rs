@@ -104,6 +104,11 @@ fn sticks_of(axes: &[f64]) -> (f64, f64) {
     ((-at(1)).clamp(-1.0, 1.0), steering.clamp(-1.0, 1.0))
 }
 
+/// The page is driven by browser automation (a test), which does not need the first visit's tour.
+pub fn automated() -> bool {
+    imp::automated()
+}
+
 /// A monotonic clock in milliseconds (for the recompute and frame timings shown to the user).
 pub fn now_ms() -> f64 {
     imp::now_ms()

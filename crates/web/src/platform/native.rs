@@ -60,3 +60,8 @@ pub fn now_ms() -> f64 {
         .as_secs_f64()
         * 1e3
 }
+
+/// A desktop window is never driven by browser automation.
+pub fn automated() -> bool {
+    false
+}

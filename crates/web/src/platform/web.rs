@@ -119,3 +119,13 @@ pub fn now_ms() -> f64 {
         .and_then(|w| w.performance())
         .map_or(0.0, |p| p.now())
 }
+
+/// The page is driven by automation (`navigator.webdriver`, as Playwright and Selenium set it).
+pub fn automated() -> bool {
+    use js_sys::Reflect;
+    use wasm_bindgen::JsValue;
+    web_sys::window()
+        .and_then(|w| Reflect::get(&w.navigator(), &JsValue::from_str("webdriver")).ok())
+        .and_then(|v| v.as_bool())
+        .unwrap_or(false)
+}

@@ -51,6 +51,12 @@ impl Session {
         self.ui_rects.insert(name.into(), rect);
     }
 
+    /// Forget every recorded rectangle (the start of a frame: what a frame does not draw is not
+    /// on screen).
+    pub fn clear_rects(&mut self) {
+        self.ui_rects.clear();
+    }
+
     /// Where a control was last drawn (see [`Session::record_rect`]).
     pub fn ui_rect(&self, name: &str) -> Option<[f32; 4]> {
         self.ui_rects.get(name).copied()

@@ -21,6 +21,7 @@ impl Session {
                     self.follow.reference = w.points().to_vec();
                     self.follow.result = None;
                     self.last_error = None;
+                    self.ui.tab = crate::ui_state::Tab::Follow;
                     Ok(())
                 }
                 Err(e) => {

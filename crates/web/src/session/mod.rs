@@ -8,6 +8,7 @@
 mod access;
 mod error;
 mod ground;
+mod lessons;
 mod measured;
 mod segments;
 mod state;
@@ -16,6 +17,7 @@ mod studies;
 mod tests;
 
 pub use error::SessionError;
+pub use lessons::TOUR;
 pub use state::{DriveView, NamedError, SlipView, StateView};
 
 use serde::Serialize;
@@ -127,6 +129,12 @@ pub struct Session {
     drive: crate::drive_study::DriveStudy,
     /// A loaded log of many runs, its figures and its fit.
     segments: Option<crate::segment_study::SegmentStudy>,
+    /// The page's state: tab, theme, presenter mode, the tour.
+    ui: crate::ui_state::UiState,
+    /// Lessons loaded from files or links (the bundled ones are always there).
+    lessons: Vec<crate::lesson::Lesson>,
+    /// The lesson being followed.
+    lesson: Option<crate::lesson::LessonProgress>,
 }
 
 /// A pinned run compared with the run on screen.
@@ -206,6 +214,9 @@ impl Session {
             follow: Default::default(),
             drive: Default::default(),
             segments: None,
+            ui: Default::default(),
+            lessons: Vec::new(),
+            lesson: None,
         };
         s.update();
         s
@@ -417,6 +428,14 @@ impl Session {
             .is_some();
         if is_ground {
             return self.load_ground(text);
+        }
+        // a lesson has `steps`
+        let is_lesson = serde_json::from_str::<serde_json::Value>(text)
+            .ok()
+            .and_then(|v| v.get("steps").map(|_| ()))
+            .is_some();
+        if is_lesson {
+            return self.load_lesson(text);
         }
         let r = serde_json::from_str::<Settings>(text)
             .map_err(|e| SessionError::File(format!("parameter file: {e}")))

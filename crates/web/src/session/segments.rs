@@ -31,6 +31,7 @@ impl Session {
             Ok(st) => {
                 self.segments = Some(st);
                 self.last_error = None;
+                self.ui.tab = crate::ui_state::Tab::Segments;
                 Ok(())
             }
             Err(e) => self.fail(SessionError::File(e)),
@@ -164,11 +165,5 @@ impl Session {
         }
         self.update();
         Ok(())
-    }
-
-    /// Record `e` as the message shown, and return it.
-    fn fail<T>(&mut self, e: SessionError) -> Result<T, SessionError> {
-        self.last_error = Some(e.clone());
-        Err(e)
     }
 }

@@ -36,6 +36,32 @@ pub struct StateView<'a> {
     pub slip: Option<SlipView>,
     /// Live driving, once started.
     pub drive: Option<DriveView>,
+    /// The tab shown ([`crate::ui_state::Tab::name`]).
+    pub tab: &'static str,
+    /// The lesson in progress.
+    pub lesson: Option<LessonView<'a>>,
+    /// Presenter mode.
+    pub presenter: bool,
+    /// `light` or `dark`.
+    pub theme: &'static str,
+    /// The body text's size in CSS pixels.
+    pub text_px: f32,
+    /// `[r, g, b]` of what the plots draw, by name: the prediction, the teaching overlays, each
+    /// pin and measured run by its name, and the plot's `background`.
+    pub colours: std::collections::BTreeMap<String, [u8; 3]>,
+}
+
+/// What `state()` says of the lesson in progress.
+#[derive(Serialize, Clone, Debug, PartialEq)]
+pub struct LessonView<'a> {
+    /// Its name.
+    pub name: &'a str,
+    /// The step shown, 0-based.
+    pub step: usize,
+    /// How many steps it has.
+    pub steps: usize,
+    /// The key of the control the step asks to move.
+    pub control: &'a str,
 }
 
 /// What `state()` says of live driving.
@@ -79,6 +105,29 @@ pub struct NamedError<'a> {
 }
 
 impl Session {
+    /// What the plots draw in, by name (see [`StateView::colours`]).
+    pub fn colours(&self) -> std::collections::BTreeMap<String, [u8; 3]> {
+        use crate::palette;
+        let mut out = std::collections::BTreeMap::new();
+        for (name, c) in palette::named() {
+            if !name.starts_with("pin ") && !name.starts_with("measured ") {
+                out.insert(name.to_string(), palette::rgb(c));
+            }
+        }
+        for (k, p) in self.settings.pins.iter().enumerate() {
+            out.insert(p.name.clone(), palette::rgb(palette::pin(k)));
+        }
+        for (k, o) in self.overlays.iter().enumerate() {
+            out.insert(o.measured.name.clone(), palette::rgb(palette::measured(k)));
+        }
+        let bg = match self.ui.remembered.theme {
+            crate::ui_state::Theme::Dark => egui::Visuals::dark().extreme_bg_color,
+            crate::ui_state::Theme::Light => egui::Visuals::light().extreme_bg_color,
+        };
+        out.insert("background".into(), palette::rgb(bg));
+        out
+    }
+
     /// The state as JSON text (for `window.tracksim.state()`).
     pub fn state_json(&mut self) -> String {
         let config_now = self.settings.config;
@@ -105,6 +154,7 @@ impl Session {
         for k in tracksim_core::input_keys::INPUT_KEYS {
             params.insert(k.key.into(), serde_json::json!(self.settings.get(k.key)));
         }
+        let colours = self.colours();
         let view = StateView {
             preset: &self.settings.preset,
             mode: self.settings.mode.label(),
@@ -137,6 +187,17 @@ impl Session {
                     pose: now.map_or([0.0; 3], |s| [s.x, s.y, s.psi]),
                 }
             }),
+            tab: self.ui.tab.name(),
+            lesson: self.lesson.as_ref().map(|p| LessonView {
+                name: &p.lesson.name,
+                step: p.step,
+                steps: p.lesson.steps.len(),
+                control: &p.current().control,
+            }),
+            presenter: self.ui.remembered.presenter,
+            theme: self.ui.remembered.theme.name(),
+            text_px: self.ui.text_px,
+            colours,
         };
 
         serde_json::to_string(&view).unwrap_or_else(|e| format!("{{\"last_error\": \"{e}\"}}"))

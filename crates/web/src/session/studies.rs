@@ -106,6 +106,8 @@ impl Session {
             Ok(st) => {
                 self.slip = Some(st);
                 self.last_error = None;
+                // a slip table is seen in its own view
+                self.ui.tab = crate::ui_state::Tab::Slip;
                 Ok(())
             }
             Err(e) => {

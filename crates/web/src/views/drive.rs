@@ -65,18 +65,18 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState
     });
     {
         let t = &mut session.drive_mut().transmitter;
-        egui::Grid::new("transmitter")
-            .num_columns(3)
-            .show(ui, |ui| {
-                ui.add(egui::Slider::new(&mut t.trim[0], -20.0..=20.0).text("Ch2 trim"));
-                ui.add(egui::Slider::new(&mut t.trim[1], -20.0..=20.0).text("Ch4 trim"));
-                ui.add(egui::Slider::new(&mut t.expo, 0.0..=1.0).text("expo"));
-                ui.end_row();
-                ui.add(egui::Slider::new(&mut t.dual_rate, 0.1..=1.0).text("dual rate"));
-                ui.add(egui::Slider::new(&mut t.dead_band, 0.0..=0.3).text("dead band"));
-                ui.label(format!("receiver {} Hz", crate::drive_study::RECEIVER_HZ));
-                ui.end_row();
-            });
+        // one slider a line: a phone has room for one
+        egui::CollapsingHeader::new(format!(
+            "transmitter (receiver {} Hz)",
+            crate::drive_study::RECEIVER_HZ
+        ))
+        .show(ui, |ui| {
+            ui.add(egui::Slider::new(&mut t.trim[0], -20.0..=20.0).text("Ch2 trim"));
+            ui.add(egui::Slider::new(&mut t.trim[1], -20.0..=20.0).text("Ch4 trim"));
+            ui.add(egui::Slider::new(&mut t.expo, 0.0..=1.0).text("expo"));
+            ui.add(egui::Slider::new(&mut t.dual_rate, 0.1..=1.0).text("dual rate"));
+            ui.add(egui::Slider::new(&mut t.dead_band, 0.0..=0.3).text("dead band"));
+        });
     }
     // the on-screen stick: a square pad, dragged
     let (rect, resp) = ui.allocate_exact_size(egui::vec2(120.0, 120.0), egui::Sense::drag());
@@ -89,14 +89,6 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState
     } else {
         state.stick = [0.0, 0.0];
     }
-    let painter = ui.painter_at(rect);
-    painter.rect_stroke(rect, 6.0, (1.0, Color32::GRAY), egui::StrokeKind::Inside);
-    let knob = rect.center()
-        + egui::vec2(
-            state.stick[0] * rect.width() / 2.0,
-            -state.stick[1] * rect.height() / 2.0,
-        );
-    painter.circle_filled(knob, 10.0, Color32::from_rgb(60, 110, 220));
     // the keys first, then the on-screen stick while it is held, then a gamepad
     let held = resp.is_pointer_button_down_on();
     let (source, (throttle, steering)) = if let Some(k) = keyboard(ui) {
@@ -112,6 +104,15 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState
         ("", (0.0, 0.0))
     };
     session.drive_mut().source = source;
+    // the pad shows the sticks whatever moves them: the keys and a gamepad too
+    let painter = ui.painter_at(rect);
+    painter.rect_stroke(rect, 6.0, (1.0, Color32::GRAY), egui::StrokeKind::Inside);
+    let knob = rect.center()
+        + egui::vec2(
+            steering as f32 * rect.width() / 2.0,
+            -throttle as f32 * rect.height() / 2.0,
+        );
+    painter.circle_filled(knob, 10.0, crate::palette::PREDICTION);
     let dt = f64::from(ui.input(|i| i.stable_dt));
     session.drive_for(dt, throttle, steering);
     if session.drive_mut().running {
@@ -119,6 +120,15 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState
     }
     let d = session.drive();
     let (ch2, ch4) = d.bytes;
+    if d.running && d.realtime < 0.95 {
+        ui.label(
+            RichText::new(format!(
+                "this machine draws too few frames: the run advances at {:.0} % of real time",
+                100.0 * d.realtime
+            ))
+            .color(crate::palette::NOTE),
+        );
+    }
     let Some(live) = &d.live else {
         ui.label("Press Start, then drive.");
         return;
@@ -156,7 +166,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState
             }
             p.line(
                 Line::new("trail", PlotPoints::from(trail))
-                    .color(Color32::from_rgb(60, 110, 220))
+                    .color(crate::palette::PREDICTION)
                     .width(2.0),
             );
             super::path::draw_vehicle(p, &params, &now, true);

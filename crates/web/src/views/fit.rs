@@ -3,7 +3,8 @@
 use egui::{Color32, RichText};
 use egui_plot::{Legend, Line, Plot, PlotPoints};
 
-use super::{decimate, COLORS};
+use super::decimate;
+use crate::palette;
 use crate::{plot_axes::readable, session::Session};
 
 /// The fit view's choices.
@@ -38,7 +39,7 @@ impl Default for FitViewState {
 
 /// Draw the view.
 pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut FitViewState) {
-    egui::ScrollArea::vertical().show(ui, |ui| {
+    egui::ScrollArea::both().show(ui, |ui| {
         ui.heading("Fit parameters to a measured run");
         fit_controls(ui, session, state);
         fit_result(ui, session);
@@ -118,7 +119,7 @@ fn fit_result(ui: &mut egui::Ui, session: &mut Session) {
         r.rms_before_m, r.rms_after_m, r.iterations, r.simulations
     ));
     for n in &r.notes {
-        ui.label(RichText::new(n).color(Color32::from_rgb(220, 140, 40)));
+        ui.label(RichText::new(n).color(palette::NOTE));
     }
     if ui
         .button("Apply (put the fitted values on the sliders)")
@@ -143,14 +144,12 @@ fn fit_result(ui: &mut egui::Ui, session: &mut Session) {
         .height(300.0)
         .legend(Legend::default())
         .show(ui, |p| {
-            p.line(Line::new("measured", PlotPoints::from(meas)).color(COLORS[0]));
+            p.line(Line::new("measured", PlotPoints::from(meas)).color(palette::measured(0)));
             p.line(
                 Line::new("on screen (before applying)", PlotPoints::from(before))
-                    .color(Color32::from_rgb(60, 110, 220)),
+                    .color(palette::PREDICTION),
             );
-            p.line(
-                Line::new("fitted", PlotPoints::from(after)).color(Color32::from_rgb(40, 170, 40)),
-            );
+            p.line(Line::new("fitted", PlotPoints::from(after)).color(palette::FITTED));
         });
 }
 
@@ -208,12 +207,12 @@ fn sensitivity_study(ui: &mut egui::Ui, session: &mut Session, state: &mut FitVi
             p.bar_chart(
                 egui_plot::BarChart::new("−", bars_minus)
                     .horizontal()
-                    .color(Color32::from_rgb(200, 80, 80)),
+                    .color(palette::RESISTANCE),
             );
             p.bar_chart(
                 egui_plot::BarChart::new("+", bars_plus)
                     .horizontal()
-                    .color(Color32::from_rgb(60, 140, 200)),
+                    .color(palette::PREDICTION),
             );
         });
     readable(Plot::new("fan"), "X (m)", "Y (m)")
@@ -233,7 +232,7 @@ fn sensitivity_study(ui: &mut egui::Ui, session: &mut Session, state: &mut FitVi
                     let pts: Vec<[f64; 2]> = path.iter().step_by(4).map(|q| [q[1], q[2]]).collect();
                     p.line(
                         Line::new(r.key.clone(), PlotPoints::from(pts))
-                            .color(COLORS[i % COLORS.len()])
+                            .color(palette::measured(i))
                             .width(1.0),
                     );
                 }

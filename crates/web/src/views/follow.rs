@@ -23,18 +23,17 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
         );
         reference_controls(ui, session);
         let st = &mut session.follow_mut().settings;
-        ui.horizontal_wrapped(|ui| {
-            ui.add(
-                egui::Slider::new(&mut st.lookahead_m, 0.2..=3.0)
-                    .text("look-ahead")
-                    .suffix(" m"),
-            );
-            ui.add(
-                egui::Slider::new(&mut st.speed_m_s, 0.1..=1.5)
-                    .text("set speed")
-                    .suffix(" m/s"),
-            );
-        });
+        // one slider a line: a phone has room for one
+        ui.add(
+            egui::Slider::new(&mut st.lookahead_m, 0.2..=3.0)
+                .text("look-ahead")
+                .suffix(" m"),
+        );
+        ui.add(
+            egui::Slider::new(&mut st.speed_m_s, 0.1..=1.5)
+                .text("set speed")
+                .suffix(" m/s"),
+        );
         let can = session.follow_mut().reference.len() >= 2;
         if ui
             .add_enabled(can, egui::Button::new("Follow"))
@@ -105,7 +104,7 @@ fn figures(ui: &mut egui::Ui, session: &Session) {
         r.open_cross_track.1, r.open_cross_track.2
     ));
     for n in &c.notes {
-        ui.label(RichText::new(n).color(Color32::from_rgb(220, 140, 40)));
+        ui.label(RichText::new(n).color(crate::palette::NOTE));
     }
 }
 
@@ -132,18 +131,18 @@ fn plots(ui: &mut egui::Ui, session: &mut Session) {
                         "followed",
                         PlotPoints::from(decimate(&r.closed.run.samples, 2000, |q| [q.x, q.y])),
                     )
-                    .color(Color32::from_rgb(60, 110, 220))
+                    .color(crate::palette::PREDICTION)
                     .width(2.0),
                 );
             }
             p.line(
                 Line::new("reference", PlotPoints::from(reference.clone()))
-                    .color(Color32::from_rgb(230, 120, 20)),
+                    .color(crate::palette::MEASURED[2]),
             );
             if reference.len() < 400 {
                 p.points(
                     Points::new("waypoints", PlotPoints::from(reference.clone()))
-                        .color(Color32::from_rgb(230, 120, 20))
+                        .color(crate::palette::MEASURED[2])
                         .radius(3.0),
                 );
             }
@@ -170,7 +169,7 @@ fn plots(ui: &mut egui::Ui, session: &mut Session) {
                         "cross-track error, followed",
                         PlotPoints::from(decimate_pairs(&closed, 1500)),
                     )
-                    .color(Color32::from_rgb(60, 110, 220)),
+                    .color(crate::palette::PREDICTION),
                 );
                 p.line(
                     Line::new("cross-track error, open loop", PlotPoints::from(open))

@@ -1,11 +1,11 @@
 //! The central views, each a function of the session and its own UI state; `app.rs` keeps the
 //! frame (top bar, controls, playback, tabs) and calls them.
 
-use egui::Color32;
 use tracksim_core::Sample;
 
 use crate::session::Session;
 
+pub mod contact;
 pub mod drive;
 pub mod fit;
 pub mod follow;
@@ -15,24 +15,6 @@ pub mod sizing;
 pub mod slip;
 pub mod terms;
 pub mod time_series;
-
-/// Colours of the pinned runs, in turn (dashed lines).
-pub const PIN_COLORS: [Color32; 4] = [
-    Color32::from_rgb(230, 230, 230),
-    Color32::from_rgb(250, 200, 60),
-    Color32::from_rgb(120, 220, 220),
-    Color32::from_rgb(240, 120, 120),
-];
-
-/// Colours of the measured overlays, in turn.
-pub const COLORS: [Color32; 6] = [
-    Color32::from_rgb(230, 120, 20),
-    Color32::from_rgb(40, 160, 90),
-    Color32::from_rgb(200, 60, 160),
-    Color32::from_rgb(20, 150, 200),
-    Color32::from_rgb(160, 120, 40),
-    Color32::from_rgb(120, 90, 220),
-];
 
 /// At most about `max` points of a series (every k-th sample plus the last).
 pub fn decimate(samples: &[Sample], max: usize, f: impl Fn(&Sample) -> [f64; 2]) -> Vec<[f64; 2]> {

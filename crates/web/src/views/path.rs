@@ -1,25 +1,31 @@
 //! The X-Y path: the prediction with equal axes, the measured runs, start and end, footprints at
-//! every tenth of the run, and the vehicle with the teaching overlay at the playback time.
+//! every fifth of the run, and the vehicle with the teaching overlay at the playback time.
 
 use egui::{Color32, RichText};
 use egui_plot::{Arrows, Legend, Line, Plot, PlotPoints, Points, Polygon};
 use tracksim_core::Sample;
 
-use super::{decimate, COLORS};
-use crate::{footprint::footprint, plot_axes::readable, session::Session};
+use super::decimate;
+use crate::{footprint::footprint, palette, plot_axes::readable, session::Session};
 
-/// Footprints on the X-Y path: the outline at `GHOSTS + 1` evenly spaced times.
-const GHOSTS: usize = 10;
+/// Footprints on the X-Y path: the outline at `GHOSTS + 1` evenly spaced times (few enough not to
+/// crowd the default view).
+const GHOSTS: usize = 5;
 
 /// What the path view shows besides the path.
 #[derive(Clone, Debug)]
 pub struct PathViewState {
     /// The forces, the lateral friction and the centre of rotation on the vehicle.
     pub teaching: bool,
-    /// The vehicle's outline at every tenth of the run.
+    /// The vehicle's outline at every fifth of the run.
     pub ghosts: bool,
     /// A ground region being drawn by clicks on the plot, if any.
     pub drawing: Option<Drawing>,
+    /// The path without slip, on the run's own sprocket speeds.
+    pub kinematic: bool,
+    /// The instantaneous centres of rotation of the body and each track at the playback time,
+    /// with their distances.
+    pub centres: bool,
 }
 
 /// A ground region being drawn: its vertices so far, its soil and its ramp.
@@ -39,6 +45,8 @@ impl Default for PathViewState {
             teaching: true,
             ghosts: true,
             drawing: None,
+            kinematic: true,
+            centres: false,
         }
     }
 }
@@ -47,10 +55,37 @@ impl Default for PathViewState {
 pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState) {
     ui.horizontal_wrapped(|ui| {
         ui.checkbox(&mut state.teaching, "forces, lateral friction, centre of rotation");
-        ui.checkbox(&mut state.ghosts, "footprints").on_hover_text("the vehicle's outline at every tenth of the run");
-        ui.label(RichText::new("thrust green, resistance red (1 m per 1000 N); lateral friction orange; centre of rotation violet").small());
+        ui.checkbox(&mut state.ghosts, "footprints").on_hover_text("the vehicle's outline at every fifth of the run");
+        ui.checkbox(&mut state.kinematic, "no-slip path")
+            .on_hover_text("where the vehicle would go if its tracks did not slip: the kinematic path on the same sprocket speeds");
+        ui.checkbox(&mut state.centres, "centres of rotation")
+            .on_hover_text("the body's and each track's instantaneous centre at the playback time, on the line the textbooks draw, with their distances");
+        let mut degrees = session.ui().degrees;
+        if ui.checkbox(&mut degrees, "degrees").on_hover_text("angles in degrees").changed() {
+            session.ui_mut().degrees = degrees;
+        }
+        let p = session.settings().config.params;
+        let kn = p.vehicle.half_length_m / crate::footprint::force_scale_m_per_n(&p) / 1e3;
+        ui.label(
+            RichText::new(format!(
+                "arrows: thrust and resistance, an arrow as long as the half length l ({:.2} m) is {kn:.3} kN (W/2); lateral friction per metre across the tracks",
+                p.vehicle.half_length_m
+            ))
+            .small(),
+        );
     });
     pins_bar(ui, session);
+    // each measured run's figures beside the plot (the controls hold its placement)
+    for (i, o) in session.overlays().iter().enumerate() {
+        ui.horizontal_wrapped(|ui| {
+            ui.colored_label(palette::measured(i), "——");
+            ui.label(format!(
+                "{}: {}",
+                o.measured.name,
+                crate::panels::measurements::figures(o)
+            ));
+        });
+    }
     drawing_bar(ui, session, state);
     let drawn = state.drawing.as_ref().map(|d| d.points.clone());
     let s = &*session;
@@ -63,6 +98,19 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
     let params = s.settings().config.params;
     let at = s.playback_sample().copied();
     let teaching = state.teaching;
+    let (r, b) = (
+        params.vehicle.sprocket_radius_m,
+        params.vehicle.half_track_m,
+    );
+    let no_slip = state.kinematic.then(|| {
+        let p = tracksim_core::kinematics::no_slip_path(&run.samples, r, b);
+        let step = p.len().div_ceil(2000).max(1);
+        p.iter()
+            .step_by(step)
+            .map(|q| [q[1], q[2]])
+            .collect::<Vec<_>>()
+    });
+    let centres = state.centres;
     let ghosts = state.ghosts && !run.samples.is_empty();
     let ground = s.settings().ground.clone();
     // while a region is drawn a double click does not reset the view (its corners are painted
@@ -79,14 +127,22 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
                 let pts = decimate(&pin.run.samples, 2000, |q| [q.x, q.y]);
                 p.line(
                     Line::new(pin.name, PlotPoints::from(pts))
-                        .color(super::PIN_COLORS[k % super::PIN_COLORS.len()])
+                        .color(palette::pin(k))
                         .style(egui_plot::LineStyle::dashed_loose())
+                        .width(1.5),
+                );
+            }
+            if let Some(k) = no_slip {
+                p.line(
+                    Line::new("no-slip path", PlotPoints::from(k))
+                        .color(palette::KINEMATIC)
+                        .style(egui_plot::LineStyle::dotted_dense())
                         .width(1.5),
                 );
             }
             p.line(
                 Line::new("prediction", PlotPoints::from(path))
-                    .color(Color32::from_rgb(60, 110, 220))
+                    .color(palette::PREDICTION)
                     .width(2.0),
             );
             for (i, o) in s.overlays().iter().enumerate() {
@@ -96,7 +152,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
                         o.measured.name.clone(),
                         PlotPoints::Borrowed(&o.measured.display),
                     )
-                    .color(COLORS[i % COLORS.len()])
+                    .color(palette::measured(i))
                     .width(1.5),
                 );
             }
@@ -104,12 +160,14 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
                 p.points(
                     Points::new("start", vec![[first.x, first.y]])
                         .radius(5.0)
-                        .color(Color32::from_rgb(40, 170, 40)),
+                        .shape(egui_plot::MarkerShape::Circle)
+                        .color(palette::PREDICTION),
                 );
                 p.points(
                     Points::new("end", vec![[last.x, last.y]])
-                        .radius(5.0)
-                        .color(Color32::from_rgb(200, 40, 40)),
+                        .radius(6.0)
+                        .shape(egui_plot::MarkerShape::Square)
+                        .color(palette::PREDICTION),
                 );
             }
             if ghosts {
@@ -120,26 +178,26 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
                     let sm = &run.samples[k * (n - 1) / GHOSTS];
                     let f = footprint(&params, sm);
                     p.polygon(
-                        Polygon::new("footprints", PlotPoints::from(f.body))
+                        Polygon::new("", PlotPoints::from(f.body))
                             .stroke((1.0, Color32::from_rgba_unmultiplied(150, 150, 170, 110)))
                             .fill_color(Color32::TRANSPARENT),
                     );
                     p.line(
-                        Line::new(
-                            "footprints",
-                            PlotPoints::from(vec![f.heading.from, f.heading.to]),
-                        )
-                        .color(Color32::from_rgba_unmultiplied(150, 150, 170, 110)),
+                        Line::new("", PlotPoints::from(vec![f.heading.from, f.heading.to]))
+                            .color(Color32::from_rgba_unmultiplied(150, 150, 170, 110)),
                     );
                 }
             }
             if let Some(sm) = at {
                 draw_vehicle(p, &params, &sm, teaching);
+                if centres {
+                    draw_centres(p, &params, &sm);
+                }
             }
             p.pointer_coordinate()
         });
     if let Some(pts) = &drawn {
-        let c = Color32::from_rgb(230, 120, 20);
+        let c = palette::HIGHLIGHT;
         let painter = ui.painter_at(plot.response.rect);
         let screen: Vec<egui::Pos2> = pts
             .iter()
@@ -159,6 +217,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
             d.points.push([pt.x, pt.y]);
         }
     }
+    super::record_rect(ui, session, "path-plot", plot.response.rect);
     super::record_rect(ui, session, "xy-plot", plot.response.rect);
 }
 
@@ -255,7 +314,7 @@ fn pins_bar(ui: &mut egui::Ui, session: &mut Session) {
             }
         }
         for (k, (name, gap, rms)) in rows.iter().enumerate() {
-            ui.colored_label(super::PIN_COLORS[k % super::PIN_COLORS.len()], "- -");
+            ui.colored_label(palette::pin(k), "- -");
             ui.label(format!("{name}: end {gap:.3} m apart, RMS {rms:.3} m"));
             if ui.small_button("unpin").clicked() {
                 session.unpin(k);
@@ -290,6 +349,71 @@ pub fn draw_ground(p: &mut egui_plot::PlotUi<'_>, g: &tracksim_core::ground::Gro
     }
 }
 
+/// The instantaneous centres of rotation of the body and both tracks at a sample, on their common
+/// line across the body, each labelled with its distance: the body's from the centre of gravity
+/// (the turning radius), each track's from its own track (its slip velocity over the yaw rate).
+fn draw_centres(p: &mut egui_plot::PlotUi<'_>, params: &tracksim_core::Params, sm: &Sample) {
+    let b = params.vehicle.half_track_m;
+    let Some(c) = tracksim_core::kinematics::instant_centres(sm, params.vehicle.sprocket_radius_m)
+    else {
+        return;
+    };
+    // only while the centres are within view of the vehicle (a near-straight run's are far off)
+    if c.body_m[1].abs() > 50.0 * b {
+        return;
+    }
+    let pose = crate::footprint::Pose::of(sm);
+    let g = |q: [f64; 2]| pose.to_global(q[0], q[1]);
+    let ys = [c.body_m[1], c.left_m[1], c.right_m[1], b, -b];
+    let (lo, hi) = ys
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(l, h), y| (l.min(*y), h.max(*y)));
+    p.line(
+        Line::new(
+            "",
+            PlotPoints::from(vec![g([c.body_m[0], lo]), g([c.body_m[0], hi])]),
+        )
+        .color(palette::ROTATION)
+        .style(egui_plot::LineStyle::dashed_dense())
+        .width(1.0),
+    );
+    p.points(
+        Points::new(
+            "instant centres (body, tracks)",
+            vec![g(c.body_m), g(c.left_m), g(c.right_m)],
+        )
+        .radius(4.0)
+        .shape(egui_plot::MarkerShape::Diamond)
+        .color(palette::ROTATION),
+    );
+    let label = |at: [f64; 2], text: String| {
+        egui_plot::Text::new("", egui_plot::PlotPoint::new(at[0], at[1]), text)
+            .color(palette::ROTATION)
+            .anchor(egui::Align2::LEFT_BOTTOM)
+    };
+    p.text(label(
+        g(c.body_m),
+        format!(
+            "  body: {:.2} m from the centre of gravity",
+            c.body_m[1].abs()
+        ),
+    ));
+    p.text(label(
+        g(c.left_m),
+        format!(
+            "  left track's: {:.2} m off its track",
+            (c.left_m[1] - b).abs()
+        ),
+    ));
+    p.text(label(
+        g(c.right_m),
+        format!(
+            "  right track's: {:.2} m off its track",
+            (c.right_m[1] + b).abs()
+        ),
+    ));
+}
+
 /// The vehicle at a sample: body, tracks, heading, and the teaching overlay.
 pub fn draw_vehicle(
     p: &mut egui_plot::PlotUi<'_>,
@@ -300,18 +424,18 @@ pub fn draw_vehicle(
     let f = footprint(params, sm);
     let grey = Color32::from_gray(120);
     p.polygon(
-        Polygon::new("vehicle", PlotPoints::from(f.body.clone()))
+        Polygon::new("", PlotPoints::from(f.body.clone()))
             .stroke((1.5, grey))
             .fill_color(Color32::from_rgba_unmultiplied(120, 120, 120, 40)),
     );
     for t in &f.tracks {
         p.polygon(
-            Polygon::new("vehicle", PlotPoints::from(t.clone()))
+            Polygon::new("", PlotPoints::from(t.clone()))
                 .stroke((1.0, Color32::from_gray(60)))
                 .fill_color(Color32::from_rgba_unmultiplied(60, 60, 60, 90)),
         );
     }
-    p.arrows(Arrows::new("heading", vec![f.heading.from], vec![f.heading.to]).color(grey));
+    p.arrows(Arrows::new("", vec![f.heading.from], vec![f.heading.to]).color(grey));
     if !teaching {
         return;
     }
@@ -323,27 +447,19 @@ pub fn draw_vehicle(
         )
         .color(c)
     };
-    p.arrows(arrows("thrust", &f.thrust, Color32::from_rgb(30, 160, 60)));
-    p.arrows(arrows(
-        "resistance",
-        &f.resistance,
-        Color32::from_rgb(210, 50, 50),
-    ));
-    p.arrows(arrows(
-        "lateral friction",
-        &f.lateral,
-        Color32::from_rgb(240, 150, 30),
-    ));
+    p.arrows(arrows("thrust", &f.thrust, palette::THRUST));
+    p.arrows(arrows("resistance", &f.resistance, palette::RESISTANCE));
+    p.arrows(arrows("lateral friction", &f.lateral, palette::LATERAL));
     p.points(
         Points::new("d_s", vec![f.offset_point])
             .radius(3.0)
-            .color(Color32::from_rgb(140, 70, 200)),
+            .color(palette::OFFSET),
     );
     if let Some(icr) = f.icr {
         p.points(
             Points::new("centre of rotation", vec![icr])
                 .radius(4.0)
-                .color(Color32::from_rgb(140, 70, 200)),
+                .color(palette::ROTATION),
         );
     }
 }

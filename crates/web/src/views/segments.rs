@@ -16,8 +16,8 @@ pub struct SegmentsViewState {
     pub free: Vec<(String, bool)>,
 }
 
-const MEASURED: Color32 = Color32::from_rgb(230, 120, 20);
-const PREDICTED: Color32 = Color32::from_rgb(60, 110, 220);
+const MEASURED: Color32 = crate::palette::MEASURED[0];
+const PREDICTED: Color32 = crate::palette::PREDICTION;
 
 /// Keys offered for a fit over the segments: the preset's calibration for this drive, else the
 /// ground's.
@@ -52,7 +52,7 @@ fn histogram(values: &[f64], width: f64) -> Vec<Bar> {
 
 /// Draw the view.
 pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewState) {
-    egui::ScrollArea::vertical().show(ui, |ui| {
+    egui::ScrollArea::both().show(ui, |ui| {
         let Some(st) = session.segments() else {
             ui.label(
                 "Load a log of many runs (Open CSV… or drop a file) with a column that tells them apart \
@@ -173,7 +173,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewSt
                                 }
                                 Err(why) => {
                                     ui.label(format!("{}", k + 1));
-                                    ui.colored_label(Color32::from_rgb(220, 80, 60), why);
+                                    ui.colored_label(crate::palette::ERROR, why);
                                     ui.label("");
                                     ui.label("");
                                 }
@@ -213,10 +213,7 @@ fn overlay(ui: &mut egui::Ui, session: &mut Session, width: f32) {
                 });
         }
         Some(Err(e)) => {
-            ui.colored_label(
-                Color32::from_rgb(220, 80, 60),
-                format!("segment `{id}`: {e}"),
-            );
+            ui.colored_label(crate::palette::ERROR, format!("segment `{id}`: {e}"));
         }
         None => {}
     }
@@ -268,7 +265,7 @@ pub fn fit(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewSta
             res.rms_before_m, res.rms_after_m, res.iterations, res.simulations
         ));
         for n in &res.notes {
-            ui.label(RichText::new(n).color(Color32::from_rgb(220, 140, 40)));
+            ui.label(RichText::new(n).color(crate::palette::NOTE));
         }
         if ui
             .button("Apply (put the fitted values on the sliders)")

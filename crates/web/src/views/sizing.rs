@@ -12,7 +12,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
          'not in paper B' are our assumptions; nothing is tuned to hit Table 2.",
     );
     let s = &mut *session;
-    egui::ScrollArea::vertical().show(ui, |ui| {
+    egui::ScrollArea::both().show(ui, |ui| {
         egui::Grid::new("sizing-inputs")
             .num_columns(3)
             .striped(true)

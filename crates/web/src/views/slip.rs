@@ -5,6 +5,7 @@ use egui::{Color32, RichText};
 use egui_plot::{Legend, MarkerShape, Plot, PlotPoints, Points};
 
 use crate::{
+    palette,
     plot_axes::readable,
     session::Session,
     slip_study::{Prediction, SLIP_FIT_KEYS},
@@ -32,9 +33,9 @@ impl Default for SlipViewState {
     }
 }
 
-const MEASURED: Color32 = Color32::from_rgb(230, 120, 20);
-const PREDICTED: Color32 = Color32::from_rgb(60, 110, 220);
-const FITTED: Color32 = Color32::from_rgb(40, 170, 40);
+const MEASURED: Color32 = palette::MEASURED[0];
+const PREDICTED: Color32 = palette::PREDICTION;
+const FITTED: Color32 = palette::FITTED;
 
 /// Points `[x, y]` of one quantity of every row: `x` from the commanded sprocket speeds, `y` from
 /// a slip velocity pair and side-slip angle; `None` drops the row.
@@ -55,7 +56,7 @@ fn fold(a: f64) -> f64 {
 
 /// Draw the view.
 pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SlipViewState) {
-    egui::ScrollArea::vertical().show(ui, |ui| {
+    egui::ScrollArea::both().show(ui, |ui| {
         ui.heading("Steady-state slip of a real robot: measured against the model");
         let config = session.settings().config;
         let (r, b) = (
@@ -79,12 +80,29 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SlipViewState)
         let fitted_score = fitted.as_ref().and_then(|(_, p)| st.score(p));
         let progress = st.progress();
         ui.label(format!("{name}: {} rows", table.rows.len()));
+        // the table is compared against whatever is loaded: offer the robot the data is from
+        const ROBOT: &str = "maxxii-indoor-turn";
+        if session.settings().preset != ROBOT {
+            ui.horizontal_wrapped(|ui| {
+                ui.label(format!(
+                    "compared against the preset `{}`;",
+                    session.settings().preset
+                ));
+                if ui
+                    .button(format!("use the robot's preset ({ROBOT})"))
+                    .on_hover_text("the MAXXII tracked robot of the bundled slip table, on the contact-patch model")
+                    .clicked()
+                {
+                    let _ = session.load_preset(ROBOT);
+                }
+            });
+        }
         match (&prediction.states, score) {
             (Ok(_), Some(s)) => {
                 ui.label(format!("current settings: {}", tracksim_core::slip::describe(&s)));
             }
             (Err(e), _) => {
-                ui.colored_label(Color32::from_rgb(220, 80, 60), format!("no steady state: {e}"));
+                ui.colored_label(palette::ERROR, format!("no steady state: {e}"));
             }
             _ => {}
         }
@@ -120,7 +138,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SlipViewState)
                 ui.label(format!("fitted: {}", tracksim_core::slip::describe(&s)));
             }
             for n in &res.notes {
-                ui.label(RichText::new(n).color(Color32::from_rgb(220, 140, 40)));
+                ui.label(RichText::new(n).color(palette::NOTE));
             }
             if ui.button("Apply (put the fitted values on the sliders)").clicked() {
                 if let Err(e) = session.apply_slip_fit() {

@@ -11,6 +11,19 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
         return;
     };
     ui.label(format!("Model terms at t = {:.2} s", sm.t));
+    // a phone scrolls the table sideways instead of cutting off its equations
+    egui::ScrollArea::horizontal().show(ui, |ui| terms(ui, sm));
+    ui.label(
+        RichText::new(
+            "Why the path bends: the faster track's thrust minus its resistance, times b, turns the vehicle against \
+             M_lat; the lateral force needed for the turn shifts the turning centre forward by d_s.",
+        )
+        .small(),
+    );
+}
+
+/// The table of terms.
+fn terms(ui: &mut egui::Ui, sm: &tracksim_core::Sample) {
     egui::Grid::new("terms")
         .striped(true)
         .num_columns(4)
@@ -83,11 +96,4 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
                 ui.end_row();
             }
         });
-    ui.label(
-        RichText::new(
-            "Why the path bends: the faster track's thrust minus its resistance, times b, turns the vehicle against \
-             M_lat; the lateral force needed for the turn shifts the turning centre forward by d_s.",
-        )
-        .small(),
-    );
 }

@@ -21,12 +21,14 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
     let extra = |name: &str| run.extra_columns.iter().position(|c| c == name);
     // each panel: a title and its quantities, read from a sample
     type Quantity = (&'static str, Box<dyn Fn(&Sample) -> f64>);
+    // each panel's title names its unit; the smallest half span its y axis shows (so that
+    // numerical noise around zero reads as zero, not as -0.000000002) follows the title
     let q = |name: &'static str, f: fn(&Sample) -> f64| -> Quantity { (name, Box::new(f)) };
     let mut panels: Vec<(&str, Vec<Quantity>)> = vec![
         ("speeds (m/s)", vec![q("u", |p| p.u), q("v", |p| p.v)]),
         ("yaw rate w (rad/s)", vec![q("w", |p| p.w)]),
         (
-            "slip",
+            "track slip i (dimensionless)",
             vec![q("slip_l", |p| p.slip_l), q("slip_r", |p| p.slip_r)],
         ),
         ("thrust (N)", vec![q("F_L", |p| p.f_l), q("F_R", |p| p.f_r)]),
@@ -62,7 +64,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
                     }
                     lines.push((
                         format!("{name} ({})", pin.name),
-                        Some(super::PIN_COLORS[k % super::PIN_COLORS.len()]),
+                        Some(crate::palette::pin(k)),
                         decimate(&pin.run.samples, 1500, |p| [p.t, f(p)]),
                     ));
                 }
@@ -72,6 +74,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
         .collect();
     let h = ((ui.available_height() - 10.0) / panels.len() as f32).max(150.0);
     let link = egui::Id::unique("time-link");
+    let mut plot_rect = None;
     egui::ScrollArea::vertical().show(ui, |ui| {
         for (title, lines) in panels {
             ui.label(title);
@@ -79,13 +82,35 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
             let unit = title
                 .rsplit_once('(')
                 .map_or("-", |(_, u)| u.trim_end_matches(')'));
-            readable(Plot::new(title), "t (s)", unit)
+            let span = min_half_span(&lines);
+            // the curves' values at the cursor's time, for the hover label
+            let curves: Vec<(String, Vec<[f64; 2]>)> = lines
+                .iter()
+                .map(|(n, _, pts)| (n.clone(), pts.clone()))
+                .collect();
+            let unit_of_hover = unit.to_owned();
+            let resp = readable(Plot::new(title), "t (s)", unit)
                 .height(h - 20.0)
                 .legend(Legend::default())
                 .link_axis(link, [true, false])
                 .link_cursor(link, [true, false])
-                .y_axis_min_width(48.0)
-                .include_y(0.0)
+                // one width for every panel's y axis, so that t lines up down the page
+                .y_axis_min_width(84.0)
+                .include_y(span)
+                .include_y(-span)
+                .label_formatter(move |hover| {
+                    let at = match hover {
+                        egui_plot::HoverPosition::NearDataPoint { position, .. } => *position,
+                        egui_plot::HoverPosition::Elsewhere { position } => *position,
+                    };
+                    let mut text = format!("t = {:.3} s", at.x);
+                    for (name, pts) in &curves {
+                        if let Some(v) = value_at(pts, at.x) {
+                            text.push_str(&format!("\n{name} = {} {unit_of_hover}", short(v)));
+                        }
+                    }
+                    Some(text)
+                })
                 .show(ui, |p| {
                     for (name, colour, pts) in lines {
                         let line = Line::new(name, PlotPoints::from(pts));
@@ -94,8 +119,68 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
                             None => line,
                         });
                     }
-                    p.vline(VLine::new("now", t_now).color(Color32::from_rgb(230, 180, 40)));
+                    p.vline(VLine::new("now", t_now).color(crate::palette::NOW));
                 });
+            plot_rect.get_or_insert(resp.response.rect);
         }
     });
+    if let Some(r) = plot_rect {
+        super::record_rect(ui, session, "time-series-plot", r);
+    }
+}
+
+/// The smallest half span of a panel's y axis: a thousandth of its largest value, and never
+/// below 1e-3 of the unit, so that a quantity that is zero but for rounding shows as zero.
+fn min_half_span(lines: &[Series<'_>]) -> f64 {
+    let largest = lines
+        .iter()
+        .flat_map(|(_, _, pts)| pts.iter().map(|p| p[1].abs()))
+        .filter(|v| v.is_finite())
+        .fold(0.0f64, f64::max);
+    (largest * 1e-3).max(1e-3)
+}
+
+/// The value of a curve `[t, y]` (t rising) at `t`, linear between its points.
+pub fn value_at(pts: &[[f64; 2]], t: f64) -> Option<f64> {
+    let k = pts.partition_point(|p| p[0] < t);
+    if k == 0 || k == pts.len() {
+        return (k == 0 && pts.first().is_some_and(|p| p[0] == t)).then(|| pts[0][1]);
+    }
+    let (a, b) = (pts[k - 1], pts[k]);
+    let f = if b[0] > a[0] {
+        (t - a[0]) / (b[0] - a[0])
+    } else {
+        0.0
+    };
+    Some(a[1] + f * (b[1] - a[1]))
+}
+
+/// Four significant digits, without noise digits.
+fn short(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let mag = v.abs().log10().floor();
+    if !(-4.0..6.0).contains(&mag) {
+        return format!("{v:.3e}");
+    }
+    let decimals = (3.0 - mag).clamp(0.0, 8.0) as usize;
+    crate::plot_axes::fixed(v, decimals)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_hover_reads_the_curve_between_its_points() {
+        let pts = [[0.0, 0.0], [1.0, 10.0], [2.0, 0.0]];
+        assert_eq!(value_at(&pts, 0.5), Some(5.0));
+        assert_eq!(value_at(&pts, 1.5), Some(5.0));
+        assert_eq!(value_at(&pts, 0.0), Some(0.0));
+        assert_eq!(value_at(&pts, 3.0), None);
+        assert_eq!(short(0.123456), "0.1235");
+        assert_eq!(short(-2e-9), "-2.000e-9");
+        assert_eq!(short(215000.0), "215000");
+    }
 }

@@ -1,0 +1,201 @@
+//! Lessons, presenter mode and the tour, through the app as a student or teacher uses them.
+
+use super::*;
+
+/// The run on screen as text (every channel of every sample).
+fn run_csv(h: &Harness<'_, TracksimApp>) -> String {
+    h.state()
+        .session
+        .borrow()
+        .run()
+        .map(tracksim_core::Run::to_csv)
+        .expect("a run")
+}
+
+/// Frames until the run is computed (table, sliced runs).
+fn settle(h: &mut Harness<'_, TracksimApp>) {
+    for _ in 0..400 {
+        h.step();
+        let s = h.state().session.borrow();
+        if s.table_progress().is_none() && s.run_progress().is_none() {
+            break;
+        }
+    }
+    h.run_steps(2);
+}
+
+#[test]
+fn every_bundled_lesson_walks_through_and_every_control_exists_and_changes_the_run() {
+    let lessons = tracksim_web::lesson::bundled();
+    assert!(lessons.len() >= 8);
+    let mut h = harness(app("paper-a-right-turn"), (1280.0, 800.0));
+    // presenter mode: the lesson's controls, and only those, are on screen
+    h.state().session.borrow_mut().set_presenter(true);
+    h.state().session.borrow_mut().close_tour();
+    for l in &lessons {
+        h.state()
+            .session
+            .borrow_mut()
+            .start_lesson(&l.name)
+            .unwrap();
+        settle(&mut h);
+        for (k, step) in l.steps.iter().enumerate() {
+            h.state().session.borrow_mut().lesson_step(k).unwrap();
+            settle(&mut h);
+            let at = format!("lesson `{}`, step {}", l.name, k + 1);
+            assert_eq!(h.state().session.borrow().ui().tab, l.tab_of(k), "{at}");
+            let rect = h
+                .state()
+                .session
+                .borrow()
+                .ui_rect(&format!("control:{}", step.control));
+            assert!(
+                rect.is_some(),
+                "{at}: no control `{}` on screen",
+                step.control
+            );
+            // the step's text is on the page
+            let head: String = step.text.chars().take(40).collect();
+            h.get_by_label_contains(&head);
+            let before = run_csv(&h);
+            h.state()
+                .session
+                .borrow_mut()
+                .set_param(&step.control, step.try_value)
+                .unwrap();
+            settle(&mut h);
+            assert_ne!(
+                run_csv(&h),
+                before,
+                "{at}: `{}` = {} changes nothing",
+                step.control,
+                step.try_value
+            );
+        }
+        // the answer is revealed on request
+        h.get_by_label("Show the answer").click();
+        h.run();
+        let answer: String = l.steps.last().unwrap().answer.chars().take(30).collect();
+        h.get_by_label_contains(&answer);
+    }
+}
+
+#[test]
+fn a_lesson_is_followed_with_the_buttons_and_a_teacher_s_own_file_loads() {
+    let mut h = harness(app("paper-a-right-turn"), (1280.0, 800.0));
+    h.state().session.borrow_mut().close_tour();
+    h.run();
+    h.get_by_label("Lessons").click();
+    h.run();
+    let name = tracksim_web::lesson::bundled()[1].name.clone();
+    h.get_by_label(&name).click();
+    h.run();
+    assert_eq!(h.state().session.borrow().lesson().unwrap().step, 0);
+    h.get_by_label("Next >").click();
+    h.run();
+    assert_eq!(h.state().session.borrow().lesson().unwrap().step, 1);
+    h.get_by_label("< Back").click();
+    h.run();
+    assert_eq!(h.state().session.borrow().lesson().unwrap().step, 0);
+    // a teacher's lesson, dropped as a file, starts; a bad one is refused naming its step
+    let mut mine = tracksim_web::lesson::bundled()[0].clone();
+    mine.name = "My own lesson".into();
+    mine.steps.truncate(1);
+    let text = serde_json::to_string(&mine).unwrap();
+    h.state().inbox.borrow_mut().push(Incoming {
+        kind: FileKind::Params,
+        name: "mine.json".into(),
+        text: Ok(text),
+    });
+    h.run();
+    assert_eq!(
+        h.state().session.borrow().lesson().unwrap().lesson.name,
+        "My own lesson"
+    );
+    assert!(h
+        .state()
+        .session
+        .borrow()
+        .lesson_names()
+        .contains(&"My own lesson".to_string()));
+    mine.steps[0].control = "warp".into();
+    h.state().inbox.borrow_mut().push(Incoming {
+        kind: FileKind::Params,
+        name: "bad.json".into(),
+        text: Ok(serde_json::to_string(&mine).unwrap()),
+    });
+    h.run();
+    let e = h
+        .state()
+        .session
+        .borrow()
+        .last_error()
+        .unwrap()
+        .message()
+        .to_owned();
+    assert!(e.contains("step 1") && e.contains("`warp`"), "{e}");
+    // what was there stays
+    assert_eq!(
+        h.state().session.borrow().lesson().unwrap().lesson.name,
+        "My own lesson"
+    );
+    h.get_by_label("End lesson").click();
+    h.run();
+    assert!(h.state().session.borrow().lesson().is_none());
+}
+
+#[test]
+fn presenter_mode_shows_text_of_twenty_pixels_at_1280_wide_and_only_the_chosen_controls() {
+    let mut h = harness(app("paper-a-right-turn"), (1280.0, 800.0));
+    h.state().session.borrow_mut().close_tour();
+    h.run();
+    assert!(h.state().session.borrow().ui().text_px < 20.0);
+    assert!(h.state().session.borrow().ui_rect("control:m").is_some());
+    h.get_by_label("Presenter").click();
+    h.run_steps(3);
+    let s = h.state().session.borrow();
+    assert!(s.ui().remembered.presenter);
+    assert!(s.ui().text_px >= 20.0, "{}", s.ui().text_px);
+    drop(s);
+    // the mass slider is gone; the track speeds stay
+    h.state().session.borrow_mut().ui_mut().tab = Tab::Path;
+    let gone = {
+        // rectangles persist: clear and draw again
+        let mut s = h.state().session.borrow_mut();
+        s.clear_rects();
+        drop(s);
+        h.run_steps(2);
+        h.state().session.borrow().ui_rect("control:m").is_none()
+    };
+    assert!(gone, "the mass slider is shown in presenter mode");
+    assert!(h
+        .state()
+        .session
+        .borrow()
+        .ui_rect("control:omega_l")
+        .is_some());
+}
+
+#[test]
+fn the_tour_opens_on_a_first_visit_steps_through_and_is_remembered() {
+    let mut h = harness(app("paper-a-right-turn"), (1280.0, 800.0));
+    h.state().session.borrow_mut().start_tour();
+    h.run();
+    h.get_by_label_contains("Pick a scenario here");
+    for _ in 0..tracksim_web::session::TOUR.len() - 1 {
+        h.get_by_label("Next").click();
+        h.run();
+    }
+    h.get_by_label("Done").click();
+    h.run();
+    let s = h.state().session.borrow();
+    assert!(s.ui().tour_step.is_none() && s.ui().remembered.tour_done);
+    drop(s);
+    // the help button opens it again
+    h.get_by_label("?").click();
+    h.run();
+    assert_eq!(h.state().session.borrow().ui().tour_step, Some(0));
+    h.get_by_label("Skip the tour").click();
+    h.run();
+    assert!(h.state().session.borrow().ui().tour_step.is_none());
+}
