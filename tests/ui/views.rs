@@ -318,12 +318,23 @@ fn snapshot_inside_the_contact_patch() {
     h.get_by_label_contains("left track: thrust F_x");
     assert!(h.state().session.borrow().ui_rect("patch-plot").is_some());
     h.snapshot("contact_patch");
-    h.state().session.borrow_mut().load_preset("paper-a-right-turn").unwrap();
+    h.state()
+        .session
+        .borrow_mut()
+        .load_preset("paper-a-right-turn")
+        .unwrap();
     h.run();
-    h.get_by_label("Use the contact-patch model (track_model = 1)").click();
+    h.get_by_label("Use the contact-patch model (track_model = 1)")
+        .click();
     h.run();
     assert_eq!(
-        h.state().session.borrow().settings().config.params.track_model,
+        h.state()
+            .session
+            .borrow()
+            .settings()
+            .config
+            .params
+            .track_model,
         tracksim_core::params::TrackModel::ContactPatch
     );
     h.get_by_label_contains("left track: thrust F_x");

@@ -158,7 +158,10 @@ impl Model {
         omega_l_rad_s: f64,
         omega_r_rad_s: f64,
         n: usize,
-    ) -> [(alloc::vec::Vec<crate::contact_patch::PointState>, crate::contact_patch::PatchForces); 2] {
+    ) -> [(
+        alloc::vec::Vec<crate::contact_patch::PointState>,
+        crate::contact_patch::PatchForces,
+    ); 2] {
         let p = &self.params;
         let (b, l, r) = (
             p.vehicle.half_track_m,

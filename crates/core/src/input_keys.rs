@@ -31,8 +31,8 @@ pub const INPUT_KEYS: &[InputKey] = &[
         key: "omega_l",
         unit: "rad/s",
         description: "left sprocket speed (sprocket-speed input)",
-        min: -100.0,
-        max: 100.0,
+        min: -crate::drive::schedule::MAX_SPROCKET_RAD_S,
+        max: crate::drive::schedule::MAX_SPROCKET_RAD_S,
         typical: (-10.0, 10.0),
         integer: false,
     },
@@ -40,8 +40,8 @@ pub const INPUT_KEYS: &[InputKey] = &[
         key: "omega_r",
         unit: "rad/s",
         description: "right sprocket speed (sprocket-speed input)",
-        min: -100.0,
-        max: 100.0,
+        min: -crate::drive::schedule::MAX_SPROCKET_RAD_S,
+        max: crate::drive::schedule::MAX_SPROCKET_RAD_S,
         typical: (-10.0, 10.0),
         integer: false,
     },
@@ -50,8 +50,8 @@ pub const INPUT_KEYS: &[InputKey] = &[
         unit: "byte",
         description: "Channel 2, throttle (128 neutral; channel-byte input)",
         min: 0.0,
-        max: 255.0,
-        typical: (0.0, 255.0),
+        max: MAX_BYTE,
+        typical: (0.0, MAX_BYTE),
         integer: true,
     },
     InputKey {
@@ -59,8 +59,8 @@ pub const INPUT_KEYS: &[InputKey] = &[
         unit: "byte",
         description: "Channel 4, steering (128 neutral, above turns right)",
         min: 0.0,
-        max: 255.0,
-        typical: (0.0, 255.0),
+        max: MAX_BYTE,
+        typical: (0.0, MAX_BYTE),
         integer: true,
     },
     InputKey {
@@ -68,7 +68,7 @@ pub const INPUT_KEYS: &[InputKey] = &[
         unit: "m/s",
         description: "desired speed (desired-speed-and-radius input, through the inverse database)",
         min: 0.0,
-        max: 5.0,
+        max: MAX_TARGET_SPEED_M_S,
         typical: (0.0, 1.5),
         integer: false,
     },
@@ -82,6 +82,15 @@ pub const INPUT_KEYS: &[InputKey] = &[
         integer: false,
     },
 ];
+
+/// The largest desired speed of the desired-speed-and-radius input, m/s.
+pub const MAX_TARGET_SPEED_M_S: f64 = 5.0;
+
+/// The neutral channel byte (paper A's RC convention: 0..255 with 128 the stick centred).
+pub const NEUTRAL_BYTE: f64 = 128.0;
+
+/// The largest channel byte.
+pub const MAX_BYTE: f64 = 255.0;
 
 /// The input key named `key`.
 pub fn input_key(key: &str) -> Option<&'static InputKey> {

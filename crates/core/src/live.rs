@@ -40,10 +40,7 @@ impl LiveRun {
         let mut c = *config;
         c.run.integrator = IntegratorKind::Adaptive;
         c.run.t_end_s = MAX_LIVE_S;
-        let drive = OwnedDrive::Channel(ChannelDrive::for_config(
-            &c,
-            ByteSchedule::constant(128.0, 128.0),
-        ));
+        let drive = OwnedDrive::Channel(ChannelDrive::for_config(&c, ByteSchedule::neutral()));
         Ok(Self {
             sim: Simulation::new(c, drive, Vec::new())?,
             rate_hz,

@@ -48,38 +48,53 @@ impl Input {
 pub struct Target {
     /// Desired speed `V`, in m/s.
     pub speed_m_s: f64,
-    /// Desired turning radius `rho`, in m (positive right, infinite straight).
+    /// Desired turning radius `rho`, in m (positive right; infinite or 0 straight, as the input
+    /// key `rho` says).
     pub radius_m: f64,
     /// The characterisation to invert; `None` runs the default [`Sweep`] on this configuration.
     pub table: Option<CharTable>,
 }
 
-/// The largest target speed, in m/s.
-pub const MAX_TARGET_SPEED_M_S: f64 = 100.0;
-/// The smallest target turning radius, in m (an infinite radius is a straight line).
+/// The largest target speed, in m/s: the input key `v`'s maximum (one rule for the CLI, the app,
+/// the share link, Python and the follower).
+pub const MAX_TARGET_SPEED_M_S: f64 = crate::input_keys::MAX_TARGET_SPEED_M_S;
+/// The smallest target turning radius, in m, other than 0 (straight).
 pub const MIN_TARGET_RADIUS_M: f64 = 1.0e-3;
 
 impl Target {
-    /// Check the request: a finite speed of at most [`MAX_TARGET_SPEED_M_S`], a radius of at least
-    /// [`MIN_TARGET_RADIUS_M`] in size (infinite for straight).
+    /// Check the request against the input keys `v` and `rho` (their ranges and messages), and
+    /// a radius of at least [`MIN_TARGET_RADIUS_M`] in size unless it is 0 or infinite (straight).
     pub fn check(speed_m_s: f64, radius_m: f64) -> Result<(), SimError> {
-        if !(speed_m_s.is_finite() && speed_m_s.abs() <= MAX_TARGET_SPEED_M_S) {
-            return Err(SimError::Input {
-                what: alloc::format!(
-                    "target speed {} m/s is out of range; valid range [-{MAX_TARGET_SPEED_M_S}, {MAX_TARGET_SPEED_M_S}] m/s",
-                    crate::config::num(speed_m_s)
-                ),
-            });
+        let key = |k: &str, x: f64| {
+            crate::input_keys::input_key(k)
+                .map_or(Ok(()), |spec| spec.check(x))
+                .map_err(|e| SimError::Input {
+                    what: alloc::string::ToString::to_string(&e),
+                })
+        };
+        key("v", speed_m_s)?;
+        if radius_m.is_infinite() || radius_m == 0.0 {
+            return Ok(());
         }
-        if radius_m.is_nan() || radius_m.abs() < MIN_TARGET_RADIUS_M {
+        key("rho", radius_m)?;
+        if radius_m.abs() < MIN_TARGET_RADIUS_M {
             return Err(SimError::Input {
                 what: alloc::format!(
-                    "target radius {} m is out of range: its size must be at least {MIN_TARGET_RADIUS_M} m (inf for straight; positive turns right)",
+                    "`rho` = {} m is too tight: its size must be at least {MIN_TARGET_RADIUS_M} m (0 or inf for straight; positive turns right)",
                     crate::config::num(radius_m)
                 ),
             });
         }
         Ok(())
+    }
+
+    /// The radius the inverse database looks up: 0 (the input key's "straight") as infinite.
+    pub fn lookup_radius_m(&self) -> f64 {
+        if self.radius_m == 0.0 {
+            f64::INFINITY
+        } else {
+            self.radius_m
+        }
     }
 }
 
@@ -132,7 +147,7 @@ impl Scenario {
                         &owned
                     }
                 };
-                let r = InverseDatabase::new(table).lookup(t.speed_m_s, t.radius_m);
+                let r = InverseDatabase::new(table).lookup(t.speed_m_s, t.lookup_radius_m());
                 notes.push(alloc::format!(
                     "inverse database: V = {} m/s, rho = {} m -> ch2 = {:.2}, ch4 = {:.2}",
                     t.speed_m_s,

@@ -6,6 +6,7 @@
 //! method itself loses: interpolation between table points, and the gap between the no-slip
 //! kinematics the controller assumes and the slipping tracks.
 
+use crate::input_keys::NEUTRAL_BYTE;
 use alloc::vec::Vec;
 
 use crate::{
@@ -103,9 +104,11 @@ pub fn validate_with(
     let ch4_mid = midpoints(&sweep.ch4);
     let (mut pv, mut mv) = (Vec::new(), Vec::new());
     for &c2 in &ch2_mid {
-        let (v, _) = table.forward(c2, 128.0).unwrap_or((f64::NAN, f64::NAN));
+        let (v, _) = table
+            .forward(c2, NEUTRAL_BYTE)
+            .unwrap_or((f64::NAN, f64::NAN));
         pv.push(v);
-        mv.push(steady_response(config, c2, 128.0, settle)?.speed_m_s);
+        mv.push(steady_response(config, c2, NEUTRAL_BYTE, settle)?.speed_m_s);
     }
     push_row(
         &mut rows,
@@ -125,7 +128,7 @@ pub fn validate_with(
         for &c2 in &ch2_mid {
             for &c4 in ch4_mid
                 .iter()
-                .filter(|&&c| (c > 128.0) == right && c != 128.0)
+                .filter(|&&c| (c > NEUTRAL_BYTE) == right && c != NEUTRAL_BYTE)
             {
                 let (_, rho) = table.forward(c2, c4).unwrap_or((f64::NAN, f64::NAN));
                 pr.push(rho);

@@ -93,7 +93,7 @@ impl TracksimApp {
                 .storage
                 .and_then(|s| s.get_string(STORAGE_KEY))
                 .and_then(|text| serde_json::from_str::<crate::Settings>(&text).ok())
-                .filter(|s| s.config.validate().is_ok());
+                .filter(|s| s.validate().is_ok());
         }
         let lesson = platform::url_fragment().and_then(|f| crate::lesson::from_fragment(&f));
         let app = Self::with_session(Session::new(settings.unwrap_or_default()));

@@ -123,7 +123,7 @@ impl Settings {
             omega_l: 5.27,
             omega_r: 5.27,
             ch2: 200.0,
-            ch4: 128.0,
+            ch4: tracksim_core::input_keys::NEUTRAL_BYTE,
             speed: 0.5,
             radius: 2.0,
             induction: None,
@@ -166,13 +166,30 @@ impl Settings {
                 "ch2" => self.ch2 = value,
                 "ch4" => self.ch4 = value,
                 "v" => self.speed = value,
-                _ => self.radius = value,
+                "rho" => self.radius = value,
+                other => return Err(format!("the input key `{other}` has no setting here")),
             }
             return Ok(());
         }
         self.config.set(key, value).map_err(|e| e.to_string())?;
         if matches!(key, "c" | "phi" | "K") {
             self.soil = "custom".into();
+        }
+        Ok(())
+    }
+
+    /// Check everything a run reads: the configuration and every input key's value (the one
+    /// check of settings from a link, a parameter file, the stored session and a lesson).
+    pub fn validate(&self) -> Result<(), String> {
+        self.config.validate().map_err(|e| e.to_string())?;
+        for k in tracksim_core::input_keys::INPUT_KEYS {
+            let v = self.get(k.key).unwrap_or(f64::NAN);
+            k.check(v).map_err(|e| e.to_string())?;
+        }
+        for p in &self.pins {
+            p.settings
+                .validate()
+                .map_err(|e| format!("pin `{}`: {e}", p.name))?;
         }
         Ok(())
     }

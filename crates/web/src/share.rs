@@ -61,8 +61,7 @@ pub fn parse_fragment(fragment: &str) -> Result<Settings, String> {
     let text = String::from_utf8(bytes).map_err(|_| "the link's settings are not UTF-8 text")?;
     let s: Settings = serde_json::from_str(&text)
         .map_err(|e| format!("the link's settings do not parse: {e}"))?;
-    s.config
-        .validate()
+    s.validate()
         .map_err(|e| format!("the link's settings are invalid: {e}"))?;
     Ok(s)
 }

@@ -16,6 +16,20 @@ pub(super) fn number(flag: &str, text: &str) -> Result<f64, UsageError> {
     Ok(v)
 }
 
+/// The value of a flag that sets an input key (`--ch2`, `--omega`, ...): any number, then the
+/// key's own check in the core's registry, so that the CLI refuses what the app refuses, in the
+/// same words.
+pub(super) fn input_number(flag: &str, key: &str, text: &str) -> Result<f64, UsageError> {
+    let v: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| bad(format!("{flag}: `{}` is not a number", quote(text))))?;
+    if let Some(spec) = tracksim_core::input_keys::input_key(key) {
+        spec.check(v).map_err(|e| bad(format!("{flag}: {e}")))?;
+    }
+    Ok(v)
+}
+
 /// The flags a command takes: name and whether it has a value.
 pub(super) fn allowed(cmd: &str) -> &'static [(&'static str, bool)] {
     const SCENARIO: &[(&str, bool)] = &[

@@ -11,7 +11,7 @@ mod flags;
 mod scenario;
 
 pub use files::{read, read_measured, read_table};
-use flags::{key_value, number, pairs};
+use flags::{input_number, key_value, number, pairs};
 
 use tracksim_core::{
     config::{self, IntegratorKind},
@@ -255,13 +255,7 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
             "--table" => a.table = Some(v),
             "--ground" => a.ground = Some(v),
             "--ch2" | "--ch4" => {
-                let x = number(name, &v)?;
-                if !(0.0..=255.0).contains(&x) {
-                    return Err(bad(format!(
-                        "{name} = {} is out of range; valid range [0, 255] (128 neutral)",
-                        config::num(x)
-                    )));
-                }
+                let x = input_number(name, &name[2..], &v)?;
                 let (mut c2, mut c4) = match a.input.take() {
                     Some(InputOverride::Bytes(c2, c4)) => (c2, c4),
                     None => (None, None),
@@ -275,10 +269,12 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
                 a.input = Some(InputOverride::Bytes(c2, c4));
             }
             "--v" | "--rho" => {
-                let x: f64 = v
-                    .trim()
-                    .parse()
-                    .map_err(|_| bad(format!("{name}: `{}` is not a number", quote(&v))))?;
+                // `--rho inf` is straight too (as 0), beyond the input key's range
+                let x = if name == "--rho" && v.trim().trim_start_matches(['+', '-']) == "inf" {
+                    v.trim().parse().unwrap_or(f64::INFINITY)
+                } else {
+                    input_number(name, &name[2..], &v)?
+                };
                 let (mut sp, mut rho) = match a.input.take() {
                     Some(InputOverride::Target(sp, rho)) => (sp, rho),
                     None => (None, None),
@@ -314,16 +310,8 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
                         let (l, r) = v.split_once(',').ok_or_else(|| {
                             usage(format!("--omega `{}`: expected WL,WR in rad/s", quote(&v)))
                         })?;
-                        let (l, r) = (number("--omega", l)?, number("--omega", r)?);
-                        let max = tracksim_core::drive::schedule::MAX_SPROCKET_RAD_S;
-                        for w in [l, r] {
-                            if w.abs() > max {
-                                return Err(bad(format!(
-                                    "--omega: {} rad/s is out of range; valid range [-{max:e}, {max:e}] rad/s",
-                                    config::num(w)
-                                )));
-                            }
-                        }
+                        let l = input_number("--omega", "omega_l", l)?;
+                        let r = input_number("--omega", "omega_r", r)?;
                         InputOverride::Omega(l, r)
                     }
                 });

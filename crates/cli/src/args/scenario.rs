@@ -7,10 +7,10 @@ impl SimulateArgs {
         let fail = |e: tracksim_core::SimError, path: &str| bad(format!("{}: {e}", quote(path)));
         Ok(match o {
             // the follower drives the preset's DC motors with bytes it computes as it goes
-            InputOverride::Follow(_) => Input::Bytes(ByteSchedule::constant(128.0, 128.0)),
+            InputOverride::Follow(_) => Input::Bytes(ByteSchedule::neutral()),
             InputOverride::Bytes(c2, c4) => Input::Bytes(ByteSchedule::constant(
-                c2.unwrap_or(128.0),
-                c4.unwrap_or(128.0),
+                c2.unwrap_or(tracksim_core::input_keys::NEUTRAL_BYTE),
+                c4.unwrap_or(tracksim_core::input_keys::NEUTRAL_BYTE),
             )),
             InputOverride::BytesFile(p) => {
                 Input::Bytes(ByteSchedule::from_csv(&read(p)?).map_err(|e| fail(e, p))?)

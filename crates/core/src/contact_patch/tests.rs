@@ -259,8 +259,20 @@ fn the_points_integrate_to_the_patch_forces() {
             mz += s * p.stress_pa[1] * width * ds;
         }
         let scale = f.fx_n.abs().max(f.fy_n.abs()).max(1.0);
-        assert!((fx - f.fx_n).abs() < 1e-3 * scale, "{belt} {u} {v} {w}: fx {fx} against {}", f.fx_n);
-        assert!((fy - f.fy_n).abs() < 1e-3 * scale, "fy {fy} against {}", f.fy_n);
-        assert!((mz - f.mz_n_m).abs() < 1e-3 * scale * l, "mz {mz} against {}", f.mz_n_m);
+        assert!(
+            (fx - f.fx_n).abs() < 1e-3 * scale,
+            "{belt} {u} {v} {w}: fx {fx} against {}",
+            f.fx_n
+        );
+        assert!(
+            (fy - f.fy_n).abs() < 1e-3 * scale,
+            "fy {fy} against {}",
+            f.fy_n
+        );
+        assert!(
+            (mz - f.mz_n_m).abs() < 1e-3 * scale * l,
+            "mz {mz} against {}",
+            f.mz_n_m
+        );
     }
 }

@@ -29,6 +29,14 @@ pub struct ByteSchedule {
 }
 
 impl ByteSchedule {
+    /// Both sticks centred for all time (the neutral byte on both channels).
+    pub fn neutral() -> Self {
+        Self::constant(
+            crate::input_keys::NEUTRAL_BYTE,
+            crate::input_keys::NEUTRAL_BYTE,
+        )
+    }
+
     /// Constant bytes.
     pub fn constant(ch2: f64, ch4: f64) -> Self {
         Self {

@@ -23,7 +23,7 @@ pub struct Mixer {
 impl Default for Mixer {
     fn default() -> Self {
         Self {
-            neutral: 128.0,
+            neutral: crate::input_keys::NEUTRAL_BYTE,
             dead_band: 0.0,
             full_scale: 127.0,
         }
@@ -34,7 +34,7 @@ impl Mixer {
     /// Signed counts of one channel byte, clamped to 0..=255 first, with the dead band removed
     /// (counts inside it are 0; outside, the band is subtracted so the response stays continuous).
     pub fn counts(&self, byte: f64) -> f64 {
-        let s = byte.clamp(0.0, 255.0) - self.neutral;
+        let s = byte.clamp(0.0, crate::input_keys::MAX_BYTE) - self.neutral;
         if s.abs() <= self.dead_band {
             0.0
         } else if s > 0.0 {

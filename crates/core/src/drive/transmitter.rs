@@ -6,6 +6,8 @@
 //! neutral); dual rate `r` scales it; the byte is `round(128 + 127 r y + trim)` within 0..=255
 //! (throttle on Ch2, forward above 128; steering on Ch4, right above 128, paper A's convention).
 
+use crate::input_keys::{MAX_BYTE, NEUTRAL_BYTE};
+
 /// Transmitter settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -48,7 +50,7 @@ impl Transmitter {
         };
         let e = self.expo.clamp(0.0, 1.0);
         let y = ((1.0 - e) * x + e * x * x * x) * self.dual_rate.clamp(0.0, 1.0);
-        libm::round(128.0 + 127.0 * y + trim).clamp(0.0, 255.0)
+        libm::round(NEUTRAL_BYTE + 127.0 * y + trim).clamp(0.0, MAX_BYTE)
     }
 
     /// `(Ch2, Ch4)` for the throttle and steering sticks.

@@ -20,6 +20,7 @@
 //! The run is stepped from one control instant to the next on the fixed grid `k / rate`, so a
 //! run is deterministic and independent of how it is driven (the CLI, the app, a test).
 
+use crate::input_keys::NEUTRAL_BYTE;
 use alloc::{string::String, vec::Vec};
 
 use crate::{
@@ -150,10 +151,7 @@ pub fn follow(
     c.run.integrator = IntegratorKind::Adaptive;
     c.validate()?;
     let db = InverseDatabase::new(table);
-    let drive = OwnedDrive::Channel(ChannelDrive::for_config(
-        &c,
-        ByteSchedule::constant(128.0, 128.0),
-    ));
+    let drive = OwnedDrive::Channel(ChannelDrive::for_config(&c, ByteSchedule::neutral()));
     let mut sim = Simulation::new(c, drive, Vec::new())?;
     let period = 1.0 / settings.rate_hz;
     let window = 2.0 * settings.lookahead_m + 1.0;
@@ -176,7 +174,7 @@ pub fn follow(
         let left = path.length_m() - s_prog;
         let (ch2, ch4) = if reached_end || left <= settings.stop_m {
             reached_end = true;
-            (128.0, 128.0)
+            (NEUTRAL_BYTE, NEUTRAL_BYTE)
         } else {
             let target = path.at(s_prog + settings.lookahead_m);
             let (dx, dy) = (target[0] - x, target[1] - y);
@@ -204,7 +202,7 @@ pub fn follow(
     let bytes = sim
         .bytes_mut()
         .map(|b| b.clone())
-        .unwrap_or_else(|| ByteSchedule::constant(128.0, 128.0));
+        .unwrap_or_else(ByteSchedule::neutral);
     let run = sim.finish();
     let (rms, max) = rms_and_max(&cross_track);
     let end = run.samples[run.samples.len() - 1];
@@ -271,7 +269,7 @@ pub fn open_loop_bytes(
         let t = k as f64 * period;
         let left = path.length_m() - s;
         let (ch2, ch4) = if left <= settings.stop_m {
-            (128.0, 128.0)
+            (NEUTRAL_BYTE, NEUTRAL_BYTE)
         } else {
             let kappa = curvature_at(path, s, 0.25);
             let (v, rho) = settings.speed_and_radius(kappa, left);

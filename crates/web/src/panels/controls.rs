@@ -123,7 +123,7 @@ fn input_sliders(ui: &mut egui::Ui, session: &mut Session, mode: InputMode) {
             ui.horizontal(|ui| {
                 ui.label(RichText::new("128 = neutral; Ch4 > 128 turns right").small());
                 if ui.small_button("Ch4 neutral").clicked() {
-                    let _ = session.set_param("ch4", 128.0);
+                    let _ = session.set_param("ch4", tracksim_core::input_keys::NEUTRAL_BYTE);
                 }
             });
         }

@@ -255,10 +255,9 @@ impl Session {
 
     /// Replace the settings (a loaded parameter file or link); checked first.
     pub fn load_settings(&mut self, settings: Settings) -> Result<(), SessionError> {
-        settings
-            .config
-            .validate()
-            .map_err(|e| SessionError::Param(e.to_string()))?;
+        if let Err(e) = settings.validate() {
+            return self.fail(SessionError::Param(e));
+        }
         self.settings = settings;
         self.last_error = None;
         self.update();

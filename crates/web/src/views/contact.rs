@@ -37,7 +37,10 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
              contact-patch model (Wong and Chiang's skid-steering theory) integrates the shear \
              stress of every point of both tracks.",
         );
-        if ui.button("Use the contact-patch model (track_model = 1)").clicked() {
+        if ui
+            .button("Use the contact-patch model (track_model = 1)")
+            .clicked()
+        {
             let _ = session.set_param("track_model", 1.0);
         }
         return;
@@ -75,58 +78,66 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
         );
     }
     let force_scale = l / model.normal_load_n.max(1e-9);
-    let slide_scale = if slide_max > 0.0 { 0.8 * b / slide_max } else { 0.0 };
-    let resp = readable(Plot::new("contact-patch"), "x along the body (m)", "y across (m)")
-        .data_aspect(1.0)
-        .legend(Legend::default())
-        .show(ui, |p| {
-            for ((pts, f), y) in sides.iter().zip([b, -b]) {
-                let ds = 2.0 * l / pts.len().max(1) as f64;
-                for q in pts {
-                    let mag = q.stress_pa[0].hypot(q.stress_pa[1]);
-                    let c = viridis(if tau_max > 0.0 { mag / tau_max } else { 0.0 });
-                    let (x0, x1) = (q.s_m - 0.5 * ds, q.s_m + 0.5 * ds);
-                    p.polygon(
-                        Polygon::new(
-                            "",
-                            PlotPoints::from(vec![
-                                [x0, y - half_w],
-                                [x1, y - half_w],
-                                [x1, y + half_w],
-                                [x0, y + half_w],
-                            ]),
-                        )
-                        .fill_color(c)
-                        .stroke((0.0, c)),
-                    );
-                }
-                let every: Vec<_> = pts.iter().step_by(4).collect();
-                p.arrows(
-                    Arrows::new(
-                        "sliding velocity",
-                        every.iter().map(|q| [q.s_m, y]).collect::<Vec<_>>(),
-                        every
-                            .iter()
-                            .map(|q| {
-                                [
-                                    q.s_m + q.sliding_m_s[0] * slide_scale,
-                                    y + q.sliding_m_s[1] * slide_scale,
-                                ]
-                            })
-                            .collect::<Vec<_>>(),
+    let slide_scale = if slide_max > 0.0 {
+        0.8 * b / slide_max
+    } else {
+        0.0
+    };
+    let resp = readable(
+        Plot::new("contact-patch"),
+        "x along the body (m)",
+        "y across (m)",
+    )
+    .data_aspect(1.0)
+    .legend(Legend::default())
+    .show(ui, |p| {
+        for ((pts, f), y) in sides.iter().zip([b, -b]) {
+            let ds = 2.0 * l / pts.len().max(1) as f64;
+            for q in pts {
+                let mag = q.stress_pa[0].hypot(q.stress_pa[1]);
+                let c = viridis(if tau_max > 0.0 { mag / tau_max } else { 0.0 });
+                let (x0, x1) = (q.s_m - 0.5 * ds, q.s_m + 0.5 * ds);
+                p.polygon(
+                    Polygon::new(
+                        "",
+                        PlotPoints::from(vec![
+                            [x0, y - half_w],
+                            [x1, y - half_w],
+                            [x1, y + half_w],
+                            [x0, y + half_w],
+                        ]),
                     )
-                    .color(palette::ROTATION),
-                );
-                p.arrows(
-                    Arrows::new(
-                        "resultant force",
-                        vec![[0.0, y]],
-                        vec![[f.fx_n * force_scale, y + f.fy_n * force_scale]],
-                    )
-                    .color(palette::THRUST),
+                    .fill_color(c)
+                    .stroke((0.0, c)),
                 );
             }
-        });
+            let every: Vec<_> = pts.iter().step_by(4).collect();
+            p.arrows(
+                Arrows::new(
+                    "sliding velocity",
+                    every.iter().map(|q| [q.s_m, y]).collect::<Vec<_>>(),
+                    every
+                        .iter()
+                        .map(|q| {
+                            [
+                                q.s_m + q.sliding_m_s[0] * slide_scale,
+                                y + q.sliding_m_s[1] * slide_scale,
+                            ]
+                        })
+                        .collect::<Vec<_>>(),
+                )
+                .color(palette::ROTATION),
+            );
+            p.arrows(
+                Arrows::new(
+                    "resultant force",
+                    vec![[0.0, y]],
+                    vec![[f.fx_n * force_scale, y + f.fy_n * force_scale]],
+                )
+                .color(palette::THRUST),
+            );
+        }
+    });
     super::record_rect(ui, session, "patch-plot", resp.response.rect);
 }
 
@@ -134,7 +145,9 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
 mod tests {
     #[test]
     fn the_colour_map_runs_from_dark_to_light() {
-        let lum = |c: egui::Color32| 0.2126 * f64::from(c.r()) + 0.7152 * f64::from(c.g()) + 0.0722 * f64::from(c.b());
+        let lum = |c: egui::Color32| {
+            0.2126 * f64::from(c.r()) + 0.7152 * f64::from(c.g()) + 0.0722 * f64::from(c.b())
+        };
         let mut last = -1.0;
         for k in 0..=20 {
             let l = lum(super::viridis(k as f64 / 20.0));
