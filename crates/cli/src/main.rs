@@ -43,13 +43,18 @@ usage:
                                    sweep Ch2 x Ch4 to steady state (paper A Fig. 4) as CSV
   tracksim inverse --v M_PER_S --rho M [--table FILE] [--set KEY=VALUE]...
                                    the bytes for a speed and turning radius (rho > 0 turns right)
-  tracksim fit --preset NAME --measured FILE.csv --free KEY[,KEY...] [--bounds KEY=LO:HI,...]
+  tracksim fit --preset NAME --measured FILE.csv [--free KEY[,KEY...]] [--bounds KEY=LO:HI,...]
                [--time-offset MAX_S | --path-aligned] [--columns t=NAME,x=NAME,y=NAME]
-               [--align as-logged|align-start|run-from-log] [--set KEY=VALUE]... [--format json]
-                                   fit parameters to a measured path, with uncertainty
+               [--align as-logged|align-start|run-from-log] [--segment-by COLUMN]
+               [--drive-from-log measured|commanded] [--set KEY=VALUE]... [--format json]
+                                   fit parameters to a measured path (or all of a log's segments),
+                                   with uncertainty; --free may be left out where the preset
+                                   names its calibration
   tracksim compare --preset NAME --measured FILE.csv [--columns ...] [--align ...] [input flags]
+                   [--segment-by COLUMN] [--drive-from-log measured|commanded] [--format json]
                                    the run's time- and path-aligned errors against a measured log
-                                   (plain t,x,y[,psi] logs, ROS odometry exports, GPS lat/lon)
+                                   (plain t,x,y[,psi] logs, ROS odometry exports, GPS lat/lon),
+                                   or each segment's end errors with their median and mean
   tracksim sensitivity --preset NAME [--percent P] [--set KEY=VALUE]...
                                    end-point change when each parameter moves by +-P % (default 10)
   tracksim steady --preset NAME [input flags | --omega-grid LO:HI:N | --slip FILE]
@@ -57,18 +62,40 @@ usage:
                                    preset's input or the given one held constant (a schedule at
                                    its last row), of a grid of sprocket speeds, or of a slip
                                    table's rows with the error against it
-  tracksim fit --preset NAME --slip FILE --free KEY[,KEY...] [--bounds ...] [--weights beta=1,alpha=0.1]
+  tracksim fit --preset NAME --slip FILE [--free KEY[,KEY...]] [--bounds ...]
+               [--weights beta=1,alpha=0.1,common=1]
                                    fit parameters to a table of measured steady-state slip
   tracksim sizing [--set KEY=VALUE]...
                                    paper B's drive-motor sizing (eqs 1-7) beside its Table 2
   tracksim validate [--set KEY=VALUE]... [--soil NAME] [--format json]
                                    paper A's validation method in simulation, beside its figures
   tracksim digest                  print the golden-run digests (native vs wasm check)
-  tracksim help                    this text
+  tracksim help [COMMAND]          this text, or one command's (also: tracksim COMMAND --help)
 
 every flag at most once; a flag the command or input mode does not use is refused.
 exit status: 0 success, 1 the run failed (diverged, step budget spent, output failed),
              2 bad arguments, parameters or input files";
+
+/// The usage of one command: its blocks of [`USAGE`] (each from its `tracksim COMMAND` line to
+/// the next command's), then the closing notes.
+fn usage_of(command: &str) -> String {
+    let head = format!("  tracksim {command}");
+    let mut out = String::new();
+    let mut inside = false;
+    for line in USAGE.lines() {
+        if line.starts_with("  tracksim ") {
+            inside = line == head || line.starts_with(&format!("{head} "));
+        } else if line.is_empty() {
+            inside = false;
+        }
+        if inside {
+            out.push_str(line);
+            out.push('\n');
+        }
+    }
+    let notes = USAGE.rsplit("\n\n").next().unwrap_or("");
+    format!("usage:\n{out}\n{notes}\n")
+}
 
 fn main() -> ExitCode {
     let argv: Vec<String> = std::env::args().skip(1).collect();
@@ -83,7 +110,8 @@ fn main() -> ExitCode {
 
 fn run(cmd: Command) -> ExitCode {
     match cmd {
-        Command::Help => emit(&None, &format!("{USAGE}\n")),
+        Command::Help(None) => emit(&None, &format!("{USAGE}\n")),
+        Command::Help(Some(c)) => emit(&None, &usage_of(&c)),
         Command::Presets => {
             let mut s = String::new();
             for p in presets::PRESETS {

@@ -120,7 +120,7 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
             }
             while sess.update_fit() {}
             let ms = crate::platform::now_ms() - t0;
-            let result = sess.fit_result().map(|(r, ..)| r.clone());
+            let result = sess.fit_result().map(|f| f.result.clone());
             JsValue::from_str(&serde_json::json!({ "ms": ms, "result": result }).to_string())
         },
     );

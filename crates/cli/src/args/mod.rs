@@ -114,7 +114,8 @@ pub struct MeasuredArgs {
 /// A parsed command.
 #[derive(Debug)]
 pub enum Command {
-    Help,
+    /// The usage text, whole or of one command.
+    Help(Option<String>),
     Presets,
     Params,
     Soils,
@@ -133,9 +134,48 @@ pub enum Command {
 /// Parse the arguments after the program name.
 pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
     let Some(cmd) = argv.first() else {
-        return Ok(Command::Help);
+        return Ok(Command::Help(None));
     };
     let rest = &argv[1..];
+    const COMMANDS: [&str; 15] = [
+        "help",
+        "presets",
+        "params",
+        "soils",
+        "digest",
+        "simulate",
+        "characterise",
+        "characterize",
+        "inverse",
+        "validate",
+        "fit",
+        "compare",
+        "sensitivity",
+        "sizing",
+        "steady",
+    ];
+    // `tracksim COMMAND --help` and `tracksim help COMMAND`: that command's usage
+    if COMMANDS.contains(&cmd.as_str()) && rest.iter().any(|a| a == "--help" || a == "-h") {
+        return Ok(Command::Help(Some(
+            cmd.replace("characterize", "characterise"),
+        )));
+    }
+    if matches!(cmd.as_str(), "help" | "--help" | "-h") {
+        return match rest {
+            [] => Ok(Command::Help(None)),
+            [c] if COMMANDS.contains(&c.as_str()) => Ok(Command::Help(Some(
+                c.replace("characterize", "characterise"),
+            ))),
+            [c] => Err(usage(format!(
+                "help: unknown command `{}` (`tracksim help` lists them)",
+                quote(c)
+            ))),
+            [_, extra, ..] => Err(usage(format!(
+                "help takes one command, got also `{}`",
+                quote(extra)
+            ))),
+        };
+    }
     let no_args = |c: Command| {
         if let Some(extra) = rest.first() {
             Err(usage(format!(
@@ -147,7 +187,6 @@ pub fn parse(argv: &[String]) -> Result<Command, UsageError> {
         }
     };
     match cmd.as_str() {
-        "help" | "--help" | "-h" => return Ok(Command::Help),
         "presets" => return no_args(Command::Presets),
         "params" => return no_args(Command::Params),
         "soils" => return no_args(Command::Soils),

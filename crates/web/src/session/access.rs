@@ -134,15 +134,12 @@ impl Session {
             .sizing
             .set(key, value)
             .map_err(|e| SessionError::Param(e.to_string()));
-        if let Err(e) = &r {
-            self.last_error = Some(e.clone());
-        }
-        r
+        self.recorded(r)
     }
 
     /// The last finished path fit: result, the overlay it fitted and the fitted run's path
     /// `[t, x, y]`.
-    pub fn fit_result(&self) -> Option<&(tracksim_core::fit::FitResult, usize, Vec<[f64; 3]>)> {
+    pub fn fit_result(&self) -> Option<&super::PathFit> {
         self.fit_result.as_ref()
     }
 

@@ -61,3 +61,20 @@ impl core::fmt::Display for SessionError {
 }
 
 impl std::error::Error for SessionError {}
+
+impl super::Session {
+    /// Keep `e` as the error on screen and return it: the one place a failed operation records
+    /// what went wrong.
+    pub(crate) fn fail<T>(&mut self, e: SessionError) -> Result<T, SessionError> {
+        self.last_error = Some(e.clone());
+        Err(e)
+    }
+
+    /// `r`, with its error (if any) kept as the error on screen.
+    pub(crate) fn recorded<T>(&mut self, r: Result<T, SessionError>) -> Result<T, SessionError> {
+        match r {
+            Ok(v) => Ok(v),
+            Err(e) => self.fail(e),
+        }
+    }
+}

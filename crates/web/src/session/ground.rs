@@ -20,10 +20,7 @@ impl Session {
                 self.update();
                 Ok(())
             }
-            Err(e) => {
-                self.last_error = Some(e.clone());
-                Err(e)
-            }
+            Err(e) => self.fail(e),
         }
     }
 

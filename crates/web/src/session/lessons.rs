@@ -190,11 +190,4 @@ impl Session {
         self.lessons.push(l);
         self.start_lesson(&name)
     }
-
-    /// Keep `e` as the error on screen and return it: the one place a failed operation records
-    /// what went wrong.
-    pub(crate) fn fail<T>(&mut self, e: SessionError) -> Result<T, SessionError> {
-        self.last_error = Some(e.clone());
-        Err(e)
-    }
 }

@@ -26,8 +26,7 @@ impl Session {
                 }
                 Err(e) => {
                     let e = SessionError::File(format!("{name}: {e}"));
-                    self.last_error = Some(e.clone());
-                    Err(e)
+                    self.fail(e)
                 }
             };
         }
@@ -64,8 +63,7 @@ impl Session {
             }
             Err(e) => {
                 let e = SessionError::File(format!("{name}: {e}"));
-                self.last_error = Some(e.clone());
-                Err(e)
+                self.fail(e)
             }
             Ok(m) => {
                 if !columns.picks.is_empty() {
@@ -106,8 +104,7 @@ impl Session {
             }
             Err(e) => {
                 let e = SessionError::File(format!("{name}: {e}"));
-                self.last_error = Some(e.clone());
-                Err(e)
+                self.fail(e)
             }
         }
     }

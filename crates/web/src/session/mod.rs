@@ -115,7 +115,7 @@ pub struct Session {
     /// A fit being computed a few iterations per frame, with the overlay it fits.
     fit_job: Option<(usize, tracksim_core::fit::FitJob)>,
     /// The last finished fit: result, the overlay, and the fitted run's path `[t, x, y]`.
-    fit_result: Option<(tracksim_core::fit::FitResult, usize, Vec<[f64; 3]>)>,
+    fit_result: Option<PathFit>,
     /// The last sensitivity study (`+-percent`, rows largest first).
     sensitivity: Option<(f64, Vec<tracksim_core::fit::Sensitivity>)>,
     /// A loaded slip table (measured steady states of a real robot), its prediction and fit.
@@ -135,6 +135,17 @@ pub struct Session {
     lessons: Vec<crate::lesson::Lesson>,
     /// The lesson being followed.
     lesson: Option<crate::lesson::LessonProgress>,
+}
+
+/// A finished fit of the run to a measured log.
+#[derive(Clone, Debug)]
+pub struct PathFit {
+    /// What the fit found.
+    pub result: tracksim_core::fit::FitResult,
+    /// The overlay it was fitted to.
+    pub overlay: usize,
+    /// The fitted run's path `[t, x, y]`.
+    pub path: Vec<[f64; 3]>,
 }
 
 /// A pinned run compared with the run on screen.
@@ -247,8 +258,7 @@ impl Session {
             }
             None => {
                 let e = SessionError::Param(format!("unknown preset `{name}`"));
-                self.last_error = Some(e.clone());
-                Err(e)
+                self.fail(e)
             }
         }
     }
@@ -439,9 +449,6 @@ impl Session {
         let r = serde_json::from_str::<Settings>(text)
             .map_err(|e| SessionError::File(format!("parameter file: {e}")))
             .and_then(|s| self.load_settings(s));
-        if let Err(e) = &r {
-            self.last_error = Some(e.clone());
-        }
-        r
+        self.recorded(r)
     }
 }

@@ -9,10 +9,7 @@ impl Session {
     pub fn run_follow(&mut self) -> Result<(), SessionError> {
         let config = self.settings.config;
         let r = self.follow.run(&config).map_err(SessionError::Run);
-        if let Err(e) = &r {
-            self.last_error = Some(e.clone());
-        }
-        r
+        self.recorded(r)
     }
 
     /// Take measured run `k`'s path as the follower's reference.
@@ -110,10 +107,7 @@ impl Session {
                 self.ui.tab = crate::ui_state::Tab::Slip;
                 Ok(())
             }
-            Err(e) => {
-                self.last_error = Some(e.clone());
-                Err(e)
-            }
+            Err(e) => self.fail(e),
         }
     }
 
@@ -242,7 +236,11 @@ impl Session {
                 path = run.samples.iter().map(|s| [s.t - off, s.x, s.y]).collect();
             }
         }
-        self.fit_result = Some((result, overlay, path));
+        self.fit_result = Some(PathFit {
+            result,
+            overlay,
+            path,
+        });
         false
     }
 
@@ -258,10 +256,11 @@ impl Session {
 
     /// Put the fitted values on the sliders (the clock offset is a property of the log, not applied).
     pub fn apply_fit(&mut self) -> Result<(), SessionError> {
-        let (result, ..) = self
+        let result = &self
             .fit_result
             .as_ref()
-            .ok_or(SessionError::Missing("no fit to apply"))?;
+            .ok_or(SessionError::Missing("no fit to apply"))?
+            .result;
         let values: Vec<(String, f64)> = result
             .params
             .iter()
@@ -293,10 +292,7 @@ impl Session {
             .drive
             .start(&config, self.settings.ground.as_ref())
             .map_err(SessionError::Run);
-        if let Err(e) = &r {
-            self.last_error = Some(e.clone());
-        }
-        r
+        self.recorded(r)
     }
 
     /// Drive for `wall_dt_s` of wall-clock time with the sticks at `(throttle, steering)`; a run

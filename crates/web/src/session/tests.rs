@@ -176,7 +176,11 @@ fn fit_runs_across_frames_and_applies() {
         assert!(s.fit_progress().is_some());
     }
     let _ = frames;
-    let (r, overlay, path) = s.fit_result.clone().unwrap();
+    let PathFit {
+        result: r,
+        overlay,
+        path,
+    } = s.fit_result.clone().unwrap();
     assert_eq!(overlay, 0);
     assert!(!path.is_empty());
     assert!((r.params[0].value - 0.45).abs() < 0.01, "{:?}", r.params);

@@ -110,7 +110,12 @@ fn fit_controls(ui: &mut egui::Ui, session: &mut Session, state: &mut FitViewSta
 
 /// The last fit: its table, notes, Apply, and the measured, current and fitted paths.
 fn fit_result(ui: &mut egui::Ui, session: &mut Session) {
-    let Some((r, overlay, path)) = session.fit_result().cloned() else {
+    let Some(crate::session::PathFit {
+        result: r,
+        overlay,
+        path,
+    }) = session.fit_result().cloned()
+    else {
         return;
     };
     super::fitted_grid(ui, "fit", &r);
