@@ -339,3 +339,48 @@ fn snapshot_inside_the_contact_patch() {
     );
     h.get_by_label_contains("left track: thrust F_x");
 }
+
+#[test]
+fn the_wheel_over_a_plot_scrolls_the_page_until_the_plot_is_clicked() {
+    let mut h = harness(app("paper-a-right-turn"), (1280.0, 800.0));
+    h.state().session.borrow_mut().ui_mut().tab = Tab::TimeSeries;
+    h.run();
+    let rect = |h: &Harness<'_, TracksimApp>| {
+        h.state()
+            .session
+            .borrow()
+            .ui_rect("time-series-plot")
+            .expect("the first panel's rectangle")
+    };
+    let wheel = |h: &mut Harness<'_, TracksimApp>, at: egui::Pos2| {
+        h.event(egui::Event::PointerMoved(at));
+        h.run();
+        h.event(egui::Event::MouseWheel {
+            unit: egui::MouseWheelUnit::Point,
+            delta: egui::vec2(0.0, -120.0),
+            modifiers: egui::Modifiers::NONE,
+            phase: egui::TouchPhase::Move,
+            source: egui::MouseWheelSource::Wheel,
+        });
+        h.run_steps(4);
+    };
+    let r0 = rect(&h);
+    let at = egui::pos2(r0[0] + 0.5 * r0[2], r0[1] + 0.5 * r0[3]);
+    wheel(&mut h, at);
+    let r1 = rect(&h);
+    assert!(
+        r1[1] < r0[1] - 20.0,
+        "the page did not scroll: {r0:?} -> {r1:?}"
+    );
+    // a click gives the plot the wheel: now the page stays
+    let r = rect(&h);
+    click_at(&mut h, r, (0.5, 0.5));
+    let r2 = rect(&h);
+    let at = egui::pos2(r2[0] + 0.5 * r2[2], r2[1] + 0.5 * r2[3]);
+    wheel(&mut h, at);
+    let r3 = rect(&h);
+    assert!(
+        (r3[1] - r2[1]).abs() < 1.0,
+        "the page scrolled under a focused plot: {r2:?} -> {r3:?}"
+    );
+}

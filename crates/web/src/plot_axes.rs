@@ -81,7 +81,7 @@ pub fn fixed(v: f64, decimals: usize) -> String {
 
 /// `plot` with readable axes: labels with units, 1-2-5 grid lines, and the cursor's value. The
 /// mouse wheel scrolls the page, not the plot (drag to pan, ctrl and the wheel or a pinch to zoom,
-/// double click to reset).
+/// double click to reset), unless [`wheel_when_focused`] gives it the wheel.
 pub fn readable<'a>(plot: Plot<'a>, x_label: &str, y_label: &str) -> Plot<'a> {
     let (xl, yl) = (x_label.to_owned(), y_label.to_owned());
     plot.allow_scroll(false)
@@ -103,6 +103,32 @@ pub fn readable<'a>(plot: Plot<'a>, x_label: &str, y_label: &str) -> Plot<'a> {
             };
             Some(format!("{head}{xl} = {:.4}\n{yl} = {:.4}", v.x, v.y))
         })
+}
+
+/// Memory key of the plot that has the wheel (clicked last).
+fn focus_key() -> egui::Id {
+    egui::Id::unique("tracksim-plot-focus")
+}
+
+/// `plot` named `name`, taking the mouse wheel only while it has focus: a click on a plot gives
+/// it the wheel (to pan it), a click anywhere else gives the wheel back to the page. Call
+/// [`track_focus`] with the plot's response after showing it.
+pub fn wheel_when_focused<'a>(plot: Plot<'a>, ui: &egui::Ui, name: &str) -> Plot<'a> {
+    let focused = ui.ctx().data(|d| d.get_temp::<String>(focus_key())) == Some(name.to_owned());
+    plot.allow_scroll(focused)
+}
+
+/// Give plot `name` the wheel when it was clicked, and take it back when the click was elsewhere.
+pub fn track_focus(ui: &egui::Ui, name: &str, response: &egui::Response) {
+    let ctx = ui.ctx();
+    if response.clicked() || response.drag_started() {
+        ctx.data_mut(|d| d.insert_temp(focus_key(), name.to_owned()));
+    } else if ctx.input(|i| i.pointer.any_pressed()) && !response.hovered() {
+        let mine = ctx.data(|d| d.get_temp::<String>(focus_key())) == Some(name.to_owned());
+        if mine {
+            ctx.data_mut(|d| d.remove::<String>(focus_key()));
+        }
+    }
 }
 
 #[cfg(test)]

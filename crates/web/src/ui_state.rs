@@ -128,6 +128,8 @@ pub struct Remembered {
     pub presenter: bool,
     /// The tour was finished or dismissed once.
     pub tour_done: bool,
+    /// The controls presenter mode shows without a lesson (keys, the teacher's choice).
+    pub presenter_keys: Vec<String>,
 }
 
 impl Default for Remembered {
@@ -136,6 +138,11 @@ impl Default for Remembered {
             theme: Theme::Dark,
             presenter: false,
             tour_done: false,
+            presenter_keys: [
+                "omega_l", "omega_r", "ch2", "ch4", "v", "rho", "mu_y", "phi",
+            ]
+            .map(String::from)
+            .to_vec(),
         }
     }
 }

@@ -81,16 +81,18 @@ fn input_slider(ui: &mut egui::Ui, session: &mut Session, key: &str, label: &str
     mark(ui, s, key, r.rect);
 }
 
-/// The keys presenter mode shows without a lesson.
-pub const PRESENTER_KEYS: [&str; 6] = ["omega_l", "omega_r", "ch2", "ch4", "mu_y", "phi"];
-
-/// Presenter mode's controls: only the lesson's (or, without one, [`PRESENTER_KEYS`] of the
-/// input mode), each labelled with its key.
+/// Presenter mode's controls: only the lesson's (or, without one, the teacher's choice, kept
+/// with the page's remembered choices), each labelled with its key; the inputs of other modes
+/// are left out.
 pub fn show_chosen(ui: &mut egui::Ui, session: &mut Session) {
+    let lesson = session.lesson().is_some();
     let keys: Vec<String> = match session.lesson() {
         Some(p) => p.shown_keys().into_iter().map(String::from).collect(),
-        None => PRESENTER_KEYS.iter().map(|k| k.to_string()).collect(),
+        None => session.ui().remembered.presenter_keys.clone(),
     };
+    if !lesson {
+        choose_keys(ui, session, &keys);
+    }
     let mode = session.settings().mode;
     for key in keys {
         if let Some(spec) = tracksim_core::input_keys::input_key(&key) {
@@ -141,6 +143,39 @@ fn input_sliders(ui: &mut egui::Ui, session: &mut Session, mode: InputMode) {
             input_slider(ui, session, "rho", "ρ desired radius (+ right)");
         }
     }
+}
+
+/// The teacher's choice of presenter mode's controls: keys, comma-separated; an unknown key is
+/// named and the choice kept as it was.
+fn choose_keys(ui: &mut egui::Ui, session: &mut Session, keys: &[String]) {
+    let id = egui::Id::unique("presenter-keys-text");
+    let mut text = ui
+        .data(|d| d.get_temp::<String>(id))
+        .unwrap_or_else(|| keys.join(", "));
+    egui::CollapsingHeader::new("controls shown").show(ui, |ui| {
+        let r = ui.add(egui::TextEdit::singleline(&mut text).hint_text("omega_l, omega_r, mu_y"));
+        if r.changed() {
+            ui.data_mut(|d| d.insert_temp(id, text.clone()));
+        }
+        if r.lost_focus() || ui.button("Show these").clicked() {
+            let chosen: Vec<String> = text
+                .split(',')
+                .map(|k| k.trim().to_string())
+                .filter(|k| !k.is_empty())
+                .collect();
+            match chosen.iter().find(|k| {
+                config::spec(k).is_none() && tracksim_core::input_keys::input_key(k).is_none()
+            }) {
+                Some(bad) => session.report(crate::session::SessionError::Param(format!(
+                    "presenter mode: unknown key `{bad}` (`tracksim params` lists them)"
+                ))),
+                None => {
+                    session.ui_mut().remembered.presenter_keys = chosen;
+                    ui.data_mut(|d| d.remove::<String>(id));
+                }
+            }
+        }
+    });
 }
 
 /// The ground map's regions: each one's soil and slope, and removing it.

@@ -30,11 +30,12 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
                     remove = Some(i);
                 }
             });
+            // the reader's notes in body text: what was read, and how
             if let Some(n) = o.measured.notes.first() {
-                ui.label(RichText::new(n).small());
+                ui.label(n);
             }
             for n in o.measured.notes.iter().skip(1) {
-                ui.label(RichText::new(n).small().weak());
+                ui.label(RichText::new(n).weak());
             }
             ui.horizontal(|ui| {
                 ui.label("placed:");

@@ -159,7 +159,8 @@ fn plots(ui: &mut egui::Ui, session: &mut Session) {
     if let Some(r) = &result {
         let closed: Vec<[f64; 2]> = r.closed.cross_track.clone();
         let open = decimate_pairs(&r.open_cross_track.0, 1500);
-        readable(Plot::new("follow-xte"), "t (s)", "m")
+        let plot = readable(Plot::new("follow-xte"), "t (s)", "m");
+        let resp = crate::plot_axes::wheel_when_focused(plot, ui, "follow-xte")
             .height(180.0)
             .legend(Legend::default())
             .include_y(0.0)
@@ -176,6 +177,7 @@ fn plots(ui: &mut egui::Ui, session: &mut Session) {
                         .color(Color32::from_gray(140)),
                 );
             });
+        crate::plot_axes::track_focus(ui, "follow-xte", &resp.response);
     }
 }
 

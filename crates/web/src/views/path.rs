@@ -196,6 +196,9 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
             }
             p.pointer_coordinate()
         });
+    if teaching {
+        draw_scale_bar(ui, plot.response.rect, &plot.transform, &params);
+    }
     if let Some(pts) = &drawn {
         let c = palette::HIGHLIGHT;
         let painter = ui.painter_at(plot.response.rect);
@@ -347,6 +350,38 @@ pub fn draw_ground(p: &mut egui_plot::PlotUi<'_>, g: &tracksim_core::ground::Gro
                 .stroke((1.0, c.gamma_multiply(2.0))),
         );
     }
+}
+
+/// The force arrows' scale bar in the plot's lower left corner, painted over the plot (so that
+/// it never moves the plot's bounds): the half length `l`, which an arrow of one track's share of
+/// the weight `W/2` is as long as, with what that is in kN.
+fn draw_scale_bar(
+    ui: &egui::Ui,
+    frame: egui::Rect,
+    transform: &egui_plot::PlotTransform,
+    params: &tracksim_core::Params,
+) {
+    let l = params.vehicle.half_length_m;
+    let px = (l * transform.dpos_dvalue_x()).abs() as f32;
+    if !(px.is_finite() && px > 2.0 && px < frame.width() * 0.9) {
+        return;
+    }
+    let painter = ui.painter_at(frame);
+    let start = egui::pos2(frame.min.x + 16.0, frame.max.y - 34.0);
+    let end = start + egui::vec2(px, 0.0);
+    let stroke = egui::Stroke::new(2.0, palette::THRUST);
+    painter.line_segment([start, end], stroke);
+    for x in [start, end] {
+        painter.line_segment([x, x - egui::vec2(0.0, 6.0)], stroke);
+    }
+    let kn = l / crate::footprint::force_scale_m_per_n(params) / 1e3;
+    painter.text(
+        start - egui::vec2(0.0, 8.0),
+        egui::Align2::LEFT_BOTTOM,
+        format!("force arrows: this bar ({l:.2} m) is {kn:.3} kN"),
+        egui::FontId::proportional(12.0),
+        palette::THRUST,
+    );
 }
 
 /// The instantaneous centres of rotation of the body and both tracks at a sample, on their common

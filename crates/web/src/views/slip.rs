@@ -185,7 +185,8 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SlipViewState)
                 .collect();
             let predicted = series(&prediction, pick);
             let after = fitted.as_ref().map(|(_, p)| series(p, pick));
-            readable(Plot::new(id), x_label, y_label)
+            let plot = readable(Plot::new(id), x_label, y_label);
+            let resp = crate::plot_axes::wheel_when_focused(plot, ui, id)
                 .height(220.0)
                 .width(width)
                 .legend(Legend::default())
@@ -210,6 +211,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SlipViewState)
                         );
                     }
                 });
+            crate::plot_axes::track_focus(ui, id, &resp.response);
         }
     });
 }

@@ -89,7 +89,8 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
                 .map(|(n, _, pts)| (n.clone(), pts.clone()))
                 .collect();
             let unit_of_hover = unit.to_owned();
-            let resp = readable(Plot::new(title), "t (s)", unit)
+            let plot = readable(Plot::new(title), "t (s)", unit);
+            let resp = crate::plot_axes::wheel_when_focused(plot, ui, title)
                 .height(h - 20.0)
                 .legend(Legend::default())
                 .link_axis(link, [true, false])
@@ -121,6 +122,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
                     }
                     p.vline(VLine::new("now", t_now).color(crate::palette::NOW));
                 });
+            crate::plot_axes::track_focus(ui, title, &resp.response);
             plot_rect.get_or_insert(resp.response.rect);
         }
     });
