@@ -49,7 +49,7 @@ impl fmt::Display for ParamError {
             ParamError::OutOfRange { key, value, range } => write!(
                 f,
                 "parameter `{key}` = {} is out of range; valid range {range}",
-                crate::config::num(*value)
+                crate::text_table::num(*value)
             ),
             ParamError::Inconsistent { what } => write!(f, "{what}"),
         }

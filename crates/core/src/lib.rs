@@ -42,44 +42,61 @@ extern crate alloc;
 #[cfg(feature = "std")]
 extern crate std;
 
-pub mod config;
+// The modules by layer, from the physics up.
+
+// The model: the vehicle, the ground under it and the forces between them.
 pub mod contact_patch;
-pub mod controller;
-pub mod csv;
-pub mod digest;
-pub mod drive;
 pub mod dynamics;
-pub mod error;
-pub mod fit;
-pub mod float;
-pub mod follower;
 pub mod friction;
 pub mod ground;
-pub mod input_keys;
-pub mod integrate;
 pub mod kinematics;
-pub mod live;
-pub mod log_run;
-pub mod lu;
-pub mod measurement;
-pub mod metrics;
-pub mod parallel;
 pub mod params;
+pub mod slope;
+pub mod soil;
+pub mod thrust;
+pub mod vehicle;
+
+// Its configuration: one registry of every settable key, its range and default.
+pub mod config;
+pub mod error;
+pub mod input_keys;
+pub mod typical;
+
+// What turns the sprockets: schedules, the RC chain and DC motors, induction motors, the
+// wheel-speed loop; and the controllers on top (characterisation, inverse database, follower).
+pub mod controller;
+pub mod drive;
+pub mod follower;
+
+// A run: the integrators, the run loop, its samples, the scenarios and presets, driving live.
+pub mod integrate;
+pub mod live;
 pub mod presets;
 pub mod sample;
 pub mod scenario;
-pub mod segment_errors;
 pub mod sim;
+pub mod steady;
+
+// Studies of runs: fits, validation, slip tables, paper B's sizing, runs from logs and their
+// errors, runs spread over the cores.
+pub mod fit;
+pub mod log_run;
+pub mod metrics;
+pub mod parallel;
+pub mod segment_errors;
 pub mod sizing;
 pub mod slip;
-pub mod slope;
-pub mod soil;
-pub mod steady;
-pub mod text_table;
-pub mod thrust;
-pub mod typical;
 pub mod validation;
-pub mod vehicle;
+
+// Text in and out: measured logs, numeric tables, delimited text, the golden digests.
+pub mod csv;
+pub mod digest;
+pub mod measurement;
+pub mod text_table;
+
+// Numerics used inside (not part of the API).
+pub(crate) mod float;
+pub(crate) mod lu;
 
 pub use config::{Config, RunSettings};
 pub use error::{ParamError, SimError};

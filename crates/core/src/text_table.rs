@@ -5,7 +5,17 @@
 //! double-quoted cells (`"a,b"`, `""` for a quote). Every error names the file line (1-based) and
 //! quotes at most [`QUOTE_CHARS`] characters of the input.
 
-use alloc::{string::String, vec::Vec};
+use alloc::{format, string::String, vec::Vec};
+
+/// A number as short text: plain between 1e-3 and 1e5, otherwise in exponent form (so a
+/// message never spells out 1e308 digit by digit).
+pub fn num(x: f64) -> String {
+    if x == 0.0 || (x.abs() >= 1e-3 && x.abs() < 1e5) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
 
 /// The most characters of the input an error message quotes.
 pub const QUOTE_CHARS: usize = 80;

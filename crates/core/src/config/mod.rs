@@ -8,7 +8,7 @@ mod keys;
 
 pub use keys::{check_value, spec, ParamSpec, PARAMS};
 
-use alloc::{format, string::String};
+use alloc::format;
 
 use crate::{error::ParamError, params::Params};
 
@@ -116,15 +116,7 @@ pub struct Config {
     pub run: RunSettings,
 }
 
-/// A number as short text: plain between 1e-3 and 1e5, otherwise in exponent form (so a
-/// message never spells out 1e308 digit by digit).
-pub fn num(x: f64) -> String {
-    if x == 0.0 || (x.abs() >= 1e-3 && x.abs() < 1e5) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
-}
+pub use crate::text_table::num;
 
 impl Config {
     /// Set a key to a value, checked against its range; on error nothing changes.

@@ -167,57 +167,7 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
         ));
     }
     // columns: the user's picks first, then by name
-    let mut cols: Vec<Col> = Vec::new();
-    for role in ROLES {
-        let found = if let Some((name, unit)) = choice.get(role) {
-            let idx = raw
-                .iter()
-                .position(|h| {
-                    h.trim().eq_ignore_ascii_case(name)
-                        || name_and_unit(h).0 == name.to_ascii_lowercase()
-                })
-                .ok_or_else(|| {
-                    at(
-                        header.number,
-                        None,
-                        format!(
-                            "the chosen {} column `{}` is not in the header ({})",
-                            role.key(),
-                            quote(name),
-                            quote(&raw.join(", "))
-                        ),
-                    )
-                })?;
-            let unit = if unit.is_empty() {
-                name_and_unit(&raw[idx]).1
-            } else {
-                String::from(unit)
-            };
-            Some((idx, unit))
-        } else {
-            let of_role = |k: &usize| {
-                role_of(&name_and_unit(&raw[*k]).0) == Some(role)
-                    && !cols.iter().any(|c| c.index == *k)
-            };
-            let mut found: Vec<usize> = (0..raw.len()).filter(of_role).collect();
-            // a message's own stamp is when it was measured; a recorder's `%time` only when it
-            // was written down
-            if role == Role::Time {
-                found.sort_by_key(|k| !name_and_unit(&raw[*k]).0.ends_with("stamp"));
-            }
-            found.first().map(|&k| (k, name_and_unit(&raw[k]).1))
-        };
-        if let Some((index, unit)) = found {
-            let f = factor(role, &unit).map_err(|e| at(header.number, Some(&raw[index]), e))?;
-            cols.push(Col {
-                index,
-                role,
-                name: raw[index].clone(),
-                factor: f,
-                unit,
-            });
-        }
-    }
+    let cols = find_columns(&raw, choice, header.number)?;
     let has = |r: Role| cols.iter().any(|c| c.role == r);
     let gps = has(Role::Lat) && has(Role::Lon) && !(has(Role::X) && has(Role::Y));
     let split_stamp = !has(Role::Time) && has(Role::StampSec);
@@ -274,6 +224,194 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
         })
         .collect();
     // the rows: only the wanted columns are parsed
+    let (data, line_nos) = parse_rows(lines, delim, &raw, &wanted, &twins, &mut cells)?;
+    if line_nos.is_empty() {
+        return Err(at(
+            header.number,
+            None,
+            "the header has no data rows after it".into(),
+        ));
+    }
+    let col = |r: Role| wanted.iter().position(|c| c.role == r);
+    let mut notes = Vec::new();
+    // time: split stamps, units, absolute -> relative
+    let mut path = times(
+        &wanted,
+        &data,
+        split_stamp,
+        header.number,
+        &line_nos,
+        &mut notes,
+    )?;
+    // position
+    if gps {
+        let (la, lo) = (
+            col(Role::Lat).map(|k| &data[k]),
+            col(Role::Lon).map(|k| &data[k]),
+        );
+        let (Some(la), Some(lo)) = (la, lo) else {
+            return Err(at(header.number, None, "no latitude or longitude".into()));
+        };
+        for (i, (&a, &o)) in la.iter().zip(lo).enumerate() {
+            if !(-90.0..=90.0).contains(&a) || !(-180.0..=360.0).contains(&o) {
+                return Err(at(
+                    line_nos[i],
+                    None,
+                    format!("latitude {a} / longitude {o} is not a position on Earth (degrees)"),
+                ));
+            }
+        }
+        let frame = geo::LocalFrame::at_deg(la[0], lo[0]);
+        let mut far: f64 = 0.0;
+        for (i, p) in path.iter_mut().enumerate() {
+            let e = frame.project_deg(la[i], lo[i]);
+            p[1] = e[0];
+            p[2] = e[1];
+            far = far.max(libm::hypot(e[0], e[1]));
+        }
+        notes.push(format!(
+            "GPS fixes projected to east (x) and north (y) in metres about the first fix ({:.7} deg, {:.7} deg), local tangent plane with WGS-84 radii; projection error below {:.1e} m over this log's {far:.1} m",
+            la[0],
+            lo[0],
+            geo::projection_error_m(&frame, far).max(1e-6)
+        ));
+    } else {
+        for (role, j) in [(Role::X, 1), (Role::Y, 2)] {
+            let k = col(role).ok_or_else(|| at(header.number, None, "no x or y".into()))?;
+            let f = wanted[k].factor;
+            for (p, v) in path.iter_mut().zip(&data[k]) {
+                p[j] = v * f;
+            }
+        }
+    }
+    // heading: a psi column, or the quaternion; unwrapped
+    let psi = heading(&wanted, &data, path.len(), &mut notes);
+    let scaled = |r: Role| {
+        col(r).map(|k| {
+            let f = wanted[k].factor;
+            data[k].iter().map(|v| v * f).collect::<Vec<f64>>()
+        })
+    };
+    let yaw_rate = scaled(Role::YawRate);
+    let omega = match (scaled(Role::OmegaL), scaled(Role::OmegaR)) {
+        (Some(l), Some(r)) => Some((l, r)),
+        _ => None,
+    };
+    let commanded = match (scaled(Role::CmdL), scaled(Role::CmdR)) {
+        (Some(l), Some(r)) => Some((l, r)),
+        _ => None,
+    };
+    let used: Vec<String> = wanted
+        .iter()
+        .map(|c| {
+            format!(
+                "{} = `{}`{}",
+                c.role.key(),
+                quote(&c.name),
+                if c.unit.is_empty() {
+                    String::new()
+                } else {
+                    format!(" [{}]", c.unit)
+                }
+            )
+        })
+        .collect();
+    notes.insert(
+        0,
+        format!(
+            "{} rows read as {} from columns {}",
+            path.len(),
+            match layout {
+                Layout::Plain => "a plain log",
+                Layout::RosOdometry => "a ROS odometry export",
+                Layout::Gps => "GPS fixes",
+            },
+            used.join(", ")
+        ),
+    );
+    Ok(Measurement {
+        path,
+        psi,
+        yaw_rate,
+        omega,
+        commanded,
+        lines: line_nos,
+        layout,
+        notes,
+    })
+}
+
+/// The columns of each role: the user's picks first, then by name (the message's own
+/// `header.stamp` before a recorder's `%time`); each with its unit's factor to SI.
+fn find_columns(
+    raw: &[String],
+    choice: &ColumnChoice,
+    header_line: usize,
+) -> Result<Vec<Col>, ReadError> {
+    let mut cols: Vec<Col> = Vec::new();
+    for role in ROLES {
+        let found = if let Some((name, unit)) = choice.get(role) {
+            let idx = raw
+                .iter()
+                .position(|h| {
+                    h.trim().eq_ignore_ascii_case(name)
+                        || name_and_unit(h).0 == name.to_ascii_lowercase()
+                })
+                .ok_or_else(|| {
+                    at(
+                        header_line,
+                        None,
+                        format!(
+                            "the chosen {} column `{}` is not in the header ({})",
+                            role.key(),
+                            quote(name),
+                            quote(&raw.join(", "))
+                        ),
+                    )
+                })?;
+            let unit = if unit.is_empty() {
+                name_and_unit(&raw[idx]).1
+            } else {
+                String::from(unit)
+            };
+            Some((idx, unit))
+        } else {
+            let of_role = |k: &usize| {
+                role_of(&name_and_unit(&raw[*k]).0) == Some(role)
+                    && !cols.iter().any(|c| c.index == *k)
+            };
+            let mut found: Vec<usize> = (0..raw.len()).filter(of_role).collect();
+            // a message's own stamp is when it was measured; a recorder's `%time` only when it
+            // was written down
+            if role == Role::Time {
+                found.sort_by_key(|k| !name_and_unit(&raw[*k]).0.ends_with("stamp"));
+            }
+            found.first().map(|&k| (k, name_and_unit(&raw[k]).1))
+        };
+        if let Some((index, unit)) = found {
+            let f = factor(role, &unit).map_err(|e| at(header_line, Some(&raw[index]), e))?;
+            cols.push(Col {
+                index,
+                role,
+                name: raw[index].clone(),
+                factor: f,
+                unit,
+            });
+        }
+    }
+    Ok(cols)
+}
+
+/// The rows after the header: the wanted columns' numbers (each checked: finite, within its
+/// role's limit, twin columns equal) and each row's line number.
+fn parse_rows<'a>(
+    lines: impl Iterator<Item = crate::text_table::Line<'a>>,
+    delim: crate::text_table::Delimiter,
+    raw: &[String],
+    wanted: &[Col],
+    twins: &[(usize, usize)],
+    cells: &mut Vec<Cow<'a, str>>,
+) -> Result<(Vec<Vec<f64>>, Vec<usize>), ReadError> {
     let ncols = raw.len();
     let mut data: Vec<Vec<f64>> = wanted.iter().map(|_| Vec::new()).collect();
     let mut line_nos = Vec::new();
@@ -286,7 +424,7 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
                 format!("more than {MAX_ROWS} rows, the most a measured log may have"),
             ));
         }
-        split(line.text, delim, &mut cells).map_err(|e| at(n, None, e))?;
+        split(line.text, delim, cells).map_err(|e| at(n, None, e))?;
         if cells.len() != ncols {
             return Err(at(
                 n,
@@ -320,7 +458,7 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
             }
             out.push(v);
         }
-        for (a, b) in &twins {
+        for (a, b) in twins {
             let (x, y) = (number(&cells[*a], delim), number(&cells[*b], delim));
             if x != y {
                 return Err(at(
@@ -339,26 +477,31 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
         }
         line_nos.push(n);
     }
-    if line_nos.is_empty() {
-        return Err(at(
-            header.number,
-            None,
-            "the header has no data rows after it".into(),
-        ));
-    }
+    Ok((data, line_nos))
+}
+
+/// Each row's time, s from the log's own origin (split stamps joined, a unit inferred for bare
+/// epoch stamps, absolute times made relative to the first row), checked to increase and to
+/// stay within a log's span; the path's points with their times and no position yet.
+fn times(
+    wanted: &[Col],
+    data: &[Vec<f64>],
+    split_stamp: bool,
+    header_line: usize,
+    line_nos: &[usize],
+    notes: &mut Vec<String>,
+) -> Result<Vec<PathPoint>, ReadError> {
     let col = |r: Role| wanted.iter().position(|c| c.role == r);
-    let mut notes = Vec::new();
-    // time: split stamps, units, absolute -> relative
     let t_raw: Vec<f64> = if split_stamp {
         let s = col(Role::StampSec).map(|k| &data[k]);
         let ns = col(Role::StampNanosec).map(|k| &data[k]);
-        let s = s.ok_or_else(|| at(header.number, None, "no stamp seconds column".into()))?;
+        let s = s.ok_or_else(|| at(header_line, None, "no stamp seconds column".into()))?;
         (0..s.len())
             .map(|i| s[i] + ns.map_or(0.0, |v| v[i] * 1e-9))
             .collect()
     } else {
         let Some(k) = col(Role::Time) else {
-            return Err(at(header.number, None, "no time column".into()));
+            return Err(at(header_line, None, "no time column".into()));
         };
         let c = &wanted[k];
         let mut f = c.factor;
@@ -423,49 +566,19 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
         }
         path.push([rel, 0.0, 0.0]);
     }
-    // position
-    if gps {
-        let (la, lo) = (
-            col(Role::Lat).map(|k| &data[k]),
-            col(Role::Lon).map(|k| &data[k]),
-        );
-        let (Some(la), Some(lo)) = (la, lo) else {
-            return Err(at(header.number, None, "no latitude or longitude".into()));
-        };
-        for (i, (&a, &o)) in la.iter().zip(lo).enumerate() {
-            if !(-90.0..=90.0).contains(&a) || !(-180.0..=360.0).contains(&o) {
-                return Err(at(
-                    line_nos[i],
-                    None,
-                    format!("latitude {a} / longitude {o} is not a position on Earth (degrees)"),
-                ));
-            }
-        }
-        let frame = geo::LocalFrame::at_deg(la[0], lo[0]);
-        let mut far: f64 = 0.0;
-        for (i, p) in path.iter_mut().enumerate() {
-            let e = frame.project_deg(la[i], lo[i]);
-            p[1] = e[0];
-            p[2] = e[1];
-            far = far.max(libm::hypot(e[0], e[1]));
-        }
-        notes.push(format!(
-            "GPS fixes projected to east (x) and north (y) in metres about the first fix ({:.7} deg, {:.7} deg), local tangent plane with WGS-84 radii; projection error below {:.1e} m over this log's {far:.1} m",
-            la[0],
-            lo[0],
-            geo::projection_error_m(&frame, far).max(1e-6)
-        ));
-    } else {
-        for (role, j) in [(Role::X, 1), (Role::Y, 2)] {
-            let k = col(role).ok_or_else(|| at(header.number, None, "no x or y".into()))?;
-            let f = wanted[k].factor;
-            for (p, v) in path.iter_mut().zip(&data[k]) {
-                p[j] = v * f;
-            }
-        }
-    }
-    // heading: a psi column, or the quaternion; unwrapped
-    let psi = if let Some(k) = col(Role::Psi) {
+    Ok(path)
+}
+
+/// The heading of every row, unwrapped: from a psi column, or from the orientation quaternion
+/// (or its z and w alone); `None` when the log has neither.
+fn heading(
+    wanted: &[Col],
+    data: &[Vec<f64>],
+    n: usize,
+    notes: &mut Vec<String>,
+) -> Option<Vec<f64>> {
+    let col = |r: Role| wanted.iter().position(|c| c.role == r);
+    if let Some(k) = col(Role::Psi) {
         let f = wanted[k].factor;
         Some(unwrap(data[k].iter().map(|v| v * f).collect()))
     } else if let (Some(z), Some(w)) = (col(Role::Qz), col(Role::Qw)) {
@@ -478,7 +591,7 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
         });
         let part = |k: Option<usize>, i: usize| k.map_or(0.0, |k| data[k][i]);
         Some(unwrap(
-            (0..path.len())
+            (0..n)
                 .map(|i| {
                     let (qx, qy, qz, qw) = (part(x, i), part(y, i), data[z][i], data[w][i]);
                     libm::atan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))
@@ -487,60 +600,7 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
         ))
     } else {
         None
-    };
-    let scaled = |r: Role| {
-        col(r).map(|k| {
-            let f = wanted[k].factor;
-            data[k].iter().map(|v| v * f).collect::<Vec<f64>>()
-        })
-    };
-    let yaw_rate = scaled(Role::YawRate);
-    let omega = match (scaled(Role::OmegaL), scaled(Role::OmegaR)) {
-        (Some(l), Some(r)) => Some((l, r)),
-        _ => None,
-    };
-    let commanded = match (scaled(Role::CmdL), scaled(Role::CmdR)) {
-        (Some(l), Some(r)) => Some((l, r)),
-        _ => None,
-    };
-    let used: Vec<String> = wanted
-        .iter()
-        .map(|c| {
-            format!(
-                "{} = `{}`{}",
-                c.role.key(),
-                quote(&c.name),
-                if c.unit.is_empty() {
-                    String::new()
-                } else {
-                    format!(" [{}]", c.unit)
-                }
-            )
-        })
-        .collect();
-    notes.insert(
-        0,
-        format!(
-            "{} rows read as {} from columns {}",
-            path.len(),
-            match layout {
-                Layout::Plain => "a plain log",
-                Layout::RosOdometry => "a ROS odometry export",
-                Layout::Gps => "GPS fixes",
-            },
-            used.join(", ")
-        ),
-    );
-    Ok(Measurement {
-        path,
-        psi,
-        yaw_rate,
-        omega,
-        commanded,
-        lines: line_nos,
-        layout,
-        notes,
-    })
+    }
 }
 
 /// Remove the 2 pi jumps of an angle series.
