@@ -31,7 +31,7 @@ pub fn janosi_bracket(slip_abs: f64, contact_length_m: f64, shear_modulus_m: f64
 /// rear end over `K`): `1 - (1 - exp(-x)) / x`.
 ///
 /// For small `x` it uses the series `x/2 - x^2/6 + x^3/24 - x^4/120`, so the value is
-/// exact to rounding near zero slip; elsewhere [`expm1_neg`](crate::float::expm1_neg).
+/// exact to rounding near zero slip; elsewhere `float::expm1_neg` (the crate's own `exp(-x) - 1` in basic IEEE operations).
 #[inline(always)]
 pub fn janosi_bracket_at(x: f64) -> f64 {
     if x < 1e-3 {
