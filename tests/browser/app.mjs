@@ -295,6 +295,7 @@ await check('a slip table loads and a six-key slip fit finishes under 5 s (timed
   assert(loaded === true, 'load: ' + loaded);
   const st = await state(page);
   assert(st.slip && st.slip.rows === 135 && st.slip.score, 'slip state ' + JSON.stringify(st.slip));
+  assert(st.tab === 'slip', 'a slip table opens the slip view, not ' + st.tab);
   const doc = JSON.parse(await page.evaluate(() => window.tracksim.slipFit('phi,K,mu_x,k_v,e_cp,x_ref')));
   assert(doc.result && doc.result.rms_after_m < doc.result.rms_before_m, 'fit ' + JSON.stringify(doc).slice(0, 300));
   slipTiming.ms = doc.ms; slipTiming.table_solves = doc.result.simulations;
