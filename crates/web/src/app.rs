@@ -167,11 +167,7 @@ impl TracksimApp {
         self.session.borrow_mut().clear_rects();
         self.apply_page_choices(&ctx);
         self.take_incoming(&ctx);
-        let busy_run = self.session.borrow_mut().update();
-        let busy_fit = self.session.borrow_mut().update_fit();
-        let busy_fit = self.session.borrow_mut().update_slip_fit() || busy_fit;
-        let busy = busy_run || busy_fit;
-        if busy {
+        if self.session.borrow_mut().tick() {
             ctx.request_repaint();
         }
         if self.playing {

@@ -342,6 +342,16 @@ impl Session {
         false
     }
 
+    /// A frame's work, in one call: the run (or its table, or its next slice) brought up to
+    /// date, then a slice of each running study (the path fit, the slip fit). True while work
+    /// remains (the UI asks for another frame).
+    pub fn tick(&mut self) -> bool {
+        let run = self.update();
+        let fit = self.update_fit();
+        let slip = self.update_slip_fit();
+        run || fit || slip
+    }
+
     /// Advance the sliced run for the current settings by one slice: `Ok(None)` while unfinished.
     fn advance_pending(&mut self, table: Option<&CharTable>) -> Result<Option<Run>, SessionError> {
         if self
