@@ -22,8 +22,8 @@ pub struct DriveStudy {
     pub running: bool,
     /// Slow motion: simulated time runs at a quarter of the wall clock's.
     pub slow_motion: bool,
-    /// The last bytes sent.
-    pub bytes: (f64, f64),
+    /// The last bytes sent `[ch2, ch4]`.
+    pub bytes: [f64; 2],
     /// Where the sticks came from in the last frame: "keyboard", "stick", "gamepad" or "".
     pub source: &'static str,
     /// The Drive view was asked for (by the page's hook); the app shows it and clears this.
@@ -79,9 +79,10 @@ impl DriveStudy {
         } else {
             factor
         };
-        self.bytes = self.transmitter.bytes(throttle, steering);
+        let (ch2, ch4) = self.transmitter.bytes(throttle, steering);
+        self.bytes = [ch2, ch4];
         let target = live.time_s() + dt;
-        live.drive_until(target, self.bytes.0, self.bytes.1)
+        live.drive_until(target, self.bytes[0], self.bytes[1])
             .map_err(|e| e.to_string())
     }
 

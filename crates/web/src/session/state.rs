@@ -182,7 +182,7 @@ impl Session {
                 DriveView {
                     running: self.drive.running,
                     t: live.time_s(),
-                    bytes: [self.drive.bytes.0, self.drive.bytes.1],
+                    bytes: self.drive.bytes,
                     source: self.drive.source,
                     pose: now.map_or([0.0; 3], |s| [s.x, s.y, s.psi]),
                 }

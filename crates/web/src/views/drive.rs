@@ -119,7 +119,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState
         ui.ctx().request_repaint();
     }
     let d = session.drive();
-    let (ch2, ch4) = d.bytes;
+    let [ch2, ch4] = d.bytes;
     if d.running && d.realtime < 0.95 {
         ui.label(
             RichText::new(format!(
