@@ -293,16 +293,9 @@ fn main() {
             1.0,
         ),
         (
-            "contact patch + mu_x + e_cp + x_ref + y_ref",
+            "the preset's calibration: phi, K, mu_x, e_cp, x_ref, y_ref",
             base.clone(),
-            vec![
-                ("phi", 0.05, 1.4),
-                ("K", 1e-4, 0.1),
-                ("mu_x", 0.0, 0.5),
-                ("e_cp", -0.11, 0.11),
-                ("x_ref", -0.3, 0.3),
-                ("y_ref", -0.1, 0.1),
-            ],
+            presets::MAXXII_CALIBRATION.to_vec(),
             1.0,
         ),
         (

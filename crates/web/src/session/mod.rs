@@ -438,22 +438,15 @@ impl Session {
         serde_json::to_string_pretty(&self.settings).unwrap_or_default()
     }
 
-    /// Load parameters exported by [`Session::params_json`].
+    /// Load a JSON file: parameters exported by [`Session::params_json`], a ground map (it has
+    /// `regions` at the top) or a lesson (it has `steps`).
     pub fn import_params(&mut self, text: &str) -> Result<(), SessionError> {
-        // a ground map file has `regions` at the top
-        let is_ground = serde_json::from_str::<serde_json::Value>(text)
-            .ok()
-            .and_then(|v| v.get("regions").map(|_| ()))
-            .is_some();
-        if is_ground {
+        let top = serde_json::from_str::<serde_json::Value>(text).ok();
+        let has = |field: &str| top.as_ref().is_some_and(|v| v.get(field).is_some());
+        if has("regions") {
             return self.load_ground(text);
         }
-        // a lesson has `steps`
-        let is_lesson = serde_json::from_str::<serde_json::Value>(text)
-            .ok()
-            .and_then(|v| v.get("steps").map(|_| ()))
-            .is_some();
-        if is_lesson {
+        if has("steps") {
             return self.load_lesson(text);
         }
         let r = serde_json::from_str::<Settings>(text)

@@ -104,7 +104,8 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
     );
     let no_slip = state.kinematic.then(|| {
         let p = tracksim_core::kinematics::no_slip_path(&run.samples, r, b);
-        let step = p.len().div_ceil(2000).max(1);
+        // a smooth curve: 400 points draw it to a pixel, and dashes are cheap to tessellate
+        let step = p.len().div_ceil(400).max(1);
         p.iter()
             .step_by(step)
             .map(|q| [q[1], q[2]])
@@ -136,7 +137,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
                 p.line(
                     Line::new("no-slip path", PlotPoints::from(k))
                         .color(palette::KINEMATIC)
-                        .style(egui_plot::LineStyle::dotted_dense())
+                        .style(egui_plot::LineStyle::dashed_loose())
                         .width(1.5),
                 );
             }
