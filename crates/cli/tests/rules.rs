@@ -68,12 +68,11 @@ fn the_app_the_link_and_the_registry_accept_and_refuse_alike() {
                 Some(x) => *x = value,
                 None => {
                     // bypass the check: what a hand-edited link may carry
-                    let spec = config::spec(key).unwrap();
                     let mut c = settings.config;
                     if c.set(key, value).is_err() {
                         // the registry refuses to store it: write it through serde instead
                         let mut json = serde_json::to_value(&settings).unwrap();
-                        let path = field_of(&json, key, (spec.get)(&c));
+                        let path = field_of(&json, key);
                         if let Some(p) = &path {
                             *pointer_mut(&mut json, p) = serde_json::json!(value);
                         }
@@ -114,7 +113,7 @@ fn the_app_the_link_and_the_registry_accept_and_refuse_alike() {
 
 /// The JSON pointer of the field holding `value` in `json` that changes with the key (found by
 /// setting the key to another value and seeing which field moves).
-fn field_of(json: &serde_json::Value, key: &str, _now: f64) -> Option<String> {
+fn field_of(json: &serde_json::Value, key: &str) -> Option<String> {
     let mut settings: Settings = serde_json::from_value(json.clone()).ok()?;
     let spec = config::spec(key)?;
     let other = if (spec.get)(&settings.config) == spec.min {

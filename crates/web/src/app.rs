@@ -465,11 +465,7 @@ impl TracksimApp {
     }
 
     fn record_rect(&self, ui: &egui::Ui, name: &str, r: egui::Rect) {
-        let z = ui.ctx().zoom_factor();
-        self.session.borrow_mut().record_rect(
-            name,
-            [r.min.x * z, r.min.y * z, r.width() * z, r.height() * z],
-        );
+        views::record_rect(ui, &mut self.session.borrow_mut(), name, r);
     }
 
     fn report(&mut self, r: Result<String, String>) {

@@ -90,12 +90,17 @@ fn rect(p: &Pose, cx: f64, cy: f64, half_l: f64, half_w: f64) -> Vec<[f64; 2]> {
     .collect()
 }
 
+/// Half the width of one track's belt, m: from its contact area, `A = width * 2 l`, at most `b`.
+pub fn track_half_width_m(params: &Params) -> f64 {
+    let v = &params.vehicle;
+    0.5 * (v.contact_area_m2 / (2.0 * v.half_length_m)).min(v.half_track_m)
+}
+
 /// Build the footprint of sample `s` for a vehicle with parameters `params`.
 pub fn footprint(params: &Params, s: &Sample) -> Footprint {
     let v = &params.vehicle;
     let (b, l) = (v.half_track_m, v.half_length_m);
-    // track width from the contact area of one track: A = width * 2 l
-    let half_w = 0.5 * (v.contact_area_m2 / (2.0 * l)).min(b);
+    let half_w = track_half_width_m(params);
     let p = Pose::of(s);
     let scale = force_scale_m_per_n(params);
     let arrow_x = |by: f64, force: f64| Arrow {

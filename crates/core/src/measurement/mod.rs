@@ -140,6 +140,11 @@ struct Col {
     unit: String,
 }
 
+/// The position among the wanted columns of the column of role `r`.
+fn col_of(wanted: &[Col], r: Role) -> Option<usize> {
+    wanted.iter().position(|c| c.role == r)
+}
+
 /// Read a measured log (see the module docs). `choice` names columns the names alone do not
 /// give away.
 pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError> {
@@ -232,7 +237,7 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
             "the header has no data rows after it".into(),
         ));
     }
-    let col = |r: Role| wanted.iter().position(|c| c.role == r);
+    let col = |r: Role| col_of(&wanted, r);
     let mut notes = Vec::new();
     // time: split stamps, units, absolute -> relative
     let mut path = times(
@@ -491,7 +496,7 @@ fn times(
     line_nos: &[usize],
     notes: &mut Vec<String>,
 ) -> Result<Vec<PathPoint>, ReadError> {
-    let col = |r: Role| wanted.iter().position(|c| c.role == r);
+    let col = |r: Role| col_of(wanted, r);
     let t_raw: Vec<f64> = if split_stamp {
         let s = col(Role::StampSec).map(|k| &data[k]);
         let ns = col(Role::StampNanosec).map(|k| &data[k]);
@@ -577,7 +582,7 @@ fn heading(
     n: usize,
     notes: &mut Vec<String>,
 ) -> Option<Vec<f64>> {
-    let col = |r: Role| wanted.iter().position(|c| c.role == r);
+    let col = |r: Role| col_of(wanted, r);
     if let Some(k) = col(Role::Psi) {
         let f = wanted[k].factor;
         Some(unwrap(data[k].iter().map(|v| v * f).collect()))

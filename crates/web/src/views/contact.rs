@@ -52,7 +52,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
     let sides = model.patch_points(sm.u, sm.v, sm.w, sm.omega_l, sm.omega_r, POINTS);
     let v = &config.params.vehicle;
     let (b, l) = (v.half_track_m, v.half_length_m);
-    let half_w = 0.5 * (v.contact_area_m2 / (2.0 * l)).min(b);
+    let half_w = crate::footprint::track_half_width_m(&config.params);
     let tau_max = sides
         .iter()
         .flat_map(|(pts, _)| pts.iter().map(|p| p.stress_pa[0].hypot(p.stress_pa[1])))
