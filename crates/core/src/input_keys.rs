@@ -83,6 +83,44 @@ pub const INPUT_KEYS: &[InputKey] = &[
     },
 ];
 
+/// The settings of the studies a user runs beside a run: the path follower's look-ahead and set
+/// speed, and how far a sensitivity study moves each parameter. The CLI's `--lookahead`,
+/// `--speed` and `--percent` and the app's sliders read them here.
+pub const STUDY_KEYS: &[InputKey] = &[
+    InputKey {
+        key: "lookahead",
+        unit: "m",
+        description: "the path follower's look-ahead distance",
+        min: 0.05,
+        max: 20.0,
+        typical: (0.2, 3.0),
+        integer: false,
+    },
+    InputKey {
+        key: "follow_speed",
+        unit: "m/s",
+        description: "the path follower's set speed",
+        min: 0.01,
+        max: MAX_TARGET_SPEED_M_S,
+        typical: (0.1, 1.5),
+        integer: false,
+    },
+    InputKey {
+        key: "percent",
+        unit: "%",
+        description: "how far a sensitivity study moves each parameter, either way",
+        min: 0.1,
+        max: 90.0,
+        typical: (1.0, 50.0),
+        integer: false,
+    },
+];
+
+/// The study setting named `key` ([`STUDY_KEYS`]).
+pub fn study_key(key: &str) -> Option<&'static InputKey> {
+    STUDY_KEYS.iter().find(|k| k.key == key)
+}
+
 /// The largest desired speed of the desired-speed-and-radius input, m/s.
 pub const MAX_TARGET_SPEED_M_S: f64 = 5.0;
 
@@ -116,9 +154,10 @@ mod tests {
 
     #[test]
     fn input_keys_are_checked_and_distinct_from_the_parameters() {
-        for k in INPUT_KEYS {
+        for k in INPUT_KEYS.iter().chain(STUDY_KEYS) {
             assert!(
-                crate::config::spec(k.key).is_none(),
+                crate::config::spec(k.key).is_none()
+                    && (input_key(k.key).is_none() || study_key(k.key).is_none()),
                 "{} is also a parameter",
                 k.key
             );

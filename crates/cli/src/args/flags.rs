@@ -1,5 +1,6 @@
-//! Flags and numbers: which flags a command takes, the flag-value pairs (each at most once), checked numbers, `KEY=VALUE`.
+//! Flags and numbers: the flag-value pairs of a command line (each at most once), checked numbers, `KEY=VALUE`.
 
+use super::table::{self, CommandDef, Flag};
 use super::*;
 
 pub(super) fn number(flag: &str, text: &str) -> Result<f64, UsageError> {
@@ -30,122 +31,44 @@ pub(super) fn input_number(flag: &str, key: &str, text: &str) -> Result<f64, Usa
     Ok(v)
 }
 
-/// The flags a command takes: name and whether it has a value.
-pub(super) fn allowed(cmd: &str) -> &'static [(&'static str, bool)] {
-    const SCENARIO: &[(&str, bool)] = &[
-        ("--preset", true),
-        ("--set", true),
-        ("--soil", true),
-        ("--t-end", true),
-        ("--dt", true),
-        ("--out-dt", true),
-        ("--integrator", true),
-        ("--as-printed", false),
-        ("--ground", true),
-    ];
-    const INPUT: &[(&str, bool)] = &[
-        ("--ch2", true),
-        ("--ch4", true),
-        ("--bytes", true),
-        ("--v", true),
-        ("--rho", true),
-        ("--table", true),
-        ("--omega", true),
-        ("--schedule", true),
-    ];
-    const MEASURED: &[(&str, bool)] = &[
-        ("--measured", true),
-        ("--columns", true),
-        ("--align", true),
-        ("--segment-by", true),
-        ("--drive-from-log", true),
-    ];
-    const FIT: &[(&str, bool)] = &[
-        ("--slip", true),
-        ("--weights", true),
-        ("--free", true),
-        ("--bounds", true),
-        ("--time-offset", true),
-        ("--path-aligned", false),
-    ];
-    const OUT: &[(&str, bool)] = &[("--out", true), ("--format", true)];
-    // built once per command: a leaked, small, static table
-    fn join(parts: &[&[(&'static str, bool)]]) -> &'static [(&'static str, bool)] {
-        Box::leak(parts.concat().into_boxed_slice())
-    }
-    // characterisation, inverse and validation set their own durations, sampling and integrator:
-    // those flags would do nothing there
-    const PHYSICS: &[(&str, bool)] = &[
-        ("--preset", true),
-        ("--set", true),
-        ("--soil", true),
-        ("--as-printed", false),
-    ];
-    match cmd {
-        "simulate" => join(&[
-            SCENARIO,
-            INPUT,
-            &[("--follow", true), ("--lookahead", true), ("--speed", true)],
-            OUT,
-        ]),
-        "characterise" | "characterize" => join(&[PHYSICS, &[("--out", true)]]),
-        "inverse" => join(&[
-            PHYSICS,
-            &[("--v", true), ("--rho", true), ("--table", true)],
-        ]),
-        "validate" => join(&[PHYSICS, OUT]),
-        "fit" => join(&[SCENARIO, INPUT, MEASURED, FIT, OUT]),
-        "compare" => join(&[SCENARIO, INPUT, MEASURED, OUT]),
-        "sensitivity" => join(&[SCENARIO, INPUT, &[("--percent", true), ("--out", true)]]),
-        "steady" => join(&[
-            SCENARIO,
-            INPUT,
-            &[("--omega-grid", true), ("--slip", true)],
-            OUT,
-        ]),
-        "sizing" => &[("--set", true)],
-        _ => &[],
-    }
-}
-
-/// Split `rest` into (flag, value) pairs, refusing unknown and repeated flags.
+/// Split `rest` into the flags of the table and their values (a switch's is empty), refusing
+/// unknown and repeated flags (only `--set` repeats, once per key).
 pub(super) fn pairs(
-    cmd: &str,
+    cmd: &CommandDef,
     rest: &[String],
-) -> Result<Vec<(String, Option<String>)>, UsageError> {
-    let ok = allowed(cmd);
-    let mut out: Vec<(String, Option<String>)> = Vec::new();
+) -> Result<Vec<(&'static Flag, String)>, UsageError> {
+    let name_of = cmd.name;
+    let mut out: Vec<(&'static Flag, String)> = Vec::new();
     let mut it = rest.iter();
     while let Some(arg) = it.next() {
         let (name, inline) = match arg.split_once('=') {
             Some((n, v)) if n.starts_with("--") => (n.to_string(), Some(v.to_string())),
             _ => (arg.clone(), None),
         };
-        let Some(&(_, takes)) = ok.iter().find(|f| f.0 == name) else {
+        let Some(flag) = table::flags_of(cmd.cmd).find(|f| f.name == name) else {
             return Err(usage(if name.starts_with("--") {
-                format!("`{cmd}` has no option `{}`", quote(&name))
+                format!("`{name_of}` has no option `{}`", quote(&name))
             } else {
-                format!("`{cmd}`: unexpected argument `{}`", quote(&name))
+                format!("`{name_of}`: unexpected argument `{}`", quote(&name))
             }));
         };
-        let value = if takes {
+        let value = if flag.value.is_some() {
             match inline {
-                Some(v) => Some(v),
-                None => Some(
-                    it.next()
-                        .cloned()
-                        .ok_or_else(|| usage(format!("{name} needs a value")))?,
-                ),
+                Some(v) => v,
+                None => it
+                    .next()
+                    .cloned()
+                    .ok_or_else(|| usage(format!("{name} needs a value")))?,
             }
         } else if inline.is_some() {
             return Err(usage(format!("{name} takes no value")));
         } else {
-            None
+            String::new()
         };
-        if name != "--set" && out.iter().any(|(n, _)| *n == name) {
+        if flag.name != "--set" && out.iter().any(|(f, _)| f.name == flag.name) {
             return Err(usage(format!("{name} is given twice")));
         }
-        out.push((name, value));
+        out.push((flag, value));
     }
     Ok(out)
 }

@@ -88,3 +88,50 @@ fn every_command_has_help_of_its_own() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("unknown command `nope`"));
 }
+
+/// Replace the text between `<!-- begin: NAME -->` and `<!-- end: NAME -->` in `doc`.
+fn with_region(doc: &str, name: &str, body: &str) -> String {
+    let (begin, end) = (
+        format!("<!-- begin: {name} -->\n"),
+        format!("<!-- end: {name} -->"),
+    );
+    let a = doc.find(&begin).expect("the region's start") + begin.len();
+    let b = doc[a..].find(&end).expect("the region's end") + a;
+    format!("{}{body}{}", &doc[..a], &doc[b..])
+}
+
+/// docs/cli.md shows the usage exactly as the binary renders it from its table of flags.
+#[test]
+fn the_cli_reference_is_the_binary_help() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/cli.md");
+    let doc = std::fs::read_to_string(path).expect("docs/cli.md");
+    let block = |text: String| format!("```\n{}```\n", text);
+    let whole = block(stdout(&tracksim(&["help"])));
+    let mut each = String::new();
+    for line in stdout(&tracksim(&["help"])).lines() {
+        let Some(rest) = line.strip_prefix("  tracksim ") else {
+            continue;
+        };
+        let name = rest.split_whitespace().next().unwrap_or("");
+        if name == "help" || each.contains(&format!("### tracksim {name}\n")) {
+            continue;
+        }
+        each += &format!(
+            "### tracksim {name}\n\n{}\n",
+            block(stdout(&tracksim(&["help", name])))
+        );
+    }
+    let expected = with_region(
+        &with_region(&doc, "tracksim help", &whole),
+        "tracksim help COMMAND",
+        &each,
+    );
+    if std::env::var_os("UPDATE_DOCS").is_some() {
+        std::fs::write(path, &expected).expect("docs/cli.md written");
+    } else {
+        assert!(
+            doc == expected,
+            "docs/cli.md differs from `tracksim help`: run UPDATE_DOCS=1 cargo test -p tracksim-cli --test cli"
+        );
+    }
+}

@@ -23,7 +23,9 @@ mod sensitivity;
 
 pub use lm::FitJob;
 pub use segments::SegmentRun;
-pub use sensitivity::{sensitivity, Sensitivity, SENSITIVITY_KEYS};
+pub use sensitivity::{
+    sensitivity, Sensitivity, DEFAULT_PERCENT as DEFAULT_SENSITIVITY_PERCENT, SENSITIVITY_KEYS,
+};
 
 /// Relative standard error above which a fitted parameter is called not identifiable.
 pub const IDENTIFIABLE_REL_SE: f64 = 0.25;

@@ -25,13 +25,20 @@ pub struct Sensitivity {
     pub paths: [Vec<PathPoint>; 2],
 }
 
+/// The percentage a sensitivity study moves each parameter by unless told otherwise.
+pub const DEFAULT_PERCENT: f64 = 10.0;
+
 /// Vary each key by `+-percent` % (clamped into its valid range) and record how far the end point
-/// moves; sorted by the larger change, largest first (a tornado chart's order).
+/// moves; sorted by the larger change, largest first (a tornado chart's order). `percent` is
+/// checked against its range ([`crate::input_keys::STUDY_KEYS`]).
 pub fn sensitivity(
     base: &Scenario,
     keys: &[&str],
     percent: f64,
 ) -> Result<Vec<Sensitivity>, SimError> {
+    if let Some(spec) = crate::input_keys::study_key("percent") {
+        spec.check(percent).map_err(SimError::Param)?;
+    }
     let nominal = base.simulate()?;
     let end = |r: &crate::Run| {
         let e = r.samples[r.samples.len() - 1];

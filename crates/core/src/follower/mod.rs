@@ -88,11 +88,19 @@ impl FollowerSettings {
         (v, rho)
     }
 
-    /// Check the settings: every value finite and positive, the rate at most 1 kHz.
+    /// Check the settings: the look-ahead and the set speed inside their ranges
+    /// ([`crate::input_keys::STUDY_KEYS`]), every other value finite and positive, the rate at
+    /// most 1 kHz.
     pub fn check(&self) -> Result<(), SimError> {
+        for (key, v) in [
+            ("lookahead", self.lookahead_m),
+            ("follow_speed", self.speed_m_s),
+        ] {
+            if let Some(spec) = crate::input_keys::study_key(key) {
+                spec.check(v).map_err(SimError::Param)?;
+            }
+        }
         for (name, v, unit) in [
-            ("look-ahead", self.lookahead_m, "m"),
-            ("speed", self.speed_m_s, "m/s"),
             ("control rate", self.rate_hz, "Hz"),
             ("lateral acceleration", self.lateral_accel_m_s2, "m/s^2"),
             ("deceleration", self.decel_m_s2, "m/s^2"),
@@ -107,9 +115,9 @@ impl FollowerSettings {
                 });
             }
         }
-        if self.rate_hz > 1000.0 || self.speed_m_s > crate::scenario::MAX_TARGET_SPEED_M_S {
+        if self.rate_hz > 1000.0 {
             return Err(SimError::Input {
-                what: "follower control rate over 1 kHz or speed over 100 m/s".into(),
+                what: "follower control rate over 1 kHz".into(),
             });
         }
         Ok(())
@@ -403,7 +411,13 @@ mod tests {
             lookahead_m: -1.0,
             ..FollowerSettings::default()
         };
-        assert!(alloc::format!("{}", s.check().unwrap_err()).contains("look-ahead"));
+        let e = alloc::format!("{}", s.check().unwrap_err());
+        assert!(e.contains("`lookahead`") && e.contains("[0.05, 20] m"), "{e}");
+        let s = FollowerSettings {
+            speed_m_s: 6.0,
+            ..FollowerSettings::default()
+        };
+        assert!(alloc::format!("{}", s.check().unwrap_err()).contains("`follow_speed`"));
         let e = Waypoints::from_csv("x,y\n0,0\n1,oops\n").unwrap_err();
         assert!(alloc::format!("{e}").contains("line 3"), "{e}");
     }

@@ -32,7 +32,7 @@ impl Default for FitViewState {
             offset: true,
             path_aligned: false,
             overlay: 0,
-            sens_percent: 10.0,
+            sens_percent: tracksim_core::fit::DEFAULT_SENSITIVITY_PERCENT,
         }
     }
 }
@@ -161,11 +161,7 @@ fn fit_result(ui: &mut egui::Ui, session: &mut Session) {
 /// The +-percent study: a tornado chart of end-point changes and the fan of varied paths.
 fn sensitivity_study(ui: &mut egui::Ui, session: &mut Session, state: &mut FitViewState) {
     ui.horizontal(|ui| {
-        ui.add(
-            egui::Slider::new(&mut state.sens_percent, 1.0..=50.0)
-                .text("± percent")
-                .suffix(" %"),
-        );
+        super::study_slider(ui, &mut state.sens_percent, "percent", "± percent");
         if ui.button("Compute").clicked() {
             if let Err(e) = session.run_sensitivity(state.sens_percent) {
                 session.report(e);

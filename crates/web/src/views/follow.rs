@@ -24,16 +24,8 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
         reference_controls(ui, session);
         let st = &mut session.follow_mut().settings;
         // one slider a line: a phone has room for one
-        ui.add(
-            egui::Slider::new(&mut st.lookahead_m, 0.2..=3.0)
-                .text("look-ahead")
-                .suffix(" m"),
-        );
-        ui.add(
-            egui::Slider::new(&mut st.speed_m_s, 0.1..=1.5)
-                .text("set speed")
-                .suffix(" m/s"),
-        );
+        super::study_slider(ui, &mut st.lookahead_m, "lookahead", "look-ahead");
+        super::study_slider(ui, &mut st.speed_m_s, "follow_speed", "set speed");
         let can = session.follow_mut().reference.len() >= 2;
         if ui
             .add_enabled(can, egui::Button::new("Follow"))

@@ -28,6 +28,20 @@ pub fn decimate(samples: &[Sample], max: usize, f: impl Fn(&Sample) -> [f64; 2])
     out
 }
 
+/// A slider of a study's setting (the core's [`tracksim_core::input_keys::STUDY_KEYS`]): its
+/// typical span, unit and description from there.
+pub fn study_slider(ui: &mut egui::Ui, value: &mut f64, key: &str, label: &str) -> egui::Response {
+    let Some(spec) = tracksim_core::input_keys::study_key(key) else {
+        return ui.label(format!("no study setting `{key}`"));
+    };
+    ui.add(
+        egui::Slider::new(value, spec.typical.0..=spec.typical.1)
+            .text(label)
+            .suffix(format!(" {}", spec.unit)),
+    )
+    .on_hover_text(spec.description)
+}
+
 /// Remember where a control is on screen (CSS pixels), for automation.
 pub fn record_rect(ui: &egui::Ui, session: &mut Session, name: &str, r: egui::Rect) {
     let z = ui.ctx().zoom_factor();
