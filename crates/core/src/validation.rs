@@ -96,10 +96,26 @@ pub fn validate_with(
         progress(0.5 * f)
     })?;
     let db = InverseDatabase::new(&table);
-    let settle = sweep.settle_s;
     let mut rows = Vec::new();
+    forward_rows(config, &sweep, &table, &mut rows, progress)?;
+    controller_rows(config, &sweep, &db, &mut rows, progress)?;
+    let manoeuvre = trajectory_rows(config, &db, &mut rows, progress)?;
+    Ok(Validation {
+        rows,
+        table,
+        manoeuvre_bytes: manoeuvre,
+    })
+}
 
-    // 1. forward model (Fig. 5): table interpolation at bytes between its nodes vs full runs
+/// Forward model (Fig. 5): the table interpolated at bytes between its nodes against full runs.
+fn forward_rows(
+    config: &Config,
+    sweep: &Sweep,
+    table: &CharTable,
+    rows: &mut Vec<ValidationRow>,
+    progress: &mut dyn FnMut(f64),
+) -> Result<(), SimError> {
+    let settle = sweep.settle_s;
     let ch2_mid = midpoints(&sweep.ch2);
     let ch4_mid = midpoints(&sweep.ch4);
     let (mut pv, mut mv) = (Vec::new(), Vec::new());
@@ -111,7 +127,7 @@ pub fn validate_with(
         mv.push(steady_response(config, c2, NEUTRAL_BYTE, settle)?.speed_m_s);
     }
     push_row(
-        &mut rows,
+        rows,
         progress,
         ValidationRow {
             what: "forward model, speed, straight (Ch4 neutral)",
@@ -136,7 +152,7 @@ pub fn validate_with(
             }
         }
         push_row(
-            &mut rows,
+            rows,
             progress,
             ValidationRow {
                 what,
@@ -146,9 +162,19 @@ pub fn validate_with(
             },
         );
     }
+    Ok(())
+}
 
-    // 2. controller (Fig. 8): requested (V, rho) -> bytes -> achieved sprocket speeds, against the
-    // sprocket speeds the no-slip kinematics (eqs 19-20) predict for the request
+/// Controller (Fig. 8): requested `(V, rho)` -> bytes -> achieved sprocket speeds, against the
+/// sprocket speeds the no-slip kinematics (eqs 19-20) predict for the request.
+fn controller_rows(
+    config: &Config,
+    sweep: &Sweep,
+    db: &InverseDatabase,
+    rows: &mut Vec<ValidationRow>,
+    progress: &mut dyn FnMut(f64),
+) -> Result<(), SimError> {
+    let settle = sweep.settle_s;
     let veh = &config.params.vehicle;
     for (side, sign, papers) in [("right", 1.0, [8.14, 5.46]), ("left", -1.0, [3.11, 7.72])] {
         let (mut pl, mut ml, mut pr, mut mr) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
@@ -184,7 +210,7 @@ pub fn validate_with(
         };
         for (k, (pred, meas)) in [(&pl, &ml), (&pr, &mr)].into_iter().enumerate() {
             push_row(
-                &mut rows,
+                rows,
                 progress,
                 ValidationRow {
                     what: labels[k],
@@ -195,9 +221,18 @@ pub fn validate_with(
             );
         }
     }
+    Ok(())
+}
 
-    // 3. trajectory (Fig. 10): the model driven by paper A's sprocket speeds vs the vehicle driven
-    // through the controller (bytes -> motors), 10 s from V0; error relative to the byte run's path
+/// Trajectory (Fig. 10): the model driven by paper A's sprocket speeds against the vehicle driven
+/// through the controller (bytes -> motors), 10 s from `V0`; the error relative to the byte run's
+/// path. Returns each manoeuvre's bytes and whether they clamped.
+fn trajectory_rows(
+    config: &Config,
+    db: &InverseDatabase,
+    rows: &mut Vec<ValidationRow>,
+    progress: &mut dyn FnMut(f64),
+) -> Result<[(f64, f64, bool); 2], SimError> {
     let mut manoeuvre = [(0.0, 0.0, false); 2];
     for (k, (what, paper)) in [
         ("trajectory, right turn (paper A's left manoeuvre)", 12.66),
@@ -206,7 +241,7 @@ pub fn validate_with(
     .into_iter()
     .enumerate()
     {
-        let (ch2, ch4, clamped) = manoeuvre_bytes(config, &db, k);
+        let (ch2, ch4, clamped) = manoeuvre_bytes(config, db, k);
         manoeuvre[k] = (ch2, ch4, clamped);
         let mut c = *config;
         c.run.t_end_s = 10.0;
@@ -227,7 +262,7 @@ pub fn validate_with(
         .simulate()?;
         let e = trajectory_error(&path(&model), &path(&actual));
         push_row(
-            &mut rows,
+            rows,
             progress,
             ValidationRow {
                 what,
@@ -237,9 +272,5 @@ pub fn validate_with(
             },
         );
     }
-    Ok(Validation {
-        rows,
-        table,
-        manoeuvre_bytes: manoeuvre,
-    })
+    Ok(manoeuvre)
 }

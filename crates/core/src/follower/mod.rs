@@ -412,7 +412,10 @@ mod tests {
             ..FollowerSettings::default()
         };
         let e = alloc::format!("{}", s.check().unwrap_err());
-        assert!(e.contains("`lookahead`") && e.contains("[0.05, 20] m"), "{e}");
+        assert!(
+            e.contains("`lookahead`") && e.contains("[0.05, 20] m"),
+            "{e}"
+        );
         let s = FollowerSettings {
             speed_m_s: 6.0,
             ..FollowerSettings::default()

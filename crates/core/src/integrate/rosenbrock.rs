@@ -142,6 +142,200 @@ const DENSE: [[f64; STAGES - 1]; 2] = [
 /// `m_i`: the last stage's argument plus `K_6` (stiffly accurate).
 const M: [f64; STAGES] = [A5[0], A5[1], A5[2], A5[3], 1.0, 1.0];
 
+/// The sizes of a system: states `n`, the leading quadratures `q`, the dynamic block `m = n - q`;
+/// whether its rates depend on time and read the quadratures.
+#[derive(Clone, Copy)]
+struct Dims {
+    n: usize,
+    q: usize,
+    m: usize,
+    timed: bool,
+    reads_q: bool,
+}
+
+/// The Jacobian of the step's start: `jac` of the dynamic block by forward differences (the
+/// quadratures' columns are zero), and `tder = df/dt` where the rates depend on time.
+#[allow(clippy::too_many_arguments)]
+fn jacobian<S: OdeSystem + ?Sized>(
+    sys: &S,
+    d: Dims,
+    t: f64,
+    y: &[f64; MAX_STATES],
+    f0: &[f64; MAX_STATES],
+    jac: &mut lu::Matrix,
+    tder: &mut [f64; MAX_STATES],
+    stats: &mut Stats,
+) {
+    let (n, q, m) = (d.n, d.q, d.m);
+    let mut fa = [0.0; MAX_STATES];
+    // each column perturbs one component of a copy of the state and puts it back
+    let mut ytmp = *y;
+    for j in 0..m {
+        if sys.rates_ignore(q + j) {
+            for row in jac.iter_mut().take(m) {
+                row[j] = 0.0;
+            }
+            continue;
+        }
+        stats.rhs_evals += 1;
+        let yj = y[q + j];
+        // sqrt(eps)-sized, relative to the state but not below 1e-3 of its unit: a floor of
+        // 1 (as for states of order one) makes the columns of slow speeds (a few cm/s on
+        // very stiff soil) so inaccurate that the step collapses to microseconds.
+        let del = 1.5e-8 * yj.abs().max(1e-3);
+        ytmp[q + j] = yj + del;
+        sys.rhs(t, &ytmp[..n], &mut fa[..n]);
+        ytmp[q + j] = yj;
+        for i in 0..m {
+            jac[i][j] = (fa[q + i] - f0[q + i]) / del;
+        }
+    }
+    if d.timed {
+        let del = 1.5e-8 * t.abs().max(1.0);
+        sys.rhs(t + del, &y[..n], &mut fa[..n]);
+        for i in 0..m {
+            tder[i] = (fa[q + i] - f0[q + i]) / del;
+        }
+        stats.rhs_evals += 1;
+    }
+}
+
+/// The step's matrix `W = I / (h gamma) - J`, factored in place; false when singular.
+fn factor_w(
+    jac: &lu::Matrix,
+    m: usize,
+    h: f64,
+    w: &mut lu::Matrix,
+    piv: &mut [usize; MAX_STATES],
+) -> bool {
+    let inv_hg = 1.0 / (h * GAMMA);
+    for i in 0..m {
+        for j in 0..m {
+            w[i][j] = -jac[i][j];
+        }
+        w[i][i] += inv_hg;
+    }
+    lu::factor(w, m, piv)
+}
+
+/// What one step from `(t, y)` of length `h` needs besides the system.
+struct StepStart<'a> {
+    t: f64,
+    h: f64,
+    /// Where the step must stop (the end or a breakpoint).
+    t_stop: f64,
+    y: &'a [f64; MAX_STATES],
+    f0: &'a [f64; MAX_STATES],
+    tder: &'a [f64; MAX_STATES],
+}
+
+/// The six stages `K_i`: each from the rates at `y + sum_j a_ij K_j` (the first: the step's
+/// start), solved with the factored `W`.
+fn stages<S: OdeSystem + ?Sized>(
+    sys: &S,
+    d: Dims,
+    s: &StepStart,
+    w: &lu::Matrix,
+    piv: &[usize; MAX_STATES],
+    stats: &mut Stats,
+) -> [[f64; MAX_STATES]; STAGES] {
+    let (n, q, m) = (d.n, d.q, d.m);
+    let (t, h, y, f0) = (s.t, s.h, s.y, s.f0);
+    let inv_h = 1.0 / h;
+    let mut ks = [[0.0; MAX_STATES]; STAGES];
+    let mut fs = [0.0; MAX_STATES];
+    for st_i in 0..STAGES {
+        if st_i == 0 {
+            fs = *f0;
+        } else {
+            let mut ytmp = *y;
+            for i in 0..m {
+                let mut acc = 0.0;
+                for j in 0..st_i {
+                    acc += A[st_i][j] * ks[j][i];
+                }
+                ytmp[q + i] = y[q + i] + acc;
+            }
+            if d.reads_q {
+                // the quadratures at the stage's time, from their rates at the start
+                for i in 0..q {
+                    ytmp[i] = y[i] + ALPHA[st_i] * h * f0[i];
+                }
+            }
+            // (at the stop, just before it: where the input jumps there, the stage
+            // belongs to this segment)
+            let ts = t + ALPHA[st_i] * h;
+            let ts = if ts >= s.t_stop {
+                just_before(s.t_stop)
+            } else {
+                ts
+            };
+            sys.rhs(ts, &ytmp[..n], &mut fs[..n]);
+            stats.rhs_evals += 1;
+        }
+        let mut k = [0.0; MAX_STATES];
+        for i in 0..m {
+            let mut acc = 0.0;
+            for j in 0..st_i {
+                acc += C[st_i][j] * ks[j][i];
+            }
+            k[i] = fs[q + i]
+                + inv_h * acc
+                + if d.timed {
+                    h * GAMMA_SUM[st_i] * s.tder[i]
+                } else {
+                    0.0
+                };
+        }
+        lu::solve(w, m, piv, &mut k[..m]);
+        ks[st_i] = k;
+    }
+    ks
+}
+
+/// The largest of `|e_i| / scale_i` (NaN if any is: a NaN stays, since `NaN > x` is false).
+fn worst_ratio(ratios: impl Iterator<Item = f64>) -> f64 {
+    let mut worst: f64 = 0.0;
+    for r in ratios {
+        if r > worst || r.is_nan() {
+            worst = r;
+        }
+    }
+    worst
+}
+
+/// The step-size factor for an error ratio `err` of an estimate that scales as `h^order`:
+/// `0.8 err^(-1/order)` within `[0.2, 5]` (below `tiny` it is 5 without the power).
+fn step_factor(err: f64, order: f64, tiny: f64) -> f64 {
+    if err < tiny {
+        5.0
+    } else {
+        (0.8 * libm::pow(err, -1.0 / order)).clamp(0.2, 5.0)
+    }
+}
+
+/// The dynamic states' slopes between the step's ends: RODAS4's own continuous extension
+/// `y(s) = (1 - s) y0 + s (y1 + (1 - s) (a + s b))`, `a = sum_j d2j K_j`, `b = sum_j d3j K_j`, a
+/// cubic built from the stages, written as the Hermite cubic with the same values and end slopes
+/// (`y'(0) = (y1 - y0 + a) / h`, `y'(1) = (y1 - y0 - a - b) / h`). Not the Hermite cubic over
+/// the end rates: a stiff state's rate is `lambda` times its distance from equilibrium, so rates
+/// within the tolerance of it still bent the interpolant by `|lambda| h / 4` times that (a
+/// free-rolling heavy track, `|lambda| h` about 1e4, showed a braking force 8 % off between steps
+/// that were right).
+fn dense_slopes(st: &mut DenseStep, d: Dims, ks: &[[f64; MAX_STATES]; STAGES], inv_h: f64) {
+    let q = d.q;
+    for i in 0..d.m {
+        let (mut a, mut b) = (0.0, 0.0);
+        for j in 0..STAGES - 1 {
+            a += DENSE[0][j] * ks[j][i];
+            b += DENSE[1][j] * ks[j][i];
+        }
+        let dy = st.y1[q + i] - st.y0[q + i];
+        st.f0[q + i] = (dy + a) * inv_h;
+        st.f1[q + i] = (dy - a - b) * inv_h;
+    }
+}
+
 /// Integrate from `t0` to `t_end`, calling `on_step` after every accepted step.
 /// Integration fails (with the state reached) when the step falls below `h_min` or the error
 /// estimate stays non-finite.
@@ -160,9 +354,14 @@ where
 {
     let n = sys.dim();
     let q = sys.quadrature_len();
-    let m = n - q;
-    let timed = sys.time_dependent();
-    let reads_q = q > 0 && sys.rates_read_quadratures();
+    let d = Dims {
+        n,
+        q,
+        m: n - q,
+        timed: sys.time_dependent(),
+        reads_q: q > 0 && sys.rates_read_quadratures(),
+    };
+    let m = d.m;
     let mut st = DenseStep {
         t0,
         t1: t0,
@@ -187,8 +386,6 @@ where
     let mut t = t0;
     let fail = |t: f64, y: &[f64; MAX_STATES], reason| StepFailure { t, y: *y, reason };
 
-    let mut ytmp: [f64; MAX_STATES];
-    let mut fa = [0.0; MAX_STATES];
     let mut jac = [[0.0; MAX_STATES]; MAX_STATES];
     let mut tder = [0.0; MAX_STATES];
     let mut w: lu::Matrix = [[0.0; MAX_STATES]; MAX_STATES];
@@ -203,37 +400,7 @@ where
                 t_stop = bp;
             }
         }
-        // Jacobian of the dynamic block by forward differences (columns of the quadratures are zero);
-        // each column perturbs one component of a copy of the state and puts it back
-        ytmp = y;
-        for j in 0..m {
-            if sys.rates_ignore(q + j) {
-                for row in jac.iter_mut().take(m) {
-                    row[j] = 0.0;
-                }
-                continue;
-            }
-            stats.rhs_evals += 1;
-            let yj = y[q + j];
-            // sqrt(eps)-sized, relative to the state but not below 1e-3 of its unit: a floor of
-            // 1 (as for states of order one) makes the columns of slow speeds (a few cm/s on
-            // very stiff soil) so inaccurate that the step collapses to microseconds.
-            let del = 1.5e-8 * yj.abs().max(1e-3);
-            ytmp[q + j] = yj + del;
-            sys.rhs(t, &ytmp[..n], &mut fa[..n]);
-            ytmp[q + j] = yj;
-            for i in 0..m {
-                jac[i][j] = (fa[q + i] - f0[q + i]) / del;
-            }
-        }
-        if timed {
-            let del = 1.5e-8 * t.abs().max(1.0);
-            sys.rhs(t + del, &y[..n], &mut fa[..n]);
-            for i in 0..m {
-                tder[i] = (fa[q + i] - f0[q + i]) / del;
-            }
-            stats.rhs_evals += 1;
-        }
+        jacobian(sys, d, t, &y, &f0, &mut jac, &mut tder, &mut stats);
         loop {
             if stats.steps + stats.rejected >= opt.max_steps {
                 return Err(fail(
@@ -251,68 +418,21 @@ where
                 h = t_stop - t;
                 last = true;
             }
-            let inv_hg = 1.0 / (h * GAMMA);
-            for i in 0..m {
-                for j in 0..m {
-                    w[i][j] = -jac[i][j];
-                }
-                w[i][i] += inv_hg;
-            }
-            if !lu::factor(&mut w, m, &mut piv) {
+            if !factor_w(&jac, m, h, &mut w, &mut piv) {
                 h *= 0.5;
                 stats.rejected += 1;
                 continue;
             }
             let inv_h = 1.0 / h;
-            // the stages: K_i from the rates at y + sum_j a_ij K_j (the first: the step's start)
-            let mut ks = [[0.0; MAX_STATES]; STAGES];
-            let mut fs = [0.0; MAX_STATES];
-            for st_i in 0..STAGES {
-                if st_i == 0 {
-                    fs = f0;
-                } else {
-                    ytmp = y;
-                    for i in 0..m {
-                        let mut acc = 0.0;
-                        for j in 0..st_i {
-                            acc += A[st_i][j] * ks[j][i];
-                        }
-                        ytmp[q + i] = y[q + i] + acc;
-                    }
-                    if reads_q {
-                        // the quadratures at the stage's time, from their rates at the start
-                        for i in 0..q {
-                            ytmp[i] = y[i] + ALPHA[st_i] * h * f0[i];
-                        }
-                    }
-                    // (at the stop, just before it: where the input jumps there, the stage
-                    // belongs to this segment)
-                    let ts = t + ALPHA[st_i] * h;
-                    let ts = if ts >= t_stop {
-                        just_before(t_stop)
-                    } else {
-                        ts
-                    };
-                    sys.rhs(ts, &ytmp[..n], &mut fs[..n]);
-                    stats.rhs_evals += 1;
-                }
-                let mut k = [0.0; MAX_STATES];
-                for i in 0..m {
-                    let mut acc = 0.0;
-                    for j in 0..st_i {
-                        acc += C[st_i][j] * ks[j][i];
-                    }
-                    k[i] = fs[q + i]
-                        + inv_h * acc
-                        + if timed {
-                            h * GAMMA_SUM[st_i] * tder[i]
-                        } else {
-                            0.0
-                        };
-                }
-                lu::solve(&w, m, &piv, &mut k[..m]);
-                ks[st_i] = k;
-            }
+            let start = StepStart {
+                t,
+                h,
+                t_stop,
+                y: &y,
+                f0: &f0,
+                tder: &tder,
+            };
+            let ks = stages(sys, d, &start, &w, &piv, &mut stats);
             let mut ynew = y;
             for i in 0..m {
                 let mut acc = 0.0;
@@ -323,27 +443,18 @@ where
             }
             let t_new = if last { t_stop } else { t + h };
             // the error estimate: the last stage's increment
-            let mut err: f64 = 0.0;
-            for i in 0..m {
-                let e = ks[STAGES - 1][i];
+            let err = worst_ratio((0..m).map(|i| {
                 let sc = opt.atol + opt.rtol * y[q + i].abs().max(ynew[q + i].abs());
-                let r = e.abs() / sc;
-                if r > err || r.is_nan() {
-                    err = r; // a NaN stays: NaN > x is false
-                }
-            }
+                ks[STAGES - 1][i].abs() / sc
+            }));
             if !err.is_finite() {
                 h *= 0.25;
                 stats.rejected += 1;
                 continue;
             }
-            // step-size factor from the embedded third-order solution's error, which scales
-            // as h^4 (below 6.5e-4 the factor is over 5: the clamp's, without the power)
-            let fac = if err < 6.5e-4 {
-                5.0
-            } else {
-                (0.8 * libm::pow(err, -0.25)).clamp(0.2, 5.0)
-            };
+            // from the embedded third-order solution's error, which scales as h^4 (below
+            // 6.5e-4 the factor is over 5)
+            let fac = step_factor(err, 4.0, 6.5e-4);
             if err > 1.0 {
                 h *= fac;
                 stats.rejected += 1;
@@ -357,7 +468,7 @@ where
             } else {
                 t_new
             };
-            if reads_q {
+            if d.reads_q {
                 // the quadratures at the step's end by the trapezoidal rule over their rates at
                 // both ends (the end rates then see the ground where the step ends; the kept
                 // value is the Gauss quadrature's below)
@@ -378,50 +489,22 @@ where
             st.f0 = f0;
             st.y1 = ynew;
             st.f1 = f2;
-            // The dynamic states between the step's ends: RODAS4's own continuous extension
-            // `y(s) = (1 - s) y0 + s (y1 + (1 - s) (a + s b))`, `a = sum_j d2j K_j`,
-            // `b = sum_j d3j K_j`, a cubic built from the stages, written as the Hermite cubic
-            // with the same values and end slopes (`y'(0) = (y1 - y0 + a) / h`,
-            // `y'(1) = (y1 - y0 - a - b) / h`). Not the Hermite cubic over the end rates: a
-            // stiff state's rate is `lambda` times its distance from equilibrium, so rates
-            // within the tolerance of it still bent the interpolant by `|lambda| h / 4` times
-            // that (a free-rolling heavy track, `|lambda| h` about 1e4, showed a braking force
-            // 8 % off between steps that were right).
-            for i in 0..m {
-                let (mut a, mut b) = (0.0, 0.0);
-                for j in 0..STAGES - 1 {
-                    a += DENSE[0][j] * ks[j][i];
-                    b += DENSE[1][j] * ks[j][i];
-                }
-                let dy = ynew[q + i] - y[q + i];
-                st.f0[q + i] = (dy + a) * inv_h;
-                st.f1[q + i] = (dy - a - b) * inv_h;
-            }
+            dense_slopes(&mut st, d, &ks, inv_h);
             let (inc, qerr) = st.quadrature_with_error(sys);
             let mut disp2 = 0.0;
             for i in 0..q {
                 disp2 += inc[i] * inc[i];
             }
             let qsc = opt.atol + opt.rtol * crate::float::sqrt(disp2);
-            let mut qe: f64 = 0.0;
-            for i in 0..q {
-                let r = qerr[i].abs() / qsc;
-                if r > qe || r.is_nan() {
-                    qe = r;
-                }
-            }
+            let qe = worst_ratio((0..q).map(|i| qerr[i].abs() / qsc));
             if !qe.is_finite() {
                 h *= 0.25;
                 stats.rejected += 1;
                 continue;
             }
-            // 3-point Gauss is of order 6: the error estimate scales as h^7
-            // (below 2.6e-6 the factor is over 5)
-            let qfac = if qe < 2.6e-6 {
-                5.0
-            } else {
-                (0.8 * libm::pow(qe, -1.0 / 7.0)).clamp(0.2, 5.0)
-            };
+            // 3-point Gauss is of order 6: the error estimate scales as h^7 (below 2.6e-6 the
+            // factor is over 5)
+            let qfac = step_factor(qe, 7.0, 2.6e-6);
             if qe > 1.0 {
                 h *= qfac;
                 stats.rejected += 1;
