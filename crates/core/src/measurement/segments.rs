@@ -4,7 +4,10 @@
 
 use alloc::{borrow::Cow, format, string::String, vec::Vec};
 
-use super::{columns::name_and_unit, read, ColumnChoice, Measurement, ReadError};
+use super::{
+    columns::{name_and_unit, ColumnChoice},
+    read, Measurement, ReadError,
+};
 use crate::text_table::{data_lines, detect_delimiter, quote, split};
 
 /// Column names that tell a log's runs apart (after [`name_and_unit`]'s normalisation): what a

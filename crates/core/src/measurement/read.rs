@@ -1,0 +1,310 @@
+//! The reader of measured logs: the header and its columns, then the rows (`rows.rs`), each one
+//! step of [`read`].
+
+use alloc::{borrow::Cow, format, string::String, vec::Vec};
+
+use super::{
+    columns::{factor, name_and_unit, role_of, ColumnChoice, Role, ROLES},
+    Layout, Measurement, ReadError,
+};
+use crate::text_table::{data_lines, detect_delimiter, quote, split, Delimiter, Line};
+use rows::{gps_positions, heading, parse_rows, times};
+
+mod rows;
+
+pub(super) fn at(line: usize, column: Option<&str>, what: String) -> ReadError {
+    ReadError::At {
+        line,
+        column: column.map(String::from),
+        what,
+    }
+}
+
+/// One recognised column: its index, role, name and SI factor.
+#[derive(Clone, Debug)]
+pub(super) struct Col {
+    index: usize,
+    role: Role,
+    name: String,
+    factor: f64,
+    unit: String,
+}
+
+/// The position among the wanted columns of the column of role `r`.
+pub(super) fn col_of(wanted: &[Col], r: Role) -> Option<usize> {
+    wanted.iter().position(|c| c.role == r)
+}
+
+/// Read a measured log (see the module docs). `choice` names columns the names alone do not
+/// give away.
+pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError> {
+    let mut lines = data_lines(text);
+    let (header, delim, raw) = header_of(&mut lines)?;
+    let chosen = choose_columns(&raw, choice, header.number)?;
+    let wanted = &chosen.wanted;
+    let twins = twin_columns(wanted, &raw, choice);
+    // the rows: only the wanted columns are parsed
+    let mut cells: Vec<Cow<str>> = Vec::new();
+    let (data, line_nos) = parse_rows(lines, delim, &raw, wanted, &twins, &mut cells)?;
+    if line_nos.is_empty() {
+        return Err(at(
+            header.number,
+            None,
+            "the header has no data rows after it".into(),
+        ));
+    }
+    let mut notes = Vec::new();
+    // time: split stamps, units, absolute -> relative
+    let mut path = times(
+        wanted,
+        &data,
+        chosen.split_stamp,
+        header.number,
+        &line_nos,
+        &mut notes,
+    )?;
+    if chosen.layout == Layout::Gps {
+        gps_positions(
+            wanted,
+            &data,
+            &line_nos,
+            header.number,
+            &mut path,
+            &mut notes,
+        )?;
+    } else {
+        for (role, j) in [(Role::X, 1), (Role::Y, 2)] {
+            let k =
+                col_of(wanted, role).ok_or_else(|| at(header.number, None, "no x or y".into()))?;
+            let f = wanted[k].factor;
+            for (p, v) in path.iter_mut().zip(&data[k]) {
+                p[j] = v * f;
+            }
+        }
+    }
+    // heading: a psi column, or the quaternion; unwrapped
+    let psi = heading(wanted, &data, path.len(), &mut notes);
+    let scaled = |r: Role| {
+        col_of(wanted, r).map(|k| {
+            let f = wanted[k].factor;
+            data[k].iter().map(|v| v * f).collect::<Vec<f64>>()
+        })
+    };
+    let pair = |l: Role, r: Role| match (scaled(l), scaled(r)) {
+        (Some(l), Some(r)) => Some((l, r)),
+        _ => None,
+    };
+    notes.insert(0, read_note(path.len(), chosen.layout, wanted));
+    Ok(Measurement {
+        path,
+        psi,
+        yaw_rate: scaled(Role::YawRate),
+        omega: pair(Role::OmegaL, Role::OmegaR),
+        commanded: pair(Role::CmdL, Role::CmdR),
+        lines: line_nos,
+        layout: chosen.layout,
+        notes,
+    })
+}
+
+/// The header line (checked: not over-long, names rather than numbers), its delimiter and its
+/// column names as written.
+fn header_of<'a>(
+    lines: &mut impl Iterator<Item = Line<'a>>,
+) -> Result<(Line<'a>, Delimiter, Vec<String>), ReadError> {
+    let header = lines.next().ok_or_else(|| {
+        at(
+            0,
+            None,
+            "the file is empty: expected a header row such as `t,x,y`".into(),
+        )
+    })?;
+    crate::text_table::check_header(&header).map_err(|e| at(header.number, None, e))?;
+    let delim = detect_delimiter(header.text);
+    let mut cells: Vec<Cow<str>> = Vec::new();
+    split(header.text, delim, &mut cells).map_err(|e| at(header.number, None, e))?;
+    let raw: Vec<String> = cells.iter().map(|c| String::from(c.as_ref())).collect();
+    if raw.iter().any(|n| n.trim().parse::<f64>().is_ok()) {
+        return Err(at(
+            header.number,
+            None,
+            format!(
+                "expected a header row of column names, found numbers: `{}`",
+                quote(header.text)
+            ),
+        ));
+    }
+    Ok((header, delim, raw))
+}
+
+/// The columns a log is read from and what kind of log they make.
+struct Chosen {
+    /// The columns to parse, in role order.
+    wanted: Vec<Col>,
+    layout: Layout,
+    /// Time in two columns (ROS 2's `sec` and `nanosec`).
+    split_stamp: bool,
+}
+
+/// The columns of each role, the log's kind, and the roles a log needs and lacks.
+fn choose_columns(
+    raw: &[String],
+    choice: &ColumnChoice,
+    header_line: usize,
+) -> Result<Chosen, ReadError> {
+    // columns: the user's picks first, then by name
+    let cols = find_columns(raw, choice, header_line)?;
+    let has = |r: Role| cols.iter().any(|c| c.role == r);
+    let gps = has(Role::Lat) && has(Role::Lon) && !(has(Role::X) && has(Role::Y));
+    let split_stamp = !has(Role::Time) && has(Role::StampSec);
+    let mut missing = Vec::new();
+    if !has(Role::Time) && !split_stamp {
+        missing.push("t");
+    }
+    if !gps {
+        if !has(Role::X) {
+            missing.push("x");
+        }
+        if !has(Role::Y) {
+            missing.push("y");
+        }
+    }
+    if !missing.is_empty() {
+        return Err(ReadError::MissingColumns {
+            missing,
+            header: raw.to_vec(),
+            line: header_line,
+        });
+    }
+    // a yaw-only quaternion (`orientation.z`, `orientation.w`: planar robots' exports) is enough
+    let quat = has(Role::Qz) && has(Role::Qw);
+    let layout = if gps {
+        Layout::Gps
+    } else if quat || cols.iter().any(|c| c.name.contains("pose.")) {
+        Layout::RosOdometry
+    } else {
+        Layout::Plain
+    };
+    let wanted: Vec<Col> = cols
+        .iter()
+        .filter(|c| match c.role {
+            Role::X | Role::Y => !gps,
+            Role::Lat | Role::Lon => gps,
+            Role::Qx | Role::Qy | Role::Qz | Role::Qw => quat && !has(Role::Psi),
+            Role::StampSec | Role::StampNanosec => split_stamp,
+            _ => true,
+        })
+        .cloned()
+        .collect();
+    Ok(Chosen {
+        wanted,
+        layout,
+        split_stamp,
+    })
+}
+
+/// Pairs of column indices (lower first) where a column read by name shares its name with
+/// another: both must hold the same values.
+fn twin_columns(wanted: &[Col], raw: &[String], choice: &ColumnChoice) -> Vec<(usize, usize)> {
+    wanted
+        .iter()
+        .filter(|c| choice.get(c.role).is_none())
+        .flat_map(|c| {
+            let name = name_and_unit(&raw[c.index]).0;
+            raw.iter()
+                .enumerate()
+                .filter(move |(k, h)| *k != c.index && name_and_unit(h).0 == name)
+                .map(move |(k, _)| (c.index.min(k), c.index.max(k)))
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
+
+/// The first note: how many rows were read, as what, from which columns and units.
+fn read_note(rows: usize, layout: Layout, wanted: &[Col]) -> String {
+    let used: Vec<String> = wanted
+        .iter()
+        .map(|c| {
+            format!(
+                "{} = `{}`{}",
+                c.role.key(),
+                quote(&c.name),
+                if c.unit.is_empty() {
+                    String::new()
+                } else {
+                    format!(" [{}]", c.unit)
+                }
+            )
+        })
+        .collect();
+    format!(
+        "{rows} rows read as {} from columns {}",
+        match layout {
+            Layout::Plain => "a plain log",
+            Layout::RosOdometry => "a ROS odometry export",
+            Layout::Gps => "GPS fixes",
+        },
+        used.join(", ")
+    )
+}
+
+/// The columns of each role: the user's picks first, then by name (the message's own
+/// `header.stamp` before a recorder's `%time`); each with its unit's factor to SI.
+fn find_columns(
+    raw: &[String],
+    choice: &ColumnChoice,
+    header_line: usize,
+) -> Result<Vec<Col>, ReadError> {
+    let mut cols: Vec<Col> = Vec::new();
+    for role in ROLES {
+        let found = if let Some((name, unit)) = choice.get(role) {
+            let idx = raw
+                .iter()
+                .position(|h| {
+                    h.trim().eq_ignore_ascii_case(name)
+                        || name_and_unit(h).0 == name.to_ascii_lowercase()
+                })
+                .ok_or_else(|| {
+                    at(
+                        header_line,
+                        None,
+                        format!(
+                            "the chosen {} column `{}` is not in the header ({})",
+                            role.key(),
+                            quote(name),
+                            quote(&raw.join(", "))
+                        ),
+                    )
+                })?;
+            let unit = if unit.is_empty() {
+                name_and_unit(&raw[idx]).1
+            } else {
+                String::from(unit)
+            };
+            Some((idx, unit))
+        } else {
+            let of_role = |k: &usize| {
+                role_of(&name_and_unit(&raw[*k]).0) == Some(role)
+                    && !cols.iter().any(|c| c.index == *k)
+            };
+            let mut found: Vec<usize> = (0..raw.len()).filter(of_role).collect();
+            // a message's own stamp is when it was measured; a recorder's `%time` only when it
+            // was written down
+            if role == Role::Time {
+                found.sort_by_key(|k| !name_and_unit(&raw[*k]).0.ends_with("stamp"));
+            }
+            found.first().map(|&k| (k, name_and_unit(&raw[k]).1))
+        };
+        if let Some((index, unit)) = found {
+            let f = factor(role, &unit).map_err(|e| at(header_line, Some(&raw[index]), e))?;
+            cols.push(Col {
+                index,
+                role,
+                name: raw[index].clone(),
+                factor: f,
+                unit,
+            });
+        }
+    }
+    Ok(cols)
+}

@@ -1,0 +1,257 @@
+//! The rows of a measured log: each wanted column's numbers, the times, the GPS positions and the
+//! heading.
+
+use alloc::{borrow::Cow, format, string::String, vec::Vec};
+
+use super::super::{
+    columns::{name_and_unit, Role},
+    geo, unwrap, ReadError, MAX_LOG_S, MAX_ROWS,
+};
+use super::{at, col_of, Col};
+use crate::{
+    metrics::PathPoint,
+    text_table::{number, quote, split},
+};
+
+/// The rows after the header: the wanted columns' numbers (each checked: finite, within its
+/// role's limit, twin columns equal) and each row's line number.
+pub(super) fn parse_rows<'a>(
+    lines: impl Iterator<Item = crate::text_table::Line<'a>>,
+    delim: crate::text_table::Delimiter,
+    raw: &[String],
+    wanted: &[Col],
+    twins: &[(usize, usize)],
+    cells: &mut Vec<Cow<'a, str>>,
+) -> Result<(Vec<Vec<f64>>, Vec<usize>), ReadError> {
+    let ncols = raw.len();
+    let mut data: Vec<Vec<f64>> = wanted.iter().map(|_| Vec::new()).collect();
+    let mut line_nos = Vec::new();
+    for line in lines {
+        let n = line.number;
+        if line_nos.len() >= MAX_ROWS {
+            return Err(at(
+                n,
+                None,
+                format!("more than {MAX_ROWS} rows, the most a measured log may have"),
+            ));
+        }
+        split(line.text, delim, cells).map_err(|e| at(n, None, e))?;
+        if cells.len() != ncols {
+            return Err(at(
+                n,
+                None,
+                format!("{} cells, but the header has {ncols} columns", cells.len()),
+            ));
+        }
+        for (c, out) in wanted.iter().zip(data.iter_mut()) {
+            let cell = &cells[c.index];
+            let v = number(cell, delim)
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| {
+                    at(
+                        n,
+                        Some(&c.name),
+                        format!("expected a finite number, got `{}`", quote(cell)),
+                    )
+                })?;
+            if let Some((limit, unit)) = c.role.limit() {
+                if (v * c.factor).abs() > limit {
+                    return Err(at(
+                        n,
+                        Some(&c.name),
+                        format!(
+                            "{} is out of range for {}: at most {limit:e} {unit} in size",
+                            quote(cell),
+                            c.role.key()
+                        ),
+                    ));
+                }
+            }
+            out.push(v);
+        }
+        for (a, b) in twins {
+            let (x, y) = (number(&cells[*a], delim), number(&cells[*b], delim));
+            if x != y {
+                return Err(at(
+                    n,
+                    None,
+                    format!(
+                        "columns {} and {} are both `{}` but hold different values ({} and {}): rename one, or choose with --columns",
+                        a + 1,
+                        b + 1,
+                        quote(&name_and_unit(&raw[*a]).0),
+                        quote(&cells[*a]),
+                        quote(&cells[*b])
+                    ),
+                ));
+            }
+        }
+        line_nos.push(n);
+    }
+    Ok((data, line_nos))
+}
+
+/// Each row's time, s from the log's own origin (split stamps joined, a unit inferred for bare
+/// epoch stamps, absolute times made relative to the first row), checked to increase and to
+/// stay within a log's span; the path's points with their times and no position yet.
+pub(super) fn times(
+    wanted: &[Col],
+    data: &[Vec<f64>],
+    split_stamp: bool,
+    header_line: usize,
+    line_nos: &[usize],
+    notes: &mut Vec<String>,
+) -> Result<Vec<PathPoint>, ReadError> {
+    let col = |r: Role| col_of(wanted, r);
+    let t_raw: Vec<f64> = if split_stamp {
+        let s = col(Role::StampSec).map(|k| &data[k]);
+        let ns = col(Role::StampNanosec).map(|k| &data[k]);
+        let s = s.ok_or_else(|| at(header_line, None, "no stamp seconds column".into()))?;
+        (0..s.len())
+            .map(|i| s[i] + ns.map_or(0.0, |v| v[i] * 1e-9))
+            .collect()
+    } else {
+        let Some(k) = col(Role::Time) else {
+            return Err(at(header_line, None, "no time column".into()));
+        };
+        let c = &wanted[k];
+        let mut f = c.factor;
+        if c.unit.is_empty() {
+            // no unit: infer nanosecond, microsecond or millisecond epoch stamps from magnitude
+            let v0 = data[k][0].abs();
+            let (inferred, name) = if v0 > 1e17 {
+                (1e-9, "ns")
+            } else if v0 > 1e14 {
+                (1e-6, "us")
+            } else if v0 > 1e11 {
+                (1e-3, "ms")
+            } else {
+                (1.0, "s")
+            };
+            if inferred != 1.0 {
+                notes.push(format!(
+                    "time column `{}` has no unit; its values ({:.4e}) read as {name} since the epoch",
+                    quote(&c.name),
+                    data[k][0]
+                ));
+            }
+            f = inferred;
+        }
+        data[k].iter().map(|v| v * f).collect()
+    };
+    // absolute times (epoch stamps: over 1e8 s, three years) are made relative to the first
+    // row; times on a clock of their own are kept (a log may start at 2 s)
+    let t0 = if t_raw[0].abs() > 1e8 { t_raw[0] } else { 0.0 };
+    if t0 != 0.0 {
+        notes.push(format!(
+            "absolute times (from {t0:.3} s since the epoch) made relative to the first row"
+        ));
+    }
+    let mut path: Vec<PathPoint> = Vec::with_capacity(t_raw.len());
+    for (i, &t) in t_raw.iter().enumerate() {
+        let rel = t - t0;
+        if i > 0 && rel <= path[i - 1usize][0] {
+            let name = wanted
+                .iter()
+                .find(|c| matches!(c.role, Role::Time | Role::StampSec))
+                .map(|c| c.name.as_str());
+            return Err(at(
+                line_nos[i],
+                name,
+                format!(
+                    "time {rel} s is not after the previous row's {} s (times must increase)",
+                    path[i - 1usize][0]
+                ),
+            ));
+        }
+        if rel.abs() > MAX_LOG_S {
+            let name = wanted
+                .iter()
+                .find(|c| matches!(c.role, Role::Time | Role::StampSec))
+                .map(|c| c.name.as_str());
+            return Err(at(
+                line_nos[i],
+                name,
+                format!("time {rel} s is out of range: a log spans at most {MAX_LOG_S:e} s from its first row"),
+            ));
+        }
+        path.push([rel, 0.0, 0.0]);
+    }
+    Ok(path)
+}
+
+/// The heading of every row, unwrapped: from a psi column, or from the orientation quaternion
+/// (or its z and w alone); `None` when the log has neither.
+pub(super) fn heading(
+    wanted: &[Col],
+    data: &[Vec<f64>],
+    n: usize,
+    notes: &mut Vec<String>,
+) -> Option<Vec<f64>> {
+    let col = |r: Role| col_of(wanted, r);
+    if let Some(k) = col(Role::Psi) {
+        let f = wanted[k].factor;
+        Some(unwrap(data[k].iter().map(|v| v * f).collect()))
+    } else if let (Some(z), Some(w)) = (col(Role::Qz), col(Role::Qw)) {
+        let (x, y) = (col(Role::Qx), col(Role::Qy));
+        notes.push(if x.is_some() && y.is_some() {
+            "heading from the orientation quaternion (yaw about z)".into()
+        } else {
+            "heading from the orientation quaternion's z and w (a yaw-only quaternion: x = y = 0)"
+                .into()
+        });
+        let part = |k: Option<usize>, i: usize| k.map_or(0.0, |k| data[k][i]);
+        Some(unwrap(
+            (0..n)
+                .map(|i| {
+                    let (qx, qy, qz, qw) = (part(x, i), part(y, i), data[z][i], data[w][i]);
+                    libm::atan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))
+                })
+                .collect(),
+        ))
+    } else {
+        None
+    }
+}
+
+/// GPS fixes, checked to be positions on Earth, projected to east (x) and north (y) about the
+/// first fix, with a note of the projection and its error over the log's extent.
+pub(super) fn gps_positions(
+    wanted: &[Col],
+    data: &[Vec<f64>],
+    line_nos: &[usize],
+    header_line: usize,
+    path: &mut [PathPoint],
+    notes: &mut Vec<String>,
+) -> Result<(), ReadError> {
+    let (Some(la), Some(lo)) = (
+        col_of(wanted, Role::Lat).map(|k| &data[k]),
+        col_of(wanted, Role::Lon).map(|k| &data[k]),
+    ) else {
+        return Err(at(header_line, None, "no latitude or longitude".into()));
+    };
+    for (i, (&a, &o)) in la.iter().zip(lo).enumerate() {
+        if !(-90.0..=90.0).contains(&a) || !(-180.0..=360.0).contains(&o) {
+            return Err(at(
+                line_nos[i],
+                None,
+                format!("latitude {a} / longitude {o} is not a position on Earth (degrees)"),
+            ));
+        }
+    }
+    let frame = geo::LocalFrame::at_deg(la[0], lo[0]);
+    let mut far: f64 = 0.0;
+    for (i, p) in path.iter_mut().enumerate() {
+        let e = frame.project_deg(la[i], lo[i]);
+        p[1] = e[0];
+        p[2] = e[1];
+        far = far.max(libm::hypot(e[0], e[1]));
+    }
+    notes.push(format!(
+        "GPS fixes projected to east (x) and north (y) in metres about the first fix ({:.7} deg, {:.7} deg), local tangent plane with WGS-84 radii; projection error below {:.1e} m over this log's {far:.1} m",
+        la[0],
+        lo[0],
+        geo::projection_error_m(&frame, far).max(1e-6)
+    ));
+    Ok(())
+}
