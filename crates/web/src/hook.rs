@@ -51,198 +51,152 @@ fn result(r: Result<(), crate::session::SessionError>) -> JsValue {
     }
 }
 
+/// The object being built, and what its functions call.
+struct Hook {
+    obj: js_sys::Object,
+    session: Rc<RefCell<Session>>,
+    ctx: egui::Context,
+}
+
+impl Hook {
+    fn set(&self, name: &str, f: &JsValue) {
+        let _ = js_sys::Reflect::set(&self.obj, &JsValue::from_str(name), f);
+    }
+
+    /// `name()`: a value of the session, changing nothing on screen.
+    fn query(&self, name: &str, f: impl Fn(&mut Session) -> JsValue + 'static) {
+        let s = self.session.clone();
+        let c = Closure::<dyn Fn() -> JsValue>::new(move || f(&mut s.borrow_mut()));
+        self.set(name, c.as_ref());
+        c.forget();
+    }
+
+    /// `name(arg)`: an action on the session with one argument; repaints, returns `true` or the
+    /// error text.
+    fn action<A: wasm_bindgen::convert::FromWasmAbi + 'static>(
+        &self,
+        name: &str,
+        f: impl Fn(&mut Session, A) -> Result<(), crate::session::SessionError> + 'static,
+    ) {
+        let (s, ctx) = (self.session.clone(), self.ctx.clone());
+        let c = Closure::<dyn Fn(A) -> JsValue>::new(move |arg: A| {
+            let r = f(&mut s.borrow_mut(), arg);
+            ctx.request_repaint();
+            result(r)
+        });
+        self.set(name, c.as_ref());
+        c.forget();
+    }
+
+    /// `name(a, b)`: a call with two arguments returning its own value.
+    fn call2<A, B>(&self, name: &str, f: impl Fn(&mut Session, A, B) -> JsValue + 'static)
+    where
+        A: wasm_bindgen::convert::FromWasmAbi + 'static,
+        B: wasm_bindgen::convert::FromWasmAbi + 'static,
+    {
+        let (s, ctx) = (self.session.clone(), self.ctx.clone());
+        let c = Closure::<dyn Fn(A, B) -> JsValue>::new(move |a: A, b: B| {
+            let r = f(&mut s.borrow_mut(), a, b);
+            ctx.request_repaint();
+            r
+        });
+        self.set(name, c.as_ref());
+        c.forget();
+    }
+}
+
+/// A list of names as a JavaScript array.
+fn names<'a>(names: impl IntoIterator<Item = &'a str>) -> JsValue {
+    let arr = js_sys::Array::new();
+    for n in names {
+        arr.push(&JsValue::from_str(n));
+    }
+    arr.into()
+}
+
+/// A study run to its end in one call: `{ms, result}` as JSON text, or the error text.
+fn timed<T: serde::Serialize>(
+    sess: &mut Session,
+    run: impl FnOnce(&mut Session) -> Result<Option<T>, crate::session::SessionError>,
+) -> JsValue {
+    let t0 = crate::platform::now_ms();
+    match run(sess) {
+        Ok(result) => {
+            let ms = crate::platform::now_ms() - t0;
+            JsValue::from_str(&serde_json::json!({ "ms": ms, "result": result }).to_string())
+        }
+        Err(e) => JsValue::from_str(e.message()),
+    }
+}
+
 /// Install `window.tracksim`.
 pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
     let Some(window) = web_sys::window() else {
         return;
     };
-    let obj = js_sys::Object::new();
-    let set = |name: &str, f: &JsValue| {
-        let _ = js_sys::Reflect::set(&obj, &JsValue::from_str(name), f);
+    let h = Hook {
+        obj: js_sys::Object::new(),
+        session,
+        ctx,
     };
-
-    let presets = Closure::<dyn Fn() -> JsValue>::new(|| {
-        let arr = js_sys::Array::new();
-        for p in tracksim_core::presets::PRESETS {
-            arr.push(&JsValue::from_str(p.name));
-        }
-        arr.into()
+    h.query("presets", |_| {
+        names(tracksim_core::presets::PRESETS.iter().map(|p| p.name))
     });
-    set("presets", presets.as_ref());
-    presets.forget();
-
-    let (s, c) = (session.clone(), ctx.clone());
-    let set_param =
-        Closure::<dyn Fn(String, f64) -> JsValue>::new(move |key: String, value: f64| {
-            let r = s.borrow_mut().set_param(&key, value);
-            c.request_repaint();
-            result(r)
-        });
-    set("setParam", set_param.as_ref());
-    set_param.forget();
-
-    let (s, c) = (session.clone(), ctx.clone());
-    let load_preset = Closure::<dyn Fn(String) -> JsValue>::new(move |name: String| {
-        let r = s.borrow_mut().load_preset(&name);
-        c.request_repaint();
-        result(r)
+    h.query("tabs", |_| {
+        names(crate::ui_state::Tab::ALL.iter().map(|t| t.name()))
     });
-    set("loadPreset", load_preset.as_ref());
-    load_preset.forget();
-
-    let (s, c) = (session.clone(), ctx.clone());
-    let load_csv =
-        Closure::<dyn Fn(String, JsValue) -> JsValue>::new(move |text: String, name: JsValue| {
-            let name = name.as_string().unwrap_or_else(|| "script.csv".into());
-            let r = s.borrow_mut().load_csv(&name, &text);
-            c.request_repaint();
-            result(r)
-        });
-    set("loadCsv", load_csv.as_ref());
-    load_csv.forget();
-
-    let s = session.clone();
-    let state = Closure::<dyn Fn() -> JsValue>::new(move || {
-        JsValue::from_str(&s.borrow_mut().state_json())
+    h.query("lessons", |s| {
+        let all = s.lesson_names();
+        names(all.iter().map(String::as_str))
     });
-    set("state", state.as_ref());
-    state.forget();
-
-    let s = session.clone();
-    let fit = Closure::<dyn Fn(String, JsValue) -> JsValue>::new(
-        move |keys: String, overlay: JsValue| {
-            let overlay = overlay.as_f64().map_or(0, |v| v as usize);
-            let keys = key_list(&keys);
-            let t0 = crate::platform::now_ms();
-            let mut sess = s.borrow_mut();
-            if let Err(e) = sess.start_fit(overlay, &keys, true, false) {
-                return JsValue::from_str(e.message());
-            }
+    h.query("state", |s| JsValue::from_str(&s.state_json()));
+    h.query("link", |s| {
+        JsValue::from_str(&crate::platform::share_link(&share::fragment(s.settings())))
+    });
+    h.call2("setParam", |s, key: String, value: f64| {
+        result(s.set_param(&key, value))
+    });
+    h.call2("loadCsv", |s, text: String, name: JsValue| {
+        let name = name.as_string().unwrap_or_else(|| "script.csv".into());
+        result(s.load_csv(&name, &text))
+    });
+    h.call2("fit", |s, keys: String, overlay: JsValue| {
+        let overlay = overlay.as_f64().map_or(0, |v| v as usize);
+        timed(s, |sess| {
+            sess.start_fit(overlay, &key_list(&keys), true, false)?;
             while sess.update_fit() {}
-            let ms = crate::platform::now_ms() - t0;
-            let result = sess.fit_result().map(|f| f.result.clone());
-            JsValue::from_str(&serde_json::json!({ "ms": ms, "result": result }).to_string())
-        },
-    );
-    set("fit", fit.as_ref());
-    fit.forget();
-
-    let s = session.clone();
-    let slip_fit = Closure::<dyn Fn(String) -> JsValue>::new(move |keys: String| {
-        let keys = key_list(&keys);
-        let t0 = crate::platform::now_ms();
-        let mut sess = s.borrow_mut();
-        if let Err(e) = sess.start_slip_fit(&keys) {
-            return JsValue::from_str(e.message());
-        }
-        while sess.update_slip_fit() {}
-        let ms = crate::platform::now_ms() - t0;
-        let result = sess
-            .slip()
-            .and_then(|st| st.result.as_ref().map(|(r, _)| r.clone()));
-        JsValue::from_str(&serde_json::json!({ "ms": ms, "result": result }).to_string())
+            Ok(sess.fit_result().map(|f| f.result.clone()))
+        })
     });
-    set("slipFit", slip_fit.as_ref());
-    slip_fit.forget();
-
-    let (s, c) = (session.clone(), ctx.clone());
-    let drive = Closure::<dyn Fn() -> JsValue>::new(move || {
-        let mut sess = s.borrow_mut();
-        sess.drive_mut().show_requested = true;
-        let r = sess.start_driving();
-        c.request_repaint();
-        result(r)
+    h.call2("slipFit", |s, keys: String, _: JsValue| {
+        timed(s, |sess| {
+            sess.start_slip_fit(&key_list(&keys))?;
+            while sess.update_slip_fit() {}
+            Ok(sess
+                .slip()
+                .and_then(|st| st.result.as_ref().map(|(r, _)| r.clone())))
+        })
     });
-    set("drive", drive.as_ref());
-    drive.forget();
-
-    let tabs = Closure::<dyn Fn() -> JsValue>::new(|| {
-        let arr = js_sys::Array::new();
-        for t in crate::ui_state::Tab::ALL {
-            arr.push(&JsValue::from_str(t.name()));
-        }
-        arr.into()
+    h.action("loadPreset", |s, name: String| s.load_preset(&name));
+    h.action("drive", |s, _: JsValue| {
+        s.drive_mut().show_requested = true;
+        s.start_driving()
     });
-    set("tabs", tabs.as_ref());
-    tabs.forget();
-
-    let (s, c) = (session.clone(), ctx.clone());
-    let set_tab = Closure::<dyn Fn(String) -> JsValue>::new(move |name: String| {
-        let r = s.borrow_mut().set_tab(&name);
-        c.request_repaint();
-        result(r)
-    });
-    set("setTab", set_tab.as_ref());
-    set_tab.forget();
-
-    let s = session.clone();
-    let lessons = Closure::<dyn Fn() -> JsValue>::new(move || {
-        let arr = js_sys::Array::new();
-        for n in s.borrow().lesson_names() {
-            arr.push(&JsValue::from_str(&n));
-        }
-        arr.into()
-    });
-    set("lessons", lessons.as_ref());
-    lessons.forget();
-
-    let (s, c) = (session.clone(), ctx.clone());
-    let start_lesson = Closure::<dyn Fn(String) -> JsValue>::new(move |name: String| {
-        let r = s.borrow_mut().start_lesson(&name);
-        c.request_repaint();
-        result(r)
-    });
-    set("startLesson", start_lesson.as_ref());
-    start_lesson.forget();
-
-    let (s, c) = (session.clone(), ctx.clone());
-    let lesson_step = Closure::<dyn Fn(f64) -> JsValue>::new(move |k: f64| {
+    h.action("setTab", |s, name: String| s.set_tab(&name));
+    h.action("startLesson", |s, name: String| s.start_lesson(&name));
+    h.call2("lessonStep", |s, k: f64, _: JsValue| {
         if !(k.is_finite() && k >= 0.0 && k.fract() == 0.0) {
             return JsValue::from_str(&format!("lessonStep: a step number 0, 1, 2, ... (got {k})"));
         }
-        let r = s.borrow_mut().lesson_step(k as usize);
-        c.request_repaint();
-        result(r)
+        result(s.lesson_step(k as usize))
     });
-    set("lessonStep", lesson_step.as_ref());
-    lesson_step.forget();
-
-    let (s, c) = (session.clone(), ctx.clone());
-    let presenter = Closure::<dyn Fn(JsValue) -> JsValue>::new(move |on: JsValue| {
-        s.borrow_mut().set_presenter(on.is_truthy());
-        c.request_repaint();
-        JsValue::TRUE
+    h.action("presenter", |s, on: JsValue| {
+        s.set_presenter(on.is_truthy());
+        Ok(())
     });
-    set("presenter", presenter.as_ref());
-    presenter.forget();
-
-    let (s, c) = (session.clone(), ctx.clone());
-    let set_theme = Closure::<dyn Fn(String) -> JsValue>::new(move |name: String| {
-        let r = s.borrow_mut().set_theme(&name);
-        c.request_repaint();
-        result(r)
+    h.action("setTheme", |s, name: String| s.set_theme(&name));
+    h.action("pin", |s, name: JsValue| {
+        s.pin_run(name.as_string().as_deref())
     });
-    set("setTheme", set_theme.as_ref());
-    set_theme.forget();
-
-    let (s, c) = (session.clone(), ctx.clone());
-    let pin = Closure::<dyn Fn(JsValue) -> JsValue>::new(move |name: JsValue| {
-        let name = name.as_string();
-        let r = s.borrow_mut().pin_run(name.as_deref());
-        c.request_repaint();
-        result(r)
-    });
-    set("pin", pin.as_ref());
-    pin.forget();
-
-    let s = session;
-    let link = Closure::<dyn Fn() -> JsValue>::new(move || {
-        JsValue::from_str(&crate::platform::share_link(&share::fragment(
-            s.borrow().settings(),
-        )))
-    });
-    set("link", link.as_ref());
-    link.forget();
-
-    let _ = js_sys::Reflect::set(&window, &JsValue::from_str("tracksim"), &obj);
+    let _ = js_sys::Reflect::set(&window, &JsValue::from_str("tracksim"), &h.obj);
 }
