@@ -72,14 +72,7 @@ fn fit_tab_fits_applies_and_shows_the_tornado() {
     h.get_by_label("Compute").click();
     h.run();
     assert_eq!(
-        h.state()
-            .session
-            .borrow()
-            .sensitivity()
-            .as_ref()
-            .unwrap()
-            .1
-            .len(),
+        h.state().session.borrow().sensitivity().unwrap().rows.len(),
         tracksim_core::fit::SENSITIVITY_KEYS.len()
     );
 }

@@ -209,13 +209,31 @@ fn main() {
     let path = std::env::args().nth(1).expect("the slip table's path");
     let table = SlipTable::from_csv(&std::fs::read_to_string(path).unwrap()).unwrap();
     let base = presets::find("maxxii-indoor-turn").unwrap().scenario();
-    let c = base.config;
+    let variants = variants(&base);
+    let repeats: u64 = std::env::args()
+        .nth(2)
+        .map_or(5, |v| v.parse().expect("REPEATS is a count"));
+    println!(
+        "{FOLDS}-fold cross-validation, {repeats} repeats: mean over the repeats (their range)"
+    );
+    println!("| model | fitted on all rows | CV beta_l m/s | CV beta_r m/s | CV alpha rad |");
+    println!("|---|---|---|---|---|");
+    baselines(&base.config, &table, repeats);
+    for v in &variants {
+        variant_row(v, &table, repeats);
+    }
+    // the choice among the contact-patch variants
+    nested(&variants[1..], &table, repeats);
+}
+
+/// The models compared: paper A's lumped model and the contact patch with more and more keys.
+fn variants(base: &Scenario) -> Vec<Variant<'static>> {
     // mu_x goes to 0 in every fit of the contact patch to these rows: the variants without it
     let mut no_rolling = base.clone();
     no_rolling.config.set("mu_x", 0.0).unwrap();
     let mut paper_a = base.clone();
     paper_a.config.set("track_model", 0.0).unwrap();
-    let variants: Vec<Variant> = vec![
+    vec![
         (
             "paper A's model: mu_y, K, mu_x, phi",
             paper_a,
@@ -312,16 +330,11 @@ fn main() {
             ],
             1.0,
         ),
-    ];
-    let repeats: u64 = std::env::args()
-        .nth(2)
-        .map_or(5, |v| v.parse().expect("REPEATS is a count"));
-    println!(
-        "{FOLDS}-fold cross-validation, {repeats} repeats: mean over the repeats (their range)"
-    );
-    println!("| model | fitted on all rows | CV beta_l m/s | CV beta_r m/s | CV alpha rad |");
-    println!("|---|---|---|---|---|");
-    // baselines
+    ]
+}
+
+/// The kinematic baselines: zero slip, the yaw efficiency, and the yaw efficiency with `y_ref`.
+fn baselines(c: &Config, table: &SlipTable, repeats: u64) {
     let (mut zeros, mut chis, mut chis_y) = (Vec::new(), Vec::new(), Vec::new());
     for rep in 0..repeats {
         let mut zero = Sums::new();
@@ -333,15 +346,15 @@ fn main() {
                 .filter(|k| !f.contains(k))
                 .map(|k| table.rows[k])
                 .collect();
-            let x = fit_chi(&c, &train);
-            let xy = fit_chi_y(&c, &train);
+            let x = fit_chi(c, &train);
+            let xy = fit_chi_y(c, &train);
             for row in &test {
-                let (b0, a0) = kinematic(&c, row, [1.0, 0.0]);
-                zero.add(&c, row, b0, a0);
-                let (b1, a1) = kinematic(&c, row, [x, 0.0]);
-                chi.add(&c, row, b1, a1);
-                let (b2, a2) = kinematic(&c, row, xy);
-                chi_y.add(&c, row, b2, a2);
+                let (b0, a0) = kinematic(c, row, [1.0, 0.0]);
+                zero.add(c, row, b0, a0);
+                let (b1, a1) = kinematic(c, row, [x, 0.0]);
+                chi.add(c, row, b1, a1);
+                let (b2, a2) = kinematic(c, row, xy);
+                chi_y.add(c, row, b2, a2);
             }
         }
         zeros.push(zero.rms());
@@ -351,37 +364,43 @@ fn main() {
     println!("| zero slip (kinematic) | - | {} |", cells(&zeros));
     println!(
         "| one-parameter yaw efficiency | chi = {:.3} | {} |",
-        fit_chi(&c, &table.rows),
+        fit_chi(c, &table.rows),
         cells(&chis)
     );
-    let [chi, y_ref] = fit_chi_y(&c, &table.rows);
+    let [chi, y_ref] = fit_chi_y(c, &table.rows);
     println!(
         "| yaw efficiency + lateral point y_ref | chi = {chi:.3}, y_ref {y_ref:.4} m | {} |",
         cells(&chis_y)
     );
-    for (name, sc, keys, common) in &variants {
-        let t0 = std::time::Instant::now();
-        let runs: Vec<[f64; 3]> = (0..repeats)
-            .map(|rep| cv(sc, keys, *common, &table, &folds(table.rows.len(), rep)))
-            .collect();
-        let all = fitted(sc, keys, *common, &table);
-        let values: Vec<String> = keys
-            .iter()
-            .map(|(k, ..)| format!("{k} {:.4}", all.config.get(k).unwrap()))
-            .collect();
-        let whole = score(&all.config, &table).unwrap();
-        println!(
-            "| {name} | {} (in-sample {:.4} / {:.4} / {:.3}) | {} |",
-            values.join(", "),
-            whole.beta_l_m_s,
-            whole.beta_r_m_s,
-            whole.alpha_rad.unwrap_or(f64::NAN),
-            cells(&runs)
-        );
-        eprintln!("{name}: {:.1} s", t0.elapsed().as_secs_f64());
-    }
-    // nested: the choice among the contact-patch variants made inside each outer training part
-    let candidates = &variants[1..];
+}
+
+/// One model's row: its keys fitted on all rows, and its repeated cross-validation.
+fn variant_row((name, sc, keys, common): &Variant, table: &SlipTable, repeats: u64) {
+    let t0 = std::time::Instant::now();
+    let runs: Vec<[f64; 3]> = (0..repeats)
+        .map(|rep| cv(sc, keys, *common, table, &folds(table.rows.len(), rep)))
+        .collect();
+    let all = fitted(sc, keys, *common, table);
+    let values: Vec<String> = keys
+        .iter()
+        .map(|(k, ..)| format!("{k} {:.4}", all.config.get(k).unwrap()))
+        .collect();
+    let whole = score(&all.config, table).unwrap();
+    println!(
+        "| {name} | {} (in-sample {:.4} / {:.4} / {:.3}) | {} |",
+        values.join(", "),
+        whole.beta_l_m_s,
+        whole.beta_r_m_s,
+        whole.alpha_rad.unwrap_or(f64::NAN),
+        cells(&runs)
+    );
+    eprintln!("{name}: {:.1} s", t0.elapsed().as_secs_f64());
+}
+
+/// Nested cross-validation: in each outer fold the model is chosen among `candidates` by an
+/// inner cross-validation on the outer training rows alone, then fitted there and scored on the
+/// outer fold.
+fn nested(candidates: &[Variant], table: &SlipTable, repeats: u64) {
     let mut nested = Vec::new();
     let mut chosen: Vec<&str> = Vec::new();
     for rep in 0..repeats {

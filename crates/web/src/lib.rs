@@ -4,12 +4,12 @@
 //! - [`session`]: the state and every operation on it (the UI, the scripting hook and the tests call
 //!   the same functions);
 //! - [`settings`]: what the user has set (persisted, exported, shared in the link);
+//! - [`studies`]: the studies beside the run (path following, live driving, a slip table, a log
+//!   of many runs), each owning its state and its per-frame work;
 //! - [`measured`]: measured runs from CSV; [`share`]: the link; [`footprint`]: drawing geometry;
 //! - [`app`]: the egui UI.
 
 pub mod app;
-pub mod drive_study;
-pub mod follow_study;
 pub mod footprint;
 #[cfg(target_arch = "wasm32")]
 pub mod hook;
@@ -19,11 +19,10 @@ pub mod palette;
 pub mod panels;
 pub mod platform;
 pub mod plot_axes;
-pub mod segment_study;
 pub mod session;
 pub mod settings;
 pub mod share;
-pub mod slip_study;
+pub mod studies;
 pub mod ui_state;
 pub mod views;
 

@@ -140,31 +140,31 @@ impl Session {
     /// The last finished path fit: result, the overlay it fitted and the fitted run's path
     /// `[t, x, y]`.
     pub fn fit_result(&self) -> Option<&super::PathFit> {
-        self.fit_result.as_ref()
+        self.path_fit.result.as_ref()
     }
 
     /// The last sensitivity study (`+-percent`, rows largest first).
-    pub fn sensitivity(&self) -> Option<&(f64, Vec<tracksim_core::fit::Sensitivity>)> {
-        self.sensitivity.as_ref()
+    pub fn sensitivity(&self) -> Option<&SensitivityStudy> {
+        self.path_fit.sensitivity.as_ref()
     }
 
     /// The path-following study (its reference, settings and last result).
-    pub fn follow(&self) -> &crate::follow_study::FollowStudy {
+    pub fn follow(&self) -> &crate::studies::follow::FollowStudy {
         &self.follow
     }
 
     /// The path-following study, to edit its reference and settings.
-    pub fn follow_mut(&mut self) -> &mut crate::follow_study::FollowStudy {
+    pub fn follow_mut(&mut self) -> &mut crate::studies::follow::FollowStudy {
         &mut self.follow
     }
 
     /// Live driving (the transmitter, the live run, pause and slow motion).
-    pub fn drive(&self) -> &crate::drive_study::DriveStudy {
+    pub fn drive(&self) -> &crate::studies::drive::DriveStudy {
         &self.drive
     }
 
     /// Live driving, to change the transmitter's settings, pause or reset.
-    pub fn drive_mut(&mut self) -> &mut crate::drive_study::DriveStudy {
+    pub fn drive_mut(&mut self) -> &mut crate::studies::drive::DriveStudy {
         &mut self.drive
     }
 

@@ -1,15 +1,16 @@
 //! The app's state and every operation on it, free of UI: the UI, the scripting hook and the
 //! tests all call these same functions. One concept per file: the run and the parameters here,
 //! what the views read and the small changes they ask for (`access.rs`), typed errors (`error.rs`),
-//! measured logs (`measured.rs`), the ground map (`ground.rs`), the studies over the run (pins,
-//! path following, fits, the slip table: `studies.rs`), what the page's hook reads
-//! (`state.rs`).
+//! the measured logs laid over the run (`overlays.rs`), the ground map (`ground.rs`), Session's
+//! side of the studies (`studies.rs`, `segments.rs`; the studies themselves are
+//! [`crate::studies`]), the tab, theme, tour and lessons (`lessons.rs`), what the page's hook
+//! reads (`state.rs`).
 
 mod access;
 mod error;
 mod ground;
 mod lessons;
-mod measured;
+mod overlays;
 mod segments;
 mod state;
 mod studies;
@@ -112,23 +113,19 @@ pub struct Session {
     sizing: tracksim_core::sizing::SizingInputs,
     /// A long run being computed a slice per frame, with the settings it is for.
     pending: Option<(Settings, tracksim_core::sim::Simulation)>,
-    /// A fit being computed a few iterations per frame, with the overlay it fits.
-    fit_job: Option<(usize, tracksim_core::fit::FitJob)>,
-    /// The last finished fit: result, the overlay, and the fitted run's path `[t, x, y]`.
-    fit_result: Option<PathFit>,
-    /// The last sensitivity study (`+-percent`, rows largest first).
-    sensitivity: Option<(f64, Vec<tracksim_core::fit::Sensitivity>)>,
+    /// The fit to a measured run and the sensitivity study.
+    path_fit: crate::studies::path_fit::PathFitStudy,
     /// A loaded slip table (measured steady states of a real robot), its prediction and fit.
-    slip: Option<crate::slip_study::SlipStudy>,
+    slip: Option<crate::studies::slip::SlipStudy>,
     /// The pinned runs, computed from `settings.pins` (the settings each is for, the run or why
     /// it failed).
     pin_runs: Vec<(Settings, Result<Run, String>)>,
     /// The path-following study (its reference and last result).
-    follow: crate::follow_study::FollowStudy,
+    follow: crate::studies::follow::FollowStudy,
     /// Driving live from the keyboard or the on-screen stick.
-    drive: crate::drive_study::DriveStudy,
+    drive: crate::studies::drive::DriveStudy,
     /// A loaded log of many runs, its figures and its fit.
-    segments: Option<crate::segment_study::SegmentStudy>,
+    segments: Option<crate::studies::segments::SegmentStudy>,
     /// The page's state: tab, theme, presenter mode, the tour.
     ui: crate::ui_state::UiState,
     /// Lessons loaded from files or links (the bundled ones are always there).
@@ -137,16 +134,7 @@ pub struct Session {
     lesson: Option<crate::lesson::LessonProgress>,
 }
 
-/// A finished fit of the run to a measured log.
-#[derive(Clone, Debug)]
-pub struct PathFit {
-    /// What the fit found.
-    pub result: tracksim_core::fit::FitResult,
-    /// The overlay it was fitted to.
-    pub overlay: usize,
-    /// The fitted run's path `[t, x, y]`.
-    pub path: Vec<[f64; 3]>,
-}
+pub use crate::studies::path_fit::{PathFit, SensitivityStudy};
 
 /// A pinned run compared with the run on screen.
 #[derive(Clone, Debug)]
@@ -217,9 +205,7 @@ impl Session {
             ui_rects: Default::default(),
             sizing: Default::default(),
             pending: None,
-            fit_job: None,
-            fit_result: None,
-            sensitivity: None,
+            path_fit: Default::default(),
             slip: None,
             pin_runs: Vec::new(),
             follow: Default::default(),
@@ -284,6 +270,9 @@ impl Session {
     /// call. Returns true while work remains (call again next frame).
     pub fn update(&mut self) -> bool {
         self.update_pins();
+        if let Some(st) = self.slip.as_mut() {
+            st.refresh(&self.settings.config);
+        }
         // pins do not change the run on screen
         if self.run_settings.as_ref().map(Settings::run_key) == Some(self.settings.run_key()) {
             self.run_settings = Some(self.settings.clone());

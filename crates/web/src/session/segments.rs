@@ -3,7 +3,7 @@
 //! over all segments with "apply".
 
 use super::*;
-use crate::segment_study::SegmentStudy;
+use crate::studies::segments::SegmentStudy;
 
 impl Session {
     /// The segment column of a log: the one remembered for its header, else the first the core

@@ -129,20 +129,16 @@ impl Session {
     }
 
     /// The state as JSON text (for `window.tracksim.state()`).
-    pub fn state_json(&mut self) -> String {
-        let config_now = self.settings.config;
-        let slip = self.slip_predicted().map(|st| {
-            let p = st.prediction(&config_now).clone();
-            SlipView {
-                name: st.name.clone(),
-                rows: st.table.rows.len(),
-                score: st.score(&p),
-                fit_progress: st.progress(),
-                fit_rms: st
-                    .result
-                    .as_ref()
-                    .map(|(r, _)| [r.rms_before_m, r.rms_after_m]),
-            }
+    pub fn state_json(&self) -> String {
+        let slip = self.slip().map(|st| SlipView {
+            name: st.name.clone(),
+            rows: st.table.rows.len(),
+            score: st.prediction().and_then(|p| st.score(p)),
+            fit_progress: st.progress(),
+            fit_rms: st
+                .result
+                .as_ref()
+                .map(|(r, _)| [r.rms_before_m, r.rms_after_m]),
         });
         let mut params = serde_json::Map::new();
         for s in config::PARAMS {

@@ -99,8 +99,9 @@ impl Session {
 
     /// Load a slip table (it replaces the one loaded before only if it reads).
     pub fn load_slip_table(&mut self, name: &str, text: &str) -> Result<(), SessionError> {
-        match crate::slip_study::SlipStudy::read(name, text).map_err(SessionError::File) {
-            Ok(st) => {
+        match crate::studies::slip::SlipStudy::read(name, text).map_err(SessionError::File) {
+            Ok(mut st) => {
+                st.refresh(&self.settings.config);
                 self.slip = Some(st);
                 self.last_error = None;
                 // a slip table is seen in its own view
@@ -111,17 +112,10 @@ impl Session {
         }
     }
 
-    /// The loaded slip table's study, if any.
-    pub fn slip(&self) -> Option<&crate::slip_study::SlipStudy> {
+    /// The loaded slip table's study, if any, its prediction for the current settings (brought
+    /// up to date by every [`Session::update`]).
+    pub fn slip(&self) -> Option<&crate::studies::slip::SlipStudy> {
         self.slip.as_ref()
-    }
-
-    /// The slip table's study with its prediction for the current settings brought up to date.
-    pub fn slip_predicted(&mut self) -> Option<&mut crate::slip_study::SlipStudy> {
-        let config = self.settings.config;
-        let st = self.slip.as_mut()?;
-        st.prediction(&config);
-        Some(st)
     }
 
     /// Start a slip fit of `keys` from the current settings.
@@ -165,15 +159,12 @@ impl Session {
     /// The scenario the fitter and the sensitivity study vary: the current settings with the
     /// adaptive integrator (hundreds of runs: the cheap scheme for the same accuracy).
     pub(super) fn study_scenario(&self) -> Result<tracksim_core::Scenario, SessionError> {
-        let table = self.table.as_ref().map(|(_, t)| t);
-        let mut sc = self.settings.scenario(table).map_err(SessionError::Run)?;
-        sc.config.run.integrator = tracksim_core::config::IntegratorKind::Adaptive;
-        Ok(sc)
+        study_scenario(&self.settings, self.table.as_ref().map(|(_, t)| t))
     }
 
-    /// Start fitting `keys` (bounds 1/4 to 4 times the current values, within their valid ranges)
-    /// and optionally a clock offset of up to 1 s, to overlay `overlay`; `path_aligned` fits the
-    /// shape alone (no clock offset then).
+    /// Start fitting `keys` (the core's default bounds around the current values, the CLI's
+    /// too) and optionally a clock offset of up to 1 s, to overlay `overlay`; `path_aligned`
+    /// fits the shape alone (no clock offset then).
     pub fn start_fit(
         &mut self,
         overlay: usize,
@@ -181,92 +172,42 @@ impl Session {
         clock_offset: bool,
         path_aligned: bool,
     ) -> Result<(), SessionError> {
-        let meas = self
+        let meas = &self
             .overlays
             .get(overlay)
             .ok_or(SessionError::Missing("no such measured run"))?
             .measured
-            .path
-            .clone();
+            .path;
         let sc = self.study_scenario()?;
-        // the core's default bounds, the CLI's too
-        let free = keys
-            .iter()
-            .map(|&key| {
-                tracksim_core::fit::FreeParam::around(key, &sc.config)
-                    .ok_or_else(|| SessionError::Param(format!("unknown parameter `{key}`")))
-            })
-            .collect::<Result<Vec<_>, _>>()?;
-        let opt = tracksim_core::fit::FitOptions {
-            max_time_offset_s: clock_offset.then_some(1.0),
-            path_aligned,
-            ..Default::default()
-        };
-        let job = tracksim_core::fit::FitJob::new(&sc, &free, &meas, &opt)
-            .map_err(|e| SessionError::Param(e.to_string()))?;
-        self.fit_job = Some((overlay, job));
-        self.fit_result = None;
-        Ok(())
+        self.path_fit
+            .start(&sc, overlay, meas, keys, clock_offset, path_aligned)
+            .map_err(SessionError::Param)
     }
 
     /// Advance the fit within the frame's budget; true while it runs.
     pub fn update_fit(&mut self) -> bool {
-        let Some((overlay, job)) = self.fit_job.as_mut() else {
-            return false;
-        };
-        let t0 = crate::platform::now_ms();
-        if !job.step_while(|| crate::platform::now_ms() - t0 <= FIT_BUDGET_MS) {
-            return true;
-        }
-        let overlay = *overlay;
-        let result = job.result();
-        self.fit_job = None;
-        // the fitted run, for the before/after comparison
-        let mut path = Vec::new();
-        if let Ok(mut sc) = self.study_scenario() {
-            for p in result.params.iter().filter(|p| p.key != "t_offset") {
-                let _ = sc.config.set(&p.key, p.value);
-            }
-            if let Ok(run) = sc.simulate() {
-                let off = result
-                    .params
-                    .iter()
-                    .find(|p| p.key == "t_offset")
-                    .map_or(0.0, |p| p.value);
-                path = run.samples.iter().map(|s| [s.t - off, s.x, s.y]).collect();
-            }
-        }
-        self.fit_result = Some(PathFit {
-            result,
-            overlay,
-            path,
-        });
-        false
+        let (settings, table) = (&self.settings, self.table.as_ref().map(|(_, t)| t));
+        let base = || study_scenario(settings, table).ok();
+        self.path_fit
+            .step(FIT_BUDGET_MS, crate::platform::now_ms, base)
     }
 
     /// Fraction of the fit done, if one runs.
     pub fn fit_progress(&self) -> Option<f64> {
-        self.fit_job.as_ref().map(|(_, j)| j.progress())
+        self.path_fit.progress()
     }
 
     /// Stop the fit (nothing changes).
     pub fn cancel_fit(&mut self) {
-        self.fit_job = None;
+        self.path_fit.cancel();
     }
 
     /// Put the fitted values on the sliders (the clock offset is a property of the log, not applied).
     pub fn apply_fit(&mut self) -> Result<(), SessionError> {
-        let result = &self
-            .fit_result
-            .as_ref()
-            .ok_or(SessionError::Missing("no fit to apply"))?
-            .result;
-        let values: Vec<(String, f64)> = result
-            .params
-            .iter()
-            .filter(|p| p.key != "t_offset")
-            .map(|p| (p.key.clone(), p.value))
-            .collect();
+        let values = self
+            .path_fit
+            .fitted_values()
+            .ok_or(SessionError::Missing("no fit to apply"))?;
         for (k, v) in values {
             self.settings.set(&k, v).map_err(SessionError::Param)?;
         }
@@ -274,14 +215,12 @@ impl Session {
         Ok(())
     }
 
-    /// Vary each of [`FIT_KEYS`] and the vehicle's m, I, b, l by `+-percent` and keep the fan of paths.
+    /// The sensitivity study of the current settings at `+-percent`, with its fan of paths.
     pub fn run_sensitivity(&mut self, percent: f64) -> Result<(), SessionError> {
         let sc = self.study_scenario()?;
-        let keys = tracksim_core::fit::SENSITIVITY_KEYS;
-        let rows = tracksim_core::fit::sensitivity(&sc, &keys, percent)
-            .map_err(|e| SessionError::Run(e.to_string()))?;
-        self.sensitivity = Some((percent, rows));
-        Ok(())
+        self.path_fit
+            .run_sensitivity(&sc, percent)
+            .map_err(SessionError::Run)
     }
 
     /// Start (or resume) driving live: the current vehicle and drive train on the ground map, if
@@ -303,4 +242,15 @@ impl Session {
             self.last_error = Some(SessionError::Run(e));
         }
     }
+}
+
+/// The scenario the studies vary: `settings` with the adaptive integrator (hundreds of runs: the
+/// cheap scheme for the same accuracy).
+fn study_scenario(
+    settings: &Settings,
+    table: Option<&tracksim_core::controller::CharTable>,
+) -> Result<tracksim_core::Scenario, SessionError> {
+    let mut sc = settings.scenario(table).map_err(SessionError::Run)?;
+    sc.config.run.integrator = tracksim_core::config::IntegratorKind::Adaptive;
+    Ok(sc)
 }

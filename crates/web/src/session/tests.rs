@@ -180,7 +180,7 @@ fn fit_runs_across_frames_and_applies() {
         result: r,
         overlay,
         path,
-    } = s.fit_result.clone().unwrap();
+    } = s.fit_result().cloned().unwrap();
     assert_eq!(overlay, 0);
     assert!(!path.is_empty());
     assert!((r.params[0].value - 0.45).abs() < 0.01, "{:?}", r.params);
@@ -189,7 +189,7 @@ fn fit_runs_across_frames_and_applies() {
     assert!(s.overlays[0].error.trajectory.unwrap().rms_m < 0.01);
     s.run_sensitivity(10.0).unwrap();
     assert_eq!(
-        s.sensitivity.as_ref().unwrap().1.len(),
+        s.sensitivity().unwrap().rows.len(),
         tracksim_core::fit::SENSITIVITY_KEYS.len()
     );
 }

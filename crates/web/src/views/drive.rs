@@ -68,7 +68,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState
         // one slider a line: a phone has room for one
         egui::CollapsingHeader::new(format!(
             "transmitter (receiver {} Hz)",
-            crate::drive_study::RECEIVER_HZ
+            crate::studies::drive::RECEIVER_HZ
         ))
         .show(ui, |ui| {
             ui.add(egui::Slider::new(&mut t.trim[0], -20.0..=20.0).text("Ch2 trim"));

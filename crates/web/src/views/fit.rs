@@ -168,7 +168,8 @@ fn sensitivity_study(ui: &mut egui::Ui, session: &mut Session, state: &mut FitVi
             }
         }
     });
-    let Some((pct, rows)) = session.sensitivity() else {
+    let Some(crate::session::SensitivityStudy { percent: pct, rows }) = session.sensitivity()
+    else {
         return;
     };
     ui.label(format!(

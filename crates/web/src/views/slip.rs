@@ -8,7 +8,7 @@ use crate::{
     palette,
     plot_axes::readable,
     session::Session,
-    slip_study::{Prediction, SLIP_FIT_KEYS},
+    studies::slip::{Prediction, SLIP_FIT_KEYS},
 };
 
 /// The view's own state: which keys are free (at first the robot preset's calibration).
@@ -63,7 +63,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SlipViewState)
             config.params.vehicle.sprocket_radius_m,
             config.params.vehicle.half_track_m,
         );
-        let Some(st) = session.slip_predicted() else {
+        let Some(st) = session.slip() else {
             ui.label(
                 "Load a slip table (Open CSV… or drop a file) with columns omega_l, omega_r (sprocket rad/s), \
                  beta_l, beta_r (slip velocity, m/s) and alpha (side-slip angle, rad), as in \
@@ -72,7 +72,10 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SlipViewState)
             );
             return;
         };
-        let prediction = st.prediction(&config).clone();
+        let Some(prediction) = st.prediction().cloned() else {
+            ui.label("The model's steady states are being computed.");
+            return;
+        };
         let table = st.table.clone();
         let name = st.name.clone();
         let score = st.score(&prediction);

@@ -53,9 +53,9 @@ impl SlipStudy {
         })
     }
 
-    /// The model's steady states for `config` (computed once per configuration, each row's
+    /// Bring the prediction up to date with `config` (computed once per configuration, each row's
     /// Newton solve warm-started from the last prediction).
-    pub fn prediction(&mut self, config: &Config) -> &Prediction {
+    pub fn refresh(&mut self, config: &Config) {
         let stale = self.prediction.as_ref().is_none_or(|p| p.config != *config);
         if stale {
             let states = tracksim_core::slip::predict_from(config, &self.table, &mut self.warm)
@@ -65,7 +65,11 @@ impl SlipStudy {
                 states,
             });
         }
-        self.prediction.as_ref().expect("set above")
+    }
+
+    /// The model's steady states for the configuration of the last [`SlipStudy::refresh`].
+    pub fn prediction(&self) -> Option<&Prediction> {
+        self.prediction.as_ref()
     }
 
     /// RMS errors of a prediction against the table (`None` without steady states).
@@ -146,7 +150,7 @@ impl SlipStudy {
 mod tests {
     use super::*;
 
-    const TABLE: &str = include_str!("../../../data/maxxii-indoor/slip-train.csv");
+    const TABLE: &str = include_str!("../../../../data/maxxii-indoor/slip-train.csv");
 
     #[test]
     fn predicts_scores_and_fits_the_robot_table() {
@@ -154,7 +158,8 @@ mod tests {
         let robot = tracksim_core::presets::find("maxxii-indoor-turn")
             .unwrap()
             .scenario();
-        let p = st.prediction(&robot.config).clone();
+        st.refresh(&robot.config);
+        let p = st.prediction().unwrap().clone();
         let before = st.score(&p).unwrap();
         // the same figures as the core's own score
         let core = tracksim_core::slip::score(&robot.config, &st.table).unwrap();

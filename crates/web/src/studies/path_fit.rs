@@ -1,0 +1,146 @@
+//! The path fit and the sensitivity study: the model's keys fitted to a measured run, a few
+//! iterations per frame, and the end point's change when each key moves by `+-percent`. No UI
+//! here (`views/fit.rs` draws them) and no physics (the core's `fit` computes them).
+
+use tracksim_core::{
+    fit::{FitJob, FitOptions, FitResult, FreeParam, Sensitivity},
+    metrics::PathPoint,
+    Scenario,
+};
+
+/// A finished fit of the run to a measured log.
+#[derive(Clone, Debug)]
+pub struct PathFit {
+    /// What the fit found.
+    pub result: FitResult,
+    /// The overlay it was fitted to.
+    pub overlay: usize,
+    /// The fitted run's path `[t, x, y]`.
+    pub path: Vec<[f64; 3]>,
+}
+
+/// A finished sensitivity study.
+#[derive(Clone, Debug)]
+pub struct SensitivityStudy {
+    /// How far each key moved, either way, %.
+    pub percent: f64,
+    /// One row per key, the largest change first.
+    pub rows: Vec<Sensitivity>,
+}
+
+/// The path fit in progress, the last finished one and the last sensitivity study.
+#[derive(Debug, Default)]
+pub struct PathFitStudy {
+    /// A fit being computed, with the overlay it fits.
+    job: Option<(usize, FitJob)>,
+    /// The last finished fit.
+    pub result: Option<PathFit>,
+    /// The last sensitivity study.
+    pub sensitivity: Option<SensitivityStudy>,
+}
+
+impl PathFitStudy {
+    /// Start fitting `keys` of `base` (the core's default bounds around the current values) to
+    /// `measured`, the path of overlay `overlay`; optionally with a clock offset of up to 1 s, or
+    /// the shape alone (`path_aligned`).
+    pub fn start(
+        &mut self,
+        base: &Scenario,
+        overlay: usize,
+        measured: &[PathPoint],
+        keys: &[&str],
+        clock_offset: bool,
+        path_aligned: bool,
+    ) -> Result<(), String> {
+        let free = keys
+            .iter()
+            .map(|&key| {
+                FreeParam::around(key, &base.config)
+                    .ok_or_else(|| format!("unknown parameter `{key}`"))
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let opt = FitOptions {
+            max_time_offset_s: clock_offset.then_some(1.0),
+            path_aligned,
+            ..Default::default()
+        };
+        let job = FitJob::new(base, &free, measured, &opt).map_err(|e| e.to_string())?;
+        self.job = Some((overlay, job));
+        self.result = None;
+        Ok(())
+    }
+
+    /// Advance the fit within `budget_ms`; when it finishes, run the fitted model from `base`
+    /// (asked only then) for the before/after comparison. True while it runs.
+    pub fn step(
+        &mut self,
+        budget_ms: f64,
+        now_ms: fn() -> f64,
+        base: impl FnOnce() -> Option<Scenario>,
+    ) -> bool {
+        let Some((overlay, job)) = self.job.as_mut() else {
+            return false;
+        };
+        let t0 = now_ms();
+        if !job.step_while(|| now_ms() - t0 <= budget_ms) {
+            return true;
+        }
+        let overlay = *overlay;
+        let result = job.result();
+        self.job = None;
+        let mut path = Vec::new();
+        if let Some(mut sc) = base() {
+            for p in result.params.iter().filter(|p| p.key != "t_offset") {
+                let _ = sc.config.set(&p.key, p.value);
+            }
+            if let Ok(run) = sc.simulate() {
+                let off = result
+                    .params
+                    .iter()
+                    .find(|p| p.key == "t_offset")
+                    .map_or(0.0, |p| p.value);
+                path = run.samples.iter().map(|s| [s.t - off, s.x, s.y]).collect();
+            }
+        }
+        self.result = Some(PathFit {
+            result,
+            overlay,
+            path,
+        });
+        false
+    }
+
+    /// Fraction of the fit done, if one runs.
+    pub fn progress(&self) -> Option<f64> {
+        self.job.as_ref().map(|(_, j)| j.progress())
+    }
+
+    /// Stop the fit (nothing changes).
+    pub fn cancel(&mut self) {
+        self.job = None;
+    }
+
+    /// The last fit's values of the model's keys (the clock offset is a property of the log,
+    /// not of the model).
+    pub fn fitted_values(&self) -> Option<Vec<(String, f64)>> {
+        let result = &self.result.as_ref()?.result;
+        Some(
+            result
+                .params
+                .iter()
+                .filter(|p| p.key != "t_offset")
+                .map(|p| (p.key.clone(), p.value))
+                .collect(),
+        )
+    }
+
+    /// Vary each of the core's [`tracksim_core::fit::SENSITIVITY_KEYS`] of `base` by
+    /// `+-percent` and keep the rows with their fans of paths.
+    pub fn run_sensitivity(&mut self, base: &Scenario, percent: f64) -> Result<(), String> {
+        let keys = tracksim_core::fit::SENSITIVITY_KEYS;
+        let rows =
+            tracksim_core::fit::sensitivity(base, &keys, percent).map_err(|e| e.to_string())?;
+        self.sensitivity = Some(SensitivityStudy { percent, rows });
+        Ok(())
+    }
+}
