@@ -42,8 +42,8 @@ impl Default for DcMotor {
     /// sprocket of paper A's right turn needs about 530 W (thrust ~464 N at ~1.15 m/s) on paper
     /// A's soil, so `R = 0.15 ohm` (`V^2 / 4R = 960 W` at the shaft), `k_e = k_t = 0.127`,
     /// `N = 20.6`, so the no-load sprocket speed at full duty is `24 / (0.127 * 20.6) = 9.2 rad/s`,
-    /// 1.2 times paper A's fastest 7.65 rad/s. (The first default, `R = 0.35 ohm` and `N = 22`,
-    /// about 250 W, could not make paper A's turns: 411 W at most.) Inductance (0.25 mH),
+    /// 1.2 times paper A's fastest 7.65 rad/s. (A "~250 W" motor, `R = 0.35 ohm` and `N = 22`,
+    /// cannot make paper A's turns: 411 W at most.) Inductance (0.25 mH),
     /// inertias, viscous loss and efficiency (0.9) are our assumptions for a motor of that class;
     /// paper A gives none of them.
     fn default() -> Self {

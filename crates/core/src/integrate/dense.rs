@@ -339,8 +339,8 @@ mod tests {
                 assert_eq!(&out[2..5], &y[2..5]);
             }
             // (the rates' polynomial is far more accurate than the 3-point rule whose error
-            // the estimate bounds; seen: at most 4.3e-4 of it, 9 rad in a step, the old jet rule
-            // 0.02)
+            // the estimate bounds: at most 4.3e-4 of it, 9 rad in a step, where a jet rule over
+            // the end rates gives 0.02)
             assert!(
                 worst <= 1e-2 * bound + 1e-14,
                 "omega {omega}, h {h}: {worst:e} against the step's estimate {bound:e}"
