@@ -15,21 +15,10 @@ import statistics
 import subprocess
 import time
 
+from machine import machine
+
 DATA = "data/warthog-drive/windows-train.csv"
 GENERIC = ["--set", "phi=0.6747", "--set", "K=0.02", "--set", "mu_x=0.05", "--set", "k_v=0"]
-
-
-def machine():
-    model = platform.processor() or platform.machine()
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    model = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
-    return f"{model}, {os.cpu_count()} cores"
 
 
 def timed(argv):

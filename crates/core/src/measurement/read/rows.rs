@@ -148,16 +148,17 @@ pub(super) fn times(
         ));
     }
     let mut path: Vec<PathPoint> = Vec::with_capacity(t_raw.len());
+    // the column a time error names
+    let time_name = wanted
+        .iter()
+        .find(|c| matches!(c.role, Role::Time | Role::StampSec))
+        .map(|c| c.name.as_str());
     for (i, &t) in t_raw.iter().enumerate() {
         let rel = t - t0;
         if i > 0 && rel <= path[i - 1usize][0] {
-            let name = wanted
-                .iter()
-                .find(|c| matches!(c.role, Role::Time | Role::StampSec))
-                .map(|c| c.name.as_str());
             return Err(at(
                 line_nos[i],
-                name,
+                time_name,
                 format!(
                     "time {rel} s is not after the previous row's {} s (times must increase)",
                     path[i - 1usize][0]
@@ -165,13 +166,9 @@ pub(super) fn times(
             ));
         }
         if rel.abs() > MAX_LOG_S {
-            let name = wanted
-                .iter()
-                .find(|c| matches!(c.role, Role::Time | Role::StampSec))
-                .map(|c| c.name.as_str());
             return Err(at(
                 line_nos[i],
-                name,
+                time_name,
                 format!("time {rel} s is out of range: a log spans at most {MAX_LOG_S:e} s from its first row"),
             ));
         }
