@@ -1,4 +1,4 @@
-//! The side panels, each a function of the session (`app.rs` places them).
+//! The side panels, each a function of the session (`app/` places them).
 
 pub mod controls;
 pub mod lesson;

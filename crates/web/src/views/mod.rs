@@ -1,4 +1,4 @@
-//! The central views, each a function of the session and its own UI state; `app.rs` keeps the
+//! The central views, each a function of the session and its own UI state; `app/` keeps the
 //! frame (top bar, controls, playback, tabs) and calls them.
 
 use tracksim_core::Sample;
