@@ -66,6 +66,12 @@ pub struct Line<'a> {
     pub text: &'a str,
 }
 
+/// The message for a word that is none of `choices`: "`x` is not one of a, b, c" (the word
+/// quoted as [`quote`] does).
+pub fn not_one_of(word: &str, choices: &[&str]) -> String {
+    alloc::format!("`{}` is not one of {}", quote(word), choices.join(", "))
+}
+
 /// The longest header line a reader takes, in bytes (a thousand columns of long names).
 pub const MAX_HEADER_BYTES: usize = 65_536;
 

@@ -75,12 +75,8 @@ pub(super) fn shorthand(p: &mut Parsed, name: &str, v: &str) -> Result<(), Usage
 }
 
 pub(super) fn integrator(p: &mut Parsed, _: &str, v: &str) -> Result<(), UsageError> {
-    p.a.integrator = Some(IntegratorKind::parse(v).ok_or_else(|| {
-        usage(format!(
-            "--integrator: `{}` is not one of adaptive, rk4",
-            quote(v)
-        ))
-    })?);
+    p.a.integrator =
+        Some(IntegratorKind::parse(v).map_err(|e| usage(format!("--integrator: {e}")))?);
     Ok(())
 }
 
@@ -194,12 +190,7 @@ pub(super) fn columns(p: &mut Parsed, _: &str, v: &str) -> Result<(), UsageError
 }
 
 pub(super) fn align(p: &mut Parsed, _: &str, v: &str) -> Result<(), UsageError> {
-    p.m.placement = Placement::parse(v).ok_or_else(|| {
-        usage(format!(
-            "--align: `{}` is not one of as-logged, align-start, run-from-log",
-            quote(v)
-        ))
-    })?;
+    p.m.placement = Placement::parse(v).map_err(|e| usage(format!("--align: {e}")))?;
     Ok(())
 }
 
@@ -212,12 +203,8 @@ pub(super) fn segment_by(p: &mut Parsed, _: &str, v: &str) -> Result<(), UsageEr
 }
 
 pub(super) fn drive_from_log(p: &mut Parsed, _: &str, v: &str) -> Result<(), UsageError> {
-    p.m.drive_from_log = DriveFromLog::parse(v).ok_or_else(|| {
-        usage(format!(
-            "--drive-from-log: `{}` is not one of measured, commanded",
-            quote(v)
-        ))
-    })?;
+    p.m.drive_from_log =
+        DriveFromLog::parse(v).map_err(|e| usage(format!("--drive-from-log: {e}")))?;
     Ok(())
 }
 
@@ -357,8 +344,8 @@ pub(super) fn format(p: &mut Parsed, _: &str, v: &str) -> Result<(), UsageError>
         "json" => Format::Json,
         other => {
             return Err(usage(format!(
-                "--format: `{}` is not one of csv, json",
-                quote(other)
+                "--format: {}",
+                tracksim_core::text_table::not_one_of(other, &["csv", "json"])
             )))
         }
     });

@@ -40,12 +40,12 @@ pub enum IntegratorKind {
 }
 
 impl IntegratorKind {
-    /// Parse `rk4` or `adaptive`.
-    pub fn parse(s: &str) -> Option<Self> {
+    /// Parse `rk4` or `adaptive`; the error names the choices.
+    pub fn parse(s: &str) -> Result<Self, alloc::string::String> {
         match s {
-            "rk4" => Some(Self::Rk4),
-            "adaptive" => Some(Self::Adaptive),
-            _ => None,
+            "rk4" => Ok(Self::Rk4),
+            "adaptive" => Ok(Self::Adaptive),
+            _ => Err(crate::text_table::not_one_of(s, &["adaptive", "rk4"])),
         }
     }
 

@@ -57,13 +57,14 @@ pub enum DriveFromLog {
 }
 
 impl DriveFromLog {
-    /// Parse `measured` or `commanded` (`scenario`, `none`: the scenario's input).
-    pub fn parse(s: &str) -> Option<Self> {
+    /// Parse `measured` or `commanded` (`scenario`, `none`: the scenario's input); the error
+    /// names the choices.
+    pub fn parse(s: &str) -> Result<Self, String> {
         match s {
-            "scenario" | "none" | "preset" => Some(Self::Scenario),
-            "measured" => Some(Self::Measured),
-            "commanded" => Some(Self::Commanded),
-            _ => None,
+            "scenario" | "none" | "preset" => Ok(Self::Scenario),
+            "measured" => Ok(Self::Measured),
+            "commanded" => Ok(Self::Commanded),
+            _ => Err(crate::text_table::not_one_of(s, &["measured", "commanded"])),
         }
     }
 

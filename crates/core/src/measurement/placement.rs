@@ -147,13 +147,16 @@ pub enum Placement {
 }
 
 impl Placement {
-    /// Parse `as-logged`, `align-start` or `run-from-log`.
-    pub fn parse(s: &str) -> Option<Self> {
+    /// Parse `as-logged`, `align-start` or `run-from-log`; the error names the choices.
+    pub fn parse(s: &str) -> Result<Self, alloc::string::String> {
         match s {
-            "as-logged" | "none" => Some(Self::AsLogged),
-            "align-start" | "start" => Some(Self::AlignStart),
-            "run-from-log" | "log-start" => Some(Self::RunFromLog),
-            _ => None,
+            "as-logged" | "none" => Ok(Self::AsLogged),
+            "align-start" | "start" => Ok(Self::AlignStart),
+            "run-from-log" | "log-start" => Ok(Self::RunFromLog),
+            _ => Err(crate::text_table::not_one_of(
+                s,
+                &["as-logged", "align-start", "run-from-log"],
+            )),
         }
     }
 
