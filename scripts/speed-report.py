@@ -103,13 +103,25 @@ def seconds(t):
 
 def lsoda():
     """LSODA's solve time in seconds by T, where SciPy is installed."""
-    try:
-        text = run([sys.executable, "tests/scipy/lsoda_timing.py", "10", "100"])
-    except (subprocess.CalledProcessError, OSError):
+    text = None
+    # the interpreter running this script, or the system's (where SciPy usually is)
+    for python in [sys.executable, "/usr/bin/python3"]:
+        try:
+            text = run([python, "tests/scipy/lsoda_timing.py", "10", "100"])
+            versions = run([python, "-c", "import sys, numpy, scipy; print(f'Python "
+                            "{sys.version.split()[0]}, NumPy {numpy.__version__}, SciPy "
+                            "{scipy.__version__}')"]).strip()
+            text = f"{python}: {versions}\n{text}"
+            break
+        except (subprocess.CalledProcessError, OSError):
+            continue
+    if text is None:
         return {}, []
     found = {}
-    for m in re.finditer(r"T = (\d+) s: solve ([\d.]+) ms", text):
+    for m in re.finditer(r"T = (\d+) s: solve ([\d.]+) ms, solve \+ \d+ rows to CSV ([\d.]+) ms",
+                         text):
         found[m.group(1)] = float(m.group(2)) * 1e-3
+        found[m.group(1) + " written"] = float(m.group(3)) * 1e-3
     return found, text.strip().splitlines()
 
 
@@ -179,6 +191,13 @@ def main():
             "and memory that stays flat for any T (the rows are written while the run goes, by "
             "a writer thread on the other core).", ""]
     out += [f"    {l}" for l in process]
+    median = re.search(r"T = 100 s, .*?median ([\d.]+) ms", "\n".join(process))
+    written = lsoda_s.get("100 written")
+    if median and written:
+        t = float(median.group(1)) * 1e-3
+        out += ["", f"At T = 100 s the median process takes {seconds(t)} against LSODA's "
+                f"{seconds(written)} to solve and write the same rows: {written / t:.1f}x "
+                "(target 10x)."]
     out += ["", "## Real robots", "",
             "The Warthog's 178 training windows (`scripts/bench-logs.py`; targets: `compare` 1 "
             "s, `fit` 10 s):", "", logs]

@@ -24,6 +24,18 @@ def spawn(argv):
     return (time.perf_counter() - t0) * 1e3, status
 
 
+def resident_mb(argv):
+    """The largest resident memory of a process, in MB, by GNU time (`/usr/bin/time -f %M`), or
+    None without it. (The rusage that Python's wait4 returns starts from the parent's own size.)"""
+    if not os.path.exists("/usr/bin/time"):
+        return None
+    with tempfile.NamedTemporaryFile("r") as out:
+        pid = os.posix_spawn("/usr/bin/time", ["/usr/bin/time", "-o", out.name, "-f", "%M",
+                                                *argv], os.environ)
+        os.wait4(pid, 0)
+        return int(out.read().split()[-1]) / 1024
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--runs", type=int, default=40)
@@ -48,8 +60,13 @@ def main():
                     times[b].append(ms)
                     os.unlink(out)
             for b, v in times.items():
+                out = os.path.join(d, "memory.csv")
+                mb = resident_mb([os.path.abspath(b), "simulate", "--preset", "paper-a-right-turn",
+                                  "--t-end", f"{t_end:g}", "--out-dt", "0.01", "--out", out])
+                os.unlink(out)
+                memory = f", {mb:.1f} MB resident at most" if mb is not None else ""
                 print(f"T = {t_end:g} s, {b}: fastest {min(v):.2f} ms, median "
-                      f"{statistics.median(v):.2f} ms ({runs} runs)")
+                      f"{statistics.median(v):.2f} ms ({runs} runs){memory}")
 
 
 if __name__ == "__main__":
