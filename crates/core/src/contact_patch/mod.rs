@@ -223,62 +223,15 @@ impl Patch {
         // belt points enter at the front when the belt runs backwards under the vehicle
         let s_in = if t.belt_m_s >= 0.0 { l } else { -l };
         let belt = fabs(t.belt_m_s).max(eps);
-        // Pieces, so that the integrand is smooth on each: the stress rises over the first
-        // `K / slip` of travel after the entry (a boundary layer), and the stress direction turns
-        // around s0 = -v / w (where the lateral sliding changes sign) over a width of about
-        // max(|v_sx|, v_eps) / |w|. Both get cut points in geometric steps (ratio 4) from their
-        // own scale up to the patch length; the regularisation's kinks (|v_s| = v_eps) are cut too.
-        let mut cuts = [0.0f64; MAX_CUTS];
-        let mut n = 0;
-        let add = |x: f64, cuts: &mut [f64; MAX_CUTS], n: &mut usize| {
-            if x > lo && x < hi && *n < MAX_CUTS - 2 {
-                cuts[*n] = x;
-                *n += 1;
-            }
+        let sliding = Sliding {
+            vsx,
+            v,
+            w,
+            s_in,
+            belt,
+            eps,
         };
-        let dir_in = if s_in > 0.0 { -1.0 } else { 1.0 }; // from the entry into the patch
-        let entry_speed = sqrt(vsx * vsx + (v + w * s_in) * (v + w * s_in)).max(eps);
-        let mut d = (self.shear_modulus_m * belt / entry_speed).clamp(2.0 * l / 4096.0, 2.0 * l);
-        while d < 2.0 * l {
-            add(s_in + dir_in * d, &mut cuts, &mut n);
-            d *= GRADING_RATIO;
-        }
-        if w != 0.0 {
-            let s0 = -v / w;
-            add(s0, &mut cuts, &mut n);
-            let r2 = eps * eps - vsx * vsx;
-            if r2 > 0.0 {
-                let k = sqrt(r2) / fabs(w);
-                add(s0 - k, &mut cuts, &mut n);
-                add(s0 + k, &mut cuts, &mut n);
-            }
-            let mut d = (fabs(vsx).max(eps) / fabs(w)).min(2.0 * l);
-            while d < 2.0 * l {
-                add(s0 - d, &mut cuts, &mut n);
-                add(s0 + d, &mut cuts, &mut n);
-                d *= GRADING_RATIO;
-            }
-            // the lateral displacement returns to zero at s1 = 2 s0 - s_in (the sliding reversed
-            // at s0): a dip of the stress over K belt / |v_sy(s1)| unless j_x keeps it saturated;
-            // graded also when s1 lies just beyond the patch, whose end then sits in the dip's
-            // tail (cuts outside the patch are dropped)
-            let s1 = 2.0 * s0 - s_in;
-            if fabs(s1) < 3.0 * l
-                && fabs(vsx) * fabs(s_in - s1) / belt < 40.0 * self.shear_modulus_m
-            {
-                add(s1, &mut cuts, &mut n);
-                let slope = fabs(v + w * s1).max(eps);
-                let mut d = (self.shear_modulus_m * belt / slope).clamp(2.0 * l / 4096.0, 2.0 * l);
-                while d < 2.0 * l {
-                    add(s1 - d, &mut cuts, &mut n);
-                    add(s1 + d, &mut cuts, &mut n);
-                    d *= GRADING_RATIO;
-                }
-            }
-        }
-        cuts[n] = lo;
-        cuts[n + 1] = hi;
-        n += 2;
+        let (mut cuts, n) = self.piece_cuts(&sliding, lo, hi);
         let cuts = &mut cuts[..n];
         sort_small(cuts);
         let per_length = t.load_n / (2.0 * l);
@@ -358,6 +311,90 @@ impl Patch {
             mz_n_m: mz,
         }
     }
+
+    /// The cut points of `[lo, hi]` (unsorted, the ends last) so that the integrand is smooth on
+    /// each piece between them, and their count.
+    fn piece_cuts(&self, sl: &Sliding, lo: f64, hi: f64) -> ([f64; MAX_CUTS], usize) {
+        let l = self.half_length_m;
+        let Sliding {
+            vsx,
+            v,
+            w,
+            s_in,
+            belt,
+            eps,
+        } = *sl;
+        // Pieces, so that the integrand is smooth on each: the stress rises over the first
+        // `K / slip` of travel after the entry (a boundary layer), and the stress direction turns
+        // around s0 = -v / w (where the lateral sliding changes sign) over a width of about
+        // max(|v_sx|, v_eps) / |w|. Both get cut points in geometric steps (ratio 4) from their
+        // own scale up to the patch length; the regularisation's kinks (|v_s| = v_eps) are cut too.
+        let mut cuts = [0.0f64; MAX_CUTS];
+        let mut n = 0;
+        let add = |x: f64, cuts: &mut [f64; MAX_CUTS], n: &mut usize| {
+            if x > lo && x < hi && *n < MAX_CUTS - 2 {
+                cuts[*n] = x;
+                *n += 1;
+            }
+        };
+        let dir_in = if s_in > 0.0 { -1.0 } else { 1.0 }; // from the entry into the patch
+        let entry_speed = sqrt(vsx * vsx + (v + w * s_in) * (v + w * s_in)).max(eps);
+        let mut d = (self.shear_modulus_m * belt / entry_speed).clamp(2.0 * l / 4096.0, 2.0 * l);
+        while d < 2.0 * l {
+            add(s_in + dir_in * d, &mut cuts, &mut n);
+            d *= GRADING_RATIO;
+        }
+        if w != 0.0 {
+            let s0 = -v / w;
+            add(s0, &mut cuts, &mut n);
+            let r2 = eps * eps - vsx * vsx;
+            if r2 > 0.0 {
+                let k = sqrt(r2) / fabs(w);
+                add(s0 - k, &mut cuts, &mut n);
+                add(s0 + k, &mut cuts, &mut n);
+            }
+            let mut d = (fabs(vsx).max(eps) / fabs(w)).min(2.0 * l);
+            while d < 2.0 * l {
+                add(s0 - d, &mut cuts, &mut n);
+                add(s0 + d, &mut cuts, &mut n);
+                d *= GRADING_RATIO;
+            }
+            // the lateral displacement returns to zero at s1 = 2 s0 - s_in (the sliding reversed
+            // at s0): a dip of the stress over K belt / |v_sy(s1)| unless j_x keeps it saturated;
+            // graded also when s1 lies just beyond the patch, whose end then sits in the dip's
+            // tail (cuts outside the patch are dropped)
+            let s1 = 2.0 * s0 - s_in;
+            if fabs(s1) < 3.0 * l
+                && fabs(vsx) * fabs(s_in - s1) / belt < 40.0 * self.shear_modulus_m
+            {
+                add(s1, &mut cuts, &mut n);
+                let slope = fabs(v + w * s1).max(eps);
+                let mut d = (self.shear_modulus_m * belt / slope).clamp(2.0 * l / 4096.0, 2.0 * l);
+                while d < 2.0 * l {
+                    add(s1 - d, &mut cuts, &mut n);
+                    add(s1 + d, &mut cuts, &mut n);
+                    d *= GRADING_RATIO;
+                }
+            }
+        }
+        cuts[n] = lo;
+        cuts[n + 1] = hi;
+        n += 2;
+        (cuts, n)
+    }
+}
+
+/// How a track's belt slides over the ground: the longitudinal sliding `v_sx`, the body's `v` and
+/// `w`, where belt points enter the contact, the belt's speed (at least the stick band) and the
+/// stick band `eps`, m/s.
+#[derive(Clone, Copy)]
+struct Sliding {
+    vsx: f64,
+    v: f64,
+    w: f64,
+    s_in: f64,
+    belt: f64,
+    eps: f64,
 }
 
 #[cfg(test)]
