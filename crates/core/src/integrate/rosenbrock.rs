@@ -336,6 +336,147 @@ fn dense_slopes(st: &mut DenseStep, d: Dims, ks: &[[f64; MAX_STATES]; STAGES], i
     }
 }
 
+/// One step's start: where it is, how far it may go and the Jacobian there.
+struct Start<'a> {
+    t: f64,
+    /// Where the step must stop (the end or a breakpoint), and the integration's end.
+    t_stop: f64,
+    t_end: f64,
+    y: [f64; MAX_STATES],
+    f0: [f64; MAX_STATES],
+    jac: &'a lu::Matrix,
+    tder: &'a [f64; MAX_STATES],
+}
+
+/// What an attempted step came to.
+enum Attempt {
+    /// Refused: try again with this step.
+    Retry(f64),
+    /// Taken (the dense step holds it, the rates at its end are written): the step used, the
+    /// factor for the next and whether it ended at a breakpoint.
+    Accepted {
+        h: f64,
+        fac: f64,
+        at_breakpoint: bool,
+    },
+}
+
+/// Attempt one step of `h` from `s` (shortened to land on the stop): the stages, the error
+/// estimates of the dynamic states and of the pose, and on success the step in `st` and the
+/// rates at its end in `end_rates`.
+#[allow(clippy::too_many_arguments)]
+fn attempt<S: OdeSystem + ?Sized>(
+    sys: &S,
+    d: Dims,
+    opt: &Options,
+    s: &Start,
+    mut h: f64,
+    st: &mut DenseStep,
+    end_rates: &mut [f64; MAX_STATES],
+    stats: &mut Stats,
+) -> Attempt {
+    let (n, q, m) = (d.n, d.q, d.m);
+    let (t, t_stop, y, f0) = (s.t, s.t_stop, &s.y, &s.f0);
+    let mut last = false;
+    if t + h >= t_stop - 1e-12 * t_stop.abs().max(1.0) {
+        h = t_stop - t;
+        last = true;
+    }
+    let mut w: lu::Matrix = [[0.0; MAX_STATES]; MAX_STATES];
+    let mut piv = [0usize; MAX_STATES];
+    if !factor_w(s.jac, m, h, &mut w, &mut piv) {
+        return Attempt::Retry(h * 0.5);
+    }
+    let inv_h = 1.0 / h;
+    let start = StepStart {
+        t,
+        h,
+        t_stop,
+        y,
+        f0,
+        tder: s.tder,
+    };
+    let ks = stages(sys, d, &start, &w, &piv, stats);
+    let mut ynew = *y;
+    for i in 0..m {
+        let mut acc = 0.0;
+        for j in 0..STAGES {
+            acc += M[j] * ks[j][i];
+        }
+        ynew[q + i] = y[q + i] + acc;
+    }
+    let t_new = if last { t_stop } else { t + h };
+    // the error estimate: the last stage's increment
+    let err = worst_ratio((0..m).map(|i| {
+        let sc = opt.atol + opt.rtol * y[q + i].abs().max(ynew[q + i].abs());
+        ks[STAGES - 1][i].abs() / sc
+    }));
+    if !err.is_finite() {
+        return Attempt::Retry(h * 0.25);
+    }
+    // from the embedded third-order solution's error, which scales as h^4 (below 6.5e-4 the
+    // factor is over 5)
+    let fac = step_factor(err, 4.0, 6.5e-4);
+    if err > 1.0 {
+        return Attempt::Retry(h * fac);
+    }
+    // the end rates, for the next step and the pose's rates there (at a breakpoint, just before
+    // it: they belong to this segment)
+    let at_breakpoint = last && t_stop < s.t_end;
+    let t_rates = if at_breakpoint {
+        just_before(t_new)
+    } else {
+        t_new
+    };
+    if d.reads_q {
+        // the quadratures at the step's end by the trapezoidal rule over their rates at both
+        // ends (the end rates then see the ground where the step ends; the kept value is the
+        // Gauss quadrature's below)
+        let mut g1 = [0.0; MAX_STATES];
+        sys.quadrature_rates(t + h, &ynew[..n], &mut g1[..q]);
+        for i in 0..q {
+            ynew[i] = y[i] + 0.5 * h * (f0[i] + g1[i]);
+        }
+    }
+    let mut f2 = [0.0; MAX_STATES];
+    sys.rhs(t_rates, &ynew[..n], &mut f2[..n]);
+    stats.rhs_evals += 1;
+    // the pose: quadrature over the candidate step, with its error
+    sys.quadrature_rates(t_rates, &ynew[..n], &mut f2[..q]);
+    st.t0 = t;
+    st.t1 = t_new;
+    st.y0 = *y;
+    st.f0 = *f0;
+    st.y1 = ynew;
+    st.f1 = f2;
+    dense_slopes(st, d, &ks, inv_h);
+    let (inc, qerr) = st.quadrature_with_error(sys);
+    let mut disp2 = 0.0;
+    for i in 0..q {
+        disp2 += inc[i] * inc[i];
+    }
+    let qsc = opt.atol + opt.rtol * crate::float::sqrt(disp2);
+    let qe = worst_ratio((0..q).map(|i| qerr[i].abs() / qsc));
+    if !qe.is_finite() {
+        return Attempt::Retry(h * 0.25);
+    }
+    // 3-point Gauss is of order 6: the error estimate scales as h^7 (below 2.6e-6 the factor is
+    // over 5)
+    let qfac = step_factor(qe, 7.0, 2.6e-6);
+    if qe > 1.0 {
+        return Attempt::Retry(h * qfac);
+    }
+    for i in 0..q {
+        st.y1[i] = y[i] + inc[i];
+    }
+    *end_rates = f2;
+    Attempt::Accepted {
+        h,
+        fac: fac.min(qfac),
+        at_breakpoint,
+    }
+}
+
 /// Integrate from `t0` to `t_end`, calling `on_step` after every accepted step.
 /// Integration fails (with the state reached) when the step falls below `h_min` or the error
 /// estimate stays non-finite.
@@ -361,7 +502,6 @@ where
         timed: sys.time_dependent(),
         reads_q: q > 0 && sys.rates_read_quadratures(),
     };
-    let m = d.m;
     let mut st = DenseStep {
         t0,
         t1: t0,
@@ -385,11 +525,8 @@ where
     let mut h = opt.h_init.min(opt.h_max);
     let mut t = t0;
     let fail = |t: f64, y: &[f64; MAX_STATES], reason| StepFailure { t, y: *y, reason };
-
     let mut jac = [[0.0; MAX_STATES]; MAX_STATES];
     let mut tder = [0.0; MAX_STATES];
-    let mut w: lu::Matrix = [[0.0; MAX_STATES]; MAX_STATES];
-    let mut piv = [0usize; MAX_STATES];
     while t < t_end {
         let y = st.y1;
         let f0 = rates;
@@ -401,6 +538,15 @@ where
             }
         }
         jacobian(sys, d, t, &y, &f0, &mut jac, &mut tder, &mut stats);
+        let start = Start {
+            t,
+            t_stop,
+            t_end,
+            y,
+            f0,
+            jac: &jac,
+            tder: &tder,
+        };
         loop {
             if stats.steps + stats.rejected >= opt.max_steps {
                 return Err(fail(
@@ -413,112 +559,22 @@ where
             if h < opt.h_min {
                 return Err(fail(t, &y, "step size fell below its minimum").into());
             }
-            let mut last = false;
-            if t + h >= t_stop - 1e-12 * t_stop.abs().max(1.0) {
-                h = t_stop - t;
-                last = true;
-            }
-            if !factor_w(&jac, m, h, &mut w, &mut piv) {
-                h *= 0.5;
-                stats.rejected += 1;
-                continue;
-            }
-            let inv_h = 1.0 / h;
-            let start = StepStart {
-                t,
-                h,
-                t_stop,
-                y: &y,
-                f0: &f0,
-                tder: &tder,
-            };
-            let ks = stages(sys, d, &start, &w, &piv, &mut stats);
-            let mut ynew = y;
-            for i in 0..m {
-                let mut acc = 0.0;
-                for j in 0..STAGES {
-                    acc += M[j] * ks[j][i];
-                }
-                ynew[q + i] = y[q + i] + acc;
-            }
-            let t_new = if last { t_stop } else { t + h };
-            // the error estimate: the last stage's increment
-            let err = worst_ratio((0..m).map(|i| {
-                let sc = opt.atol + opt.rtol * y[q + i].abs().max(ynew[q + i].abs());
-                ks[STAGES - 1][i].abs() / sc
-            }));
-            if !err.is_finite() {
-                h *= 0.25;
-                stats.rejected += 1;
-                continue;
-            }
-            // from the embedded third-order solution's error, which scales as h^4 (below
-            // 6.5e-4 the factor is over 5)
-            let fac = step_factor(err, 4.0, 6.5e-4);
-            if err > 1.0 {
-                h *= fac;
-                stats.rejected += 1;
-                continue;
-            }
-            // the end rates, for the next step and the pose's rates there (at a breakpoint, just
-            // before it: they belong to this segment)
-            let at_breakpoint = last && t_stop < t_end;
-            let t_rates = if at_breakpoint {
-                just_before(t_new)
-            } else {
-                t_new
-            };
-            if d.reads_q {
-                // the quadratures at the step's end by the trapezoidal rule over their rates at
-                // both ends (the end rates then see the ground where the step ends; the kept
-                // value is the Gauss quadrature's below)
-                let mut g1 = [0.0; MAX_STATES];
-                sys.quadrature_rates(t + h, &ynew[..n], &mut g1[..q]);
-                for i in 0..q {
-                    ynew[i] = y[i] + 0.5 * h * (f0[i] + g1[i]);
-                }
-            }
-            let mut f2 = [0.0; MAX_STATES];
-            sys.rhs(t_rates, &ynew[..n], &mut f2[..n]);
-            stats.rhs_evals += 1;
-            // the pose: quadrature over the candidate step, with its error
-            sys.quadrature_rates(t_rates, &ynew[..n], &mut f2[..q]);
-            st.t0 = t;
-            st.t1 = t_new;
-            st.y0 = y;
-            st.f0 = f0;
-            st.y1 = ynew;
-            st.f1 = f2;
-            dense_slopes(&mut st, d, &ks, inv_h);
-            let (inc, qerr) = st.quadrature_with_error(sys);
-            let mut disp2 = 0.0;
-            for i in 0..q {
-                disp2 += inc[i] * inc[i];
-            }
-            let qsc = opt.atol + opt.rtol * crate::float::sqrt(disp2);
-            let qe = worst_ratio((0..q).map(|i| qerr[i].abs() / qsc));
-            if !qe.is_finite() {
-                h *= 0.25;
-                stats.rejected += 1;
-                continue;
-            }
-            // 3-point Gauss is of order 6: the error estimate scales as h^7 (below 2.6e-6 the
-            // factor is over 5)
-            let qfac = step_factor(qe, 7.0, 2.6e-6);
-            if qe > 1.0 {
-                h *= qfac;
-                stats.rejected += 1;
-                continue;
-            }
-            let fac = fac.min(qfac);
-            for i in 0..q {
-                st.y1[i] = y[i] + inc[i];
-            }
+            let (h_used, fac, at_breakpoint) =
+                match attempt(sys, d, opt, &start, h, &mut st, &mut rates, &mut stats) {
+                    Attempt::Retry(next) => {
+                        h = next;
+                        stats.rejected += 1;
+                        continue;
+                    }
+                    Attempt::Accepted {
+                        h,
+                        fac,
+                        at_breakpoint,
+                    } => (h, fac, at_breakpoint),
+                };
             stats.steps += 1;
-            rates = f2;
             on_step(&st)?;
-            t = t_new;
-            let h_used = h;
+            t = st.t1;
             h = (h_used * fac).min(opt.h_max);
             if at_breakpoint {
                 // The next step starts from the rates just after the breakpoint (the input may
@@ -526,8 +582,8 @@ where
                 // (perhaps shortened) step was. So a run that is stopped at an input's knots and
                 // continued (a controller writing bytes each period, `Simulation::advance_to`)
                 // takes the same steps, to the bit, as one run of the recorded schedule.
-                sys.rhs(t_new, &st.y1[..n], &mut rates[..n]);
-                sys.quadrature_rates(t_new, &st.y1[..n], &mut rates[..q]);
+                sys.rhs(t, &st.y1[..n], &mut rates[..n]);
+                sys.quadrature_rates(t, &st.y1[..n], &mut rates[..q]);
                 stats.rhs_evals += 1;
                 h = opt.h_init.min(opt.h_max);
             }
