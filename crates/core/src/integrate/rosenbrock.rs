@@ -348,6 +348,14 @@ struct Start<'a> {
     tder: &'a [f64; MAX_STATES],
 }
 
+/// What an attempt writes besides the dense step: the factored `W` with its pivots, and on
+/// success the rates at the step's end.
+struct Work {
+    w: lu::Matrix,
+    piv: [usize; MAX_STATES],
+    end_rates: [f64; MAX_STATES],
+}
+
 /// What an attempted step came to.
 enum Attempt {
     /// Refused: try again with this step.
@@ -372,7 +380,7 @@ fn attempt<S: OdeSystem + ?Sized>(
     s: &Start,
     mut h: f64,
     st: &mut DenseStep,
-    end_rates: &mut [f64; MAX_STATES],
+    work: &mut Work,
     stats: &mut Stats,
 ) -> Attempt {
     let (n, q, m) = (d.n, d.q, d.m);
@@ -382,9 +390,8 @@ fn attempt<S: OdeSystem + ?Sized>(
         h = t_stop - t;
         last = true;
     }
-    let mut w: lu::Matrix = [[0.0; MAX_STATES]; MAX_STATES];
-    let mut piv = [0usize; MAX_STATES];
-    if !factor_w(s.jac, m, h, &mut w, &mut piv) {
+    let Work { w, piv, end_rates } = work;
+    if !factor_w(s.jac, m, h, w, piv) {
         return Attempt::Retry(h * 0.5);
     }
     let inv_h = 1.0 / h;
@@ -396,7 +403,7 @@ fn attempt<S: OdeSystem + ?Sized>(
         f0,
         tder: s.tder,
     };
-    let ks = stages(sys, d, &start, &w, &piv, stats);
+    let ks = stages(sys, d, &start, w, piv, stats);
     let mut ynew = *y;
     for i in 0..m {
         let mut acc = 0.0;
@@ -527,6 +534,11 @@ where
     let fail = |t: f64, y: &[f64; MAX_STATES], reason| StepFailure { t, y: *y, reason };
     let mut jac = [[0.0; MAX_STATES]; MAX_STATES];
     let mut tder = [0.0; MAX_STATES];
+    let mut work = Work {
+        w: [[0.0; MAX_STATES]; MAX_STATES],
+        piv: [0usize; MAX_STATES],
+        end_rates: [0.0; MAX_STATES],
+    };
     while t < t_end {
         let y = st.y1;
         let f0 = rates;
@@ -560,7 +572,7 @@ where
                 return Err(fail(t, &y, "step size fell below its minimum").into());
             }
             let (h_used, fac, at_breakpoint) =
-                match attempt(sys, d, opt, &start, h, &mut st, &mut rates, &mut stats) {
+                match attempt(sys, d, opt, &start, h, &mut st, &mut work, &mut stats) {
                     Attempt::Retry(next) => {
                         h = next;
                         stats.rejected += 1;
@@ -573,6 +585,7 @@ where
                     } => (h, fac, at_breakpoint),
                 };
             stats.steps += 1;
+            rates = work.end_rates;
             on_step(&st)?;
             t = st.t1;
             h = (h_used * fac).min(opt.h_max);
