@@ -1,5 +1,5 @@
 //! The vehicle's forces and body-frame equations of motion (paper A eqs 1-16 as corrected by
-//! model.md section 2).
+//! docs/model.md sections 2-5).
 
 use libm::sincos;
 

@@ -64,7 +64,7 @@ pub fn lateral_integrals(
     (i0, i1)
 }
 
-/// Turning-centre offset `d_s = clamp(-v / w, -l, l)` (paper A's `d_s`, model.md section 2), in m:
+/// Turning-centre offset `d_s = clamp(-v / w, -l, l)` (paper A's `d_s`, docs/model.md section 3), in m:
 /// the x-coordinate of the instantaneous centre of rotation, clamped to the track. Without a turn
 /// there is no centre and the function returns 0: at `w = 0`, and where the yaw rate is rounding
 /// noise, `|w| l <= 1e-9 max(|u|, |v|)` (a radius over a billion half-lengths). A straight run

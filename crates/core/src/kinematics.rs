@@ -1,5 +1,5 @@
 //! No-slip (kinematic) relations between sprocket speeds and vehicle motion: paper A eqs 19-20,
-//! printed without the sprocket radius and with `B = 2 b`, restored here (model.md section 4).
+//! printed without the sprocket radius and with `B = 2 b`, restored here (docs/model.md section 10).
 //!
 //! Turning radius sign: positive for a right (clockwise) turn, as paper A's Channel 4.
 

@@ -1,4 +1,4 @@
-//! Comparing a prediction with a measurement (model.md section 6).
+//! Comparing a prediction with a measurement (paper A's RMS percentage error and the time- and path-aligned errors, docs/model.md section 10).
 
 use alloc::vec::Vec;
 

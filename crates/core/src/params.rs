@@ -103,8 +103,8 @@ pub struct Params {
     /// Settings of the contact-patch model (used when `track_model` is `ContactPatch`).
     #[cfg_attr(feature = "serde", serde(default))]
     pub contact: crate::contact_patch::ContactPatch,
-    /// Keep the velocity-coupling terms `-m v w` and `m u w` of the body-frame equations (model.md
-    /// section 2). `false` reproduces paper A's eqs 1-2 as printed, where `v` decays to zero and the
+    /// Keep the velocity-coupling terms `-m v w` and `m u w` of the body-frame equations (docs/model.md
+    /// section 5). `false` reproduces paper A's eqs 1-2 as printed, where `v` decays to zero and the
     /// turning-centre shift never appears: a teaching option.
     pub velocity_coupling: bool,
 }

@@ -14,7 +14,7 @@ use crate::{
     sim::{OwnedDrive, Simulation},
 };
 
-/// What drives the sprockets (model.md section 4's input modes, and a robot's commanded speeds).
+/// What drives the sprockets (paper A's input modes, docs/model.md section 10, paper B's motors and a robot's commanded speeds).
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Input {

@@ -1,4 +1,4 @@
-//! Track slip and the Janosi-Hanamoto thrust (paper A eqs 4-8, as read by model.md section 2).
+//! Track slip and the Janosi-Hanamoto thrust (paper A eqs 4-8, docs/model.md section 2).
 
 use libm::{exp, tan};
 
@@ -51,7 +51,7 @@ pub fn max_thrust_n(
     contact_area_m2 * cohesion_pa + normal_load_n * tan(friction_angle_rad)
 }
 
-/// Thrust of one track `F = F_max sign(i) bracket(|i|)` (model.md's reading of paper A eq 4), in N.
+/// Thrust of one track `F = F_max sign(i) bracket(|i|)` (paper A eq 4 as docs/model.md section 2 reads it), in N.
 pub fn thrust_n(max_thrust_n: f64, slip: f64, contact_length_m: f64, shear_modulus_m: f64) -> f64 {
     thrust_at_n(max_thrust_n, slip, contact_length_m / shear_modulus_m)
 }

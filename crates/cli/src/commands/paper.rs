@@ -11,7 +11,7 @@ pub(crate) fn sizing(sets: &[(String, f64)]) -> ExitCode {
         }
     }
     let mut s = String::from(
-        "inputs (paper B Table 1 and model.md section 5; `not in paper B` = our assumption):\n",
+        "inputs (paper B Table 1 and docs/paper-b.md; `not in paper B` = our assumption):\n",
     );
     for (k, unit, what) in SIZING_KEYS {
         s += &format!(

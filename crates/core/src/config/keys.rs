@@ -9,7 +9,7 @@ use crate::error::ParamError;
 /// One settable key.
 #[derive(Clone, Copy)]
 pub struct ParamSpec {
-    /// The key (a symbol of model.md).
+    /// The key (a symbol of docs/model.md).
     pub key: &'static str,
     /// Unit, as text (`-` for dimensionless).
     pub unit: &'static str,

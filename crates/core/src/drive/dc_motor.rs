@@ -1,5 +1,5 @@
-//! A brushed DC motor per track with averaged PWM, through a gearbox to the sprocket (model.md
-//! section 4):
+//! A brushed DC motor per track with averaged PWM, through a gearbox to the sprocket (docs/model.md
+//! section 10):
 //!
 //! ```text
 //! V_a = duty V_batt
@@ -38,7 +38,7 @@ pub struct DcMotor {
 }
 
 impl Default for DcMotor {
-    /// A 24 V brushed motor able to drive paper A's manoeuvres (model.md section 4): the outer
+    /// A 24 V brushed motor able to drive paper A's manoeuvres (docs/model.md section 10): the outer
     /// sprocket of paper A's right turn needs about 530 W (thrust ~464 N at ~1.15 m/s) on paper
     /// A's soil, so `R = 0.15 ohm` (`V^2 / 4R = 960 W` at the shaft), `k_e = k_t = 0.127`,
     /// `N = 20.6`, so the no-load sprocket speed at full duty is `24 / (0.127 * 20.6) = 9.2 rad/s`,

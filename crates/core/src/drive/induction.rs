@@ -1,7 +1,7 @@
 //! Paper B's drive: one three-phase induction motor per side, field-oriented speed control, through
 //! the gearbox to the driving wheel.
 //!
-//! Motor (paper B eq 8 with the sign slips corrected as model.md section 5 says), rotor-flux model
+//! Motor (paper B eq 8 with the sign slips corrected as docs/paper-b.md says), rotor-flux model
 //! in the synchronous frame, amplitude-invariant dq quantities, mechanical speed `w_m`,
 //! electrical rotor speed `w_r = n_p w_m`, synchronous speed `w_s`:
 //!

@@ -1,7 +1,7 @@
 //! The RC channel mixer of paper A: channel bytes Ch2 (throttle) and Ch4 (steering) to one PWM
 //! duty per track motor.
 //!
-//! Convention (model.md section 4): bytes are 0..=255 with 128 neutral, read as signed counts
+//! Convention (docs/model.md section 10): bytes are 0..=255 with 128 neutral, read as signed counts
 //! `s = byte - neutral`. Paper A: "the sign of Channel 4 dictates the turning direction, where
 //! positive is for right turning". Mixing: `left = s2 + s4`, `right = s2 - s4`, so Ch4 above neutral
 //! speeds the left track and turns the vehicle right (clockwise); duty `= clamp(counts / full_scale,

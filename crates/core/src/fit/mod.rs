@@ -2,7 +2,7 @@
 //! sensitivity of the path to each parameter. `problem.rs` holds what is fitted (residuals,
 //! Jacobian), `lm.rs` the bounded Levenberg-Marquardt job, `sensitivity.rs` the study.
 //!
-//! The fitter minimises the time-aligned position residuals (model.md section 6), or the
+//! The fitter minimises the time-aligned position residuals (docs/cli.md, Calibration), or the
 //! path-aligned ones (each measured point to the nearest point of the predicted path) for logs whose
 //! clocks do not line up, with a bounded
 //! Levenberg-Marquardt from several starts (the given values, then points spread through the bounds),
