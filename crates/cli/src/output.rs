@@ -148,28 +148,19 @@ pub fn validation_table(v: &tracksim_core::validation::Validation) -> String {
     s
 }
 
-/// The fitted values as a text table: key, initial, fitted, standard error, identifiable.
+/// The fitted values as a text table, under the core's headings ([`Fitted::HEADINGS`]).
 pub fn fitted_table(r: &tracksim_core::fit::FitResult) -> String {
-    let mut s = format!(
-        "{:<10} {:>12} {:>14} {:>12}  identifiable\n",
-        "key", "initial", "fitted", "std error"
-    );
+    use tracksim_core::fit::Fitted;
+    let line = |c: &[&str]| {
+        format!(
+            "{:<10} {:>12} {:>14} {:>12}  {}\n",
+            c[0], c[1], c[2], c[3], c[4]
+        )
+    };
+    let mut s = line(&Fitted::HEADINGS);
     for p in &r.params {
-        // a standard error that cannot be computed (a flat direction) says so in words
-        let se = if p.std_error.is_finite() {
-            format!("{:.3e}", p.std_error)
-        } else {
-            "n/a".into()
-        };
-        let _ = writeln!(
-            s,
-            "{:<10} {:>12.6} {:>14.6} {:>12}  {}",
-            p.key,
-            p.initial,
-            p.value,
-            se,
-            if p.identifiable { "yes" } else { "NO" }
-        );
+        let c = p.cells();
+        s += &line(&c.each_ref().map(String::as_str));
     }
     s
 }

@@ -5,7 +5,9 @@ use super::*;
 
 /// A log of three 2 s runs of the Warthog preset (its own output: poses and wheel speeds), told
 /// apart by a `run` column, each with its own clock (the second starts at t = 100 s).
-fn three_runs() -> std::path::PathBuf {
+/// Three runs of the Warthog in one log, one per value of `run`, written as `three-runs-TAG.csv`
+/// (a file of its own for each test: tests run side by side).
+fn three_runs(tag: &str) -> std::path::PathBuf {
     let mut text = String::from("run,t,x,y,yaw,meas_left,meas_right,cmd_left,cmd_right\n");
     for (k, (wl, wr, v0)) in [(6.0, 6.0, 1.8), (9.0, 3.0, 1.0), (-4.0, 4.0, 0.0)]
         .into_iter()
@@ -43,12 +45,12 @@ fn three_runs() -> std::path::PathBuf {
             );
         }
     }
-    temp("three-runs.csv", &text)
+    temp(&format!("three-runs-{tag}.csv"), &text)
 }
 
 #[test]
 fn compare_by_segment_prints_every_segments_figures_and_their_summary() {
-    let log = three_runs();
+    let log = three_runs("compare");
     let args = [
         "compare",
         "--preset",
@@ -91,7 +93,7 @@ fn compare_by_segment_prints_every_segments_figures_and_their_summary() {
 
 #[test]
 fn fit_by_segment_takes_the_presets_keys_and_fits_all_segments_at_once() {
-    let log = three_runs();
+    let log = three_runs("fit");
     let o = tracksim(&[
         "fit",
         "--preset",
@@ -142,7 +144,7 @@ fn fit_by_segment_takes_the_presets_keys_and_fits_all_segments_at_once() {
 
 #[test]
 fn segment_flags_are_checked() {
-    let log = three_runs();
+    let log = three_runs("flags");
     let p = log.to_str().unwrap();
     let base = ["compare", "--preset", "warthog", "--measured", p];
     let o = tracksim(&[&base[..], &["--segment-by", "lap"]].concat());

@@ -143,6 +143,28 @@ pub struct Fitted {
     pub identifiable: bool,
 }
 
+impl Fitted {
+    /// The headings of a table of fitted values ([`Fitted::cells`]), the CLI's and the app's.
+    pub const HEADINGS: [&'static str; 5] =
+        ["key", "initial", "fitted", "std error", "identifiable"];
+
+    /// This value's cells under [`Fitted::HEADINGS`]: a standard error that cannot be computed
+    /// (a flat direction) says so in words.
+    pub fn cells(&self) -> [String; 5] {
+        [
+            self.key.clone(),
+            alloc::format!("{:.6}", self.initial),
+            alloc::format!("{:.6}", self.value),
+            if self.std_error.is_finite() {
+                alloc::format!("{:.3e}", self.std_error)
+            } else {
+                "n/a".into()
+            },
+            (if self.identifiable { "yes" } else { "NO" }).into(),
+        ]
+    }
+}
+
 /// The result of a fit.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]

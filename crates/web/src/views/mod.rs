@@ -70,23 +70,25 @@ pub fn fit_progress(ui: &mut egui::Ui, p: f64) -> bool {
     ui.button("Cancel").clicked()
 }
 
-/// A fit's table: each key before and after, its standard error and whether it is identifiable.
+/// A fit's table: each key before and after, its standard error and whether it is identifiable,
+/// under the core's headings and in its cells (the CLI's table too).
 pub fn fitted_grid(ui: &mut egui::Ui, id: &str, r: &tracksim_core::fit::FitResult) {
     use egui::RichText;
     egui::Grid::new(id)
         .striped(true)
         .num_columns(5)
         .show(ui, |ui| {
-            for h in ["parameter", "before", "fitted", "std error", "identifiable"] {
+            for h in tracksim_core::fit::Fitted::HEADINGS {
                 ui.strong(h);
             }
             ui.end_row();
             for p in &r.params {
-                ui.label(&p.key);
-                ui.label(RichText::new(format!("{:.6}", p.initial)).monospace());
-                ui.label(RichText::new(format!("{:.6}", p.value)).monospace());
-                ui.label(RichText::new(format!("{:.2e}", p.std_error)).monospace());
-                ui.label(if p.identifiable { "yes" } else { "NO" });
+                let [key, initial, value, se, identifiable] = p.cells();
+                ui.label(key);
+                for number in [initial, value, se] {
+                    ui.label(RichText::new(number).monospace());
+                }
+                ui.label(identifiable);
                 ui.end_row();
             }
         });
