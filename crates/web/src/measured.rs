@@ -130,7 +130,7 @@ fn nearest_sample(run: &Run, t: f64) -> Option<&tracksim_core::Sample> {
 }
 
 fn display_points(path: &[PathPoint]) -> Vec<egui_plot::PlotPoint> {
-    decimate(
+    simplify(
         path,
         DRAW_TOLERANCE * tracksim_core::metrics::extent_m(path),
     )
@@ -141,7 +141,7 @@ fn display_points(path: &[PathPoint]) -> Vec<egui_plot::PlotPoint> {
 
 /// Douglas-Peucker simplification of the path's `(x, y)`: every dropped point lies within
 /// `tol_m` of the drawn polyline (iterative, so a million points need no deep recursion).
-pub fn decimate(path: &[PathPoint], tol_m: f64) -> Vec<[f64; 2]> {
+pub fn simplify(path: &[PathPoint], tol_m: f64) -> Vec<[f64; 2]> {
     let n = path.len();
     if n <= 2 || tol_m <= 0.0 {
         return path.iter().map(|p| [p[1], p[2]]).collect();
@@ -214,7 +214,7 @@ mod tests {
             })
             .collect();
         let tol = DRAW_TOLERANCE * tracksim_core::metrics::extent_m(&path);
-        let d = decimate(&path, tol);
+        let d = simplify(&path, tol);
         assert!(d.len() < 5000, "{} points", d.len());
         let as_path: Vec<PathPoint> = d.iter().map(|p| [0.0, p[0], p[1]]).collect();
         let idx = tracksim_core::metrics::PathIndex::new(&as_path);

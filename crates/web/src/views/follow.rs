@@ -150,7 +150,7 @@ fn plots(ui: &mut egui::Ui, session: &mut Session) {
     super::record_rect(ui, session, "follow-plot", resp.response.rect);
     if let Some(r) = &result {
         let closed: Vec<[f64; 2]> = r.closed.cross_track.clone();
-        let open = decimate_pairs(&r.open_cross_track.0, 1500);
+        let open = decimate(&r.open_cross_track.0, 1500, |p| *p);
         let plot = readable(Plot::new("follow-xte"), "t (s)", "m");
         let resp = crate::plot_axes::wheel_when_focused(plot, ui, "follow-xte")
             .height(180.0)
@@ -160,7 +160,7 @@ fn plots(ui: &mut egui::Ui, session: &mut Session) {
                 p.line(
                     Line::new(
                         "cross-track error, followed",
-                        PlotPoints::from(decimate_pairs(&closed, 1500)),
+                        PlotPoints::from(decimate(&closed, 1500, |p| *p)),
                     )
                     .color(crate::palette::PREDICTION),
                 );
@@ -171,10 +171,4 @@ fn plots(ui: &mut egui::Ui, session: &mut Session) {
             });
         crate::plot_axes::track_focus(ui, "follow-xte", &resp.response);
     }
-}
-
-/// At most about `max` of `points` (every k-th).
-fn decimate_pairs(points: &[[f64; 2]], max: usize) -> Vec<[f64; 2]> {
-    let step = points.len().div_ceil(max.max(1)).max(1);
-    points.iter().step_by(step).copied().collect()
 }

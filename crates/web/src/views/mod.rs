@@ -1,8 +1,6 @@
 //! The central views, each a function of the session and its own UI state; `app/` keeps the
 //! frame (top bar, controls, playback, tabs) and calls them.
 
-use tracksim_core::Sample;
-
 use crate::session::Session;
 
 pub mod contact;
@@ -16,8 +14,8 @@ pub mod slip;
 pub mod terms;
 pub mod time_series;
 
-/// At most about `max` points of a series (every k-th sample plus the last).
-pub fn decimate(samples: &[Sample], max: usize, f: impl Fn(&Sample) -> [f64; 2]) -> Vec<[f64; 2]> {
+/// At most about `max` points of a series (every k-th item plus the last), each as `f` draws it.
+pub fn decimate<T>(samples: &[T], max: usize, f: impl Fn(&T) -> [f64; 2]) -> Vec<[f64; 2]> {
     let step = samples.len().div_ceil(max.max(1)).max(1);
     let mut out: Vec<[f64; 2]> = samples.iter().step_by(step).map(&f).collect();
     if let Some(last) = samples.last() {

@@ -133,8 +133,7 @@ fn no_slip_path<'a>(
     let key = run_key(run, r, b);
     if cache.as_ref().is_none_or(|c| c.key != key) {
         let p = tracksim_core::kinematics::no_slip_path(&run.samples, r, b);
-        let step = p.len().div_ceil(400).max(1);
-        let points = p.iter().step_by(step).map(|q| [q[1], q[2]]).collect();
+        let points = decimate(&p, 400, |q| [q[1], q[2]]);
         *cache = Some(NoSlipCache { key, points });
     }
     &cache.as_ref().expect("set above").points
