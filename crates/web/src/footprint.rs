@@ -59,8 +59,8 @@ pub struct Footprint {
     pub lateral: Vec<Arrow>,
     /// The turning-centre offset `d_s` on the centre line (global point).
     pub offset_point: [f64; 2],
-    /// The instantaneous centre of rotation `(d_s, u / w)` in body coordinates, when it is within
-    /// 20 m.
+    /// The body's instantaneous centre of rotation `(-v / w, u / w)` in body coordinates
+    /// ([`tracksim_core::kinematics::instant_centres`]) as a global point, when it is within 20 m.
     pub icr: Option<[f64; 2]>,
 }
 
@@ -126,7 +126,11 @@ pub fn footprint(params: &Params, s: &Sample) -> Footprint {
             });
         }
     }
-    let icr = (s.w.abs() > 1e-9 && (s.u / s.w).abs() < 20.0).then(|| p.to_global(s.d_s, s.u / s.w));
+    // the body's instantaneous centre, as the centres' overlay draws it (`-v / w` along the body,
+    // which `d_s` is only within the track's length)
+    let icr = tracksim_core::kinematics::instant_centres(s, params.vehicle.sprocket_radius_m)
+        .filter(|c| c.body_m[1].abs() < 20.0)
+        .map(|c| p.to_global(c.body_m[0], c.body_m[1]));
     Footprint {
         body: rect(&p, 0.0, 0.0, l, b),
         tracks: [rect(&p, 0.0, b, l, half_w), rect(&p, 0.0, -b, l, half_w)],
@@ -155,6 +159,7 @@ mod tests {
             psi: core::f64::consts::FRAC_PI_2,
             f_l: half_weight,
             u: 0.5,
+            v: -0.025,
             w: -0.5,
             d_s: 0.05,
             ..Sample::default()

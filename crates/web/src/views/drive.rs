@@ -169,6 +169,6 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState
                     .color(crate::palette::PREDICTION)
                     .width(2.0),
             );
-            super::path::draw_vehicle(p, &params, &now, true);
+            super::path::draw_vehicle(p, &params, &now, true, true);
         });
 }

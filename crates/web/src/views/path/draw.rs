@@ -195,12 +195,14 @@ pub(super) fn draw_centres(
     ));
 }
 
-/// The vehicle at a sample: body, tracks, heading, and the teaching overlay.
+/// The vehicle at a sample: body, tracks, heading, and the teaching overlay (with the body's
+/// centre of rotation if `centre`).
 pub fn draw_vehicle(
     p: &mut egui_plot::PlotUi<'_>,
     params: &tracksim_core::Params,
     sm: &Sample,
     teaching: bool,
+    centre: bool,
 ) {
     let f = footprint(params, sm);
     let grey = Color32::from_gray(120);
@@ -236,7 +238,7 @@ pub fn draw_vehicle(
             .radius(3.0)
             .color(palette::OFFSET),
     );
-    if let Some(icr) = f.icr {
+    if let Some(icr) = f.icr.filter(|_| centre) {
         p.points(
             Points::new("centre of rotation", vec![icr])
                 .radius(4.0)

@@ -226,7 +226,8 @@ fn plot(
                     draw_footprints(p, &params, &run.samples);
                 }
                 if let Some(sm) = at {
-                    draw_vehicle(p, &params, &sm, teaching);
+                    // with the centres' overlay on, it marks the body's centre itself
+                    draw_vehicle(p, &params, &sm, teaching, !centres);
                     if centres {
                         draw_centres(p, &params, &sm);
                     }
