@@ -159,7 +159,7 @@ mod tests {
             psi: core::f64::consts::FRAC_PI_2,
             f_l: half_weight,
             u: 0.5,
-            v: -0.025,
+            v: 0.025,
             w: -0.5,
             d_s: 0.05,
             ..Sample::default()
