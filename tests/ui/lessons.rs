@@ -32,7 +32,7 @@ fn every_bundled_lesson_walks_through_and_every_control_exists_and_changes_the_r
     // presenter mode: the lesson's controls, and only those, are on screen
     h.state().session.borrow_mut().set_presenter(true);
     h.state().session.borrow_mut().close_tour();
-    for l in &lessons {
+    for l in lessons {
         h.state()
             .session
             .borrow_mut()

@@ -194,12 +194,15 @@ impl Lesson {
     }
 }
 
-/// The bundled lessons, read (each is checked by the tests).
-pub fn bundled() -> Vec<Lesson> {
-    BUNDLED
-        .iter()
-        .filter_map(|t| Lesson::parse(t).ok())
-        .collect()
+/// The bundled lessons, read once (each is checked by the tests).
+pub fn bundled() -> &'static [Lesson] {
+    static PARSED: std::sync::OnceLock<Vec<Lesson>> = std::sync::OnceLock::new();
+    PARSED.get_or_init(|| {
+        BUNDLED
+            .iter()
+            .filter_map(|t| Lesson::parse(t).ok())
+            .collect()
+    })
 }
 
 /// The share-link fragment (without `#`) that opens `lesson`: `lesson=` + base64url JSON.
@@ -239,11 +242,11 @@ mod tests {
 
     #[test]
     fn a_bad_lesson_is_refused_naming_the_step() {
-        let mut l = bundled().remove(0);
+        let mut l = bundled()[0].clone();
         l.steps[1].control = "nope".into();
         let e = Lesson::parse(&serde_json::to_string(&l).unwrap()).unwrap_err();
         assert!(e.contains("step 2") && e.contains("`nope`"), "{e}");
-        let mut l = bundled().remove(0);
+        let mut l = bundled()[0].clone();
         l.steps[0].try_value = 1e9;
         let e = Lesson::parse(&serde_json::to_string(&l).unwrap()).unwrap_err();
         assert!(e.contains("step 1"), "{e}");
@@ -255,7 +258,7 @@ mod tests {
 
     #[test]
     fn a_lesson_travels_in_a_link() {
-        let l = bundled().remove(3);
+        let l = bundled()[3].clone();
         let back = from_fragment(&format!("#{}", fragment(&l)))
             .unwrap()
             .unwrap();

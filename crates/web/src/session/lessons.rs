@@ -93,8 +93,8 @@ impl Session {
     /// The names of the bundled lessons, then the loaded ones.
     pub fn lesson_names(&self) -> Vec<String> {
         lesson::bundled()
-            .into_iter()
-            .map(|l| l.name)
+            .iter()
+            .map(|l| l.name.clone())
             .chain(self.lessons.iter().map(|l| l.name.clone()))
             .collect()
     }
@@ -105,7 +105,7 @@ impl Session {
             .iter()
             .find(|l| l.name == name)
             .cloned()
-            .or_else(|| lesson::bundled().into_iter().find(|l| l.name == name))
+            .or_else(|| lesson::bundled().iter().find(|l| l.name == name).cloned())
     }
 
     /// Start the lesson of `name` at its first step: its preset and settings, its tab.
