@@ -2,15 +2,24 @@
 //! line.
 
 use egui::Color32;
-use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
+use egui_plot::{Legend, Line, Plot, PlotPoint, PlotPoints, VLine};
 
 use tracksim_core::Sample;
 
 use super::decimate;
 use crate::{plot_axes::readable, session::Session};
 
-/// A named series of `[t, value]` points, in a pinned run's colour (dashed) or the default.
-type Series<'a> = (String, Option<Color32>, Vec<[f64; 2]>);
+/// A named series of `(t, value)` points, in a pinned run's colour (dashed) or the default; the
+/// plot draws them and the hover reads them, both borrowed.
+type Series<'a> = (String, Option<Color32>, Vec<PlotPoint>);
+
+/// At most about `max` of `samples`, as `(t, f)` plot points.
+fn series(samples: &[Sample], max: usize, f: impl Fn(&Sample) -> f64) -> Vec<PlotPoint> {
+    decimate(samples, max, |p| [p.t, f(p)])
+        .into_iter()
+        .map(|[t, v]| PlotPoint::new(t, v))
+        .collect()
+}
 
 /// Draw the view.
 pub fn show(ui: &mut egui::Ui, session: &mut Session) {
@@ -51,11 +60,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
         .map(|(title, qs)| {
             let mut lines: Vec<Series<'_>> = Vec::new();
             for (name, f) in &qs {
-                lines.push((
-                    String::from(*name),
-                    None,
-                    decimate(&run.samples, 1500, |p| [p.t, f(p)]),
-                ));
+                lines.push((String::from(*name), None, series(&run.samples, 1500, f)));
                 // the pinned runs' same quantity, dashed in their colours (drive columns only
                 // where the pinned run has them)
                 for (k, pin) in pins.iter().enumerate() {
@@ -65,7 +70,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
                     lines.push((
                         format!("{name} ({})", pin.name),
                         Some(crate::palette::pin(k)),
-                        decimate(&pin.run.samples, 1500, |p| [p.t, f(p)]),
+                        series(&pin.run.samples, 1500, f),
                     ));
                 }
             }
@@ -83,11 +88,8 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
                 .rsplit_once('(')
                 .map_or("-", |(_, u)| u.trim_end_matches(')'));
             let span = min_half_span(&lines);
-            // the curves' values at the cursor's time, for the hover label
-            let curves: Vec<(String, Vec<[f64; 2]>)> = lines
-                .iter()
-                .map(|(n, _, pts)| (n.clone(), pts.clone()))
-                .collect();
+            // the curves' values at the cursor's time, for the hover label (read, not copied)
+            let curves = &lines;
             let unit_of_hover = unit.to_owned();
             let plot = readable(Plot::new(title), "t (s)", unit);
             let resp = crate::plot_axes::wheel_when_focused(plot, ui, title)
@@ -105,7 +107,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
                         egui_plot::HoverPosition::Elsewhere { position } => *position,
                     };
                     let mut text = format!("t = {:.3} s", at.x);
-                    for (name, pts) in &curves {
+                    for (name, _, pts) in curves {
                         if let Some(v) = value_at(pts, at.x) {
                             text.push_str(&format!("\n{name} = {} {unit_of_hover}", short(v)));
                         }
@@ -113,9 +115,9 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
                     Some(text)
                 })
                 .show(ui, |p| {
-                    for (name, colour, pts) in lines {
-                        let line = Line::new(name, PlotPoints::from(pts));
-                        p.line(match colour {
+                    for (name, colour, pts) in curves {
+                        let line = Line::new(name.as_str(), PlotPoints::Borrowed(pts));
+                        p.line(match *colour {
                             Some(c) => line.color(c).style(egui_plot::LineStyle::dashed_loose()),
                             None => line,
                         });
@@ -136,25 +138,25 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
 fn min_half_span(lines: &[Series<'_>]) -> f64 {
     let largest = lines
         .iter()
-        .flat_map(|(_, _, pts)| pts.iter().map(|p| p[1].abs()))
+        .flat_map(|(_, _, pts)| pts.iter().map(|p| p.y.abs()))
         .filter(|v| v.is_finite())
         .fold(0.0f64, f64::max);
     (largest * 1e-3).max(1e-3)
 }
 
-/// The value of a curve `[t, y]` (t rising) at `t`, linear between its points.
-pub fn value_at(pts: &[[f64; 2]], t: f64) -> Option<f64> {
-    let k = pts.partition_point(|p| p[0] < t);
+/// The value of a curve `(t, y)` (t rising) at `t`, linear between its points.
+pub fn value_at(pts: &[PlotPoint], t: f64) -> Option<f64> {
+    let k = pts.partition_point(|p| p.x < t);
     if k == 0 || k == pts.len() {
-        return (k == 0 && pts.first().is_some_and(|p| p[0] == t)).then(|| pts[0][1]);
+        return (k == 0 && pts.first().is_some_and(|p| p.x == t)).then(|| pts[0].y);
     }
     let (a, b) = (pts[k - 1], pts[k]);
-    let f = if b[0] > a[0] {
-        (t - a[0]) / (b[0] - a[0])
+    let f = if b.x > a.x {
+        (t - a.x) / (b.x - a.x)
     } else {
         0.0
     };
-    Some(a[1] + f * (b[1] - a[1]))
+    Some(a.y + f * (b.y - a.y))
 }
 
 /// Four significant digits, without noise digits.
@@ -176,7 +178,7 @@ mod tests {
 
     #[test]
     fn the_hover_reads_the_curve_between_its_points() {
-        let pts = [[0.0, 0.0], [1.0, 10.0], [2.0, 0.0]];
+        let pts = [[0.0, 0.0], [1.0, 10.0], [2.0, 0.0]].map(|[t, y]| PlotPoint::new(t, y));
         assert_eq!(value_at(&pts, 0.5), Some(5.0));
         assert_eq!(value_at(&pts, 1.5), Some(5.0));
         assert_eq!(value_at(&pts, 0.0), Some(0.0));
