@@ -35,6 +35,16 @@ impl InputMode {
             Self::Induction => "Induction motors (paper B)",
         }
     }
+
+    /// The input keys ([`tracksim_core::input_keys::INPUT_KEYS`]) this mode's run reads.
+    pub fn input_keys(self) -> &'static [&'static str] {
+        match self {
+            Self::Sprockets => &["omega_l", "omega_r"],
+            Self::Bytes => &["ch2", "ch4"],
+            Self::Target => &["v", "rho"],
+            Self::Induction => &[],
+        }
+    }
 }
 
 /// Everything that defines the run on screen.
@@ -313,6 +323,30 @@ impl Settings {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Each mode's keys are input keys the settings hold, and every input key belongs to a mode.
+    #[test]
+    fn every_input_key_has_its_mode() {
+        let modes = [
+            InputMode::Sprockets,
+            InputMode::Bytes,
+            InputMode::Target,
+            InputMode::Induction,
+        ];
+        for m in modes {
+            for k in m.input_keys() {
+                assert!(tracksim_core::input_keys::input_key(k).is_some(), "{k}");
+                assert!(Settings::default().get(k).is_some(), "{k}");
+            }
+        }
+        for k in tracksim_core::input_keys::INPUT_KEYS {
+            assert!(
+                modes.iter().any(|m| m.input_keys().contains(&k.key)),
+                "{}",
+                k.key
+            );
+        }
+    }
 
     #[test]
     fn presets_round_trip_and_keys_check() {

@@ -97,13 +97,7 @@ pub fn show_chosen(ui: &mut egui::Ui, session: &mut Session) {
     for key in keys {
         if let Some(spec) = tracksim_core::input_keys::input_key(&key) {
             // only the current mode's inputs move the run
-            let of_mode = match mode {
-                InputMode::Sprockets => matches!(spec.key, "omega_l" | "omega_r"),
-                InputMode::Bytes => matches!(spec.key, "ch2" | "ch4"),
-                InputMode::Target => matches!(spec.key, "v" | "rho"),
-                InputMode::Induction => false,
-            };
-            if of_mode {
+            if mode.input_keys().contains(&spec.key) {
                 input_slider(ui, session, &key, &key);
             }
         } else {
@@ -114,14 +108,21 @@ pub fn show_chosen(ui: &mut egui::Ui, session: &mut Session) {
 
 /// The sliders of input `mode`.
 fn input_sliders(ui: &mut egui::Ui, session: &mut Session, mode: InputMode) {
+    for &key in mode.input_keys() {
+        let label = match key {
+            "omega_l" => "ω_L left sprocket",
+            "omega_r" => "ω_R right sprocket",
+            "ch2" => "Ch2 throttle",
+            "ch4" => "Ch4 steering",
+            "v" => "V desired speed",
+            "rho" => "ρ desired radius (+ right)",
+            other => other,
+        };
+        input_slider(ui, session, key, label);
+    }
     match mode {
-        InputMode::Sprockets => {
-            input_slider(ui, session, "omega_l", "ω_L left sprocket");
-            input_slider(ui, session, "omega_r", "ω_R right sprocket");
-        }
+        InputMode::Sprockets | InputMode::Target => {}
         InputMode::Bytes => {
-            input_slider(ui, session, "ch2", "Ch2 throttle");
-            input_slider(ui, session, "ch4", "Ch4 steering");
             ui.horizontal(|ui| {
                 ui.label(RichText::new("128 = neutral; Ch4 > 128 turns right").small());
                 if ui.small_button("Ch4 neutral").clicked() {
@@ -137,10 +138,6 @@ fn input_sliders(ui: &mut egui::Ui, session: &mut Session, mode: InputMode) {
                 )
                 .small(),
             );
-        }
-        InputMode::Target => {
-            input_slider(ui, session, "v", "V desired speed");
-            input_slider(ui, session, "rho", "ρ desired radius (+ right)");
         }
     }
 }
