@@ -75,6 +75,22 @@ pub(crate) fn scenario(req: &Map<String, Value>) -> Result<Scenario, String> {
         sc.config.run.integrator =
             IntegratorKind::parse(i).map_err(|e| format!("integrator: {e}"))?;
     }
+    if let Some(input) = input_of(req)? {
+        sc.input = input;
+    }
+    sc.config.validate().map_err(|e| e.to_string())?;
+    if let Some(g) = req.get("ground").filter(|v| !v.is_null()) {
+        let g: tracksim_core::ground::Ground =
+            serde_json::from_value(g.clone()).map_err(|e| format!("ground: {e}"))?;
+        g.check().map_err(|e| format!("ground: {e}"))?;
+        sc.ground = Some(g);
+    }
+    Ok(sc)
+}
+
+/// The input mode a request names, if any (at most one of `omega`, `bytes`, `schedule`, `v` with
+/// `rho`), every value checked by the core.
+fn input_of(req: &Map<String, Value>) -> Result<Option<Input>, String> {
     let given: Vec<&str> = ["omega", "bytes", "schedule", "v"]
         .into_iter()
         .filter(|k| req.get(*k).is_some_and(|v| !v.is_null()))
@@ -86,16 +102,33 @@ pub(crate) fn scenario(req: &Map<String, Value>) -> Result<Scenario, String> {
         ));
     }
     let sim_err = |e: tracksim_core::SimError| e.to_string();
+    // a target needs both of its values, whatever else is given
+    let target = match (
+        req.get("v").filter(|v| !v.is_null()),
+        req.get("rho").filter(|v| !v.is_null()),
+    ) {
+        (Some(v), Some(rho)) => Some((number(v, "v")?, number(rho, "rho")?)),
+        (None, None) => None,
+        _ => return Err("a target run needs both v (m/s) and rho (m)".into()),
+    };
+    if let Some((v, rho)) = target {
+        Target::check(v, rho).map_err(sim_err)?;
+        return Ok(Some(Input::Target(Target {
+            speed_m_s: v,
+            radius_m: rho,
+            table: None,
+        })));
+    }
     if let Some(om) = req.get("omega").filter(|v| !v.is_null()) {
         let r = rows(&json!([om]), "omega", 2)?;
-        sc.input = Input::Sprockets(
+        return Ok(Some(Input::Sprockets(
             SprocketSchedule::new(vec![SchedulePoint {
                 t_s: 0.0,
                 omega_l_rad_s: r[0][0],
                 omega_r_rad_s: r[0][1],
             }])
             .map_err(sim_err)?,
-        );
+        )));
     }
     if let Some(b) = req.get("bytes").filter(|v| !v.is_null()) {
         // (ch2, ch4), or rows (t, ch2, ch4) each held until the next
@@ -117,7 +150,9 @@ pub(crate) fn scenario(req: &Map<String, Value>) -> Result<Scenario, String> {
                 }]
             }
         };
-        sc.input = Input::Bytes(ByteSchedule::new(points).map_err(sim_err)?);
+        return Ok(Some(Input::Bytes(
+            ByteSchedule::new(points).map_err(sim_err)?,
+        )));
     }
     if let Some(s) = req.get("schedule").filter(|v| !v.is_null()) {
         let points = rows(s, "schedule (rows t, w_l, w_r)", 3)?
@@ -128,30 +163,9 @@ pub(crate) fn scenario(req: &Map<String, Value>) -> Result<Scenario, String> {
                 omega_r_rad_s: p[2],
             })
             .collect();
-        sc.input = Input::Sprockets(SprocketSchedule::new(points).map_err(sim_err)?);
+        return Ok(Some(Input::Sprockets(
+            SprocketSchedule::new(points).map_err(sim_err)?,
+        )));
     }
-    match (
-        req.get("v").filter(|v| !v.is_null()),
-        req.get("rho").filter(|v| !v.is_null()),
-    ) {
-        (Some(v), Some(rho)) => {
-            let (v, rho) = (number(v, "v")?, number(rho, "rho")?);
-            Target::check(v, rho).map_err(sim_err)?;
-            sc.input = Input::Target(Target {
-                speed_m_s: v,
-                radius_m: rho,
-                table: None,
-            });
-        }
-        (None, None) => {}
-        _ => return Err("a target run needs both v (m/s) and rho (m)".into()),
-    }
-    sc.config.validate().map_err(|e| e.to_string())?;
-    if let Some(g) = req.get("ground").filter(|v| !v.is_null()) {
-        let g: tracksim_core::ground::Ground =
-            serde_json::from_value(g.clone()).map_err(|e| format!("ground: {e}"))?;
-        g.check().map_err(|e| format!("ground: {e}"))?;
-        sc.ground = Some(g);
-    }
-    Ok(sc)
+    Ok(None)
 }
