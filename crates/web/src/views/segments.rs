@@ -53,7 +53,7 @@ fn histogram(values: &[f64], width: f64) -> Vec<Bar> {
 /// Draw the view.
 pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewState) {
     egui::ScrollArea::both().show(ui, |ui| {
-        let Some(st) = session.segments() else {
+        if session.segments().is_none() {
             ui.label(
                 "Load a log of many runs (Open CSV… or drop a file) with a column that tells them apart \
                  (window, segment, run, episode, trial, lap, ...), as in data/warthog-drive/windows-train.csv. \
@@ -61,134 +61,169 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewSt
                  the preset warthog is that robot.",
             );
             return;
-        };
-        let (name, n, column, header, drive) = (
-            st.name.clone(),
-            st.len(),
-            st.column.clone(),
-            st.header.clone(),
-            st.drive,
-        );
-        ui.label(format!("{name}: {n} segments by `{column}`"));
-        let mut new_column = None;
-        let mut new_drive = None;
-        ui.horizontal_wrapped(|ui| {
-            egui::ComboBox::from_label("segment column")
-                .selected_text(column.as_str())
-                .show_ui(ui, |ui| {
-                    for h in &header {
-                        if ui.selectable_label(*h == column, h.as_str()).clicked() {
-                            new_column = Some(h.clone());
-                        }
-                    }
-                    if ui.selectable_label(false, "none (one run)").clicked() {
-                        new_column = Some(String::new());
-                    }
-                });
-            ui.label("driven by");
-            for (d, label) in [
-                (DriveFromLog::Measured, "measured wheel speeds"),
-                (DriveFromLog::Commanded, "commanded speeds"),
-                (DriveFromLog::Scenario, "the controls' input"),
-            ] {
-                if ui.selectable_label(drive == d, label).clicked() && drive != d {
-                    new_drive = Some(d);
-                }
-            }
-        });
-        if let Some(c) = new_column {
-            if let Err(e) = session.set_segment_column(&c) {
-                session.report(e);
-            }
-            return;
         }
-        if let Some(d) = new_drive {
-            if let Err(e) = session.set_segment_drive(d) {
-                session.report(e);
-            }
-            state.free.clear();
+        if !choices(ui, session, state) {
+            return;
         }
         if session.update_segment_figures() {
             ui.ctx().request_repaint();
         }
-        let Some(st) = session.segments() else {
-            return;
-        };
-        let done = st.figures_done();
-        if done < 1.0 {
-            ui.label(format!("error figures: {:.0} % of the segments", 100.0 * done));
-        }
-        if let Some(s) = st.summary() {
-            ui.label(
-                RichText::new(format!(
-                    "end error: median {:.3} m, mean {:.3} m; end heading error: {}; RMS: median {:.3} m ({} segments)",
-                    s.end_error_m.median,
-                    s.end_error_m.mean,
-                    s.end_yaw_error_rad.map_or("-".to_string(), |y| format!(
-                        "median {:.3} rad, mean {:.3} rad",
-                        y.median, y.mean
-                    )),
-                    s.rms_m.median,
-                    s.segments
-                ))
-                .strong(),
-            );
-        }
-        let rows = st.rows().to_vec();
-        let selected = st.selected;
-        let ends: Vec<f64> = rows
-            .iter()
-            .filter_map(|r| r.as_ref().ok().map(|e| e.end_error_m))
-            .collect();
         let width = ui.available_width();
-        readable(Plot::new("segments-histogram"), "end position error (m)", "segments")
-            .height(160.0)
-            .width(width)
-            .show(ui, |p| {
-                p.bar_chart(BarChart::new("end errors", histogram(&ends, 0.05)).color(PREDICTED));
+        if let Some(pick) = figures(ui, session, width) {
+            session.select_segment(pick);
+        }
+        overlay(ui, session, width);
+        fit(ui, session, state);
+    });
+}
+
+/// The log's name, the segment column and what drives the runs; false when a choice changed
+/// (the segments are read again).
+fn choices(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewState) -> bool {
+    let Some(st) = session.segments() else {
+        return false;
+    };
+    let (name, n, column, header, drive) = (
+        st.name.clone(),
+        st.len(),
+        st.column.clone(),
+        st.header.clone(),
+        st.drive,
+    );
+    ui.label(format!("{name}: {n} segments by `{column}`"));
+    let mut new_column = None;
+    let mut new_drive = None;
+    ui.horizontal_wrapped(|ui| {
+        egui::ComboBox::from_label("segment column")
+            .selected_text(column.as_str())
+            .show_ui(ui, |ui| {
+                for h in &header {
+                    if ui.selectable_label(*h == column, h.as_str()).clicked() {
+                        new_column = Some(h.clone());
+                    }
+                }
+                if ui.selectable_label(false, "none (one run)").clicked() {
+                    new_column = Some(String::new());
+                }
             });
-        let mut pick = None;
-        ui.collapsing(format!("the {} segments", rows.len()), |ui| {
-            egui::ScrollArea::vertical()
-                .id_salt("segments-list")
-                .max_height(220.0)
-                .show(ui, |ui| {
-                    egui::Grid::new("segments-grid").striped(true).show(ui, |ui| {
+        ui.label("driven by");
+        for (d, label) in [
+            (DriveFromLog::Measured, "measured wheel speeds"),
+            (DriveFromLog::Commanded, "commanded speeds"),
+            (DriveFromLog::Scenario, "the controls' input"),
+        ] {
+            if ui.selectable_label(drive == d, label).clicked() && drive != d {
+                new_drive = Some(d);
+            }
+        }
+    });
+    if let Some(c) = new_column {
+        if let Err(e) = session.set_segment_column(&c) {
+            session.report(e);
+        }
+        return false;
+    }
+    if let Some(d) = new_drive {
+        if let Err(e) = session.set_segment_drive(d) {
+            session.report(e);
+        }
+        state.free.clear();
+    }
+    true
+}
+
+/// The summary of the end errors, their histogram and the list of segments; the segment clicked
+/// in the list, if any.
+fn figures(ui: &mut egui::Ui, session: &Session, width: f32) -> Option<usize> {
+    let st = session.segments()?;
+    let done = st.figures_done();
+    if done < 1.0 {
+        ui.label(format!(
+            "error figures: {:.0} % of the segments",
+            100.0 * done
+        ));
+    }
+    if let Some(s) = st.summary() {
+        ui.label(
+            RichText::new(format!(
+                "end error: median {:.3} m, mean {:.3} m; end heading error: {}; RMS: median {:.3} m ({} segments)",
+                s.end_error_m.median,
+                s.end_error_m.mean,
+                s.end_yaw_error_rad.map_or("-".to_string(), |y| format!(
+                    "median {:.3} rad, mean {:.3} rad",
+                    y.median, y.mean
+                )),
+                s.rms_m.median,
+                s.segments
+            ))
+            .strong(),
+        );
+    }
+    let rows = st.rows();
+    let ends: Vec<f64> = rows
+        .iter()
+        .filter_map(|r| r.as_ref().ok().map(|e| e.end_error_m))
+        .collect();
+    readable(
+        Plot::new("segments-histogram"),
+        "end position error (m)",
+        "segments",
+    )
+    .height(160.0)
+    .width(width)
+    .show(ui, |p| {
+        p.bar_chart(BarChart::new("end errors", histogram(&ends, 0.05)).color(PREDICTED));
+    });
+    let mut pick = None;
+    ui.collapsing(format!("the {} segments", rows.len()), |ui| {
+        egui::ScrollArea::vertical()
+            .id_salt("segments-list")
+            .max_height(220.0)
+            .show(ui, |ui| {
+                egui::Grid::new("segments-grid")
+                    .striped(true)
+                    .show(ui, |ui| {
                         for h in ["id", "end error (m)", "end heading (rad)", "RMS (m)"] {
                             ui.label(RichText::new(h).strong());
                         }
                         ui.end_row();
                         for (k, r) in rows.iter().enumerate() {
-                            match r {
-                                Ok(e) => {
-                                    if ui.selectable_label(k == selected, e.id.as_str()).clicked() {
-                                        pick = Some(k);
-                                    }
-                                    ui.label(format!("{:.3}", e.end_error_m));
-                                    ui.label(
-                                        e.end_yaw_error_rad
-                                            .map_or("-".into(), |y| format!("{y:.3}")),
-                                    );
-                                    ui.label(format!("{:.3}", e.rms_m));
-                                }
-                                Err(why) => {
-                                    ui.label(format!("{}", k + 1));
-                                    ui.colored_label(crate::palette::ERROR, why);
-                                    ui.label("");
-                                    ui.label("");
-                                }
-                            }
+                            segment_row(ui, k, r, k == st.selected, &mut pick);
                             ui.end_row();
                         }
                     });
-                });
-        });
-        if let Some(k) = pick {
-            session.select_segment(k);
-        }
-        overlay(ui, session, width);
-        fit(ui, session, state);
+            });
     });
+    pick
+}
+
+/// One segment's row of the list: its id (a click picks it) and its figures, or why it has none.
+fn segment_row(
+    ui: &mut egui::Ui,
+    k: usize,
+    r: &Result<tracksim_core::segment_errors::SegmentErrors, String>,
+    selected: bool,
+    pick: &mut Option<usize>,
+) {
+    match r {
+        Ok(e) => {
+            if ui.selectable_label(selected, e.id.as_str()).clicked() {
+                *pick = Some(k);
+            }
+            ui.label(format!("{:.3}", e.end_error_m));
+            ui.label(
+                e.end_yaw_error_rad
+                    .map_or("-".into(), |y| format!("{y:.3}")),
+            );
+            ui.label(format!("{:.3}", e.rms_m));
+        }
+        Err(why) => {
+            ui.label(format!("{}", k + 1));
+            ui.colored_label(crate::palette::ERROR, why);
+            ui.label("");
+            ui.label("");
+        }
+    }
 }
 
 /// The selected segment, measured and predicted.
