@@ -35,8 +35,19 @@ fn keyboard(ui: &egui::Ui) -> Option<(f64, f64)> {
 /// Draw the view and advance the live run by this frame's time.
 pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState) {
     ui.heading("Drive it: keyboard (arrows or WASD), the stick or a gamepad, as an RC transmitter");
-    let config = session.settings().config;
-    let ground = session.settings().ground.clone();
+    buttons(ui, session);
+    let (throttle, steering) = sticks(ui, session, state);
+    let dt = f64::from(ui.input(|i| i.stable_dt));
+    session.drive_for(dt, throttle, steering);
+    if session.drive_mut().running {
+        ui.ctx().request_repaint();
+    }
+    driven(ui, session);
+}
+
+/// Start or Pause, Reset, slow motion, the export of the driven bytes, and the transmitter's
+/// settings.
+fn buttons(ui: &mut egui::Ui, session: &mut Session) {
     ui.horizontal_wrapped(|ui| {
         let label = if session.drive_mut().running {
             "Pause"
@@ -78,7 +89,12 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState
             ui.add(egui::Slider::new(&mut t.dead_band, 0.0..=0.3).text("dead band"));
         });
     }
-    // the on-screen stick: a square pad, dragged
+}
+
+/// The on-screen stick, and where the sticks are: the keys first, then the on-screen stick while
+/// it is held, then a gamepad; the pad shows them whatever moves them. Returns (throttle,
+/// steering) in [-1, 1].
+fn sticks(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState) -> (f64, f64) {
     let (rect, resp) = ui.allocate_exact_size(egui::vec2(120.0, 120.0), egui::Sense::drag());
     if let Some(p) = resp.interact_pointer_pos() {
         let c = rect.center();
@@ -89,7 +105,6 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState
     } else {
         state.stick = [0.0, 0.0];
     }
-    // the keys first, then the on-screen stick while it is held, then a gamepad
     let held = resp.is_pointer_button_down_on();
     let (source, (throttle, steering)) = if let Some(k) = keyboard(ui) {
         ("keyboard", k)
@@ -104,7 +119,6 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState
         ("", (0.0, 0.0))
     };
     session.drive_mut().source = source;
-    // the pad shows the sticks whatever moves them: the keys and a gamepad too
     let painter = ui.painter_at(rect);
     painter.rect_stroke(rect, 6.0, (1.0, Color32::GRAY), egui::StrokeKind::Inside);
     let knob = rect.center()
@@ -113,11 +127,13 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut DriveViewState
             -throttle as f32 * rect.height() / 2.0,
         );
     painter.circle_filled(knob, 10.0, crate::palette::PREDICTION);
-    let dt = f64::from(ui.input(|i| i.stable_dt));
-    session.drive_for(dt, throttle, steering);
-    if session.drive_mut().running {
-        ui.ctx().request_repaint();
-    }
+    (throttle, steering)
+}
+
+/// The driven state and the camera that follows the vehicle on its trail.
+fn driven(ui: &mut egui::Ui, session: &Session) {
+    let config = session.settings().config;
+    let ground = session.settings().ground.clone();
     let d = session.drive();
     let [ch2, ch4] = d.bytes;
     if d.running && d.realtime < 0.95 {
