@@ -253,9 +253,78 @@ fn ground_map(ui: &mut egui::Ui, session: &mut Session) {
     }
 }
 
-/// The control panel.
+/// The sliders of the soil, the vehicle, the slope, the run and the drive train: key and label.
+const SOIL: &[(&str, &str)] = &[
+    ("c", "c cohesion"),
+    ("phi", "φ friction angle"),
+    ("K", "K shear modulus"),
+    ("mu_x", "μ_x resistance"),
+    ("mu_y", "μ_y lateral friction"),
+];
+const VEHICLE: &[(&str, &str)] = &[
+    ("m", "m mass"),
+    ("I", "I yaw inertia"),
+    ("b", "b half track"),
+    ("l", "l half length"),
+    ("r", "r sprocket radius"),
+    ("A", "A contact area"),
+    ("V0", "V0 initial speed"),
+];
+const SLOPE: &[(&str, &str)] = &[
+    ("grade", "grade (rise/run)"),
+    ("grade_dir", "uphill direction"),
+];
+const RUN: &[(&str, &str)] = &[
+    ("t_end", "duration"),
+    ("dt", "RK4 step"),
+    ("v_eps", "stick-band speed"),
+];
+const DRIVE_TRAIN: &[(&str, &str)] = &[
+    ("V_batt", "battery"),
+    ("R_a", "armature resistance"),
+    ("k_e", "back-EMF constant"),
+    ("k_t", "torque constant"),
+    ("N", "gear ratio"),
+    ("eta", "gear efficiency"),
+    ("dead_band", "channel dead band"),
+];
+
+fn params(ui: &mut egui::Ui, session: &mut Session, keys: &[(&str, &str)]) {
+    for (key, label) in keys {
+        param(ui, session, key, label);
+    }
+}
+
+/// Draw the controls panel.
 pub fn show(ui: &mut egui::Ui, session: &mut Session) {
     ui.heading("Input");
+    input(ui, session);
+    ui.separator();
+    ui.heading("Soil");
+    soil(ui, session);
+    ui.separator();
+    ui.heading("Vehicle");
+    params(ui, session, VEHICLE);
+    ui.separator();
+    ui.heading("Slope");
+    params(ui, session, SLOPE);
+    ui.separator();
+    ui.heading("Run");
+    params(ui, session, RUN);
+    switches(ui, session);
+    // open while a lesson's step asks to move one of its controls
+    let wanted = session
+        .lesson()
+        .is_some_and(|p| DRIVE_TRAIN.iter().any(|(k, _)| *k == p.current().control));
+    egui::CollapsingHeader::new("Drive train (byte and target runs)")
+        .open(wanted.then_some(true))
+        .show(ui, |ui| params(ui, session, DRIVE_TRAIN));
+    ui.separator();
+    super::measurements::show(ui, session);
+}
+
+/// The input mode, a timed schedule if one drives the run, and the mode's sliders.
+fn input(ui: &mut egui::Ui, session: &mut Session) {
     let mode = session.settings().mode;
     ui.horizontal_wrapped(|ui| {
         let has_induction = session.settings().has_induction();
@@ -286,9 +355,10 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
         }
     }
     ui.add_enabled_ui(schedule.is_none(), |ui| input_sliders(ui, session, mode));
+}
 
-    ui.separator();
-    ui.heading("Soil");
+/// The soil preset, the ground map, the soil's sliders and its Bekker values where it has them.
+fn soil(ui: &mut egui::Ui, session: &mut Session) {
     let soil_name = session.settings().soil.clone();
     egui::ComboBox::from_label("soil preset")
         .selected_text(&soil_name)
@@ -304,11 +374,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
             }
         });
     ground_map(ui, session);
-    param(ui, session, "c", "c cohesion");
-    param(ui, session, "phi", "φ friction angle");
-    param(ui, session, "K", "K shear modulus");
-    param(ui, session, "mu_x", "μ_x resistance");
-    param(ui, session, "mu_y", "μ_y lateral friction");
+    params(ui, session, SOIL);
     if let Some(b) = session.settings().config.params.soil.bekker {
         ui.label(
             RichText::new(format!(
@@ -318,66 +384,28 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
             .small(),
         );
     }
+}
 
-    ui.separator();
-    ui.heading("Vehicle");
-    param(ui, session, "m", "m mass");
-    param(ui, session, "I", "I yaw inertia");
-    param(ui, session, "b", "b half track");
-    param(ui, session, "l", "l half length");
-    param(ui, session, "r", "r sprocket radius");
-    param(ui, session, "A", "A contact area");
-    param(ui, session, "V0", "V0 initial speed");
-
-    ui.separator();
-    ui.heading("Slope");
-    param(ui, session, "grade", "grade (rise/run)");
-    param(ui, session, "grade_dir", "uphill direction");
-
-    ui.separator();
-    ui.heading("Run");
-    param(ui, session, "t_end", "duration");
-    param(ui, session, "dt", "RK4 step");
-    param(ui, session, "v_eps", "stick-band speed");
-    {
-        let s = &mut *session;
-        let mut adaptive = s.settings().config.run.integrator == config::IntegratorKind::Adaptive;
-        let r = ui.checkbox(
-            &mut adaptive,
-            "adaptive integrator (byte and target runs always use it)",
-        );
-        let mut printed = !s.settings().config.params.velocity_coupling;
-        let r2 = ui
-            .checkbox(&mut printed, "paper A's eqs 1-2 as printed (no v w, u w terms)")
-            .on_hover_text("teaching option: without the coupling terms v stays 0 and the turning centre never shifts");
-        if r.changed() {
-            s.set_integrator(if adaptive {
-                config::IntegratorKind::Adaptive
-            } else {
-                config::IntegratorKind::Rk4
-            });
-        }
-        if r2.changed() {
-            let _ = s.set_param("as_printed", if printed { 1.0 } else { 0.0 });
-        }
-    }
-    // open while a lesson's step asks to move one of its controls
-    const DRIVE_TRAIN: [&str; 7] = ["V_batt", "R_a", "k_e", "k_t", "N", "eta", "dead_band"];
-    let wanted = session
-        .lesson()
-        .is_some_and(|p| DRIVE_TRAIN.contains(&p.current().control.as_str()));
-    egui::CollapsingHeader::new("Drive train (byte and target runs)")
-        .open(wanted.then_some(true))
-        .show(ui, |ui| {
-            param(ui, session, "V_batt", "battery");
-            param(ui, session, "R_a", "armature resistance");
-            param(ui, session, "k_e", "back-EMF constant");
-            param(ui, session, "k_t", "torque constant");
-            param(ui, session, "N", "gear ratio");
-            param(ui, session, "eta", "gear efficiency");
-            param(ui, session, "dead_band", "channel dead band");
+/// The integrator and paper A's equations as printed.
+fn switches(ui: &mut egui::Ui, session: &mut Session) {
+    let s = &mut *session;
+    let mut adaptive = s.settings().config.run.integrator == config::IntegratorKind::Adaptive;
+    let r = ui.checkbox(
+        &mut adaptive,
+        "adaptive integrator (byte and target runs always use it)",
+    );
+    let mut printed = !s.settings().config.params.velocity_coupling;
+    let r2 = ui
+        .checkbox(&mut printed, "paper A's eqs 1-2 as printed (no v w, u w terms)")
+        .on_hover_text("teaching option: without the coupling terms v stays 0 and the turning centre never shifts");
+    if r.changed() {
+        s.set_integrator(if adaptive {
+            config::IntegratorKind::Adaptive
+        } else {
+            config::IntegratorKind::Rk4
         });
-
-    ui.separator();
-    super::measurements::show(ui, session);
+    }
+    if r2.changed() {
+        let _ = s.set_param("as_printed", if printed { 1.0 } else { 0.0 });
+    }
 }
