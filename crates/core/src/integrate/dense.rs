@@ -74,6 +74,28 @@ fn hermite_basis(s: f64) -> [f64; 4] {
 }
 
 impl DenseStep {
+    /// The zero-length step at the start `(t0, y0)` of an integration of `sys`, its end rates
+    /// evaluated (the dynamic states' and the quadratures').
+    pub(crate) fn at_start<S: OdeSystem + ?Sized>(sys: &S, t0: f64, y0: &[f64]) -> Self {
+        let n = sys.dim();
+        let q = sys.quadrature_len();
+        let mut st = DenseStep {
+            t0,
+            t1: t0,
+            n,
+            quadrature: q,
+            y0: [0.0; MAX_STATES],
+            f0: [0.0; MAX_STATES],
+            y1: [0.0; MAX_STATES],
+            f1: [0.0; MAX_STATES],
+            node_rates: None,
+        };
+        st.y1[..n].copy_from_slice(&y0[..n]);
+        sys.rhs(t0, &st.y1[..n], &mut st.f1[..n]);
+        sys.quadrature_rates(t0, &st.y1[..n], &mut st.f1[..q]);
+        st
+    }
+
     /// The Hermite interpolant of components `range` at `t` into `out[range]`.
     fn hermite_of(&self, t: f64, range: core::ops::Range<usize>, out: &mut [f64]) {
         let h = self.t1 - self.t0;

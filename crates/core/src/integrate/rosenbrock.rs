@@ -348,6 +348,24 @@ struct Start<'a> {
     tder: &'a [f64; MAX_STATES],
 }
 
+/// The pose's increment over the step `st` (3-point Gauss) and its error ratio: the difference
+/// from the rule over the step's two halves, scaled by `atol + rtol |dX|` with `dX` the step's
+/// displacement.
+fn pose_error<S: OdeSystem + ?Sized>(
+    sys: &S,
+    st: &mut DenseStep,
+    opt: &Options,
+) -> ([f64; MAX_STATES], f64) {
+    let q = st.quadrature;
+    let (inc, qerr) = st.quadrature_with_error(sys);
+    let mut disp2 = 0.0;
+    for i in 0..q {
+        disp2 += inc[i] * inc[i];
+    }
+    let qsc = opt.atol + opt.rtol * crate::float::sqrt(disp2);
+    (inc, worst_ratio((0..q).map(|i| qerr[i].abs() / qsc)))
+}
+
 /// What an attempt writes besides the dense step: the factored `W` with its pivots, and on
 /// success the rates at the step's end.
 struct Work {
@@ -457,13 +475,7 @@ fn attempt<S: OdeSystem + ?Sized>(
     st.y1 = ynew;
     st.f1 = f2;
     dense_slopes(st, d, &ks, inv_h);
-    let (inc, qerr) = st.quadrature_with_error(sys);
-    let mut disp2 = 0.0;
-    for i in 0..q {
-        disp2 += inc[i] * inc[i];
-    }
-    let qsc = opt.atol + opt.rtol * crate::float::sqrt(disp2);
-    let qe = worst_ratio((0..q).map(|i| qerr[i].abs() / qsc));
+    let (inc, qe) = pose_error(sys, st, opt);
     if !qe.is_finite() {
         return Attempt::Retry(h * 0.25);
     }
@@ -509,20 +521,7 @@ where
         timed: sys.time_dependent(),
         reads_q: q > 0 && sys.rates_read_quadratures(),
     };
-    let mut st = DenseStep {
-        t0,
-        t1: t0,
-        n,
-        quadrature: q,
-        y0: [0.0; MAX_STATES],
-        f0: [0.0; MAX_STATES],
-        y1: [0.0; MAX_STATES],
-        f1: [0.0; MAX_STATES],
-        node_rates: None,
-    };
-    st.y1[..n].copy_from_slice(&y0[..n]);
-    sys.rhs(t0, &st.y1[..n], &mut st.f1[..n]);
-    sys.quadrature_rates(t0, &st.y1[..n], &mut st.f1[..q]);
+    let mut st = DenseStep::at_start(sys, t0, y0);
     // the rates at the step's start (the step's own dense output keeps its interpolant's slopes)
     let mut rates = st.f1;
     let mut stats = Stats {
