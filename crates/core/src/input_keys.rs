@@ -130,6 +130,18 @@ pub const NEUTRAL_BYTE: f64 = 128.0;
 /// The largest channel byte.
 pub const MAX_BYTE: f64 = 255.0;
 
+/// Why `value` of the channel `name` is not a byte (`0..=255`, finite), or `None` when it is: the
+/// one byte rule of byte schedules, characterisation tables and a controller's output.
+pub fn not_a_byte(name: &str, value: f64) -> Option<String> {
+    (!(value.is_finite() && (0.0..=MAX_BYTE).contains(&value))).then(|| {
+        alloc::format!(
+            "{name} = {} is not a byte 0..={}",
+            num(value),
+            num(MAX_BYTE)
+        )
+    })
+}
+
 /// The input key named `key`.
 pub fn input_key(key: &str) -> Option<&'static InputKey> {
     INPUT_KEYS.iter().find(|k| k.key == key)

@@ -342,14 +342,9 @@ impl CharTable {
             };
             let byte = |c: usize| -> Result<f64, SimError> {
                 let v = get(c)?;
-                if (0.0..=255.0).contains(&v) {
-                    Ok(v)
-                } else {
-                    Err(input(format!(
-                        "table line {n}, column `{}`: {} is not a byte 0..=255",
-                        names[c],
-                        crate::config::num(v)
-                    )))
+                match crate::input_keys::not_a_byte(&names[c], v) {
+                    None => Ok(v),
+                    Some(e) => Err(input(format!("table line {n}, column `{}`: {e}", names[c]))),
                 }
             };
             let finite = |c: usize| -> Result<f64, SimError> {

@@ -50,10 +50,8 @@ impl ByteSchedule {
     /// time before the last knot or a value that is not a byte.
     pub fn hold_from(&mut self, t_s: f64, ch2: f64, ch4: f64) -> Result<(), SimError> {
         for (name, v) in [("ch2", ch2), ("ch4", ch4)] {
-            if !(v.is_finite() && (0.0..=255.0).contains(&v)) {
-                return Err(SimError::Input {
-                    what: format!("{name} = {} is not a byte 0..=255", crate::config::num(v)),
-                });
+            if let Some(what) = crate::input_keys::not_a_byte(name, v) {
+                return Err(SimError::Input { what });
             }
         }
         let last = self.points.len() - 1;
@@ -88,13 +86,9 @@ impl ByteSchedule {
         }
         for (k, p) in points.iter().enumerate() {
             for (name, v) in [("ch2", p.ch2), ("ch4", p.ch4)] {
-                if !(v.is_finite() && (0.0..=255.0).contains(&v)) {
+                if let Some(e) = crate::input_keys::not_a_byte(name, v) {
                     return Err(SimError::Input {
-                        what: format!(
-                            "byte schedule {}: {name} = {} is not a byte 0..=255",
-                            place(k),
-                            crate::config::num(v)
-                        ),
+                        what: format!("byte schedule {}: {e}", place(k)),
                     });
                 }
             }

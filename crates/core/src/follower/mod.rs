@@ -198,7 +198,8 @@ pub fn follow(
             (libm::round(r.ch2), libm::round(r.ch4))
         };
         if let Some(b) = sim.bytes_mut() {
-            b.hold_from(t, ch2.clamp(0.0, 255.0), ch4.clamp(0.0, 255.0))?;
+            let max = crate::input_keys::MAX_BYTE;
+            b.hold_from(t, ch2.clamp(0.0, max), ch4.clamp(0.0, max))?;
         }
         sim.refresh_sample_now();
         k += 1;
