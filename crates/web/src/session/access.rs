@@ -17,7 +17,7 @@ impl Session {
 
     /// The loaded measurements with their error figures.
     pub fn overlays(&self) -> &[Overlay] {
-        &self.overlays
+        &self.logs.overlays
     }
 
     /// The playback time, s.
@@ -37,29 +37,29 @@ impl Session {
 
     /// Wall time of the last recompute, ms.
     pub fn recompute_ms(&self) -> f64 {
-        self.recompute_ms
+        self.metrics.recompute_ms
     }
 
     /// Note the CPU time of the last UI frame, ms (the hook's `state()` reports it).
     pub fn set_frame_ms(&mut self, ms: f64) {
-        self.frame_ms = ms;
+        self.metrics.frame_ms = ms;
     }
 
     /// Note where a control is on screen (CSS pixels `[x, y, w, h]`; the hook's `state()` reports
     /// them so that a test can click them).
     pub fn record_rect(&mut self, name: &str, rect: [f32; 4]) {
-        self.ui_rects.insert(name.into(), rect);
+        self.metrics.ui_rects.insert(name.into(), rect);
     }
 
     /// Forget every recorded rectangle (the start of a frame: what a frame does not draw is not
     /// on screen).
     pub fn clear_rects(&mut self) {
-        self.ui_rects.clear();
+        self.metrics.ui_rects.clear();
     }
 
     /// Where a control was last drawn (see [`Session::record_rect`]).
     pub fn ui_rect(&self, name: &str) -> Option<[f32; 4]> {
-        self.ui_rects.get(name).copied()
+        self.metrics.ui_rects.get(name).copied()
     }
 
     /// Choose the input mode (sprocket speeds, channel bytes, desired speed and radius, paper
@@ -94,25 +94,25 @@ impl Session {
 
     /// A log waiting for the user to name its time, x and y columns, if any.
     pub fn pending_columns(&self) -> Option<&PendingColumns> {
-        self.pending_columns.as_ref()
+        self.logs.pending_columns.as_ref()
     }
 
     /// Change the column choice of the waiting log (read with [`Session::load_csv_with`]).
     pub fn choose_columns(&mut self, choice: tracksim_core::measurement::columns::ColumnChoice) {
-        if let Some(p) = self.pending_columns.as_mut() {
+        if let Some(p) = self.logs.pending_columns.as_mut() {
             p.choice = choice;
         }
     }
 
     /// Give up the waiting log (and its message).
     pub fn cancel_columns(&mut self) {
-        self.pending_columns = None;
+        self.logs.pending_columns = None;
         self.last_error = None;
     }
 
     /// The column choices remembered per header (kept by the app between visits).
     pub fn column_memory(&self) -> &[(String, tracksim_core::measurement::columns::ColumnChoice)] {
-        &self.column_memory
+        &self.logs.column_memory
     }
 
     /// Restore remembered column choices.
@@ -120,7 +120,7 @@ impl Session {
         &mut self,
         memory: Vec<(String, tracksim_core::measurement::columns::ColumnChoice)>,
     ) {
-        self.column_memory = memory;
+        self.logs.column_memory = memory;
     }
 
     /// The inputs of paper B's drive-motor sizing form.

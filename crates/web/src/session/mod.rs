@@ -77,16 +77,10 @@ pub const ERROR_POINTS_PER_FRAME: usize = 10_000;
 /// The app's state.
 #[derive(Debug)]
 pub struct Session {
-    /// The overlays' error figures are for an older run.
-    errors_dirty: bool,
     /// A run was computed since the last [`Session::end_frame`].
     recomputed: bool,
-    /// The error figures being computed across frames: overlay, next point, sums so far.
-    error_job: Option<(usize, usize, tracksim_core::metrics::ErrorSums)>,
-    /// A log waiting for the user to say which column is time, x and y.
-    pending_columns: Option<PendingColumns>,
-    /// Column choices remembered by header (persisted with the settings).
-    column_memory: Vec<(String, tracksim_core::measurement::columns::ColumnChoice)>,
+    /// The measured logs over the run, their error figures and the column choices.
+    logs: overlays::Logs,
     /// What the user has set.
     settings: Settings,
     /// The last run that succeeded (what is on screen).
@@ -95,20 +89,12 @@ pub struct Session {
     run_settings: Option<Settings>,
     /// The last error message (bad input, failed run), shown inline.
     last_error: Option<SessionError>,
-    /// Loaded measurements.
-    overlays: Vec<Overlay>,
-    /// The table for mode (c), with the key it was computed for.
-    table: Option<(Config, CharTable)>,
-    /// A table being computed.
-    table_job: Option<tracksim_core::controller::TableJob>,
+    /// The inverse database of the target mode: its table and the one being computed.
+    inverse: InverseTable,
     /// Playback time, s.
     playback_t: f64,
-    /// Wall time of the last recompute, ms.
-    recompute_ms: f64,
-    /// CPU time of the last UI frame (layout and tessellation), ms, as eframe reports it.
-    frame_ms: f64,
-    /// Screen rectangles (CSS pixels: x, y, width, height) of a few controls, for automation.
-    ui_rects: std::collections::BTreeMap<String, [f32; 4]>,
+    /// How long the last run and frame took, and where a few controls are on screen.
+    metrics: FrameMetrics,
     /// Inputs of paper B's drive-motor sizing form.
     sizing: tracksim_core::sizing::SizingInputs,
     /// A long run being computed a slice per frame, with the settings it is for.
@@ -177,6 +163,25 @@ pub struct EndPoint {
     pub psi: f64,
 }
 
+/// The inverse database of the target mode (paper A's characterisation table), with the
+/// configuration it was computed for, and the one being computed a few points per frame.
+#[derive(Debug, Default)]
+struct InverseTable {
+    table: Option<(Config, CharTable)>,
+    job: Option<tracksim_core::controller::TableJob>,
+}
+
+/// How long the work of the last run and frame took, and where a few controls are on screen.
+#[derive(Debug, Default)]
+struct FrameMetrics {
+    /// Wall time of the last recompute, ms.
+    recompute_ms: f64,
+    /// CPU time of the last UI frame (layout and tessellation), ms, as eframe reports it.
+    frame_ms: f64,
+    /// Screen rectangles (CSS pixels: x, y, width, height) of a few controls, for automation.
+    ui_rects: std::collections::BTreeMap<String, [f32; 4]>,
+}
+
 impl Default for Session {
     fn default() -> Self {
         Self::new(Settings::default())
@@ -191,18 +196,11 @@ impl Session {
             run: None,
             run_settings: None,
             last_error: None,
-            overlays: Vec::new(),
-            pending_columns: None,
-            column_memory: Vec::new(),
-            errors_dirty: false,
+            logs: Default::default(),
             recomputed: false,
-            error_job: None,
-            table: None,
-            table_job: None,
+            inverse: Default::default(),
             playback_t: 0.0,
-            recompute_ms: 0.0,
-            frame_ms: 0.0,
-            ui_rects: Default::default(),
+            metrics: Default::default(),
             sizing: Default::default(),
             pending: None,
             path_fit: Default::default(),
@@ -262,7 +260,7 @@ impl Session {
 
     /// Fraction of the characterisation table done, if one is being computed.
     pub fn table_progress(&self) -> Option<f64> {
-        self.table_job.as_ref().map(|j| j.progress())
+        self.inverse.job.as_ref().map(|j| j.progress())
     }
 
     /// Bring the run up to date with the settings. Sprocket and byte runs are recomputed at once;
@@ -280,13 +278,13 @@ impl Session {
         }
         let table = if self.settings.needs_table() {
             let key = self.settings.table_key();
-            match &self.table {
+            match &self.inverse.table {
                 Some((k, t)) if *k == key => Some(t.clone()),
                 _ => {
                     if self.advance_table(key) {
                         return true;
                     }
-                    self.table.as_ref().map(|(_, t)| t.clone())
+                    self.inverse.table.as_ref().map(|(_, t)| t.clone())
                 }
             }
         } else {
@@ -308,14 +306,14 @@ impl Session {
                 .and_then(|sc| sc.simulate().map_err(|e| e.to_string()))
                 .map_err(SessionError::Run)
         };
-        self.recompute_ms = crate::platform::now_ms() - t0;
+        self.metrics.recompute_ms = crate::platform::now_ms() - t0;
         match result {
             Ok(run) => {
                 self.playback_t = self.playback_t.min(run.samples.last().map_or(0.0, |s| s.t));
                 self.run = Some(run);
-                self.errors_dirty = true;
+                self.logs.errors_dirty = true;
                 self.recomputed = true;
-                self.error_job = None;
+                self.logs.error_job = None;
                 if self.overlay_points() <= DEFER_ERRORS_ABOVE_POINTS {
                     self.refresh_errors();
                 }
@@ -379,23 +377,23 @@ impl Session {
 
     /// Advance the table job for `key`; true while it is unfinished.
     fn advance_table(&mut self, key: Config) -> bool {
-        if self.table_job.as_ref().is_none_or(|j| *j.config() != key) {
-            self.table_job = Some(tracksim_core::controller::TableJob::new(
+        if self.inverse.job.as_ref().is_none_or(|j| *j.config() != key) {
+            self.inverse.job = Some(tracksim_core::controller::TableJob::new(
                 &key,
                 Sweep::default(),
             ));
         }
-        let job = self.table_job.as_mut().expect("set above");
+        let job = self.inverse.job.as_mut().expect("set above");
         match job.step(TABLE_POINTS_PER_FRAME) {
             Ok(None) => true,
             Ok(Some(t)) => {
-                self.table_job = None;
-                self.table = Some((key, t));
+                self.inverse.job = None;
+                self.inverse.table = Some((key, t));
                 false
             }
             Err(e) => {
                 self.last_error = Some(SessionError::Run(e.to_string()));
-                self.table_job = None;
+                self.inverse.job = None;
                 self.run_settings = Some(self.settings.clone());
                 false
             }

@@ -3,6 +3,21 @@
 
 use super::*;
 
+/// The measured logs laid over the run, their error figures and the column choices.
+#[derive(Debug, Default)]
+pub(super) struct Logs {
+    /// Loaded measurements.
+    pub(super) overlays: Vec<Overlay>,
+    /// The overlays' error figures are for an older run.
+    pub(super) errors_dirty: bool,
+    /// The error figures being computed across frames: overlay, next point, sums so far.
+    pub(super) error_job: Option<(usize, usize, tracksim_core::metrics::ErrorSums)>,
+    /// A log waiting for the user to say which column is time, x and y.
+    pub(super) pending_columns: Option<PendingColumns>,
+    /// Column choices remembered by header (persisted with the settings).
+    pub(super) column_memory: Vec<(String, tracksim_core::measurement::columns::ColumnChoice)>,
+}
+
 impl Session {
     /// Load a measured run from CSV text; on error the message names the line and column and
     /// every overlay already loaded stays. A log whose time or position columns are not
@@ -52,7 +67,7 @@ impl Session {
                     "{name}: no column recognised as {}: choose them below",
                     missing.join(", ")
                 ));
-                self.pending_columns = Some(PendingColumns {
+                self.logs.pending_columns = Some(PendingColumns {
                     name: name.into(),
                     text: text.into(),
                     header,
@@ -68,10 +83,10 @@ impl Session {
             Ok(m) => {
                 if !columns.picks.is_empty() {
                     let sig = header_signature(text);
-                    self.column_memory.retain(|(h, _)| *h != sig);
-                    self.column_memory.push((sig, columns.clone()));
+                    self.logs.column_memory.retain(|(h, _)| *h != sig);
+                    self.logs.column_memory.push((sig, columns.clone()));
                 }
-                self.pending_columns = None;
+                self.logs.pending_columns = None;
                 let big = m.path.len() + self.overlay_points() > DEFER_ERRORS_ABOVE_POINTS;
                 let error = match &self.run {
                     Some(r) if !big => m.error_against(r),
@@ -80,11 +95,11 @@ impl Session {
                         omega_percent: None,
                     },
                 };
-                self.overlays.push(Overlay { measured: m, error });
+                self.logs.overlays.push(Overlay { measured: m, error });
                 if big && self.run.is_some() {
                     // a big log's figures are computed across the next frames
-                    self.errors_dirty = true;
-                    self.error_job = None;
+                    self.logs.errors_dirty = true;
+                    self.logs.error_job = None;
                 }
                 self.last_error = None;
                 Ok(())
@@ -117,27 +132,31 @@ impl Session {
 
     /// Measured points on screen, all overlays together.
     pub fn overlay_points(&self) -> usize {
-        self.overlays.iter().map(|o| o.measured.path.len()).sum()
+        self.logs
+            .overlays
+            .iter()
+            .map(|o| o.measured.path.len())
+            .sum()
     }
 
     /// Compute the overlays' error figures against the run on screen now, if the run has changed
     /// since (all at once: for tests and small logs).
     pub fn refresh_errors(&mut self) {
-        if !self.errors_dirty {
+        if !self.logs.errors_dirty {
             return;
         }
         if let Some(run) = &self.run {
-            for o in &mut self.overlays {
+            for o in &mut self.logs.overlays {
                 o.error = o.measured.error_against(run);
             }
         }
-        self.errors_dirty = false;
-        self.error_job = None;
+        self.logs.errors_dirty = false;
+        self.logs.error_job = None;
     }
 
     /// Whether error figures are being computed across frames.
     pub fn errors_pending(&self) -> bool {
-        self.errors_dirty
+        self.logs.errors_dirty
     }
 
     /// Called once per frame after the UI. Big overlays' error figures are computed across
@@ -145,25 +164,25 @@ impl Session {
     /// without a new run: once per run change, and every frame stays short. True while figures
     /// wait (ask for another frame).
     pub fn end_frame(&mut self) -> bool {
-        if std::mem::take(&mut self.recomputed) || !self.errors_dirty {
-            return self.errors_dirty;
+        if std::mem::take(&mut self.recomputed) || !self.logs.errors_dirty {
+            return self.logs.errors_dirty;
         }
         let Some(run) = &self.run else {
-            self.errors_dirty = false;
+            self.logs.errors_dirty = false;
             return false;
         };
         let pred = run.path();
         let index = tracksim_core::metrics::PathIndex::new(&pred);
-        let (mut i, mut at, mut sums) = self.error_job.take().unwrap_or_default();
+        let (mut i, mut at, mut sums) = self.logs.error_job.take().unwrap_or_default();
         let mut budget = ERROR_POINTS_PER_FRAME;
-        while i < self.overlays.len() && budget > 0 {
-            let path = &self.overlays[i].measured.path;
+        while i < self.logs.overlays.len() && budget > 0 {
+            let path = &self.logs.overlays[i].measured.path;
             let end = (at + budget).min(path.len());
             sums.add(&pred, &index, &path[at..end]);
             budget -= end - at;
             at = end;
             if at >= path.len() {
-                let o = &mut self.overlays[i];
+                let o = &mut self.logs.overlays[i];
                 let mut e = o.measured.error_against_without_path(run);
                 e.trajectory = sums.finish(tracksim_core::metrics::extent_m(&o.measured.path));
                 o.error = e;
@@ -172,12 +191,12 @@ impl Session {
                 sums = Default::default();
             }
         }
-        if i >= self.overlays.len() {
-            self.errors_dirty = false;
+        if i >= self.logs.overlays.len() {
+            self.logs.errors_dirty = false;
         } else {
-            self.error_job = Some((i, at, sums));
+            self.logs.error_job = Some((i, at, sums));
         }
-        self.errors_dirty
+        self.logs.errors_dirty
     }
 
     /// The column choice remembered for a log with this text's header, if any.
@@ -186,7 +205,8 @@ impl Session {
         text: &str,
     ) -> Option<tracksim_core::measurement::columns::ColumnChoice> {
         let sig = header_signature(text);
-        self.column_memory
+        self.logs
+            .column_memory
             .iter()
             .find(|(h, _)| *h == sig)
             .map(|(_, c)| c.clone())
@@ -200,7 +220,7 @@ impl Session {
     ) -> Result<(), SessionError> {
         let start = self.settings.config.params.initial_pose;
         let run = self.run.as_ref();
-        let Some(o) = self.overlays.get_mut(i) else {
+        let Some(o) = self.logs.overlays.get_mut(i) else {
             return Err(SessionError::Missing("no such measured run"));
         };
         o.measured
@@ -215,7 +235,7 @@ impl Session {
     /// Start the run at overlay `i`'s first pose and body velocity (sets `X0`, `Y0`, `psi0`, `V0`,
     /// `Vy0`, `w0`; [`tracksim_core::log_run::start_of`]).
     pub fn start_run_at_log(&mut self, i: usize) -> Result<(), SessionError> {
-        let Some(o) = self.overlays.get(i) else {
+        let Some(o) = self.logs.overlays.get(i) else {
             return Err(SessionError::Missing("no such measured run"));
         };
         let start =
@@ -228,7 +248,7 @@ impl Session {
                 .map_err(|e| SessionError::Param(e.to_string()))?;
         }
         self.settings.config = c;
-        for o in &mut self.overlays {
+        for o in &mut self.logs.overlays {
             if o.measured.placement == tracksim_core::measurement::placement::Placement::AlignStart
             {
                 let _ = o.measured.set_placement(
@@ -243,14 +263,14 @@ impl Session {
 
     /// Remove overlay `i`.
     pub fn remove_overlay(&mut self, i: usize) {
-        if i < self.overlays.len() {
-            self.overlays.remove(i);
+        if i < self.logs.overlays.len() {
+            self.logs.overlays.remove(i);
         }
     }
 
     /// Remove every loaded measurement.
     pub fn clear_overlays(&mut self) {
-        self.overlays.clear();
-        self.error_job = None;
+        self.logs.overlays.clear();
+        self.logs.error_job = None;
     }
 }

@@ -53,8 +53,8 @@ impl Session {
         let sig = header_signature(&text);
         let mut choice = self.remembered_columns(&text).unwrap_or_default();
         choice.segment_by = Some(column.into());
-        self.column_memory.retain(|(h, _)| *h != sig);
-        self.column_memory.push((sig, choice));
+        self.logs.column_memory.retain(|(h, _)| *h != sig);
+        self.logs.column_memory.push((sig, choice));
         if column.is_empty() {
             self.segments = None;
             return self.load_csv(&name, &text);

@@ -117,7 +117,7 @@ impl Session {
         for (k, p) in self.settings.pins.iter().enumerate() {
             out.insert(p.name.clone(), palette::rgb(palette::pin(k)));
         }
-        for (k, o) in self.overlays.iter().enumerate() {
+        for (k, o) in self.logs.overlays.iter().enumerate() {
             out.insert(o.measured.name.clone(), palette::rgb(palette::measured(k)));
         }
         let bg = match self.ui.remembered.theme {
@@ -157,6 +157,7 @@ impl Session {
             params,
             end: self.end_point(),
             errors: self
+                .logs
                 .overlays
                 .iter()
                 .map(|o| NamedError {
@@ -169,9 +170,9 @@ impl Session {
             last_error_kind: self.last_error.as_ref().map(SessionError::kind),
             table_progress: self.table_progress(),
             run_progress: self.run_progress(),
-            recompute_ms: self.recompute_ms,
-            frame_ms: self.frame_ms,
-            ui_rects: &self.ui_rects,
+            recompute_ms: self.metrics.recompute_ms,
+            frame_ms: self.metrics.frame_ms,
+            ui_rects: &self.metrics.ui_rects,
             slip,
             drive: self.drive.live.as_ref().map(|live| {
                 let now = live.samples().last();

@@ -15,6 +15,7 @@ impl Session {
     /// Take measured run `k`'s path as the follower's reference.
     pub fn follow_measured(&mut self, k: usize) -> Result<(), SessionError> {
         let o = self
+            .logs
             .overlays
             .get(k)
             .ok_or(SessionError::Missing("no such measured run"))?;
@@ -60,7 +61,7 @@ impl Session {
                 .position(|(s, _)| *s == pin.settings)
                 .map(|k| self.pin_runs.swap_remove(k));
             runs.push(cached.unwrap_or_else(|| {
-                let table = self.table.as_ref().map(|(_, t)| t);
+                let table = self.inverse.table.as_ref().map(|(_, t)| t);
                 let run = pin
                     .settings
                     .scenario(table)
@@ -159,7 +160,7 @@ impl Session {
     /// The scenario the fitter and the sensitivity study vary: the current settings with the
     /// adaptive integrator (hundreds of runs: the cheap scheme for the same accuracy).
     pub(super) fn study_scenario(&self) -> Result<tracksim_core::Scenario, SessionError> {
-        study_scenario(&self.settings, self.table.as_ref().map(|(_, t)| t))
+        study_scenario(&self.settings, self.inverse.table.as_ref().map(|(_, t)| t))
     }
 
     /// Start fitting `keys` (the core's default bounds around the current values, the CLI's
@@ -173,6 +174,7 @@ impl Session {
         path_aligned: bool,
     ) -> Result<(), SessionError> {
         let meas = &self
+            .logs
             .overlays
             .get(overlay)
             .ok_or(SessionError::Missing("no such measured run"))?
@@ -186,7 +188,7 @@ impl Session {
 
     /// Advance the fit within the frame's budget; true while it runs.
     pub fn update_fit(&mut self) -> bool {
-        let (settings, table) = (&self.settings, self.table.as_ref().map(|(_, t)| t));
+        let (settings, table) = (&self.settings, self.inverse.table.as_ref().map(|(_, t)| t));
         let base = || study_scenario(settings, table).ok();
         self.path_fit
             .step(FIT_BUDGET_MS, crate::platform::now_ms, base)

@@ -98,8 +98,8 @@ fn bad_csv_keeps_the_old_overlay() {
         .load_csv("bad.csv", "t,x,y\n0,0,0\n1,abc,0\n")
         .unwrap_err();
     assert!(e.contains("line 3, column `x`"), "{e}");
-    assert_eq!(s.overlays.len(), 1);
-    assert!(s.overlays[0].error.trajectory.is_some());
+    assert_eq!(s.logs.overlays.len(), 1);
+    assert!(s.logs.overlays[0].error.trajectory.is_some());
     assert!(s.state_json().contains("line 3"));
 }
 
@@ -109,26 +109,26 @@ fn unknown_columns_are_asked_for_remembered_and_logs_placed() {
     let text = "zeit_ms;ost;nord\n0;5;3\n1000;5;3.5\n2000;5;4\n";
     let e = s.load_csv("robot.csv", text).unwrap_err();
     assert!(e.contains("choose them"), "{e}");
-    let p = s.pending_columns.clone().unwrap();
+    let p = s.logs.pending_columns.clone().unwrap();
     assert_eq!(p.header.len(), 3);
     let choice =
         tracksim_core::measurement::columns::ColumnChoice::parse("t=zeit_ms:ms,x=ost,y=nord")
             .unwrap();
     s.load_csv_with(&p.name, &p.text, &choice).unwrap();
-    assert!(s.pending_columns.is_none());
-    assert_eq!(s.overlays[0].measured.path[1], [1.0, 5.0, 3.5]);
+    assert!(s.logs.pending_columns.is_none());
+    assert_eq!(s.logs.overlays[0].measured.path[1], [1.0, 5.0, 3.5]);
     // the same header again: the choice is remembered
     s.load_csv("robot2.csv", text).unwrap();
-    assert_eq!(s.overlays.len(), 2);
+    assert_eq!(s.logs.overlays.len(), 2);
     // moved to the run's start: begins at the origin heading +X
     s.set_placement(
         0,
         tracksim_core::measurement::placement::Placement::AlignStart,
     )
     .unwrap();
-    let m = &s.overlays[0].measured;
+    let m = &s.logs.overlays[0].measured;
     assert!(m.path[0][1].abs() < 1e-12 && (m.path[2][1] - 1.0).abs() < 1e-12);
-    assert!(s.overlays[0].error.trajectory.is_some());
+    assert!(s.logs.overlays[0].error.trajectory.is_some());
     // or the run starts where the log starts
     s.start_run_at_log(1).unwrap();
     let c = s.settings.config;
@@ -186,7 +186,7 @@ fn fit_runs_across_frames_and_applies() {
     assert!((r.params[0].value - 0.45).abs() < 0.01, "{:?}", r.params);
     s.apply_fit().unwrap();
     assert!((s.settings.config.params.friction.mu_y - r.params[0].value).abs() < 1e-12);
-    assert!(s.overlays[0].error.trajectory.unwrap().rms_m < 0.01);
+    assert!(s.logs.overlays[0].error.trajectory.unwrap().rms_m < 0.01);
     s.run_sensitivity(10.0).unwrap();
     assert_eq!(
         s.sensitivity().unwrap().rows.len(),
