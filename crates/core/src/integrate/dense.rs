@@ -74,16 +74,14 @@ fn hermite_basis(s: f64) -> [f64; 4] {
 }
 
 impl DenseStep {
-    /// The zero-length step at the start `(t0, y0)` of an integration of `sys`, its end rates
-    /// evaluated (the dynamic states' and the quadratures').
-    pub(crate) fn at_start<S: OdeSystem + ?Sized>(sys: &S, t0: f64, y0: &[f64]) -> Self {
-        let n = sys.dim();
-        let q = sys.quadrature_len();
+    /// The zero-length step at `(t0, y0)` of `n` states, the first `quadrature` of them
+    /// quadratures, with no rates yet.
+    pub(crate) fn holding(t0: f64, y0: &[f64], n: usize, quadrature: usize) -> Self {
         let mut st = DenseStep {
             t0,
             t1: t0,
             n,
-            quadrature: q,
+            quadrature,
             y0: [0.0; MAX_STATES],
             f0: [0.0; MAX_STATES],
             y1: [0.0; MAX_STATES],
@@ -91,6 +89,14 @@ impl DenseStep {
             node_rates: None,
         };
         st.y1[..n].copy_from_slice(&y0[..n]);
+        st
+    }
+
+    /// The zero-length step at the start `(t0, y0)` of an integration of `sys`, its end rates
+    /// evaluated (the dynamic states' and the quadratures').
+    pub(crate) fn at_start<S: OdeSystem + ?Sized>(sys: &S, t0: f64, y0: &[f64]) -> Self {
+        let (n, q) = (sys.dim(), sys.quadrature_len());
+        let mut st = Self::holding(t0, y0, n, q);
         sys.rhs(t0, &st.y1[..n], &mut st.f1[..n]);
         sys.quadrature_rates(t0, &st.y1[..n], &mut st.f1[..q]);
         st

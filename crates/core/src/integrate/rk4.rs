@@ -49,18 +49,8 @@ where
     E: From<StepFailure>,
 {
     let n = sys.dim();
-    let mut st = DenseStep {
-        t0,
-        t1: t0,
-        n,
-        quadrature: 0,
-        y0: [0.0; MAX_STATES],
-        f0: [0.0; MAX_STATES],
-        y1: [0.0; MAX_STATES],
-        f1: [0.0; MAX_STATES],
-        node_rates: None,
-    };
-    st.y1[..n].copy_from_slice(&y0[..n]);
+    // every state through the stages (the pose too): no quadratures
+    let mut st = DenseStep::holding(t0, y0, n, 0);
     full_rhs(sys, t0, &st.y1[..n], &mut st.f1[..n]);
     let mut stats = Stats {
         rhs_evals: 1,
