@@ -162,7 +162,7 @@ def main():
     print("LSODA...", file=sys.stderr)
     lsoda_s, lsoda_lines = lsoda()
     run(["cargo", "build", "--locked", "--release", "-p", "tracksim-cli"])
-    binary = os.path.join(ROOT, "target/release/tracksim")
+    binary = "target/release/tracksim"  # relative: the scripts run in the repository
     print("whole process...", file=sys.stderr)
     process = run([sys.executable, "scripts/time-process.py", "--runs", "40", "--t-end", "100",
                    "--t-end", "1000", binary]).strip().splitlines()

@@ -87,7 +87,7 @@ impl Session {
                 self.last_error = None;
                 self.update();
             }
-            Err(e) => self.last_error = Some(e.clone()),
+            Err(e) => self.report(e.clone()),
         }
         r
     }
@@ -168,7 +168,8 @@ impl Session {
         &mut self.drive
     }
 
-    /// Report an error to the user (shown until an operation succeeds or it is dismissed).
+    /// Report an error to the user (shown until an operation succeeds or it is dismissed): the
+    /// one place an error is recorded.
     pub fn report(&mut self, e: SessionError) {
         self.last_error = Some(e);
     }

@@ -66,7 +66,7 @@ impl super::Session {
     /// Keep `e` as the error on screen and return it: the one place a failed operation records
     /// what went wrong.
     pub(crate) fn fail<T>(&mut self, e: SessionError) -> Result<T, SessionError> {
-        self.last_error = Some(e.clone());
+        self.report(e.clone());
         Err(e)
     }
 

@@ -226,7 +226,7 @@ impl Session {
                 self.last_error = None;
                 self.update();
             }
-            Err(e) => self.last_error = Some(e.clone()),
+            Err(e) => self.report(e.clone()),
         }
         r
     }
@@ -319,11 +319,9 @@ impl Session {
                 }
                 self.last_error = None;
             }
-            Err(e) => {
-                self.last_error = Some(SessionError::Run(format!(
-                    "run failed (the last good run stays on screen): {e}"
-                )))
-            }
+            Err(e) => self.report(SessionError::Run(format!(
+                "run failed (the last good run stays on screen): {e}"
+            ))),
         }
         self.run_settings = Some(self.settings.clone());
         false
@@ -392,7 +390,7 @@ impl Session {
                 false
             }
             Err(e) => {
-                self.last_error = Some(SessionError::Run(e.to_string()));
+                self.report(SessionError::Run(e.to_string()));
                 self.inverse.job = None;
                 self.run_settings = Some(self.settings.clone());
                 false

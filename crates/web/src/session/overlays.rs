@@ -73,8 +73,7 @@ impl Session {
                     header,
                     choice: columns.clone(),
                 });
-                self.last_error = Some(e.clone());
-                Err(e)
+                self.fail(e)
             }
             Err(e) => {
                 let e = SessionError::File(format!("{name}: {e}"));

@@ -241,7 +241,7 @@ impl Session {
     pub fn drive_for(&mut self, wall_dt_s: f64, throttle: f64, steering: f64) {
         if let Err(e) = self.drive.tick(wall_dt_s, throttle, steering) {
             self.drive.running = false;
-            self.last_error = Some(SessionError::Run(e));
+            self.report(SessionError::Run(e));
         }
     }
 }
