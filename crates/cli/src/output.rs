@@ -148,7 +148,7 @@ pub fn validation_table(v: &tracksim_core::validation::Validation) -> String {
     s
 }
 
-/// The fitted values as a text table, under the core's headings ([`Fitted::HEADINGS`]).
+/// The fitted values as a text table, under the core's headings ([`tracksim_core::fit::Fitted::HEADINGS`]).
 pub fn fitted_table(r: &tracksim_core::fit::FitResult) -> String {
     use tracksim_core::fit::Fitted;
     let line = |c: &[&str]| {
