@@ -271,7 +271,7 @@ impl CharTable {
     /// `#` comments (the delimited-text rules of [`crate::text_table`]). At most
     /// [`MAX_TABLE_POINTS`] points. Errors name the file line and the column.
     pub fn from_csv(text: &str) -> Result<Self, SimError> {
-        use crate::text_table::{data_lines, detect_delimiter, number, quote, split};
+        use crate::text_table::{data_lines, detect_delimiter, quote, split};
         let mut lines = data_lines(text);
         let header = lines.next().ok_or_else(|| input("table is empty".into()))?;
         crate::text_table::check_header(&header)
@@ -305,9 +305,14 @@ impl CharTable {
                 ))
             })
         };
-        let (c2, c4) = (col(&["ch2"], "ch2")?, col(&["ch4"], "ch4")?);
-        let (cv, cr) = (col(&["v", "speed"], "v")?, col(&["rho", "radius"], "rho")?);
-        let (cl, crr) = (find(&["w_l", "omega_l"]), find(&["w_r", "omega_r"]));
+        let cols = TableColumns {
+            ch2: col(&["ch2"], "ch2")?,
+            ch4: col(&["ch4"], "ch4")?,
+            v: col(&["v", "speed"], "v")?,
+            rho: col(&["rho", "radius"], "rho")?,
+            omega_l: find(&["w_l", "omega_l"]),
+            omega_r: find(&["w_r", "omega_r"]),
+        };
         let mut points = Vec::new();
         for line in lines {
             let n = line.number;
@@ -330,50 +335,74 @@ impl CharTable {
                     }
                 )));
             }
-            let get = |c: usize| -> Result<f64, SimError> {
-                let cell = &cells[c];
-                number(cell, delim).ok_or_else(|| {
-                    input(format!(
-                        "table line {n}, column `{}`: expected a number, got `{}`",
-                        quote(&names[c]),
-                        quote(cell)
-                    ))
-                })
-            };
-            let byte = |c: usize| -> Result<f64, SimError> {
-                let v = get(c)?;
-                match crate::input_keys::not_a_byte(&names[c], v) {
-                    None => Ok(v),
-                    Some(e) => Err(input(format!("table line {n}, column `{}`: {e}", names[c]))),
-                }
-            };
-            let finite = |c: usize| -> Result<f64, SimError> {
-                let v = get(c)?;
-                if v.is_finite() {
-                    Ok(v)
-                } else {
-                    Err(input(format!(
-                        "table line {n}, column `{}`: expected a finite number",
-                        names[c]
-                    )))
-                }
-            };
-            // optional sprocket speeds: an empty cell is "not measured"
-            let opt = |c: Option<usize>| match c {
-                Some(c) if !cells[c].trim().is_empty() => finite(c),
-                _ => Ok(f64::NAN),
-            };
-            points.push(CharPoint {
-                ch2: byte(c2)?,
-                ch4: byte(c4)?,
-                speed_m_s: finite(cv)?,
-                radius_m: get(cr)?,
-                omega_l_rad_s: opt(cl)?,
-                omega_r_rad_s: opt(crr)?,
-            });
+            points.push(row_point(&cells, &names, delim, n, &cols)?);
         }
         Self::from_points(points)
     }
+}
+
+/// Where a characterisation table's columns are (the sprocket speeds optional).
+struct TableColumns {
+    ch2: usize,
+    ch4: usize,
+    v: usize,
+    rho: usize,
+    omega_l: Option<usize>,
+    omega_r: Option<usize>,
+}
+
+/// One row's point: the bytes (each a byte), the speed finite, the radius any number (infinite:
+/// straight) and the optional sprocket speeds (an empty cell: not measured); errors name the
+/// line `n` and the column.
+fn row_point(
+    cells: &[alloc::borrow::Cow<'_, str>],
+    names: &[String],
+    delim: crate::text_table::Delimiter,
+    n: usize,
+    cols: &TableColumns,
+) -> Result<CharPoint, SimError> {
+    use crate::text_table::{number, quote};
+    let get = |c: usize| -> Result<f64, SimError> {
+        let cell = &cells[c];
+        number(cell, delim).ok_or_else(|| {
+            input(format!(
+                "table line {n}, column `{}`: expected a number, got `{}`",
+                quote(&names[c]),
+                quote(cell)
+            ))
+        })
+    };
+    let byte = |c: usize| -> Result<f64, SimError> {
+        let v = get(c)?;
+        match crate::input_keys::not_a_byte(&names[c], v) {
+            None => Ok(v),
+            Some(e) => Err(input(format!("table line {n}, column `{}`: {e}", names[c]))),
+        }
+    };
+    let finite = |c: usize| -> Result<f64, SimError> {
+        let v = get(c)?;
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(input(format!(
+                "table line {n}, column `{}`: expected a finite number",
+                names[c]
+            )))
+        }
+    };
+    // optional sprocket speeds: an empty cell is "not measured"
+    let opt = |c: Option<usize>| match c {
+        Some(c) if !cells[c].trim().is_empty() => finite(c),
+        _ => Ok(f64::NAN),
+    };
+    Ok(CharPoint {
+        ch2: byte(cols.ch2)?,
+        ch4: byte(cols.ch4)?,
+        speed_m_s: finite(cols.v)?,
+        radius_m: get(cols.rho)?,
+        omega_l_rad_s: opt(cols.omega_l)?,
+        omega_r_rad_s: opt(cols.omega_r)?,
+    })
 }
 
 /// The most points a characterisation table may have (a 64 x 64 grid).

@@ -127,38 +127,48 @@ pub fn read_segments(
             "the header has no data rows after it".into(),
         ));
     }
-    let mut out = Vec::with_capacity(ids.len());
-    for (id, (part, file_lines)) in ids.into_iter().zip(parts) {
-        // the part's line k (1-based) is file line file_lines[k - 1]
-        let to_file = |l: usize| file_lines.get(l.wrapping_sub(1)).copied().unwrap_or(l);
-        let mut m = read(&part, choice).map_err(|e| match e {
-            ReadError::At { line, column, what } => ReadError::At {
-                line: to_file(line),
-                column,
-                what: format!("segment `{}`: {what}", quote(&id)),
-            },
-            ReadError::MissingColumns {
-                missing,
-                header,
-                line,
-            } => ReadError::MissingColumns {
-                missing,
-                header,
-                line: to_file(line),
-            },
-        })?;
-        for l in m.lines.iter_mut() {
-            *l = to_file(*l);
-        }
-        let t0 = m.path[0][0];
-        if t0 != 0.0 {
-            for p in m.path.iter_mut() {
-                p[0] -= t0;
-            }
-        }
-        out.push(Segment { id, measurement: m });
+    ids.into_iter()
+        .zip(parts)
+        .map(|(id, (part, file_lines))| read_segment(id, &part, &file_lines, choice))
+        .collect()
+}
+
+/// One segment read from its own text `part` (the header, then its rows): errors and rows name
+/// the file's lines (`file_lines[k - 1]` is the file line of the part's line `k`), and its clock
+/// starts at its first row.
+fn read_segment(
+    id: String,
+    part: &str,
+    file_lines: &[usize],
+    choice: &ColumnChoice,
+) -> Result<Segment, ReadError> {
+    let to_file = |l: usize| file_lines.get(l.wrapping_sub(1)).copied().unwrap_or(l);
+    let mut m = read(part, choice).map_err(|e| match e {
+        ReadError::At { line, column, what } => ReadError::At {
+            line: to_file(line),
+            column,
+            what: format!("segment `{}`: {what}", quote(&id)),
+        },
+        ReadError::MissingColumns {
+            missing,
+            header,
+            line,
+        } => ReadError::MissingColumns {
+            missing,
+            header,
+            line: to_file(line),
+        },
+    })?;
+    for l in m.lines.iter_mut() {
+        *l = to_file(*l);
     }
-    Ok(out)
+    let t0 = m.path[0][0];
+    if t0 != 0.0 {
+        for p in m.path.iter_mut() {
+            p[0] -= t0;
+        }
+    }
+    Ok(Segment { id, measurement: m })
 }
 
 #[cfg(test)]
