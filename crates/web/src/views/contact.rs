@@ -91,54 +91,87 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
     .data_aspect(1.0)
     .legend(Legend::default())
     .show(ui, |p| {
+        let scale = Scales {
+            half_length_m: l,
+            half_width_m: half_w,
+            tau_max_pa: tau_max,
+            slide_m_per_m_s: slide_scale,
+            force_m_per_n: force_scale,
+        };
         for ((pts, f), y) in sides.iter().zip([b, -b]) {
-            let ds = 2.0 * l / pts.len().max(1) as f64;
-            for q in pts {
-                let mag = q.stress_pa[0].hypot(q.stress_pa[1]);
-                let c = viridis(if tau_max > 0.0 { mag / tau_max } else { 0.0 });
-                let (x0, x1) = (q.s_m - 0.5 * ds, q.s_m + 0.5 * ds);
-                p.polygon(
-                    Polygon::new(
-                        "",
-                        PlotPoints::from(vec![
-                            [x0, y - half_w],
-                            [x1, y - half_w],
-                            [x1, y + half_w],
-                            [x0, y + half_w],
-                        ]),
-                    )
-                    .fill_color(c)
-                    .stroke((0.0, c)),
-                );
-            }
-            let every: Vec<_> = pts.iter().step_by(4).collect();
-            p.arrows(
-                Arrows::new(
-                    "sliding velocity",
-                    every.iter().map(|q| [q.s_m, y]).collect::<Vec<_>>(),
-                    every
-                        .iter()
-                        .map(|q| {
-                            [
-                                q.s_m + q.sliding_m_s[0] * slide_scale,
-                                y + q.sliding_m_s[1] * slide_scale,
-                            ]
-                        })
-                        .collect::<Vec<_>>(),
-                )
-                .color(palette::ROTATION),
-            );
-            p.arrows(
-                Arrows::new(
-                    "resultant force",
-                    vec![[0.0, y]],
-                    vec![[f.fx_n * force_scale, y + f.fy_n * force_scale]],
-                )
-                .color(palette::THRUST),
-            );
+            draw_track(p, pts, f, y, &scale);
         }
     });
     super::record_rect(ui, session, "patch-plot", resp.response.rect);
+}
+
+/// How the patch is drawn: the patch's half length and a track's half width (m), the stress of the
+/// brightest colour (Pa), and the lengths of the sliding and force arrows (m per m/s, m per N).
+struct Scales {
+    half_length_m: f64,
+    half_width_m: f64,
+    tau_max_pa: f64,
+    slide_m_per_m_s: f64,
+    force_m_per_n: f64,
+}
+
+/// One track's patch at `y`: each point's cell coloured by its shear stress, every fourth point's
+/// sliding as an arrow, and the track's resultant force.
+fn draw_track(
+    p: &mut egui_plot::PlotUi<'_>,
+    pts: &[tracksim_core::contact_patch::PointState],
+    f: &tracksim_core::contact_patch::PatchForces,
+    y: f64,
+    sc: &Scales,
+) {
+    let ds = 2.0 * sc.half_length_m / pts.len().max(1) as f64;
+    for q in pts {
+        let mag = q.stress_pa[0].hypot(q.stress_pa[1]);
+        let c = viridis(if sc.tau_max_pa > 0.0 {
+            mag / sc.tau_max_pa
+        } else {
+            0.0
+        });
+        let (x0, x1) = (q.s_m - 0.5 * ds, q.s_m + 0.5 * ds);
+        p.polygon(
+            Polygon::new(
+                "",
+                PlotPoints::from(vec![
+                    [x0, y - sc.half_width_m],
+                    [x1, y - sc.half_width_m],
+                    [x1, y + sc.half_width_m],
+                    [x0, y + sc.half_width_m],
+                ]),
+            )
+            .fill_color(c)
+            .stroke((0.0, c)),
+        );
+    }
+    let every: Vec<_> = pts.iter().step_by(4).collect();
+    p.arrows(
+        Arrows::new(
+            "sliding velocity",
+            every.iter().map(|q| [q.s_m, y]).collect::<Vec<_>>(),
+            every
+                .iter()
+                .map(|q| {
+                    [
+                        q.s_m + q.sliding_m_s[0] * sc.slide_m_per_m_s,
+                        y + q.sliding_m_s[1] * sc.slide_m_per_m_s,
+                    ]
+                })
+                .collect::<Vec<_>>(),
+        )
+        .color(palette::ROTATION),
+    );
+    p.arrows(
+        Arrows::new(
+            "resultant force",
+            vec![[0.0, y]],
+            vec![[f.fx_n * sc.force_m_per_n, y + f.fy_n * sc.force_m_per_n]],
+        )
+        .color(palette::THRUST),
+    );
 }
 
 #[cfg(test)]
