@@ -477,10 +477,10 @@ impl FitJob {
                     f.key.clone(),
                     self.base.config.get(&f.key).unwrap_or(f64::NAN),
                 ),
-                None => ("t_offset".into(), 0.0),
+                None => (super::TIME_OFFSET_KEY.into(), 0.0),
             };
             let value = pb.value(k, s[k]);
-            let scale = if key == "t_offset" {
+            let scale = if key == super::TIME_OFFSET_KEY {
                 1.0
             } else {
                 value.abs().max(1e-12)

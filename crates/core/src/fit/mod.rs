@@ -131,7 +131,7 @@ pub const MAX_TIME_OFFSET_S: f64 = 60.0;
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Fitted {
-    /// The key (`t_offset` for the clock offset).
+    /// The key ([`TIME_OFFSET_KEY`] for the clock offset).
     pub key: String,
     /// The value before the fit.
     pub initial: f64,
@@ -165,6 +165,10 @@ impl Fitted {
     }
 }
 
+/// The key of a fit's clock offset between the log and the run ([`Fitted::key`]), s: a property
+/// of the log, not of the model.
+pub const TIME_OFFSET_KEY: &str = "t_offset";
+
 /// The result of a fit.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -181,6 +185,26 @@ pub struct FitResult {
     pub simulations: usize,
     /// Warnings (parameters not identifiable, bounds reached).
     pub notes: Vec<String>,
+}
+
+impl FitResult {
+    /// The fitted values of the model's keys (the clock offset left out): what a fit puts on the
+    /// model.
+    pub fn model_values(&self) -> Vec<(String, f64)> {
+        self.params
+            .iter()
+            .filter(|p| p.key != TIME_OFFSET_KEY)
+            .map(|p| (p.key.clone(), p.value))
+            .collect()
+    }
+
+    /// The fitted clock offset of the log against the run, s (0 when it was not fitted).
+    pub fn time_offset_s(&self) -> f64 {
+        self.params
+            .iter()
+            .find(|p| p.key == TIME_OFFSET_KEY)
+            .map_or(0.0, |p| p.value)
+    }
 }
 
 /// Fit `free` (and the clock offset if asked) of `base` to the measured path `meas` (`[t, x, y]`).

@@ -90,15 +90,11 @@ impl PathFitStudy {
         self.job = None;
         let mut path = Vec::new();
         if let Some(mut sc) = base() {
-            for p in result.params.iter().filter(|p| p.key != "t_offset") {
-                let _ = sc.config.set(&p.key, p.value);
+            for (key, value) in result.model_values() {
+                let _ = sc.config.set(&key, value);
             }
             if let Ok(run) = sc.simulate() {
-                let off = result
-                    .params
-                    .iter()
-                    .find(|p| p.key == "t_offset")
-                    .map_or(0.0, |p| p.value);
+                let off = result.time_offset_s();
                 path = run.samples.iter().map(|s| [s.t - off, s.x, s.y]).collect();
             }
         }
@@ -123,15 +119,7 @@ impl PathFitStudy {
     /// The last fit's values of the model's keys (the clock offset is a property of the log,
     /// not of the model).
     pub fn fitted_values(&self) -> Option<Vec<(String, f64)>> {
-        let result = &self.result.as_ref()?.result;
-        Some(
-            result
-                .params
-                .iter()
-                .filter(|p| p.key != "t_offset")
-                .map(|p| (p.key.clone(), p.value))
-                .collect(),
-        )
+        Some(self.result.as_ref()?.result.model_values())
     }
 
     /// Vary each of the core's [`tracksim_core::fit::SENSITIVITY_KEYS`] of `base` by

@@ -211,8 +211,6 @@ impl SegmentStudy {
 
     /// The fitted keys and values of the last fit.
     pub fn fitted_values(&self) -> Option<Vec<(String, f64)>> {
-        self.result
-            .as_ref()
-            .map(|r| r.params.iter().map(|p| (p.key.clone(), p.value)).collect())
+        self.result.as_ref().map(FitResult::model_values)
     }
 }

@@ -140,9 +140,7 @@ impl SlipStudy {
 
     /// The fitted keys and values of the last fit.
     pub fn fitted_values(&self) -> Option<Vec<(String, f64)>> {
-        self.result
-            .as_ref()
-            .map(|(r, _)| r.params.iter().map(|p| (p.key.clone(), p.value)).collect())
+        self.result.as_ref().map(|(r, _)| r.model_values())
     }
 }
 
