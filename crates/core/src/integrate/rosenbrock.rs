@@ -218,29 +218,19 @@ fn factor_w(
     lu::factor(w, m, piv)
 }
 
-/// What one step from `(t, y)` of length `h` needs besides the system.
-struct StepStart<'a> {
-    t: f64,
-    h: f64,
-    /// Where the step must stop (the end or a breakpoint).
-    t_stop: f64,
-    y: &'a [f64; MAX_STATES],
-    f0: &'a [f64; MAX_STATES],
-    tder: &'a [f64; MAX_STATES],
-}
-
-/// The six stages `K_i`: each from the rates at `y + sum_j a_ij K_j` (the first: the step's
-/// start), solved with the factored `W`.
+/// The six stages `K_i` of a step of `h` from `s`: each from the rates at `y + sum_j a_ij K_j`
+/// (the first: the step's start), solved with the factored `W`.
 fn stages<S: OdeSystem + ?Sized>(
     sys: &S,
     d: Dims,
-    s: &StepStart,
+    s: &Start,
+    h: f64,
     w: &lu::Matrix,
     piv: &[usize; MAX_STATES],
     stats: &mut Stats,
 ) -> [[f64; MAX_STATES]; STAGES] {
     let (n, q, m) = (d.n, d.q, d.m);
-    let (t, h, y, f0) = (s.t, s.h, s.y, s.f0);
+    let (t, y, f0) = (s.t, &s.y, &s.f0);
     let inv_h = 1.0 / h;
     let mut ks = [[0.0; MAX_STATES]; STAGES];
     let mut fs = [0.0; MAX_STATES];
@@ -413,15 +403,7 @@ fn attempt<S: OdeSystem + ?Sized>(
         return Attempt::Retry(h * 0.5);
     }
     let inv_h = 1.0 / h;
-    let start = StepStart {
-        t,
-        h,
-        t_stop,
-        y,
-        f0,
-        tder: s.tder,
-    };
-    let ks = stages(sys, d, &start, w, piv, stats);
+    let ks = stages(sys, d, s, h, w, piv, stats);
     let mut ynew = *y;
     for i in 0..m {
         let mut acc = 0.0;
