@@ -109,7 +109,7 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
 
 /// The header line (checked: not over-long, names rather than numbers), its delimiter and its
 /// column names as written.
-fn header_of<'a>(
+pub(super) fn header_of<'a>(
     lines: &mut impl Iterator<Item = Line<'a>>,
 ) -> Result<(Line<'a>, Delimiter, Vec<String>), ReadError> {
     let header = lines.next().ok_or_else(|| {

@@ -8,7 +8,7 @@ use super::{
     columns::{name_and_unit, ColumnChoice},
     read, Measurement, ReadError,
 };
-use crate::text_table::{data_lines, detect_delimiter, quote, split};
+use crate::text_table::{data_lines, quote, split};
 
 /// Column names that tell a log's runs apart (after [`name_and_unit`]'s normalisation): what a
 /// segmented log is opened by unless the user picks another column.
@@ -59,24 +59,15 @@ pub fn read_segments(
         what,
     };
     let mut lines = data_lines(text);
-    let header = lines.next().ok_or_else(|| {
-        at(
-            0,
-            "the file is empty: expected a header row such as `t,x,y`".into(),
-        )
-    })?;
-    crate::text_table::check_header(&header).map_err(|e| at(header.number, e))?;
-    let delim = detect_delimiter(header.text);
-    let mut cells: Vec<Cow<str>> = Vec::new();
-    split(header.text, delim, &mut cells).map_err(|e| at(header.number, e))?;
+    // the log's own header, read as the reader reads it
+    let (header, delim, names) = super::read::header_of(&mut lines)?;
     let want = column.trim();
-    let index = cells
+    let index = names
         .iter()
         .position(|h| {
             h.trim().eq_ignore_ascii_case(want) || name_and_unit(h).0 == want.to_ascii_lowercase()
         })
         .ok_or_else(|| {
-            let names: Vec<&str> = cells.iter().map(|c| c.as_ref()).collect();
             at(
                 header.number,
                 format!(
@@ -87,6 +78,7 @@ pub fn read_segments(
             )
         })?;
     // each segment's rows: its text (the header first) and the file line of each of its lines
+    let mut cells: Vec<Cow<str>> = Vec::new();
     let mut ids: Vec<String> = Vec::new();
     let mut parts: Vec<(String, Vec<usize>)> = Vec::new();
     for line in lines {
