@@ -19,7 +19,7 @@ pub const GOLDEN: &[(&str, &str, u64)] = &[
     ),
     // the contact-patch model with its graded quadrature (reviewed in the snapshot
     // `maxxii-indoor-turn`)
-    ("maxxii-indoor-turn", "adaptive", 0xa853_e89a_43b3_ad40),
+    ("maxxii-indoor-turn", "adaptive", 0x8f92_6ef0_ab71_ffef),
 ];
 
 #[test]

@@ -208,7 +208,19 @@ fn cells(runs: &[[f64; 3]]) -> String {
 fn main() {
     let path = std::env::args().nth(1).expect("the slip table's path");
     let table = SlipTable::from_csv(&std::fs::read_to_string(path).unwrap()).unwrap();
-    let base = presets::find("maxxii-indoor-turn").unwrap().scenario();
+    let mut base = presets::find("maxxii-indoor-turn").unwrap().scenario();
+    // every fit starts from generic values, not the preset's calibrated ones (those come from all
+    // of these rows: starting there would leak the held-out fold into the fit)
+    for (k, v) in [
+        ("phi", 0.5404),
+        ("K", 0.005),
+        ("mu_x", 0.05),
+        ("e_cp", 0.0),
+        ("x_ref", 0.0),
+        ("y_ref", 0.0),
+    ] {
+        base.config.set(k, v).unwrap();
+    }
     let variants = variants(&base);
     let repeats: u64 = std::env::args()
         .nth(2)

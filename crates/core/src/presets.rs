@@ -115,9 +115,12 @@ pub fn heavy_crawler_config() -> Config {
 /// arXiv:2409.18641, and their repository mfocchi/tracked_robot_simulator, `constants.py`): mass
 /// 61.05 kg, yaw inertia 4.5 kg m^2, track width 0.606 m (`b` 0.303 m), sprocket radius 0.0856 m,
 /// contact length 0.7 m (`l` 0.35 m), belt width 0.1 m (`A` 0.07 m^2), no cohesion. On the
-/// contact-patch model (rubber on an indoor floor); the friction (`phi`), the shear modulus `K`
-/// and the rolling resistance `mu_x` are starting values for a fit to the slip table, not
-/// measurements (see docs/validation-real.md for the fitted ones).
+/// contact-patch model (rubber on an indoor floor). The floor's friction (`phi`), the shear
+/// modulus `K`, the rolling resistance `mu_x`, the centre of pressure's offset `e_cp` and the
+/// measured point (`x_ref`, `y_ref`) are the fit of [`MAXXII_CALIBRATION`] to the 135 rows of the
+/// training table (`data/maxxii-indoor/slip-train.csv`; docs/validation-real.md), not
+/// measurements: `phi`, `K` and `mu_x` are not identifiable from steady slip on their own (the
+/// fit's report says so), `e_cp`, `x_ref` and `y_ref` are.
 pub fn maxxii_config() -> Config {
     let mut c = Config::default();
     let p = &mut c.params;
@@ -127,16 +130,20 @@ pub fn maxxii_config() -> Config {
     p.vehicle.half_length_m = 0.35;
     p.vehicle.sprocket_radius_m = 0.0856;
     p.vehicle.contact_area_m2 = 0.07;
+    // the floor and the contact as fitted to the 135 training rows (docs/validation-real.md)
     p.soil = crate::soil::Soil {
         cohesion_pa: 0.0,
-        friction_angle_rad: libm::atan(0.6),
-        shear_modulus_m: 0.005,
+        friction_angle_rad: 0.4387,
+        shear_modulus_m: 1e-4,
         bekker: None,
     };
-    p.friction.mu_x = 0.05;
+    p.friction.mu_x = 0.0;
     p.friction.stick_speed_m_s = 0.005;
     p.initial_speed_m_s = 0.0;
     p.track_model = crate::params::TrackModel::ContactPatch;
+    p.contact.cg_offset_m = 0.0879;
+    p.reference_point_m = 0.069;
+    p.reference_lateral_m = -0.0142;
     c
 }
 

@@ -14,6 +14,7 @@
 
 pub mod dense;
 pub mod rk4;
+mod rodas4;
 pub mod rosenbrock;
 pub mod step_nodes;
 
