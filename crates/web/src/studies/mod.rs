@@ -1,10 +1,11 @@
 //! The studies beside the run on screen, each a struct that owns its state and its per-frame
 //! work, with no UI (the views draw them) and no physics (the core computes them): following a
 //! path ([`follow`]), driving live ([`drive`]), the fit to a measured run and the sensitivity
-//! study ([`path_fit`]), a measured slip table ([`slip`]), a log of many runs ([`segments`]).
+//! study ([`path_fit`]), a measured slip table ([`slip`]), a log of many runs ([`segments`]); the three fits run a slice per frame by [`fit_task`].
 //! The session holds one of each and calls them.
 
 pub mod drive;
+pub mod fit_task;
 pub mod follow;
 pub mod path_fit;
 pub mod segments;

@@ -2,6 +2,7 @@
 //! iterations per frame, and the end point's change when each key moves by `+-percent`. No UI
 //! here (`views/fit.rs` draws them) and no physics (the core's `fit` computes them).
 
+use super::fit_task::{FitTask, Slice};
 use tracksim_core::{
     fit::{FitJob, FitOptions, FitResult, FreeParam, Sensitivity},
     metrics::PathPoint,
@@ -32,7 +33,7 @@ pub struct SensitivityStudy {
 #[derive(Debug, Default)]
 pub struct PathFitStudy {
     /// A fit being computed, with the overlay it fits.
-    job: Option<(usize, FitJob)>,
+    task: FitTask<usize>,
     /// The last finished fit.
     pub result: Option<PathFit>,
     /// The last sensitivity study.
@@ -65,7 +66,7 @@ impl PathFitStudy {
             ..Default::default()
         };
         let job = FitJob::new(base, &free, measured, &opt).map_err(|e| e.to_string())?;
-        self.job = Some((overlay, job));
+        self.task.start(overlay, job);
         self.result = None;
         Ok(())
     }
@@ -78,16 +79,12 @@ impl PathFitStudy {
         now_ms: fn() -> f64,
         base: impl FnOnce() -> Option<Scenario>,
     ) -> bool {
-        let Some((overlay, job)) = self.job.as_mut() else {
-            return false;
+        let (overlay, job) = match self.task.step(budget_ms, now_ms) {
+            Slice::Idle => return false,
+            Slice::Running => return true,
+            Slice::Done(overlay, job) => (overlay, job),
         };
-        let t0 = now_ms();
-        if !job.step_while(|| now_ms() - t0 <= budget_ms) {
-            return true;
-        }
-        let overlay = *overlay;
         let result = job.result();
-        self.job = None;
         let mut path = Vec::new();
         if let Some(mut sc) = base() {
             for (key, value) in result.model_values() {
@@ -108,12 +105,12 @@ impl PathFitStudy {
 
     /// Fraction of the fit done, if one runs.
     pub fn progress(&self) -> Option<f64> {
-        self.job.as_ref().map(|(_, j)| j.progress())
+        self.task.progress()
     }
 
     /// Stop the fit (nothing changes).
     pub fn cancel(&mut self) {
-        self.job = None;
+        self.task.cancel();
     }
 
     /// The last fit's values of the model's keys (the clock offset is a property of the log,

@@ -4,6 +4,7 @@
 //! segment chosen to overlay with its prediction, and a fit over all segments advanced a few
 //! iterations per frame. No UI here (`views/segments.rs` draws it) and no physics (the core does).
 
+use super::fit_task::{FitTask, Slice};
 use tracksim_core::{
     fit::{FitJob, FitOptions, FitResult, FreeParam},
     log_run::{DriveFromLog, LogRun},
@@ -41,7 +42,7 @@ pub struct SegmentStudy {
     /// The segment shown with its prediction.
     pub selected: usize,
     figures: Option<Figures>,
-    job: Option<FitJob>,
+    task: FitTask,
     /// The last finished fit over all segments.
     pub result: Option<FitResult>,
 }
@@ -71,7 +72,7 @@ impl SegmentStudy {
             drive,
             selected: 0,
             figures: None,
-            job: None,
+            task: FitTask::default(),
             result: None,
         })
     }
@@ -180,33 +181,31 @@ impl SegmentStudy {
             .collect::<Result<Vec<_>, String>>()?;
         let job = FitJob::new_segments(runs, free, &FitOptions::for_segments())
             .map_err(|e| e.to_string())?;
-        self.job = Some(job);
+        self.task.start((), job);
         self.result = None;
         Ok(())
     }
 
     /// Advance the fit until `now_ms()` passes `budget_ms` from the call; true while it runs.
     pub fn step_fit(&mut self, budget_ms: f64, now_ms: fn() -> f64) -> bool {
-        let Some(job) = self.job.as_mut() else {
-            return false;
-        };
-        let t0 = now_ms();
-        if !job.step_while(|| now_ms() - t0 <= budget_ms) {
-            return true;
+        match self.task.step(budget_ms, now_ms) {
+            Slice::Idle => false,
+            Slice::Running => true,
+            Slice::Done((), job) => {
+                self.result = Some(job.result());
+                false
+            }
         }
-        self.result = Some(job.result());
-        self.job = None;
-        false
     }
 
     /// Fraction of the fit done, while one runs.
     pub fn fit_progress(&self) -> Option<f64> {
-        self.job.as_ref().map(FitJob::progress)
+        self.task.progress()
     }
 
     /// Stop the fit (nothing changes).
     pub fn cancel_fit(&mut self) {
-        self.job = None;
+        self.task.cancel();
     }
 
     /// The fitted keys and values of the last fit.

@@ -3,6 +3,7 @@
 //! rows, and a fit to it advanced a few iterations per frame. No UI here (`views/slip.rs` draws
 //! it) and no physics (the core's `slip`, `steady` and `fit` do it).
 
+use super::fit_task::{FitTask, Slice};
 use tracksim_core::{
     fit::{FitJob, FitOptions, FitResult, FreeParam},
     slip::{SlipScore, SlipTable, SlipWeights},
@@ -34,7 +35,7 @@ pub struct SlipStudy {
     /// Each row's last steady state `[u, v, w]`: the next prediction starts from it.
     warm: Vec<Option<[f64; 3]>>,
     /// A fit being computed.
-    job: Option<FitJob>,
+    task: FitTask,
     /// The last finished fit, with the fitted model's prediction.
     pub result: Option<(FitResult, Prediction)>,
 }
@@ -48,7 +49,7 @@ impl SlipStudy {
             warm: vec![None; table.rows.len()],
             table,
             prediction: None,
-            job: None,
+            task: FitTask::default(),
             result: None,
         })
     }
@@ -99,23 +100,20 @@ impl SlipStudy {
             &FitOptions::default(),
         )
         .map_err(|e| e.to_string())?;
-        self.job = Some(job);
+        self.task.start((), job);
         self.result = None;
         Ok(())
     }
 
     /// Advance the fit until `now_ms()` passes `budget_ms` from the call; true while it runs.
     pub fn step(&mut self, budget_ms: f64, now_ms: fn() -> f64) -> bool {
-        let Some(job) = self.job.as_mut() else {
-            return false;
+        let job = match self.task.step(budget_ms, now_ms) {
+            Slice::Idle => return false,
+            Slice::Running => return true,
+            Slice::Done((), job) => job,
         };
-        let t0 = now_ms();
-        if !job.step_while(|| now_ms() - t0 <= budget_ms) {
-            return true;
-        }
         let result = job.result();
         let fitted = job.best_scenario().config;
-        self.job = None;
         let states = tracksim_core::slip::predict_from(&fitted, &self.table, &mut self.warm)
             .map_err(|e| e.to_string());
         self.result = Some((
@@ -130,12 +128,12 @@ impl SlipStudy {
 
     /// Fraction of the fit done, while one runs.
     pub fn progress(&self) -> Option<f64> {
-        self.job.as_ref().map(FitJob::progress)
+        self.task.progress()
     }
 
     /// Stop the fit (nothing changes).
     pub fn cancel(&mut self) {
-        self.job = None;
+        self.task.cancel();
     }
 
     /// The fitted keys and values of the last fit.
