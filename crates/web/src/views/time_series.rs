@@ -21,17 +21,13 @@ fn series(samples: &[Sample], max: usize, f: impl Fn(&Sample) -> f64) -> Vec<Plo
         .collect()
 }
 
-/// Draw the view.
-pub fn show(ui: &mut egui::Ui, session: &mut Session) {
-    let s = &*session;
-    let Some(run) = &s.run() else { return };
-    let t_now = s.playback_t();
-    let pins = s.pins();
+/// A quantity of a panel: its name and how to read it from a sample.
+type Quantity = (&'static str, Box<dyn Fn(&Sample) -> f64>);
+
+/// The panels of `run`: each a title (naming its unit) and its quantities; the drive's torques
+/// and currents where the run has those columns.
+fn panels(run: &tracksim_core::Run) -> Vec<(&'static str, Vec<Quantity>)> {
     let extra = |name: &str| run.extra_columns.iter().position(|c| c == name);
-    // each panel: a title and its quantities, read from a sample
-    type Quantity = (&'static str, Box<dyn Fn(&Sample) -> f64>);
-    // each panel's title names its unit; the smallest half span its y axis shows (so that
-    // numerical noise around zero reads as zero, not as -0.000000002) follows the title
     let q = |name: &'static str, f: fn(&Sample) -> f64| -> Quantity { (name, Box::new(f)) };
     let mut panels: Vec<(&str, Vec<Quantity>)> = vec![
         ("speeds (m/s)", vec![q("u", |p| p.u), q("v", |p| p.v)]),
@@ -55,27 +51,42 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
     if let (Some(il), Some(ir)) = (extra("i_l"), extra("i_r")) {
         panels.push(("motor currents (A)", vec![col("i_l", il), col("i_r", ir)]));
     }
-    let panels: Vec<(&str, Vec<Series<'_>>)> = panels
-        .into_iter()
-        .map(|(title, qs)| {
-            let mut lines: Vec<Series<'_>> = Vec::new();
-            for (name, f) in &qs {
-                lines.push((String::from(*name), None, series(&run.samples, 1500, f)));
-                // the pinned runs' same quantity, dashed in their colours (drive columns only
-                // where the pinned run has them)
-                for (k, pin) in pins.iter().enumerate() {
-                    if pin.run.extra_columns != run.extra_columns {
-                        continue;
-                    }
-                    lines.push((
-                        format!("{name} ({})", pin.name),
-                        Some(crate::palette::pin(k)),
-                        series(&pin.run.samples, 1500, f),
-                    ));
-                }
+    panels
+}
+
+/// Each quantity's series in `run`, followed by the pinned runs' same quantity in their colours
+/// (drive columns only where the pinned run has them).
+fn lines_of<'a>(
+    run: &tracksim_core::Run,
+    pins: &[crate::session::PinView<'_>],
+    quantities: &[Quantity],
+) -> Vec<Series<'a>> {
+    let mut lines: Vec<Series<'_>> = Vec::new();
+    for (name, f) in quantities {
+        lines.push((String::from(*name), None, series(&run.samples, 1500, f)));
+        for (k, pin) in pins.iter().enumerate() {
+            if pin.run.extra_columns != run.extra_columns {
+                continue;
             }
-            (title, lines)
-        })
+            lines.push((
+                format!("{name} ({})", pin.name),
+                Some(crate::palette::pin(k)),
+                series(&pin.run.samples, 1500, f),
+            ));
+        }
+    }
+    lines
+}
+
+/// Draw the view.
+pub fn show(ui: &mut egui::Ui, session: &mut Session) {
+    let s = &*session;
+    let Some(run) = &s.run() else { return };
+    let t_now = s.playback_t();
+    let pins = s.pins();
+    let panels: Vec<(&str, Vec<Series<'_>>)> = panels(run)
+        .into_iter()
+        .map(|(title, qs)| (title, lines_of(run, &pins, &qs)))
         .collect();
     let h = ((ui.available_height() - 10.0) / panels.len() as f32).max(150.0);
     let link = egui::Id::unique("time-link");
@@ -83,54 +94,67 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
     egui::ScrollArea::vertical().show(ui, |ui| {
         for (title, lines) in panels {
             ui.label(title);
-            // the title above says what it is; the axis says the unit
-            let unit = title
-                .rsplit_once('(')
-                .map_or("-", |(_, u)| u.trim_end_matches(')'));
-            let span = min_half_span(&lines);
-            // the curves' values at the cursor's time, for the hover label (read, not copied)
-            let curves = &lines;
-            let unit_of_hover = unit.to_owned();
-            let plot = readable(Plot::new(title), "t (s)", unit);
-            let resp = crate::plot_axes::wheel_when_focused(plot, ui, title)
-                .height(h - 20.0)
-                .legend(Legend::default())
-                .link_axis(link, [true, false])
-                .link_cursor(link, [true, false])
-                // one width for every panel's y axis, so that t lines up down the page
-                .y_axis_min_width(84.0)
-                .include_y(span)
-                .include_y(-span)
-                .label_formatter(move |hover| {
-                    let at = match hover {
-                        egui_plot::HoverPosition::NearDataPoint { position, .. } => *position,
-                        egui_plot::HoverPosition::Elsewhere { position } => *position,
-                    };
-                    let mut text = format!("t = {:.3} s", at.x);
-                    for (name, _, pts) in curves {
-                        if let Some(v) = value_at(pts, at.x) {
-                            text.push_str(&format!("\n{name} = {} {unit_of_hover}", short(v)));
-                        }
-                    }
-                    Some(text)
-                })
-                .show(ui, |p| {
-                    for (name, colour, pts) in curves {
-                        let line = Line::new(name.as_str(), PlotPoints::Borrowed(pts));
-                        p.line(match *colour {
-                            Some(c) => line.color(c).style(egui_plot::LineStyle::dashed_loose()),
-                            None => line,
-                        });
-                    }
-                    p.vline(VLine::new("now", t_now).color(crate::palette::NOW));
-                });
-            crate::plot_axes::track_focus(ui, title, &resp.response);
-            plot_rect.get_or_insert(resp.response.rect);
+            let rect = panel(ui, title, &lines, h, link, t_now);
+            plot_rect.get_or_insert(rect);
         }
     });
     if let Some(r) = plot_rect {
         super::record_rect(ui, session, "time-series-plot", r);
     }
+}
+
+/// One panel's plot, `h` high, its time axis and cursor linked to the others by `link`, with the
+/// playback line at `t_now`; the plot's rectangle.
+fn panel(
+    ui: &mut egui::Ui,
+    title: &str,
+    lines: &[Series<'_>],
+    h: f32,
+    link: egui::Id,
+    t_now: f64,
+) -> egui::Rect {
+    // the title above says what it is; the axis says the unit
+    let unit = title
+        .rsplit_once('(')
+        .map_or("-", |(_, u)| u.trim_end_matches(')'));
+    let span = min_half_span(lines);
+    let unit_of_hover = unit.to_owned();
+    let plot = readable(Plot::new(title), "t (s)", unit);
+    let resp = crate::plot_axes::wheel_when_focused(plot, ui, title)
+        .height(h - 20.0)
+        .legend(Legend::default())
+        .link_axis(link, [true, false])
+        .link_cursor(link, [true, false])
+        // one width for every panel's y axis, so that t lines up down the page
+        .y_axis_min_width(84.0)
+        .include_y(span)
+        .include_y(-span)
+        // the curves' values at the cursor's time, for the hover label (read, not copied)
+        .label_formatter(move |hover| {
+            let at = match hover {
+                egui_plot::HoverPosition::NearDataPoint { position, .. } => *position,
+                egui_plot::HoverPosition::Elsewhere { position } => *position,
+            };
+            let mut text = format!("t = {:.3} s", at.x);
+            for (name, _, pts) in lines {
+                if let Some(v) = value_at(pts, at.x) {
+                    text.push_str(&format!("\n{name} = {} {unit_of_hover}", short(v)));
+                }
+            }
+            Some(text)
+        })
+        .show(ui, |p| {
+            for (name, colour, pts) in lines {
+                let line = Line::new(name.as_str(), PlotPoints::Borrowed(pts));
+                p.line(match *colour {
+                    Some(c) => line.color(c).style(egui_plot::LineStyle::dashed_loose()),
+                    None => line,
+                });
+            }
+            p.vline(VLine::new("now", t_now).color(crate::palette::NOW));
+        });
+    crate::plot_axes::track_focus(ui, title, &resp.response);
+    resp.response.rect
 }
 
 /// The smallest half span of a panel's y axis: a thousandth of its largest value, and never
