@@ -50,55 +50,7 @@ impl CharTable {
     /// Build from points in any order; they must form a full grid of at least 2 x 2 with finite
     /// bytes and speeds and a non-NaN radius.
     pub fn from_points(points: Vec<CharPoint>) -> Result<Self, SimError> {
-        for (k, p) in points.iter().enumerate() {
-            if !(p.ch2.is_finite() && p.ch4.is_finite() && p.speed_m_s.is_finite())
-                || p.radius_m.is_nan()
-            {
-                return Err(input(format!(
-                    "table point {}: bytes and speed must be finite numbers",
-                    k + 1
-                )));
-            }
-        }
-        for (k, p) in points.iter().enumerate() {
-            if p.radius_m == 0.0 {
-                return Err(input(format!(
-                    "table point {} (ch2 = {}, ch4 = {}): a radius of 0 m has no curvature to look up (a pivot turn has a small radius; inf is straight)",
-                    k + 1,
-                    p.ch2,
-                    p.ch4
-                )));
-            }
-        }
-        // a table that spans no speed or no turning cannot be inverted: every request would
-        // divide by its zero span
-        let span = |f: &dyn Fn(&CharPoint) -> f64| {
-            let (lo, hi) = points
-                .iter()
-                .map(f)
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-                    (a.min(v), b.max(v))
-                });
-            hi - lo
-        };
-        if !points.is_empty() && span(&|p| p.speed_m_s) <= 0.0 {
-            return Err(input(format!(
-                "table's speeds are all {} m/s: it spans no speed, so no request can be looked up",
-                points[0].speed_m_s
-            )));
-        }
-        if !points.is_empty() && span(&|p| crate::kinematics::curvature_1_m(p.radius_m)) <= 0.0 {
-            return Err(input(
-                "table's radii are all the same: it spans no turning, so no request can be looked up"
-                    .into(),
-            ));
-        }
-        if points.len() > MAX_TABLE_POINTS {
-            return Err(input(format!(
-                "table has {} points, more than the {MAX_TABLE_POINTS} a table may have",
-                points.len()
-            )));
-        }
+        check_points(&points)?;
         let ch2 = sorted_unique(points.iter().map(|p| p.ch2).collect());
         let ch4 = sorted_unique(points.iter().map(|p| p.ch4).collect());
         // a full grid has exactly ch2 x ch4 points: check before allocating it (points on a
@@ -119,37 +71,8 @@ impl CharTable {
                 ch4.len()
             )));
         }
-        let mut grid: Vec<Option<CharPoint>> = alloc::vec![None; ch2.len() * ch4.len()];
-        for p in &points {
-            let i = ch2.partition_point(|&c| c < p.ch2);
-            let j = ch4.partition_point(|&c| c < p.ch4);
-            let slot = &mut grid[i * ch4.len() + j];
-            if slot.is_some() {
-                return Err(input(format!(
-                    "table has (ch2 = {}, ch4 = {}) twice",
-                    p.ch2, p.ch4
-                )));
-            }
-            *slot = Some(*p);
-        }
-        let mut out = Vec::with_capacity(grid.len());
-        for (k, g) in grid.into_iter().enumerate() {
-            match g {
-                Some(p) => out.push(p),
-                None => {
-                    return Err(input(format!(
-                        "table is not a full Ch2 x Ch4 grid: (ch2 = {}, ch4 = {}) is missing",
-                        ch2[k / ch4.len()],
-                        ch4[k % ch4.len()]
-                    )))
-                }
-            }
-        }
-        Ok(Self {
-            ch2,
-            ch4,
-            points: out,
-        })
+        let points = full_grid(&points, &ch2, &ch4)?;
+        Ok(Self { ch2, ch4, points })
     }
 
     /// The Ch2 values, ascending.
@@ -407,6 +330,93 @@ fn row_point(
 
 /// The most points a characterisation table may have (a 64 x 64 grid).
 pub const MAX_TABLE_POINTS: usize = 4096;
+
+/// Every point's bytes and speed finite and its radius a number other than 0, a span of speeds
+/// and of curvatures (a table without one cannot be inverted: every request would divide by its
+/// zero span), and at most [`MAX_TABLE_POINTS`] points.
+fn check_points(points: &[CharPoint]) -> Result<(), SimError> {
+    for (k, p) in points.iter().enumerate() {
+        if !(p.ch2.is_finite() && p.ch4.is_finite() && p.speed_m_s.is_finite())
+            || p.radius_m.is_nan()
+        {
+            return Err(input(format!(
+                "table point {}: bytes and speed must be finite numbers",
+                k + 1
+            )));
+        }
+    }
+    for (k, p) in points.iter().enumerate() {
+        if p.radius_m == 0.0 {
+            return Err(input(format!(
+                "table point {} (ch2 = {}, ch4 = {}): a radius of 0 m has no curvature to look up (a pivot turn has a small radius; inf is straight)",
+                k + 1,
+                p.ch2,
+                p.ch4
+            )));
+        }
+    }
+    // a table that spans no speed or no turning cannot be inverted: every request would
+    // divide by its zero span
+    let span = |f: &dyn Fn(&CharPoint) -> f64| {
+        let (lo, hi) = points
+            .iter()
+            .map(f)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(v), b.max(v))
+            });
+        hi - lo
+    };
+    if !points.is_empty() && span(&|p| p.speed_m_s) <= 0.0 {
+        return Err(input(format!(
+            "table's speeds are all {} m/s: it spans no speed, so no request can be looked up",
+            points[0].speed_m_s
+        )));
+    }
+    if !points.is_empty() && span(&|p| crate::kinematics::curvature_1_m(p.radius_m)) <= 0.0 {
+        return Err(input(
+            "table's radii are all the same: it spans no turning, so no request can be looked up"
+                .into(),
+        ));
+    }
+    if points.len() > MAX_TABLE_POINTS {
+        return Err(input(format!(
+            "table has {} points, more than the {MAX_TABLE_POINTS} a table may have",
+            points.len()
+        )));
+    }
+    Ok(())
+}
+
+/// The points in grid order (Ch2 major, both ascending), each `(ch2, ch4)` of the grid once.
+fn full_grid(points: &[CharPoint], ch2: &[f64], ch4: &[f64]) -> Result<Vec<CharPoint>, SimError> {
+    let mut grid: Vec<Option<CharPoint>> = alloc::vec![None; ch2.len() * ch4.len()];
+    for p in points {
+        let i = ch2.partition_point(|&c| c < p.ch2);
+        let j = ch4.partition_point(|&c| c < p.ch4);
+        let slot = &mut grid[i * ch4.len() + j];
+        if slot.is_some() {
+            return Err(input(format!(
+                "table has (ch2 = {}, ch4 = {}) twice",
+                p.ch2, p.ch4
+            )));
+        }
+        *slot = Some(*p);
+    }
+    let mut out = Vec::with_capacity(grid.len());
+    for (k, g) in grid.into_iter().enumerate() {
+        match g {
+            Some(p) => out.push(p),
+            None => {
+                return Err(input(format!(
+                    "table is not a full Ch2 x Ch4 grid: (ch2 = {}, ch4 = {}) is missing",
+                    ch2[k / ch4.len()],
+                    ch4[k % ch4.len()]
+                )))
+            }
+        }
+    }
+    Ok(out)
+}
 
 #[cfg(test)]
 mod tests {

@@ -57,15 +57,8 @@ where
         ..Stats::default()
     };
     let steps = libm::ceil((t_end - t0) / dt - 1e-9).max(0.0) as u64;
-    let mut unstable = 0u32;
-    let mut reversals = 0u32;
-    let mut prev_inc = [0.0; MAX_STATES];
-    let (mut k2, mut k3, mut k4, mut tmp) = (
-        [0.0; MAX_STATES],
-        [0.0; MAX_STATES],
-        [0.0; MAX_STATES],
-        [0.0; MAX_STATES],
-    );
+    let mut watch = Stability::default();
+    let mut scratch = [[0.0; MAX_STATES]; 4];
     for k in 0..steps {
         st.t0 = st.t1;
         st.y0 = st.y1;
@@ -76,67 +69,110 @@ where
         } else {
             t0 + (k + 1) as f64 * dt
         };
-        let h = t1 - t;
-        let y = &st.y0;
-        let k1 = &st.f0;
-        for i in 0..n {
-            tmp[i] = y[i] + 0.5 * h * k1[i];
-        }
-        full_rhs(sys, t + 0.5 * h, &tmp[..n], &mut k2[..n]);
-        for i in 0..n {
-            tmp[i] = y[i] + 0.5 * h * k2[i];
-        }
-        full_rhs(sys, t + 0.5 * h, &tmp[..n], &mut k3[..n]);
-        for i in 0..n {
-            tmp[i] = y[i] + h * k3[i];
-        }
-        full_rhs(sys, t1, &tmp[..n], &mut k4[..n]);
-        for i in 0..n {
-            st.y1[i] = y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-        }
-        st.t1 = t1;
-        full_rhs(sys, t1, &st.y1[..n], &mut st.f1[..n]);
+        step(sys, &mut st, t1, &mut scratch);
         stats.steps += 1;
         stats.rhs_evals += 4;
         stats.rhs_evals += 1;
-        let ratio = defect_ratio(sys, &st, &mut tmp, &mut k2);
-        if ratio > DEFECT_LIMIT {
-            unstable += 1;
-        } else if ratio < DEFECT_RESOLVED {
-            unstable = 0;
-        }
-        // period-2 check on the dynamic states' increments
-        let q = sys.quadrature_len();
-        let (mut dot, mut nn, mut np, mut scaled) = (0.0, 0.0, 0.0, 0.0);
-        for i in q..n {
-            let d = st.y1[i] - st.y0[i];
-            dot += d * prev_inc[i];
-            nn += d * d;
-            np += prev_inc[i] * prev_inc[i];
-            let s = d / (1e-3 + st.y1[i].abs());
-            scaled += s * s;
-            prev_inc[i] = d;
-        }
-        if scaled > 1e-16 && np > 0.0 && dot < -0.5 * crate::float::sqrt(nn * np) {
-            reversals += 1;
-        } else {
-            reversals = 0;
-        }
-        if unstable >= UNSTABLE_CHECKS || reversals >= PERIOD2_STEPS {
+        let [_, k2, _, tmp] = &mut scratch;
+        if let Some(reason) = watch.check(sys, &st, tmp, k2) {
             return Err(StepFailure {
                 t,
                 y: st.y0,
-                reason: if reversals >= PERIOD2_STEPS {
-                    "RK4 step too large for the stiffness here: the state oscillates from one step to the next"
-                } else {
-                    "RK4 step too large for the stiffness here: the steps no longer follow the rates"
-                },
+                reason,
             }
             .into());
         }
         on_step(&st)?;
     }
     Ok(stats)
+}
+
+/// One classical RK4 step of every state from `st`'s start (`t0`, `y0`, its rates `f0`) to `t1`:
+/// writes its end `t1`, `y1` and the rates there `f1`. `scratch` holds `k2, k3, k4` and the
+/// stages' argument.
+fn step<S: OdeSystem + ?Sized>(
+    sys: &S,
+    st: &mut DenseStep,
+    t1: f64,
+    scratch: &mut [[f64; MAX_STATES]; 4],
+) {
+    let n = sys.dim();
+    let [k2, k3, k4, tmp] = scratch;
+    let t = st.t0;
+    let h = t1 - t;
+    let y = &st.y0;
+    let k1 = &st.f0;
+    for i in 0..n {
+        tmp[i] = y[i] + 0.5 * h * k1[i];
+    }
+    full_rhs(sys, t + 0.5 * h, &tmp[..n], &mut k2[..n]);
+    for i in 0..n {
+        tmp[i] = y[i] + 0.5 * h * k2[i];
+    }
+    full_rhs(sys, t + 0.5 * h, &tmp[..n], &mut k3[..n]);
+    for i in 0..n {
+        tmp[i] = y[i] + h * k3[i];
+    }
+    full_rhs(sys, t1, &tmp[..n], &mut k4[..n]);
+    for i in 0..n {
+        st.y1[i] = y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    }
+    st.t1 = t1;
+    full_rhs(sys, t1, &st.y1[..n], &mut st.f1[..n]);
+}
+
+/// The two signs that the step is too large for the stiffness, watched step by step: the step's
+/// defect (its interpolant no longer follows the rates) for [`UNSTABLE_CHECKS`] steps running, or
+/// the dynamic states' increments reversing from one step to the next (a period-2 oscillation)
+/// for [`PERIOD2_STEPS`] steps running.
+#[derive(Default)]
+struct Stability {
+    unstable: u32,
+    reversals: u32,
+    prev_inc: [f64; MAX_STATES],
+}
+
+impl Stability {
+    /// Take the step `st` into account; why the run must stop, if it must. `ym`, `fm` are
+    /// scratch.
+    fn check<S: OdeSystem + ?Sized>(
+        &mut self,
+        sys: &S,
+        st: &DenseStep,
+        ym: &mut [f64; MAX_STATES],
+        fm: &mut [f64; MAX_STATES],
+    ) -> Option<&'static str> {
+        let ratio = defect_ratio(sys, st, ym, fm);
+        if ratio > DEFECT_LIMIT {
+            self.unstable += 1;
+        } else if ratio < DEFECT_RESOLVED {
+            self.unstable = 0;
+        }
+        // period-2 check on the dynamic states' increments
+        let (q, n) = (sys.quadrature_len(), sys.dim());
+        let (mut dot, mut nn, mut np, mut scaled) = (0.0, 0.0, 0.0, 0.0);
+        for i in q..n {
+            let d = st.y1[i] - st.y0[i];
+            dot += d * self.prev_inc[i];
+            nn += d * d;
+            np += self.prev_inc[i] * self.prev_inc[i];
+            let s = d / (1e-3 + st.y1[i].abs());
+            scaled += s * s;
+            self.prev_inc[i] = d;
+        }
+        if scaled > 1e-16 && np > 0.0 && dot < -0.5 * crate::float::sqrt(nn * np) {
+            self.reversals += 1;
+        } else {
+            self.reversals = 0;
+        }
+        if self.reversals >= PERIOD2_STEPS {
+            Some("RK4 step too large for the stiffness here: the state oscillates from one step to the next")
+        } else if self.unstable >= UNSTABLE_CHECKS {
+            Some("RK4 step too large for the stiffness here: the steps no longer follow the rates")
+        } else {
+            None
+        }
+    }
 }
 
 /// `|f(t_m, y_h(t_m)) - y_h'(t_m)| / (mean |f| + 1e-6)` over the dynamic components, with `y_h`

@@ -409,7 +409,6 @@ where
     };
     let mut h = opt.h_init.min(opt.h_max);
     let mut t = t0;
-    let fail = |t: f64, y: &[f64; MAX_STATES], reason| StepFailure { t, y: *y, reason };
     let mut jac = [[0.0; MAX_STATES]; MAX_STATES];
     let mut tder = [0.0; MAX_STATES];
     let mut work = Work {
@@ -437,49 +436,60 @@ where
             jac: &jac,
             tder: &tder,
         };
-        loop {
-            if stats.steps + stats.rejected >= opt.max_steps {
-                return Err(fail(
-                    t,
-                    &y,
-                    "the step budget (`max_steps`) is spent: the model is too stiff here for the steps to grow; a larger K or stick band softens it",
-                )
-                .into());
-            }
-            if h < opt.h_min {
-                return Err(fail(t, &y, "step size fell below its minimum").into());
-            }
-            let (h_used, fac, at_breakpoint) =
-                match attempt(sys, d, opt, &start, h, &mut st, &mut work, &mut stats) {
-                    Attempt::Retry(next) => {
-                        h = next;
-                        stats.rejected += 1;
-                        continue;
-                    }
-                    Attempt::Accepted {
-                        h,
-                        fac,
-                        at_breakpoint,
-                    } => (h, fac, at_breakpoint),
-                };
-            stats.steps += 1;
-            rates = work.end_rates;
-            on_step(&st)?;
-            t = st.t1;
-            h = (h_used * fac).min(opt.h_max);
-            if at_breakpoint {
-                // The next step starts from the rates just after the breakpoint (the input may
-                // have jumped), afresh: the first step of a new integration, whatever the last
-                // (perhaps shortened) step was. So a run that is stopped at an input's knots and
-                // continued (a controller writing bytes each period, `Simulation::advance_to`)
-                // takes the same steps, to the bit, as one run of the recorded schedule.
-                sys.rhs(t, &st.y1[..n], &mut rates[..n]);
-                sys.quadrature_rates(t, &st.y1[..n], &mut rates[..q]);
-                stats.rhs_evals += 1;
-                h = opt.h_init.min(opt.h_max);
-            }
-            break;
+        let (h_used, fac, at_breakpoint) =
+            accepted_step(sys, d, opt, &start, h, &mut st, &mut work, &mut stats)
+                .map_err(|reason| StepFailure { t, y, reason })?;
+        stats.steps += 1;
+        rates = work.end_rates;
+        on_step(&st)?;
+        t = st.t1;
+        h = (h_used * fac).min(opt.h_max);
+        if at_breakpoint {
+            // The next step starts from the rates just after the breakpoint (the input may
+            // have jumped), afresh: the first step of a new integration, whatever the last
+            // (perhaps shortened) step was. So a run that is stopped at an input's knots and
+            // continued (a controller writing bytes each period, `Simulation::advance_to`)
+            // takes the same steps, to the bit, as one run of the recorded schedule.
+            sys.rhs(t, &st.y1[..n], &mut rates[..n]);
+            sys.quadrature_rates(t, &st.y1[..n], &mut rates[..q]);
+            stats.rhs_evals += 1;
+            h = opt.h_init.min(opt.h_max);
         }
     }
     Ok(stats)
+}
+
+/// Attempt the step from `start` with `h`, shortening it until it is accepted: the step used,
+/// the factor for the next and whether it ended at a breakpoint; or why the run must stop at the
+/// step's start (the step budget spent, the step below its minimum).
+#[allow(clippy::too_many_arguments)]
+fn accepted_step<S: OdeSystem + ?Sized>(
+    sys: &S,
+    d: Dims,
+    opt: &Options,
+    start: &Start<'_>,
+    mut h: f64,
+    st: &mut DenseStep,
+    work: &mut Work,
+    stats: &mut Stats,
+) -> Result<(f64, f64, bool), &'static str> {
+    loop {
+        if stats.steps + stats.rejected >= opt.max_steps {
+            return Err("the step budget (`max_steps`) is spent: the model is too stiff here for the steps to grow; a larger K or stick band softens it");
+        }
+        if h < opt.h_min {
+            return Err("step size fell below its minimum");
+        }
+        match attempt(sys, d, opt, start, h, st, work, stats) {
+            Attempt::Retry(next) => {
+                h = next;
+                stats.rejected += 1;
+            }
+            Attempt::Accepted {
+                h,
+                fac,
+                at_breakpoint,
+            } => return Ok((h, fac, at_breakpoint)),
+        }
+    }
 }
