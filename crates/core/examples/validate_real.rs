@@ -211,14 +211,7 @@ fn main() {
     let mut base = presets::find("maxxii-indoor-turn").unwrap().scenario();
     // every fit starts from generic values, not the preset's calibrated ones (those come from all
     // of these rows: starting there would leak the held-out fold into the fit)
-    for (k, v) in [
-        ("phi", 0.5404),
-        ("K", 0.005),
-        ("mu_x", 0.05),
-        ("e_cp", 0.0),
-        ("x_ref", 0.0),
-        ("y_ref", 0.0),
-    ] {
+    for &(k, v) in presets::MAXXII_GENERIC_START {
         base.config.set(k, v).unwrap();
     }
     let variants = variants(&base);

@@ -254,6 +254,18 @@ pub const MAXXII_CALIBRATION: &[(&str, f64, f64)] = &[
     ("y_ref", -0.1, 0.1),
 ];
 
+/// Generic starting values of [`MAXXII_CALIBRATION`]'s keys (a friction coefficient of 0.6, a
+/// shear modulus of 5 mm, some rolling resistance, no offsets): where the cross-validation and
+/// the benchmarks start a fit, since the preset's own values come from all the training rows.
+pub const MAXXII_GENERIC_START: &[(&str, f64)] = &[
+    ("phi", 0.5404),
+    ("K", 0.005),
+    ("mu_x", 0.05),
+    ("e_cp", 0.0),
+    ("x_ref", 0.0),
+    ("y_ref", 0.0),
+];
+
 /// What a fit of the Warthog calibrates (chosen by cross-validation, docs/validation-real.md):
 /// the ground's friction, shear modulus, rolling resistance and slip-speed friction, and the
 /// wheel-speed loop's lag and dead time (which only commanded-speed runs see;
