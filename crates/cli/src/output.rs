@@ -162,5 +162,17 @@ pub fn fitted_table(r: &tracksim_core::fit::FitResult) -> String {
         let c = p.cells();
         s += &line(&c.each_ref().map(String::as_str));
     }
+    s += &format!("to predict with these values: {}\n", set_flags(r));
     s
+}
+
+/// The fitted model's values as `--set KEY=VALUE` flags (the clock offset, a property of the
+/// log, left out), to pass to `compare`, `steady` or `simulate` on other data: each value in
+/// the shortest text that reads back to the same number.
+pub fn set_flags(r: &tracksim_core::fit::FitResult) -> String {
+    r.model_values()
+        .iter()
+        .map(|(key, value)| format!("--set {key}={value}"))
+        .collect::<Vec<_>>()
+        .join(" ")
 }

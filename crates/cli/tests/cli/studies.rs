@@ -288,3 +288,39 @@ fn steady_from_every_input_mode() {
     ]);
     assert_eq!(o.status.code(), Some(2));
 }
+
+/// A fit prints its values as `--set` flags; `steady --slip` given them predicts the table as the
+/// fit's own "after" line says: calibrate once, predict other data with the same model.
+#[test]
+fn a_fits_values_carry_to_a_prediction_by_their_set_flags() {
+    let text = include_str!("../../../../data/maxxii-indoor/slip-train.csv");
+    let rows: String = text.lines().take(41).map(|l| format!("{l}\n")).collect();
+    let table = temp("slip-40-rows.csv", &rows);
+    let table = table.to_str().unwrap();
+    let robot = ["--preset", "maxxii-indoor-turn", "--slip", table];
+    let mut args = vec!["fit"];
+    args.extend(robot);
+    args.extend(["--free", "e_cp", "--set", "e_cp=0"]);
+    let fit = tracksim(&args);
+    assert!(fit.status.success(), "{}", stderr(&fit));
+    let out = stdout(&fit);
+    let line = |text: &str, prefix: &str| {
+        text.lines()
+            .find_map(|l| l.strip_prefix(prefix))
+            .map(str::to_owned)
+            .unwrap_or_else(|| panic!("no `{prefix}` in:\n{text}"))
+    };
+    let flags = line(&out, "to predict with these values: ");
+    assert!(
+        flags.starts_with("--set e_cp=") && !flags.contains("e_cp=0 "),
+        "{flags}"
+    );
+    let after = line(&out, "after:  ");
+    let mut args = vec!["steady"];
+    args.extend(robot);
+    args.extend(flags.split(' '));
+    let steady = tracksim(&args);
+    assert!(steady.status.success(), "{}", stderr(&steady));
+    // the table's figures close the steady states' CSV
+    assert_eq!(line(&stdout(&steady), "# against the table: "), after);
+}
