@@ -346,7 +346,6 @@ impl FitJob {
         if self.done {
             return true;
         }
-        let p = self.s0.len();
         let starts = self.opt.starts.max(1);
         let mut pb = Problem::of(
             &self.base,
@@ -357,19 +356,7 @@ impl FitJob {
             &self.opt,
         );
         if self.current.is_none() {
-            let s = if self.start == 0 {
-                self.s0.clone()
-            } else {
-                // further starts spread through the box (a fixed, golden-ratio sequence per axis)
-                (0..p)
-                    .map(|k| {
-                        libm::fmod(
-                            0.5 + (self.start as f64) * 0.618_034 * (k as f64 + 1.0),
-                            1.0,
-                        )
-                    })
-                    .collect()
-            };
+            let s = start_point(&self.s0, self.start);
             match pb.residuals(&s) {
                 Some(r) => {
                     self.current = Some(Start {
@@ -389,40 +376,8 @@ impl FitJob {
         }) = self.current.take()
         {
             self.iterations += 1;
-            let mut improved = false;
-            if let Some(j) = jacobian(&mut pb, &s, &r) {
-                let a = normal_matrix(&j);
-                let g: Vec<f64> = j
-                    .iter()
-                    .map(|c| c.iter().zip(&r).map(|(x, y)| x * y).sum())
-                    .collect();
-                for _ in 0..8 {
-                    let mut damped = a.clone();
-                    for k in 0..p {
-                        damped[k][k] += lambda * (a[k][k] + 1e-12);
-                    }
-                    let minus_g: Vec<f64> = g.iter().map(|v| -v).collect();
-                    let Some(step) = solve_dense(&damped, &minus_g) else {
-                        break;
-                    };
-                    let t: Vec<f64> = s
-                        .iter()
-                        .zip(&step)
-                        .map(|(x, d)| (x + d).clamp(0.0, 1.0))
-                        .collect();
-                    if let Some(rt) = pb.residuals(&t) {
-                        if ssr(&rt) < ssr(&r) {
-                            let gain = (ssr(&r) - ssr(&rt)) / ssr(&r).max(1e-300);
-                            s = t;
-                            r = rt;
-                            lambda = (lambda * 0.3).max(1e-9);
-                            improved = gain > self.opt.min_gain;
-                            break;
-                        }
-                    }
-                    lambda *= 10.0;
-                }
-            }
+            let improved;
+            (s, r, lambda, improved) = iteration(&mut pb, s, r, lambda, self.opt.min_gain);
             if improved && it + 1 < self.opt.iterations {
                 self.current = Some(Start {
                     s,
@@ -526,4 +481,65 @@ impl FitJob {
             notes,
         }
     }
+}
+
+/// The `start`-th starting point in the unit box: the given one first, then a fixed
+/// golden-ratio sequence per axis spread through the box.
+fn start_point(s0: &[f64], start: usize) -> Vec<f64> {
+    if start == 0 {
+        return s0.to_vec();
+    }
+    (0..s0.len())
+        .map(|k| libm::fmod(0.5 + (start as f64) * 0.618_034 * (k as f64 + 1.0), 1.0))
+        .collect()
+}
+
+/// One Levenberg-Marquardt iteration from `s` (residuals `r`, damping `lambda`): up to 8 damped
+/// Gauss-Newton steps `(J^T J + lambda diag(J^T J)) d = -J^T r`, clamped to the unit box, the
+/// damping ten times larger after each that does not lower the sum of squares and 0.3 times
+/// after the one that does. The point reached, its residuals, the next damping and whether the
+/// sum of squares fell by more than `min_gain` of itself.
+fn iteration(
+    pb: &mut Problem<'_>,
+    mut s: Vec<f64>,
+    mut r: Vec<f64>,
+    mut lambda: f64,
+    min_gain: f64,
+) -> (Vec<f64>, Vec<f64>, f64, bool) {
+    let p = s.len();
+    let mut improved = false;
+    if let Some(j) = jacobian(pb, &s, &r) {
+        let a = normal_matrix(&j);
+        let g: Vec<f64> = j
+            .iter()
+            .map(|c| c.iter().zip(&r).map(|(x, y)| x * y).sum())
+            .collect();
+        for _ in 0..8 {
+            let mut damped = a.clone();
+            for k in 0..p {
+                damped[k][k] += lambda * (a[k][k] + 1e-12);
+            }
+            let minus_g: Vec<f64> = g.iter().map(|v| -v).collect();
+            let Some(step) = solve_dense(&damped, &minus_g) else {
+                break;
+            };
+            let t: Vec<f64> = s
+                .iter()
+                .zip(&step)
+                .map(|(x, d)| (x + d).clamp(0.0, 1.0))
+                .collect();
+            if let Some(rt) = pb.residuals(&t) {
+                if ssr(&rt) < ssr(&r) {
+                    let gain = (ssr(&r) - ssr(&rt)) / ssr(&r).max(1e-300);
+                    s = t;
+                    r = rt;
+                    lambda = (lambda * 0.3).max(1e-9);
+                    improved = gain > min_gain;
+                    break;
+                }
+            }
+            lambda *= 10.0;
+        }
+    }
+    (s, r, lambda, improved)
 }
