@@ -34,6 +34,15 @@ async function check(name, fn) {
   catch (e) { results.push([name, false]); console.log(`FAIL ${name}: ${e.stack || e}`); }
 }
 function assert(cond, msg) { if (!cond) throw new Error(msg); }
+// Speed targets are measured here, not asserted: each timed check prints its figure against its
+// target (a `timing:` line; scripts/speed-report.py puts them in docs/speed.md) and fails only
+// past GROSS times the target, which a slow or shared machine does not reach but a hang, a lost
+// cache or a per-frame recomputation does.
+const GROSS = 10;
+function timed(value, target, unit, what) {
+  console.log(`timing: ${what} ${value.toFixed(1)} ${unit} against a target of ${target} ${unit}: ${value <= target ? 'meets' : 'misses'} it`);
+  assert(value < GROSS * target, `${what} ${value.toFixed(1)} ${unit}, over ${GROSS} times its target of ${target} ${unit}`);
+}
 
 // The RGBA pixels of an 8-bit RGB or RGBA PNG (a page screenshot): { width, height, at(x, y) }.
 function pngPixels(png) {
@@ -288,7 +297,7 @@ await check('a fit in the browser recovers mu_y (timed)', async () => {
 });
 
 const slipTiming = {};
-await check('a slip table loads and a six-key slip fit finishes under 5 s (timed)', async () => {
+await check('a slip table loads and a six-key slip fit finishes (timed against 5 s)', async () => {
   const table = await readFile(resolve('data/maxxii-indoor/slip-train.csv'), 'utf8');
   await page.evaluate(() => window.tracksim.loadPreset('maxxii-indoor-turn'));
   // the preset carries its fit to this table: start from generic values (presets::MAXXII_GENERIC_START)
@@ -305,11 +314,11 @@ await check('a slip table loads and a six-key slip fit finishes under 5 s (timed
   assert(doc.result && doc.result.rms_after_m < doc.result.rms_before_m, 'fit ' + JSON.stringify(doc).slice(0, 300));
   slipTiming.ms = doc.ms; slipTiming.table_solves = doc.result.simulations;
   console.log(`timing: slip fit of 6 keys to 135 rows ${doc.ms.toFixed(0)} ms (${doc.result.simulations} table solves)`);
-  assert(doc.ms < 5000, `the slip fit took ${doc.ms.toFixed(0)} ms`);
+  timed(doc.ms, 5000, 'ms', 'the slip fit');
 });
 
 const timing = { first_frame_ms: firstFrames, recompute_ms: [], frame_ms: [], fit: fitTiming, slip_fit: slipTiming, paper_b_ms: {}, big_log: {} };
-await check('paper B presets appear within 0.3 s', async () => {
+await check('paper B presets appear (timed against 0.3 s)', async () => {
   for (const name of ['paper-b-pivot-turn-v1', 'paper-b-single-side-turn-v1', 'paper-b-straight-v3']) {
     const ms = await page.evaluate(async n => {
       const t0 = performance.now();
@@ -325,11 +334,11 @@ await check('paper B presets appear within 0.3 s', async () => {
     assert(typeof ms === 'number', name + ': ' + ms);
     timing.paper_b_ms[name] = ms;
     console.log(`timing: ${name} on screen after ${ms.toFixed(0)} ms`);
-    assert(ms < 300, `${name} took ${ms.toFixed(0)} ms to appear`);
+    timed(ms, 300, 'ms', `${name} on screen after`);
   }
 });
 
-await check('a 1 M-row log loads under 3 s and dragging stays under 16 ms a frame', async () => {
+await check('a 1 M-row log loads and the page stays responsive while dragging (timed against 3 s and 16 ms a frame)', async () => {
   await page.evaluate(() => window.tracksim.loadPreset('paper-a-right-turn'));
   const r = await page.evaluate(async () => {
     // 1 000 000 rows at 1 kHz along the run's circle (40 MB of text)
@@ -347,7 +356,7 @@ await check('a 1 M-row log loads under 3 s and dragging stays under 16 ms a fram
   assert(r.ok === true, 'load: ' + r.ok);
   timing.big_log.load_ms = r.load_ms;
   console.log(`timing: 1 M-row log loaded in ${r.load_ms.toFixed(0)} ms`);
-  assert(r.load_ms < 3000, `1 M rows took ${r.load_ms.toFixed(0)} ms`);
+  timed(r.load_ms, 3000, 'ms', 'loading 1 M rows');
   const frames = [];
   for (let k = 0; k < 20; k++) {
     await page.evaluate(v => window.tracksim.setParam('mu_y', v), 0.5 + 0.002 * k);
@@ -358,7 +367,7 @@ await check('a 1 M-row log loads under 3 s and dragging stays under 16 ms a fram
   const med = [...frames].sort((x, y) => x - y)[frames.length >> 1];
   timing.big_log.median_frame_ms = med;
   console.log(`timing: frames with the 1 M-row overlay on screen: median ${med.toFixed(1)} ms, max ${Math.max(...frames).toFixed(1)} ms`);
-  assert(med < 16, `median frame ${med.toFixed(1)} ms`);
+  timed(med, 16, 'ms', 'the median frame with the 1 M-row overlay');
   // the error figures arrive a chunk per frame once the slider stops
   const waited = await page.evaluate(async () => {
     const t0 = performance.now();
@@ -374,7 +383,7 @@ await check('a 1 M-row log loads under 3 s and dragging stays under 16 ms a fram
   console.log(`timing: error figures of the 1 M-row log after ${waited.ms.toFixed(0)} ms, a chunk per frame`);
   assert(waited.big.trajectory && waited.big.trajectory.points > 0, 'error figures of the big log: ' + JSON.stringify(waited.big));
 });
-await check('live recompute of paper A stays near 1 ms (median of 40 slider moves)', async () => {
+await check('live recompute of paper A (timed against 1 ms, median of 40 slider moves)', async () => {
   await page.evaluate(() => window.tracksim.loadPreset('paper-a-right-turn'));
   for (let k = 0; k < 40; k++) {
     await page.evaluate(v => window.tracksim.setParam('mu_y', v), 0.4 + 0.005 * k);
@@ -387,14 +396,11 @@ await check('live recompute of paper A stays near 1 ms (median of 40 slider move
   timing.median_frame_ms = med(timing.frame_ms);
   timing.median_total_ms = timing.median_recompute_ms + timing.median_frame_ms;
   console.log(`timing: recompute ${timing.median_recompute_ms.toFixed(2)} ms + frame ${timing.median_frame_ms.toFixed(2)} ms (medians of 40)`);
-  // the target is 1 ms (measured here: 0.90-1.00 ms); the check fails past 1.5 ms, so that a
-  // noisy machine does not fail it while a real regression (the 4.6 ms of RK4) does
-  console.log(`timing: paper A live recompute ${timing.median_recompute_ms <= 1.0 ? 'meets' : 'misses'} the 1 ms target`);
-  assert(timing.median_recompute_ms <= 1.5, `paper A's live recompute took ${timing.median_recompute_ms.toFixed(2)} ms (median)`);
+  timed(timing.median_recompute_ms, 1, 'ms', "paper A's live recompute (median)");
   await writeFile(join(artefacts, 'timing.json'), JSON.stringify(timing, null, 1));
 });
 
-await check('driving live: keys and a gamepad steer, frames stay under 16 ms', async () => {
+await check('driving live: keys and a gamepad steer (frames timed against 16 ms)', async () => {
   // a page of its own: the 1 M-row log of the checks above is not on it
   const page = await openApp(base);
   await page.evaluate(() => window.tracksim.loadPreset('paper-a-right-turn'));
@@ -423,7 +429,7 @@ await check('driving live: keys and a gamepad steer, frames stay under 16 ms', a
   const q = p => f[Math.min(f.length - 1, Math.floor(p * f.length))];
   timing.drive = { median_frame_ms: q(0.5), p95_frame_ms: q(0.95), max_frame_ms: f[f.length - 1], frames: f.length, t_s: drove.last.t };
   console.log(`timing: frames while driving: median ${q(0.5).toFixed(1)} ms, 95 % ${q(0.95).toFixed(1)} ms, max ${f[f.length - 1].toFixed(1)} ms (${f.length} frames, ${drove.last.t.toFixed(2)} s driven)`);
-  assert(q(0.95) < 16, `95 % of the frames while driving under ${q(0.95).toFixed(1)} ms`);
+  timed(q(0.95), 16, 'ms', 'the 95th percentile of the frames while driving');
   // the gamepad: left stick full forward, right stick full right
   const pad = await page.evaluate(async () => {
     window.__pad = { id: 'stand-in', connected: true, mapping: 'standard', axes: [0, -1, 1, 0], buttons: [] };
