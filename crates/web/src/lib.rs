@@ -10,6 +10,7 @@
 //! - [`app`]: the egui UI.
 
 pub mod app;
+pub mod choice;
 pub mod footprint;
 #[cfg(target_arch = "wasm32")]
 pub mod hook;

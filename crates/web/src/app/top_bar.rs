@@ -25,20 +25,12 @@ impl TracksimApp {
     /// The preset, and Reset to it.
     fn preset_choice(&mut self, ui: &mut egui::Ui) {
         let current = self.session.borrow().settings().preset.clone();
-        let preset = egui::ComboBox::from_label("preset")
-            .selected_text(current.as_str())
-            .show_ui(ui, |ui| {
-                for p in presets::PRESETS {
-                    if ui
-                        .selectable_label(p.name == current, p.name)
-                        .on_hover_text(p.description)
-                        .clicked()
-                    {
-                        let _ = self.session.borrow_mut().load_preset(p.name);
-                    }
-                }
-            });
-        self.record_rect(ui, "preset", preset.response.rect);
+        let choices = presets::PRESETS.iter().map(|p| (p.name, p.description));
+        let (preset, picked) = crate::choice::named_choice(ui, "preset", &current, choices);
+        if let Some(name) = picked {
+            let _ = self.session.borrow_mut().load_preset(name);
+        }
+        self.record_rect(ui, "preset", preset.rect);
         if ui.button("Reset to preset").clicked() {
             let _ = self.session.borrow_mut().load_preset(&current);
         }

@@ -360,19 +360,12 @@ fn input(ui: &mut egui::Ui, session: &mut Session) {
 /// The soil preset, the ground map, the soil's sliders and its Bekker values where it has them.
 fn soil(ui: &mut egui::Ui, session: &mut Session) {
     let soil_name = session.settings().soil.clone();
-    egui::ComboBox::from_label("soil preset")
-        .selected_text(&soil_name)
-        .show_ui(ui, |ui| {
-            for sp in soil::SOIL_PRESETS {
-                if ui
-                    .selectable_label(sp.name == soil_name, sp.name)
-                    .on_hover_text(sp.description)
-                    .clicked()
-                {
-                    let _ = session.set_soil(sp.name);
-                }
-            }
-        });
+    let choices = soil::SOIL_PRESETS
+        .iter()
+        .map(|sp| (sp.name, sp.description));
+    if let (_, Some(name)) = crate::choice::named_choice(ui, "soil preset", &soil_name, choices) {
+        let _ = session.set_soil(name);
+    }
     ground_map(ui, session);
     params(ui, session, SOIL);
     if let Some(b) = session.settings().config.params.soil.bekker {
