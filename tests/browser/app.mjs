@@ -333,7 +333,6 @@ await check('paper B presets appear (timed against 0.3 s)', async () => {
     }, name);
     assert(typeof ms === 'number', name + ': ' + ms);
     timing.paper_b_ms[name] = ms;
-    console.log(`timing: ${name} on screen after ${ms.toFixed(0)} ms`);
     timed(ms, 300, 'ms', `${name} on screen after`);
   }
 });
@@ -355,7 +354,6 @@ await check('a 1 M-row log loads and the page stays responsive while dragging (t
   });
   assert(r.ok === true, 'load: ' + r.ok);
   timing.big_log.load_ms = r.load_ms;
-  console.log(`timing: 1 M-row log loaded in ${r.load_ms.toFixed(0)} ms`);
   timed(r.load_ms, 3000, 'ms', 'loading 1 M rows');
   const frames = [];
   for (let k = 0; k < 20; k++) {
