@@ -300,8 +300,9 @@ const slipTiming = {};
 await check('a slip table loads and a six-key slip fit finishes (timed against 5 s)', async () => {
   const table = await readFile(resolve('data/maxxii-indoor/slip-train.csv'), 'utf8');
   await page.evaluate(() => window.tracksim.loadPreset('maxxii-indoor-turn'));
-  // the preset carries its fit to this table: start from generic values (presets::MAXXII_GENERIC_START)
-  for (const [k, v] of [['phi', 0.54], ['K', 0.005], ['mu_x', 0.05], ['e_cp', 0], ['x_ref', 0]]) {
+  // the preset carries its fit to this table: start from the generic values, those of
+  // presets::MAXXII_GENERIC_START (a page has no other way to them)
+  for (const [k, v] of [['phi', 0.5404], ['K', 0.005], ['mu_x', 0.05], ['e_cp', 0], ['x_ref', 0], ['y_ref', 0]]) {
     const ok = await page.evaluate(([k, v]) => window.tracksim.setParam(k, v), [k, v]);
     assert(ok === true, `setParam ${k}: ${ok}`);
   }

@@ -330,26 +330,24 @@ fn issue_9_long_schedules_cost_log_time_per_step() {
 
 #[test]
 fn the_robot_preset_predicts_the_slip_table_better_than_no_slip() {
-    // the contact-patch model with the docs' fit of the preset's calibration against the training
-    // table: beta errors well below the kinematic (zero-slip) baseline's 0.033 / 0.024 m/s and the
-    // one-parameter yaw efficiency's 0.012 / 0.014
+    // the preset as it stands carries its calibration's fit to the training table: beta errors
+    // well below the kinematic (zero-slip) baseline's 0.033 / 0.024 m/s and the one-parameter yaw
+    // efficiency's 0.012 / 0.014; from the generic starting values the same model does far worse
     let table = tracksim_core::slip::SlipTable::from_csv(include_str!(
         "../../data/maxxii-indoor/slip-train.csv"
     ))
     .unwrap();
     assert_eq!(table.rows.len(), 135);
-    let mut c = preset("maxxii-indoor-turn").config;
-    for (k, v) in [
-        ("phi", 0.4437),
-        ("K", 1e-4),
-        ("mu_x", 0.0),
-        ("e_cp", 0.0885),
-        ("x_ref", 0.0705),
-        ("y_ref", -0.0141),
-    ] {
-        c.set(k, v).unwrap();
-    }
-    let s = tracksim_core::slip::score(&c, &table).unwrap();
+    let s = tracksim_core::slip::score(&preset("maxxii-indoor-turn").config, &table).unwrap();
     assert!(s.beta_l_m_s < 0.0105 && s.beta_r_m_s < 0.0135, "{s:?}");
     assert!(s.alpha_rad.unwrap() < 0.035, "{s:?}");
+    let generic = tracksim_core::presets::maxxii_generic_start();
+    for &(k, v) in tracksim_core::presets::MAXXII_GENERIC_START {
+        assert_eq!(generic.config.get(k), Some(v), "{k}");
+    }
+    let g = tracksim_core::slip::score(&generic.config, &table).unwrap();
+    assert!(
+        g.beta_r_m_s > 1.5 * s.beta_r_m_s && g.alpha_rad.unwrap() > 3.0 * s.alpha_rad.unwrap(),
+        "generic {g:?} against the preset's {s:?}"
+    );
 }

@@ -176,10 +176,7 @@ fn bench_slip_fit(c: &mut Criterion) {
     let table =
         SlipTable::from_csv(include_str!("../../../data/maxxii-indoor/slip-train.csv")).unwrap();
     // from generic values: the preset's are this fit's optimum
-    let mut robot = presets::find("maxxii-indoor-turn").unwrap().scenario();
-    for &(k, v) in presets::MAXXII_GENERIC_START {
-        robot.config.set(k, v).unwrap();
-    }
+    let robot = presets::maxxii_generic_start();
     // six contact-patch keys with docs/validation-real.md's bounds
     let free: Vec<FreeParam> = [
         ("phi", 0.05, 1.4),

@@ -208,12 +208,9 @@ fn cells(runs: &[[f64; 3]]) -> String {
 fn main() {
     let path = std::env::args().nth(1).expect("the slip table's path");
     let table = SlipTable::from_csv(&std::fs::read_to_string(path).unwrap()).unwrap();
-    let mut base = presets::find("maxxii-indoor-turn").unwrap().scenario();
     // every fit starts from generic values, not the preset's calibrated ones (those come from all
     // of these rows: starting there would leak the held-out fold into the fit)
-    for &(k, v) in presets::MAXXII_GENERIC_START {
-        base.config.set(k, v).unwrap();
-    }
+    let base = presets::maxxii_generic_start();
     let variants = variants(&base);
     let repeats: u64 = std::env::args()
         .nth(2)

@@ -266,6 +266,20 @@ pub const MAXXII_GENERIC_START: &[(&str, f64)] = &[
     ("y_ref", 0.0),
 ];
 
+/// The MAXXII preset at [`MAXXII_GENERIC_START`] instead of its calibration: what a fit that must
+/// not see the training rows through its starting point starts from.
+pub fn maxxii_generic_start() -> Scenario {
+    let mut s = find("maxxii-indoor-turn")
+        .expect("the MAXXII preset is listed")
+        .scenario();
+    for &(k, v) in MAXXII_GENERIC_START {
+        s.config
+            .set(k, v)
+            .expect("MAXXII_GENERIC_START's keys are the model's, in range");
+    }
+    s
+}
+
 /// What a fit of the Warthog calibrates (chosen by cross-validation, docs/validation-real.md):
 /// the ground's friction, shear modulus, rolling resistance and slip-speed friction, and the
 /// wheel-speed loop's lag and dead time (which only commanded-speed runs see;
