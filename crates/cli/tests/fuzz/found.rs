@@ -1,10 +1,63 @@
 //! The inputs the fuzzer has found getting through, kept as cases of their own.
 
 use std::{
-    path::PathBuf,
+    path::{Path, PathBuf},
     process::Command,
     time::{Duration, Instant},
 };
+
+/// The files the cases read, written under `dir`, each under the `{name}` its cases give as an
+/// argument (and `{dir}`: the directory itself).
+fn fixtures(dir: &Path) -> Vec<(&'static str, String)> {
+    let mut huge = String::from("t,x,");
+    huge.push_str(&"y".repeat(50_000_000));
+    huge.push_str("\n0,0,0\n");
+    let files: [(&str, &str); 9] = [
+        ("huge", &huge),
+        ("big_cell", "t,x,y\n0,0,0\n1,1e308,0\n2,2,0\n"),
+        (
+            "flat",
+            "ch2,ch4,v,rho\n128,128,0,0\n255,128,0,0\n128,255,0,0\n255,255,0,0\n",
+        ),
+        (
+            "same_speed",
+            "ch2,ch4,v,rho\n128,128,0.3,inf\n255,128,0.3,inf\n128,255,0.3,1\n255,255,0.3,2\n",
+        ),
+        ("twin_schedule", "t,w_l,w_r,w_l\n0,1,1,2\n1,1,1,2\n"),
+        ("twin_log", "t,x,y,x [m]\n0,0,0,5\n1,1,0,6\n2,2,0,7\n"),
+        ("twin_bytes", "t,ch2,ch4,ch2\n0,200,128,150\n"),
+        (
+            "twin_table",
+            "ch2,ch4,v,rho,v\n128,128,0,inf,0\n255,128,1,inf,1\n128,255,0,1,0\n255,255,1,2,1\n",
+        ),
+        ("suffixed", "t_s,x_m,y_m\n0,0,0\n1,0.7,-0.1\n2,1.3,-0.5\n"),
+    ];
+    let mut named: Vec<(&str, String)> = files
+        .iter()
+        .map(|&(name, text)| {
+            let p = dir.join(format!("{name}.csv"));
+            std::fs::write(&p, text).unwrap();
+            (name, p.to_string_lossy().into_owned())
+        })
+        .collect();
+    named.push(("dir", dir.to_string_lossy().into_owned()));
+    named
+}
+
+/// Run the binary: its exit code, stdout, stderr and how long it took.
+fn run(args: &[&str]) -> (Option<i32>, String, String, Duration) {
+    let t0 = Instant::now();
+    let o = Command::new(env!("CARGO_BIN_EXE_tracksim"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        o.status.code(),
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+        t0.elapsed(),
+    )
+}
 
 /// The inputs the fuzzer has found getting through, each refused at once with its reason (or,
 /// for the header with units, read): a header line of 50 MB, a cell of 1e308, a degenerate
@@ -15,196 +68,86 @@ fn the_cases_the_fuzzer_found_are_refused_with_their_reason() {
     let dir: PathBuf = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
         .join(format!("tracksim-fuzz-cases-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let file = |name: &str, text: &str| {
-        let p = dir.join(name);
-        std::fs::write(&p, text).unwrap();
-        p.to_string_lossy().into_owned()
-    };
-    let run = |args: &[&str]| {
-        let t0 = Instant::now();
-        let o = Command::new(env!("CARGO_BIN_EXE_tracksim"))
-            .args(args)
-            .output()
-            .unwrap();
+    let named = fixtures(&dir);
+    // each case's arguments split at spaces, `{name}` the fixture of that name, `{empty}` ""
+    let cases: [(&str, i32, &str); 14] = [
         (
-            o.status.code(),
-            String::from_utf8_lossy(&o.stdout).into_owned(),
-            String::from_utf8_lossy(&o.stderr).into_owned(),
-            t0.elapsed(),
-        )
-    };
-    let mut huge = String::from("t,x,");
-    huge.push_str(&"y".repeat(50_000_000));
-    huge.push_str("\n0,0,0\n");
-    let huge = file("huge.csv", &huge);
-    let big_cell = file("big.csv", "t,x,y\n0,0,0\n1,1e308,0\n2,2,0\n");
-    let flat = file(
-        "flat.csv",
-        "ch2,ch4,v,rho\n128,128,0,0\n255,128,0,0\n128,255,0,0\n255,255,0,0\n",
-    );
-    let same_speed = file(
-        "same-speed.csv",
-        "ch2,ch4,v,rho\n128,128,0.3,inf\n255,128,0.3,inf\n128,255,0.3,1\n255,255,0.3,2\n",
-    );
-    let twin_schedule = file("twin-schedule.csv", "t,w_l,w_r,w_l\n0,1,1,2\n1,1,1,2\n");
-    let twin_log = file("twin-log.csv", "t,x,y,x [m]\n0,0,0,5\n1,1,0,6\n2,2,0,7\n");
-    let twin_bytes = file("twin-bytes.csv", "t,ch2,ch4,ch2\n0,200,128,150\n");
-    let twin_table = file(
-        "twin-table.csv",
-        "ch2,ch4,v,rho,v\n128,128,0,inf,0\n255,128,1,inf,1\n128,255,0,1,0\n255,255,1,2,1\n",
-    );
-    let suffixed = file(
-        "suffixed.csv",
-        "t_s,x_m,y_m\n0,0,0\n1,0.7,-0.1\n2,1.3,-0.5\n",
-    );
-    let out_dir = dir.to_string_lossy().into_owned();
-    let cases: Vec<(Vec<&str>, Option<i32>, &str)> = vec![
-        (
-            vec![
-                "fit",
-                "--preset",
-                "paper-a-right-turn",
-                "--free",
-                "mu_y",
-                "--measured",
-                &huge,
-            ],
-            Some(2),
+            "fit --preset paper-a-right-turn --free mu_y --measured {huge}",
+            2,
             "the header line is 50000004 bytes long",
         ),
         (
-            vec![
-                "fit",
-                "--preset",
-                "paper-a-right-turn",
-                "--free",
-                "mu_y",
-                "--measured",
-                &big_cell,
-            ],
-            Some(2),
+            "fit --preset paper-a-right-turn --free mu_y --measured {big_cell}",
+            2,
             "out of range for x",
         ),
         (
-            vec!["inverse", "--v", "0.5", "--rho", "1", "--table", &flat],
-            Some(2),
+            "inverse --v 0.5 --rho 1 --table {flat}",
+            2,
             "a radius of 0 m has no curvature",
         ),
         (
-            vec![
-                "inverse",
-                "--v",
-                "0.5",
-                "--rho",
-                "1",
-                "--table",
-                &same_speed,
-            ],
-            Some(2),
+            "inverse --v 0.5 --rho 1 --table {same_speed}",
+            2,
             "spans no speed",
         ),
         (
-            vec![
-                "simulate",
-                "--preset",
-                "paper-a-bytes-right-turn",
-                "--v",
-                "0.5",
-                "--rho",
-                "1",
-                "--table",
-                &flat,
-            ],
-            Some(2),
+            "simulate --preset paper-a-bytes-right-turn --v 0.5 --rho 1 --table {flat}",
+            2,
             "a radius of 0 m has no curvature",
         ),
         (
-            vec![
-                "simulate",
-                "--preset",
-                "paper-a-straight",
-                "--schedule",
-                &twin_schedule,
-            ],
-            Some(2),
+            "simulate --preset paper-a-straight --schedule {twin_schedule}",
+            2,
             "are both `w_l` but hold different values",
         ),
         (
-            vec![
-                "compare",
-                "--preset",
-                "paper-a-straight",
-                "--measured",
-                &twin_log,
-            ],
-            Some(2),
+            "compare --preset paper-a-straight --measured {twin_log}",
+            2,
             "are both `x` but hold different values",
         ),
         (
-            vec![
-                "simulate",
-                "--preset",
-                "paper-a-bytes-right-turn",
-                "--bytes",
-                &twin_bytes,
-            ],
-            Some(2),
+            "simulate --preset paper-a-bytes-right-turn --bytes {twin_bytes}",
+            2,
             "are both `ch2` but hold different values",
         ),
         (
-            vec![
-                "inverse",
-                "--v",
-                "0.5",
-                "--rho",
-                "1",
-                "--table",
-                &twin_table,
-            ],
-            Some(2),
+            "inverse --v 0.5 --rho 1 --table {twin_table}",
+            2,
             "are both `v`",
         ),
         (
-            vec![
-                "fit",
-                "--preset",
-                "paper-a-right-turn",
-                "--free",
-                "as_printed",
-                "--measured",
-                &suffixed,
-            ],
-            Some(2),
+            "fit --preset paper-a-right-turn --free as_printed --measured {suffixed}",
+            2,
             "is a switch",
         ),
         (
-            vec!["simulate", "--preset", "paper-a-straight", "--out", ""],
-            Some(2),
+            "simulate --preset paper-a-straight --out {empty}",
+            2,
             "--out needs a file name",
         ),
+        ("characterise --out {dir}", 2, "is a directory"),
+        ("validate --out {dir}", 2, "is a directory"),
         (
-            vec!["characterise", "--out", &out_dir],
-            Some(2),
-            "is a directory",
-        ),
-        (
-            vec!["validate", "--out", &out_dir],
-            Some(2),
-            "is a directory",
-        ),
-        (
-            vec![
-                "compare",
-                "--preset",
-                "paper-a-right-turn",
-                "--measured",
-                &suffixed,
-            ],
-            Some(0),
+            "compare --preset paper-a-right-turn --measured {suffixed}",
+            0,
             "time-aligned RMS position error",
         ),
     ];
-    for (args, code, says) in cases {
+    for (line, code, says) in cases {
+        let args: Vec<&str> = line
+            .split(' ')
+            .map(|a| {
+                let inner = a.strip_prefix('{').and_then(|a| a.strip_suffix('}'));
+                match (inner, named.iter().find(|n| Some(n.0) == inner)) {
+                    (_, Some(n)) => n.1.as_str(),
+                    (Some("empty"), None) => "",
+                    (Some(other), None) => panic!("no fixture `{other}`"),
+                    (None, None) => a,
+                }
+            })
+            .collect();
+        let code = Some(code);
         let (got, stdout, stderr, took) = run(&args);
         let shown: Vec<String> = args.iter().map(|a| a.chars().take(60).collect()).collect();
         assert_eq!(got, code, "{shown:?}: {stderr}");
