@@ -304,42 +304,17 @@ fn main() {
     for rep in 0..repeats {
         let fs = folds(&steps, k, rep as u64 + 1);
         // held-out errors per model, in the order of `all`
-        let mut per_model: Vec<Vec<Option<SegmentErrors>>> = Vec::new();
+        let mut per_model: Vec<Vec<SegmentErrors>> = Vec::new();
         let ms: Vec<Model> = models()
             .into_iter()
             .filter(|m| only.as_ref().is_none_or(|o| m.name.contains(o.as_str())))
             .collect();
         for model in &ms {
-            let mut held: Vec<Option<SegmentErrors>> = vec![None; all.len()];
-            for fold in &fs {
-                let train: Vec<&Window> = all.iter().filter(|w| !fold.contains(&w.step)).collect();
-                let test_idx: Vec<usize> = (0..all.len())
-                    .filter(|&i| fold.contains(&all[i].step))
-                    .collect();
-                let test: Vec<&Window> = test_idx.iter().map(|&i| &all[i]).collect();
-                let t0 = std::time::Instant::now();
-                let fitted = fit(model, &train);
-                let vals: Vec<String> = model
-                    .free
-                    .iter()
-                    .map(|f| format!("{} {:.4}", f.key, fitted.config.get(&f.key).unwrap()))
-                    .collect();
-                eprintln!(
-                    "{} rep {rep}: fitted in {:.1} s: {}",
-                    model.name,
-                    t0.elapsed().as_secs_f64(),
-                    vals.join(", ")
-                );
-                for (i, e) in test_idx.iter().zip(score(&fitted, &test, model.drive)) {
-                    held[*i] = Some(e);
-                }
-            }
-            per_model.push(held);
+            per_model.push(held_out(model, &all, &fs, rep));
         }
         let refs: Vec<&Window> = all.iter().collect();
         ideal_meds.push(medians(&refs, &ideal(&refs)));
-        for (model, held) in ms.iter().zip(per_model) {
-            let e: Vec<SegmentErrors> = held.into_iter().map(|e| e.unwrap()).collect();
+        for (model, e) in ms.iter().zip(per_model) {
             let m = medians(&refs, &e);
             match rows.iter_mut().find(|r| r.0 == model.name) {
                 Some(r) => r.1.push(m),
@@ -355,25 +330,62 @@ fn main() {
         ),
     );
     for (name, meds) in rows {
-        let mean =
-            |f: &dyn Fn(&Medians) -> f64| meds.iter().map(f).sum::<f64>() / meds.len() as f64;
-        let range = |f: &dyn Fn(&Medians) -> f64| {
-            let v: Vec<f64> = meds.iter().map(f).collect();
-            (
-                v.iter().copied().fold(f64::INFINITY, f64::min),
-                v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-            )
-        };
-        let (plo, phi) = range(&|m| m[0].0);
-        let (ylo, yhi) = range(&|m| m[0].1);
-        println!(
-            "| {name} | {:.3} / {:.3} / {:.3} | {:.3} / {:.3} / {:.3} | {plo:.3}-{phi:.3} / {ylo:.3}-{yhi:.3} |",
-            mean(&|m| m[0].0),
-            mean(&|m| m[1].0),
-            mean(&|m| m[2].0),
-            mean(&|m| m[0].1),
-            mean(&|m| m[1].1),
-            mean(&|m| m[2].1),
-        );
+        print_row(&name, &meds);
     }
+}
+
+/// Each window's errors when held out: `model` fitted on the other folds' windows, scored on the
+/// windows of each fold in turn (in the order of `all`).
+fn held_out(model: &Model, all: &[Window], folds: &[Vec<i64>], rep: usize) -> Vec<SegmentErrors> {
+    let mut held: Vec<Option<SegmentErrors>> = vec![None; all.len()];
+    for fold in folds {
+        let train: Vec<&Window> = all.iter().filter(|w| !fold.contains(&w.step)).collect();
+        let test_idx: Vec<usize> = (0..all.len())
+            .filter(|&i| fold.contains(&all[i].step))
+            .collect();
+        let test: Vec<&Window> = test_idx.iter().map(|&i| &all[i]).collect();
+        let t0 = std::time::Instant::now();
+        let fitted = fit(model, &train);
+        let vals: Vec<String> = model
+            .free
+            .iter()
+            .map(|f| format!("{} {:.4}", f.key, fitted.config.get(&f.key).unwrap()))
+            .collect();
+        eprintln!(
+            "{} rep {rep}: fitted in {:.1} s: {}",
+            model.name,
+            t0.elapsed().as_secs_f64(),
+            vals.join(", ")
+        );
+        for (i, e) in test_idx.iter().zip(score(&fitted, &test, model.drive)) {
+            held[*i] = Some(e);
+        }
+    }
+    held.into_iter()
+        .map(|e| e.expect("every window is in one fold"))
+        .collect()
+}
+
+/// One model's row of the table: the mean over the repeats of its medians (all / transient /
+/// steady windows) and the repeats' range of the median over all windows.
+fn print_row(name: &str, meds: &[Medians]) {
+    let mean = |f: &dyn Fn(&Medians) -> f64| meds.iter().map(f).sum::<f64>() / meds.len() as f64;
+    let range = |f: &dyn Fn(&Medians) -> f64| {
+        let v: Vec<f64> = meds.iter().map(f).collect();
+        (
+            v.iter().copied().fold(f64::INFINITY, f64::min),
+            v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        )
+    };
+    let (plo, phi) = range(&|m| m[0].0);
+    let (ylo, yhi) = range(&|m| m[0].1);
+    println!(
+        "| {name} | {:.3} / {:.3} / {:.3} | {:.3} / {:.3} / {:.3} | {plo:.3}-{phi:.3} / {ylo:.3}-{yhi:.3} |",
+        mean(&|m| m[0].0),
+        mean(&|m| m[1].0),
+        mean(&|m| m[2].0),
+        mean(&|m| m[0].1),
+        mean(&|m| m[1].1),
+        mean(&|m| m[2].1),
+    );
 }
