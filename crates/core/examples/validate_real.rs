@@ -228,6 +228,21 @@ fn main() {
     nested(&variants[1..], &table, repeats);
 }
 
+/// The bounds of every key a variant fits: the preset's calibration's, the slip-speed friction's
+/// and paper A's lateral friction's.
+fn bounds(keys: &str) -> Vec<(&'static str, f64, f64)> {
+    let extra = [("k_v", 0.0, 50.0), ("mu_y", 0.05, 2.0)];
+    keys.split(' ')
+        .map(|k| {
+            *presets::MAXXII_CALIBRATION
+                .iter()
+                .chain(&extra)
+                .find(|b| b.0 == k)
+                .unwrap_or_else(|| panic!("no bounds for `{k}`"))
+        })
+        .collect()
+}
+
 /// The models compared: paper A's lumped model and the contact patch with more and more keys.
 fn variants(base: &Scenario) -> Vec<Variant<'static>> {
     // mu_x goes to 0 in every fit of the contact patch to these rows: the variants without it
@@ -235,104 +250,57 @@ fn variants(base: &Scenario) -> Vec<Variant<'static>> {
     no_rolling.config.set("mu_x", 0.0).unwrap();
     let mut paper_a = base.clone();
     paper_a.config.set("track_model", 0.0).unwrap();
-    vec![
+    let calibration: String = presets::MAXXII_CALIBRATION
+        .iter()
+        .map(|b| b.0)
+        .collect::<Vec<_>>()
+        .join(" ");
+    [
         (
             "paper A's model: mu_y, K, mu_x, phi",
-            paper_a,
-            vec![
-                ("mu_y", 0.05, 2.0),
-                ("K", 1e-4, 0.1),
-                ("mu_x", 0.0, 0.5),
-                ("phi", 0.05, 1.4),
-            ],
-            1.0,
+            &paper_a,
+            "mu_y K mu_x phi",
         ),
-        (
-            "contact patch: phi, K, mu_x",
-            base.clone(),
-            vec![("phi", 0.05, 1.4), ("K", 1e-4, 0.1), ("mu_x", 0.0, 0.5)],
-            1.0,
-        ),
+        ("contact patch: phi, K, mu_x", base, "phi K mu_x"),
         (
             "contact patch + slip-speed friction k_v",
-            base.clone(),
-            vec![
-                ("phi", 0.05, 1.4),
-                ("K", 1e-4, 0.1),
-                ("mu_x", 0.0, 0.5),
-                ("k_v", 0.0, 50.0),
-            ],
-            1.0,
+            base,
+            "phi K mu_x k_v",
         ),
         (
             "contact patch + k_v + centre of pressure e_cp",
-            base.clone(),
-            vec![
-                ("phi", 0.05, 1.4),
-                ("K", 1e-4, 0.1),
-                ("mu_x", 0.0, 0.5),
-                ("k_v", 0.0, 50.0),
-                ("e_cp", -0.11, 0.11),
-            ],
-            1.0,
+            base,
+            "phi K mu_x k_v e_cp",
         ),
         (
             "contact patch + e_cp + x_ref (no k_v, mu_x 0)",
-            no_rolling.clone(),
-            vec![
-                ("phi", 0.05, 1.4),
-                ("K", 1e-4, 0.1),
-                ("e_cp", -0.11, 0.11),
-                ("x_ref", -0.3, 0.3),
-            ],
-            1.0,
+            &no_rolling,
+            "phi K e_cp x_ref",
         ),
         (
             "contact patch + e_cp + x_ref + y_ref (no k_v, mu_x 0)",
-            no_rolling.clone(),
-            vec![
-                ("phi", 0.05, 1.4),
-                ("K", 1e-4, 0.1),
-                ("e_cp", -0.11, 0.11),
-                ("x_ref", -0.3, 0.3),
-                ("y_ref", -0.1, 0.1),
-            ],
-            1.0,
+            &no_rolling,
+            "phi K e_cp x_ref y_ref",
         ),
         (
             "contact patch + k_v + e_cp + x_ref + y_ref (mu_x 0)",
-            no_rolling.clone(),
-            vec![
-                ("phi", 0.05, 1.4),
-                ("K", 1e-4, 0.1),
-                ("k_v", 0.0, 50.0),
-                ("e_cp", -0.11, 0.11),
-                ("x_ref", -0.3, 0.3),
-                ("y_ref", -0.1, 0.1),
-            ],
-            1.0,
+            &no_rolling,
+            "phi K k_v e_cp x_ref y_ref",
         ),
         (
             "the preset's calibration: phi, K, mu_x, e_cp, x_ref, y_ref",
-            base.clone(),
-            presets::MAXXII_CALIBRATION.to_vec(),
-            1.0,
+            base,
+            &calibration,
         ),
         (
             "contact patch, all seven keys",
-            base.clone(),
-            vec![
-                ("phi", 0.05, 1.4),
-                ("K", 1e-4, 0.1),
-                ("mu_x", 0.0, 0.5),
-                ("k_v", 0.0, 50.0),
-                ("e_cp", -0.11, 0.11),
-                ("x_ref", -0.3, 0.3),
-                ("y_ref", -0.1, 0.1),
-            ],
-            1.0,
+            base,
+            "phi K mu_x k_v e_cp x_ref y_ref",
         ),
     ]
+    .into_iter()
+    .map(|(name, sc, keys)| (name, sc.clone(), bounds(keys), 1.0))
+    .collect()
 }
 
 /// The kinematic baselines: zero slip, the yaw efficiency, and the yaw efficiency with `y_ref`.

@@ -104,7 +104,7 @@ fn fit_and_sensitivity() {
 }
 
 #[test]
-fn fit_path_aligned_overlap_compare_and_real_log_formats() {
+fn a_log_on_another_clock_is_refused_time_aligned_and_fits_path_aligned() {
     // a log made by the binary itself, shifted in time by 2 s: the clocks disagree
     let o = tracksim(&[
         "simulate",
@@ -177,6 +177,10 @@ fn fit_path_aligned_overlap_compare_and_real_log_formats() {
         out.contains("path-aligned RMS position error") && out.contains("moved to start"),
         "{out}"
     );
+}
+
+#[test]
+fn gps_ros_and_unnamed_logs_are_read() {
     // a GPS log and a ROS odometry export are read
     let gps = temp(
         "gps.csv",
