@@ -32,8 +32,8 @@ cargo test --workspace --locked 2>&1 | tee "$log"
 step "independent SciPy re-implementation of the model agrees with tracksim (tests/scipy)"
 /usr/bin/python3 tests/scipy/crosscheck.py target/debug/tracksim 24 | tee -a "$log"
 
-step "Python package: pip install ./crates/python, pytest (crates/python/tests)"
-python3 -m pip install --quiet --disable-pip-version-check ./crates/python pytest 2>&1 | grep -v "WARNING: Running pip as the 'root' user" || true
+step "Python package: pip install ./crates/python, pytest, pandas (crates/python/tests)"
+python3 -m pip install --quiet --disable-pip-version-check ./crates/python pytest pandas 2>&1 | grep -v "WARNING: Running pip as the 'root' user" || true
 python3 -c "import tracksim" # fails the step if the install did
 TRACKSIM_CLI=target/debug/tracksim python3 -m pytest -q -p no:cacheprovider crates/python/tests | tee -a "$log"
 
