@@ -55,6 +55,9 @@ fi
 step "browser test (headless Chromium, playwright-core)"
 node tests/browser/app.mjs dist | tee -a "$log"
 
+step "browser test (Firefox ESR under Xvfb, puppeteer-core)"
+xvfb-run -a -s "-screen 0 1280x800x24" node tests/browser/firefox.mjs dist | tee -a "$log"
+
 # one closing line for the whole suite (cargo prints one per test binary, the last often "0 passed")
 awk '/^test result:|^browser:|^scipy cross-check:| passed in / { for (i = 1; i <= NF; i++) { if ($(i+1) ~ /^passed/) p += $i; if ($(i+1) ~ /^failed/) f += $i } }
      END { printf "\nall checks passed\ntests: %d passed, %d failed\n", p, f }' "$log"

@@ -2,38 +2,21 @@
 // playwright-core through the page's `window.tracksim` hook and real mouse clicks, and prints one
 // closing line "browser: N passed, N failed". Artefacts (screenshot, timings) go to
 // target/browser-artifacts/.
-import { createServer } from 'node:http';
 import { readFile, mkdir, writeFile, mkdtemp, rm } from 'node:fs/promises';
-import { extname, join, resolve } from 'node:path';
+import { join, resolve } from 'node:path';
 import { tmpdir } from 'node:os';
 import { inflateSync } from 'node:zlib';
 import { execFileSync } from 'node:child_process';
 import { chromium } from 'playwright-core';
+import { serve, checks, assert, pngBusyness, warthogWindows } from './harness.mjs';
 
 const root = resolve(process.argv[2] || 'dist');
 const artefacts = resolve('target/browser-artifacts');
-const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.svg': 'image/svg+xml', '.css': 'text/css' };
 
-const server = createServer(async (req, res) => {
-  const path = decodeURIComponent(new URL(req.url, 'http://x').pathname);
-  const file = join(root, path === '/' ? 'index.html' : path);
-  if (!file.startsWith(root)) { res.writeHead(403); res.end(); return; }
-  try {
-    const body = await readFile(file);
-    res.writeHead(200, { 'content-type': types[extname(file)] || 'application/octet-stream' });
-    res.end(body);
-  } catch { res.writeHead(404); res.end(); }
-});
-await new Promise(r => server.listen(0, '127.0.0.1', r));
-const base = `http://127.0.0.1:${server.address().port}/`;
+const server = await serve(root);
+const base = server.base;
 
-const results = [];
-async function check(name, fn) {
-  const t0 = Date.now();
-  try { await fn(); results.push([name, true]); console.log(`ok   ${name} (${Date.now() - t0} ms)`); }
-  catch (e) { results.push([name, false]); console.log(`FAIL ${name}: ${e.stack || e}`); }
-}
-function assert(cond, msg) { if (!cond) throw new Error(msg); }
+const { check, finish } = checks();
 // Speed targets are measured here, not asserted: each timed check prints its figure against its
 // target (a `timing:` line; scripts/speed-report.py puts them in docs/speed.md) and fails only
 // past GROSS times the target, which a slow or shared machine does not reach but a hang, a lost
@@ -78,19 +61,6 @@ function contrast(a, b) {
   const lum = c => { const l = c.map(v => { v /= 255; return v <= 0.04045 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4; }); return 0.2126 * l[0] + 0.7152 * l[1] + 0.0722 * l[2]; };
   const [x, y] = [lum(a), lum(b)];
   return (Math.max(x, y) + 0.05) / (Math.min(x, y) + 0.05);
-}
-
-// Fraction of non-zero bytes in a PNG's filtered scanlines: ~0 for a blank, single-colour image.
-function pngBusyness(png) {
-  let off = 8; const idat = [];
-  while (off < png.length) {
-    const len = png.readUInt32BE(off); const type = png.toString('ascii', off + 4, off + 8);
-    if (type === 'IDAT') idat.push(png.subarray(off + 8, off + 8 + len));
-    off += 12 + len;
-  }
-  const raw = inflateSync(Buffer.concat(idat));
-  let nz = 0; for (const b of raw) if (b !== 0) nz++;
-  return nz / raw.length;
 }
 
 const flags = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
@@ -318,6 +288,18 @@ await check('a slip table loads and a six-key slip fit finishes (timed against 5
   timed(doc.ms, 5000, 'ms', 'the slip fit');
 });
 
+await check('a segmented log opens split by its window column, each segment with its figures', async () => {
+  await page.evaluate(() => window.tracksim.loadPreset('warthog'));
+  const loaded = await page.evaluate(t => window.tracksim.loadCsv(t, 'windows.csv'), await warthogWindows(3));
+  assert(loaded === true, 'load: ' + loaded);
+  await page.waitForFunction(() => { const s = JSON.parse(window.tracksim.state()).segments; return s && s.figures_done === 1; }, null, { timeout: 30000 });
+  const st = await state(page);
+  const s = st.segments;
+  assert(st.tab === 'segments' && s.column === 'window' && s.segments === 3 && s.drive === 'measured', 'segments ' + JSON.stringify(s));
+  const median = s.summary && s.summary.end_error_m.median;
+  assert(median > 0 && median < 2, 'median end error ' + median);
+});
+
 const timing = { first_frame_ms: firstFrames, recompute_ms: [], frame_ms: [], fit: fitTiming, slip_fit: slipTiming, paper_b_ms: {}, big_log: {} };
 await check('paper B presets appear (timed against 0.3 s)', async () => {
   for (const name of ['paper-b-pivot-turn-v1', 'paper-b-single-side-turn-v1', 'paper-b-straight-v3']) {
@@ -445,6 +427,4 @@ await check('driving live: keys and a gamepad steer (frames timed against 16 ms)
 await browser.close();
 await rm(userDir, { recursive: true, force: true });
 server.close();
-const passed = results.filter(r => r[1]).length;
-console.log(`browser: ${passed} passed, ${results.length - passed} failed`);
-process.exit(passed === results.length ? 0 : 1);
+process.exit(finish('Chromium'));

@@ -24,7 +24,10 @@
 //! - `setTheme('light' | 'dark')`: `true` or the error text;
 //! - `pin(name?)`: pin the run on screen (named, or numbered); `true` or the error text.
 //!
-//! `state()` also says the `tab`, the `lesson` (`{name, step, steps, control}` or null),
+//! `state()` also says the loaded slip table (`slip`: rows, the current settings' RMS errors, a
+//! fit's progress) and segmented log (`segments`: its column, the number of segments, the drive,
+//! the segment shown, how far its error figures are and their `summary`, a fit's progress and
+//! fitted values), the `tab`, the `lesson` (`{name, step, steps, control}` or null),
 //! `presenter`, `theme`, `text_px` (the body text's size in CSS pixels), `colours` (`[r, g, b]`
 //! by name: the prediction and teaching overlays, every pin and measured run, the plot's
 //! `background`), and in `ui_rects` every tab's main plot (`<tab>-plot`), the controls panel

@@ -50,10 +50,10 @@ fn main() {
             match start {
                 Ok(()) => loading.remove(),
                 Err(e) => {
-                    loading.set_inner_html(
-                        "<p>tracksim has crashed. See the developer console for details.</p>",
-                    );
-                    panic!("failed to start eframe: {e:?}");
+                    // one line on the page saying why (no panic: the page stays as it is)
+                    let text = tracksim_web::platform::start_failure(&format!("{e:?}"));
+                    log::error!("failed to start eframe: {e:?}");
+                    loading.set_text_content(Some(&text));
                 }
             }
         }

@@ -114,6 +114,33 @@ pub fn now_ms() -> f64 {
     imp::now_ms()
 }
 
+/// The one line the page shows when the app cannot start, from eframe's error: where the browser
+/// gave no WebGL2 (or WebGPU) canvas, what to do about it, with the browser's own reason; else the
+/// error itself (at most 300 characters).
+pub fn start_failure(error: &str) -> String {
+    // eframe's error is a debug string; the browser's reason sits in its `message: "..."`
+    let reason = error
+        .split_once("message: \\\"")
+        .or_else(|| error.split_once("message: \""))
+        .map_or(error, |(_, rest)| {
+            rest.split(['\\', '"']).next().unwrap_or(rest)
+        });
+    let reason: String = reason.chars().take(300).collect();
+    let lower = error.to_ascii_lowercase();
+    if ["webgl", "getcontext", "surface", "adapter"]
+        .iter()
+        .any(|w| lower.contains(w))
+    {
+        format!(
+            "tracksim could not start: this browser gave it no WebGL2 canvas to draw on \
+             ({reason}). Turn on WebGL or hardware acceleration in the browser's settings, or \
+             open the page in another browser."
+        )
+    } else {
+        format!("tracksim could not start: {reason}. The developer console has the details.")
+    }
+}
+
 /// The text of dropped or chosen bytes, or why there is none.
 fn utf8(bytes: Vec<u8>) -> Result<String, String> {
     String::from_utf8(bytes).map_err(|_| "the file is not UTF-8 text".to_string())
@@ -121,6 +148,26 @@ fn utf8(bytes: Vec<u8>) -> Result<String, String> {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_failed_start_says_why_in_one_line() {
+        // eframe's error when the browser gives no WebGL2 context (headless Firefox, WebGL off)
+        let e = r#"JsValue("failed to create wgpu surface: Failed to create surface for any enabled backend: {Gl: InstanceError { message: \"canvas.getContext() returned null; webgl2 not available or canvas already in use\", source: None }}")"#;
+        let m = super::start_failure(e);
+        assert!(
+            m.contains("no WebGL2 canvas")
+                && m.contains("(canvas.getContext() returned null; webgl2 not available")
+                && m.contains("another browser")
+                && !m.contains('\n'),
+            "{m}"
+        );
+        let m = super::start_failure("out of memory");
+        assert_eq!(
+            m,
+            "tracksim could not start: out of memory. The developer console has the details."
+        );
+        assert!(super::start_failure(&"x".repeat(5000)).len() < 400);
+    }
+
     #[test]
     fn gamepad_axes_map_to_throttle_and_steering() {
         // standard mapping: left stick up is axis 1 = -1, right stick right is axis 2 = +1

@@ -34,6 +34,8 @@ pub struct StateView<'a> {
     pub ui_rects: &'a std::collections::BTreeMap<String, [f32; 4]>,
     /// The loaded slip table, if any.
     pub slip: Option<SlipView>,
+    /// The loaded segmented log, if any.
+    pub segments: Option<SegmentsView>,
     /// Live driving, once started.
     pub drive: Option<DriveView>,
     /// The tab shown ([`crate::ui_state::Tab::name`]).
@@ -94,6 +96,29 @@ pub struct SlipView {
     pub fit_rms: Option<[f64; 2]>,
 }
 
+/// What `state()` says of the loaded segmented log.
+#[derive(Serialize, Clone, Debug, PartialEq)]
+pub struct SegmentsView {
+    /// File name.
+    pub name: String,
+    /// The column it is split by.
+    pub column: String,
+    /// How many segments (runs) it holds.
+    pub segments: usize,
+    /// What drives each run (`measured`, `commanded` or `scenario`).
+    pub drive: tracksim_core::log_run::DriveFromLog,
+    /// The id of the segment shown with its prediction.
+    pub selected: String,
+    /// Fraction of the segments whose error figures are computed.
+    pub figures_done: f64,
+    /// The median and mean of the figures computed so far.
+    pub summary: Option<tracksim_core::segment_errors::SegmentSummary>,
+    /// Fraction of a running fit over all segments done.
+    pub fit_progress: Option<f64>,
+    /// The fitted keys and values of the last fit over all segments.
+    pub fitted: Option<Vec<(String, f64)>>,
+}
+
 /// A measurement's name with its errors.
 #[derive(Serialize)]
 pub struct NamedError<'a> {
@@ -140,6 +165,19 @@ impl Session {
                 .as_ref()
                 .map(|(r, _)| [r.rms_before_m, r.rms_after_m]),
         });
+        let segments = self.segments().map(|st| SegmentsView {
+            name: st.name.clone(),
+            column: st.column.clone(),
+            segments: st.len(),
+            drive: st.drive,
+            selected: st
+                .id(st.selected.min(st.len().saturating_sub(1)))
+                .to_string(),
+            figures_done: st.figures_done(),
+            summary: st.summary(),
+            fit_progress: st.fit_progress(),
+            fitted: st.fitted_values(),
+        });
         let mut params = serde_json::Map::new();
         for s in config::PARAMS {
             params.insert(
@@ -174,6 +212,7 @@ impl Session {
             frame_ms: self.metrics.frame_ms,
             ui_rects: &self.metrics.ui_rects,
             slip,
+            segments,
             drive: self.drive.live.as_ref().map(|live| {
                 let now = live.samples().last();
                 DriveView {

@@ -265,3 +265,31 @@ fn errors_are_typed_and_name_what_and_where() {
     s.dismiss_error();
     assert!(s.last_error().is_none());
 }
+
+#[test]
+fn state_says_what_a_segmented_log_holds_and_its_figures() {
+    let text: String = include_str!("../../../../data/warthog-drive/windows-train.csv")
+        .lines()
+        .take(1 + 40 * 3)
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let mut s = Session::new(Settings::from_preset("warthog").unwrap());
+    assert!(!s.state_json().contains("\"segments\":{"));
+    s.load_csv("windows.csv", &text).unwrap();
+    for _ in 0..100 {
+        if !s.update_segment_figures() {
+            break;
+        }
+    }
+    let v: serde_json::Value = serde_json::from_str(&s.state_json()).unwrap();
+    let seg = &v["segments"];
+    assert_eq!(seg["name"], "windows.csv");
+    assert_eq!(seg["column"], "window");
+    assert_eq!(seg["segments"], 3);
+    assert_eq!(seg["drive"], "measured");
+    assert_eq!(seg["figures_done"], 1.0);
+    assert_eq!(seg["summary"]["segments"], 3);
+    let median = seg["summary"]["end_error_m"]["median"].as_f64().unwrap();
+    assert!(median > 0.0 && median < 2.0, "{seg}");
+    assert_eq!(v["tab"], "segments");
+}
