@@ -8,7 +8,7 @@ import { tmpdir } from 'node:os';
 import { inflateSync } from 'node:zlib';
 import { execFileSync } from 'node:child_process';
 import { chromium } from 'playwright-core';
-import { serve, checks, assert, pngBusyness, warthogWindows } from './harness.mjs';
+import { serve, checks, assert, pngBusyness, linkRestoresEnd, segmentedLogSplits } from './harness.mjs';
 
 const root = resolve(process.argv[2] || 'dist');
 const artefacts = resolve('target/browser-artifacts');
@@ -236,17 +236,7 @@ await check('tabs, lessons and presenter mode through the hook', async () => {
   assert(!st.presenter && st.text_px < 20, 'presenter off: ' + st.text_px);
 });
 
-await check('a shared link restores the same end point', async () => {
-  await page.evaluate(() => window.tracksim.loadPreset('paper-a-left-turn'));
-  await page.evaluate(() => window.tracksim.setParam('K', 0.01));
-  const end = (await state(page)).end;
-  const link = await page.evaluate(() => window.tracksim.link());
-  assert(link.includes('#s='), 'link ' + link);
-  const other = await openApp(link);
-  const end2 = (await state(other)).end;
-  assert(Math.abs(end.x - end2.x) < 1e-12 && Math.abs(end.y - end2.y) < 1e-12, JSON.stringify([end, end2]));
-  await other.close();
-});
+await check('a shared link restores the same end point', () => linkRestoresEnd(page, openApp));
 
 const fitTiming = {};
 await check('a fit in the browser recovers mu_y (timed)', async () => {
@@ -288,17 +278,7 @@ await check('a slip table loads and a six-key slip fit finishes (timed against 5
   timed(doc.ms, 5000, 'ms', 'the slip fit');
 });
 
-await check('a segmented log opens split by its window column, each segment with its figures', async () => {
-  await page.evaluate(() => window.tracksim.loadPreset('warthog'));
-  const loaded = await page.evaluate(t => window.tracksim.loadCsv(t, 'windows.csv'), await warthogWindows(3));
-  assert(loaded === true, 'load: ' + loaded);
-  await page.waitForFunction(() => { const s = JSON.parse(window.tracksim.state()).segments; return s && s.figures_done === 1; }, null, { timeout: 30000 });
-  const st = await state(page);
-  const s = st.segments;
-  assert(st.tab === 'segments' && s.column === 'window' && s.segments === 3 && s.drive === 'measured', 'segments ' + JSON.stringify(s));
-  const median = s.summary && s.summary.end_error_m.median;
-  assert(median > 0 && median < 2, 'median end error ' + median);
-});
+await check('a segmented log opens split by its window column, each segment with its figures', () => segmentedLogSplits(page));
 
 const timing = { first_frame_ms: firstFrames, recompute_ms: [], frame_ms: [], fit: fitTiming, slip_fit: slipTiming, paper_b_ms: {}, big_log: {} };
 await check('paper B presets appear (timed against 0.3 s)', async () => {

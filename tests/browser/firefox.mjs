@@ -7,7 +7,7 @@
 import { mkdir } from 'node:fs/promises';
 import { join, resolve } from 'node:path';
 import puppeteer from 'puppeteer-core';
-import { serve, checks, assert, pngBusyness, warthogWindows } from './harness.mjs';
+import { serve, checks, assert, pngBusyness, linkRestoresEnd, segmentedLogSplits } from './harness.mjs';
 
 const root = resolve(process.argv[2] || 'dist');
 const artefacts = resolve('target/browser-artifacts');
@@ -90,28 +90,9 @@ await check('a CSV dropped on the canvas is overlaid with its error figures', as
   assert(e.name === 'dropped.csv' && e.trajectory && e.trajectory.rms_m > 0, 'figures: ' + JSON.stringify(e));
 });
 
-await check('a segmented log opens split by its window column, each segment with its figures', async () => {
-  await page.evaluate(() => window.tracksim.loadPreset('warthog'));
-  const loaded = await page.evaluate(t => window.tracksim.loadCsv(t, 'windows.csv'), await warthogWindows(3));
-  assert(loaded === true, 'load: ' + loaded);
-  await page.waitForFunction(() => { const s = JSON.parse(window.tracksim.state()).segments; return s && s.figures_done === 1; }, { timeout: 30000, polling: 100 });
-  const s = (await state(page)).segments;
-  assert(s.column === 'window' && s.segments === 3 && s.drive === 'measured', 'segments ' + JSON.stringify(s));
-  const median = s.summary && s.summary.end_error_m.median;
-  assert(median > 0 && median < 2, 'median end error ' + median);
-});
+await check('a segmented log opens split by its window column, each segment with its figures', () => segmentedLogSplits(page));
 
-await check('a shared link restores the same end point', async () => {
-  await page.evaluate(() => window.tracksim.loadPreset('paper-a-left-turn'));
-  await page.evaluate(() => window.tracksim.setParam('K', 0.01));
-  const end = (await state(page)).end;
-  const link = await page.evaluate(() => window.tracksim.link());
-  assert(link.includes('#s='), 'link ' + link);
-  const other = await openApp(link);
-  const end2 = (await state(other)).end;
-  assert(Math.abs(end.x - end2.x) < 1e-12 && Math.abs(end.y - end2.y) < 1e-12, JSON.stringify([end, end2]));
-  await other.close();
-});
+await check('a shared link restores the same end point', () => linkRestoresEnd(page, openApp));
 
 await check('driving live with the arrow keys moves the vehicle', async () => {
   assert(await page.evaluate(() => window.tracksim.drive()) === true, 'drive');

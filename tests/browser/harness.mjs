@@ -1,6 +1,7 @@
 // What the browser tests share: a static server of dist/ on 127.0.0.1, named checks with one
-// closing line "browser: N passed, N failed", assertions, how blank a screenshot is, and the
-// logs they load.
+// closing line "browser: N passed, N failed", assertions, how blank a screenshot is, the logs
+// they load, and the checks both browsers run (written against `page.evaluate` alone, which
+// playwright's and puppeteer's pages share).
 import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import { extname, join, resolve } from 'node:path';
@@ -61,4 +62,42 @@ export function pngBusyness(png) {
 export async function warthogWindows(n) {
   const text = await readFile(resolve('data/warthog-drive/windows-train.csv'), 'utf8');
   return text.split('\n').slice(0, 1 + 40 * n).join('\n') + '\n';
+}
+
+const stateOf = page => page.evaluate(() => JSON.parse(window.tracksim.state()));
+
+// A shared link opened in a new page (by `openApp(url)`) restores the same end point.
+export async function linkRestoresEnd(page, openApp) {
+  await page.evaluate(() => window.tracksim.loadPreset('paper-a-left-turn'));
+  await page.evaluate(() => window.tracksim.setParam('K', 0.01));
+  const end = (await stateOf(page)).end;
+  const link = await page.evaluate(() => window.tracksim.link());
+  assert(link.includes('#s='), 'link ' + link);
+  const other = await openApp(link);
+  const end2 = (await stateOf(other)).end;
+  assert(Math.abs(end.x - end2.x) < 1e-12 && Math.abs(end.y - end2.y) < 1e-12, JSON.stringify([end, end2]));
+  await other.close();
+}
+
+// Three Warthog windows open split by their `window` column, driven by the measured wheel speeds,
+// every segment's figures and their summary in `state().segments` within 30 s.
+export async function segmentedLogSplits(page) {
+  await page.evaluate(() => window.tracksim.loadPreset('warthog'));
+  const loaded = await page.evaluate(t => window.tracksim.loadCsv(t, 'windows.csv'), await warthogWindows(3));
+  assert(loaded === true, 'load: ' + loaded);
+  const done = await page.evaluate(async () => {
+    const t0 = performance.now();
+    for (;;) {
+      const s = JSON.parse(window.tracksim.state()).segments;
+      if (s && s.figures_done === 1) return true;
+      if (performance.now() - t0 > 30000) return false;
+      await new Promise(r => requestAnimationFrame(r));
+    }
+  });
+  assert(done, 'the segments\' figures did not arrive in 30 s');
+  const st = await stateOf(page);
+  const s = st.segments;
+  assert(st.tab === 'segments' && s.column === 'window' && s.segments === 3 && s.drive === 'measured', 'segments ' + JSON.stringify(s));
+  const median = s.summary && s.summary.end_error_m.median;
+  assert(median > 0 && median < 2, 'median end error ' + median);
 }
