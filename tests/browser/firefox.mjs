@@ -1,4 +1,4 @@
-// The web app in Firefox: serves dist/ on 127.0.0.1, drives Firefox ESR with puppeteer-core over
+// The web app in Firefox: serves dist/ on 127.0.0.1, drives Firefox ESR with puppeteer-core (24, for node 18 and later) over
 // WebDriver BiDi through the page's `window.tracksim` hook, the mouse and the keyboard, and prints
 // one closing line "browser: N passed, N failed (Firefox)". Firefox gives WebGL2 only with a
 // display: run it under Xvfb (`xvfb-run -a node tests/browser/firefox.mjs dist`); its last check
