@@ -1,6 +1,6 @@
 // Browser test of the tracksim web app: serves dist/ on 127.0.0.1, drives headless Chromium with
 // playwright-core through the page's `window.tracksim` hook and real mouse clicks, and prints one
-// closing line "browser: N passed, N failed". Artefacts (screenshot, timings) go to
+// closing line "browser: N passed, N failed (Chromium)". Artefacts (screenshot, timings) go to
 // target/browser-artifacts/.
 import { readFile, mkdir, writeFile, mkdtemp, rm } from 'node:fs/promises';
 import { join, resolve } from 'node:path';
