@@ -8,7 +8,7 @@ import { tmpdir } from 'node:os';
 import { inflateSync } from 'node:zlib';
 import { execFileSync } from 'node:child_process';
 import { chromium } from 'playwright-core';
-import { serve, checks, assert, pngBusyness, linkRestoresEnd, segmentedLogSplits } from './harness.mjs';
+import { serve, checks, assert, state, pngBusyness, linkRestoresEnd, segmentedLogSplits } from './harness.mjs';
 
 const root = resolve(process.argv[2] || 'dist');
 const artefacts = resolve('target/browser-artifacts');
@@ -85,7 +85,6 @@ async function openApp(url) {
   console.log(`timing: first frame with a run ${Date.now() - t0} ms after the page was asked for`);
   return page;
 }
-const state = page => page.evaluate(() => JSON.parse(window.tracksim.state()));
 
 let page;
 await check('page loads, hook appears, no console errors', async () => {

@@ -64,17 +64,18 @@ export async function warthogWindows(n) {
   return text.split('\n').slice(0, 1 + 40 * n).join('\n') + '\n';
 }
 
-const stateOf = page => page.evaluate(() => JSON.parse(window.tracksim.state()));
+// The page's `window.tracksim.state()`, parsed.
+export const state = page => page.evaluate(() => JSON.parse(window.tracksim.state()));
 
 // A shared link opened in a new page (by `openApp(url)`) restores the same end point.
 export async function linkRestoresEnd(page, openApp) {
   await page.evaluate(() => window.tracksim.loadPreset('paper-a-left-turn'));
   await page.evaluate(() => window.tracksim.setParam('K', 0.01));
-  const end = (await stateOf(page)).end;
+  const end = (await state(page)).end;
   const link = await page.evaluate(() => window.tracksim.link());
   assert(link.includes('#s='), 'link ' + link);
   const other = await openApp(link);
-  const end2 = (await stateOf(other)).end;
+  const end2 = (await state(other)).end;
   assert(Math.abs(end.x - end2.x) < 1e-12 && Math.abs(end.y - end2.y) < 1e-12, JSON.stringify([end, end2]));
   await other.close();
 }
@@ -95,7 +96,7 @@ export async function segmentedLogSplits(page) {
     }
   });
   assert(done, 'the segments\' figures did not arrive in 30 s');
-  const st = await stateOf(page);
+  const st = await state(page);
   const s = st.segments;
   assert(st.tab === 'segments' && s.column === 'window' && s.segments === 3 && s.drive === 'measured', 'segments ' + JSON.stringify(s));
   const median = s.summary && s.summary.end_error_m.median;

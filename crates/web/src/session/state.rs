@@ -170,9 +170,7 @@ impl Session {
             column: st.column.clone(),
             segments: st.len(),
             drive: st.drive,
-            selected: st
-                .id(st.selected.min(st.len().saturating_sub(1)))
-                .to_string(),
+            selected: st.selected_id().to_string(),
             figures_done: st.figures_done(),
             summary: st.summary(),
             fit_progress: st.fit_progress(),

@@ -287,9 +287,15 @@ fn state_says_what_a_segmented_log_holds_and_its_figures() {
     assert_eq!(seg["column"], "window");
     assert_eq!(seg["segments"], 3);
     assert_eq!(seg["drive"], "measured");
+    // the first segment is shown; selecting past the last shows the last
+    assert_eq!(seg["selected"], "6");
     assert_eq!(seg["figures_done"], 1.0);
     assert_eq!(seg["summary"]["segments"], 3);
     let median = seg["summary"]["end_error_m"]["median"].as_f64().unwrap();
     assert!(median > 0.0 && median < 2.0, "{seg}");
     assert_eq!(v["tab"], "segments");
+    s.select_segment(99);
+    let v: serde_json::Value = serde_json::from_str(&s.state_json()).unwrap();
+    let last = s.segments().unwrap().id(2).to_string();
+    assert_eq!(v["segments"]["selected"], last.as_str());
 }

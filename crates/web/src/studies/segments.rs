@@ -166,10 +166,20 @@ impl SegmentStudy {
         summarise(&ok)
     }
 
+    /// The index of the segment shown: `selected`, within the segments (a new segment column
+    /// may leave fewer of them).
+    fn shown(&self) -> usize {
+        self.selected.min(self.segments.len() - 1)
+    }
+
+    /// The id of the segment shown with its prediction.
+    pub fn selected_id(&self) -> &str {
+        self.id(self.shown())
+    }
+
     /// The selected segment's run for `base` and its log as compared.
     pub fn selected_run(&self, base: &Scenario) -> Result<(Run, Measurement), String> {
-        let k = self.selected.min(self.segments.len() - 1);
-        let lr = self.log_run(base, k)?;
+        let lr = self.log_run(base, self.shown())?;
         let run = lr.scenario.simulate().map_err(|e| e.to_string())?;
         Ok((run, lr.measurement))
     }
