@@ -333,9 +333,10 @@ fn the_robot_preset_predicts_the_slip_table_better_than_no_slip() {
     // the preset as it stands carries its calibration's fit to the training table: beta errors
     // well below the kinematic (zero-slip) baseline's 0.033 / 0.024 m/s and the one-parameter yaw
     // efficiency's 0.012 / 0.014; from the generic starting values the same model does far worse
-    let table = tracksim_core::slip::SlipTable::from_csv(include_str!(
-        "../../data/maxxii-indoor/slip-train.csv"
-    ))
+    let table = tracksim_core::slip::SlipTable::from_csv(
+        include_str!("../../data/maxxii-indoor/slip-train.csv"),
+        tracksim_core::presets::MAXXII_GEAR_RATIO,
+    )
     .unwrap();
     assert_eq!(table.rows.len(), 135);
     let s = tracksim_core::slip::score(&preset("maxxii-indoor-turn").config, &table).unwrap();

@@ -50,9 +50,10 @@ fn bench_contact_patch(c: &mut Criterion) {
         "right-turn 10 s, contact-patch model, adaptive, samples every 0.01 s",
         |b| b.iter(|| sc.simulate().unwrap()),
     );
-    let table = tracksim_core::slip::SlipTable::from_csv(include_str!(
-        "../../../data/maxxii-indoor/slip-train.csv"
-    ))
+    let table = tracksim_core::slip::SlipTable::from_csv(
+        include_str!("../../../data/maxxii-indoor/slip-train.csv"),
+        presets::MAXXII_GEAR_RATIO,
+    )
     .unwrap();
     let robot = presets::find("maxxii-indoor-turn").unwrap().scenario();
     c.bench_function("steady states of the 135-row MAXXII slip table", |b| {
@@ -173,8 +174,11 @@ fn bench_slip_fit(c: &mut Criterion) {
         fit::{FitJob, FitOptions, FreeParam},
         slip::{SlipTable, SlipWeights},
     };
-    let table =
-        SlipTable::from_csv(include_str!("../../../data/maxxii-indoor/slip-train.csv")).unwrap();
+    let table = SlipTable::from_csv(
+        include_str!("../../../data/maxxii-indoor/slip-train.csv"),
+        presets::MAXXII_GEAR_RATIO,
+    )
+    .unwrap();
     // from generic values: the preset's are this fit's optimum
     let robot = presets::maxxii_generic_start();
     // six contact-patch keys with docs/validation-real.md's bounds

@@ -207,7 +207,11 @@ fn cells(runs: &[[f64; 3]]) -> String {
 
 fn main() {
     let path = std::env::args().nth(1).expect("the slip table's path");
-    let table = SlipTable::from_csv(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let table = SlipTable::from_csv(
+        &std::fs::read_to_string(path).unwrap(),
+        presets::MAXXII_GEAR_RATIO,
+    )
+    .unwrap();
     // every fit starts from generic values, not the preset's calibrated ones (those come from all
     // of these rows: starting there would leak the held-out fold into the fit)
     let base = presets::maxxii_generic_start();

@@ -110,6 +110,10 @@ pub fn heavy_crawler_config() -> Config {
     c
 }
 
+/// The MAXXII's gearbox, motor turns per sprocket turn (the source's `constants.py`): what a slip
+/// table's motor speeds (`wheel_l`, `wheel_r`) are divided by.
+pub const MAXXII_GEAR_RATIO: f64 = 34.45;
+
 /// The MAXXII rubber-tracked robot of the indoor slip data set (`shared/data/maxxii-indoor/`,
 /// from Focchi et al., "Fast and accurate tracked vehicle model with learned slippage",
 /// arXiv:2409.18641, and their repository mfocchi/tracked_robot_simulator, `constants.py`): mass
@@ -130,6 +134,7 @@ pub fn maxxii_config() -> Config {
     p.vehicle.half_length_m = 0.35;
     p.vehicle.sprocket_radius_m = 0.0856;
     p.vehicle.contact_area_m2 = 0.07;
+    p.drive_train.motor.gear_ratio = MAXXII_GEAR_RATIO;
     // the floor and the contact as fitted to the 135 training rows (docs/validation-real.md)
     p.soil = crate::soil::Soil {
         cohesion_pa: 0.0,

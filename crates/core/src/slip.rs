@@ -5,7 +5,8 @@
 //! measurement's reference point (rad; reversing rows near pi, so angles are compared wrapped).
 //! Its layout is the MAXXII data set's (`shared/data/maxxii-indoor/README.md`): columns
 //! `omega_l, omega_r` (sprocket rad/s; `w_l, w_r` also accepted), `beta_l, beta_r`, `alpha`, found
-//! by name.
+//! by name. A table with motor speeds instead (`wheel_l, wheel_r`, the layout of the data set's
+//! source) is read with them divided by the gear ratio `N`.
 
 use alloc::{format, string::String, vec::Vec};
 
@@ -31,7 +32,14 @@ pub struct SlipRow {
 pub struct SlipTable {
     /// The rows, in file order.
     pub rows: Vec<SlipRow>,
+    /// Where the table gave motor speeds ([`MOTOR_SPEED_COLUMNS`]) instead of sprocket speeds,
+    /// the gear ratio they were divided by.
+    pub motor_gear_ratio: Option<f64>,
 }
+
+/// The columns of motor speeds (rad/s at the motor) a slip table may give instead of sprocket
+/// speeds, left and right: the MAXXII source's `wheel_l`, `wheel_r`.
+pub const MOTOR_SPEED_COLUMNS: [&[&str]; 2] = [&["wheel_l", "motor_l"], &["wheel_r", "motor_r"]];
 
 /// Rows whose commanded speed is below this do not count for the side-slip angle (it is
 /// undefined at rest), in m/s (the data set's own threshold).
@@ -50,13 +58,36 @@ impl SlipTable {
             .all(|k| names.iter().any(|n| n == k))
     }
 
-    /// Read CSV text (the delimited-text rules of [`crate::text_table`]).
-    pub fn from_csv(text: &str) -> Result<Self, SimError> {
+    /// Read CSV text (the delimited-text rules of [`crate::text_table`]). Sprocket speeds come
+    /// from `omega_l, omega_r` (or `w_l, w_r`); a table with only motor speeds
+    /// ([`MOTOR_SPEED_COLUMNS`]) has them divided by `gear_ratio` (motor turns per sprocket turn,
+    /// the key `N`), which [`SlipTable::note`] then says.
+    pub fn from_csv(text: &str, gear_ratio: f64) -> Result<Self, SimError> {
         let c = crate::csv::NumericCsv::parse_limited(text, MAX_ROWS)?;
-        let (l, r) = (
-            c.require(&["omega_l", "w_l"], "left sprocket speed in rad/s")?,
-            c.require(&["omega_r", "w_r"], "right sprocket speed in rad/s")?,
+        let sprocket = (c.column(&["omega_l", "w_l"]), c.column(&["omega_r", "w_r"]));
+        let motor = (
+            c.column(MOTOR_SPEED_COLUMNS[0]),
+            c.column(MOTOR_SPEED_COLUMNS[1]),
         );
+        let ((l, r), divisor) = match (sprocket, motor) {
+            ((Some(l), Some(r)), _) => ((l, r), None),
+            ((None, None), (Some(l), Some(r))) if gear_ratio.is_finite() && gear_ratio > 0.0 => {
+                ((l, r), Some(gear_ratio))
+            }
+            _ => (
+                (
+                    c.require(
+                        &["omega_l", "w_l"],
+                        "left sprocket speed in rad/s, or `wheel_l` at the motor",
+                    )?,
+                    c.require(
+                        &["omega_r", "w_r"],
+                        "right sprocket speed in rad/s, or `wheel_r` at the motor",
+                    )?,
+                ),
+                None,
+            ),
+        };
         let (bl, br) = (
             c.require(&["beta_l"], "left slip velocity in m/s")?,
             c.require(&["beta_r"], "right slip velocity in m/s")?,
@@ -67,7 +98,7 @@ impl SlipTable {
             .iter()
             .zip(&c.lines)
             .map(|(row, &line)| SlipRow {
-                omega_rad_s: [row[l], row[r]],
+                omega_rad_s: [row[l], row[r]].map(|w| w / divisor.unwrap_or(1.0)),
                 beta_m_s: [row[bl], row[br]],
                 alpha_rad: row[a],
                 line,
@@ -91,7 +122,24 @@ impl SlipTable {
                 }
             }
         }
-        Ok(Self { rows })
+        Ok(Self {
+            rows,
+            motor_gear_ratio: divisor,
+        })
+    }
+
+    /// What reading the table assumed, where it assumed anything: motor speeds divided by the
+    /// gear ratio.
+    pub fn note(&self) -> Option<String> {
+        self.motor_gear_ratio.map(|n| {
+            format!(
+                "the slip table gives motor speeds (`{}`, `{}`), read as rad/s at the motor and \
+                 divided by the gear ratio N = {} to sprocket speeds",
+                MOTOR_SPEED_COLUMNS[0][0],
+                MOTOR_SPEED_COLUMNS[1][0],
+                crate::config::num(n)
+            )
+        })
     }
 
     /// The rows at `indices`.
@@ -101,6 +149,7 @@ impl SlipTable {
                 .iter()
                 .filter_map(|&k| self.rows.get(k).copied())
                 .collect(),
+            motor_gear_ratio: self.motor_gear_ratio,
         }
     }
 }
@@ -317,6 +366,7 @@ pub fn describe(s: &SlipScore) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use alloc::string::ToString;
 
     #[test]
     fn slip_tables_are_told_from_paths() {
@@ -328,5 +378,39 @@ mod tests {
         ));
         assert!(!SlipTable::looks_like("t,x,y,psi\n0,0,0,0\n"));
         assert!(!SlipTable::looks_like(""));
+    }
+
+    /// The MAXXII table read from its motor-speed columns alone gives the sprocket speeds its
+    /// derived columns hold (`wheel / 34.45`, printed to six digits), and says so; sprocket
+    /// columns win where both are there.
+    #[test]
+    fn motor_speeds_are_divided_by_the_gear_ratio() {
+        let text = include_str!("../../../data/maxxii-indoor/slip-train.csv");
+        let both = SlipTable::from_csv(text, 34.45).unwrap();
+        assert_eq!(both.motor_gear_ratio, None);
+        assert!(both.note().is_none());
+        let motor_only: String = text
+            .lines()
+            .map(|l| l.split(',').take(5).collect::<Vec<_>>().join(",") + "\n")
+            .collect();
+        let t = SlipTable::from_csv(&motor_only, 34.45).unwrap();
+        assert_eq!(t.motor_gear_ratio, Some(34.45));
+        assert!(t.note().unwrap().contains("N = 34.45"), "{:?}", t.note());
+        assert_eq!(t.rows.len(), both.rows.len());
+        for (a, b) in t.rows.iter().zip(&both.rows) {
+            for k in 0..2 {
+                assert!(
+                    (a.omega_rad_s[k] - b.omega_rad_s[k]).abs() < 1e-5,
+                    "{a:?} {b:?}"
+                );
+            }
+            assert_eq!(
+                (a.beta_m_s, a.alpha_rad, a.line),
+                (b.beta_m_s, b.alpha_rad, b.line)
+            );
+        }
+        let e = SlipTable::from_csv("a,b,beta_l,beta_r,alpha\n1,1,0,0,0\n", 34.45).unwrap_err();
+        assert!(e.to_string().contains("`wheel_l` at the motor"), "{e}");
+        assert!(SlipTable::from_csv(&motor_only, f64::NAN).is_err());
     }
 }

@@ -165,7 +165,10 @@ fn fit_slip(py: Python<'_>, request: &str, table: &str) -> PyResult<String> {
         .and_then(Value::as_str)
         .and_then(presets::find);
     py.detach(|| {
-        let t = tracksim_core::slip::SlipTable::from_csv(table).map_err(|e| e.to_string())?;
+        let t = tracksim_core::slip::SlipTable::from_csv(
+            table,
+            sc.config.params.drive_train.motor.gear_ratio,
+        ).map_err(|e| e.to_string())?;
         let (free, _) = free_keys(&keys, &bounds, &sc.config, preset, DriveFromLog::Scenario)?;
         let before = tracksim_core::slip::score(&sc.config, &t).map_err(|e| e.to_string())?;
         let job = FitJob::new_slip(&sc, &free, &t, &weights, &FitOptions::default())

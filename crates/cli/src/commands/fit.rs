@@ -84,7 +84,7 @@ pub(crate) fn fit_slip(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
         Ok(s) => s,
         Err(e) => return fail(e, 2),
     };
-    let table = match read_slip(fa.slip.as_deref().unwrap_or_default()) {
+    let table = match read_slip(fa.slip.as_deref().unwrap_or_default(), &sc.config) {
         Ok(t) => t,
         Err(e) => return fail(e, 2),
     };

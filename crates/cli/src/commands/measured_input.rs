@@ -19,8 +19,18 @@ pub(crate) fn placed_measurement(
     Ok((lr.measurement, notes))
 }
 
-pub(crate) fn read_slip(path: &str) -> Result<tracksim_core::slip::SlipTable, String> {
+/// The slip table at `path`, motor speeds divided by the configuration's gear ratio where it gives
+/// those (said on stderr).
+pub(crate) fn read_slip(
+    path: &str,
+    config: &tracksim_core::Config,
+) -> Result<tracksim_core::slip::SlipTable, String> {
     let text = args::read(path).map_err(|e| e.to_string())?;
-    tracksim_core::slip::SlipTable::from_csv(&text)
-        .map_err(|e| format!("{}: {e}", tracksim_core::text_table::quote(path)))
+    let t =
+        tracksim_core::slip::SlipTable::from_csv(&text, config.params.drive_train.motor.gear_ratio)
+            .map_err(|e| format!("{}: {e}", tracksim_core::text_table::quote(path)))?;
+    if let Some(n) = t.note() {
+        eprintln!("note: {n} (--set N=... for another)");
+    }
+    Ok(t)
 }

@@ -20,7 +20,7 @@ pub(crate) fn steady(a: &SimulateArgs, ma: &args::MeasuredArgs) -> ExitCode {
             }
         }
     } else if let Some(p) = &ma.slip {
-        match read_slip(p) {
+        match read_slip(p, &sc.config) {
             Ok(t) => {
                 pairs = t.rows.iter().map(|r| r.omega_rad_s).collect();
                 table = Some(t);

@@ -328,3 +328,43 @@ fn a_fits_values_carry_to_a_prediction_by_their_set_flags() {
     // the table's figures close the steady states' CSV
     assert_eq!(line(&stdout(&steady), "# against the table: "), after);
 }
+
+/// A slip table in its source's layout, motor speeds (`wheel_l`, `wheel_r`) without the sprocket
+/// columns, is predicted as the table with them: the preset's gear ratio divides them, and stderr
+/// says so; another ratio by `--set N=` gives other figures.
+#[test]
+fn a_slip_table_of_motor_speeds_is_read_through_the_gear_ratio() {
+    let text = include_str!("../../../../data/maxxii-indoor/slip-train.csv");
+    let motor: String = text
+        .lines()
+        .map(|l| l.split(',').take(5).collect::<Vec<_>>().join(",") + "\n")
+        .collect();
+    assert!(motor.starts_with("wheel_l,wheel_r,beta_l,beta_r,alpha\n"));
+    let motor = temp("slip-motor-speeds.csv", &motor);
+    let both = temp("slip-both.csv", text);
+    let score = |path: &std::path::Path, extra: &[&str]| {
+        let mut args = vec![
+            "steady",
+            "--preset",
+            "maxxii-indoor-turn",
+            "--slip",
+            path.to_str().unwrap(),
+        ];
+        args.extend(extra);
+        let o = tracksim(&args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let last = stdout(&o).lines().last().unwrap().to_owned();
+        (last, stderr(&o))
+    };
+    let (with_sprocket, quiet) = score(&both, &[]);
+    let (with_motor, note) = score(&motor, &[]);
+    assert_eq!(with_motor, with_sprocket);
+    assert!(with_motor.starts_with("# against the table: RMS beta_l"));
+    assert!(!quiet.contains("gear ratio"), "{quiet}");
+    assert!(
+        note.contains("divided by the gear ratio N = 34.45"),
+        "{note}"
+    );
+    let (other, _) = score(&motor, &["--set", "N=20"]);
+    assert_ne!(other, with_motor);
+}

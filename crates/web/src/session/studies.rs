@@ -100,7 +100,13 @@ impl Session {
 
     /// Load a slip table (it replaces the one loaded before only if it reads).
     pub fn load_slip_table(&mut self, name: &str, text: &str) -> Result<(), SessionError> {
-        match crate::studies::slip::SlipStudy::read(name, text).map_err(SessionError::File) {
+        match crate::studies::slip::SlipStudy::read(
+            name,
+            text,
+            self.settings.config.params.drive_train.motor.gear_ratio,
+        )
+        .map_err(SessionError::File)
+        {
             Ok(mut st) => {
                 st.refresh(&self.settings.config);
                 self.slip = Some(st);

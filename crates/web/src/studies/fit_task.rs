@@ -68,7 +68,7 @@ mod tests {
     fn job() -> FitJob {
         let text = include_str!("../../../../data/maxxii-indoor/slip-train.csv");
         let rows: String = text.lines().take(21).map(|l| format!("{l}\n")).collect();
-        let table = SlipTable::from_csv(&rows).unwrap();
+        let table = SlipTable::from_csv(&rows, tracksim_core::presets::MAXXII_GEAR_RATIO).unwrap();
         let mut robot = tracksim_core::presets::find("maxxii-indoor-turn")
             .unwrap()
             .scenario();

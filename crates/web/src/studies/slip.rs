@@ -41,9 +41,10 @@ pub struct SlipStudy {
 }
 
 impl SlipStudy {
-    /// Read a slip table; the error names the line and column.
-    pub fn read(name: &str, text: &str) -> Result<Self, String> {
-        let table = SlipTable::from_csv(text).map_err(|e| format!("{name}: {e}"))?;
+    /// Read a slip table, motor speeds divided by `gear_ratio` where it gives those
+    /// ([`SlipTable::from_csv`]); the error names the line and column.
+    pub fn read(name: &str, text: &str, gear_ratio: f64) -> Result<Self, String> {
+        let table = SlipTable::from_csv(text, gear_ratio).map_err(|e| format!("{name}: {e}"))?;
         Ok(Self {
             name: name.into(),
             warm: vec![None; table.rows.len()],
@@ -150,7 +151,7 @@ mod tests {
 
     #[test]
     fn predicts_scores_and_fits_the_robot_table() {
-        let mut st = SlipStudy::read("slip-train.csv", TABLE).unwrap();
+        let mut st = SlipStudy::read("slip-train.csv", TABLE, 34.45).unwrap();
         let robot = tracksim_core::presets::find("maxxii-indoor-turn")
             .unwrap()
             .scenario();
@@ -174,6 +175,7 @@ mod tests {
         let e = SlipStudy::read(
             "bad.csv",
             "omega_l,omega_r,beta_l,beta_r,alpha\n1,2,x,0,0\n",
+            34.45,
         )
         .unwrap_err();
         assert!(e.starts_with("bad.csv") && e.contains("line 2"), "{e}");

@@ -60,7 +60,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SlipViewState)
         ui.heading("Steady-state slip of a real robot: measured against the model");
         if session.slip().is_none() {
             ui.label(
-                "Load a slip table (Open CSV… or drop a file) with columns omega_l, omega_r (sprocket rad/s), \
+                "Load a slip table (Open CSV… or drop a file) with columns omega_l, omega_r (sprocket rad/s; or wheel_l, wheel_r at the motor, divided by the gear ratio N), \
                  beta_l, beta_r (slip velocity, m/s) and alpha (side-slip angle, rad), as in \
                  data/maxxii-indoor/slip-train.csv. The preset maxxii-indoor-turn is that robot; \
                  the contact-patch track model (track_model = 1) is the one that can fit it.",
@@ -81,6 +81,9 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SlipViewState)
 fn summary(ui: &mut egui::Ui, session: &mut Session) {
     let Some(st) = session.slip() else { return };
     ui.label(format!("{}: {} rows", st.name, st.table.rows.len()));
+    if let Some(n) = st.table.note() {
+        ui.label(RichText::new(n).small());
+    }
     let current = st
         .prediction()
         .map(|p| (p.states.clone().err(), st.score(p)));
