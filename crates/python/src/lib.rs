@@ -145,6 +145,24 @@ fn steady(py: Python<'_>, request: &str) -> PyResult<String> {
     .map_err(|e: String| err(e))
 }
 
+/// `steady_slip(request, table_text)`: every row's steady state of a table of measured
+/// steady-state slip, and the RMS errors against it (`tracksim steady --slip`).
+#[pyfunction]
+fn steady_slip(py: Python<'_>, request: &str, table: &str) -> PyResult<String> {
+    let sc = parse(request).and_then(|r| scenario(&r)).map_err(err)?;
+    py.detach(|| {
+        let config = &sc.config;
+        let gear_ratio = config.params.drive_train.motor.gear_ratio;
+        let t = tracksim_core::slip::SlipTable::from_csv(table, gear_ratio)
+            .map_err(|e| e.to_string())?;
+        let states = tracksim_core::slip::predict(config, &t).map_err(|e| e.to_string())?;
+        let score = tracksim_core::slip::score_of(config, &t, &states);
+        let notes: Vec<String> = t.note().into_iter().collect();
+        Ok(json!({"steady_states": states, "score": score, "notes": notes}).to_string())
+    })
+    .map_err(|e: String| err(e))
+}
+
 /// `fit_slip(request, table_text)`: fit the free keys to a table of measured steady-state slip.
 #[pyfunction]
 fn fit_slip(py: Python<'_>, request: &str, table: &str) -> PyResult<String> {
@@ -168,7 +186,8 @@ fn fit_slip(py: Python<'_>, request: &str, table: &str) -> PyResult<String> {
         let t = tracksim_core::slip::SlipTable::from_csv(
             table,
             sc.config.params.drive_train.motor.gear_ratio,
-        ).map_err(|e| e.to_string())?;
+        )
+        .map_err(|e| e.to_string())?;
         let (free, _) = free_keys(&keys, &bounds, &sc.config, preset, DriveFromLog::Scenario)?;
         let before = tracksim_core::slip::score(&sc.config, &t).map_err(|e| e.to_string())?;
         let job = FitJob::new_slip(&sc, &free, &t, &weights, &FitOptions::default())
@@ -282,6 +301,7 @@ fn _tracksim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(fit, m)?)?;
     m.add_function(wrap_pyfunction!(steady, m)?)?;
     m.add_function(wrap_pyfunction!(fit_slip, m)?)?;
+    m.add_function(wrap_pyfunction!(steady_slip, m)?)?;
     m.add_function(wrap_pyfunction!(presets_json, m)?)?;
     m.add_function(wrap_pyfunction!(params_json, m)?)?;
     m.add_function(wrap_pyfunction!(default_bounds, m)?)?;

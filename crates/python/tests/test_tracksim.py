@@ -122,6 +122,17 @@ def test_registry_presets_steady_and_slip():
     table = os.path.join(ROOT, "data", "maxxii-indoor", "slip-train.csv")
     r = tracksim.fit_slip("maxxii-indoor-turn", table, free=["phi"])
     assert r["score_after"]["beta_l_m_s"] <= r["score_before"]["beta_l_m_s"] + 1e-12
+    # the preset predicts the table as `tracksim steady --slip` does, from either speed layout
+    p = tracksim.steady_slip("maxxii-indoor-turn", table)
+    assert len(p["steady_states"]) == p["score"]["rows"] == 135 and p["notes"] == []
+    assert p["score"]["beta_l_m_s"] == pytest.approx(r["score_before"]["beta_l_m_s"], abs=1e-12)
+    pd = pytest.importorskip("pandas")
+    frame = pd.read_csv(table)[["wheel_l", "wheel_r", "beta_l", "beta_r", "alpha"]]
+    m = tracksim.steady_slip("maxxii-indoor-turn", frame)
+    assert "N = 34.45" in m["notes"][0]
+    assert m["score"]["beta_r_m_s"] == pytest.approx(p["score"]["beta_r_m_s"], abs=1e-5)
+    with pytest.raises(ValueError, match="wheel_l"):
+        tracksim.steady_slip("maxxii-indoor-turn", frame[["beta_l", "beta_r", "alpha"]])
 
 
 def test_pandas_frames_in_and_out():

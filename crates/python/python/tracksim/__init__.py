@@ -30,6 +30,7 @@ __all__ = [
     "compare",
     "predict",
     "steady",
+    "steady_slip",
     "fit_slip",
 ]
 
@@ -218,9 +219,19 @@ def steady(preset, **kw):
     return json.loads(_native.steady(_request(preset, **kw)))
 
 
+def steady_slip(preset, table, **kw):
+    """Every row's steady state of a table of measured steady-state slip (a path, CSV text or a
+    DataFrame with ``omega_l, omega_r, beta_l, beta_r, alpha``; motor speeds ``wheel_l, wheel_r``
+    are divided by the gear ratio ``N``), as ``tracksim steady --slip``: ``steady_states`` (one
+    dict per row: ``omega_rad_s``, ``u_m_s``, ``v_m_s``, ``w_rad_s``, ``beta_m_s``,
+    ``alpha_rad``, ...), ``score`` (the RMS errors ``beta_l_m_s``, ``beta_r_m_s``, ``alpha_rad``
+    and the rows counted) and ``notes``."""
+    return json.loads(_native.steady_slip(_request(preset, **kw), _measured_text(table)))
+
+
 def fit_slip(preset, table, free=None, bounds=None, weights=None, **kw):
     """Fit the keys ``free`` to a table of measured steady-state slip (a path, CSV text or a
-    DataFrame with ``omega_l, omega_r, beta_l, beta_r, alpha``), ``weights={"beta": ...,
+    DataFrame, as :func:`steady_slip` reads it), ``weights={"beta": ...,
     "alpha": ..., "common": ...}`` as ``--weights``."""
     req = _request(
         preset,
