@@ -403,6 +403,50 @@ await check('driving live: keys and a gamepad steer (frames timed against 16 ms)
   await page.close();
 });
 
+// one device pixel a CSS pixel: Chromium's emulated device scale factor does not reach
+// ResizeObserver's devicePixelContentBoxSize (microsoft/playwright#18591), which eframe sizes the
+// canvas by, so an emulated 3x phone lays egui out in a third of its width; a real one does not
+await check('on a phone (390 x 844 CSS px, touch): the page fits, a tap unfolds the controls and a tap on a slider moves it', async () => {
+  const phone = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', args: flags, headless: true });
+  try {
+    const ctx = await phone.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 1, isMobile: true, hasTouch: true });
+    const p = await ctx.newPage();
+    const errors = [];
+    p.on('console', m => { if (m.type() === 'error') errors.push(m.text()); });
+    p.on('pageerror', e => errors.push(String(e)));
+    await p.goto(base);
+    await p.waitForFunction(() => window.tracksim && JSON.parse(window.tracksim.state()).end, null, { timeout: 120000 });
+    const frames = n => p.evaluate(async n => { for (let k = 0; k < n; k++) await new Promise(r => requestAnimationFrame(r)); }, n);
+    await frames(10);
+    const fit = await p.evaluate(() => {
+      const c = document.getElementById('the_canvas_id').getBoundingClientRect();
+      return { scroll: document.documentElement.scrollWidth, inner: window.innerWidth, w: c.width, h: c.height };
+    });
+    assert(fit.scroll <= fit.inner && Math.abs(fit.w - fit.inner) < 1, 'the page does not fit the phone: ' + JSON.stringify(fit));
+    assert(fit.h > 800, 'the canvas does not fill the phone: ' + JSON.stringify(fit));
+    let st = await state(p);
+    const toggle = st.ui_rects['controls-toggle'];
+    assert(toggle && !st.ui_rects['control:mu_y'], 'the controls are not folded on a phone: ' + Object.keys(st.ui_rects));
+    await p.touchscreen.tap(toggle[0] + toggle[2] / 2, toggle[1] + toggle[3] / 2);
+    await frames(10);
+    st = await state(p);
+    const key = Object.keys(st.ui_rects).filter(k => k.startsWith('control:'))
+      .sort((a, b) => st.ui_rects[a][1] - st.ui_rects[b][1])
+      .find(k => st.params[k.slice(8)] !== undefined && st.ui_rects[k][1] > toggle[1] + toggle[3]);
+    assert(key, 'a tap did not unfold the controls: ' + Object.keys(st.ui_rects));
+    const rect = st.ui_rects[key], name = key.slice(8), before = st.params[name];
+    // a slider's rect starts with its 100 px rail: tap a quarter of the way along it
+    await p.touchscreen.tap(rect[0] + Math.min(25, rect[2] / 8), rect[1] + rect[3] / 2);
+    await frames(10);
+    const after = (await state(p)).params[name];
+    assert(after !== before, `a tap on ${name}'s slider left it at ${before}`);
+    assert(errors.length === 0, 'console errors: ' + errors.join(' | '));
+    await p.screenshot({ path: join(artefacts, 'phone.png') });
+  } finally {
+    await phone.close();
+  }
+});
+
 await browser.close();
 await rm(userDir, { recursive: true, force: true });
 server.close();

@@ -14,7 +14,8 @@ impl TracksimApp {
         ui.horizontal_wrapped(|ui| {
             ui.heading("tracksim");
             if narrow {
-                ui.toggle_value(&mut self.controls_open, "Controls");
+                let toggle = ui.toggle_value(&mut self.controls_open, "Controls");
+                self.record_rect(ui, "controls-toggle", toggle.rect);
             }
             self.preset_choice(ui);
             self.file_buttons(ui);
