@@ -38,7 +38,9 @@ pub struct SlipTable {
 }
 
 /// The columns of motor speeds (rad/s at the motor) a slip table may give instead of sprocket
-/// speeds, left and right: the MAXXII source's `wheel_l`, `wheel_r`.
+/// speeds, left and right: the MAXXII source's `wheel_l`, `wheel_r`. (In a measured log the name
+/// `wheel_l` is a wheel's own speed, [`crate::measurement::columns`]: a wheeled robot's wheel is
+/// its sprocket; the slip table follows its data set's README, which reads them at the motor.)
 pub const MOTOR_SPEED_COLUMNS: [&[&str]; 2] = [&["wheel_l", "motor_l"], &["wheel_r", "motor_r"]];
 
 /// Rows whose commanded speed is below this do not count for the side-slip angle (it is
