@@ -144,6 +144,21 @@ impl SlipTable {
         })
     }
 
+    /// The table with its motor speeds divided by `gear_ratio` instead of the ratio they were read
+    /// with (a table of sprocket speeds, or a ratio that is not positive, as it is).
+    pub fn regeared(&self, gear_ratio: f64) -> Self {
+        let mut t = self.clone();
+        if let Some(old) = self.motor_gear_ratio {
+            if gear_ratio.is_finite() && gear_ratio > 0.0 {
+                for row in &mut t.rows {
+                    row.omega_rad_s = row.omega_rad_s.map(|w| w * old / gear_ratio);
+                }
+                t.motor_gear_ratio = Some(gear_ratio);
+            }
+        }
+        t
+    }
+
     /// The rows at `indices`.
     pub fn subset(&self, indices: &[usize]) -> Self {
         Self {
@@ -411,6 +426,19 @@ mod tests {
                 (b.beta_m_s, b.alpha_rad, b.line)
             );
         }
+        // read with another ratio and regeared to the robot's, the same speeds; sprocket speeds
+        // stay as they are
+        let other = SlipTable::from_csv(&motor_only, 20.0)
+            .unwrap()
+            .regeared(34.45);
+        for (a, b) in other.rows.iter().zip(&t.rows) {
+            assert!(
+                (a.omega_rad_s[0] - b.omega_rad_s[0]).abs() < 1e-12,
+                "{a:?} {b:?}"
+            );
+        }
+        assert_eq!(other.motor_gear_ratio, Some(34.45));
+        assert_eq!(both.regeared(20.0), both);
         let e = SlipTable::from_csv("a,b,beta_l,beta_r,alpha\n1,1,0,0,0\n", 34.45).unwrap_err();
         assert!(e.to_string().contains("`wheel_l` at the motor"), "{e}");
         assert!(SlipTable::from_csv(&motor_only, f64::NAN).is_err());

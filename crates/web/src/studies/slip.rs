@@ -56,8 +56,16 @@ impl SlipStudy {
     }
 
     /// Bring the prediction up to date with `config` (computed once per configuration, each row's
-    /// Newton solve warm-started from the last prediction).
+    /// Newton solve warm-started from the last prediction); a table of motor speeds is first
+    /// divided by the configuration's gear ratio, so that loading it before the robot's preset
+    /// reads it as well as after.
     pub fn refresh(&mut self, config: &Config) {
+        let n = config.params.drive_train.motor.gear_ratio;
+        if self.table.motor_gear_ratio.is_some_and(|g| g != n) {
+            self.table = self.table.regeared(n);
+            self.warm.fill(None);
+            self.prediction = None;
+        }
         let stale = self.prediction.as_ref().is_none_or(|p| p.config != *config);
         if stale {
             let states = tracksim_core::slip::predict_from(config, &self.table, &mut self.warm)
@@ -171,6 +179,26 @@ mod tests {
             "{before:?} -> {after:?}"
         );
         assert_eq!(st.fitted_values().unwrap().len(), 2);
+        // the source's layout, motor speeds, loaded before the robot's preset (another gear
+        // ratio): once the robot's configuration is asked about, the same sprocket speeds
+        let motor: String = TABLE
+            .lines()
+            .map(|l| l.split(',').take(5).collect::<Vec<_>>().join(",") + "\n")
+            .collect();
+        let mut m = SlipStudy::read("motor.csv", &motor, 20.6).unwrap();
+        m.refresh(&robot.config);
+        assert_eq!(m.table.motor_gear_ratio, Some(34.45));
+        for (a, b) in m.table.rows.iter().zip(&st.table.rows) {
+            assert!(
+                (a.omega_rad_s[1] - b.omega_rad_s[1]).abs() < 1e-5,
+                "{a:?} {b:?}"
+            );
+        }
+        let s = m.score(&m.prediction().unwrap().clone()).unwrap();
+        assert!(
+            (s.beta_r_m_s - before.beta_r_m_s).abs() < 1e-5,
+            "{s:?} {before:?}"
+        );
         // a bad file keeps nothing half-read and says where
         let e = SlipStudy::read(
             "bad.csv",
