@@ -65,6 +65,8 @@ impl SlipStudy {
             self.table = self.table.regeared(n);
             self.warm.fill(None);
             self.prediction = None;
+            // a finished fit's prediction was of the speeds as they were
+            self.result = None;
         }
         let stale = self.prediction.as_ref().is_none_or(|p| p.config != *config);
         if stale {
