@@ -77,6 +77,32 @@ fn fit_tab_fits_applies_and_shows_the_tornado() {
     );
 }
 
+/// The source's layout of the slip table (motor speeds, no sprocket columns) dropped on another
+/// preset: the view says which gear ratio divides them, and the robot's preset offered there
+/// reads them by its own, predicting the table as the sprocket columns do.
+#[test]
+fn a_slip_table_of_motor_speeds_follows_the_gear_ratio() {
+    let mut h = harness(app("paper-a-right-turn"), (1280.0, 900.0));
+    h.run();
+    let motor: String = include_str!("../../data/maxxii-indoor/slip-train.csv")
+        .lines()
+        .map(|l| l.split(',').take(5).collect::<Vec<_>>().join(",") + "\n")
+        .collect();
+    h.state().inbox.borrow_mut().push(Incoming {
+        kind: FileKind::Measured,
+        name: "motor-speeds.csv".into(),
+        text: Ok(motor),
+    });
+    h.run();
+    h.get_by_label_contains("motor-speeds.csv: 135 rows");
+    h.get_by_label_contains("divided by the gear ratio N = 20.6");
+    h.get_by_label("use the robot's preset (maxxii-indoor-turn)")
+        .click();
+    h.run_steps(3);
+    h.get_by_label_contains("divided by the gear ratio N = 34.45");
+    h.get_by_label_contains("current settings: RMS beta_l 0.0096 m/s, beta_r 0.0128 m/s");
+}
+
 #[test]
 fn slip_tab_loads_a_table_fits_and_applies() {
     // the real robot's slip table, dropped on the app: the slip view opens with the measured and
