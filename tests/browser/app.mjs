@@ -8,7 +8,7 @@ import { tmpdir } from 'node:os';
 import { inflateSync } from 'node:zlib';
 import { execFileSync } from 'node:child_process';
 import { chromium } from 'playwright-core';
-import { serve, checks, assert, state, pngBusyness, linkRestoresEnd, segmentedLogSplits } from './harness.mjs';
+import { serve, checks, assert, state, frames, pngBusyness, linkRestoresEnd, segmentedLogSplits } from './harness.mjs';
 
 const root = resolve(process.argv[2] || 'dist');
 const artefacts = resolve('target/browser-artifacts');
@@ -416,8 +416,7 @@ await check('on a phone (390 x 844 CSS px, touch): the page fits, a tap unfolds 
     p.on('pageerror', e => errors.push(String(e)));
     await p.goto(base);
     await p.waitForFunction(() => window.tracksim && JSON.parse(window.tracksim.state()).end, null, { timeout: 120000 });
-    const frames = n => p.evaluate(async n => { for (let k = 0; k < n; k++) await new Promise(r => requestAnimationFrame(r)); }, n);
-    await frames(10);
+    await frames(p, 10);
     const fit = await p.evaluate(() => {
       const c = document.getElementById('the_canvas_id').getBoundingClientRect();
       return { scroll: document.documentElement.scrollWidth, inner: window.innerWidth, w: c.width, h: c.height };
@@ -428,7 +427,7 @@ await check('on a phone (390 x 844 CSS px, touch): the page fits, a tap unfolds 
     const toggle = st.ui_rects['controls-toggle'];
     assert(toggle && !st.ui_rects['control:mu_y'], 'the controls are not folded on a phone: ' + Object.keys(st.ui_rects));
     await p.touchscreen.tap(toggle[0] + toggle[2] / 2, toggle[1] + toggle[3] / 2);
-    await frames(10);
+    await frames(p, 10);
     st = await state(p);
     const key = Object.keys(st.ui_rects).filter(k => k.startsWith('control:'))
       .sort((a, b) => st.ui_rects[a][1] - st.ui_rects[b][1])
@@ -437,7 +436,7 @@ await check('on a phone (390 x 844 CSS px, touch): the page fits, a tap unfolds 
     const rect = st.ui_rects[key], name = key.slice(8), before = st.params[name];
     // a slider's rect starts with its 100 px rail: tap a quarter of the way along it
     await p.touchscreen.tap(rect[0] + Math.min(25, rect[2] / 8), rect[1] + rect[3] / 2);
-    await frames(10);
+    await frames(p, 10);
     const after = (await state(p)).params[name];
     assert(after !== before, `a tap on ${name}'s slider left it at ${before}`);
     assert(errors.length === 0, 'console errors: ' + errors.join(' | '));

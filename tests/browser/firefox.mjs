@@ -7,7 +7,7 @@
 import { mkdir } from 'node:fs/promises';
 import { join, resolve } from 'node:path';
 import puppeteer from 'puppeteer-core';
-import { serve, checks, assert, state, pngBusyness, linkRestoresEnd, segmentedLogSplits } from './harness.mjs';
+import { serve, checks, assert, state, frames, pngBusyness, linkRestoresEnd, segmentedLogSplits } from './harness.mjs';
 
 const root = resolve(process.argv[2] || 'dist');
 const artefacts = resolve('target/browser-artifacts');
@@ -30,7 +30,6 @@ async function openApp(url) {
   await page.waitForFunction(() => window.tracksim && JSON.parse(window.tracksim.state()).end, { timeout: 120000, polling: 200 });
   return page;
 }
-const frames = (page, n) => page.evaluate(async n => { for (let k = 0; k < n; k++) await new Promise(r => requestAnimationFrame(r)); }, n);
 
 let page;
 await check('page loads, hook appears, no console errors', async () => {

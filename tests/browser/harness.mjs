@@ -67,6 +67,9 @@ export async function warthogWindows(n) {
 // The page's `window.tracksim.state()`, parsed.
 export const state = page => page.evaluate(() => JSON.parse(window.tracksim.state()));
 
+// Wait for the page's next `n` animation frames (egui reads input and draws once a frame).
+export const frames = (page, n) => page.evaluate(async n => { for (let k = 0; k < n; k++) await new Promise(r => requestAnimationFrame(r)); }, n);
+
 // A shared link opened in a new page (by `openApp(url)`) restores the same end point.
 export async function linkRestoresEnd(page, openApp) {
   await page.evaluate(() => window.tracksim.loadPreset('paper-a-left-turn'));

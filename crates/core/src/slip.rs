@@ -37,6 +37,9 @@ pub struct SlipTable {
     pub motor_gear_ratio: Option<f64>,
 }
 
+/// The columns of sprocket speeds (rad/s), left and right.
+const SPROCKET_SPEED_COLUMNS: [&[&str]; 2] = [&["omega_l", "w_l"], &["omega_r", "w_r"]];
+
 /// The columns of motor speeds (rad/s at the motor) a slip table may give instead of sprocket
 /// speeds, left and right: the MAXXII source's `wheel_l`, `wheel_r`. (In a measured log the name
 /// `wheel_l` is a wheel's own speed, [`crate::measurement::columns`]: a wheeled robot's wheel is
@@ -66,24 +69,27 @@ impl SlipTable {
     /// the key `N`), which [`SlipTable::note`] then says.
     pub fn from_csv(text: &str, gear_ratio: f64) -> Result<Self, SimError> {
         let c = crate::csv::NumericCsv::parse_limited(text, MAX_ROWS)?;
-        let sprocket = (c.column(&["omega_l", "w_l"]), c.column(&["omega_r", "w_r"]));
+        let sprocket = (
+            c.column(SPROCKET_SPEED_COLUMNS[0]),
+            c.column(SPROCKET_SPEED_COLUMNS[1]),
+        );
         let motor = (
             c.column(MOTOR_SPEED_COLUMNS[0]),
             c.column(MOTOR_SPEED_COLUMNS[1]),
         );
         let ((l, r), divisor) = match (sprocket, motor) {
             ((Some(l), Some(r)), _) => ((l, r), None),
-            ((None, None), (Some(l), Some(r))) if gear_ratio.is_finite() && gear_ratio > 0.0 => {
+            ((None, None), (Some(l), Some(r))) if usable_gear_ratio(gear_ratio) => {
                 ((l, r), Some(gear_ratio))
             }
             _ => (
                 (
                     c.require(
-                        &["omega_l", "w_l"],
+                        SPROCKET_SPEED_COLUMNS[0],
                         "left sprocket speed in rad/s, or `wheel_l` at the motor",
                     )?,
                     c.require(
-                        &["omega_r", "w_r"],
+                        SPROCKET_SPEED_COLUMNS[1],
                         "right sprocket speed in rad/s, or `wheel_r` at the motor",
                     )?,
                 ),
@@ -149,7 +155,7 @@ impl SlipTable {
     pub fn regeared(&self, gear_ratio: f64) -> Self {
         let mut t = self.clone();
         if let Some(old) = self.motor_gear_ratio {
-            if gear_ratio.is_finite() && gear_ratio > 0.0 {
+            if usable_gear_ratio(gear_ratio) {
                 for row in &mut t.rows {
                     row.omega_rad_s = row.omega_rad_s.map(|w| w * old / gear_ratio);
                 }
@@ -169,6 +175,11 @@ impl SlipTable {
             motor_gear_ratio: self.motor_gear_ratio,
         }
     }
+}
+
+/// Whether motor speeds can be divided by `gear_ratio`: finite and positive.
+fn usable_gear_ratio(gear_ratio: f64) -> bool {
+    gear_ratio.is_finite() && gear_ratio > 0.0
 }
 
 /// `a - b` wrapped into `(-pi, pi]`.

@@ -49,13 +49,10 @@ pub(crate) fn steady(a: &SimulateArgs, ma: &args::MeasuredArgs) -> ExitCode {
             Err(e) => return sim_fail(e, &sc.config),
         }
     }
-    let score = match &table {
-        Some(t) => match tracksim_core::slip::score(&sc.config, t) {
-            Ok(s) => Some(s),
-            Err(e) => return sim_fail(e, &sc.config),
-        },
-        None => None,
-    };
+    // the table's rows are the states just computed, one each, in its order
+    let score = table
+        .as_ref()
+        .map(|t| tracksim_core::slip::score_of(&sc.config, t, &rows));
     let text = match a.format() {
         args::Format::Json => {
             let doc = serde_json::json!({ "steady_states": rows, "score": score });
