@@ -63,6 +63,9 @@ impl Spread {
 pub struct SegmentSummary {
     /// Segments summarised.
     pub segments: usize,
+    /// Segments left out of the summary because they were compared at a single sample (see
+    /// [`summarise`]).
+    pub single_sample: usize,
     /// Of `end_error_m`.
     pub end_error_m: Spread,
     /// Of `end_yaw_error_rad`, over the segments that have one.
@@ -131,13 +134,19 @@ pub fn segment_errors(id: &str, run: &Run, m: &Measurement) -> Option<SegmentErr
     })
 }
 
-/// The summary of `rows`; `None` if there are none.
+/// The summary of `rows`; `None` if there are none with two samples or more.
+///
+/// A segment compared at one sample alone is listed but left out of the summary: its run is
+/// only placed there, nothing is predicted, and its zero (or placement-only) error would
+/// flatter the median.
 pub fn summarise(rows: &[SegmentErrors]) -> Option<SegmentSummary> {
-    let end: Vec<f64> = rows.iter().map(|r| r.end_error_m).collect();
-    let yaw: Vec<f64> = rows.iter().filter_map(|r| r.end_yaw_error_rad).collect();
-    let rms: Vec<f64> = rows.iter().map(|r| r.rms_m).collect();
+    let scored: Vec<&SegmentErrors> = rows.iter().filter(|r| r.points >= 2).collect();
+    let end: Vec<f64> = scored.iter().map(|r| r.end_error_m).collect();
+    let yaw: Vec<f64> = scored.iter().filter_map(|r| r.end_yaw_error_rad).collect();
+    let rms: Vec<f64> = scored.iter().map(|r| r.rms_m).collect();
     Some(SegmentSummary {
-        segments: rows.len(),
+        segments: scored.len(),
+        single_sample: rows.len() - scored.len(),
         end_error_m: Spread::of(&end)?,
         end_yaw_error_rad: Spread::of(&yaw),
         rms_m: Spread::of(&rms)?,
@@ -155,5 +164,26 @@ mod tests {
         assert!(Spread::of(&[]).is_none());
         assert!((wrap_angle(3.0 * core::f64::consts::PI) - core::f64::consts::PI).abs() < 1e-12);
         assert!((wrap_angle(-0.1 - core::f64::consts::TAU) + 0.1).abs() < 1e-12);
+    }
+
+    fn row(id: &str, end: f64, points: usize) -> SegmentErrors {
+        SegmentErrors {
+            id: id.into(),
+            end_error_m: end,
+            end_yaw_error_rad: Some(end),
+            rms_m: end / 2.0,
+            points,
+        }
+    }
+
+    #[test]
+    fn a_segment_of_one_sample_is_left_out_of_the_summary() {
+        let rows = [row("a", 0.4, 10), row("b", 0.0, 1), row("c", 0.2, 12)];
+        let s = summarise(&rows).unwrap();
+        assert_eq!((s.segments, s.single_sample), (2, 1));
+        assert!((s.end_error_m.median - 0.3).abs() < 1e-12, "{s:?}");
+        assert!((s.rms_m.mean - 0.15).abs() < 1e-12, "{s:?}");
+        assert!(summarise(&[row("b", 0.0, 1)]).is_none());
+        assert!(summarise(&[]).is_none());
     }
 }

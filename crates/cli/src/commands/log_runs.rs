@@ -58,6 +58,12 @@ fn figures_text(rows: &[SegmentErrors], summary: &Option<SegmentSummary>) -> Str
             r.points
         );
     }
+    let single = rows.iter().filter(|r| r.points < 2).count();
+    if single > 0 {
+        s += &format!(
+            "{single} segment(s) compared at a single sample (nothing predicted) are left out of the summary\n"
+        );
+    }
     if let Some(sm) = summary {
         s += &format!(
             "summary over {} segments: end error median {:.4} m, mean {:.4} m; end heading error median {}, mean {} rad; RMS median {:.4} m, mean {:.4} m\n",

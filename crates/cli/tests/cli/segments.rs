@@ -92,6 +92,60 @@ fn compare_by_segment_prints_every_segments_figures_and_their_summary() {
 }
 
 #[test]
+fn a_segment_of_one_row_is_listed_but_left_out_of_the_summary() {
+    let log = three_runs("single");
+    let mut text = std::fs::read_to_string(&log).unwrap();
+    text += "r9,500,1.0,2.0,0.3,4.0,4.0,4.0,4.0\n";
+    let with_single = temp("three-runs-and-one-row.csv", &text);
+    let json = |path: &std::path::Path| -> serde_json::Value {
+        let o = tracksim(&[
+            "compare",
+            "--preset",
+            "warthog",
+            "--measured",
+            path.to_str().unwrap(),
+            "--segment-by",
+            "run",
+            "--align",
+            "run-from-log",
+            "--drive-from-log",
+            "measured",
+            "--format",
+            "json",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        serde_json::from_str(&stdout(&o)).unwrap()
+    };
+    let (before, after) = (json(&log), json(&with_single));
+    assert_eq!(after["segments"].as_array().unwrap().len(), 4, "{after}");
+    assert_eq!(after["segments"][3]["points"], 1, "{after}");
+    assert_eq!(after["summary"]["segments"], 3, "{after}");
+    assert_eq!(after["summary"]["single_sample"], 1, "{after}");
+    for k in ["end_error_m", "end_yaw_error_rad", "rms_m"] {
+        assert_eq!(before["summary"][k], after["summary"][k], "{k}: {after}");
+    }
+    let o = tracksim(&[
+        "compare",
+        "--preset",
+        "warthog",
+        "--measured",
+        with_single.to_str().unwrap(),
+        "--segment-by",
+        "run",
+        "--align",
+        "run-from-log",
+        "--drive-from-log",
+        "measured",
+    ]);
+    let text = stdout(&o);
+    assert!(
+        text.contains("1 segment(s) compared at a single sample"),
+        "{text}"
+    );
+    assert!(text.contains("summary over 3 segments"), "{text}");
+}
+
+#[test]
 fn fit_by_segment_takes_the_presets_keys_and_fits_all_segments_at_once() {
     let log = three_runs("fit");
     let o = tracksim(&[

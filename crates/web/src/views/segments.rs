@@ -158,6 +158,12 @@ fn figures(ui: &mut egui::Ui, session: &Session, width: f32) -> Option<usize> {
             ))
             .strong(),
         );
+        if s.single_sample > 0 {
+            ui.label(format!(
+                "{} segment(s) with a single sample (nothing predicted) are left out of the summary",
+                s.single_sample
+            ));
+        }
     }
     let rows = st.rows();
     let ends: Vec<f64> = rows
