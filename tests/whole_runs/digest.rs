@@ -1,5 +1,6 @@
-//! Golden digests: the exact bits of whole runs. All float math in the core goes through libm or
-//! correctly rounded IEEE operations (`float::sqrt`), so the same digests must come out of every
+//! Golden digests: the exact bits of whole runs. All float math in the core goes through libm,
+//! correctly rounded IEEE operations (`float::sqrt`) or polynomials in basic IEEE operations
+//! (`float::exp_neg`, `float::cos_pi`), so the same digests must come out of every
 //! target; `scripts/wasm-digest.sh` checks the same
 //! runs compiled to wasm32 and executed by node.
 
@@ -20,6 +21,9 @@ pub const GOLDEN: &[(&str, &str, u64)] = &[
     // the contact-patch model with its graded quadrature (reviewed in the snapshot
     // `maxxii-indoor-turn`)
     ("maxxii-indoor-turn", "adaptive", 0x8f92_6ef0_ab71_ffef),
+    // the road-wheel pressure peaks and their polynomial cosine (reviewed in the snapshot
+    // `warthog`)
+    ("warthog", "adaptive", 0xadff_e6cf_5da0_dab0),
 ];
 
 #[test]

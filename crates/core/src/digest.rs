@@ -36,6 +36,8 @@ pub const GOLDEN_CASES: &[(&str, crate::config::IntegratorKind)] = &[
         "maxxii-indoor-turn",
         crate::config::IntegratorKind::Adaptive,
     ),
+    // the road-wheel pressure peaks: the polynomial cosine
+    ("warthog", crate::config::IntegratorKind::Adaptive),
 ];
 
 /// Digest of golden case `i`, `None` past the end or if the run fails.

@@ -1,5 +1,5 @@
 //! Float functions the core needs beyond `libm`'s defaults: a square root that is an instruction
-//! on wasm, and a fast `exp(-x)` for the contact patch's quadrature.
+//! on wasm, and a fast `exp(-x)` and `cos(pi x)` for the contact patch's quadrature.
 //!
 //! `libm` computes `sqrt` in software on wasm32 unless built with a nightly feature, which made
 //! the contact-patch model three times slower in the browser than natively (a quarter of its time
@@ -88,8 +88,56 @@ pub fn expm1_neg(x: f64) -> f64 {
     y * p
 }
 
+/// `cos(pi x)` for finite `|x| < 2^52`, to about 2e-16 absolute, in basic IEEE operations only
+/// (the same bits natively and in wasm; the road-wheel pressure peaks call it at every quadrature
+/// point, where `libm::cos` and its argument reduction were a third of a run): `x` is reduced
+/// exactly to `r = x - 2 round(x / 2)` in `[-1, 1]`, then to `|r| <= 1/2` by
+/// `cos(pi r) = -cos(pi (1 - |r|))`, and `cos(y)`, `y = pi r`, is the degree-22 Taylor polynomial
+/// in `y^2` by Estrin's scheme (its truncation below 1e-19 at `|y| = pi / 2`).
+pub fn cos_pi(x: f64) -> f64 {
+    // the nearest even integer to x by the 1.5 2^52 trick (exact for |x| < 2^51)
+    const ROUND: f64 = 6_755_399_441_055_744.0;
+    let k2 = 2.0 * ((0.5 * x + ROUND) - ROUND);
+    let r = libm::fabs(x - k2);
+    let (sign, r) = if r > 0.5 { (-1.0, 1.0 - r) } else { (1.0, r) };
+    let y = core::f64::consts::PI * r;
+    let z = y * y;
+    let c = |n: f64| 1.0 / n;
+    let (z2, z4) = (z * z, z * z * z * z);
+    let z8 = z4 * z4;
+    // pairs of (-1)^k / (2k)!, k = 0..11
+    let p01 = 1.0 - c(2.0) * z;
+    let p23 = c(24.0) - c(720.0) * z;
+    let p45 = c(40_320.0) - c(3_628_800.0) * z;
+    let p67 = c(479_001_600.0) - c(87_178_291_200.0) * z;
+    let p89 = c(20_922_789_888_000.0) - c(6_402_373_705_728_000.0) * z;
+    let p1011 = c(2_432_902_008_176_640_000.0) - c(1_124_000_727_777_607_680_000.0) * z;
+    let q0 = p01 + p23 * z2;
+    let q1 = p45 + p67 * z2;
+    let q2 = p89 + p1011 * z2;
+    sign * ((q0 + q1 * z4) + q2 * z8)
+}
+
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn cos_pi_agrees_with_libm() {
+        for k in -200_000..200_000 {
+            // steps through [-25, 25], the exact half-integers and integers among them
+            let x = k as f64 * 1.25e-4;
+            let y = core::f64::consts::PI * x;
+            // libm's argument pi x is itself rounded (half an ulp, 1.1e-16 |y|, and the rounding
+            // of pi, 3.9e-17 |y|)
+            let bound = 4e-16 + 1.6e-16 * y.abs();
+            let d = (super::cos_pi(x) - libm::cos(y)).abs();
+            assert!(d <= bound, "cos_pi({x}) is {d:e} off");
+        }
+        assert_eq!(super::cos_pi(0.0), 1.0);
+        assert_eq!(super::cos_pi(1.0), -1.0);
+        assert_eq!(super::cos_pi(-4.0), 1.0);
+        assert!(super::cos_pi(0.5).abs() < 1e-16 && super::cos_pi(7.5).abs() < 1e-16);
+    }
+
     #[test]
     fn expm1_neg_agrees_with_libm() {
         let mut worst = 0.0f64;

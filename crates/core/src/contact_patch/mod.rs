@@ -45,7 +45,7 @@
 //! motions it agrees with a 100 000-point midpoint rule to 1e-4 of the largest stress force
 //! (16 000 cases over four seeds: worst 7.2e-5).
 //! `1 - exp(-j / K)` uses [`exp_neg`], a polynomial exponential in basic
-//! IEEE operations.
+//! IEEE operations, and the road-wheel peaks `crate::float::cos_pi`, a polynomial cosine.
 //!
 //! Departures: the displacement uses the current velocities (steady state over the contact time,
 //! as in Wong's steady-state theory), not a history per belt point; the motion resistance stays
@@ -57,7 +57,7 @@ use libm::fabs;
 use quadrature::{sort_small, Chunk, Stress, CHUNK};
 
 pub use crate::float::exp_neg;
-use crate::float::sqrt;
+use crate::float::{cos_pi, sqrt};
 
 /// Gauss-Legendre points per piece of a patch.
 pub const POINTS_PER_PIECE: usize = GL3.len();
@@ -156,24 +156,48 @@ pub struct Patch {
     pub settings: ContactPatch,
 }
 
+/// The pressure shape of a patch with its constants worked out once (a quadrature evaluates it
+/// at every point): `(1 + 3 e s / l^2) (1 - a cos(pi n_w (s + l) / l))`, never below 0.
+#[derive(Clone, Copy, Debug)]
+struct Shape {
+    inv_l: f64,
+    half_length_m: f64,
+    lin_gain: f64,
+    /// `(n_w, a)` of the road-wheel peaks, if any.
+    peaks: Option<(f64, f64)>,
+}
+
+impl Shape {
+    fn at(&self, s: f64) -> f64 {
+        let lin = 1.0 + self.lin_gain * s;
+        let peaks = match self.peaks {
+            // cos(2 pi n (s + l) / 2l - pi) = -cos(pi n (s + l) / l)
+            Some((n, a)) => 1.0 - a * cos_pi(n * (s + self.half_length_m) * self.inv_l),
+            None => 1.0,
+        };
+        (lin * peaks).max(0.0)
+    }
+}
+
 impl Patch {
-    /// Normal load per unit length at `s`, as a fraction of the uniform `W_t / 2l` (integrates to
-    /// `2 l` over the patch).
-    pub fn pressure_shape(&self, s: f64) -> f64 {
+    /// The pressure shape's constants.
+    fn shape(&self) -> Shape {
         let l = self.half_length_m;
         let st = &self.settings;
         let e = st.cg_offset_m.clamp(-l / 3.0, l / 3.0);
-        let lin = 1.0 + 3.0 * e * s / (l * l);
-        let peaks = if st.road_wheels >= 1.0 && st.peak_amplitude > 0.0 {
-            let n = libm::round(st.road_wheels);
-            1.0 + st.peak_amplitude.min(1.0)
-                * libm::cos(
-                    2.0 * core::f64::consts::PI * n * (s + l) / (2.0 * l) - core::f64::consts::PI,
-                )
-        } else {
-            1.0
-        };
-        (lin * peaks).max(0.0)
+        Shape {
+            inv_l: 1.0 / l,
+            half_length_m: l,
+            lin_gain: 3.0 * e / (l * l),
+            peaks: (st.road_wheels >= 1.0 && st.peak_amplitude > 0.0)
+                .then(|| (libm::round(st.road_wheels), st.peak_amplitude.min(1.0))),
+        }
+    }
+
+    /// Normal load per unit length at `s`, as a fraction of the uniform `W_t / 2l` (integrates to
+    /// `2 l` over the patch).
+    pub fn pressure_shape(&self, s: f64) -> f64 {
+        self.shape().at(s)
     }
 
     /// The state of the contact point at `s` (in `[-l, l]`) of track `t` moving with body
@@ -237,13 +261,13 @@ impl Patch {
         let per_length = t.load_n / (2.0 * l);
         let cohesion_per_length = self.cohesion_pa * self.area_m2 / (2.0 * l);
         let st = &self.settings;
-        let peaks = st.road_wheels >= 1.0 && st.peak_amplitude > 0.0;
+        let shape = self.shape();
+        let peaks = shape.peaks.is_some();
         // no piece longer than a quarter period of the road-wheel peaks (half a period leaves
         // 3-point Gauss 7e-4 off on a cosine's arch)
-        let h_max = if peaks {
-            0.5 * l / libm::round(st.road_wheels)
-        } else {
-            2.0 * l
+        let h_max = match shape.peaks {
+            Some((n, _)) => 0.5 * l / n,
+            None => 2.0 * l,
         };
         // j / K = |s_in - s| sqrt(v_sx^2 + v_m^2) / (K |r w|), with v_m = v + w (s_in + s) / 2 the
         // mean lateral sliding since entry (s_in^2 - s^2 = (s_in - s)(s_in + s))
@@ -251,8 +275,6 @@ impl Patch {
         let vsx2 = vsx * vsx;
         let load_friction = per_length * self.tan_phi;
         let kv = st.slip_speed_gain_s_m;
-        let e = st.cg_offset_m.clamp(-l / 3.0, l / 3.0);
-        let lin_gain = 3.0 * e / (l * l);
         // The points in chunks: first each point's stress factor `g` (a loop without
         // dependencies between points, so the compiler can keep several in flight or in SIMD
         // lanes), then the sums in the points' order (the same bits as one loop).
@@ -273,13 +295,6 @@ impl Patch {
             shape: [0.0; CHUNK],
             n: 0,
         };
-        let shape = |s: f64| {
-            if peaks {
-                self.pressure_shape(s)
-            } else {
-                (1.0 + lin_gain * s).max(0.0)
-            }
-        };
         let mut sums = [0.0f64; 3];
         for k in 0..n - 1 {
             let (a0, b0) = (cuts[k], cuts[k + 1]);
@@ -297,7 +312,7 @@ impl Patch {
                 let mid = a0 + (2 * q + 1) as f64 * half;
                 for &(x, wgt) in &GL3 {
                     let s = mid + half * x;
-                    if chunk.push(s, -wgt * half, shape(s)) {
+                    if chunk.push(s, -wgt * half, shape.at(s)) {
                         chunk.flush(&stress, &mut sums);
                     }
                 }
