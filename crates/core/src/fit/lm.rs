@@ -10,12 +10,15 @@ use super::{
 };
 use crate::{error::SimError, lu::solve_dense, metrics::PathPoint, scenario::Scenario};
 
-/// The best point so far: its sum of squared residuals, scaled parameters and residuals.
+/// The best point so far: its sum of squared residuals, scaled parameters and residuals, and the
+/// Jacobian of its start's last iteration where that stands for the point's own (see
+/// [`FitJob::result`]).
 #[derive(Clone, Debug)]
 struct Best {
     ssr: f64,
     s: Vec<f64>,
     r: Vec<f64>,
+    j: Option<Vec<Vec<f64>>>,
 }
 
 /// The start being iterated: its point, residuals, damping and iteration count.
@@ -260,6 +263,7 @@ impl FitJob {
                 ssr: f64::INFINITY,
                 s: Vec::new(),
                 r: Vec::new(),
+                j: None,
             },
             start: 0,
             current: None,
@@ -287,6 +291,7 @@ impl FitJob {
             ssr: ssr(&r_init),
             s: s0.clone(),
             r: r_init,
+            j: None,
         };
         job.s0 = s0;
         Ok(job)
@@ -376,8 +381,9 @@ impl FitJob {
         }) = self.current.take()
         {
             self.iterations += 1;
-            let improved;
-            (s, r, lambda, improved) = iteration(&mut pb, s, r, lambda, self.opt.min_gain);
+            let it_out = iteration(&mut pb, s, r, lambda, self.opt.min_gain);
+            let (improved, j) = (it_out.improved, it_out.jacobian);
+            (s, r, lambda) = (it_out.s, it_out.r, it_out.lambda);
             if improved && it + 1 < self.opt.iterations {
                 self.current = Some(Start {
                     s,
@@ -387,7 +393,15 @@ impl FitJob {
                 });
             } else {
                 if ssr(&r) < self.best.ssr {
-                    self.best = Best { ssr: ssr(&r), s, r };
+                    // the start converged: its last step (if any) gained less than `min_gain`
+                    // of the sum, and the Jacobian it was taken with stands for the point's
+                    let j = if improved { None } else { j };
+                    self.best = Best {
+                        ssr: ssr(&r),
+                        s,
+                        r,
+                        j,
+                    };
                 }
                 self.start += 1;
             }
@@ -405,12 +419,16 @@ impl FitJob {
             ssr: best_ssr,
             s,
             r,
+            j,
         } = self.best.clone();
         let p = s.len();
         let mut pb = self.problem();
         let mut notes = Vec::new();
-        // linearised uncertainty in the parameters' own units
-        let j = jacobian(&mut pb, &s, &r).unwrap_or_default();
+        // linearised uncertainty in the parameters' own units, from the Jacobian of the
+        // converged start's last iteration (taken where it stood, at most a step gaining less
+        // than `min_gain` of the sum away: a fit over many runs saves as many evaluations as it
+        // has parameters) or else computed here
+        let j = j.or_else(|| jacobian(&mut pb, &s, &r)).unwrap_or_default();
         let dof = (self.n_res as f64 - p as f64).max(1.0);
         let s2 = best_ssr / dof;
         let a = normal_matrix(&j);
@@ -497,19 +515,19 @@ fn start_point(s0: &[f64], start: usize) -> Vec<f64> {
 /// One Levenberg-Marquardt iteration from `s` (residuals `r`, damping `lambda`): up to 8 damped
 /// Gauss-Newton steps `(J^T J + lambda diag(J^T J)) d = -J^T r`, clamped to the unit box, the
 /// damping ten times larger after each that does not lower the sum of squares and 0.3 times
-/// after the one that does. The point reached, its residuals, the next damping and whether the
-/// sum of squares fell by more than `min_gain` of itself.
+/// after the one that does.
 fn iteration(
     pb: &mut Problem<'_>,
     mut s: Vec<f64>,
     mut r: Vec<f64>,
     mut lambda: f64,
     min_gain: f64,
-) -> (Vec<f64>, Vec<f64>, f64, bool) {
+) -> Iterated {
     let p = s.len();
     let mut improved = false;
-    if let Some(j) = jacobian(pb, &s, &r) {
-        let a = normal_matrix(&j);
+    let jac = jacobian(pb, &s, &r);
+    if let Some(j) = &jac {
+        let a = normal_matrix(j);
         let g: Vec<f64> = j
             .iter()
             .map(|c| c.iter().zip(&r).map(|(x, y)| x * y).sum())
@@ -541,5 +559,24 @@ fn iteration(
             lambda *= 10.0;
         }
     }
-    (s, r, lambda, improved)
+    Iterated {
+        s,
+        r,
+        lambda,
+        improved,
+        jacobian: jac,
+    }
+}
+
+/// What one iteration reached.
+struct Iterated {
+    /// The point and its residuals.
+    s: Vec<f64>,
+    r: Vec<f64>,
+    /// The next damping.
+    lambda: f64,
+    /// Whether the sum of squares fell by more than `min_gain` of itself.
+    improved: bool,
+    /// The Jacobian at the point the iteration started from.
+    jacobian: Option<Vec<Vec<f64>>>,
 }

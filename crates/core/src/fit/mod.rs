@@ -8,7 +8,9 @@
 //! Levenberg-Marquardt from several starts (the given values, then points spread through the bounds),
 //! optionally with a free clock offset between the log and the run. Parameters are moved in a
 //! scaled space where each bound maps to [0, 1] and steps are clamped to it. The uncertainty is
-//! the usual linearised one, `cov = s^2 (J^T J)^-1` with `s^2 = SSR / (n - p)`; a parameter whose
+//! the usual linearised one, `cov = s^2 (J^T J)^-1` with `s^2 = SSR / (n - p)` (`J` the
+//! converged start's last Jacobian, at most a step gaining less than `min_gain` of the sum from
+//! the result; a parameter whose
 //! relative standard error exceeds [`IDENTIFIABLE_REL_SE`] (or whose column of `J` vanishes) is
 //! reported as not identifiable from this path instead of with a confident number.
 
