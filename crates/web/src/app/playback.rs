@@ -5,6 +5,12 @@ use egui::RichText;
 use super::TracksimApp;
 use crate::{session::SessionError, ui_state::Tab};
 
+/// The width the playback slider with its value and name takes in a row, points.
+const PLAYBACK_SLIDER_ROW_PT: f32 = 280.0;
+
+/// The width of the state at the playback time (`x .. y .. psi .. u .. w ..`), points.
+const PLAYBACK_STATE_PT: f32 = 330.0;
+
 impl TracksimApp {
     /// The progress of long work, the last error (by its kind) and the status line.
     pub(super) fn messages(&mut self, ui: &mut egui::Ui) {
@@ -74,6 +80,12 @@ impl TracksimApp {
                     RichText::new("press Play to watch the vehicle drive the run")
                         .color(crate::palette::NOTE),
                 );
+                // on a phone the slider, its value and its name do not fit beside the hint, and
+                // a slider does not wrap: its own row
+                let left_in_row = ui.max_rect().right() - ui.cursor().min.x;
+                if left_in_row < PLAYBACK_SLIDER_ROW_PT {
+                    ui.end_row();
+                }
             }
             if ui
                 .add(
@@ -87,6 +99,10 @@ impl TracksimApp {
             }
             let degrees = s.ui().degrees;
             if let Some(sm) = s.playback_sample() {
+                // the state reads as one line: on its own row where it does not fit beside
+                if ui.max_rect().right() - ui.cursor().min.x < PLAYBACK_STATE_PT {
+                    ui.end_row();
+                }
                 let heading = if degrees {
                     format!("{:.1}°", sm.psi.to_degrees())
                 } else {
