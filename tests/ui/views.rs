@@ -309,6 +309,35 @@ fn segments_tab_opens_a_segmented_log_and_fits_all_segments() {
 }
 
 #[test]
+fn snapshot_a_segmented_log_on_a_phone() {
+    // the Warthog's windows dropped on a phone: the segment list, the histogram and the chosen
+    // segment's overlay fit its 390 points
+    let mut a = app("warthog");
+    a.show_timing = false;
+    let mut h = gpu_harness(a, (390.0, 844.0));
+    h.run();
+    h.state().inbox.borrow_mut().push(Incoming {
+        kind: FileKind::Measured,
+        name: "windows.csv".into(),
+        text: Ok(warthog_windows(6)),
+    });
+    for _ in 0..400 {
+        h.step();
+        if h.state()
+            .session
+            .borrow()
+            .segments()
+            .is_some_and(|s| s.figures_done() >= 1.0)
+        {
+            break;
+        }
+    }
+    h.run();
+    h.get_by_label_contains("end error: median");
+    h.snapshot("segments_phone");
+}
+
+#[test]
 fn snapshot_the_no_slip_path_and_the_centres_of_rotation() {
     // the right turn at 5 s: the kinematic circle inside the simulated path, the three centres
     // on their line with their distances, the heading in degrees
