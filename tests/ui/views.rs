@@ -228,6 +228,22 @@ fn warthog_windows(n: usize) -> String {
         .collect()
 }
 
+/// Step the app until every segment's figures are computed (a few segments a frame).
+fn until_every_segments_figures(h: &mut Harness<'_, TracksimApp>) {
+    for _ in 0..400 {
+        h.step();
+        if h.state()
+            .session
+            .borrow()
+            .segments()
+            .is_some_and(|s| s.figures_done() >= 1.0)
+        {
+            break;
+        }
+    }
+    h.run();
+}
+
 #[test]
 fn segments_tab_opens_a_segmented_log_and_fits_all_segments() {
     // a log of many runs, dropped on the app: the segments view opens split by its `window`
@@ -244,18 +260,7 @@ fn segments_tab_opens_a_segmented_log_and_fits_all_segments() {
     h.run_steps(2);
     assert_eq!(h.state().session.borrow().ui().tab, Tab::Segments);
     h.get_by_label_contains("windows.csv: 4 segments by `window`");
-    for _ in 0..200 {
-        h.step();
-        if h.state()
-            .session
-            .borrow()
-            .segments()
-            .is_some_and(|s| s.figures_done() >= 1.0)
-        {
-            break;
-        }
-    }
-    h.run();
+    until_every_segments_figures(&mut h);
     h.get_by_label_contains("end error: median");
     {
         let s = h.state().session.borrow();
@@ -321,18 +326,7 @@ fn snapshot_a_segmented_log_on_a_phone() {
         name: "windows.csv".into(),
         text: Ok(warthog_windows(6)),
     });
-    for _ in 0..400 {
-        h.step();
-        if h.state()
-            .session
-            .borrow()
-            .segments()
-            .is_some_and(|s| s.figures_done() >= 1.0)
-        {
-            break;
-        }
-    }
-    h.run();
+    until_every_segments_figures(&mut h);
     h.get_by_label_contains("end error: median");
     h.snapshot("segments_phone");
 }

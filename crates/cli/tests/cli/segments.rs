@@ -48,9 +48,9 @@ fn three_runs(tag: &str) -> std::path::PathBuf {
     temp(&format!("three-runs-{tag}.csv"), &text)
 }
 
-#[test]
-fn compare_by_segment_prints_every_segments_figures_and_their_summary() {
-    let log = three_runs("compare");
+/// `compare` of the Warthog preset against `log` split by its `run` column, each run started and
+/// driven from its own rows, with `extra` flags.
+fn compare_by_run(log: &std::path::Path, extra: &[&str]) -> std::process::Output {
     let args = [
         "compare",
         "--preset",
@@ -64,7 +64,13 @@ fn compare_by_segment_prints_every_segments_figures_and_their_summary() {
         "--drive-from-log",
         "measured",
     ];
-    let o = tracksim(&[&args[..], &["--format", "json"]].concat());
+    tracksim(&[&args[..], extra].concat())
+}
+
+#[test]
+fn compare_by_segment_prints_every_segments_figures_and_their_summary() {
+    let log = three_runs("compare");
+    let o = compare_by_run(&log, &["--format", "json"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let doc: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     let segs = doc["segments"].as_array().unwrap();
@@ -83,7 +89,7 @@ fn compare_by_segment_prints_every_segments_figures_and_their_summary() {
         let m = &doc["summary"][k];
         assert!(m["median"].is_f64() && m["mean"].is_f64(), "{doc}");
     }
-    let o = tracksim(&args);
+    let o = compare_by_run(&log, &[]);
     assert!(o.status.success(), "{}", stderr(&o));
     let text = stdout(&o);
     assert!(text.starts_with("id "), "{text}");
@@ -97,24 +103,13 @@ fn a_segment_of_one_row_is_listed_but_left_out_of_the_summary() {
     let mut text = std::fs::read_to_string(&log).unwrap();
     text += "r9,500,1.0,2.0,0.3,4.0,4.0,4.0,4.0\n";
     let with_single = temp("three-runs-and-one-row.csv", &text);
-    let json = |path: &std::path::Path| -> serde_json::Value {
-        let o = tracksim(&[
-            "compare",
-            "--preset",
-            "warthog",
-            "--measured",
-            path.to_str().unwrap(),
-            "--segment-by",
-            "run",
-            "--align",
-            "run-from-log",
-            "--drive-from-log",
-            "measured",
-            "--format",
-            "json",
-        ]);
+    let compare = |path: &std::path::Path, extra: &[&str]| {
+        let o = compare_by_run(path, extra);
         assert!(o.status.success(), "{}", stderr(&o));
-        serde_json::from_str(&stdout(&o)).unwrap()
+        stdout(&o)
+    };
+    let json = |path| -> serde_json::Value {
+        serde_json::from_str(&compare(path, &["--format", "json"])).unwrap()
     };
     let (before, after) = (json(&log), json(&with_single));
     assert_eq!(after["segments"].as_array().unwrap().len(), 4, "{after}");
@@ -124,20 +119,7 @@ fn a_segment_of_one_row_is_listed_but_left_out_of_the_summary() {
     for k in ["end_error_m", "end_yaw_error_rad", "rms_m"] {
         assert_eq!(before["summary"][k], after["summary"][k], "{k}: {after}");
     }
-    let o = tracksim(&[
-        "compare",
-        "--preset",
-        "warthog",
-        "--measured",
-        with_single.to_str().unwrap(),
-        "--segment-by",
-        "run",
-        "--align",
-        "run-from-log",
-        "--drive-from-log",
-        "measured",
-    ]);
-    let text = stdout(&o);
+    let text = compare(&with_single, &[]);
     assert!(
         text.contains("1 segment(s) compared at a single sample"),
         "{text}"
