@@ -199,3 +199,28 @@ fn the_tour_opens_on_a_first_visit_steps_through_and_is_remembered() {
     h.run();
     assert!(h.state().session.borrow().ui().tour_step.is_none());
 }
+
+#[test]
+fn a_lesson_on_a_phone_leaves_the_view_its_room_and_scrolls_in_presenter_mode() {
+    // on a phone the lesson panel is as tall as its step's text, up to 40 % of the screen: the
+    // X-Y plot keeps most of its height; in presenter mode's large text the step scrolls
+    // within the panel and the playback slider shrinks to the width
+    let mut a = app("paper-a-right-turn");
+    a.show_timing = false;
+    let mut h = gpu_harness(a, (390.0, 844.0));
+    h.state().session.borrow_mut().close_tour();
+    h.run();
+    h.get_by_label("Lessons").click();
+    h.run();
+    let name = tracksim_web::lesson::bundled()[1].name.clone();
+    h.get_by_label(&name).click();
+    h.run();
+    h.snapshot("lesson_phone");
+    h.get_by_label("Show the answer");
+    let xy = h.state().session.borrow().ui_rect("xy-plot").unwrap();
+    assert!(xy[3] > 200.0, "the X-Y plot beside the lesson: {xy:?}");
+    h.get_by_label("Presenter").click();
+    h.run();
+    h.snapshot("lesson_presenter_phone");
+    h.get_by_label("Next >");
+}

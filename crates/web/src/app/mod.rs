@@ -20,6 +20,10 @@ const COLUMNS_KEY: &str = "tracksim.columns";
 pub const STORAGE_KEY: &str = "tracksim-settings";
 /// Below this width (points) the controls fold into a collapsible panel above the views.
 pub const NARROW_WIDTH: f32 = 720.0;
+/// The largest share of a narrow screen's height the lesson panel takes (its text scrolls within).
+const LESSON_PANEL_MAX_SHARE: f32 = 0.4;
+/// The lesson panel's height beyond its text's (its frame's margins), points.
+const LESSON_PANEL_MARGIN_PT: f32 = 12.0;
 
 pub use crate::ui_state::Tab;
 
@@ -187,9 +191,34 @@ impl TracksimApp {
         egui::Panel::top("top").show(ui, |ui| self.top_bar(ui, narrow));
         egui::Panel::bottom("playback").show(ui, |ui| self.playback_bar(ui));
         if self.session.borrow().lesson().is_some() {
-            egui::Panel::bottom("lesson").show(ui, |ui| {
-                panels::lesson::show(ui, &mut self.session.borrow_mut())
-            });
+            let lesson = egui::Panel::bottom("lesson");
+            if narrow {
+                // on a phone as tall as its text (last frame's) up to a part of the screen's
+                // height, scrolled within: a step's text (presenter mode's large text above
+                // all) would otherwise cover the view
+                let most = LESSON_PANEL_MAX_SHARE * ctx.content_rect().height();
+                let id = egui::Id::unique("lesson-text-height");
+                let text_h = ctx.data(|d| d.get_temp::<f32>(id)).unwrap_or(most);
+                lesson
+                    .resizable(false)
+                    .exact_size((text_h + LESSON_PANEL_MARGIN_PT).min(most))
+                    .show(ui, |ui| {
+                        let out = egui::ScrollArea::vertical()
+                            .auto_shrink([false, false])
+                            .show(ui, |ui| {
+                                panels::lesson::show(ui, &mut self.session.borrow_mut())
+                            });
+                        let h = out.content_size.y;
+                        if (h - text_h).abs() > 0.5 {
+                            ctx.data_mut(|d| d.insert_temp(id, h));
+                            ctx.request_repaint();
+                        }
+                    });
+            } else {
+                lesson.show(ui, |ui| {
+                    panels::lesson::show(ui, &mut self.session.borrow_mut())
+                });
+            }
         }
         let controls = |ui: &mut egui::Ui, s: &mut Session| {
             if presenter {

@@ -5,11 +5,20 @@ use egui::RichText;
 use super::TracksimApp;
 use crate::{session::SessionError, ui_state::Tab};
 
-/// The width the playback slider with its value and name takes in a row, points.
-const PLAYBACK_SLIDER_ROW_PT: f32 = 280.0;
+/// The width the playback slider with its value and name takes in a row, in body text heights.
+const PLAYBACK_SLIDER_ROW_EM: f32 = 20.0;
 
-/// The width of the state at the playback time (`x .. y .. psi .. u .. w ..`), points.
-const PLAYBACK_STATE_PT: f32 = 330.0;
+/// The width of the state at the playback time (`x .. y .. psi .. u .. w ..`), in body text
+/// heights.
+const PLAYBACK_STATE_EM: f32 = 24.0;
+
+/// The shortest rail of the playback slider, points.
+const MIN_RAIL_PT: f32 = 48.0;
+
+/// The room left in the current row of a wrapping layout, in body text heights.
+fn room_em(ui: &egui::Ui) -> f32 {
+    (ui.max_rect().right() - ui.cursor().min.x) / ui.text_style_height(&egui::TextStyle::Body)
+}
 
 impl TracksimApp {
     /// The progress of long work, the last error (by its kind) and the status line.
@@ -82,25 +91,39 @@ impl TracksimApp {
                 );
                 // on a phone the slider, its value and its name do not fit beside the hint, and
                 // a slider does not wrap: its own row
-                let left_in_row = ui.max_rect().right() - ui.cursor().min.x;
-                if left_in_row < PLAYBACK_SLIDER_ROW_PT {
+                if room_em(ui) < PLAYBACK_SLIDER_ROW_EM {
                     ui.end_row();
                 }
             }
-            if ui
-                .add(
-                    egui::Slider::new(&mut t, 0.0..=t_end.max(1e-3))
-                        .text("playback time")
-                        .suffix(" s"),
-                )
-                .changed()
-            {
+            // the rail shrinks to what the row leaves beside the value and the name (a slider
+            // does not wrap; presenter mode's large text on a phone would push it off screen),
+            // and the name goes to the hover text where even a short rail does not fit
+            let name = "playback time";
+            let font = egui::TextStyle::Body.resolve(ui.style());
+            let width = |text: String| {
+                ui.painter()
+                    .layout_no_wrap(text, font.clone(), egui::Color32::WHITE)
+                    .size()
+                    .x
+            };
+            let sp = ui.spacing().clone();
+            let value_w = width(format!("{t_end:.2} s")) + 2.0 * sp.button_padding.x;
+            let room = ui.max_rect().right() - ui.cursor().min.x - value_w - 2.0 * sp.item_spacing.x;
+            let name_w = width(name.to_owned()) + sp.item_spacing.x;
+            let named = room - name_w >= MIN_RAIL_PT;
+            let rail = if named { room - name_w } else { room };
+            ui.spacing_mut().slider_width = rail.clamp(MIN_RAIL_PT, sp.slider_width);
+            let slider = egui::Slider::new(&mut t, 0.0..=t_end.max(1e-3)).suffix(" s");
+            let slider = if named { slider.text(name) } else { slider };
+            let r = ui.add(slider);
+            let r = if named { r } else { r.on_hover_text(name) };
+            if r.changed() {
                 s.set_playback_t(t);
             }
             let degrees = s.ui().degrees;
             if let Some(sm) = s.playback_sample() {
                 // the state reads as one line: on its own row where it does not fit beside
-                if ui.max_rect().right() - ui.cursor().min.x < PLAYBACK_STATE_PT {
+                if room_em(ui) < PLAYBACK_STATE_EM {
                     ui.end_row();
                 }
                 let heading = if degrees {

@@ -56,6 +56,8 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
         ui.label(RichText::new(format!("Answer: {}", step.answer)).italics());
     } else if ui.button("Show the answer").clicked() {
         session.reveal_answer();
+        // where the answer will stand, in view (the panel scrolls on a phone)
+        ui.scroll_to_cursor(Some(egui::Align::Center));
     }
 }
 
