@@ -90,7 +90,7 @@ pub fn expm1_neg(x: f64) -> f64 {
 
 /// `cos(pi x)` for finite `|x| < 2^52`, to about 2e-16 absolute, in basic IEEE operations only
 /// (the same bits natively and in wasm; the road-wheel pressure peaks call it at every quadrature
-/// point, where `libm::cos` and its argument reduction were a third of a run): `x` is reduced
+/// point, where `libm::cos` and its argument reduction take a third of a run): `x` is reduced
 /// exactly to `r = x - 2 round(x / 2)` in `[-1, 1]`, then to `|r| <= 1/2` by
 /// `cos(pi r) = -cos(pi (1 - |r|))`, and `cos(y)`, `y = pi r`, is the degree-22 Taylor polynomial
 /// in `y^2` by Estrin's scheme (its truncation below 1e-19 at `|y| = pi / 2`).
