@@ -80,9 +80,8 @@ fn every_bundled_lesson_walks_through_and_every_control_exists_and_changes_the_r
     }
 }
 
-#[test]
-fn a_lesson_is_followed_with_the_buttons_and_a_teacher_s_own_file_loads() {
-    let mut h = harness(app("paper-a-right-turn"), (1280.0, 800.0));
+/// Close the tour and open the second bundled lesson from the Lessons menu.
+fn open_second_lesson(h: &mut Harness<'_, TracksimApp>) {
     h.state().session.borrow_mut().close_tour();
     h.run();
     h.get_by_label("Lessons").click();
@@ -90,6 +89,12 @@ fn a_lesson_is_followed_with_the_buttons_and_a_teacher_s_own_file_loads() {
     let name = tracksim_web::lesson::bundled()[1].name.clone();
     h.get_by_label(&name).click();
     h.run();
+}
+
+#[test]
+fn a_lesson_is_followed_with_the_buttons_and_a_teacher_s_own_file_loads() {
+    let mut h = harness(app("paper-a-right-turn"), (1280.0, 800.0));
+    open_second_lesson(&mut h);
     assert_eq!(h.state().session.borrow().lesson().unwrap().step, 0);
     h.get_by_label("Next >").click();
     h.run();
@@ -208,13 +213,7 @@ fn a_lesson_on_a_phone_leaves_the_view_its_room_and_scrolls_in_presenter_mode() 
     let mut a = app("paper-a-right-turn");
     a.show_timing = false;
     let mut h = gpu_harness(a, (390.0, 844.0));
-    h.state().session.borrow_mut().close_tour();
-    h.run();
-    h.get_by_label("Lessons").click();
-    h.run();
-    let name = tracksim_web::lesson::bundled()[1].name.clone();
-    h.get_by_label(&name).click();
-    h.run();
+    open_second_lesson(&mut h);
     h.snapshot("lesson_phone");
     h.get_by_label("Show the answer");
     let xy = h.state().session.borrow().ui_rect("xy-plot").unwrap();

@@ -165,6 +165,38 @@ impl TracksimApp {
         }
     }
 
+    /// The lesson's panel below the views: on a phone as tall as its text (last frame's) up to
+    /// [`LESSON_PANEL_MAX_SHARE`] of the screen's height, scrolled within, so that a step's text
+    /// (presenter mode's large text above all) does not cover the view.
+    fn lesson_panel(&mut self, ui: &mut egui::Ui, narrow: bool) {
+        let ctx = ui.ctx().clone();
+        let lesson = egui::Panel::bottom("lesson");
+        if narrow {
+            let most = LESSON_PANEL_MAX_SHARE * ctx.content_rect().height();
+            let id = egui::Id::unique("lesson-text-height");
+            let text_h = ctx.data(|d| d.get_temp::<f32>(id)).unwrap_or(most);
+            lesson
+                .resizable(false)
+                .exact_size((text_h + LESSON_PANEL_MARGIN_PT).min(most))
+                .show(ui, |ui| {
+                    let out = egui::ScrollArea::vertical()
+                        .auto_shrink([false, false])
+                        .show(ui, |ui| {
+                            panels::lesson::show(ui, &mut self.session.borrow_mut())
+                        });
+                    let h = out.content_size.y;
+                    if (h - text_h).abs() > 0.5 {
+                        ctx.data_mut(|d| d.insert_temp(id, h));
+                        ctx.request_repaint();
+                    }
+                });
+        } else {
+            lesson.show(ui, |ui| {
+                panels::lesson::show(ui, &mut self.session.borrow_mut())
+            });
+        }
+    }
+
     /// The whole UI for one frame.
     pub fn show(&mut self, ui: &mut egui::Ui) {
         let ctx = ui.ctx().clone();
@@ -191,34 +223,7 @@ impl TracksimApp {
         egui::Panel::top("top").show(ui, |ui| self.top_bar(ui, narrow));
         egui::Panel::bottom("playback").show(ui, |ui| self.playback_bar(ui));
         if self.session.borrow().lesson().is_some() {
-            let lesson = egui::Panel::bottom("lesson");
-            if narrow {
-                // on a phone as tall as its text (last frame's) up to a part of the screen's
-                // height, scrolled within: a step's text (presenter mode's large text above
-                // all) would otherwise cover the view
-                let most = LESSON_PANEL_MAX_SHARE * ctx.content_rect().height();
-                let id = egui::Id::unique("lesson-text-height");
-                let text_h = ctx.data(|d| d.get_temp::<f32>(id)).unwrap_or(most);
-                lesson
-                    .resizable(false)
-                    .exact_size((text_h + LESSON_PANEL_MARGIN_PT).min(most))
-                    .show(ui, |ui| {
-                        let out = egui::ScrollArea::vertical()
-                            .auto_shrink([false, false])
-                            .show(ui, |ui| {
-                                panels::lesson::show(ui, &mut self.session.borrow_mut())
-                            });
-                        let h = out.content_size.y;
-                        if (h - text_h).abs() > 0.5 {
-                            ctx.data_mut(|d| d.insert_temp(id, h));
-                            ctx.request_repaint();
-                        }
-                    });
-            } else {
-                lesson.show(ui, |ui| {
-                    panels::lesson::show(ui, &mut self.session.borrow_mut())
-                });
-            }
+            self.lesson_panel(ui, narrow);
         }
         let controls = |ui: &mut egui::Ui, s: &mut Session| {
             if presenter {
