@@ -4,11 +4,12 @@
 use alloc::{format, string::String, vec::Vec};
 
 use super::{
-    problem::{check_free, jacobian, normal_matrix, ssr, Problem, SlipFit},
+    iteration::{iteration, start_point},
+    problem::{check_free, jacobian, ssr, Problem, SlipFit},
     segments::{SegmentRun, SegmentsFit},
-    FitOptions, FitResult, Fitted, FreeParam, IDENTIFIABLE_REL_SE, MAX_TIME_OFFSET_S,
+    uncertainty, FitOptions, FitResult, Fitted, FreeParam, MAX_TIME_OFFSET_S,
 };
-use crate::{error::SimError, lu::solve_dense, metrics::PathPoint, scenario::Scenario};
+use crate::{error::SimError, metrics::PathPoint, scenario::Scenario};
 
 /// The best point so far: its sum of squared residuals, scaled parameters and residuals, and the
 /// Jacobian of its start's last iteration where that stands for the point's own (see
@@ -429,20 +430,15 @@ impl FitJob {
         // than `min_gain` of the sum away: a fit over many runs saves as many evaluations as it
         // has parameters) or else computed here
         let j = j.or_else(|| jacobian(&mut pb, &s, &r)).unwrap_or_default();
-        let dof = (self.n_res as f64 - p as f64).max(1.0);
-        let s2 = best_ssr / dof;
-        let a = normal_matrix(&j);
-        let mut se = alloc::vec![f64::INFINITY; p];
-        for k in 0..p {
-            let mut e = alloc::vec![0.0; p];
-            e[k] = 1.0;
-            if let Some(col) = solve_dense(&a, &e) {
-                if col[k] > 0.0 && col[k].is_finite() {
-                    let (lo, hi) = pb.bounds(k);
-                    se[k] = crate::float::sqrt(s2 * col[k]) * (hi - lo);
-                }
-            }
-        }
+        let se = uncertainty::standard_errors(p, &j, best_ssr, self.n_res, |k| {
+            let (lo, hi) = pb.bounds(k);
+            hi - lo
+        });
+        let from = match (&self.slip, &self.segments) {
+            (Some(_), _) => "this table",
+            (None, Some(_)) => "these segments",
+            (None, None) => "this path",
+        };
         let mut params = Vec::with_capacity(p);
         for k in 0..p {
             let (key, initial) = match self.free.get(k) {
@@ -458,30 +454,15 @@ impl FitJob {
             } else {
                 value.abs().max(1e-12)
             };
-            let identifiable = se[k].is_finite() && se[k] / scale < IDENTIFIABLE_REL_SE;
-            if !identifiable {
-                let from = match (&self.slip, &self.segments) {
-                    (Some(_), _) => "this table",
-                    (None, Some(_)) => "these segments",
-                    (None, None) => "this path",
-                };
-                let why = if se[k].is_finite() {
-                    format!(
-                        "standard error {:.3e} against a value of {value:.3e}",
-                        se[k]
-                    )
-                } else {
-                    "the residuals do not change with it: no standard error".into()
-                };
-                notes.push(format!(
-                    "`{key}` is not identifiable from {from} ({why}): do not trust its fitted value"
-                ));
-            }
-            if s[k] <= 1e-9 || s[k] >= 1.0 - 1e-9 {
-                notes.push(format!(
-                    "`{key}` ended on a bound ({value}); widen the bounds if that is not physical"
-                ));
-            }
+            let identifiable = uncertainty::identifiable(se[k], scale);
+            notes.extend(uncertainty::notes(
+                &key,
+                value,
+                se[k],
+                identifiable,
+                s[k],
+                from,
+            ));
             params.push(Fitted {
                 key,
                 initial,
@@ -499,84 +480,4 @@ impl FitJob {
             notes,
         }
     }
-}
-
-/// The `start`-th starting point in the unit box: the given one first, then a fixed
-/// golden-ratio sequence per axis spread through the box.
-fn start_point(s0: &[f64], start: usize) -> Vec<f64> {
-    if start == 0 {
-        return s0.to_vec();
-    }
-    (0..s0.len())
-        .map(|k| libm::fmod(0.5 + (start as f64) * 0.618_034 * (k as f64 + 1.0), 1.0))
-        .collect()
-}
-
-/// One Levenberg-Marquardt iteration from `s` (residuals `r`, damping `lambda`): up to 8 damped
-/// Gauss-Newton steps `(J^T J + lambda diag(J^T J)) d = -J^T r`, clamped to the unit box, the
-/// damping ten times larger after each that does not lower the sum of squares and 0.3 times
-/// after the one that does.
-fn iteration(
-    pb: &mut Problem<'_>,
-    mut s: Vec<f64>,
-    mut r: Vec<f64>,
-    mut lambda: f64,
-    min_gain: f64,
-) -> Iterated {
-    let p = s.len();
-    let mut improved = false;
-    let jac = jacobian(pb, &s, &r);
-    if let Some(j) = &jac {
-        let a = normal_matrix(j);
-        let g: Vec<f64> = j
-            .iter()
-            .map(|c| c.iter().zip(&r).map(|(x, y)| x * y).sum())
-            .collect();
-        for _ in 0..8 {
-            let mut damped = a.clone();
-            for k in 0..p {
-                damped[k][k] += lambda * (a[k][k] + 1e-12);
-            }
-            let minus_g: Vec<f64> = g.iter().map(|v| -v).collect();
-            let Some(step) = solve_dense(&damped, &minus_g) else {
-                break;
-            };
-            let t: Vec<f64> = s
-                .iter()
-                .zip(&step)
-                .map(|(x, d)| (x + d).clamp(0.0, 1.0))
-                .collect();
-            if let Some(rt) = pb.residuals(&t) {
-                if ssr(&rt) < ssr(&r) {
-                    let gain = (ssr(&r) - ssr(&rt)) / ssr(&r).max(1e-300);
-                    s = t;
-                    r = rt;
-                    lambda = (lambda * 0.3).max(1e-9);
-                    improved = gain > min_gain;
-                    break;
-                }
-            }
-            lambda *= 10.0;
-        }
-    }
-    Iterated {
-        s,
-        r,
-        lambda,
-        improved,
-        jacobian: jac,
-    }
-}
-
-/// What one iteration reached.
-struct Iterated {
-    /// The point and its residuals.
-    s: Vec<f64>,
-    r: Vec<f64>,
-    /// The next damping.
-    lambda: f64,
-    /// Whether the sum of squares fell by more than `min_gain` of itself.
-    improved: bool,
-    /// The Jacobian at the point the iteration started from.
-    jacobian: Option<Vec<Vec<f64>>>,
 }
