@@ -5,19 +5,21 @@ use egui::RichText;
 use super::TracksimApp;
 use crate::{session::SessionError, ui_state::Tab};
 
-/// The width the playback slider with its value and name takes in a row, in body text heights.
-const PLAYBACK_SLIDER_ROW_EM: f32 = 20.0;
-
-/// The width of the state at the playback time (`x .. y .. psi .. u .. w ..`), in body text
-/// heights.
-const PLAYBACK_STATE_EM: f32 = 24.0;
-
 /// The shortest rail of the playback slider, points.
 const MIN_RAIL_PT: f32 = 48.0;
 
-/// The room left in the current row of a wrapping layout, in body text heights.
-fn room_em(ui: &egui::Ui) -> f32 {
-    (ui.max_rect().right() - ui.cursor().min.x) / ui.text_style_height(&egui::TextStyle::Body)
+/// The room left in the current row of a wrapping layout, points.
+fn room_pt(ui: &egui::Ui) -> f32 {
+    ui.max_rect().right() - ui.cursor().min.x
+}
+
+/// The width of `text` on one line in body text, points.
+fn text_width_pt(ui: &egui::Ui, text: &str) -> f32 {
+    let font = egui::TextStyle::Body.resolve(ui.style());
+    ui.painter()
+        .layout_no_wrap(text.to_owned(), font, egui::Color32::WHITE)
+        .size()
+        .x
 }
 
 impl TracksimApp {
@@ -84,32 +86,26 @@ impl TracksimApp {
             }
             let t_end = s.end_point().map_or(0.0, |e| e.t);
             let mut t = s.playback_t();
+            // a slider does not wrap: its rail is fitted to the row, measured from the laid-out
+            // value and name, and where even a short rail with both does not fit beside what is
+            // there (the hint on a phone), it starts a row of its own; the name goes to the hover
+            // text where a short rail does not fit beside it even then (presenter mode's large
+            // text on a phone)
+            let name = "playback time";
+            let sp = ui.spacing().clone();
+            let value_w = text_width_pt(ui, &format!("{t_end:.2} s")) + 2.0 * sp.button_padding.x;
+            let name_w = text_width_pt(ui, name) + sp.item_spacing.x;
+            let slider_w = |room: f32| room - value_w - 2.0 * sp.item_spacing.x;
             if !self.playing && t == 0.0 {
                 ui.label(
                     RichText::new("press Play to watch the vehicle drive the run")
                         .color(crate::palette::NOTE),
                 );
-                // on a phone the slider, its value and its name do not fit beside the hint, and
-                // a slider does not wrap: its own row
-                if room_em(ui) < PLAYBACK_SLIDER_ROW_EM {
+                if slider_w(room_pt(ui)) - name_w < sp.slider_width {
                     ui.end_row();
                 }
             }
-            // the rail shrinks to what the row leaves beside the value and the name (a slider
-            // does not wrap; presenter mode's large text on a phone would push it off screen),
-            // and the name goes to the hover text where even a short rail does not fit
-            let name = "playback time";
-            let font = egui::TextStyle::Body.resolve(ui.style());
-            let width = |text: String| {
-                ui.painter()
-                    .layout_no_wrap(text, font.clone(), egui::Color32::WHITE)
-                    .size()
-                    .x
-            };
-            let sp = ui.spacing().clone();
-            let value_w = width(format!("{t_end:.2} s")) + 2.0 * sp.button_padding.x;
-            let room = ui.max_rect().right() - ui.cursor().min.x - value_w - 2.0 * sp.item_spacing.x;
-            let name_w = width(name.to_owned()) + sp.item_spacing.x;
+            let room = slider_w(room_pt(ui));
             let named = room - name_w >= MIN_RAIL_PT;
             let rail = if named { room - name_w } else { room };
             ui.spacing_mut().slider_width = rail.clamp(MIN_RAIL_PT, sp.slider_width);
@@ -122,10 +118,6 @@ impl TracksimApp {
             }
             let degrees = s.ui().degrees;
             if let Some(sm) = s.playback_sample() {
-                // the state reads as one line: on its own row where it does not fit beside
-                if room_em(ui) < PLAYBACK_STATE_EM {
-                    ui.end_row();
-                }
                 let heading = if degrees {
                     format!("{:.1}°", sm.psi.to_degrees())
                 } else {
@@ -136,10 +128,15 @@ impl TracksimApp {
                 } else {
                     format!("{:.3} rad/s", sm.w)
                 };
-                ui.label(format!(
+                let state = format!(
                     "x {:.3} m  y {:.3} m  ψ {heading}  u {:.3} m/s  w {rate}",
                     sm.x, sm.y, sm.u
-                ));
+                );
+                // the state reads as one line: on its own row where it does not fit beside
+                if room_pt(ui) < text_width_pt(ui, &state) + ui.spacing().item_spacing.x {
+                    ui.end_row();
+                }
+                ui.label(state);
             }
         });
     }
