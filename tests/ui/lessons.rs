@@ -84,6 +84,11 @@ fn every_bundled_lesson_walks_through_and_every_control_exists_and_changes_the_r
 fn open_second_lesson(h: &mut Harness<'_, TracksimApp>) {
     h.state().session.borrow_mut().close_tour();
     h.run();
+    // on a phone the lessons are in the top bar's menu
+    if h.query_by_label("Menu").is_some() {
+        h.get_by_label("Menu").click();
+        h.run();
+    }
     h.get_by_label("Lessons").click();
     h.run();
     let name = tracksim_web::lesson::bundled()[1].name.clone();
@@ -218,8 +223,43 @@ fn a_lesson_on_a_phone_leaves_the_view_its_room_and_scrolls_in_presenter_mode() 
     h.get_by_label("Show the answer");
     let xy = h.state().session.borrow().ui_rect("xy-plot").unwrap();
     assert!(xy[3] > 200.0, "the X-Y plot beside the lesson: {xy:?}");
+    h.get_by_label("Menu").click();
+    h.run();
     h.get_by_label("Presenter").click();
     h.run();
+    // rectangles persist: clear and draw again
+    h.state().session.borrow_mut().clear_rects();
+    h.run_steps(2);
     h.snapshot("lesson_presenter_phone");
     h.get_by_label("Next >");
+    assert!(h.state().session.borrow().ui().remembered.presenter);
+    // twenty-pixel text leaves a phone about thirty rows: the plot keeps three or more of them
+    let xy = h.state().session.borrow().ui_rect("xy-plot").unwrap();
+    assert!(
+        xy[3] >= 60.0,
+        "the X-Y plot beside the lesson in presenter mode: {xy:?}"
+    );
+}
+
+#[test]
+fn a_lesson_in_presenter_mode_on_a_small_projector_keeps_the_plot_large() {
+    // a 1024 x 768 projector: presenter mode's text makes the page 640 points wide, so the
+    // controls fold and the top bar and the tabs take the phone's compact form
+    let mut a = app("paper-a-right-turn");
+    a.show_timing = false;
+    let mut h = gpu_harness(a, (1024.0, 768.0));
+    open_second_lesson(&mut h);
+    h.state().session.borrow_mut().set_presenter(true);
+    h.run_steps(3);
+    h.state().session.borrow_mut().clear_rects();
+    h.run_steps(2);
+    h.snapshot("lesson_presenter_projector");
+    assert!(h.state().session.borrow().ui().text_px >= 20.0);
+    assert!(h.query_by_label("Menu").is_some(), "the compact top bar");
+    h.get_by_label("Next >");
+    let xy = h.state().session.borrow().ui_rect("xy-plot").unwrap();
+    assert!(
+        xy[3] > 250.0 && xy[0] + xy[2] <= 1024.5,
+        "the X-Y plot beside the lesson on a projector: {xy:?}"
+    );
 }

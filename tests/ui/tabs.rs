@@ -54,3 +54,31 @@ fn every_tab_fits_a_phone() {
 fn every_tab_fits_a_laptop() {
     every_tab_at(1280.0, 800.0);
 }
+
+#[test]
+fn on_a_phone_the_view_is_one_choice_and_the_menu_holds_the_page_s_buttons() {
+    let mut h = harness(app("paper-a-right-turn"), (390.0, 844.0));
+    h.state().session.borrow_mut().close_tour();
+    h.run();
+    // the tabs are not a row of buttons there
+    assert!(h.query_by_label("Time series").is_none());
+    h.get_by_label("view").click();
+    h.run();
+    h.get_by_label("Time series").click();
+    h.run();
+    assert_eq!(h.state().session.borrow().ui().tab, Tab::TimeSeries);
+    // the page's buttons are in the menu; the theme switches from there
+    assert!(h.query_by_label("Copy link").is_none());
+    h.get_by_label("Menu").click();
+    h.run();
+    h.get_by_label("Copy link");
+    let dark = h.state().session.borrow().ui().remembered.theme;
+    h.get_by_label(if dark == tracksim_web::ui_state::Theme::Light {
+        "Dark"
+    } else {
+        "Light"
+    })
+    .click();
+    h.run();
+    assert_ne!(h.state().session.borrow().ui().remembered.theme, dark);
+}

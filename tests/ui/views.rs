@@ -180,8 +180,8 @@ fn slip_tab_loads_a_table_fits_and_applies() {
 
 #[test]
 fn snapshot_phone_and_pivot_turn_footprints() {
-    // a phone, 390 points wide: the top bar wraps, the controls fold, and the X-Y plot fits the
-    // width; paper B's pivot turn shows its rotation as footprints
+    // a phone, 390 points wide: the top bar is compact, the controls fold, and the X-Y plot fits
+    // the width; paper B's pivot turn shows its rotation as footprints
     let mut a = app("paper-b-pivot-turn-v1");
     a.show_timing = false;
     let mut h = gpu_harness(a, (390.0, 844.0));

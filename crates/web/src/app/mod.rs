@@ -22,6 +22,8 @@ pub const STORAGE_KEY: &str = "tracksim-settings";
 pub const NARROW_WIDTH: f32 = 720.0;
 /// The largest share of a narrow screen's height the lesson panel takes (its text scrolls within).
 const LESSON_PANEL_MAX_SHARE: f32 = 0.4;
+/// The share of a narrow landscape screen's width the lesson panel takes beside the view.
+const LESSON_SIDE_SHARE: f32 = 0.4;
 /// The lesson panel's height beyond its text's (its frame's margins), points.
 const LESSON_PANEL_MARGIN_PT: f32 = 12.0;
 
@@ -166,13 +168,33 @@ impl TracksimApp {
     }
 
     /// The lesson's panel below the views: on a phone as tall as its text (last frame's) up to
-    /// [`LESSON_PANEL_MAX_SHARE`] of the screen's height, scrolled within, so that a step's text
-    /// (presenter mode's large text above all) does not cover the view.
+    /// [`LESSON_PANEL_MAX_SHARE`] of the screen's height and half of what the bars leave,
+    /// scrolled within, so that a step's text (presenter mode's large text above all) does not
+    /// cover the view; on a narrow landscape screen beside the view instead.
     fn lesson_panel(&mut self, ui: &mut egui::Ui, narrow: bool) {
         let ctx = ui.ctx().clone();
+        let screen = ctx.content_rect();
+        if narrow && screen.width() > screen.height() {
+            // a landscape screen this narrow is a small projector in presenter mode's large
+            // text (1024 x 768 is 640 points wide): the lesson beside the view, which keeps the
+            // whole height
+            egui::Panel::right("lesson-side")
+                .resizable(false)
+                .exact_size(LESSON_SIDE_SHARE * screen.width())
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical()
+                        .auto_shrink([false, false])
+                        .show(ui, |ui| {
+                            panels::lesson::show(ui, &mut self.session.borrow_mut())
+                        });
+                });
+            return;
+        }
         let lesson = egui::Panel::bottom("lesson");
         if narrow {
-            let most = LESSON_PANEL_MAX_SHARE * ctx.content_rect().height();
+            // and at most half of what the top bar and the playback bar leave, the rest the view's
+            let most = (LESSON_PANEL_MAX_SHARE * ctx.content_rect().height())
+                .min(0.5 * ui.available_height());
             let id = egui::Id::unique("lesson-text-height");
             let text_h = ctx.data(|d| d.get_temp::<f32>(id)).unwrap_or(most);
             lesson
@@ -256,12 +278,25 @@ impl TracksimApp {
         egui::CentralPanel::default().show(ui, |ui| {
             self.messages(ui);
             let mut tab = self.session.borrow().ui().tab;
-            // wrapped, so that on a phone the tabs take two lines instead of widening the view
-            ui.horizontal_wrapped(|ui| {
-                for t in Tab::ALL {
-                    ui.selectable_value(&mut tab, t, t.label());
-                }
-            });
+            if narrow {
+                // on a phone the ten tabs would wrap over four rows (seven in presenter mode's
+                // large text) and push the view down: one choice instead
+                egui::ComboBox::from_label("view")
+                    .selected_text(tab.label())
+                    .show_ui(ui, |ui| {
+                        for t in Tab::ALL {
+                            ui.selectable_value(&mut tab, t, t.label());
+                        }
+                    });
+            } else {
+                // wrapped, so that a narrow laptop window takes two lines instead of widening
+                // the view
+                ui.horizontal_wrapped(|ui| {
+                    for t in Tab::ALL {
+                        ui.selectable_value(&mut tab, t, t.label());
+                    }
+                });
+            }
             self.session.borrow_mut().ui_mut().tab = tab;
             ui.separator();
             // each tab its own id space: a view's scroll offset does not carry into the next

@@ -9,21 +9,56 @@ use crate::{
 };
 
 impl TracksimApp {
-    /// The bar across the top (in a narrow window, with the switch of the controls panel).
+    /// The bar across the top. In a narrow window (a phone, or a small projector's page in
+    /// presenter mode) it holds the switch of the controls panel, a menu with everything else but
+    /// the preset, and the preset: one or two rows where the whole bar would wrap over three to
+    /// five and leave the view little of the screen.
     pub(super) fn top_bar(&mut self, ui: &mut egui::Ui, narrow: bool) {
         ui.horizontal_wrapped(|ui| {
             ui.heading("tracksim");
             if narrow {
                 let toggle = ui.toggle_value(&mut self.controls_open, "Controls");
                 self.record_rect(ui, "controls-toggle", toggle.rect);
+                let menu = ui
+                    .menu_button("Menu", |ui| {
+                        if ui.button("Reset to preset").clicked() {
+                            self.reset_to_preset();
+                            ui.close();
+                        }
+                        ui.separator();
+                        self.open_csv_button(ui);
+                        self.file_menu(ui);
+                        self.copy_link_button(ui);
+                        ui.separator();
+                        ui.menu_button("Lessons", |ui| self.lessons_menu(ui));
+                        self.page_buttons(ui);
+                    })
+                    .response;
+                // the tour points at what holds the log's opening and the lessons
+                self.record_rect(ui, "open_csv", menu.rect);
+                self.record_rect(ui, "lessons", menu.rect);
+                self.preset_choice(ui);
+            } else {
+                self.preset_choice(ui);
+                if ui.button("Reset to preset").clicked() {
+                    self.reset_to_preset();
+                }
+                ui.separator();
+                let open = self.open_csv_button(ui);
+                self.record_rect(ui, "open_csv", open.rect);
+                ui.menu_button("File", |ui| self.file_menu(ui));
+                self.copy_link_button(ui);
+                ui.separator();
+                let lessons = ui
+                    .menu_button("Lessons", |ui| self.lessons_menu(ui))
+                    .response;
+                self.record_rect(ui, "lessons", lessons.rect);
+                self.page_buttons(ui);
             }
-            self.preset_choice(ui);
-            self.file_buttons(ui);
-            self.page_buttons(ui);
         });
     }
 
-    /// The preset, and Reset to it.
+    /// The preset.
     fn preset_choice(&mut self, ui: &mut egui::Ui) {
         let current = self.session.borrow().settings().preset.clone();
         let choices = presets::PRESETS.iter().map(|p| (p.name, p.description));
@@ -32,43 +67,51 @@ impl TracksimApp {
             let _ = self.session.borrow_mut().load_preset(name);
         }
         self.record_rect(ui, "preset", preset.rect);
-        if ui.button("Reset to preset").clicked() {
-            let _ = self.session.borrow_mut().load_preset(&current);
-        }
     }
 
-    /// Open a measured run, the File menu (exports, loading parameters, ground maps and lessons)
-    /// and the link of the settings.
-    fn file_buttons(&mut self, ui: &mut egui::Ui) {
-        ui.separator();
+    /// Every setting back to the current preset's.
+    fn reset_to_preset(&mut self) {
+        let current = self.session.borrow().settings().preset.clone();
+        let _ = self.session.borrow_mut().load_preset(&current);
+    }
+
+    /// Open a measured run.
+    fn open_csv_button(&mut self, ui: &mut egui::Ui) -> egui::Response {
         let open = ui
             .button("Open CSV…")
             .on_hover_text("a measured run: t, x, y (m) [, psi, w_l, w_r]");
-        self.record_rect(ui, "open_csv", open.rect);
         if open.clicked() {
             platform::open_file(FileKind::Measured, &self.inbox, ui.ctx());
+            ui.close();
         }
-        ui.menu_button("File", |ui| {
-            if ui.button("Export run CSV").clicked() {
-                let text = self.session.borrow().run().map(tracksim_core::Run::to_csv);
-                if let Some(text) = text {
-                    self.report(platform::save_file("tracksim-run.csv", &text));
-                }
-                ui.close();
+        open
+    }
+
+    /// The File menu's items: exports, and loading parameters, ground maps and lessons.
+    fn file_menu(&mut self, ui: &mut egui::Ui) {
+        if ui.button("Export run CSV").clicked() {
+            let text = self.session.borrow().run().map(tracksim_core::Run::to_csv);
+            if let Some(text) = text {
+                self.report(platform::save_file("tracksim-run.csv", &text));
             }
-            if ui.button("Export parameters").clicked() {
-                let text = self.session.borrow().params_json();
-                self.report(platform::save_file("tracksim-parameters.json", &text));
-                ui.close();
-            }
-            if ui
-                .button("Load parameters, a ground map or a lesson…")
-                .clicked()
-            {
-                platform::open_file(FileKind::Params, &self.inbox, ui.ctx());
-                ui.close();
-            }
-        });
+            ui.close();
+        }
+        if ui.button("Export parameters").clicked() {
+            let text = self.session.borrow().params_json();
+            self.report(platform::save_file("tracksim-parameters.json", &text));
+            ui.close();
+        }
+        if ui
+            .button("Load parameters, a ground map or a lesson…")
+            .clicked()
+        {
+            platform::open_file(FileKind::Params, &self.inbox, ui.ctx());
+            ui.close();
+        }
+    }
+
+    /// The link of the settings, to the clipboard.
+    fn copy_link_button(&mut self, ui: &mut egui::Ui) {
         if ui
             .button("Copy link")
             .on_hover_text("a link whose URL holds every parameter")
@@ -77,16 +120,12 @@ impl TracksimApp {
             let link = platform::share_link(&share::fragment(self.session.borrow().settings()));
             ui.ctx().copy_text(link);
             self.status = "link copied".into();
+            ui.close();
         }
     }
 
-    /// The lessons, presenter mode, the theme, the tour and the text's size.
+    /// Presenter mode, the theme, the tour and the text's size.
     fn page_buttons(&mut self, ui: &mut egui::Ui) {
-        ui.separator();
-        let lessons = ui
-            .menu_button("Lessons", |ui| self.lessons_menu(ui))
-            .response;
-        self.record_rect(ui, "lessons", lessons.rect);
         let mut presenter = self.session.borrow().ui().remembered.presenter;
         if ui
             .toggle_value(&mut presenter, "Presenter")
@@ -113,17 +152,19 @@ impl TracksimApp {
         {
             self.session.borrow_mut().start_tour();
         }
-        ui.separator();
-        if ui.button("A−").on_hover_text("smaller text").clicked() {
-            self.zoom = (self.zoom - 0.25).max(0.75);
-        }
-        if ui
-            .button("A+")
-            .on_hover_text("presentation zoom for projectors")
-            .clicked()
-        {
-            self.zoom = (self.zoom + 0.25).min(3.0);
-        }
+        ui.horizontal(|ui| {
+            ui.separator();
+            if ui.button("A−").on_hover_text("smaller text").clicked() {
+                self.zoom = (self.zoom - 0.25).max(0.75);
+            }
+            if ui
+                .button("A+")
+                .on_hover_text("presentation zoom for projectors")
+                .clicked()
+            {
+                self.zoom = (self.zoom + 0.25).min(3.0);
+            }
+        });
     }
 
     /// The Lessons menu: every lesson, opening a lesson file, and the link to the one in progress.

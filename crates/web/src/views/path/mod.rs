@@ -16,6 +16,10 @@ pub use draw::{draw_ground, draw_vehicle};
 /// crowd the default view).
 const GHOSTS: usize = 5;
 
+/// The height of plot (in body text rows) below which the X-Y plot leaves its legend out: its
+/// eight entries and the axes' labels.
+const LEGEND_ROOM_ROWS: f32 = 12.0;
+
 /// What the path view shows besides the path.
 #[derive(Clone, Debug)]
 pub struct PathViewState {
@@ -60,8 +64,15 @@ impl Default for PathViewState {
 
 /// Draw the view.
 pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState) {
-    options_bar(ui, session, state);
-    pins_bar(ui, session);
+    let narrow = ui.ctx().content_rect().width() < crate::app::NARROW_WIDTH;
+    options_bar(ui, session, state, narrow);
+    // on a phone "Draw a region" shares the pins' row
+    let drawing_in_pins = narrow && state.drawing.is_none();
+    pins_bar(ui, session, |ui| {
+        if drawing_in_pins {
+            draw_button(ui, state);
+        }
+    });
     // each measured run's figures beside the plot (the controls hold its placement)
     for (i, o) in session.overlays().iter().enumerate() {
         ui.horizontal_wrapped(|ui| {
@@ -73,7 +84,9 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
             ));
         });
     }
-    drawing_bar(ui, session, state);
+    if !drawing_in_pins {
+        drawing_bar(ui, session, state);
+    }
     let drawn = state.drawing.as_ref().map(|d| d.points.clone());
     let Some(plot) = plot(ui, session, state, drawn.is_none()) else {
         ui.label("no run yet");
@@ -96,8 +109,21 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
     super::record_rect(ui, session, "xy-plot", plot.response.rect);
 }
 
-/// The switches of what the plot shows, and the scale of the force arrows.
-fn options_bar(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState) {
+/// The switches of what the plot shows, and the scale of the force arrows; on a phone folded
+/// under one line (they wrap over three rows there, four in presenter mode, and push the plot
+/// down).
+fn options_bar(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState, narrow: bool) {
+    if narrow {
+        egui::CollapsingHeader::new("what the plot shows")
+            .default_open(false)
+            .show(ui, |ui| options(ui, session, state));
+    } else {
+        options(ui, session, state);
+    }
+}
+
+/// The switches and the arrows' scale, wrapped.
+fn options(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState) {
     ui.horizontal_wrapped(|ui| {
         ui.checkbox(&mut state.teaching, "forces, lateral friction, centre of rotation");
         ui.checkbox(&mut state.ghosts, "footprints").on_hover_text("the vehicle's outline at every fifth of the run");
@@ -179,79 +205,89 @@ fn plot(
     let ground = s.settings().ground.clone();
     // while a region is drawn a double click does not reset the view (its corners are painted
     // over the plot below, so they do not move the view either)
-    Some(
-        readable(Plot::new("xy"), "X (m)", "Y (m)")
-            .allow_double_click_reset(reset_on_double_click)
-            .data_aspect(1.0)
-            .legend(Legend::default())
-            .show(ui, |p| {
-                if let Some(g) = &ground {
-                    draw_ground(p, g);
-                }
-                for (k, pin) in pins.iter().enumerate() {
-                    let pts = decimate(&pin.run.samples, 2000, |q| [q.x, q.y]);
-                    p.line(
-                        Line::new(pin.name, PlotPoints::from(pts))
-                            .color(palette::pin(k))
-                            .style(egui_plot::LineStyle::dashed_loose())
-                            .width(1.5),
-                    );
-                }
-                if let Some(k) = no_slip {
-                    p.line(
-                        Line::new("no-slip path", PlotPoints::from(k))
-                            .color(palette::KINEMATIC)
-                            .style(egui_plot::LineStyle::dashed_loose())
-                            .width(1.5),
-                    );
-                }
-                p.line(
-                    Line::new("prediction", PlotPoints::from(path))
-                        .color(palette::PREDICTION)
-                        .width(2.0),
-                );
-                for (i, o) in s.overlays().iter().enumerate() {
-                    // the decimated path (exact to a pixel), borrowed: no copy per frame
-                    p.line(
-                        Line::new(
-                            o.measured.name.clone(),
-                            PlotPoints::Borrowed(&o.measured.display),
-                        )
-                        .color(palette::measured(i))
-                        .width(1.5),
-                    );
-                }
-                draw_ends(p, &run.samples);
-                if ghosts {
-                    draw_footprints(p, &params, &run.samples);
-                }
-                if let Some(sm) = at {
-                    // with the centres' overlay on, it marks the body's centre itself
-                    draw_vehicle(p, &params, &sm, teaching, !centres);
-                    if centres {
-                        draw_centres(p, &params, &sm);
-                    }
-                }
-                p.pointer_coordinate()
-            }),
-    )
+    let plot = readable(Plot::new("xy"), "X (m)", "Y (m)")
+        .allow_double_click_reset(reset_on_double_click)
+        .data_aspect(1.0);
+    // the legend has a row per curve: on a plot too short for it (a phone in presenter mode
+    // with a lesson open) it would cover the path, so it is left out there
+    let legend_room = LEGEND_ROOM_ROWS * ui.text_style_height(&egui::TextStyle::Body);
+    let plot = if ui.available_height() >= legend_room {
+        plot.legend(Legend::default())
+    } else {
+        plot
+    };
+    Some(plot.show(ui, |p| {
+        if let Some(g) = &ground {
+            draw_ground(p, g);
+        }
+        for (k, pin) in pins.iter().enumerate() {
+            let pts = decimate(&pin.run.samples, 2000, |q| [q.x, q.y]);
+            p.line(
+                Line::new(pin.name, PlotPoints::from(pts))
+                    .color(palette::pin(k))
+                    .style(egui_plot::LineStyle::dashed_loose())
+                    .width(1.5),
+            );
+        }
+        if let Some(k) = no_slip {
+            p.line(
+                Line::new("no-slip path", PlotPoints::from(k))
+                    .color(palette::KINEMATIC)
+                    .style(egui_plot::LineStyle::dashed_loose())
+                    .width(1.5),
+            );
+        }
+        p.line(
+            Line::new("prediction", PlotPoints::from(path))
+                .color(palette::PREDICTION)
+                .width(2.0),
+        );
+        for (i, o) in s.overlays().iter().enumerate() {
+            // the decimated path (exact to a pixel), borrowed: no copy per frame
+            p.line(
+                Line::new(
+                    o.measured.name.clone(),
+                    PlotPoints::Borrowed(&o.measured.display),
+                )
+                .color(palette::measured(i))
+                .width(1.5),
+            );
+        }
+        draw_ends(p, &run.samples);
+        if ghosts {
+            draw_footprints(p, &params, &run.samples);
+        }
+        if let Some(sm) = at {
+            // with the centres' overlay on, it marks the body's centre itself
+            draw_vehicle(p, &params, &sm, teaching, !centres);
+            if centres {
+                draw_centres(p, &params, &sm);
+            }
+        }
+        p.pointer_coordinate()
+    }))
+}
+
+/// The button that starts drawing a region.
+fn draw_button(ui: &mut egui::Ui, state: &mut PathViewState) {
+    if ui
+        .button("Draw a region")
+        .on_hover_text("click its corners on the plot: a soil patch or a ramp")
+        .clicked()
+    {
+        state.drawing = Some(Drawing {
+            points: Vec::new(),
+            soil: Some("dry-sand"),
+            slope: None,
+        });
+    }
 }
 
 /// Draw a ground region: start, choose its soil and ramp, finish or cancel.
 fn drawing_bar(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState) {
     ui.horizontal_wrapped(|ui| {
         let Some(d) = state.drawing.as_mut() else {
-            if ui
-                .button("Draw a region")
-                .on_hover_text("click its corners on the plot: a soil patch or a ramp")
-                .clicked()
-            {
-                state.drawing = Some(Drawing {
-                    points: Vec::new(),
-                    soil: Some("dry-sand"),
-                    slope: None,
-                });
-            }
+            draw_button(ui, state);
             return;
         };
         ui.label(format!("new region: {} corner(s) clicked", d.points.len()));
@@ -312,8 +348,9 @@ fn drawing_bar(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewSta
     });
 }
 
-/// Pin the run on screen; each pinned run with its differences from it, and a remove button.
-fn pins_bar(ui: &mut egui::Ui, session: &mut Session) {
+/// Pin the run on screen (with `beside` after the button); each pinned run with its differences
+/// from it, and a remove button.
+fn pins_bar(ui: &mut egui::Ui, session: &mut Session, beside: impl FnOnce(&mut egui::Ui)) {
     let rows: Vec<(String, f64, f64)> = session
         .pins()
         .iter()
@@ -329,6 +366,7 @@ fn pins_bar(ui: &mut egui::Ui, session: &mut Session) {
                 session.report(e);
             }
         }
+        beside(ui);
         for (k, (name, gap, rms)) in rows.iter().enumerate() {
             ui.colored_label(palette::pin(k), "- -");
             ui.label(format!("{name}: end {gap:.3} m apart, RMS {rms:.3} m"));
