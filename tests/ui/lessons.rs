@@ -263,3 +263,30 @@ fn a_lesson_in_presenter_mode_on_a_small_projector_keeps_the_plot_large() {
         "the X-Y plot beside the lesson on a projector: {xy:?}"
     );
 }
+
+#[test]
+fn a_lesson_in_presenter_mode_on_a_laptop_stands_under_the_chosen_controls() {
+    // 1280 x 800 in presenter mode's text: the lesson goes into the controls' column, which the
+    // few chosen controls leave nearly empty, and the view keeps the whole height
+    let mut a = app("paper-a-right-turn");
+    a.show_timing = false;
+    let mut h = gpu_harness(a, (1280.0, 800.0));
+    open_second_lesson(&mut h);
+    h.state().session.borrow_mut().set_presenter(true);
+    h.run_steps(3);
+    h.state().session.borrow_mut().clear_rects();
+    h.run_steps(2);
+    h.snapshot("lesson_presenter_1280");
+    let s = h.state().session.borrow();
+    let (xy, controls) = (
+        s.ui_rect("xy-plot").unwrap(),
+        s.ui_rect("controls").unwrap(),
+    );
+    drop(s);
+    assert!(xy[3] > 350.0, "the X-Y plot in presenter mode: {xy:?}");
+    let next = h.get_by_label("Next >").rect();
+    assert!(
+        next.max.x <= controls[0] + controls[2] + 0.5,
+        "the lesson is in the controls' column: {next:?}, {controls:?}"
+    );
+}

@@ -241,15 +241,26 @@ impl TracksimApp {
         }
         let narrow = ctx.content_rect().width() < NARROW_WIDTH;
         let presenter = self.session.borrow().ui().remembered.presenter;
+        // what a projector or a phone leaves the view: every row counts
+        let compact = narrow || presenter;
+        self.session.borrow_mut().ui_mut().compact = compact;
+        // in presenter mode on a wide screen the lesson goes under the few chosen controls,
+        // where the column has room, and the view keeps the whole height
+        let lesson_open = self.session.borrow().lesson().is_some();
+        let lesson_in_controls = lesson_open && presenter && !narrow;
 
         egui::Panel::top("top").show(ui, |ui| self.top_bar(ui, narrow));
         egui::Panel::bottom("playback").show(ui, |ui| self.playback_bar(ui));
-        if self.session.borrow().lesson().is_some() {
+        if lesson_open && !lesson_in_controls {
             self.lesson_panel(ui, narrow);
         }
         let controls = |ui: &mut egui::Ui, s: &mut Session| {
             if presenter {
-                panels::controls::show_chosen(ui, s)
+                panels::controls::show_chosen(ui, s);
+                if lesson_in_controls {
+                    ui.separator();
+                    panels::lesson::show(ui, s);
+                }
             } else {
                 panels::controls::show(ui, s)
             }
@@ -278,9 +289,9 @@ impl TracksimApp {
         egui::CentralPanel::default().show(ui, |ui| {
             self.messages(ui);
             let mut tab = self.session.borrow().ui().tab;
-            if narrow {
+            if compact {
                 // on a phone the ten tabs would wrap over four rows (seven in presenter mode's
-                // large text) and push the view down: one choice instead
+                // large text), on a projector over three, and push the view down: one choice
                 egui::ComboBox::from_label("view")
                     .selected_text(tab.label())
                     .show_ui(ui, |ui| {
@@ -289,7 +300,7 @@ impl TracksimApp {
                         }
                     });
             } else {
-                // wrapped, so that a narrow laptop window takes two lines instead of widening
+                // wrapped, so that a small laptop window takes two lines instead of widening
                 // the view
                 ui.horizontal_wrapped(|ui| {
                     for t in Tab::ALL {

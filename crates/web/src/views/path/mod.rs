@@ -64,10 +64,10 @@ impl Default for PathViewState {
 
 /// Draw the view.
 pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState) {
-    let narrow = ui.ctx().content_rect().width() < crate::app::NARROW_WIDTH;
-    options_bar(ui, session, state, narrow);
-    // on a phone "Draw a region" shares the pins' row
-    let drawing_in_pins = narrow && state.drawing.is_none();
+    let compact = session.ui().compact;
+    options_bar(ui, session, state, compact);
+    // on a phone or a projector "Draw a region" shares the pins' row
+    let drawing_in_pins = compact && state.drawing.is_none();
     pins_bar(ui, session, |ui| {
         if drawing_in_pins {
             draw_button(ui, state);
@@ -109,11 +109,11 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState)
     super::record_rect(ui, session, "xy-plot", plot.response.rect);
 }
 
-/// The switches of what the plot shows, and the scale of the force arrows; on a phone folded
-/// under one line (they wrap over three rows there, four in presenter mode, and push the plot
-/// down).
-fn options_bar(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState, narrow: bool) {
-    if narrow {
+/// The switches of what the plot shows, and the scale of the force arrows; in the compact layout
+/// (a phone, presenter mode) folded under one line (they wrap over three rows there and push
+/// the plot down).
+fn options_bar(ui: &mut egui::Ui, session: &mut Session, state: &mut PathViewState, compact: bool) {
+    if compact {
         egui::CollapsingHeader::new("what the plot shows")
             .default_open(false)
             .show(ui, |ui| options(ui, session, state));
