@@ -219,6 +219,33 @@ impl TracksimApp {
         }
     }
 
+    /// The tabs: a row of them, wrapped (a small laptop window takes two lines instead of
+    /// widening the view), or in the compact layout one choice; the tab chosen.
+    fn tab_choice(&mut self, ui: &mut egui::Ui, compact: bool) -> Tab {
+        let mut tab = self.session.borrow().ui().tab;
+        if compact {
+            // on a phone the ten tabs would wrap over four rows (seven in presenter mode's
+            // large text), on a projector over three, and push the view down: one choice
+            egui::ComboBox::from_label("view")
+                .selected_text(tab.label())
+                .show_ui(ui, |ui| {
+                    for t in Tab::ALL {
+                        ui.selectable_value(&mut tab, t, t.label());
+                    }
+                });
+        } else {
+            // wrapped, so that a small laptop window takes two lines instead of widening
+            // the view
+            ui.horizontal_wrapped(|ui| {
+                for t in Tab::ALL {
+                    ui.selectable_value(&mut tab, t, t.label());
+                }
+            });
+        }
+        self.session.borrow_mut().ui_mut().tab = tab;
+        tab
+    }
+
     /// The whole UI for one frame.
     pub fn show(&mut self, ui: &mut egui::Ui) {
         let ctx = ui.ctx().clone();
@@ -288,27 +315,7 @@ impl TracksimApp {
         }
         egui::CentralPanel::default().show(ui, |ui| {
             self.messages(ui);
-            let mut tab = self.session.borrow().ui().tab;
-            if compact {
-                // on a phone the ten tabs would wrap over four rows (seven in presenter mode's
-                // large text), on a projector over three, and push the view down: one choice
-                egui::ComboBox::from_label("view")
-                    .selected_text(tab.label())
-                    .show_ui(ui, |ui| {
-                        for t in Tab::ALL {
-                            ui.selectable_value(&mut tab, t, t.label());
-                        }
-                    });
-            } else {
-                // wrapped, so that a small laptop window takes two lines instead of widening
-                // the view
-                ui.horizontal_wrapped(|ui| {
-                    for t in Tab::ALL {
-                        ui.selectable_value(&mut tab, t, t.label());
-                    }
-                });
-            }
-            self.session.borrow_mut().ui_mut().tab = tab;
+            let tab = self.tab_choice(ui, compact);
             ui.separator();
             // each tab its own id space: a view's scroll offset does not carry into the next
             let view = ui
