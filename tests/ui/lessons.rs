@@ -290,3 +290,25 @@ fn a_lesson_in_presenter_mode_on_a_laptop_stands_under_the_chosen_controls() {
         "the lesson is in the controls' column: {next:?}, {controls:?}"
     );
 }
+
+#[test]
+fn a_lesson_on_a_phone_on_its_side_stands_beside_the_view() {
+    // 844 x 390: too short for the laptop's layout (its tabs, switches and the lesson below
+    // left the X-Y plot no room): the controls fold, the lesson stands beside the view
+    let mut a = app("paper-a-right-turn");
+    a.show_timing = false;
+    let mut h = gpu_harness(a, (844.0, 390.0));
+    open_second_lesson(&mut h);
+    h.run_steps(3);
+    h.state().session.borrow_mut().clear_rects();
+    h.run_steps(2);
+    h.snapshot("lesson_phone_landscape");
+    let xy = h.state().session.borrow().ui_rect("xy-plot").unwrap();
+    assert!(xy[3] > 150.0, "the X-Y plot on a phone on its side: {xy:?}");
+    let next = h.get_by_label("Next >").rect();
+    assert!(
+        next.min.x >= xy[0] + xy[2],
+        "the lesson beside the plot: {next:?}, {xy:?}"
+    );
+    assert!(h.state().session.borrow().ui_rect("control:mu_y").is_none());
+}

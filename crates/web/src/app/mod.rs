@@ -18,11 +18,16 @@ const COLUMNS_KEY: &str = "tracksim.columns";
 
 /// Storage key of the persisted settings.
 pub const STORAGE_KEY: &str = "tracksim-settings";
-/// Below this width (points) the controls fold into a collapsible panel above the views.
+/// Below this width (points) the page is laid out for a small screen: the controls fold into a
+/// collapsible panel above the views, the top bar keeps the preset and a menu.
 pub const NARROW_WIDTH: f32 = 720.0;
-/// The largest share of a narrow screen's height the lesson panel takes (its text scrolls within).
+/// Below this height (points) the page is laid out for a small screen too (a phone on its side:
+/// 844 x 390); presenter mode on a 1280 x 800 screen is 500 points high and is not.
+pub const SHORT_HEIGHT: f32 = 480.0;
+/// The largest share of an upright small screen's height the lesson panel takes (its text
+/// scrolls within).
 const LESSON_PANEL_MAX_SHARE: f32 = 0.4;
-/// The share of a narrow landscape screen's width the lesson panel takes beside the view.
+/// The share of a small landscape screen's width the lesson panel takes beside the view.
 const LESSON_SIDE_SHARE: f32 = 0.4;
 /// The lesson panel's height beyond its text's (its frame's margins), points.
 const LESSON_PANEL_MARGIN_PT: f32 = 12.0;
@@ -170,14 +175,14 @@ impl TracksimApp {
     /// The lesson's panel below the views: on a phone as tall as its text (last frame's) up to
     /// [`LESSON_PANEL_MAX_SHARE`] of the screen's height and half of what the bars leave,
     /// scrolled within, so that a step's text (presenter mode's large text above all) does not
-    /// cover the view; on a narrow landscape screen beside the view instead.
-    fn lesson_panel(&mut self, ui: &mut egui::Ui, narrow: bool) {
+    /// cover the view; on a small landscape screen beside the view instead.
+    fn lesson_panel(&mut self, ui: &mut egui::Ui, small: bool) {
         let ctx = ui.ctx().clone();
         let screen = ctx.content_rect();
-        if narrow && screen.width() > screen.height() {
-            // a landscape screen this narrow is a small projector in presenter mode's large
-            // text (1024 x 768 is 640 points wide): the lesson beside the view, which keeps the
-            // whole height
+        if small && screen.width() > screen.height() {
+            // a small landscape screen (a phone on its side, or a small projector in presenter
+            // mode's large text: 1024 x 768 is 640 points wide): the lesson beside the view,
+            // which keeps the whole height
             egui::Panel::right("lesson-side")
                 .resizable(false)
                 .exact_size(LESSON_SIDE_SHARE * screen.width())
@@ -191,7 +196,7 @@ impl TracksimApp {
             return;
         }
         let lesson = egui::Panel::bottom("lesson");
-        if narrow {
+        if small {
             // and at most half of what the top bar and the playback bar leave, the rest the view's
             let most = (LESSON_PANEL_MAX_SHARE * ctx.content_rect().height())
                 .min(0.5 * ui.available_height());
@@ -266,20 +271,21 @@ impl TracksimApp {
         if std::mem::take(&mut self.session.borrow_mut().drive_mut().show_requested) {
             self.session.borrow_mut().ui_mut().tab = Tab::Drive;
         }
-        let narrow = ctx.content_rect().width() < NARROW_WIDTH;
+        let screen = ctx.content_rect();
+        let small = screen.width() < NARROW_WIDTH || screen.height() < SHORT_HEIGHT;
         let presenter = self.session.borrow().ui().remembered.presenter;
         // what a projector or a phone leaves the view: every row counts
-        let compact = narrow || presenter;
+        let compact = small || presenter;
         self.session.borrow_mut().ui_mut().compact = compact;
         // in presenter mode on a wide screen the lesson goes under the few chosen controls,
         // where the column has room, and the view keeps the whole height
         let lesson_open = self.session.borrow().lesson().is_some();
-        let lesson_in_controls = lesson_open && presenter && !narrow;
+        let lesson_in_controls = lesson_open && presenter && !small;
 
-        egui::Panel::top("top").show(ui, |ui| self.top_bar(ui, narrow));
+        egui::Panel::top("top").show(ui, |ui| self.top_bar(ui, small));
         egui::Panel::bottom("playback").show(ui, |ui| self.playback_bar(ui));
         if lesson_open && !lesson_in_controls {
-            self.lesson_panel(ui, narrow);
+            self.lesson_panel(ui, small);
         }
         let controls = |ui: &mut egui::Ui, s: &mut Session| {
             if presenter {
@@ -292,7 +298,7 @@ impl TracksimApp {
                 panels::controls::show(ui, s)
             }
         };
-        if narrow {
+        if small {
             if self.controls_open {
                 egui::Panel::top("controls_narrow")
                     .resizable(true)
