@@ -312,3 +312,43 @@ fn a_lesson_on_a_phone_on_its_side_stands_beside_the_view() {
     );
     assert!(h.state().session.borrow().ui_rect("control:mu_y").is_none());
 }
+
+#[test]
+fn a_presentation_remote_s_page_keys_reveal_the_answer_and_move_between_steps() {
+    let mut h = harness(app("paper-a-right-turn"), (1280.0, 800.0));
+    open_second_lesson(&mut h);
+    let at = |h: &Harness<'_, TracksimApp>| {
+        let s = h.state().session.borrow();
+        let p = s.lesson().unwrap();
+        (p.step, p.revealed)
+    };
+    assert_eq!(at(&h), (0, false));
+    h.key_press(egui::Key::PageDown);
+    h.run();
+    assert_eq!(at(&h), (0, true), "forward reveals the answer first");
+    h.get_by_label_contains("Answer:");
+    h.key_press(egui::Key::PageDown);
+    h.run();
+    assert_eq!(at(&h), (1, false), "then goes to the next step");
+    h.key_press(egui::Key::PageUp);
+    h.run();
+    assert_eq!(at(&h), (0, false));
+    h.key_press(egui::Key::PageUp);
+    h.run();
+    assert_eq!(at(&h), (0, false), "no step before the first");
+    // past the last step's answer forward stays there
+    let n = h
+        .state()
+        .session
+        .borrow()
+        .lesson()
+        .unwrap()
+        .lesson
+        .steps
+        .len();
+    for _ in 0..2 * n + 2 {
+        h.key_press(egui::Key::PageDown);
+        h.run();
+    }
+    assert_eq!(at(&h), (n - 1, true));
+}

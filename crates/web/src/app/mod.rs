@@ -257,6 +257,7 @@ impl TracksimApp {
         self.session.borrow_mut().clear_rects();
         self.apply_page_choices(&ctx);
         self.take_incoming(&ctx);
+        panels::lesson::remote_keys(&ctx, &mut self.session.borrow_mut());
         if self.session.borrow_mut().tick() {
             ctx.request_repaint();
         }

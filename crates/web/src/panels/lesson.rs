@@ -23,6 +23,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
         }
         if ui
             .add_enabled(p.step + 1 < n, egui::Button::new("Next >"))
+            .on_hover_text("or Page Down (a presentation remote): the answer, then the next step")
             .clicked()
         {
             let _ = session.lesson_step(p.step + 1);
@@ -58,6 +59,30 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
         session.reveal_answer();
         // where the answer will stand, in view (the panel scrolls on a phone)
         ui.scroll_to_cursor(Some(egui::Align::Center));
+    }
+}
+
+/// A presentation remote's keys (they send Page Down and Page Up): forward reveals the step's
+/// answer, then goes to the next step; back goes to the step before. The keys are consumed, so
+/// that no scroll area under the lesson takes them too.
+pub fn remote_keys(ctx: &egui::Context, session: &mut Session) {
+    let Some(p) = session.lesson().cloned() else {
+        return;
+    };
+    let (forward, back) = ctx.input_mut(|i| {
+        (
+            i.consume_key(egui::Modifiers::NONE, egui::Key::PageDown),
+            i.consume_key(egui::Modifiers::NONE, egui::Key::PageUp),
+        )
+    });
+    if forward {
+        if !p.revealed {
+            session.reveal_answer();
+        } else if p.step + 1 < p.lesson.steps.len() {
+            let _ = session.lesson_step(p.step + 1);
+        }
+    } else if back && p.step > 0 {
+        let _ = session.lesson_step(p.step - 1);
     }
 }
 
