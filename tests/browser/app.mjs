@@ -203,7 +203,7 @@ await check('a pinned run is drawn in a colour that reads on the light theme', a
   await page.evaluate(() => window.tracksim.setTheme('dark'));
 });
 
-await check('tabs, lessons and presenter mode through the hook', async () => {
+await check('tabs, lessons, presenter mode and the page keys of a presentation remote', async () => {
   const tabs = await page.evaluate(() => window.tracksim.tabs());
   assert(tabs.length === 10 && tabs.includes('time-series') && tabs.includes('patch'), 'tabs ' + tabs);
   for (const t of tabs) {
@@ -229,6 +229,18 @@ await check('tabs, lessons and presenter mode through the hook', async () => {
   st = await state(page);
   assert(st.presenter && st.text_px >= 20, `presenter text ${st.text_px} px`);
   await page.screenshot({ path: join(artefacts, 'presenter.png') });
+  // a presentation remote's Page Down: the answer, then the next step; Page Up: back
+  await page.evaluate(() => document.querySelector('canvas').focus());
+  await page.keyboard.press('PageDown');
+  await page.waitForTimeout(150);
+  await page.keyboard.press('PageDown');
+  await page.waitForTimeout(200);
+  st = await state(page);
+  assert(st.lesson.step === 2, 'Page Down twice from step 1: ' + JSON.stringify(st.lesson));
+  await page.keyboard.press('PageUp');
+  await page.waitForTimeout(200);
+  st = await state(page);
+  assert(st.lesson.step === 1, 'Page Up: ' + JSON.stringify(st.lesson));
   await page.evaluate(() => window.tracksim.presenter(false));
   await page.waitForTimeout(200);
   st = await state(page);
