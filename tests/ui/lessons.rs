@@ -221,7 +221,7 @@ fn a_lesson_on_a_phone_leaves_the_view_its_room_and_scrolls_in_presenter_mode() 
     open_second_lesson(&mut h);
     h.snapshot("lesson_phone");
     h.get_by_label("Show the answer");
-    let xy = h.state().session.borrow().ui_rect("xy-plot").unwrap();
+    let xy = rect_of(&h, "xy-plot");
     assert!(xy[3] > 200.0, "the X-Y plot beside the lesson: {xy:?}");
     h.get_by_label("Menu").click();
     h.run();
@@ -234,30 +234,44 @@ fn a_lesson_on_a_phone_leaves_the_view_its_room_and_scrolls_in_presenter_mode() 
     h.get_by_label("Next >");
     assert!(h.state().session.borrow().ui().remembered.presenter);
     // twenty-pixel text leaves a phone about thirty rows: the plot keeps three or more of them
-    let xy = h.state().session.borrow().ui_rect("xy-plot").unwrap();
+    let xy = rect_of(&h, "xy-plot");
     assert!(
         xy[3] >= 60.0,
         "the X-Y plot beside the lesson in presenter mode: {xy:?}"
     );
 }
 
+/// The second bundled lesson open on a `size` screen (rendered, for snapshots), in presenter mode
+/// or not, drawn afresh so that every rectangle is this layout's.
+fn lesson_on(size: (f32, f32), presenter: bool) -> Harness<'static, TracksimApp> {
+    let mut a = app("paper-a-right-turn");
+    a.show_timing = false;
+    let mut h = gpu_harness(a, size);
+    open_second_lesson(&mut h);
+    h.state().session.borrow_mut().set_presenter(presenter);
+    h.run_steps(3);
+    // rectangles persist: clear and draw again
+    h.state().session.borrow_mut().clear_rects();
+    h.run_steps(2);
+    h
+}
+
+/// The rectangle `name` recorded in the last frame.
+fn rect_of(h: &Harness<'_, TracksimApp>, name: &str) -> [f32; 4] {
+    let r = h.state().session.borrow().ui_rect(name);
+    r.unwrap_or_else(|| panic!("{name} is recorded"))
+}
+
 #[test]
 fn a_lesson_in_presenter_mode_on_a_small_projector_keeps_the_plot_large() {
     // a 1024 x 768 projector: presenter mode's text makes the page 640 points wide, so the
     // controls fold and the top bar and the tabs take the phone's compact form
-    let mut a = app("paper-a-right-turn");
-    a.show_timing = false;
-    let mut h = gpu_harness(a, (1024.0, 768.0));
-    open_second_lesson(&mut h);
-    h.state().session.borrow_mut().set_presenter(true);
-    h.run_steps(3);
-    h.state().session.borrow_mut().clear_rects();
-    h.run_steps(2);
+    let mut h = lesson_on((1024.0, 768.0), true);
     h.snapshot("lesson_presenter_projector");
     assert!(h.state().session.borrow().ui().text_px >= 20.0);
     assert!(h.query_by_label("Menu").is_some(), "the compact top bar");
     h.get_by_label("Next >");
-    let xy = h.state().session.borrow().ui_rect("xy-plot").unwrap();
+    let xy = rect_of(&h, "xy-plot");
     assert!(
         xy[3] > 250.0 && xy[0] + xy[2] <= 1024.5,
         "the X-Y plot beside the lesson on a projector: {xy:?}"
@@ -268,21 +282,9 @@ fn a_lesson_in_presenter_mode_on_a_small_projector_keeps_the_plot_large() {
 fn a_lesson_in_presenter_mode_on_a_laptop_stands_under_the_chosen_controls() {
     // 1280 x 800 in presenter mode's text: the lesson goes into the controls' column, which the
     // few chosen controls leave nearly empty, and the view keeps the whole height
-    let mut a = app("paper-a-right-turn");
-    a.show_timing = false;
-    let mut h = gpu_harness(a, (1280.0, 800.0));
-    open_second_lesson(&mut h);
-    h.state().session.borrow_mut().set_presenter(true);
-    h.run_steps(3);
-    h.state().session.borrow_mut().clear_rects();
-    h.run_steps(2);
+    let mut h = lesson_on((1280.0, 800.0), true);
     h.snapshot("lesson_presenter_1280");
-    let s = h.state().session.borrow();
-    let (xy, controls) = (
-        s.ui_rect("xy-plot").unwrap(),
-        s.ui_rect("controls").unwrap(),
-    );
-    drop(s);
+    let (xy, controls) = (rect_of(&h, "xy-plot"), rect_of(&h, "controls"));
     assert!(xy[3] > 350.0, "the X-Y plot in presenter mode: {xy:?}");
     let next = h.get_by_label("Next >").rect();
     assert!(
@@ -295,15 +297,9 @@ fn a_lesson_in_presenter_mode_on_a_laptop_stands_under_the_chosen_controls() {
 fn a_lesson_on_a_phone_on_its_side_stands_beside_the_view() {
     // 844 x 390: too short for the laptop's layout (its tabs, switches and the lesson below
     // left the X-Y plot no room): the controls fold, the lesson stands beside the view
-    let mut a = app("paper-a-right-turn");
-    a.show_timing = false;
-    let mut h = gpu_harness(a, (844.0, 390.0));
-    open_second_lesson(&mut h);
-    h.run_steps(3);
-    h.state().session.borrow_mut().clear_rects();
-    h.run_steps(2);
+    let mut h = lesson_on((844.0, 390.0), false);
     h.snapshot("lesson_phone_landscape");
-    let xy = h.state().session.borrow().ui_rect("xy-plot").unwrap();
+    let xy = rect_of(&h, "xy-plot");
     assert!(xy[3] > 150.0, "the X-Y plot on a phone on its side: {xy:?}");
     let next = h.get_by_label("Next >").rect();
     assert!(
