@@ -247,6 +247,24 @@ await check('tabs, lessons, presenter mode and the page keys of a presentation r
   assert(!st.presenter && st.text_px < 20, 'presenter off: ' + st.text_px);
 });
 
+await check('"Full screen" fills the screen and leaves it', async () => {
+  // egui handles the click in its next frame, within the click's user activation
+  const clickRect = async (name) => {
+    const r = (await state(page)).ui_rects[name];
+    assert(r, 'no rect for ' + name);
+    await page.mouse.move(r[0] + r[2] / 2, r[1] + r[3] / 2);
+    await page.waitForTimeout(300);
+    await page.mouse.down();
+    await page.waitForTimeout(100);
+    await page.mouse.up();
+  };
+  await clickRect('fullscreen');
+  await page.waitForFunction(() => document.fullscreenElement !== null, null, { timeout: 5000 });
+  await page.waitForTimeout(500);
+  await clickRect('fullscreen');
+  await page.waitForFunction(() => document.fullscreenElement === null, null, { timeout: 5000 });
+});
+
 await check('a shared link restores the same end point', () => linkRestoresEnd(page, openApp));
 
 const fitTiming = {};

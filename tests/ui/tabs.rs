@@ -72,6 +72,7 @@ fn on_a_phone_the_view_is_one_choice_and_the_menu_holds_the_page_s_buttons() {
     h.get_by_label("Menu").click();
     h.run();
     h.get_by_label("Copy link");
+    h.get_by_label("Full screen");
     let dark = h.state().session.borrow().ui().remembered.theme;
     h.get_by_label(if dark == tracksim_web::ui_state::Theme::Light {
         "Dark"

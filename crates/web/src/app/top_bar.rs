@@ -124,7 +124,7 @@ impl TracksimApp {
         }
     }
 
-    /// Presenter mode, the theme, the tour and the text's size.
+    /// Presenter mode, the theme, full screen, the tour and the text's size.
     fn page_buttons(&mut self, ui: &mut egui::Ui) {
         let mut presenter = self.session.borrow().ui().remembered.presenter;
         if ui
@@ -144,6 +144,22 @@ impl TracksimApp {
                 .session
                 .borrow_mut()
                 .set_theme(if light { "dark" } else { "light" });
+        }
+        let full = platform::is_fullscreen(ui.ctx());
+        let label = if full {
+            "Leave full screen"
+        } else {
+            "Full screen"
+        };
+        let button = ui
+            .button(label)
+            .on_hover_text("the page fills the screen, for a projector (Esc leaves it too)");
+        self.record_rect(ui, "fullscreen", button.rect);
+        if button.clicked() {
+            if let Err(e) = platform::set_fullscreen(ui.ctx(), !full) {
+                self.status = e;
+            }
+            ui.close();
         }
         if ui
             .button("?")

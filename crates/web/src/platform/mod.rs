@@ -109,6 +109,17 @@ pub fn automated() -> bool {
     imp::automated()
 }
 
+/// Whether the page (web) or the window (desktop) fills the screen.
+pub fn is_fullscreen(ctx: &egui::Context) -> bool {
+    imp::is_fullscreen(ctx)
+}
+
+/// Fill the screen or leave it (for a projector: the browser's own bars go too). On the web
+/// the browser allows it only from a click or a key, and says so where it refuses.
+pub fn set_fullscreen(ctx: &egui::Context, on: bool) -> Result<(), String> {
+    imp::set_fullscreen(ctx, on)
+}
+
 /// A monotonic clock in milliseconds (for the recompute and frame timings shown to the user).
 pub fn now_ms() -> f64 {
     imp::now_ms()

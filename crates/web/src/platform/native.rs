@@ -51,6 +51,15 @@ pub fn gamepad_axes() -> Option<Vec<f64>> {
     None
 }
 
+pub fn is_fullscreen(ctx: &egui::Context) -> bool {
+    ctx.input(|i| i.viewport().fullscreen.unwrap_or(false))
+}
+
+pub fn set_fullscreen(ctx: &egui::Context, on: bool) -> Result<(), String> {
+    ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(on));
+    Ok(())
+}
+
 pub fn now_ms() -> f64 {
     use std::sync::OnceLock;
     static START: OnceLock<std::time::Instant> = OnceLock::new();

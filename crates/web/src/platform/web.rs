@@ -1,5 +1,5 @@
 //! The browser side of [`super`]: rfd's async dialogs, downloads through an anchor element, the
-//! page's location, `performance.now()`.
+//! page's location, the Fullscreen API, `performance.now()`.
 
 use wasm_bindgen::{JsCast, JsValue};
 
@@ -112,6 +112,32 @@ pub fn gamepad_axes() -> Option<Vec<f64>> {
                 .collect(),
         )
     })
+}
+
+pub fn is_fullscreen(_ctx: &egui::Context) -> bool {
+    web_sys::window()
+        .and_then(|w| w.document())
+        .is_some_and(|d| d.fullscreen_element().is_some())
+}
+
+pub fn set_fullscreen(_ctx: &egui::Context, on: bool) -> Result<(), String> {
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or("full screen: the page has no document")?;
+    if !on {
+        if document.fullscreen_element().is_some() {
+            document.exit_fullscreen();
+        }
+        return Ok(());
+    }
+    if !document.fullscreen_enabled() {
+        return Err("full screen: this browser or page does not allow it (press F11)".into());
+    }
+    let root = document
+        .document_element()
+        .ok_or("full screen: the page has no root element")?;
+    root.request_fullscreen()
+        .map_err(|e| format!("full screen: the browser refused ({e:?}); press F11"))
 }
 
 pub fn now_ms() -> f64 {
