@@ -10,9 +10,9 @@ use crate::{
 
 impl TracksimApp {
     /// The bar across the top. On a small screen (a phone either way up, or a small projector's
-    /// page in presenter mode) it holds the switch of the controls panel, a menu with everything else but
-    /// the preset, and the preset: one or two rows where the whole bar would wrap over three to
-    /// five and leave the view little of the screen.
+    /// page in presenter mode) it holds the switch of the controls panel, a menu with everything
+    /// else but the preset, and the preset: one or two rows where the whole bar would wrap over
+    /// three to five and leave the view little of the screen.
     pub(super) fn top_bar(&mut self, ui: &mut egui::Ui, small: bool) {
         ui.horizontal_wrapped(|ui| {
             ui.heading("tracksim");
