@@ -16,8 +16,8 @@ pub use draw::{draw_ground, draw_vehicle};
 /// crowd the default view).
 const GHOSTS: usize = 5;
 
-/// The height of plot (in body text rows) below which the X-Y plot leaves its legend out: its
-/// eight entries and the axes' labels.
+/// The plot's height (in body text rows) below which the X-Y plot leaves its legend out: the
+/// legend's entries (eight without pins or logs) and the axes' labels need it.
 const LEGEND_ROOM_ROWS: f32 = 12.0;
 
 /// What the path view shows besides the path.
