@@ -160,7 +160,7 @@ pub struct UiState {
     pub text_px: f32,
     /// Zoom factor in the last frame (presenter mode raises it).
     pub zoom: f32,
-    /// Whether the page is laid out compactly this frame (a narrow screen or presenter mode):
+    /// Whether the page is laid out compactly this frame (a small screen or presenter mode):
     /// the tabs one choice, the X-Y path's switches folded, its buttons in one row.
     pub compact: bool,
     /// Show angles in degrees (headings, side slip) instead of radians.

@@ -1,6 +1,7 @@
 //! Calibration: fit chosen parameters of a scenario to a measured path or a slip table, and the
 //! sensitivity of the path to each parameter. `problem.rs` holds what is fitted (residuals,
-//! Jacobian), `lm.rs` the bounded Levenberg-Marquardt job (`iteration.rs` its single step), `sensitivity.rs` the study.
+//! Jacobian), `lm.rs` the bounded Levenberg-Marquardt job (`iteration.rs` its single step,
+//! `uncertainty.rs` the standard errors and notes of its result), `sensitivity.rs` the study.
 //!
 //! The fitter minimises the time-aligned position residuals (docs/cli.md, Calibration), or the
 //! path-aligned ones (each measured point to the nearest point of the predicted path) for logs whose

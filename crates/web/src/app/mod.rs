@@ -186,32 +186,20 @@ impl TracksimApp {
             egui::Panel::right("lesson-side")
                 .resizable(false)
                 .exact_size(LESSON_SIDE_SHARE * screen.width())
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical()
-                        .auto_shrink([false, false])
-                        .show(ui, |ui| {
-                            panels::lesson::show(ui, &mut self.session.borrow_mut())
-                        });
-                });
+                .show(ui, |ui| self.scrolled_lesson(ui));
             return;
         }
         let lesson = egui::Panel::bottom("lesson");
         if small {
             // and at most half of what the top bar and the playback bar leave, the rest the view's
-            let most = (LESSON_PANEL_MAX_SHARE * ctx.content_rect().height())
-                .min(0.5 * ui.available_height());
+            let most = (LESSON_PANEL_MAX_SHARE * screen.height()).min(0.5 * ui.available_height());
             let id = egui::Id::unique("lesson-text-height");
             let text_h = ctx.data(|d| d.get_temp::<f32>(id)).unwrap_or(most);
             lesson
                 .resizable(false)
                 .exact_size((text_h + LESSON_PANEL_MARGIN_PT).min(most))
                 .show(ui, |ui| {
-                    let out = egui::ScrollArea::vertical()
-                        .auto_shrink([false, false])
-                        .show(ui, |ui| {
-                            panels::lesson::show(ui, &mut self.session.borrow_mut())
-                        });
-                    let h = out.content_size.y;
+                    let h = self.scrolled_lesson(ui).content_size.y;
                     if (h - text_h).abs() > 0.5 {
                         ctx.data_mut(|d| d.insert_temp(id, h));
                         ctx.request_repaint();
@@ -222,6 +210,15 @@ impl TracksimApp {
                 panels::lesson::show(ui, &mut self.session.borrow_mut())
             });
         }
+    }
+
+    /// The lesson's text in a scroll area filling the panel.
+    fn scrolled_lesson(&mut self, ui: &mut egui::Ui) -> egui::scroll_area::ScrollAreaOutput<()> {
+        egui::ScrollArea::vertical()
+            .auto_shrink([false, false])
+            .show(ui, |ui| {
+                panels::lesson::show(ui, &mut self.session.borrow_mut())
+            })
     }
 
     /// The tabs: a row of them, wrapped (a small laptop window takes two lines instead of
