@@ -211,6 +211,34 @@ fn the_tour_opens_on_a_first_visit_steps_through_and_is_remembered() {
 }
 
 #[test]
+fn the_tour_on_a_phone_points_at_the_controls_switch_and_the_menu_and_says_so() {
+    let mut h = harness(app("paper-a-right-turn"), (390.0, 844.0));
+    h.state().session.borrow_mut().start_tour();
+    h.run();
+    h.get_by_label("Next").click();
+    h.run();
+    // the controls are folded: the step points at their switch and says where they are
+    h.get_by_label_contains("Controls opens them");
+    let toggle = rect_of(&h, "controls-toggle");
+    assert_eq!(rect_of(&h, "controls"), toggle);
+    h.get_by_label("Next").click();
+    h.run();
+    h.get_by_label("Next").click();
+    h.run();
+    h.get_by_label_contains("Open CSV is in the Menu");
+    // on a wide screen the same steps say nothing of a menu
+    let mut wide = harness(app("paper-a-right-turn"), (1280.0, 800.0));
+    wide.state().session.borrow_mut().start_tour();
+    wide.run();
+    for _ in 0..3 {
+        wide.get_by_label("Next").click();
+        wide.run();
+    }
+    wide.get_by_label_contains("Open a measured log");
+    assert!(wide.query_by_label_contains("in the Menu").is_none());
+}
+
+#[test]
 fn a_lesson_on_a_phone_leaves_the_view_its_room_and_scrolls_in_presenter_mode() {
     // on a phone the lesson panel is as tall as its step's text, up to 40 % of the screen: the
     // X-Y plot keeps most of its height; in presenter mode's large text the step scrolls

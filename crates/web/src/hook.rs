@@ -31,8 +31,8 @@
 //! `presenter`, `theme`, `text_px` (the body text's size in CSS pixels), `colours` (`[r, g, b]`
 //! by name: the prediction and teaching overlays, every pin and measured run, the plot's
 //! `background`), and in `ui_rects` every tab's main plot (`<tab>-plot`), the controls panel
-//! (`controls`), its switch in a narrow window (`controls-toggle`) and every slider
-//! (`control:<key>`).
+//! (`controls`; on a small screen, while they are folded, their switch), that switch
+//! (`controls-toggle`) and every slider (`control:<key>`).
 
 use std::{cell::RefCell, rc::Rc};
 

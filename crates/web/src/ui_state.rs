@@ -163,6 +163,9 @@ pub struct UiState {
     /// Whether the page is laid out compactly this frame (a small screen or presenter mode):
     /// the tabs one choice, the X-Y path's switches folded, its buttons in one row.
     pub compact: bool,
+    /// Whether the screen was small in the last frame (a phone either way up, a small
+    /// projector's page in presenter mode): the controls fold and the top bar is a menu.
+    pub small: bool,
     /// Show angles in degrees (headings, side slip) instead of radians.
     pub degrees: bool,
 }

@@ -275,6 +275,7 @@ impl TracksimApp {
         // what a projector or a phone leaves the view: every row counts
         let compact = small || presenter;
         self.session.borrow_mut().ui_mut().compact = compact;
+        self.session.borrow_mut().ui_mut().small = small;
         // in presenter mode on a wide screen the lesson goes under the few chosen controls,
         // where the column has room, and the view keeps the whole height
         let lesson_open = self.session.borrow().lesson().is_some();

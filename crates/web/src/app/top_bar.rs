@@ -19,6 +19,9 @@ impl TracksimApp {
             if small {
                 let toggle = ui.toggle_value(&mut self.controls_open, "Controls");
                 self.record_rect(ui, "controls-toggle", toggle.rect);
+                // the tour points at the switch while the controls are folded (the panel,
+                // drawn later in the frame, takes the name over when it is open)
+                self.record_rect(ui, "controls", toggle.rect);
                 let menu = ui
                     .menu_button("Menu", |ui| {
                         if ui.button("Reset to preset").clicked() {

@@ -11,10 +11,11 @@ pub fn show(ctx: &egui::Context, session: &mut Session) {
     let Some(k) = session.ui().tour_step else {
         return;
     };
-    let (text, target) = TOUR[k.min(TOUR.len() - 1)];
+    let step = TOUR[k.min(TOUR.len() - 1)];
+    let small = session.ui().small;
     // the rectangle is in CSS pixels; the page draws in points
     let z = ctx.zoom_factor();
-    let at = session.ui_rect(target).map(|r| {
+    let at = session.ui_rect(step.target).map(|r| {
         egui::Rect::from_min_size(
             egui::pos2(r[0] / z, r[1] / z),
             egui::vec2(r[2] / z, r[3] / z),
@@ -50,7 +51,10 @@ pub fn show(ctx: &egui::Context, session: &mut Session) {
         .fixed_pos(pos)
         .max_width(320.0)
         .show(ctx, |ui| {
-            ui.label(text);
+            ui.label(step.text);
+            if let Some(note) = step.on_small_screen.filter(|_| small) {
+                ui.label(note);
+            }
             ui.horizontal(|ui| {
                 let last = k + 1 == TOUR.len();
                 if ui.button(if last { "Done" } else { "Next" }).clicked() {

@@ -7,29 +7,45 @@ use crate::{
     ui_state::{Tab, Theme, UiState},
 };
 
-/// The tour's steps: what each says and the control (a rectangle name of
-/// [`Session::ui_rect`]) it points at.
-pub const TOUR: [(&str, &str); 5] = [
-    (
-        "Pick a scenario here: paper A's turns, a pivot turn, a slope, paper B's 60 t crawler, two real robots.",
-        "preset",
-    ),
-    (
-        "Every slider changes the run at once. Start with the track speeds, the soil (c, phi, K) and the lateral friction mu_y.",
-        "controls",
-    ),
-    (
-        "The X-Y path: the prediction, its footprints, and the vehicle with its forces at the playback time. Press Play to watch it drive.",
-        "path-plot",
-    ),
-    (
-        "Open a measured log (CSV) to see it beside the prediction with its error; fit the model to it in the Fit tab.",
-        "open_csv",
-    ),
-    (
-        "Lessons walk a class through the physics step by step; presenter mode makes the text large for a lecture hall.",
-        "lessons",
-    ),
+/// One step of the tour.
+#[derive(Clone, Copy, Debug)]
+pub struct TourStep {
+    /// What it says.
+    pub text: &'static str,
+    /// The control it points at (a rectangle name of [`Session::ui_rect`]).
+    pub target: &'static str,
+    /// Where that control is on a small screen, said after the text there (the small layout
+    /// folds the controls and gathers the files and the lessons in a menu).
+    pub on_small_screen: Option<&'static str>,
+}
+
+/// The tour's steps.
+pub const TOUR: [TourStep; 5] = [
+    TourStep {
+        text: "Pick a scenario here: paper A's turns, a pivot turn, a slope, paper B's 60 t crawler, two real robots.",
+        target: "preset",
+        on_small_screen: None,
+    },
+    TourStep {
+        text: "Every slider changes the run at once. Start with the track speeds, the soil (c, phi, K) and the lateral friction mu_y.",
+        target: "controls",
+        on_small_screen: Some("The sliders fold away on a small screen: Controls opens them."),
+    },
+    TourStep {
+        text: "The X-Y path: the prediction, its footprints, and the vehicle with its forces at the playback time. Press Play to watch it drive.",
+        target: "path-plot",
+        on_small_screen: None,
+    },
+    TourStep {
+        text: "Open a measured log (CSV) to see it beside the prediction with its error; fit the model to it in the Fit tab.",
+        target: "open_csv",
+        on_small_screen: Some("On a small screen Open CSV is in the Menu."),
+    },
+    TourStep {
+        text: "Lessons walk a class through the physics step by step; presenter mode makes the text large for a lecture hall.",
+        target: "lessons",
+        on_small_screen: Some("On a small screen the lessons and presenter mode are in the Menu."),
+    },
 ];
 
 impl Session {
