@@ -1,9 +1,28 @@
-//! Helpers shared by the whole-run tests: build a preset's scenario with edits, run it, and
-//! summarise a run as rounded text for snapshots.
+//! Helpers shared by the whole-run tests: build a preset's scenario with edits, run it,
+//! summarise a run as rounded text for snapshots, and the first seed of the randomised tests.
 
 use core::fmt::Write;
 
 use tracksim_core::{presets, Run, Sample, Scenario};
+
+/// The first seed of the seeded randomised tests: `TRACKSIM_TEST_SEED` if it is set (so that
+/// they can be run over other seeds: `TRACKSIM_TEST_SEED=1000 cargo test`), else 0.
+///
+/// # Panics
+/// If `TRACKSIM_TEST_SEED` is set and not a whole number.
+pub fn first_seed() -> u64 {
+    std::env::var("TRACKSIM_TEST_SEED").map_or(0, |s| {
+        s.trim()
+            .parse()
+            .unwrap_or_else(|_| panic!("TRACKSIM_TEST_SEED `{s}` is not a whole number"))
+    })
+}
+
+/// A generator state of a seeded test: its own constant `base` mixed with [`first_seed`]
+/// (never 0, which a xorshift generator cannot leave).
+pub fn seeded_state(base: u64) -> u64 {
+    (base ^ first_seed().wrapping_mul(0x9e37_79b9_7f4a_7c15)) | 1
+}
 
 /// The scenario of a preset (panics on an unknown name: tests name real presets).
 pub fn preset(name: &str) -> Scenario {
@@ -83,7 +102,7 @@ pub fn snapshot_text(run: &Run, every_s: f64) -> String {
 /// and CSV-shaped texts with random headers, delimiters, numbers, garbage cells, ragged rows,
 /// comments, huge and non-finite values.
 pub fn fuzz_texts(n: usize) -> Vec<String> {
-    let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut state: u64 = seeded_state(0x9e37_79b9_7f4a_7c15);
     let mut next = move || {
         state ^= state << 13;
         state ^= state >> 7;

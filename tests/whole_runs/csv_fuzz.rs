@@ -44,7 +44,7 @@ fn slip_table_reader_never_panics() {
         "wheel_l,wheel_r,beta_l,beta_r,alpha",
         "wheel_l,beta_l,beta_r,alpha",
     ];
-    let mut state: u64 = 0x2545_f491_4f6c_dd1d;
+    let mut state: u64 = tracksim_tests::seeded_state(0x2545_f491_4f6c_dd1d);
     let mut next = move |n: usize| {
         state ^= state << 13;
         state ^= state >> 7;

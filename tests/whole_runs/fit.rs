@@ -25,7 +25,7 @@ fn synthetic() -> Vec<PathPoint> {
     truth.config.set("K", 0.008).unwrap();
     truth.config.run.out_dt_s = 0.05;
     let r = run(&truth);
-    let mut state: u64 = 0x2545_f491_4f6c_dd1d;
+    let mut state: u64 = tracksim_tests::seeded_state(0x2545_f491_4f6c_dd1d);
     let mut uniform = move || {
         state ^= state << 13;
         state ^= state >> 7;

@@ -1,7 +1,8 @@
 //! The numerics contract: at the default tolerances any run inside the parameter ranges
 //! agrees with a converged run of the same code to 0.1 % of its path extent or 1 mm, whichever is
-//! larger. Seeded random vehicles from 20 kg to 200 t and every kind of manoeuvre, plus the cases
-//! that broke before (named after what broke).
+//! larger. Seeded random vehicles from 20 kg to 200 t and every kind of manoeuvre, and the hard
+//! cases by name: a stiff vehicle RK4 cannot follow, fast turns, bytes stepping from rest, long
+//! schedules.
 
 use tracksim_core::{
     config::IntegratorKind,
@@ -185,7 +186,8 @@ fn check_contract(label: &str, sc: &Scenario) -> (f64, f64) {
 #[test]
 fn random_vehicles_and_manoeuvres_meet_the_accuracy_contract() {
     let mut worst: f64 = 0.0;
-    for seed in 0..270u64 {
+    let first = tracksim_tests::first_seed();
+    for seed in first..first + 270 {
         let mut rng = Rng::new(seed);
         let kind = KINDS[(seed as usize) % KINDS.len()];
         let sc = random_case(&mut rng, kind);
@@ -200,8 +202,9 @@ fn random_vehicles_and_manoeuvres_meet_the_accuracy_contract() {
 }
 
 #[test]
-fn issue_9_rk4_period_two_oscillation_is_refused() {
-    // w alternated -0.009176 / -0.012237 from step to step and RK4 returned a heading 10 % off
+fn rk4_period_two_oscillation_is_refused() {
+    // on this vehicle RK4 at its default step alternates w between -0.009176 and -0.012237
+    // from step to step, a heading 10 % off: the run is refused, the adaptive one is right
     let mut sc = preset("paper-a-straight");
     for (k, v) in [
         ("m", 439.249),
@@ -232,8 +235,9 @@ fn issue_9_rk4_period_two_oscillation_is_refused() {
 }
 
 #[test]
-fn issue_9_pose_error_is_controlled_on_fast_turns() {
-    // 5 rad per 1 s step: the chord missed the arc by 25 mm (1.15 % of the extent)
+fn pose_error_is_controlled_on_fast_turns() {
+    // 5 rad of heading per 1 s: a step that long would leave the chord 25 mm (1.15 % of the
+    // extent) off the arc, so the pose error bounds the step
     let mut sc = preset("paper-a-straight");
     for (k, v) in [
         ("m", 22.5152),
@@ -263,9 +267,9 @@ fn issue_9_pose_error_is_controlled_on_fast_turns() {
 }
 
 #[test]
-fn issue_9_byte_schedule_from_rest_runs() {
-    // rows 0,128,128 and 3,200,128: "step size fell below its minimum" at t = 3 s, whatever the
-    // settings (the step ending at the jump saw the new bytes)
+fn a_byte_schedule_from_rest_runs() {
+    // rows 0,128,128 and 3,200,128: the step that ends at the jump evaluates its end with the
+    // bytes before it; with the new bytes there it would shrink below its minimum at t = 3 s
     let mut sc = preset("paper-a-bytes-right-turn");
     sc.input = Input::Bytes(
         ByteSchedule::new(vec![
@@ -303,8 +307,8 @@ fn issue_9_byte_schedule_from_rest_runs() {
 }
 
 #[test]
-fn issue_9_long_schedules_cost_log_time_per_step() {
-    // 200 000 rows: with a linear scan per step this took minutes
+fn long_schedules_cost_log_time_per_step() {
+    // 200 000 rows: a linear scan per step would take minutes
     let n = 200_000;
     let pts: Vec<SchedulePoint> = (0..n)
         .map(|k| {

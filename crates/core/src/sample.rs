@@ -167,7 +167,8 @@ pub fn format_number(v: f64, text: &mut [u8; NUMBER_BYTES]) -> usize {
 /// Call `f` with the text of `v` as [`push_number`] writes it (at most [`NUMBER_BYTES`] bytes),
 /// formatted on the stack: a caller that copies it to several places reads it once each, with no
 /// copy in between. The digits are Żmij's (`zmij`, Schubfach's shortest round-trip digits, twice
-/// as fast as Ryū here); a positive exponent is written without its `+` (`1e16`), as Ryū did.
+/// as fast as Ryū here); a positive exponent is written without its `+` (`1e16`), as Rust's
+/// `{:e}` writes it.
 #[inline]
 pub fn with_number<R>(v: f64, f: impl FnOnce(&[u8]) -> R) -> R {
     let v = v + 0.0; // -0 -> 0
