@@ -59,6 +59,7 @@ fn log(sc: &Scenario, from: [f64; 2], to: [f64; 2], start: [f64; 3]) -> Measurem
         )),
         commanded: None,
         lines: (2..2 + s.len()).collect(),
+        left_out_lines: Vec::new(),
         layout: Layout::Plain,
         notes: Vec::new(),
     }

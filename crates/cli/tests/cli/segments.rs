@@ -4,9 +4,8 @@
 use super::*;
 
 /// A log of three 2 s runs of the Warthog preset (its own output: poses and wheel speeds), told
-/// apart by a `run` column, each with its own clock (the second starts at t = 100 s).
-/// Three runs of the Warthog in one log, one per value of `run`, written as `three-runs-TAG.csv`
-/// (a file of its own for each test: tests run side by side).
+/// apart by a `run` column, each with its own clock (the second starts at t = 100 s), written as
+/// `three-runs-TAG.csv` (a file of its own for each test: tests run side by side).
 fn three_runs(tag: &str) -> std::path::PathBuf {
     let mut text = String::from("run,t,x,y,yaw,meas_left,meas_right,cmd_left,cmd_right\n");
     for (k, (wl, wr, v0)) in [(6.0, 6.0, 1.8), (9.0, 3.0, 1.0), (-4.0, 4.0, 0.0)]
@@ -95,6 +94,33 @@ fn compare_by_segment_prints_every_segments_figures_and_their_summary() {
     assert!(text.starts_with("id "), "{text}");
     assert!(text.contains("summary over 3 segments"), "{text}");
     assert!(text.contains("note: 3 segments by `run`"), "{text}");
+}
+
+#[test]
+fn rows_with_a_missing_value_are_left_out_and_said_once_for_the_log() {
+    let log = three_runs("gaps");
+    let text = std::fs::read_to_string(&log).unwrap();
+    // a dropout in the first run (line 5, an empty x) and a NaN wheel speed in the third
+    let mut lines: Vec<String> = text.lines().map(String::from).collect();
+    let blank = |l: &str, col: usize, with: &str| {
+        let mut c: Vec<&str> = l.split(',').collect();
+        c[col] = with;
+        c.join(",")
+    };
+    lines[4] = blank(&lines[4], 2, "");
+    lines[100] = blank(&lines[100], 5, "NaN");
+    let gaps = temp("three-runs-with-gaps.csv", &(lines.join("\n") + "\n"));
+    let o = compare_by_run(&gaps, &[]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(
+        out.contains(
+            "note: 2 rows with a missing value (empty or NaN) left out, the first at line 5 (2 of the 3 segments)"
+        ),
+        "{out}"
+    );
+    assert_eq!(out.matches("missing value").count(), 1, "{out}");
+    assert!(out.contains("summary over 3 segments"), "{out}");
 }
 
 #[test]

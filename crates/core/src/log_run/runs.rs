@@ -36,6 +36,16 @@ impl LogRuns {
     ) -> Result<Self, String> {
         let mut runs = Vec::with_capacity(segments.len());
         let mut notes = Vec::new();
+        // the rows left out for a missing value, over all segments: one note for the log
+        let mut left_out: Vec<usize> = segments
+            .iter()
+            .flat_map(|s| s.measurement.left_out_lines.iter().copied())
+            .collect();
+        left_out.sort_unstable();
+        let with_gaps = segments
+            .iter()
+            .filter(|s| !s.measurement.left_out_lines.is_empty())
+            .count();
         for Segment { id, measurement } in segments {
             let lr = LogRun::new(base, &measurement, placement, drive, true).map_err(|e| {
                 if segmented.is_some() {
@@ -45,7 +55,14 @@ impl LogRuns {
                 }
             })?;
             if notes.is_empty() {
-                notes.extend(measurement.notes.iter().cloned());
+                let own = crate::measurement::left_out_note(&measurement.left_out_lines);
+                notes.extend(
+                    measurement
+                        .notes
+                        .iter()
+                        .filter(|n| segmented.is_none() || Some(*n) != own.as_ref())
+                        .cloned(),
+                );
                 if segmented.is_some() {
                     notes.push(format!(
                         "segment `{}` (the first of the log's segments):",
@@ -57,7 +74,12 @@ impl LogRuns {
             runs.push((id, lr));
         }
         if let Some(column) = segmented {
-            notes.insert(0, format!("{} segments by `{}`", runs.len(), quote(column)));
+            let mut head = alloc::vec![format!("{} segments by `{}`", runs.len(), quote(column))];
+            if let Some(mut note) = crate::measurement::left_out_note(&left_out) {
+                note.push_str(&format!(" ({with_gaps} of the {} segments)", runs.len()));
+                head.push(note);
+            }
+            notes.splice(0..0, head);
         }
         Ok(Self { runs, notes })
     }

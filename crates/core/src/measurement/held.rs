@@ -35,6 +35,7 @@ pub fn without_held_poses(m: &Measurement) -> Option<Measurement> {
         omega: pair(&m.omega),
         commanded: pair(&m.commanded),
         lines: rows.iter().map(|&i| m.lines[i]).collect(),
+        left_out_lines: m.left_out_lines.clone(),
         layout: m.layout,
         notes: m.notes.clone(),
     })

@@ -14,7 +14,9 @@
 //!
 //! Absolute times (epoch seconds or nanoseconds) are made relative to the first row; other
 //! times are kept as logged. Headings are
-//! unwrapped. Times must increase strictly; every error names the file line and the column.
+//! unwrapped. Times must increase strictly; a row with a missing value (empty, `NaN`, `NA`,
+//! `null`) in a column that is read is left out and counted in the notes; every error names the
+//! file line and the column.
 
 pub mod columns;
 pub mod geo;
@@ -26,7 +28,7 @@ pub mod segments;
 use alloc::{string::String, vec::Vec};
 
 use crate::{metrics::PathPoint, text_table::quote};
-pub use read::read;
+pub use read::{left_out_note, read};
 
 /// The longest span of a log's times, in s (thirty years; epoch stamps are made relative first).
 pub const MAX_LOG_S: f64 = 1.0e9;
@@ -62,6 +64,9 @@ pub struct Measurement {
     pub commanded: Option<(Vec<f64>, Vec<f64>)>,
     /// File line of each row.
     pub lines: Vec<usize>,
+    /// File lines of the rows left out for a missing value (empty, `NaN`, `NA`, `null`) in a
+    /// column that is read: a logger's dropouts, a merged table's gaps.
+    pub left_out_lines: Vec<usize>,
     /// What was recognised.
     pub layout: Layout,
     /// How the log was read (columns, units, offsets, projection and its error), for the user.

@@ -269,6 +269,7 @@ mod tests {
         }
         Measurement {
             lines: (2..42).collect(),
+            left_out_lines: Vec::new(),
             path,
             psi: Some(psi),
             yaw_rate: None,

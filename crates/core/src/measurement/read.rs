@@ -45,15 +45,21 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
     let twins = twin_columns(wanted, &raw, choice);
     // the rows: only the wanted columns are parsed
     let mut cells: Vec<Cow<str>> = Vec::new();
-    let (data, line_nos) = parse_rows(lines, delim, &raw, wanted, &twins, &mut cells)?;
+    let rows::Rows {
+        data,
+        lines: line_nos,
+        left_out,
+    } = parse_rows(lines, delim, &raw, wanted, &twins, &mut cells)?;
     if line_nos.is_empty() {
-        return Err(at(
-            header.number,
-            None,
-            "the header has no data rows after it".into(),
-        ));
+        let what = if left_out.is_empty() {
+            "the header has no data rows after it".into()
+        } else {
+            "every data row has a missing value (empty or NaN) in a column that is read".into()
+        };
+        return Err(at(header.number, None, what));
     }
     let mut notes = Vec::new();
+    notes.extend(left_out_note(&left_out));
     // time: split stamps, units, absolute -> relative
     let mut path = times(
         wanted,
@@ -102,8 +108,21 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
         omega: pair(Role::OmegaL, Role::OmegaR),
         commanded: pair(Role::CmdL, Role::CmdR),
         lines: line_nos,
+        left_out_lines: left_out,
         layout: chosen.layout,
         notes,
+    })
+}
+
+/// What the reader says of the rows left out for a missing value, at file lines `lines`
+/// (`None` when there are none).
+pub fn left_out_note(lines: &[usize]) -> Option<String> {
+    let first = lines.first()?;
+    let n = lines.len();
+    Some(if n == 1 {
+        format!("1 row with a missing value (empty or NaN) left out: line {first}")
+    } else {
+        format!("{n} rows with a missing value (empty or NaN) left out, the first at line {first}")
     })
 }
 

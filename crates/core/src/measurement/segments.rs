@@ -154,6 +154,18 @@ fn read_segment(
     for l in m.lines.iter_mut() {
         *l = to_file(*l);
     }
+    // the note of rows left out names the file's lines too
+    if let Some(local) = super::left_out_note(&m.left_out_lines) {
+        for l in m.left_out_lines.iter_mut() {
+            *l = to_file(*l);
+        }
+        if let (Some(k), Some(note)) = (
+            m.notes.iter().position(|n| *n == local),
+            super::left_out_note(&m.left_out_lines),
+        ) {
+            m.notes[k] = note;
+        }
+    }
     let t0 = m.path[0][0];
     if t0 != 0.0 {
         for p in m.path.iter_mut() {

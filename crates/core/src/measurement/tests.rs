@@ -143,6 +143,43 @@ fn bad_rows_name_line_and_column() {
 }
 
 #[test]
+fn rows_with_a_missing_value_are_left_out_and_said() {
+    // a logger's dropout (empty), NumPy's and MATLAB's NaN, R's NA: the row goes, the rest stays
+    let m = ok("t,x,y,psi\n0,0,0,0\n0.1,,0,0\n0.2,0.2,NaN,0\n0.3,0.3,0,NA\n0.4,0.4,0,0\n");
+    assert_eq!(m.lines, [2, 6]);
+    assert_eq!(m.left_out_lines, [3, 4, 5]);
+    assert_eq!(m.path[1], [0.4, 0.4, 0.0]);
+    assert!(
+        m.notes.iter().any(
+            |n| n == "3 rows with a missing value (empty or NaN) left out, the first at line 3"
+        ),
+        "{:?}",
+        m.notes
+    );
+    // a column that is not read may have gaps: nothing is left out
+    let m = ok("t,x,y,comment\n0,0,0,\n1,1,0,\n");
+    assert!(m.left_out_lines.is_empty() && m.notes.iter().all(|n| !n.contains("missing")));
+    // garbage and infinities are still errors, naming line and column
+    assert!(err("t,x,y\n0,0,0\n1,abc,0\n").contains("line 3, column `x`"));
+    assert!(err("t,x,y\n0,0,0\n1,-inf,0\n").contains("line 3, column `x`"));
+    // nothing left: said so
+    assert!(err("t,x,y\n0,,0\n1,nan,0\n").contains("every data row has a missing value"));
+}
+
+#[test]
+fn a_segment_s_rows_left_out_name_the_file_s_lines() {
+    let text = "run,t,x,y\na,0,0,0\nb,0,0,0\na,1,,0\nb,1,1,0\na,2,2,0\nb,2,null,0\nb,3,3,0\n";
+    let segs = super::segments::read_segments(text, &ColumnChoice::default(), "run").unwrap();
+    assert_eq!(segs[0].measurement.left_out_lines, [4]);
+    assert_eq!(segs[1].measurement.left_out_lines, [7]);
+    assert!(segs[1]
+        .measurement
+        .notes
+        .iter()
+        .any(|n| n.ends_with("left out: line 7")));
+}
+
+#[test]
 fn headings_unwrap() {
     let m = ok("t,x,y,yaw\n0,0,0,3.1\n1,0,0,-3.1\n2,0,0,-2.9\n");
     let psi = m.psi.unwrap();

@@ -13,8 +13,30 @@ use crate::{
     text_table::{number, quote, split},
 };
 
+/// Whether a cell marks a missing value as loggers and data tools write one: empty, `NaN`
+/// (`nan`, `-nan`), `NA`, `N/A`, `null` or `None`, in any case.
+pub(super) fn is_missing(cell: &str) -> bool {
+    let c = cell.trim();
+    c.is_empty()
+        || ["nan", "-nan", "+nan", "na", "n/a", "null", "none"]
+            .iter()
+            .any(|m| c.eq_ignore_ascii_case(m))
+}
+
+/// A log's rows as [`parse_rows`] reads them.
+pub(super) struct Rows {
+    /// Each wanted column's numbers.
+    pub(super) data: Vec<Vec<f64>>,
+    /// The file line of each row.
+    pub(super) lines: Vec<usize>,
+    /// The file lines of the rows left out for a missing value.
+    pub(super) left_out: Vec<usize>,
+}
+
 /// The rows after the header: the wanted columns' numbers (each checked: finite, within its
-/// role's limit, twin columns equal) and each row's line number.
+/// role's limit, twin columns equal), each row's line number and the lines of the rows left
+/// out: a row with a missing value ([`is_missing`]) in a wanted column (a logger's dropout, a
+/// merged table's gap). Any other cell that is not a finite number is an error.
 pub(super) fn parse_rows<'a>(
     lines: impl Iterator<Item = crate::text_table::Line<'a>>,
     delim: crate::text_table::Delimiter,
@@ -22,10 +44,11 @@ pub(super) fn parse_rows<'a>(
     wanted: &[Col],
     twins: &[(usize, usize)],
     cells: &mut Vec<Cow<'a, str>>,
-) -> Result<(Vec<Vec<f64>>, Vec<usize>), ReadError> {
+) -> Result<Rows, ReadError> {
     let ncols = raw.len();
     let mut data: Vec<Vec<f64>> = wanted.iter().map(|_| Vec::new()).collect();
     let mut line_nos = Vec::new();
+    let mut left_out = Vec::new();
     for line in lines {
         let n = line.number;
         if line_nos.len() >= MAX_ROWS {
@@ -42,6 +65,10 @@ pub(super) fn parse_rows<'a>(
                 None,
                 format!("{} cells, but the header has {ncols} columns", cells.len()),
             ));
+        }
+        if wanted.iter().any(|c| is_missing(&cells[c.index])) {
+            left_out.push(n);
+            continue;
         }
         for (c, out) in wanted.iter().zip(data.iter_mut()) {
             let cell = &cells[c.index];
@@ -88,7 +115,11 @@ pub(super) fn parse_rows<'a>(
         }
         line_nos.push(n);
     }
-    Ok((data, line_nos))
+    Ok(Rows {
+        data,
+        lines: line_nos,
+        left_out,
+    })
 }
 
 /// Each row's time, s from the log's own origin (split stamps joined, a unit inferred for bare
