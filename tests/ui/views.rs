@@ -314,6 +314,27 @@ fn segments_tab_opens_a_segmented_log_and_fits_all_segments() {
 }
 
 #[test]
+fn a_segmented_log_with_gaps_opens_and_says_what_was_left_out() {
+    // a dropout (an empty x) in the second window: the row goes, the view says so
+    let mut lines: Vec<String> = warthog_windows(3).lines().map(String::from).collect();
+    let mut cells: Vec<String> = lines[45].split(',').map(String::from).collect();
+    cells[9].clear();
+    lines[45] = cells.join(",");
+    let mut h = harness(app("warthog"), (1280.0, 1000.0));
+    h.run();
+    h.state().inbox.borrow_mut().push(Incoming {
+        kind: FileKind::Measured,
+        name: "gaps.csv".into(),
+        text: Ok(lines.join("\n") + "\n"),
+    });
+    h.run_steps(2);
+    h.get_by_label_contains("gaps.csv: 3 segments by `window`");
+    h.get_by_label(
+        "1 row with a missing value (empty or NaN) left out: line 46 (1 of the 3 segments)",
+    );
+}
+
+#[test]
 fn snapshot_a_segmented_log_on_a_phone() {
     // the Warthog's windows dropped on a phone: the segment list, the histogram and the chosen
     // segment's overlay fit its 390 points

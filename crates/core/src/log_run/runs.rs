@@ -37,15 +37,8 @@ impl LogRuns {
         let mut runs = Vec::with_capacity(segments.len());
         let mut notes = Vec::new();
         // the rows left out for a missing value, over all segments: one note for the log
-        let mut left_out: Vec<usize> = segments
-            .iter()
-            .flat_map(|s| s.measurement.left_out_lines.iter().copied())
-            .collect();
-        left_out.sort_unstable();
-        let with_gaps = segments
-            .iter()
-            .filter(|s| !s.measurement.left_out_lines.is_empty())
-            .count();
+        let left_out =
+            crate::measurement::segments::left_out_over(segments.iter().map(|s| &s.measurement));
         for Segment { id, measurement } in segments {
             let lr = LogRun::new(base, &measurement, placement, drive, true).map_err(|e| {
                 if segmented.is_some() {
@@ -75,10 +68,7 @@ impl LogRuns {
         }
         if let Some(column) = segmented {
             let mut head = alloc::vec![format!("{} segments by `{}`", runs.len(), quote(column))];
-            if let Some(mut note) = crate::measurement::left_out_note(&left_out) {
-                note.push_str(&format!(" ({with_gaps} of the {} segments)", runs.len()));
-                head.push(note);
-            }
+            head.extend(left_out);
             notes.splice(0..0, head);
         }
         Ok(Self { runs, notes })

@@ -45,6 +45,22 @@ pub struct Segment {
     pub measurement: Measurement,
 }
 
+/// What the reader says of the rows left out for a missing value over all of a log's
+/// segments, `logs` (how many, the first one's file line, how many segments had any); `None`
+/// when there are none.
+pub fn left_out_over<'a>(logs: impl IntoIterator<Item = &'a Measurement>) -> Option<String> {
+    let (mut lines, mut with_gaps, mut n) = (Vec::new(), 0, 0);
+    for m in logs {
+        n += 1;
+        if !m.left_out_lines.is_empty() {
+            with_gaps += 1;
+            lines.extend_from_slice(&m.left_out_lines);
+        }
+    }
+    lines.sort_unstable();
+    super::left_out_note(&lines).map(|note| format!("{note} ({with_gaps} of the {n} segments)"))
+}
+
 /// Split `text` by the values of `column` (named as in the header, case-insensitive, with or
 /// without its unit) and read each part as a log. Segments come in the order their first rows
 /// appear; the rows of one segment need not be contiguous.

@@ -98,6 +98,11 @@ impl SegmentStudy {
         &self.text
     }
 
+    /// What the reader says of the rows left out for a missing value over all segments.
+    pub fn left_out_note(&self) -> Option<String> {
+        tracksim_core::measurement::segments::left_out_over(self.segments.iter().map(|(_, m)| m))
+    }
+
     /// Number of segments.
     pub fn len(&self) -> usize {
         self.segments.len()

@@ -83,14 +83,18 @@ fn choices(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewSta
     let Some(st) = session.segments() else {
         return false;
     };
-    let (name, n, column, header, drive) = (
+    let (name, n, column, header, drive, left_out) = (
         st.name.clone(),
         st.len(),
         st.column.clone(),
         st.header.clone(),
         st.drive,
+        st.left_out_note(),
     );
     ui.label(format!("{name}: {n} segments by `{column}`"));
+    if let Some(note) = left_out {
+        ui.label(note);
+    }
     let mut new_column = None;
     let mut new_drive = None;
     ui.horizontal_wrapped(|ui| {
