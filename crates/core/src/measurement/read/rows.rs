@@ -51,7 +51,7 @@ pub(super) fn parse_rows<'a>(
     let mut left_out = Vec::new();
     for line in lines {
         let n = line.number;
-        if line_nos.len() >= MAX_ROWS {
+        if line_nos.len() + left_out.len() >= MAX_ROWS {
             return Err(at(
                 n,
                 None,
