@@ -5,6 +5,7 @@
 
 mod controls;
 mod demos;
+mod lesson_claims;
 mod lessons;
 mod tabs;
 mod views;
