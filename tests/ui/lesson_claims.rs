@@ -82,6 +82,20 @@ fn turning_wider_than_the_track_speeds_say() {
 #[test]
 fn lateral_friction_opens_the_turn_a_wider_vehicle_tightens_it_a_longer_one_opens_it() {
     let r = lesson_runs("Lateral friction");
+    // the moment the text quotes: mu_y W L / 4 (L = 2 l), all of it in a pivot
+    let mut s = Session::default();
+    s.start_lesson("Lateral friction and the turning threshold")
+        .unwrap();
+    s.set_param("omega_l", 5.0).unwrap();
+    s.set_param("omega_r", -5.0).unwrap();
+    let p = &s.settings().config.params;
+    let (w, l, mu) = (
+        p.vehicle.mass_kg * p.gravity_m_s2,
+        p.vehicle.half_length_m,
+        p.friction.mu_y,
+    );
+    let m = end(&settled(&mut s)).m_lat;
+    assert!((m / (mu * w * 2.0 * l / 4.0) - 1.0).abs() < 0.01, "{m} N m");
     assert!(radius(&r[1]) > 10.0 * radius(&r[0]), "barely turns");
     assert!(radius(&r[2]) < radius(&r[1]));
     assert!(radius(&r[3]) > radius(&r[2]));
