@@ -270,6 +270,22 @@ fn segments_tab_opens_a_segmented_log_and_fits_all_segments() {
         assert_eq!(st.drive, tracksim_core::log_run::DriveFromLog::Measured);
     }
     h.get_by_label_contains("segment `6`: measured and predicted");
+    // the figures export as CSV, one row a segment, the numbers the list shows
+    h.get_by_label("Export the figures (CSV)");
+    {
+        let s = h.state().session.borrow();
+        let st = s.segments().unwrap();
+        assert_eq!(st.figures_file_name(), "windows-segments.csv");
+        let csv = st.figures_csv();
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(lines[0], tracksim_core::segment_errors::FIGURES_CSV_HEADER);
+        assert_eq!(lines.len(), 5, "{csv}");
+        let cells: Vec<&str> = lines[1].split(',').collect();
+        assert_eq!(cells[0], "6");
+        let first = st.rows()[0].as_ref().unwrap();
+        assert_eq!(cells[1].parse::<f64>().unwrap(), first.end_error_m);
+        assert_eq!(cells[4].parse::<usize>().unwrap(), first.points);
+    }
     // the preset names the keys: fit the friction alone
     for key in ["K", "mu_x", "k_v"] {
         h.get_by_role_and_label(Role::CheckBox, key).click();

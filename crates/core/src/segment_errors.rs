@@ -153,6 +153,51 @@ pub fn summarise(rows: &[SegmentErrors]) -> Option<SegmentSummary> {
     })
 }
 
+/// The header of [`figures_csv`].
+pub const FIGURES_CSV_HEADER: &str = "id,end_error_m,end_yaw_error_rad,rms_m,points,error";
+
+/// Every segment's figures as CSV, one row a segment in the log's order ([`FIGURES_CSV_HEADER`]:
+/// shortest round-trip numbers, an empty cell where a figure is missing; a segment whose run
+/// failed has its message in `error`, quoted): what a spreadsheet or a notebook reads.
+pub fn figures_csv<'a>(
+    rows: impl IntoIterator<Item = (&'a str, Result<&'a SegmentErrors, &'a str>)>,
+) -> String {
+    let mut out = String::from(FIGURES_CSV_HEADER);
+    out.push('\n');
+    for (id, row) in rows {
+        push_cell(&mut out, id);
+        match row {
+            Ok(r) => {
+                for v in [Some(r.end_error_m), r.end_yaw_error_rad, Some(r.rms_m)] {
+                    out.push(',');
+                    if let Some(v) = v {
+                        crate::sample::push_number(&mut out, v);
+                    }
+                }
+                out.push_str(&alloc::format!(",{},\n", r.points));
+            }
+            Err(e) => {
+                out.push_str(",,,,,");
+                push_cell(&mut out, e);
+                out.push('\n');
+            }
+        }
+    }
+    out
+}
+
+/// A text cell of a CSV row: as it is, or quoted (its quotes doubled) where it holds a comma, a
+/// quote or a line break.
+fn push_cell(out: &mut String, text: &str) {
+    if text.contains([',', '"', '\n', '\r']) {
+        out.push('"');
+        out.push_str(&text.replace('"', "\"\""));
+        out.push('"');
+    } else {
+        out.push_str(text);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -174,6 +219,24 @@ mod tests {
             rms_m: end / 2.0,
             points,
         }
+    }
+
+    #[test]
+    fn figures_as_csv_one_row_a_segment_with_failures_said() {
+        let (a, mut b) = (row("a", 0.25, 10), row("b,2", 0.5, 3));
+        b.end_yaw_error_rad = None;
+        let csv = figures_csv([
+            ("a", Ok(&a)),
+            ("b,2", Ok(&b)),
+            ("c", Err("the run \"diverged\", at 1 s")),
+        ]);
+        assert_eq!(
+            csv,
+            "id,end_error_m,end_yaw_error_rad,rms_m,points,error\n\
+             a,0.25,0.25,0.125,10,\n\
+             \"b,2\",0.5,,0.25,3,\n\
+             c,,,,,\"the run \"\"diverged\"\", at 1 s\"\n"
+        );
     }
 
     #[test]

@@ -165,6 +165,27 @@ impl SegmentStudy {
         self.rows().len() as f64 / self.segments.len().max(1) as f64
     }
 
+    /// Every segment's figures computed so far as CSV
+    /// ([`tracksim_core::segment_errors::figures_csv`]: a failed run's message in `error`).
+    pub fn figures_csv(&self) -> String {
+        tracksim_core::segment_errors::figures_csv(
+            self.rows()
+                .iter()
+                .enumerate()
+                .map(|(k, r)| (self.id(k), r.as_ref().map_err(String::as_str))),
+        )
+    }
+
+    /// The file name the figures are exported under: the log's name with `-segments.csv`
+    /// in place of its extension.
+    pub fn figures_file_name(&self) -> String {
+        let stem = self
+            .name
+            .rsplit_once('.')
+            .map_or(self.name.as_str(), |(s, _)| s);
+        format!("{stem}-segments.csv")
+    }
+
     /// The summary of the figures computed so far.
     pub fn summary(&self) -> Option<SegmentSummary> {
         let ok: Vec<SegmentErrors> = self.rows().iter().filter_map(|r| r.clone().ok()).collect();

@@ -50,6 +50,23 @@ fn histogram(values: &[f64], width: f64) -> Vec<Bar> {
         .collect()
 }
 
+/// The button that saves every segment's figures as CSV.
+fn export(ui: &mut egui::Ui, session: &mut Session) {
+    let Some(st) = session.segments() else {
+        return;
+    };
+    if ui
+        .button("Export the figures (CSV)")
+        .on_hover_text("every segment's end errors and RMS, one row a segment")
+        .clicked()
+    {
+        let (name, text) = (st.figures_file_name(), st.figures_csv());
+        if let Err(e) = crate::platform::save_file(&name, &text) {
+            session.report(crate::session::SessionError::File(e));
+        }
+    }
+}
+
 /// Draw the view.
 pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewState) {
     egui::ScrollArea::both().show(ui, |ui| {
@@ -136,10 +153,8 @@ fn choices(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewSta
     true
 }
 
-/// The summary of the end errors, their histogram and the list of segments; the segment clicked
-/// in the list, if any.
-fn figures(ui: &mut egui::Ui, session: &Session, width: f32) -> Option<usize> {
-    let st = session.segments()?;
+/// How far the figures are and their summary over the segments.
+fn summary(ui: &mut egui::Ui, st: &crate::studies::segments::SegmentStudy) {
     let done = st.figures_done();
     if done < 1.0 {
         ui.label(format!(
@@ -169,6 +184,16 @@ fn figures(ui: &mut egui::Ui, session: &Session, width: f32) -> Option<usize> {
             ));
         }
     }
+}
+
+/// The summary of the end errors, the export, their histogram and the list of segments; the
+/// segment clicked in the list, if any.
+fn figures(ui: &mut egui::Ui, session: &mut Session, width: f32) -> Option<usize> {
+    summary(ui, session.segments()?);
+    if session.segments()?.figures_done() >= 1.0 {
+        export(ui, session);
+    }
+    let st = session.segments()?;
     let rows = st.rows();
     let ends: Vec<f64> = rows
         .iter()
