@@ -121,6 +121,18 @@ fn slip_tab_loads_a_table_fits_and_applies() {
     h.get_by_label_contains("slip-train.csv: 135 rows");
     h.get_by_label_contains("current settings: RMS beta_l");
     h.snapshot("slip_view");
+    // the prediction exports as tracksim steady --slip writes it: a row a table row, the score
+    h.get_by_label("Export the prediction (CSV)");
+    {
+        let s = h.state().session.borrow();
+        let st = s.slip().unwrap();
+        assert_eq!(st.prediction_file_name(), "slip-train-prediction.csv");
+        let csv = st.prediction_csv().unwrap();
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(lines[0], tracksim_core::steady::STATES_CSV_HEADER);
+        assert_eq!(lines.len(), 1 + 135 + 1, "{}", lines.len());
+        assert!(lines[136].starts_with("# against the table: RMS beta_l"));
+    }
     let before = h
         .state()
         .session

@@ -201,6 +201,15 @@ pub fn alpha_counts(config: &Config, row: &SlipRow) -> bool {
     (r * (row.omega_rad_s[0] + row.omega_rad_s[1]) / 2.0).abs() >= ALPHA_MIN_SPEED_M_S
 }
 
+/// The steady states predicted for a table's rows as CSV ([`crate::steady::states_csv`]) with
+/// the RMS errors against the table as a closing `#` comment: what `tracksim steady --slip`
+/// prints and the app's slip view exports.
+pub fn prediction_csv(pred: &[crate::steady::SteadyState], score: &SlipScore) -> String {
+    let mut s = crate::steady::states_csv(pred);
+    s.push_str(&format!("# against the table: {}\n", describe(score)));
+    s
+}
+
 /// The model's steady states for every row (each Newton solve warm-started from the previous).
 pub fn predict(
     config: &Config,

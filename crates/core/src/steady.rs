@@ -184,6 +184,55 @@ fn describe(model: &Model, om: [f64; 2], x: [f64; 3], residual: f64) -> SteadySt
     }
 }
 
+/// The header of [`states_csv`].
+pub const STATES_CSV_HEADER: &str =
+    "w_l,w_r,u,v,w,radius,slip_l,slip_r,beta_l,beta_r,alpha,residual";
+
+/// Steady states as CSV, one row each in order ([`STATES_CSV_HEADER`]; shortest round-trip
+/// numbers, a straight run's radius `straight`): what `tracksim steady` prints and the app's slip
+/// view exports.
+pub fn states_csv(rows: &[SteadyState]) -> String {
+    use crate::sample::push_number;
+    let mut s = String::from(STATES_CSV_HEADER);
+    s.push('\n');
+    for r in rows {
+        for (k, v) in [
+            r.omega_rad_s[0],
+            r.omega_rad_s[1],
+            r.u_m_s,
+            r.v_m_s,
+            r.w_rad_s,
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            if k > 0 {
+                s.push(',');
+            }
+            push_number(&mut s, v);
+        }
+        match r.radius_m {
+            Some(x) => {
+                s.push(',');
+                push_number(&mut s, x);
+            }
+            None => s.push_str(",straight"),
+        }
+        for v in [
+            r.slip[0],
+            r.slip[1],
+            r.beta_m_s[0],
+            r.beta_m_s[1],
+            r.alpha_rad,
+        ] {
+            s.push(',');
+            push_number(&mut s, v);
+        }
+        s.push_str(&alloc::format!(",{:e}\n", r.residual));
+    }
+    s
+}
+
 /// The steady state that `scenario`'s input settles to, held at its final value, from any input
 /// mode, with notes on how the input was read:
 ///

@@ -63,54 +63,14 @@ pub(crate) fn steady(a: &SimulateArgs, ma: &args::MeasuredArgs) -> ExitCode {
     emit(&a.out, &text)
 }
 
-/// The steady states as CSV, one row each (a straight run's radius says `straight`), with the
-/// error against a slip table as a closing comment.
+/// The steady states as CSV, one row each, with the error against a slip table as a closing
+/// comment.
 fn csv(
     rows: &[tracksim_core::steady::SteadyState],
     score: Option<&tracksim_core::slip::SlipScore>,
 ) -> String {
-    let mut s = String::from("w_l,w_r,u,v,w,radius,slip_l,slip_r,beta_l,beta_r,alpha,residual\n");
-    for r in rows {
-        let mut line = String::new();
-        for (k, v) in [
-            r.omega_rad_s[0],
-            r.omega_rad_s[1],
-            r.u_m_s,
-            r.v_m_s,
-            r.w_rad_s,
-        ]
-        .into_iter()
-        .enumerate()
-        {
-            if k > 0 {
-                line.push(',');
-            }
-            tracksim_core::sample::push_number(&mut line, v);
-        }
-        match r.radius_m {
-            Some(x) => {
-                line.push(',');
-                tracksim_core::sample::push_number(&mut line, x);
-            }
-            None => line.push_str(",straight"),
-        }
-        for v in [
-            r.slip[0],
-            r.slip[1],
-            r.beta_m_s[0],
-            r.beta_m_s[1],
-            r.alpha_rad,
-        ] {
-            line.push(',');
-            tracksim_core::sample::push_number(&mut line, v);
-        }
-        s += &format!("{line},{:e}\n", r.residual);
+    match score {
+        Some(sc) => tracksim_core::slip::prediction_csv(rows, sc),
+        None => tracksim_core::steady::states_csv(rows),
     }
-    if let Some(sc) = score {
-        s += &format!(
-            "# against the table: {}\n",
-            tracksim_core::slip::describe(sc)
-        );
-    }
-    s
 }

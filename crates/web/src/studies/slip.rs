@@ -84,6 +84,25 @@ impl SlipStudy {
         self.prediction.as_ref()
     }
 
+    /// The current prediction as CSV, one row a table row, with its errors against the table
+    /// (`tracksim steady --slip`'s output, [`tracksim_core::slip::prediction_csv`]); `None`
+    /// while there are no steady states.
+    pub fn prediction_csv(&self) -> Option<String> {
+        let p = self.prediction()?;
+        let states = p.states.as_ref().ok()?;
+        Some(tracksim_core::slip::prediction_csv(states, &self.score(p)?))
+    }
+
+    /// The file name the prediction is exported under: the table's name with
+    /// `-prediction.csv` in place of its extension.
+    pub fn prediction_file_name(&self) -> String {
+        let stem = self
+            .name
+            .rsplit_once('.')
+            .map_or(self.name.as_str(), |(s, _)| s);
+        format!("{stem}-prediction.csv")
+    }
+
     /// RMS errors of a prediction against the table (`None` without steady states).
     pub fn score(&self, p: &Prediction) -> Option<SlipScore> {
         p.states

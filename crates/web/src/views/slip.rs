@@ -116,8 +116,26 @@ fn summary(ui: &mut egui::Ui, session: &mut Session) {
                 "current settings: {}",
                 tracksim_core::slip::describe(&s)
             ));
+            export(ui, session);
         }
         Some((None, None)) => {}
+    }
+}
+
+/// The button that saves the current settings' steady states, one row a table row.
+fn export(ui: &mut egui::Ui, session: &mut Session) {
+    let Some(st) = session.slip() else { return };
+    if ui
+        .button("Export the prediction (CSV)")
+        .on_hover_text("the model's steady state of every row and its errors against the table, as tracksim steady --slip writes them")
+        .clicked()
+    {
+        if let Some(text) = st.prediction_csv() {
+            let name = st.prediction_file_name();
+            if let Err(e) = crate::platform::save_file(&name, &text) {
+                session.report(crate::session::SessionError::File(e));
+            }
+        }
     }
 }
 
