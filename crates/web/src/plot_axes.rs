@@ -5,6 +5,13 @@
 
 use egui_plot::{GridInput, GridMark, HoverPosition, Plot};
 
+/// The legend of every plot: its entries in the order the plot draws them (so that a panel's
+/// curves come before its playback line, and every panel of a kind lists alike), not sorted by
+/// name.
+pub fn legend() -> egui_plot::Legend {
+    egui_plot::Legend::default().follow_insertion_order(true)
+}
+
 /// The smallest step of 1, 2 or 5 times a power of ten that is at least `min`.
 pub fn nice_step(min: f64) -> f64 {
     if !(min.is_finite() && min > 0.0) {

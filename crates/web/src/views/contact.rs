@@ -4,7 +4,7 @@
 //! Chiang's skid-steering theory, computed by the core's contact-patch model).
 
 use egui::{Color32, RichText};
-use egui_plot::{Arrows, Legend, Plot, PlotPoints, Polygon};
+use egui_plot::{Arrows, Plot, PlotPoints, Polygon};
 
 use crate::{palette, plot_axes::readable, session::Session};
 
@@ -89,7 +89,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
         "y across (m)",
     )
     .data_aspect(1.0)
-    .legend(Legend::default())
+    .legend(crate::plot_axes::legend())
     .show(ui, |p| {
         let scale = Scales {
             half_length_m: l,

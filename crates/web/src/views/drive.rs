@@ -5,7 +5,7 @@
 //! was driven can be exported as `t,ch2,ch4` and replays to the bit.
 
 use egui::{Color32, Key, RichText};
-use egui_plot::{Legend, Line, Plot, PlotBounds, PlotPoints};
+use egui_plot::{Line, Plot, PlotBounds, PlotPoints};
 
 use super::decimate;
 use crate::{
@@ -168,7 +168,7 @@ fn driven(ui: &mut egui::Ui, session: &Session) {
     let params = config.params;
     readable(Plot::new("drive-xy"), "X (m)", "Y (m)")
         .data_aspect(1.0)
-        .legend(Legend::default())
+        .legend(crate::plot_axes::legend())
         .allow_drag(false)
         .allow_zoom(false)
         .show(ui, |p| {

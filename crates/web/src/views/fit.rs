@@ -1,7 +1,7 @@
 //! Fit parameters to a measured run, and the sensitivity of the path (tornado and fan).
 
 use egui::{Color32, RichText};
-use egui_plot::{Legend, Line, Plot, PlotPoints};
+use egui_plot::{Line, Plot, PlotPoints};
 
 use super::decimate;
 use crate::palette;
@@ -147,7 +147,7 @@ fn fit_result(ui: &mut egui::Ui, session: &mut Session) {
     readable(Plot::new("fit-paths"), "X (m)", "Y (m)")
         .data_aspect(1.0)
         .height(300.0)
-        .legend(Legend::default())
+        .legend(crate::plot_axes::legend())
         .show(ui, |p| {
             p.line(Line::new("measured", PlotPoints::from(meas)).color(palette::measured(0)));
             p.line(

@@ -3,7 +3,7 @@
 //! over time and its figures.
 
 use egui::{Color32, RichText};
-use egui_plot::{Legend, Line, Plot, PlotPoints, Points};
+use egui_plot::{Line, Plot, PlotPoints, Points};
 
 use super::decimate;
 use crate::{plot_axes::readable, session::Session};
@@ -107,7 +107,7 @@ fn plots(ui: &mut egui::Ui, session: &mut Session) {
     let resp = readable(Plot::new("follow-xy"), "X (m)", "Y (m)")
         .data_aspect(1.0)
         .height(420.0)
-        .legend(Legend::default())
+        .legend(crate::plot_axes::legend())
         .show(ui, |p| {
             if let Some(r) = &result {
                 p.line(
@@ -154,7 +154,7 @@ fn plots(ui: &mut egui::Ui, session: &mut Session) {
         let plot = readable(Plot::new("follow-xte"), "t (s)", "m");
         let resp = crate::plot_axes::wheel_when_focused(plot, ui, "follow-xte")
             .height(180.0)
-            .legend(Legend::default())
+            .legend(crate::plot_axes::legend())
             .include_y(0.0)
             .show(ui, |p| {
                 p.line(

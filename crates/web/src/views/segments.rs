@@ -4,7 +4,7 @@
 //! fit over all segments with "apply".
 
 use egui::{Color32, RichText};
-use egui_plot::{Bar, BarChart, Legend, Line, Plot, PlotPoints};
+use egui_plot::{Bar, BarChart, Line, Plot, PlotPoints};
 use tracksim_core::log_run::DriveFromLog;
 
 use crate::{plot_axes::readable, session::Session};
@@ -276,7 +276,7 @@ fn overlay(ui: &mut egui::Ui, session: &mut Session, width: f32) {
                 .data_aspect(1.0)
                 .height(300.0)
                 .width(width)
-                .legend(Legend::default())
+                .legend(crate::plot_axes::legend())
                 .show(ui, |p| {
                     p.line(Line::new("measured", PlotPoints::from(measured)).color(MEASURED));
                     p.line(Line::new("predicted", PlotPoints::from(predicted)).color(PREDICTED));

@@ -2,7 +2,7 @@
 //! commanded speeds, with a fit to it and "apply".
 
 use egui::{Color32, RichText};
-use egui_plot::{Legend, MarkerShape, Plot, PlotPoints, Points};
+use egui_plot::{MarkerShape, Plot, PlotPoints, Points};
 
 use crate::{
     palette,
@@ -249,7 +249,7 @@ fn plots(ui: &mut egui::Ui, st: &SlipStudy, config: &tracksim_core::Config) {
         let resp = crate::plot_axes::wheel_when_focused(plot, ui, id)
             .height(220.0)
             .width(width)
-            .legend(Legend::default())
+            .legend(crate::plot_axes::legend())
             .show(ui, |p| {
                 p.points(
                     Points::new("measured", PlotPoints::from(measured))

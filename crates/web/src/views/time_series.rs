@@ -2,7 +2,7 @@
 //! line.
 
 use egui::Color32;
-use egui_plot::{Legend, Line, Plot, PlotPoint, PlotPoints, VLine};
+use egui_plot::{Line, Plot, PlotPoint, PlotPoints, VLine};
 
 use tracksim_core::Sample;
 
@@ -122,7 +122,7 @@ fn panel(
     let plot = readable(Plot::new(title), "t (s)", unit);
     let resp = crate::plot_axes::wheel_when_focused(plot, ui, title)
         .height(h - 20.0)
-        .legend(Legend::default())
+        .legend(crate::plot_axes::legend())
         .link_axis(link, [true, false])
         .link_cursor(link, [true, false])
         // one width for every panel's y axis, so that t lines up down the page

@@ -2,7 +2,7 @@
 //! every fifth of the run, and the vehicle with the teaching overlay at the playback time.
 
 use egui::RichText;
-use egui_plot::{Legend, Line, Plot, PlotPoints};
+use egui_plot::{Line, Plot, PlotPoints};
 use tracksim_core::Run;
 
 mod draw;
@@ -212,7 +212,7 @@ fn plot(
     // with a lesson open) it would cover the path, so it is left out there
     let legend_room = LEGEND_ROOM_ROWS * ui.text_style_height(&egui::TextStyle::Body);
     let plot = if ui.available_height() >= legend_room {
-        plot.legend(Legend::default())
+        plot.legend(crate::plot_axes::legend())
     } else {
         plot
     };
