@@ -58,6 +58,8 @@ fn log(sc: &Scenario, from: [f64; 2], to: [f64; 2], start: [f64; 3]) -> Measurem
             s.iter().map(|p| p.omega_r).collect(),
         )),
         commanded: None,
+        omega_kind: Default::default(),
+        commanded_kind: Default::default(),
         lines: (2..2 + s.len()).collect(),
         left_out_lines: Vec::new(),
         layout: Layout::Plain,

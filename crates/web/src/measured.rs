@@ -26,7 +26,9 @@ pub struct Measured {
     pub path: Vec<PathPoint>,
     /// Heading, rad, where the file has it (as placed).
     pub psi: Option<Vec<f64>>,
-    /// Left and right sprocket speeds, rad/s, where the file has them.
+    /// Left and right sprocket speeds, rad/s, where the file has them as angular speeds (surface
+    /// speeds in m/s are compared with no run's sprocket speeds: the run's radius is not the
+    /// log's to know).
     pub omega: Option<(Vec<f64>, Vec<f64>)>,
     /// The placed path decimated for drawing: within [`DRAW_TOLERANCE`] of the extent of every
     /// point (a pixel on a 4000-pixel-wide plot), a few thousand points for a million-row log.
@@ -67,7 +69,10 @@ impl Measured {
             name: name.into(),
             path: raw.path.clone(),
             psi: raw.psi.clone(),
-            omega: raw.omega.clone(),
+            omega: match raw.omega_kind {
+                tracksim_core::measurement::SpeedKind::Angular => raw.omega.clone(),
+                tracksim_core::measurement::SpeedKind::Surface => None,
+            },
             display: Vec::new(),
             notes: raw.notes.clone(),
             placement: Placement::AsLogged,

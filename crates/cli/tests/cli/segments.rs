@@ -124,6 +124,45 @@ fn rows_with_a_missing_value_are_left_out_and_said_once_for_the_log() {
 }
 
 #[test]
+fn surface_speeds_in_m_s_drive_the_runs_as_their_sprocket_speeds() {
+    // the same log with the wheel speeds as rim speeds (r = 0.3 m, the Warthog's): the same
+    // figures, and a note that says how they were read
+    let log = three_runs("surface");
+    let text = std::fs::read_to_string(&log).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap();
+    let mut out = header
+        .replace("meas_left", "v_left [m/s]")
+        .replace("meas_right", "v_right [m/s]")
+        + "\n";
+    for l in lines {
+        let mut c: Vec<String> = l.split(',').map(String::from).collect();
+        for k in [5, 6] {
+            c[k] = format!("{}", c[k].parse::<f64>().unwrap() * 0.3);
+        }
+        out += &(c.join(",") + "\n");
+    }
+    let surface = temp("three-runs-surface-speeds.csv", &out);
+    let figures = |path: &std::path::Path, extra: &[&str]| {
+        let o = compare_by_run(path, &[&["--format", "json"], extra].concat());
+        assert!(o.status.success(), "{}", stderr(&o));
+        serde_json::from_str::<serde_json::Value>(&stdout(&o)).unwrap()
+    };
+    let a = figures(&log, &[]);
+    let b = figures(&surface, &["--columns", "w_l=v_left,w_r=v_right"]);
+    for k in 0..3 {
+        let (x, y) = (&a["segments"][k], &b["segments"][k]);
+        let d = (x["end_error_m"].as_f64().unwrap() - y["end_error_m"].as_f64().unwrap()).abs();
+        assert!(d < 1e-9, "{x} {y}");
+    }
+    assert!(
+        b["notes"].to_string().contains("surface speeds (m/s)"),
+        "{}",
+        b["notes"]
+    );
+}
+
+#[test]
 fn a_segment_of_one_row_is_listed_but_left_out_of_the_summary() {
     let log = three_runs("single");
     let mut text = std::fs::read_to_string(&log).unwrap();

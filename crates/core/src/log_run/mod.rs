@@ -40,7 +40,7 @@ pub fn start_of(m: &Measurement) -> Option<placement::StartState> {
 }
 
 /// A left and a right series of a log, rad/s per row.
-pub type Sides<'a> = (&'a [f64], &'a [f64]);
+pub type Sides = (Vec<f64>, Vec<f64>);
 
 /// What drives a run made from a log.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -68,18 +68,20 @@ impl DriveFromLog {
         }
     }
 
-    /// The left and right series of `m` this drive reads (`None` for the scenario's own input);
-    /// the error says which columns to name.
-    pub fn series(self, m: &Measurement) -> Result<Option<Sides<'_>>, &'static str> {
-        fn pair(p: &Option<(Vec<f64>, Vec<f64>)>) -> Option<Sides<'_>> {
-            p.as_ref().map(|(l, r)| (l.as_slice(), r.as_slice()))
-        }
+    /// The left and right series of `m` this drive reads, as sprocket speeds in rad/s (surface
+    /// speeds divided by `sprocket_radius_m`, [`Measurement::sprocket_speeds`]; `None` for the
+    /// scenario's own input); the error says which columns to name.
+    pub fn series(
+        self,
+        m: &Measurement,
+        sprocket_radius_m: f64,
+    ) -> Result<Option<Sides>, &'static str> {
         match self {
             Self::Scenario => Ok(None),
-            Self::Measured => pair(&m.omega).map(Some).ok_or(
+            Self::Measured => m.sprocket_speeds(false, sprocket_radius_m).map(Some).ok_or(
                 "--drive-from-log measured: the log has no measured wheel or track speeds (name them: --columns w_l=COLUMN,w_r=COLUMN)",
             ),
-            Self::Commanded => pair(&m.commanded).map(Some).ok_or(
+            Self::Commanded => m.sprocket_speeds(true, sprocket_radius_m).map(Some).ok_or(
                 "--drive-from-log commanded: the log has no commanded wheel or track speeds (name them: --columns cmd_l=COLUMN,cmd_r=COLUMN)",
             ),
         }
@@ -135,15 +137,16 @@ impl LogRun {
         let mut sc = base.clone();
         let mut notes = Vec::new();
         let t: Vec<f64> = m.path.iter().map(|p| p[0]).collect();
-        match (drive, drive.series(m)?) {
+        let radius = sc.config.params.vehicle.sprocket_radius_m;
+        match (drive, drive.series(m, radius)?) {
             (DriveFromLog::Measured, Some((l, r))) => {
-                sc.input = Input::Sprockets(schedule(&t, l, r)?);
+                sc.input = Input::Sprockets(schedule(&t, &l, &r)?);
                 notes.push("driven by the log's measured wheel speeds (w_l, w_r)".into());
             }
             (DriveFromLog::Commanded, Some((l, r))) => {
-                let initial_rad_s = m.omega.as_ref().map(|(l, r)| [l[0], r[0]]);
+                let initial_rad_s = m.sprocket_speeds(false, radius).map(|(l, r)| [l[0], r[0]]);
                 sc.input = Input::Commanded(Commanded {
-                    commands: schedule(&t, l, r)?,
+                    commands: schedule(&t, &l, &r)?,
                     initial_rad_s,
                 });
                 let lp = sc.config.params.speed_loop;

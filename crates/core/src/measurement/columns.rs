@@ -248,12 +248,14 @@ pub enum Unit {
     Angle(f64),
     /// Angular speed with this many rad/s per unit.
     AngularSpeed(f64),
+    /// Speed with this many m/s per unit (a track's or a wheel's surface speed).
+    Speed(f64),
     /// Degrees of latitude or longitude.
     Degrees,
 }
 
 /// Parse a unit text (`s`, `ms`, `us`, `µs`, `ns`, `m`, `cm`, `mm`, `km`, `rad`, `deg`, `°`,
-/// `rad/s`, `deg/s`, `rpm`).
+/// `rad/s`, `deg/s`, `rpm`, `m/s`, `cm/s`, `mm/s`, `km/h`).
 pub fn parse_unit(u: &str) -> Option<Unit> {
     let u = u.trim().replace(' ', "");
     use core::f64::consts::PI;
@@ -271,6 +273,10 @@ pub fn parse_unit(u: &str) -> Option<Unit> {
         "rad/s" | "rad_s" | "rads" => Unit::AngularSpeed(1.0),
         "deg/s" | "deg_s" | "°/s" => Unit::AngularSpeed(PI / 180.0),
         "rpm" | "rev/min" => Unit::AngularSpeed(2.0 * PI / 60.0),
+        "m/s" | "m_s" | "mps" => Unit::Speed(1.0),
+        "cm/s" | "cm_s" => Unit::Speed(1e-2),
+        "mm/s" | "mm_s" => Unit::Speed(1e-3),
+        "km/h" | "kmh" | "kph" => Unit::Speed(1.0 / 3.6),
         _ => return None,
     })
 }
@@ -281,8 +287,9 @@ pub fn factor(role: Role, unit: &str) -> Result<f64, String> {
         Role::Time | Role::StampSec | Role::StampNanosec => "s, ms, us or ns",
         Role::X | Role::Y => "m, cm or mm",
         Role::Psi => "rad or deg",
-        Role::YawRate | Role::OmegaL | Role::OmegaR | Role::CmdL | Role::CmdR => {
-            "rad/s, deg/s or rpm"
+        Role::YawRate => "rad/s, deg/s or rpm",
+        Role::OmegaL | Role::OmegaR | Role::CmdL | Role::CmdR => {
+            "rad/s, deg/s or rpm; m/s, cm/s, mm/s or km/h for a surface speed"
         }
         Role::Lat | Role::Lon => "deg",
         Role::Qx | Role::Qy | Role::Qz | Role::Qw => "no unit",
@@ -302,6 +309,7 @@ pub fn factor(role: Role, unit: &str) -> Result<f64, String> {
             Role::YawRate | Role::OmegaL | Role::OmegaR | Role::CmdL | Role::CmdR,
             Some(Unit::AngularSpeed(f)),
         ) => Some(f),
+        (Role::OmegaL | Role::OmegaR | Role::CmdL | Role::CmdR, Some(Unit::Speed(f))) => Some(f),
         (Role::Lat | Role::Lon, Some(Unit::Angle(f))) if (f - 1.0).abs() > 0.5 => Some(1.0),
         _ => None,
     };

@@ -34,6 +34,8 @@ pub fn without_held_poses(m: &Measurement) -> Option<Measurement> {
         yaw_rate: m.yaw_rate.as_ref().map(pick),
         omega: pair(&m.omega),
         commanded: pair(&m.commanded),
+        omega_kind: m.omega_kind,
+        commanded_kind: m.commanded_kind,
         lines: rows.iter().map(|&i| m.lines[i]).collect(),
         left_out_lines: m.left_out_lines.clone(),
         layout: m.layout,

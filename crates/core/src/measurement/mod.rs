@@ -10,7 +10,8 @@
 //!   turned into yaw `atan2(2 (w z + x y), 1 - 2 (y^2 + z^2))`, `twist.twist.angular.z`;
 //! - GPS fixes (`lat`, `lon` in degrees), projected to east-north metres about the first fix
 //!   ([`geo`]; the projection and its error over the log's extent are stated in the notes);
-//! - IMU yaw-rate columns, track or wheel speeds (rad/s, deg/s, rpm).
+//! - IMU yaw-rate columns, track or wheel speeds (rad/s, deg/s, rpm; or surface speeds in m/s,
+//!   cm/s, mm/s, km/h, [`SpeedKind::Surface`]).
 //!
 //! Absolute times (epoch seconds or nanoseconds) are made relative to the first row; other
 //! times are kept as logged. Headings are
@@ -58,10 +59,16 @@ pub struct Measurement {
     pub psi: Option<Vec<f64>>,
     /// Yaw rate per row, rad/s, where the log has one.
     pub yaw_rate: Option<Vec<f64>>,
-    /// Left and right track or wheel speeds per row, rad/s, where the log has them.
+    /// Left and right track or wheel speeds per row, where the log has them: rad/s, or m/s
+    /// where `omega_kind` says so ([`Measurement::sprocket_speeds`] gives them in rad/s).
     pub omega: Option<(Vec<f64>, Vec<f64>)>,
-    /// Left and right commanded track or wheel speeds per row, rad/s, where the log has them.
+    /// How `omega` is given.
+    pub omega_kind: SpeedKind,
+    /// Left and right commanded track or wheel speeds per row, where the log has them: rad/s,
+    /// or m/s where `commanded_kind` says so.
     pub commanded: Option<(Vec<f64>, Vec<f64>)>,
+    /// How `commanded` is given.
+    pub commanded_kind: SpeedKind,
     /// File line of each row.
     pub lines: Vec<usize>,
     /// File lines of the rows left out for a missing value (empty, `NaN`, `NA`, `null`) in a
@@ -71,6 +78,42 @@ pub struct Measurement {
     pub layout: Layout,
     /// How the log was read (columns, units, offsets, projection and its error), for the user.
     pub notes: Vec<String>,
+}
+
+/// How a log gives its wheel or track speeds.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum SpeedKind {
+    /// Angular speeds of the sprockets or wheels, rad/s.
+    #[default]
+    Angular,
+    /// Surface speeds of the tracks' belts or the wheels' rims, m/s (a unit of speed in the
+    /// header: `v_l [m/s]`): a run is driven by them divided by the sprocket radius.
+    Surface,
+}
+
+impl Measurement {
+    /// The measured left and right speeds (with `commanded`, the commanded ones) as sprocket
+    /// speeds in rad/s: as logged, or surface speeds divided by `sprocket_radius_m`; `None`
+    /// where the log has none.
+    pub fn sprocket_speeds(
+        &self,
+        commanded: bool,
+        sprocket_radius_m: f64,
+    ) -> Option<(Vec<f64>, Vec<f64>)> {
+        let (pair, kind) = if commanded {
+            (&self.commanded, self.commanded_kind)
+        } else {
+            (&self.omega, self.omega_kind)
+        };
+        let (l, r) = pair.as_ref()?;
+        Some(match kind {
+            SpeedKind::Angular => (l.clone(), r.clone()),
+            SpeedKind::Surface => {
+                let to = |v: &Vec<f64>| v.iter().map(|x| x / sprocket_radius_m).collect();
+                (to(l), to(r))
+            }
+        })
+    }
 }
 
 /// Why a log could not be read.

@@ -275,6 +275,8 @@ mod tests {
             yaw_rate: None,
             omega: None,
             commanded: None,
+            omega_kind: Default::default(),
+            commanded_kind: Default::default(),
             layout: super::super::Layout::Plain,
             notes: Vec::new(),
         }

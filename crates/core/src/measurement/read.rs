@@ -4,8 +4,8 @@
 use alloc::{borrow::Cow, format, string::String, vec::Vec};
 
 use super::{
-    columns::{factor, name_and_unit, role_of, ColumnChoice, Role, ROLES},
-    Layout, Measurement, ReadError,
+    columns::{factor, name_and_unit, parse_unit, role_of, ColumnChoice, Role, Unit, ROLES},
+    Layout, Measurement, ReadError, SpeedKind,
 };
 use crate::text_table::{data_lines, detect_delimiter, quote, split, Delimiter, Line};
 use rows::{gps_positions, heading, parse_rows, times};
@@ -100,18 +100,58 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
         (Some(l), Some(r)) => Some((l, r)),
         _ => None,
     };
+    let omega_kind = speed_kind(wanted, Role::OmegaL, Role::OmegaR, header.number)?;
+    let commanded_kind = speed_kind(wanted, Role::CmdL, Role::CmdR, header.number)?;
+    for (kind, what) in [(omega_kind, "w_l, w_r"), (commanded_kind, "cmd_l, cmd_r")] {
+        if kind == SpeedKind::Surface {
+            notes.push(format!(
+                "{what} are surface speeds (m/s): a run is driven by them divided by its sprocket radius r"
+            ));
+        }
+    }
     notes.insert(0, read_note(path.len(), chosen.layout, wanted));
     Ok(Measurement {
         path,
         psi,
         yaw_rate: scaled(Role::YawRate),
         omega: pair(Role::OmegaL, Role::OmegaR),
+        omega_kind,
         commanded: pair(Role::CmdL, Role::CmdR),
+        commanded_kind,
         lines: line_nos,
         left_out_lines: left_out,
         layout: chosen.layout,
         notes,
     })
+}
+
+/// How the left and right speed columns of roles `l` and `r` are given (by their units); both
+/// must be angular or both surface speeds.
+fn speed_kind(
+    wanted: &[Col],
+    l: Role,
+    r: Role,
+    header_line: usize,
+) -> Result<SpeedKind, ReadError> {
+    let kind = |role: Role| {
+        col_of(wanted, role).map(|k| match parse_unit(&wanted[k].unit) {
+            Some(Unit::Speed(_)) => SpeedKind::Surface,
+            _ => SpeedKind::Angular,
+        })
+    };
+    match (kind(l), kind(r)) {
+        (Some(a), Some(b)) if a != b => Err(at(
+            header_line,
+            None,
+            format!(
+                "{} and {} must both be angular speeds (rad/s, deg/s, rpm) or both surface speeds (m/s)",
+                l.key(),
+                r.key()
+            ),
+        )),
+        (Some(a), _) => Ok(a),
+        _ => Ok(SpeedKind::Angular),
+    }
 }
 
 /// What the reader says of the rows left out for a missing value, at file lines `lines`

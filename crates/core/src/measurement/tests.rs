@@ -104,6 +104,47 @@ fn imu_yaw_rate_and_track_speeds() {
 }
 
 #[test]
+fn track_surface_speeds_in_m_s_are_kept_and_turned_into_sprocket_speeds() {
+    use super::SpeedKind;
+    let m2 = ok("t,x,y,w_l [m/s],w_r [mm/s]\n0,0,0,0.3,450\n1,1,0,0.3,450\n");
+    assert_eq!(m2.omega_kind, SpeedKind::Surface);
+    // columns of other names, chosen (`--columns w_l=v_l,w_r=v_r`), their unit from the header
+    let choice = ColumnChoice {
+        picks: ["w_l", "w_r"]
+            .iter()
+            .zip(["v_l", "v_r"])
+            .map(|(k, c)| (String::from(*k), String::from(c), String::new()))
+            .collect(),
+        segment_by: None,
+    };
+    let m = read(
+        "t,x,y,v_l [km/h],v_r [km/h]\n0,0,0,1.08,1.62\n1,1,0,1.08,1.62\n",
+        &choice,
+    )
+    .unwrap();
+    assert_eq!(m.omega_kind, SpeedKind::Surface);
+    let (l, r) = m.sprocket_speeds(false, 0.15).unwrap();
+    assert!(
+        (l[0] - 2.0).abs() < 1e-12 && (r[0] - 3.0).abs() < 1e-12,
+        "{l:?} {r:?}"
+    );
+    assert!(m2.notes.iter().any(|n| n.contains("surface speeds (m/s)")));
+    let (l, r) = m2.sprocket_speeds(false, 0.15).unwrap();
+    assert!(
+        (l[0] - 2.0).abs() < 1e-12 && (r[1] - 3.0).abs() < 1e-12,
+        "{l:?} {r:?}"
+    );
+    // angular speeds are as logged whatever the radius
+    let a = ok("t,x,y,w_l,w_r\n0,0,0,2,3\n1,1,0,2,3\n");
+    assert_eq!(a.omega_kind, SpeedKind::Angular);
+    assert_eq!(a.sprocket_speeds(false, 0.15).unwrap().0, [2.0, 2.0]);
+    // one side angular and the other a surface speed: refused, naming both
+    let e = err("t,x,y,w_l [rad/s],w_r [m/s]\n0,0,0,2,0.3\n");
+    assert!(e.contains("w_l and w_r must both be"), "{e}");
+    assert!(err("t,x,y,gyro_z [m/s]\n0,0,0,1\n").contains("unit `m/s` does not fit"));
+}
+
+#[test]
 fn unknown_names_are_asked_for_and_choices_apply() {
     let text = "stamp_us;pos_east;pos_north\n0;0;0\n1000;1;2\n";
     match read(text, &ColumnChoice::default()) {

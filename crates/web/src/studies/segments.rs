@@ -87,7 +87,8 @@ impl SegmentStudy {
 
     /// Drive the runs as `drive` says (refused, nothing changed, if the log lacks its columns).
     pub fn set_drive(&mut self, drive: DriveFromLog) -> Result<(), String> {
-        drive.series(&self.segments[0].1)?;
+        // whether the log has the columns (the radius scales them and does not matter here)
+        drive.series(&self.segments[0].1, 1.0)?;
         self.drive = drive;
         self.figures = None;
         Ok(())
