@@ -10,3 +10,10 @@ pub mod follow;
 pub mod path_fit;
 pub mod segments;
 pub mod slip;
+
+/// The name a study's export is saved under: the loaded file's name with `suffix` in place of
+/// its extension (`windows.csv` and `-segments.csv` give `windows-segments.csv`).
+pub fn export_file_name(source: &str, suffix: &str) -> String {
+    let stem = source.rsplit_once('.').map_or(source, |(s, _)| s);
+    format!("{stem}{suffix}")
+}

@@ -180,11 +180,7 @@ impl SegmentStudy {
     /// The file name the figures are exported under: the log's name with `-segments.csv`
     /// in place of its extension.
     pub fn figures_file_name(&self) -> String {
-        let stem = self
-            .name
-            .rsplit_once('.')
-            .map_or(self.name.as_str(), |(s, _)| s);
-        format!("{stem}-segments.csv")
+        super::export_file_name(&self.name, "-segments.csv")
     }
 
     /// The summary of the figures computed so far.

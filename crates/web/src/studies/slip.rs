@@ -96,11 +96,7 @@ impl SlipStudy {
     /// The file name the prediction is exported under: the table's name with
     /// `-prediction.csv` in place of its extension.
     pub fn prediction_file_name(&self) -> String {
-        let stem = self
-            .name
-            .rsplit_once('.')
-            .map_or(self.name.as_str(), |(s, _)| s);
-        format!("{stem}-prediction.csv")
+        super::export_file_name(&self.name, "-prediction.csv")
     }
 
     /// RMS errors of a prediction against the table (`None` without steady states).
