@@ -84,6 +84,23 @@ impl Role {
         }
     }
 
+    /// The unit texts a column of this role accepts, the SI one first: the one list behind the
+    /// readers' messages ([`factor`]) and the app's column picker. Every text here parses with
+    /// [`parse_unit`] to a kind [`factor`] takes for the role; an empty list means no unit.
+    pub fn units(self) -> &'static [&'static str] {
+        match self {
+            Role::Time | Role::StampSec | Role::StampNanosec => &["s", "ms", "us", "ns"],
+            Role::X | Role::Y => &["m", "cm", "mm", "km"],
+            Role::Psi => &["rad", "deg"],
+            Role::YawRate => &["rad/s", "deg/s", "rpm"],
+            Role::OmegaL | Role::OmegaR | Role::CmdL | Role::CmdR => {
+                &["rad/s", "deg/s", "rpm", "m/s", "cm/s", "mm/s", "km/h"]
+            }
+            Role::Lat | Role::Lon => &["deg"],
+            Role::Qx | Role::Qy | Role::Qz | Role::Qw => &[],
+        }
+    }
+
     /// The role of a `--columns` key.
     pub fn from_key(k: &str) -> Option<Role> {
         ROLES.iter().copied().find(|r| r.key() == k)
@@ -283,16 +300,10 @@ pub fn parse_unit(u: &str) -> Option<Unit> {
 
 /// The SI factor of `unit` for a column of `role`, or a message saying what fits.
 pub fn factor(role: Role, unit: &str) -> Result<f64, String> {
-    let expected = match role {
-        Role::Time | Role::StampSec | Role::StampNanosec => "s, ms, us or ns",
-        Role::X | Role::Y => "m, cm or mm",
-        Role::Psi => "rad or deg",
-        Role::YawRate => "rad/s, deg/s or rpm",
-        Role::OmegaL | Role::OmegaR | Role::CmdL | Role::CmdR => {
-            "rad/s, deg/s or rpm; m/s, cm/s, mm/s or km/h for a surface speed"
-        }
-        Role::Lat | Role::Lon => "deg",
-        Role::Qx | Role::Qy | Role::Qz | Role::Qw => "no unit",
+    let expected = match role.units() {
+        [] => String::from("no unit"),
+        [one] => String::from(*one),
+        [init @ .., last] => format!("{} or {last}", init.join(", ")),
     };
     if unit.is_empty() {
         return Ok(match role {
@@ -302,7 +313,7 @@ pub fn factor(role: Role, unit: &str) -> Result<f64, String> {
     }
     let got = parse_unit(unit);
     let f = match (role, got) {
-        (Role::Time | Role::StampSec, Some(Unit::Time(f))) => Some(f),
+        (Role::Time | Role::StampSec | Role::StampNanosec, Some(Unit::Time(f))) => Some(f),
         (Role::X | Role::Y, Some(Unit::Length(f))) => Some(f),
         (Role::Psi, Some(Unit::Angle(f))) => Some(f),
         (

@@ -4,7 +4,7 @@
 //! [`read`] takes the text of a delimited file ([`crate::text_table`]: comma, semicolon, tab or
 //! whitespace; BOM, CRLF, `#` comments, quoted cells, decimal commas outside comma files) and
 //! finds by name ([`columns`]) time, position, heading and speeds, with units in the header:
-//! - plain `t,x,y[,psi]` logs (time s, ms, us, ns; length m, cm, mm; angle rad, deg);
+//! - plain `t,x,y[,psi]` logs (time s, ms, us, ns; length m, cm, mm, km; angle rad, deg);
 //! - ROS odometry exports (`rostopic echo -p`, rosbag-to-CSV, ROS 2 split stamps): the header
 //!   stamp (nanoseconds since the epoch), `pose.pose.position.x/y`, the orientation quaternion
 //!   turned into yaw `atan2(2 (w z + x y), 1 - 2 (y^2 + z^2))`, `twist.twist.angular.z`;

@@ -33,6 +33,27 @@ fn units_in_the_header() {
 }
 
 #[test]
+fn every_role_takes_the_units_it_lists_and_names_them_when_refused() {
+    use super::columns::{factor, parse_unit, ROLES};
+    for role in ROLES {
+        for u in role.units() {
+            assert!(parse_unit(u).is_some(), "{u} for {}", role.key());
+            let f = factor(role, u).unwrap_or_else(|e| panic!("{e}"));
+            assert!(f > 0.0 && f.is_finite(), "{u} for {}", role.key());
+        }
+        let e = factor(role, "furlong").unwrap_err();
+        for u in role.units() {
+            assert!(e.contains(u), "{e} lists {u}");
+        }
+    }
+    // the first unit is the SI one (factor 1), where the role has units
+    for role in ROLES.iter().filter(|r| !r.units().is_empty()) {
+        assert_eq!(factor(*role, role.units()[0]), Ok(1.0), "{}", role.key());
+    }
+    assert!(err("t,x,y,gyro_z [m/s]\n0,0,0,1\n").contains("(use rad/s, deg/s or rpm)"));
+}
+
+#[test]
 fn epoch_stamps_become_relative() {
     let m = ok("timestamp,x,y\n1734180000.25,0,0\n1734180000.75,1,0\n");
     assert!((m.path[1][0] - 0.5).abs() < 1e-6);

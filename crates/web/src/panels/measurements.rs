@@ -2,6 +2,7 @@
 //! for logs whose columns are not recognised by name.
 
 use egui::RichText;
+use tracksim_core::measurement::columns::Role;
 
 use crate::{palette, session::Session};
 
@@ -10,10 +11,13 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
     use tracksim_core::measurement::placement::Placement;
     ui.heading("Measured runs");
     ui.label(
-        RichText::new(
-            "Open CSV… or drop a file on the page: t,x,y[,psi] logs (units in the header: s/ms/us/ns, m/cm/mm, rad/deg), \
+        RichText::new(format!(
+            "Open CSV… or drop a file on the page: t,x,y[,psi] logs (units in the header: {}, {}, {}), \
              ROS odometry exports, GPS lat/lon (projected to metres), IMU yaw rate, w_l/w_r.",
-        )
+            Role::Time.units().join("/"),
+            Role::X.units().join("/"),
+            Role::Psi.units().join("/"),
+        ))
         .small(),
     );
     column_picker(ui, session);
@@ -126,11 +130,8 @@ fn column_picker(ui: &mut egui::Ui, session: &mut Session) {
             ))
             .strong(),
         );
-        for (role, units) in [
-            ("t", &["s", "ms", "us", "ns"][..]),
-            ("x", &["m", "cm", "mm"][..]),
-            ("y", &["m", "cm", "mm"][..]),
-        ] {
+        for r in [Role::Time, Role::X, Role::Y] {
+            let (role, units) = (r.key(), r.units());
             let (mut col, mut unit) = p
                 .choice
                 .picks
