@@ -7,6 +7,7 @@ mod controls;
 mod demos;
 mod lesson_claims;
 mod lessons;
+mod measured;
 mod tabs;
 mod views;
 

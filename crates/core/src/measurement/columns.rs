@@ -84,6 +84,26 @@ impl Role {
         }
     }
 
+    /// What a column of this role holds, in a few words, for a user naming the columns.
+    pub fn meaning(self) -> &'static str {
+        match self {
+            Role::Time => "time",
+            Role::StampSec => "stamp, whole seconds",
+            Role::StampNanosec => "stamp, nanoseconds",
+            Role::X => "x (east)",
+            Role::Y => "y (north)",
+            Role::Psi => "heading",
+            Role::Qx | Role::Qy | Role::Qz | Role::Qw => "orientation quaternion",
+            Role::YawRate => "yaw rate",
+            Role::OmegaL => "left speed",
+            Role::OmegaR => "right speed",
+            Role::CmdL => "left command",
+            Role::CmdR => "right command",
+            Role::Lat => "latitude",
+            Role::Lon => "longitude",
+        }
+    }
+
     /// The unit texts a column of this role accepts, the SI one first: the one list behind the
     /// readers' messages ([`factor`]) and the app's column picker. Every text here parses with
     /// [`parse_unit`] to a kind [`factor`] takes for the role; an empty list means no unit.

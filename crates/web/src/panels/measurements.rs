@@ -2,9 +2,12 @@
 //! for logs whose columns are not recognised by name.
 
 use egui::RichText;
-use tracksim_core::measurement::columns::Role;
+use tracksim_core::measurement::columns::{name_and_unit, Role};
 
-use crate::{palette, session::Session};
+use crate::{
+    palette,
+    session::{PendingColumns, Session},
+};
 
 /// Draw the panel.
 pub fn show(ui: &mut egui::Ui, session: &mut Session) {
@@ -115,7 +118,8 @@ pub fn figures(o: &crate::session::Overlay) -> String {
 }
 
 /// Ask which columns of a log are time, x and y (and their units) when their names are not
-/// recognised; the choice is remembered for logs with the same header.
+/// recognised, and optionally which hold the heading and the speeds; the choice is remembered for
+/// logs with the same header.
 fn column_picker(ui: &mut egui::Ui, session: &mut Session) {
     let Some(mut p) = session.pending_columns().cloned() else {
         return;
@@ -130,45 +134,24 @@ fn column_picker(ui: &mut egui::Ui, session: &mut Session) {
             ))
             .strong(),
         );
-        for r in [Role::Time, Role::X, Role::Y] {
-            let (role, units) = (r.key(), r.units());
-            let (mut col, mut unit) = p
-                .choice
-                .picks
-                .iter()
-                .find(|q| q.0 == role)
-                .map(|q| (q.1.clone(), q.2.clone()))
-                .unwrap_or_default();
-            ui.horizontal(|ui| {
-                ui.label(format!("{role}:"));
-                egui::ComboBox::from_id_salt(format!("pick-{role}"))
-                    .selected_text(if col.is_empty() {
-                        "(choose)"
-                    } else {
-                        col.as_str()
-                    })
-                    .show_ui(ui, |ui| {
-                        for h in &p.header {
-                            ui.selectable_value(&mut col, h.clone(), h.as_str());
-                        }
-                    });
-                egui::ComboBox::from_id_salt(format!("unit-{role}"))
-                    .selected_text(if unit.is_empty() {
-                        units[0]
-                    } else {
-                        unit.as_str()
-                    })
-                    .show_ui(ui, |ui| {
-                        for u in units {
-                            ui.selectable_value(&mut unit, u.to_string(), *u);
+        egui::Grid::new("pick-required")
+            .min_col_width(LABEL_WIDTH)
+            .show(ui, |ui| {
+                for role in [Role::Time, Role::X, Role::Y] {
+                    pick_row(ui, &mut p, role, "(choose)");
+                }
+            });
+        egui::CollapsingHeader::new("Heading and speeds (optional)")
+            .id_salt("pick-optional")
+            .show(ui, |ui| {
+                egui::Grid::new("pick-optional-grid")
+                    .min_col_width(LABEL_WIDTH - ui.spacing().indent)
+                    .show(ui, |ui| {
+                        for role in OPTIONAL_ROLES {
+                            pick_row(ui, &mut p, role, "(by its name)");
                         }
                     });
             });
-            p.choice.picks.retain(|q| q.0 != role);
-            if !col.is_empty() {
-                p.choice.picks.push((role.into(), col, unit));
-            }
-        }
         ui.horizontal(|ui| {
             load = ui.button("Load with these columns").clicked();
             cancel = ui.button("Cancel").clicked();
@@ -181,5 +164,75 @@ fn column_picker(ui: &mut egui::Ui, session: &mut Session) {
         let _ = s.load_csv_with(&p.name.clone(), &p.text.clone(), &p.choice);
     } else {
         s.choose_columns(p.choice);
+    }
+}
+
+/// The columns the picker offers beside time and position: where their names are not the
+/// reader's, a log's heading and speeds can be named here as `--columns` names them.
+const OPTIONAL_ROLES: [Role; 6] = [
+    Role::Psi,
+    Role::YawRate,
+    Role::OmegaL,
+    Role::OmegaR,
+    Role::CmdL,
+    Role::CmdR,
+];
+
+/// The picker's column widths, points: the role, the column's name, its unit (the three fit the
+/// side panel's narrowest width).
+const LABEL_WIDTH: f32 = 80.0;
+/// see [`LABEL_WIDTH`]
+const COLUMN_WIDTH: f32 = 100.0;
+/// see [`LABEL_WIDTH`]
+const UNIT_WIDTH: f32 = 50.0;
+
+/// One row of the picker (a row of its grid): the column of `role` among the header's and its unit among those the
+/// core accepts for it ([`Role::units`]); `none` is the text while no column is picked.
+fn pick_row(ui: &mut egui::Ui, p: &mut PendingColumns, role: Role, none: &str) {
+    let (key, units) = (role.key(), role.units());
+    let (mut col, mut unit) = p
+        .choice
+        .picks
+        .iter()
+        .find(|q| q.0 == key)
+        .map(|q| (q.1.clone(), q.2.clone()))
+        .unwrap_or_default();
+    {
+        let label = ui
+            .label(format!("{}:", role.meaning()))
+            .on_hover_text(format!("`{key}=COLUMN:UNIT` in --columns"));
+        egui::ComboBox::from_id_salt(format!("pick-{key}"))
+            .width(COLUMN_WIDTH)
+            .selected_text(if col.is_empty() { none } else { col.as_str() })
+            .show_ui(ui, |ui| {
+                ui.selectable_value(&mut col, String::new(), none);
+                for h in &p.header {
+                    ui.selectable_value(&mut col, h.clone(), h.as_str());
+                }
+            })
+            .response
+            .labelled_by(label.id);
+        // no unit chosen reads the header's (`x [cm]`), or SI where it has none
+        let header_unit = name_and_unit(&col).1;
+        let shown = match (unit.is_empty(), header_unit.is_empty()) {
+            (false, _) => unit.clone(),
+            (true, false) => header_unit,
+            (true, true) => units[0].to_string(),
+        };
+        egui::ComboBox::from_id_salt(format!("unit-{key}"))
+            .width(UNIT_WIDTH)
+            .selected_text(shown)
+            .show_ui(ui, |ui| {
+                for u in units {
+                    ui.selectable_value(&mut unit, u.to_string(), *u);
+                }
+            })
+            .response
+            .accessible_name(format!("{key} unit"));
+        ui.end_row();
+    }
+    p.choice.picks.retain(|q| q.0 != key);
+    if !col.is_empty() {
+        p.choice.picks.push((key.into(), col, unit));
     }
 }

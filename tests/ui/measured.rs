@@ -1,0 +1,66 @@
+//! The measured-runs panel: a log whose columns are not named as the reader knows them.
+
+use egui_kittest::kittest::By;
+
+use super::*;
+
+/// A log with German column names: time in ms, east and north in metres, the wheel speeds in rpm.
+const LOG: &str = "zeit [ms];ost;nord;links [rpm];rechts [rpm]\n\
+                   0;0;0;60;60\n\
+                   500;0.2;0;60;60\n\
+                   1000;0.4;0.01;60;66\n";
+
+#[test]
+fn a_log_with_unknown_names_is_read_by_the_columns_picked_for_it() {
+    let mut a = app("paper-a-right-turn");
+    a.show_timing = false;
+    let mut h = gpu_harness(a, (1280.0, 1300.0));
+    h.run();
+    h.state().inbox.borrow_mut().push(Incoming {
+        kind: FileKind::Measured,
+        name: "robot.csv".into(),
+        text: Ok(LOG.into()),
+    });
+    h.run();
+    h.get_by_label("Which columns of robot.csv are time and position?");
+    assert!(h.state().session.borrow().pending_columns().is_some());
+    // time, x and y are asked for; the heading and speeds wait under their header
+    assert!(h
+        .query_by_label_contains("w_l (left track or wheel speed)")
+        .is_none());
+    h.get_by_label("Heading and speeds (optional)").click();
+    h.run();
+    h.get_by_label("left speed:");
+    // the choice as the picker's rows make it: the units of the header, or those picked
+    let choice = tracksim_core::measurement::columns::ColumnChoice::parse(
+        "t=zeit [ms],x=ost,y=nord:cm,w_l=links [rpm],w_r=rechts [rpm]",
+    )
+    .unwrap();
+    h.state().session.borrow_mut().choose_columns(choice);
+    h.run();
+    // the unit shown for a column picked without one is its header's
+    for (label, value) in [
+        ("time:", "zeit [ms]"),
+        ("t unit", "ms"),
+        ("y unit", "cm"),
+        ("left speed:", "links [rpm]"),
+        ("w_r unit", "rpm"),
+        ("psi unit", "rad"),
+    ] {
+        h.get(By::new().label(label).value(value));
+    }
+    h.snapshot("column_picker");
+    h.get_by_label("Load with these columns").click();
+    h.run();
+    let s = h.state().session.borrow();
+    assert!(s.pending_columns().is_none());
+    let o = &s.overlays()[0].measured;
+    let p = o.raw.path[2];
+    assert!(
+        p[0] == 1.0 && p[1] == 0.4 && (p[2] - 1e-4).abs() < 1e-15,
+        "{p:?}"
+    );
+    let (wl, wr) = o.omega.as_ref().expect("the wheel speeds were read");
+    let rpm = 2.0 * std::f64::consts::PI / 60.0;
+    assert!((wl[0] - 60.0 * rpm).abs() < 1e-12 && (wr[2] - 66.0 * rpm).abs() < 1e-12);
+}
