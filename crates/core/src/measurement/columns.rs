@@ -148,6 +148,11 @@ pub const ROLES: [Role; 17] = [
     Role::Lon,
 ];
 
+/// Every role's key ([`Role::key`]), comma-separated, for messages.
+fn role_keys() -> String {
+    ROLES.map(Role::key).join(", ")
+}
+
 /// Names recognised for each role (after lower-casing, dropping a leading `%` and `field.`, and
 /// removing the unit). Dotted names (ROS exports) also match by their last parts:
 /// `field.pose.pose.position.x` matches `position.x`.
@@ -373,15 +378,17 @@ impl ColumnChoice {
         for part in spec.split(',').map(str::trim).filter(|p| !p.is_empty()) {
             let (k, v) = part.split_once('=').ok_or_else(|| {
                 format!(
-                    "`{}`: expected ROLE=COLUMN (roles: t, x, y, psi, yaw_rate, w_l, w_r, cmd_l, cmd_r, lat, lon)",
-                    crate::text_table::quote(part)
+                    "`{}`: expected ROLE=COLUMN (roles: {})",
+                    crate::text_table::quote(part),
+                    role_keys()
                 )
             })?;
             let k = k.trim();
             if Role::from_key(k).is_none() {
                 return Err(format!(
-                    "`{}` is not a column role (roles: t, x, y, psi, yaw_rate, w_l, w_r, cmd_l, cmd_r, lat, lon, qx, qy, qz, qw)",
-                    crate::text_table::quote(k)
+                    "`{}` is not a column role (roles: {})",
+                    crate::text_table::quote(k),
+                    role_keys()
                 ));
             }
             if picks.iter().any(|p| p.0 == k) {

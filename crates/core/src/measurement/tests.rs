@@ -51,6 +51,13 @@ fn every_role_takes_the_units_it_lists_and_names_them_when_refused() {
         assert_eq!(factor(*role, role.units()[0]), Ok(1.0), "{}", role.key());
     }
     assert!(err("t,x,y,gyro_z [m/s]\n0,0,0,1\n").contains("(use rad/s, deg/s or rpm)"));
+    // a role that is not one, or a pick without `=`: the message lists every role's key
+    for spec in ["speed=v", "t"] {
+        let e = ColumnChoice::parse(spec).unwrap_err();
+        for role in ROLES {
+            assert!(e.contains(role.key()), "{e} lists {}", role.key());
+        }
+    }
 }
 
 #[test]
