@@ -36,11 +36,7 @@ fn a_bad_csv_shows_its_error_and_keeps_the_old_overlay() {
     let mut h = harness(app("paper-a-right-turn"), (1280.0, 900.0));
     h.run();
     let load = |h: &mut Harness<'_, TracksimApp>, name: &str, text: &str| {
-        h.state().inbox.borrow_mut().push(Incoming {
-            kind: FileKind::Measured,
-            name: name.into(),
-            text: Ok(text.into()),
-        });
+        drop_file(h, FileKind::Measured, name, text);
         h.run();
     };
     load(

@@ -15,13 +15,13 @@ fn snapshot_a_ground_map_under_the_path() {
     }
     let mut h = gpu_harness(a, (1280.0, 800.0));
     h.run();
-    h.state().inbox.borrow_mut().push(Incoming {
-        kind: FileKind::Params,
-        name: "split.json".into(),
-        text: Ok(r#"{"regions": [{"name": "sand strip", "soil": "dry-sand",
-            "shape": {"rect": {"x0": -2, "y0": 0, "x1": 30, "y1": 3}}}]}"#
-            .into()),
-    });
+    drop_file(
+        &mut h,
+        FileKind::Params,
+        "split.json",
+        r#"{"regions": [{"name": "sand strip", "soil": "dry-sand",
+            "shape": {"rect": {"x0": -2, "y0": 0, "x1": 30, "y1": 3}}}]}"#,
+    );
     h.run();
     h.get_by_label_contains("Ground map: 1 region");
     let psi = h.state().session.borrow().end_point().unwrap().psi;
@@ -80,10 +80,7 @@ fn a_region_drawn_by_clicks_lays_sand_under_the_path() {
 
 #[test]
 fn follow_tab_follows_a_shape_and_clicks_add_waypoints() {
-    let mut a = app("paper-a-bytes-right-turn");
-    a.show_timing = false;
-    let mut h = gpu_harness(a, (1280.0, 1000.0));
-    h.run();
+    let mut h = snapshot_harness("paper-a-bytes-right-turn", (1280.0, 1000.0));
     h.get_by_label("Follow a path").click();
     h.run();
     h.get_by_label("figure of eight").click();
@@ -117,10 +114,7 @@ fn follow_tab_follows_a_shape_and_clicks_add_waypoints() {
 fn drive_with_keys_export_and_replay_to_the_bit() {
     // synthetic key presses drive paper A's vehicle live; the recorded bytes, replayed through
     // the core as a byte schedule, give the same run (equal digests)
-    let mut a = app("paper-a-bytes-right-turn");
-    a.show_timing = false;
-    let mut h = gpu_harness(a, (1280.0, 900.0));
-    h.run();
+    let mut h = snapshot_harness("paper-a-bytes-right-turn", (1280.0, 900.0));
     h.get_by_label("Drive").click();
     h.run();
     h.get_by_label("Start").click();

@@ -112,11 +112,7 @@ fn a_lesson_is_followed_with_the_buttons_and_a_teacher_s_own_file_loads() {
     mine.name = "My own lesson".into();
     mine.steps.truncate(1);
     let text = serde_json::to_string(&mine).unwrap();
-    h.state().inbox.borrow_mut().push(Incoming {
-        kind: FileKind::Params,
-        name: "mine.json".into(),
-        text: Ok(text),
-    });
+    drop_file(&mut h, FileKind::Params, "mine.json", text);
     h.run();
     assert_eq!(
         h.state().session.borrow().lesson().unwrap().lesson.name,
@@ -129,11 +125,12 @@ fn a_lesson_is_followed_with_the_buttons_and_a_teacher_s_own_file_loads() {
         .lesson_names()
         .contains(&"My own lesson".to_string()));
     mine.steps[0].control = "warp".into();
-    h.state().inbox.borrow_mut().push(Incoming {
-        kind: FileKind::Params,
-        name: "bad.json".into(),
-        text: Ok(serde_json::to_string(&mine).unwrap()),
-    });
+    drop_file(
+        &mut h,
+        FileKind::Params,
+        "bad.json",
+        serde_json::to_string(&mine).unwrap(),
+    );
     h.run();
     let e = h
         .state()

@@ -39,6 +39,30 @@ pub fn gpu_harness(app: TracksimApp, size: (f32, f32)) -> Harness<'static, Track
         .build_ui_state(|ui, app: &mut TracksimApp| app.show(ui), app)
 }
 
+/// A harness of `size` on a preset for image snapshots, its first frame run: rendered through
+/// wgpu, without the wall-clock timing figure (it would differ from run to run).
+pub fn snapshot_harness(preset: &str, size: (f32, f32)) -> Harness<'static, TracksimApp> {
+    let mut a = app(preset);
+    a.show_timing = false;
+    let mut h = gpu_harness(a, size);
+    h.run();
+    h
+}
+
+/// A file of `kind` handed to the app as a drop on the page or the file chooser hands it.
+pub fn drop_file(
+    h: &mut Harness<'_, TracksimApp>,
+    kind: FileKind,
+    name: &str,
+    text: impl Into<String>,
+) {
+    h.state().inbox.borrow_mut().push(Incoming {
+        kind,
+        name: name.into(),
+        text: Ok(text.into()),
+    });
+}
+
 /// The end point's Y of the run on screen.
 pub fn end_y(h: &Harness<'_, TracksimApp>) -> f64 {
     h.state().session.borrow().end_point().expect("a run").y

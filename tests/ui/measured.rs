@@ -12,15 +12,8 @@ const LOG: &str = "zeit [ms];ost;nord;links [rpm];rechts [rpm]\n\
 
 #[test]
 fn a_log_with_unknown_names_is_read_by_the_columns_picked_for_it() {
-    let mut a = app("paper-a-right-turn");
-    a.show_timing = false;
-    let mut h = gpu_harness(a, (1280.0, 1300.0));
-    h.run();
-    h.state().inbox.borrow_mut().push(Incoming {
-        kind: FileKind::Measured,
-        name: "robot.csv".into(),
-        text: Ok(LOG.into()),
-    });
+    let mut h = snapshot_harness("paper-a-right-turn", (1280.0, 1300.0));
+    drop_file(&mut h, FileKind::Measured, "robot.csv", LOG);
     h.run();
     h.get_by_label("Which columns of robot.csv are time and position?");
     assert!(h.state().session.borrow().pending_columns().is_some());

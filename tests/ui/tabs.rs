@@ -20,10 +20,7 @@ fn measured_right_turn() -> String {
 }
 
 fn every_tab_at(width: f32, height: f32) {
-    let mut a = app("paper-a-right-turn");
-    a.show_timing = false;
-    let mut h = gpu_harness(a, (width, height));
-    h.run();
+    let mut h = snapshot_harness("paper-a-right-turn", (width, height));
     h.state()
         .session
         .borrow_mut()

@@ -4,10 +4,7 @@ use super::*;
 
 #[test]
 fn snapshot_main_screen_and_time_series() {
-    let mut a = app("paper-a-right-turn");
-    a.show_timing = false; // a wall-clock figure would differ from run to run
-    let mut h = gpu_harness(a, (1280.0, 800.0));
-    h.run();
+    let mut h = snapshot_harness("paper-a-right-turn", (1280.0, 800.0));
     h.state().session.borrow_mut().set_playback_t(6.0);
     h.run();
     h.snapshot("main_screen");
@@ -88,11 +85,7 @@ fn a_slip_table_of_motor_speeds_follows_the_gear_ratio() {
         .lines()
         .map(|l| l.split(',').take(5).collect::<Vec<_>>().join(",") + "\n")
         .collect();
-    h.state().inbox.borrow_mut().push(Incoming {
-        kind: FileKind::Measured,
-        name: "motor-speeds.csv".into(),
-        text: Ok(motor),
-    });
+    drop_file(&mut h, FileKind::Measured, "motor-speeds.csv", motor);
     h.run();
     h.get_by_label_contains("motor-speeds.csv: 135 rows");
     h.get_by_label_contains("divided by the gear ratio N = 20.6");
@@ -107,15 +100,13 @@ fn a_slip_table_of_motor_speeds_follows_the_gear_ratio() {
 fn slip_tab_loads_a_table_fits_and_applies() {
     // the real robot's slip table, dropped on the app: the slip view opens with the measured and
     // predicted points; a fit of two keys runs across frames and applies to the sliders
-    let mut a = app("maxxii-indoor-turn");
-    a.show_timing = false;
-    let mut h = gpu_harness(a, (1280.0, 1100.0));
-    h.run();
-    h.state().inbox.borrow_mut().push(Incoming {
-        kind: FileKind::Measured,
-        name: "slip-train.csv".into(),
-        text: Ok(include_str!("../../data/maxxii-indoor/slip-train.csv").into()),
-    });
+    let mut h = snapshot_harness("maxxii-indoor-turn", (1280.0, 1100.0));
+    drop_file(
+        &mut h,
+        FileKind::Measured,
+        "slip-train.csv",
+        include_str!("../../data/maxxii-indoor/slip-train.csv"),
+    );
     h.run();
     assert_eq!(h.state().session.borrow().ui().tab, Tab::Slip);
     h.get_by_label_contains("slip-train.csv: 135 rows");
@@ -194,10 +185,7 @@ fn slip_tab_loads_a_table_fits_and_applies() {
 fn snapshot_phone_and_pivot_turn_footprints() {
     // a phone, 390 points wide: the top bar is compact, the controls fold, and the X-Y plot fits
     // the width; paper B's pivot turn shows its rotation as footprints
-    let mut a = app("paper-b-pivot-turn-v1");
-    a.show_timing = false;
-    let mut h = gpu_harness(a, (390.0, 844.0));
-    h.run();
+    let mut h = snapshot_harness("paper-b-pivot-turn-v1", (390.0, 844.0));
     h.snapshot("phone_pivot_turn");
     let xy = h.state().session.borrow().ui_rect("xy-plot");
     let xy = xy.expect("the X-Y plot's rectangle is recorded");
@@ -211,10 +199,7 @@ fn snapshot_phone_and_pivot_turn_footprints() {
 fn snapshot_pinned_runs_beside_the_current_one() {
     // pin the right turn, soften the lateral friction: both paths (the pin dashed) and their
     // differences; the time series carry the pin too
-    let mut a = app("paper-a-right-turn");
-    a.show_timing = false;
-    let mut h = gpu_harness(a, (1280.0, 800.0));
-    h.run();
+    let mut h = snapshot_harness("paper-a-right-turn", (1280.0, 800.0));
     h.get_by_label("Pin this run").click();
     h.run();
     h.state()
@@ -263,11 +248,12 @@ fn segments_tab_opens_a_segmented_log_and_fits_all_segments() {
     // across frames, and a fit over all segments runs across frames and applies to the sliders
     let mut h = harness(app("warthog"), (1280.0, 1400.0));
     h.run();
-    h.state().inbox.borrow_mut().push(Incoming {
-        kind: FileKind::Measured,
-        name: "windows.csv".into(),
-        text: Ok(warthog_windows(4)),
-    });
+    drop_file(
+        &mut h,
+        FileKind::Measured,
+        "windows.csv",
+        warthog_windows(4),
+    );
     // the figures come in a few segments a frame
     h.run_steps(2);
     assert_eq!(h.state().session.borrow().ui().tab, Tab::Segments);
@@ -350,11 +336,12 @@ fn a_segmented_log_with_gaps_opens_and_says_what_was_left_out() {
     lines[45] = cells.join(",");
     let mut h = harness(app("warthog"), (1280.0, 1000.0));
     h.run();
-    h.state().inbox.borrow_mut().push(Incoming {
-        kind: FileKind::Measured,
-        name: "gaps.csv".into(),
-        text: Ok(lines.join("\n") + "\n"),
-    });
+    drop_file(
+        &mut h,
+        FileKind::Measured,
+        "gaps.csv",
+        lines.join("\n") + "\n",
+    );
     h.run_steps(2);
     h.get_by_label_contains("gaps.csv: 3 segments by `window`");
     h.get_by_label(
@@ -366,15 +353,13 @@ fn a_segmented_log_with_gaps_opens_and_says_what_was_left_out() {
 fn snapshot_a_segmented_log_on_a_phone() {
     // the Warthog's windows dropped on a phone: the segment list, the histogram and the chosen
     // segment's overlay fit its 390 points
-    let mut a = app("warthog");
-    a.show_timing = false;
-    let mut h = gpu_harness(a, (390.0, 844.0));
-    h.run();
-    h.state().inbox.borrow_mut().push(Incoming {
-        kind: FileKind::Measured,
-        name: "windows.csv".into(),
-        text: Ok(warthog_windows(6)),
-    });
+    let mut h = snapshot_harness("warthog", (390.0, 844.0));
+    drop_file(
+        &mut h,
+        FileKind::Measured,
+        "windows.csv",
+        warthog_windows(6),
+    );
     until_every_segments_figures(&mut h);
     h.get_by_label_contains("end error: median");
     h.snapshot("segments_phone");
