@@ -57,3 +57,34 @@ fn a_log_with_unknown_names_is_read_by_the_columns_picked_for_it() {
     let rpm = 2.0 * std::f64::consts::PI / 60.0;
     assert!((wl[0] - 60.0 * rpm).abs() < 1e-12 && (wr[2] - 66.0 * rpm).abs() < 1e-12);
 }
+
+#[test]
+fn a_segmented_log_with_unknown_names_is_asked_for_and_opens_split() {
+    let renamed = super::views::warthog_windows(3).replacen(
+        "t,cmd_left,cmd_right,meas_left,meas_right,x,y,yaw",
+        "zeit,soll_l,soll_r,links,rechts,ost,nord,gier",
+        1,
+    );
+    let mut h = harness(app("warthog"), (1280.0, 1300.0));
+    h.run();
+    drop_file(&mut h, FileKind::Measured, "fenster.csv", renamed);
+    h.run();
+    h.get_by_label("Which columns of fenster.csv are time and position?");
+    h.get_by_label("a log of many runs, split by `window`");
+    let mut choice = tracksim_core::measurement::columns::ColumnChoice::parse(
+        "t=zeit,x=ost,y=nord,psi=gier,w_l=links,w_r=rechts",
+    )
+    .unwrap();
+    choice.segment_by = h
+        .state()
+        .session
+        .borrow()
+        .pending_columns()
+        .and_then(|p| p.choice.segment_by.clone());
+    h.state().session.borrow_mut().choose_columns(choice);
+    h.run();
+    h.get_by_label("Load with these columns").click();
+    h.run();
+    assert_eq!(h.state().session.borrow().ui().tab, Tab::Segments);
+    h.get_by_label_contains("fenster.csv: 3 segments by `window`");
+}

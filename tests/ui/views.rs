@@ -217,7 +217,7 @@ fn snapshot_pinned_runs_beside_the_current_one() {
 }
 
 /// The first `n` windows of the Warthog's training log (its header and their rows).
-fn warthog_windows(n: usize) -> String {
+pub fn warthog_windows(n: usize) -> String {
     let text = include_str!("../../data/warthog-drive/windows-train.csv");
     text.lines()
         .take(1 + 40 * n)

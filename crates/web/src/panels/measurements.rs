@@ -134,6 +134,9 @@ fn column_picker(ui: &mut egui::Ui, session: &mut Session) {
             ))
             .strong(),
         );
+        if let Some(c) = p.choice.segment_by.as_deref().filter(|c| !c.is_empty()) {
+            ui.label(RichText::new(format!("a log of many runs, split by `{c}`")).small());
+        }
         egui::Grid::new("pick-required")
             .min_col_width(LABEL_WIDTH)
             .show(ui, |ui| {

@@ -59,31 +59,20 @@ impl Session {
         text: &str,
         columns: &tracksim_core::measurement::columns::ColumnChoice,
     ) -> Result<(), SessionError> {
+        if let Some(column) = columns.segment_by.as_deref().filter(|c| !c.is_empty()) {
+            return self.read_segmented(name, text, columns, column);
+        }
         match Measured::read(name, text, columns) {
             Err(tracksim_core::measurement::ReadError::MissingColumns {
                 missing, header, ..
-            }) => {
-                let e = SessionError::File(format!(
-                    "{name}: no column recognised as {}: choose them below",
-                    missing.join(", ")
-                ));
-                self.logs.pending_columns = Some(PendingColumns {
-                    name: name.into(),
-                    text: text.into(),
-                    header,
-                    choice: columns.clone(),
-                });
-                self.fail(e)
-            }
+            }) => self.ask_for_columns(name, text, header, columns, &missing),
             Err(e) => {
                 let e = SessionError::File(format!("{name}: {e}"));
                 self.fail(e)
             }
             Ok(m) => {
                 if !columns.picks.is_empty() {
-                    let sig = header_signature(text);
-                    self.logs.column_memory.retain(|(h, _)| *h != sig);
-                    self.logs.column_memory.push((sig, columns.clone()));
+                    self.remember_columns(text, columns);
                 }
                 self.logs.pending_columns = None;
                 let big = m.path.len() + self.overlay_points() > DEFER_ERRORS_ABOVE_POINTS;
@@ -104,6 +93,40 @@ impl Session {
                 Ok(())
             }
         }
+    }
+
+    /// Keep a log waiting for the user to name the columns the reader did not find (`missing`),
+    /// with the choice so far; the message says so.
+    pub(super) fn ask_for_columns(
+        &mut self,
+        name: &str,
+        text: &str,
+        header: Vec<String>,
+        columns: &tracksim_core::measurement::columns::ColumnChoice,
+        missing: &[&str],
+    ) -> Result<(), SessionError> {
+        let e = SessionError::File(format!(
+            "{name}: no column recognised as {}: choose them below",
+            missing.join(", ")
+        ));
+        self.logs.pending_columns = Some(PendingColumns {
+            name: name.into(),
+            text: text.into(),
+            header,
+            choice: columns.clone(),
+        });
+        self.fail(e)
+    }
+
+    /// Remember a column choice for logs with the header of `text` (one choice a header).
+    pub(super) fn remember_columns(
+        &mut self,
+        text: &str,
+        columns: &tracksim_core::measurement::columns::ColumnChoice,
+    ) {
+        let sig = header_signature(text);
+        self.logs.column_memory.retain(|(h, _)| *h != sig);
+        self.logs.column_memory.push((sig, columns.clone()));
     }
 
     /// Load an input schedule (`t,ch2,ch4` or `t,w_l,w_r`): it drives the run in its mode, the

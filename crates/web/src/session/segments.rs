@@ -4,6 +4,7 @@
 
 use super::*;
 use crate::studies::segments::SegmentStudy;
+use tracksim_core::measurement::{columns::ColumnChoice, ReadError};
 
 impl Session {
     /// The segment column of a log: the one remembered for its header, else the first the core
@@ -19,22 +20,44 @@ impl Session {
         }
     }
 
-    /// Load a segmented log split by `column` (it replaces the one loaded before only if it
-    /// reads).
+    /// Load a segmented log split by `column`, with the columns remembered for its header (it
+    /// replaces the one loaded before only if it reads; where its time or position columns are
+    /// not recognised the user is asked, as for a log of one run).
     pub fn load_segments(
         &mut self,
         name: &str,
         text: &str,
         column: &str,
     ) -> Result<(), SessionError> {
-        match SegmentStudy::read(name, text, column) {
+        let mut choice = self.remembered_columns(text).unwrap_or_default();
+        choice.segment_by = Some(column.into());
+        self.load_csv_with(name, text, &choice)
+    }
+
+    /// [`Session::load_segments`] with the columns chosen (`columns.segment_by` names the
+    /// segment column).
+    pub(super) fn read_segmented(
+        &mut self,
+        name: &str,
+        text: &str,
+        columns: &ColumnChoice,
+        column: &str,
+    ) -> Result<(), SessionError> {
+        match SegmentStudy::read(name, text, columns, column) {
             Ok(st) => {
+                if !columns.picks.is_empty() {
+                    self.remember_columns(text, columns);
+                }
+                self.logs.pending_columns = None;
                 self.segments = Some(st);
                 self.last_error = None;
                 self.ui.tab = crate::ui_state::Tab::Segments;
                 Ok(())
             }
-            Err(e) => self.fail(SessionError::File(e)),
+            Err(ReadError::MissingColumns {
+                missing, header, ..
+            }) => self.ask_for_columns(name, text, header, columns, &missing),
+            Err(e) => self.fail(SessionError::File(format!("{name}: {e}"))),
         }
     }
 
@@ -44,20 +67,22 @@ impl Session {
     }
 
     /// Split the loaded log by another column, remembered for logs with its header; an empty
-    /// name loads it as one run.
+    /// name loads it as one run. A column that does not split the log (or a log that does not
+    /// read as one run) is refused with the reader's message; the split shown and the choice
+    /// remembered stay as they were.
     pub fn set_segment_column(&mut self, column: &str) -> Result<(), SessionError> {
         let Some(st) = self.segments.as_ref() else {
             return self.fail(SessionError::Missing("load a segmented log first"));
         };
         let (name, text) = (st.name.clone(), st.text().to_string());
-        let sig = header_signature(&text);
         let mut choice = self.remembered_columns(&text).unwrap_or_default();
         choice.segment_by = Some(column.into());
-        self.logs.column_memory.retain(|(h, _)| *h != sig);
-        self.logs.column_memory.push((sig, choice));
         if column.is_empty() {
+            // one run: the study goes only once the log has read as one
+            self.load_csv_with(&name, &text, &choice)?;
             self.segments = None;
-            return self.load_csv(&name, &text);
+            self.remember_columns(&text, &choice);
+            return Ok(());
         }
         let r = self
             .segments
@@ -66,6 +91,7 @@ impl Session {
             .unwrap_or(Ok(()));
         match r {
             Ok(()) => {
+                self.remember_columns(&text, &choice);
                 self.last_error = None;
                 Ok(())
             }

@@ -268,11 +268,7 @@ fn errors_are_typed_and_name_what_and_where() {
 
 #[test]
 fn state_says_what_a_segmented_log_holds_and_its_figures() {
-    let text: String = include_str!("../../../../data/warthog-drive/windows-train.csv")
-        .lines()
-        .take(1 + 40 * 3)
-        .map(|l| format!("{l}\n"))
-        .collect();
+    let text = warthog_windows(3);
     let mut s = Session::new(Settings::from_preset("warthog").unwrap());
     assert!(!s.state_json().contains("\"segments\":{"));
     s.load_csv("windows.csv", &text).unwrap();
@@ -298,4 +294,72 @@ fn state_says_what_a_segmented_log_holds_and_its_figures() {
     let v: serde_json::Value = serde_json::from_str(&s.state_json()).unwrap();
     let last = s.segments().unwrap().id(2).to_string();
     assert_eq!(v["segments"]["selected"], last.as_str());
+}
+
+#[test]
+fn a_segmented_log_with_unknown_names_is_asked_for_split_and_remembered() {
+    let text = warthog_windows(3);
+    let renamed = text.replacen(
+        "window,calib_step,window_in_step,steady,t,cmd_left,cmd_right,meas_left,meas_right,x,y,yaw",
+        "window,calib_step,window_in_step,steady,zeit,soll_l,soll_r,links,rechts,ost,nord,gier",
+        1,
+    );
+    let mut s = Session::new(Settings::from_preset("warthog").unwrap());
+    let e = s.load_csv("fenster.csv", &renamed).unwrap_err();
+    assert!(e.contains("no column recognised as t, x, y"), "{e}");
+    let p = s
+        .pending_columns()
+        .cloned()
+        .expect("the columns are asked for");
+    assert_eq!(p.choice.segment_by.as_deref(), Some("window"));
+    let mut choice = tracksim_core::measurement::columns::ColumnChoice::parse(
+        "t=zeit,x=ost,y=nord,psi=gier,w_l=links,w_r=rechts,cmd_l=soll_l,cmd_r=soll_r",
+    )
+    .unwrap();
+    choice.segment_by = p.choice.segment_by.clone();
+    s.load_csv_with(&p.name, &p.text, &choice).unwrap();
+    assert!(s.pending_columns().is_none());
+    let st = s.segments().expect("split by its window column");
+    assert_eq!((st.len(), st.column.as_str()), (3, "window"));
+    assert_eq!(st.drive, tracksim_core::log_run::DriveFromLog::Measured);
+    // the same split as the log with the names the reader knows
+    let mut known = Session::new(Settings::from_preset("warthog").unwrap());
+    known.load_csv("windows.csv", &text).unwrap();
+    for session in [&mut s, &mut known] {
+        while session.update_segment_figures() {}
+    }
+    let figures = |s: &Session| s.segments().unwrap().figures_csv();
+    assert_eq!(figures(&s), figures(&known));
+    assert_eq!(figures(&s).lines().count(), 1 + 3, "{}", figures(&s));
+    // the same header again opens split, with the columns remembered
+    let mut again = Session::new(Settings::from_preset("warthog").unwrap());
+    again.logs.column_memory = s.logs.column_memory.clone();
+    again.load_csv("fenster2.csv", &renamed).unwrap();
+    assert_eq!(again.segments().unwrap().len(), 3);
+    // another column to split by reads the picked columns (a step's windows each start at 0 s,
+    // so this one is refused, naming the picked time column) and keeps the split it had
+    let e = s.set_segment_column("calib_step").unwrap_err();
+    assert!(
+        e.contains("column `zeit`") && e.contains("times must increase"),
+        "{e}"
+    );
+    assert_eq!(s.segments().unwrap().column, "window");
+    let e = s.set_segment_column("").unwrap_err();
+    assert!(e.contains("times must increase"), "{e}");
+    assert_eq!(s.segments().unwrap().len(), 3);
+    assert!(s.overlays().is_empty());
+    // what is remembered is the split that read
+    let mut third = Session::new(Settings::from_preset("warthog").unwrap());
+    third.logs.column_memory = s.logs.column_memory.clone();
+    third.load_csv("fenster3.csv", &renamed).unwrap();
+    assert_eq!(third.segments().unwrap().column, "window");
+}
+
+/// The first `n` windows of the Warthog's training log (its header and their rows).
+fn warthog_windows(n: usize) -> String {
+    include_str!("../../../../data/warthog-drive/windows-train.csv")
+        .lines()
+        .take(1 + 40 * n)
+        .map(|l| format!("{l}\n"))
+        .collect()
 }

@@ -10,6 +10,7 @@ use tracksim_core::{
     log_run::{DriveFromLog, LogRun},
     measurement::{
         columns::ColumnChoice, placement::Placement, segments::read_segments, Measurement,
+        ReadError,
     },
     segment_errors::{summarise, SegmentErrors, SegmentSummary},
     Run, Scenario,
@@ -35,6 +36,9 @@ pub struct SegmentStudy {
     pub header: Vec<String>,
     /// The column the log is split by.
     pub column: String,
+    /// The columns named by the user where the reader does not know their names (the picks of
+    /// the app's column picker; kept when the log is split by another column).
+    columns: ColumnChoice,
     /// The segments: id and rows.
     segments: Vec<(String, Measurement)>,
     /// What drives each run.
@@ -48,10 +52,15 @@ pub struct SegmentStudy {
 }
 
 impl SegmentStudy {
-    /// Split `text` by `column`; the error names the line and column (or the missing column).
-    pub fn read(name: &str, text: &str, column: &str) -> Result<Self, String> {
-        let segments = read_segments(text, &ColumnChoice::default(), column)
-            .map_err(|e| format!("{name}: {e}"))?
+    /// Split `text` by `column`, the columns read by name or as `columns` picks them; the error
+    /// names the line and column (or the columns the reader could not find).
+    pub fn read(
+        name: &str,
+        text: &str,
+        columns: &ColumnChoice,
+        column: &str,
+    ) -> Result<Self, ReadError> {
+        let segments = read_segments(text, columns, column)?
             .into_iter()
             .map(|s| (s.id, s.measurement))
             .collect::<Vec<_>>();
@@ -68,6 +77,10 @@ impl SegmentStudy {
             text: text.into(),
             header: tracksim_core::text_table::header_names(text),
             column: column.into(),
+            columns: ColumnChoice {
+                segment_by: None,
+                ..columns.clone()
+            },
             segments,
             drive,
             selected: 0,
@@ -79,7 +92,8 @@ impl SegmentStudy {
 
     /// Split the log by another column (nothing changes if it does not split).
     pub fn set_column(&mut self, column: &str) -> Result<(), String> {
-        let mut next = Self::read(&self.name, &self.text, column)?;
+        let mut next = Self::read(&self.name, &self.text, &self.columns, column)
+            .map_err(|e| format!("{}: {e}", self.name))?;
         next.drive = self.drive;
         *self = next;
         Ok(())
