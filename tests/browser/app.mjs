@@ -161,6 +161,23 @@ await check('a CSV dropped on the canvas is overlaid too', async () => {
   assert(e.name === 'dropped.csv' && e.trajectory, 'figures: ' + JSON.stringify(e));
 });
 
+await check('a log of unknown column names waits for them and loads with chooseColumns', async () => {
+  const before = (await state(page)).errors.length;
+  const csv = 'zeit [ms];ost;nord;links [rpm];rechts [rpm]\n0;0;0;60;60\n500;0.2;0;60;60\n1000;0.4;0.01;60;66\n';
+  const asked = await page.evaluate(t => window.tracksim.loadCsv(t, 'robot.csv'), csv);
+  assert(typeof asked === 'string' && asked.includes('choose them'), 'loadCsv answered ' + asked);
+  const p = (await state(page)).pending_columns;
+  assert(p && p.name === 'robot.csv' && p.header.length === 5 && p.segment_by === null, 'pending: ' + JSON.stringify(p));
+  const bad = await page.evaluate(() => window.tracksim.chooseColumns('t=zeit [ms]:furlong,x=ost,y=nord'));
+  assert(typeof bad === 'string' && bad.includes('furlong'), 'a bad unit answered ' + bad);
+  const ok = await page.evaluate(() => window.tracksim.chooseColumns('t=zeit [ms],x=ost,y=nord,w_l=links [rpm],w_r=rechts [rpm]'));
+  assert(ok === true, 'chooseColumns answered ' + ok);
+  const st = await state(page);
+  assert(st.pending_columns === null && st.errors.length === before + 1, 'after: ' + JSON.stringify(st.errors));
+  const e = st.errors.at(-1);
+  assert(e.name === 'robot.csv' && e.trajectory && e.omega_percent, 'figures: ' + JSON.stringify(e));
+});
+
 await check('loading a log keeps the controls panel as wide as it was', async () => {
   await page.evaluate(() => window.tracksim.loadPreset('paper-a-right-turn'));
   await page.waitForTimeout(300);

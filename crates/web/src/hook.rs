@@ -5,6 +5,9 @@
 //! - `setParam(key, value)`: set a parameter or input key; returns `true`, or the error text;
 //! - `loadPreset(name)`: returns `true` or the error text;
 //! - `loadCsv(text, name?)`: load a measured run; returns `true` or the error text (line and column);
+//! - `chooseColumns(spec)`: load the log waiting for its columns (`state().pending_columns`:
+//!   its `name`, `header` and `segment_by`) with the columns of `spec` as `--columns` writes them
+//!   (`t=zeit:ms,x=ost,y=nord`); `true` or the error text;
 //! - `state()`: JSON text with the parameters, the end point `{t, x, y, psi}`, the error figures of
 //!   each loaded measurement and the last error message;
 //! - `link()`: the share link for the current settings;
@@ -163,6 +166,9 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
     h.call2("loadCsv", |s, text: String, name: JsValue| {
         let name = name.as_string().unwrap_or_else(|| "script.csv".into());
         result(s.load_csv(&name, &text))
+    });
+    h.action("chooseColumns", |s, spec: String| {
+        s.load_pending_columns(&spec)
     });
     h.call2("fit", |s, keys: String, overlay: JsValue| {
         let overlay = overlay.as_f64().map_or(0, |v| v as usize);

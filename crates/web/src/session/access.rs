@@ -97,6 +97,21 @@ impl Session {
         self.logs.pending_columns.as_ref()
     }
 
+    /// Load the log waiting in the column picker with the columns of `spec`, as `--columns`
+    /// writes them (`t=zeit:ms,x=ost,y=nord,w_l=links`); a log of many runs stays split by its
+    /// column. The error names what is wrong, and the log keeps waiting.
+    pub fn load_pending_columns(&mut self, spec: &str) -> Result<(), SessionError> {
+        let Some(p) = self.logs.pending_columns.clone() else {
+            return self.fail(SessionError::Missing("no log is waiting for its columns"));
+        };
+        let mut choice = match tracksim_core::measurement::columns::ColumnChoice::parse(spec) {
+            Ok(c) => c,
+            Err(e) => return self.fail(SessionError::File(format!("{}: {e}", p.name))),
+        };
+        choice.segment_by = p.choice.segment_by.clone();
+        self.load_csv_with(&p.name, &p.text, &choice)
+    }
+
     /// Change the column choice of the waiting log (read with [`Session::load_csv_with`]).
     pub fn choose_columns(&mut self, choice: tracksim_core::measurement::columns::ColumnChoice) {
         if let Some(p) = self.logs.pending_columns.as_mut() {

@@ -36,6 +36,8 @@ pub struct StateView<'a> {
     pub slip: Option<SlipView>,
     /// The loaded segmented log, if any.
     pub segments: Option<SegmentsView>,
+    /// A log waiting for its columns to be named (`chooseColumns`), if any.
+    pub pending_columns: Option<PendingView<'a>>,
     /// Live driving, once started.
     pub drive: Option<DriveView>,
     /// The tab shown ([`crate::ui_state::Tab::name`]).
@@ -51,6 +53,17 @@ pub struct StateView<'a> {
     /// `[r, g, b]` of what the plots draw, by name: the prediction, the teaching overlays, each
     /// pin and measured run by its name, and the plot's `background`.
     pub colours: std::collections::BTreeMap<String, [u8; 3]>,
+}
+
+/// What `state()` says of a log waiting for its columns to be named.
+#[derive(Serialize, Clone, Debug, PartialEq)]
+pub struct PendingView<'a> {
+    /// Its file name.
+    pub name: &'a str,
+    /// Its header's column names.
+    pub header: &'a [String],
+    /// The column that splits it into runs, if it is a log of many.
+    pub segment_by: Option<&'a str>,
 }
 
 /// What `state()` says of the lesson in progress.
@@ -211,6 +224,11 @@ impl Session {
             ui_rects: &self.metrics.ui_rects,
             slip,
             segments,
+            pending_columns: self.logs.pending_columns.as_ref().map(|p| PendingView {
+                name: &p.name,
+                header: &p.header,
+                segment_by: p.choice.segment_by.as_deref().filter(|c| !c.is_empty()),
+            }),
             drive: self.drive.live.as_ref().map(|live| {
                 let now = live.samples().last();
                 DriveView {

@@ -363,3 +363,30 @@ fn warthog_windows(n: usize) -> String {
         .map(|l| format!("{l}\n"))
         .collect()
 }
+
+#[test]
+fn the_hook_names_a_waiting_logs_columns_as_the_cli_does() {
+    let mut s = Session::default();
+    assert!(s
+        .load_pending_columns("t=a")
+        .unwrap_err()
+        .contains("no log is waiting"));
+    let text = "window;zeit_ms;ost;nord\n1;0;5;3\n1;1000;5;3.5\n1;2000;5;4\n";
+    s.load_csv("robot.csv", text).unwrap_err();
+    let v: serde_json::Value = serde_json::from_str(&s.state_json()).unwrap();
+    let p = &v["pending_columns"];
+    assert_eq!(p["name"], "robot.csv");
+    assert_eq!(p["header"][1], "zeit_ms");
+    assert_eq!(p["segment_by"], "window");
+    // a spec that is not one: the message names it and the log keeps waiting
+    let e = s.load_pending_columns("speed=ost").unwrap_err();
+    assert!(e.contains("robot.csv: `speed` is not a column role"), "{e}");
+    let e = s.load_pending_columns("t=zeit_ms:furlong").unwrap_err();
+    assert!(e.contains("unit `furlong` does not fit t"), "{e}");
+    assert!(s.pending_columns().is_some());
+    s.load_pending_columns("t=zeit_ms,x=ost,y=nord").unwrap();
+    let v: serde_json::Value = serde_json::from_str(&s.state_json()).unwrap();
+    assert!(v["pending_columns"].is_null());
+    assert_eq!(v["segments"]["segments"], 1);
+    assert_eq!(v["segments"]["column"], "window");
+}
