@@ -335,7 +335,9 @@ impl TracksimApp {
         });
         panels::tour::show(&ctx, &mut self.session.borrow_mut());
         // error figures of big overlays: computed at the end of the first frame without a new run
-        if self.session.borrow_mut().end_frame() {
+        let interval_ms = 1000.0 * f64::from(ctx.input(|i| i.unstable_dt));
+        let budget_ms = crate::session::error_budget_ms(interval_ms);
+        if self.session.borrow_mut().end_frame(budget_ms) {
             ctx.request_repaint();
         }
     }

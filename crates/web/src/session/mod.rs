@@ -71,8 +71,22 @@ pub fn header_signature(text: &str) -> String {
 /// run change instead of at once.
 pub const DEFER_ERRORS_ABOVE_POINTS: usize = 50_000;
 
-/// Measured points scored per frame by [`Session::end_frame`] (about 1 ms natively, a few in wasm).
-pub const ERROR_POINTS_PER_FRAME: usize = 10_000;
+/// Measured points [`Session::end_frame`] scores between two looks at the clock (about 1 ms in
+/// wasm); it scores at least this many a frame.
+pub const ERROR_POINTS_PER_CHUNK: usize = 2_000;
+
+/// The time [`Session::end_frame`] may spend on error figures in a frame, ms, for frames
+/// `frame_interval_ms` apart: a quarter of the interval, within 4 and 50 ms. Where the page draws
+/// at 60 Hz the figures take 4 ms a frame and the page stays smooth; where drawing is slow (a
+/// software renderer: a few frames a second) they take a share of the time the frame takes
+/// anyway, instead of hundreds of frames.
+pub fn error_budget_ms(frame_interval_ms: f64) -> f64 {
+    if frame_interval_ms.is_finite() {
+        (0.25 * frame_interval_ms).clamp(4.0, 50.0)
+    } else {
+        4.0
+    }
+}
 
 /// The app's state.
 #[derive(Debug)]

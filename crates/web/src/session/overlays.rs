@@ -182,10 +182,11 @@ impl Session {
     }
 
     /// Called once per frame after the UI. Big overlays' error figures are computed across
-    /// frames, [`ERROR_POINTS_PER_FRAME`] measured points a frame, starting in the first frame
-    /// without a new run: once per run change, and every frame stays short. True while figures
-    /// wait (ask for another frame).
-    pub fn end_frame(&mut self) -> bool {
+    /// frames, for about `budget_ms` a frame ([`error_budget_ms`]; at least
+    /// [`ERROR_POINTS_PER_CHUNK`] measured points), starting in the first frame without a new
+    /// run: once per run change, and every frame stays short. True while figures wait (ask for
+    /// another frame).
+    pub fn end_frame(&mut self, budget_ms: f64) -> bool {
         if std::mem::take(&mut self.recomputed) || !self.logs.errors_dirty {
             return self.logs.errors_dirty;
         }
@@ -196,12 +197,14 @@ impl Session {
         let pred = run.path();
         let index = tracksim_core::metrics::PathIndex::new(&pred);
         let (mut i, mut at, mut sums) = self.logs.error_job.take().unwrap_or_default();
-        let mut budget = ERROR_POINTS_PER_FRAME;
-        while i < self.logs.overlays.len() && budget > 0 {
+        let t0 = crate::platform::now_ms();
+        let mut first = true;
+        while i < self.logs.overlays.len()
+            && (std::mem::take(&mut first) || crate::platform::now_ms() - t0 < budget_ms)
+        {
             let path = &self.logs.overlays[i].measured.path;
-            let end = (at + budget).min(path.len());
+            let end = (at + ERROR_POINTS_PER_CHUNK).min(path.len());
             sums.add(&pred, &index, &path[at..end]);
-            budget -= end - at;
             at = end;
             if at >= path.len() {
                 let o = &mut self.logs.overlays[i];

@@ -390,3 +390,49 @@ fn the_hook_names_a_waiting_logs_columns_as_the_cli_does() {
     assert_eq!(v["segments"]["segments"], 1);
     assert_eq!(v["segments"]["column"], "window");
 }
+
+#[test]
+fn a_big_logs_figures_summed_across_frames_are_those_computed_at_once() {
+    let rows: Vec<String> = std::iter::once("t,x,y".to_string())
+        .chain((0..120_000).map(|k| {
+            let t = k as f64 * 5e-5;
+            format!("{t},{},{}", 0.79 * t, -0.02 * t * t)
+        }))
+        .collect();
+    let text = rows.join("\n");
+    let mut at_once = Session::new(Settings::from_preset("paper-a-right-turn").unwrap());
+    let mut across = Session::new(Settings::from_preset("paper-a-right-turn").unwrap());
+    for s in [&mut at_once, &mut across] {
+        s.tick();
+        s.load_csv("big.csv", &text).unwrap();
+        s.set_param("mu_y", 0.5).unwrap();
+        s.tick();
+        assert!(
+            s.errors_pending(),
+            "a log of 120 000 points waits for its figures"
+        );
+    }
+    at_once.refresh_errors();
+    // a frame that computes a run scores nothing; every later one at least a chunk
+    assert!(across.end_frame(0.0));
+    let mut frames = 0;
+    while across.end_frame(0.0) {
+        frames += 1;
+    }
+    assert_eq!(frames + 1, 120_000usize.div_ceil(ERROR_POINTS_PER_CHUNK));
+    let (a, b) = (
+        at_once.overlays()[0].error.trajectory.unwrap(),
+        across.overlays()[0].error.trajectory.unwrap(),
+    );
+    assert_eq!(a.points, b.points);
+    assert!((a.rms_m - b.rms_m).abs() <= 1e-12 * a.rms_m, "{a:?} {b:?}");
+    assert!(
+        (a.path_rms_m - b.path_rms_m).abs() <= 1e-12 * a.path_rms_m,
+        "{a:?} {b:?}"
+    );
+    // the budget: a quarter of the frame interval, within 4 and 50 ms
+    assert_eq!(error_budget_ms(16.7), 4.175);
+    assert_eq!(error_budget_ms(250.0), 50.0);
+    assert_eq!(error_budget_ms(1.0), 4.0);
+    assert_eq!(error_budget_ms(f64::NAN), 4.0);
+}
