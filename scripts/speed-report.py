@@ -55,7 +55,7 @@ ROWS = [
      "read a measured log of 1 M rows (`t,x,y,psi`, 40 MB)", "target 1 s"),
     ("error figures of a 1 M-row log against a 1001-sample run",
      "error figures (time- and path-aligned) of a 1 M-row log against a 1001-sample run",
-     "once per run change; the app sums them 10 000 points a frame"),
+     "once per run change; the app sums them across frames, each frame spending a quarter of its interval (4 to 50 ms)"),
     ("right-turn 10 s, contact-patch model, adaptive, samples every 0.01 s",
      "`paper-a-right-turn` 10 s on the contact-patch model, 1001 samples", "target 2 ms"),
     ("steady states of the 135-row MAXXII slip table",

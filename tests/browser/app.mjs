@@ -375,7 +375,7 @@ await check('a 1 M-row log loads and the page stays responsive while dragging (t
   timing.big_log.median_frame_ms = med;
   console.log(`timing: frames with the 1 M-row overlay on screen: median ${med.toFixed(1)} ms, max ${Math.max(...frames).toFixed(1)} ms`);
   timed(med, 16, 'ms', 'the median frame with the 1 M-row overlay');
-  // the error figures arrive a chunk per frame once the slider stops
+  // the error figures arrive across frames once the slider stops (a share of each frame)
   const waited = await page.evaluate(async () => {
     const t0 = performance.now();
     for (;;) {
@@ -387,7 +387,7 @@ await check('a 1 M-row log loads and the page stays responsive while dragging (t
   });
   assert(waited.ms >= 0, 'error figures of the big log never arrived');
   timing.big_log.errors_ms = waited.ms;
-  console.log(`timing: error figures of the 1 M-row log after ${waited.ms.toFixed(0)} ms, a chunk per frame`);
+  console.log(`timing: error figures of the 1 M-row log after ${waited.ms.toFixed(0)} ms, summed across frames`);
   assert(waited.big.trajectory && waited.big.trajectory.points > 0, 'error figures of the big log: ' + JSON.stringify(waited.big));
 });
 await check('live recompute of paper A (timed against 1 ms, median of 40 slider moves)', async () => {
