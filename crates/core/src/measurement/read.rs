@@ -140,15 +140,23 @@ fn speed_kind(
         })
     };
     match (kind(l), kind(r)) {
-        (Some(a), Some(b)) if a != b => Err(at(
-            header_line,
-            None,
-            format!(
-                "{} and {} must both be angular speeds (rad/s, deg/s, rpm) or both surface speeds (m/s)",
-                l.key(),
-                r.key()
-            ),
-        )),
+        (Some(a), Some(b)) if a != b => {
+            let (surface, angular): (Vec<&str>, Vec<&str>) = l
+                .units()
+                .iter()
+                .partition(|u| matches!(parse_unit(u), Some(Unit::Speed(_))));
+            Err(at(
+                header_line,
+                None,
+                format!(
+                    "{} and {} must both be angular speeds ({}) or both surface speeds ({})",
+                    l.key(),
+                    r.key(),
+                    angular.join(", "),
+                    surface.join(", ")
+                ),
+            ))
+        }
         (Some(a), _) => Ok(a),
         _ => Ok(SpeedKind::Angular),
     }

@@ -2,7 +2,10 @@
 
 use alloc::{format, string::String, vec::Vec};
 
-use super::{columns::ColumnChoice, placement, read, Layout, ReadError};
+use super::{
+    columns::{ColumnChoice, Role},
+    placement, read, Layout, ReadError,
+};
 
 fn ok(text: &str) -> super::Measurement {
     read(text, &ColumnChoice::default()).unwrap_or_else(|e| panic!("{e}"))
@@ -169,6 +172,11 @@ fn track_surface_speeds_in_m_s_are_kept_and_turned_into_sprocket_speeds() {
     // one side angular and the other a surface speed: refused, naming both
     let e = err("t,x,y,w_l [rad/s],w_r [m/s]\n0,0,0,2,0.3\n");
     assert!(e.contains("w_l and w_r must both be"), "{e}");
+    // the units listed are every one the reader takes for a wheel speed, each in its kind
+    for u in Role::OmegaL.units() {
+        assert!(e.contains(u), "{u} in {e}");
+    }
+    assert!(e.contains("(rad/s, deg/s, rpm)"), "{e}");
     assert!(err("t,x,y,gyro_z [m/s]\n0,0,0,1\n").contains("unit `m/s` does not fit"));
 }
 
