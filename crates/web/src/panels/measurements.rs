@@ -2,12 +2,9 @@
 //! for logs whose columns are not recognised by name.
 
 use egui::RichText;
-use tracksim_core::measurement::columns::{name_and_unit, Role};
+use tracksim_core::measurement::columns::{name_and_unit, ColumnChoice, Role};
 
-use crate::{
-    palette,
-    session::{PendingColumns, Session},
-};
+use crate::{palette, session::Session};
 
 /// Draw the panel.
 pub fn show(ui: &mut egui::Ui, session: &mut Session) {
@@ -121,9 +118,12 @@ pub fn figures(o: &crate::session::Overlay) -> String {
 /// recognised, and optionally which hold the heading and the speeds; the choice is remembered for
 /// logs with the same header.
 fn column_picker(ui: &mut egui::Ui, session: &mut Session) {
-    let Some(mut p) = session.pending_columns().cloned() else {
+    // the waiting log's text can be tens of megabytes: the picker borrows it and copies only
+    // the choice it edits
+    let Some(p) = session.pending_columns() else {
         return;
     };
+    let mut choice = p.choice.clone();
     let mut load = false;
     let mut cancel = false;
     egui::Frame::group(ui.style()).show(ui, |ui| {
@@ -134,14 +134,14 @@ fn column_picker(ui: &mut egui::Ui, session: &mut Session) {
             ))
             .strong(),
         );
-        if let Some(c) = p.choice.segment_by.as_deref().filter(|c| !c.is_empty()) {
+        if let Some(c) = choice.segment_by.as_deref().filter(|c| !c.is_empty()) {
             ui.label(RichText::new(format!("a log of many runs, split by `{c}`")).small());
         }
         egui::Grid::new("pick-required")
             .min_col_width(LABEL_WIDTH)
             .show(ui, |ui| {
                 for role in [Role::Time, Role::X, Role::Y] {
-                    pick_row(ui, &mut p, role, "(choose)");
+                    pick_row(ui, &p.header, &mut choice, role, "(choose)");
                 }
             });
         egui::CollapsingHeader::new("Heading and speeds (optional)")
@@ -151,7 +151,7 @@ fn column_picker(ui: &mut egui::Ui, session: &mut Session) {
                     .min_col_width(LABEL_WIDTH - ui.spacing().indent)
                     .show(ui, |ui| {
                         for role in OPTIONAL_ROLES {
-                            pick_row(ui, &mut p, role, "(by its name)");
+                            pick_row(ui, &p.header, &mut choice, role, "(by its name)");
                         }
                     });
             });
@@ -160,13 +160,12 @@ fn column_picker(ui: &mut egui::Ui, session: &mut Session) {
             cancel = ui.button("Cancel").clicked();
         });
     });
-    let s = &mut *session;
     if cancel {
-        s.cancel_columns();
+        session.cancel_columns();
     } else if load {
-        let _ = s.load_csv_with(&p.name.clone(), &p.text.clone(), &p.choice);
+        let _ = session.load_pending_with(choice);
     } else {
-        s.choose_columns(p.choice);
+        session.choose_columns(choice);
     }
 }
 
@@ -189,12 +188,18 @@ const COLUMN_WIDTH: f32 = 100.0;
 /// see [`LABEL_WIDTH`]
 const UNIT_WIDTH: f32 = 50.0;
 
-/// One row of the picker (a row of its grid): the column of `role` among the header's and its unit among those the
-/// core accepts for it ([`Role::units`]); `none` is the text while no column is picked.
-fn pick_row(ui: &mut egui::Ui, p: &mut PendingColumns, role: Role, none: &str) {
+/// One row of the picker (a row of its grid): the column of `role` among the `header`'s and its
+/// unit among those the core accepts for it ([`Role::units`]); `none` is the text while no
+/// column is picked.
+fn pick_row(
+    ui: &mut egui::Ui,
+    header: &[String],
+    choice: &mut ColumnChoice,
+    role: Role,
+    none: &str,
+) {
     let (key, units) = (role.key(), role.units());
-    let (mut col, mut unit) = p
-        .choice
+    let (mut col, mut unit) = choice
         .picks
         .iter()
         .find(|q| q.0 == key)
@@ -209,7 +214,7 @@ fn pick_row(ui: &mut egui::Ui, p: &mut PendingColumns, role: Role, none: &str) {
             .selected_text(if col.is_empty() { none } else { col.as_str() })
             .show_ui(ui, |ui| {
                 ui.selectable_value(&mut col, String::new(), none);
-                for h in &p.header {
+                for h in header {
                     ui.selectable_value(&mut col, h.clone(), h.as_str());
                 }
             })
@@ -234,8 +239,8 @@ fn pick_row(ui: &mut egui::Ui, p: &mut PendingColumns, role: Role, none: &str) {
             .accessible_name(format!("{key} unit"));
         ui.end_row();
     }
-    p.choice.picks.retain(|q| q.0 != key);
+    choice.picks.retain(|q| q.0 != key);
     if !col.is_empty() {
-        p.choice.picks.push((key.into(), col, unit));
+        choice.picks.push((key.into(), col, unit));
     }
 }

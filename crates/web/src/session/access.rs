@@ -101,15 +101,39 @@ impl Session {
     /// writes them (`t=zeit:ms,x=ost,y=nord,w_l=links`); a log of many runs stays split by its
     /// column. The error names what is wrong, and the log keeps waiting.
     pub fn load_pending_columns(&mut self, spec: &str) -> Result<(), SessionError> {
-        let Some(p) = self.logs.pending_columns.clone() else {
+        let Some(p) = self.logs.pending_columns.as_ref() else {
             return self.fail(SessionError::Missing("no log is waiting for its columns"));
         };
         let mut choice = match tracksim_core::measurement::columns::ColumnChoice::parse(spec) {
             Ok(c) => c,
-            Err(e) => return self.fail(SessionError::File(format!("{}: {e}", p.name))),
+            Err(e) => {
+                let e = SessionError::File(format!("{}: {e}", p.name));
+                return self.fail(e);
+            }
         };
         choice.segment_by = p.choice.segment_by.clone();
-        self.load_csv_with(&p.name, &p.text, &choice)
+        self.load_pending_with(choice)
+    }
+
+    /// Load the log waiting in the column picker with `choice` (read with
+    /// [`Session::load_csv_with`]). On an error the log keeps waiting, with `choice` as its
+    /// choice so far.
+    pub fn load_pending_with(
+        &mut self,
+        choice: tracksim_core::measurement::columns::ColumnChoice,
+    ) -> Result<(), SessionError> {
+        // taken out rather than cloned: the text can be tens of megabytes
+        let Some(mut p) = self.logs.pending_columns.take() else {
+            return self.fail(SessionError::Missing("no log is waiting for its columns"));
+        };
+        let r = self.load_csv_with(&p.name, &p.text, &choice);
+        // asked again (other columns missing), that request stands; any other error leaves
+        // the log waiting
+        if r.is_err() && self.logs.pending_columns.is_none() {
+            p.choice = choice;
+            self.logs.pending_columns = Some(p);
+        }
+        r
     }
 
     /// Change the column choice of the waiting log (read with [`Session::load_csv_with`]).

@@ -384,6 +384,20 @@ fn the_hook_names_a_waiting_logs_columns_as_the_cli_does() {
     let e = s.load_pending_columns("t=zeit_ms:furlong").unwrap_err();
     assert!(e.contains("unit `furlong` does not fit t"), "{e}");
     assert!(s.pending_columns().is_some());
+    // columns that do not read (a time column as x): the log keeps waiting, whole, with the
+    // choice tried
+    let e = s
+        .load_pending_columns("t=ost,x=zeit_ms,y=nord")
+        .unwrap_err();
+    assert!(e.contains("unit `ms` does not fit x"), "{e}");
+    let p = s.pending_columns().expect("still waiting");
+    assert_eq!((p.name.as_str(), p.text.as_str()), ("robot.csv", text));
+    assert_eq!(p.choice.picks[0], ("t".into(), "ost".into(), String::new()));
+    assert_eq!(p.choice.segment_by.as_deref(), Some("window"));
+    // too few columns named: asked for again
+    let e = s.load_pending_columns("t=zeit_ms:ms").unwrap_err();
+    assert!(e.contains("choose them"), "{e}");
+    assert_eq!(s.pending_columns().unwrap().text, text);
     s.load_pending_columns("t=zeit_ms,x=ost,y=nord").unwrap();
     let v: serde_json::Value = serde_json::from_str(&s.state_json()).unwrap();
     assert!(v["pending_columns"].is_null());
