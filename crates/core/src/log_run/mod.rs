@@ -144,7 +144,7 @@ impl LogRun {
                 notes.push("driven by the log's measured wheel speeds (w_l, w_r)".into());
             }
             (DriveFromLog::Commanded, Some((l, r))) => {
-                let initial_rad_s = m.sprocket_speeds(false, radius).map(|(l, r)| [l[0], r[0]]);
+                let initial_rad_s = m.sprocket_speeds_at(false, radius, 0);
                 sc.input = Input::Commanded(Commanded {
                     commands: schedule(&t, &l, &r)?,
                     initial_rad_s,

@@ -100,19 +100,38 @@ impl Measurement {
         commanded: bool,
         sprocket_radius_m: f64,
     ) -> Option<(Vec<f64>, Vec<f64>)> {
+        let ((l, r), to) = self.speeds_as_sprockets(commanded, sprocket_radius_m)?;
+        Some((
+            l.iter().map(|&x| to(x)).collect(),
+            r.iter().map(|&x| to(x)).collect(),
+        ))
+    }
+
+    /// [`Measurement::sprocket_speeds`] at one row; `None` where the log has none or no such row.
+    pub fn sprocket_speeds_at(
+        &self,
+        commanded: bool,
+        sprocket_radius_m: f64,
+        row: usize,
+    ) -> Option<[f64; 2]> {
+        let ((l, r), to) = self.speeds_as_sprockets(commanded, sprocket_radius_m)?;
+        Some([to(*l.get(row)?), to(*r.get(row)?)])
+    }
+
+    /// The speed columns asked for and the map of their values to sprocket speeds in rad/s.
+    fn speeds_as_sprockets(
+        &self,
+        commanded: bool,
+        sprocket_radius_m: f64,
+    ) -> Option<(&(Vec<f64>, Vec<f64>), impl Fn(f64) -> f64)> {
         let (pair, kind) = if commanded {
             (&self.commanded, self.commanded_kind)
         } else {
             (&self.omega, self.omega_kind)
         };
-        let (l, r) = pair.as_ref()?;
-        Some(match kind {
-            SpeedKind::Angular => (l.clone(), r.clone()),
-            SpeedKind::Surface => {
-                let to = |v: &Vec<f64>| v.iter().map(|x| x / sprocket_radius_m).collect();
-                (to(l), to(r))
-            }
-        })
+        let surface = kind == SpeedKind::Surface;
+        let to = move |x: f64| if surface { x / sprocket_radius_m } else { x };
+        Some((pair.as_ref()?, to))
     }
 }
 

@@ -169,6 +169,19 @@ fn track_surface_speeds_in_m_s_are_kept_and_turned_into_sprocket_speeds() {
     let a = ok("t,x,y,w_l,w_r\n0,0,0,2,3\n1,1,0,2,3\n");
     assert_eq!(a.omega_kind, SpeedKind::Angular);
     assert_eq!(a.sprocket_speeds(false, 0.15).unwrap().0, [2.0, 2.0]);
+    // one row of them is the same as the whole series' row; none past the last row or where
+    // the log has no such columns
+    for (mm, radius) in [(&m, 0.15), (&m2, 0.15), (&a, 0.15), (&m2, 0.4)] {
+        let (l, r) = mm.sprocket_speeds(false, radius).unwrap();
+        for row in 0..l.len() {
+            assert_eq!(
+                mm.sprocket_speeds_at(false, radius, row),
+                Some([l[row], r[row]])
+            );
+        }
+        assert_eq!(mm.sprocket_speeds_at(false, radius, l.len()), None);
+        assert_eq!(mm.sprocket_speeds_at(true, radius, 0), None);
+    }
     // one side angular and the other a surface speed: refused, naming both
     let e = err("t,x,y,w_l [rad/s],w_r [m/s]\n0,0,0,2,0.3\n");
     assert!(e.contains("w_l and w_r must both be"), "{e}");
