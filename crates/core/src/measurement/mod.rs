@@ -100,11 +100,9 @@ impl Measurement {
         commanded: bool,
         sprocket_radius_m: f64,
     ) -> Option<(Vec<f64>, Vec<f64>)> {
-        let ((l, r), to) = self.speeds_as_sprockets(commanded, sprocket_radius_m)?;
-        Some((
-            l.iter().map(|&x| to(x)).collect(),
-            r.iter().map(|&x| to(x)).collect(),
-        ))
+        let (l, r, per) = self.speeds_and_divisor(commanded, sprocket_radius_m)?;
+        let to = |v: &[f64]| v.iter().map(|x| x / per).collect();
+        Some((to(l), to(r)))
     }
 
     /// [`Measurement::sprocket_speeds`] at one row; `None` where the log has none or no such row.
@@ -114,24 +112,27 @@ impl Measurement {
         sprocket_radius_m: f64,
         row: usize,
     ) -> Option<[f64; 2]> {
-        let ((l, r), to) = self.speeds_as_sprockets(commanded, sprocket_radius_m)?;
-        Some([to(*l.get(row)?), to(*r.get(row)?)])
+        let (l, r, per) = self.speeds_and_divisor(commanded, sprocket_radius_m)?;
+        Some([l.get(row)? / per, r.get(row)? / per])
     }
 
-    /// The speed columns asked for and the map of their values to sprocket speeds in rad/s.
-    fn speeds_as_sprockets(
+    /// The speed columns asked for and what divides them into sprocket speeds in rad/s (1 for
+    /// angular speeds, exact in floating point; the radius for surface speeds).
+    fn speeds_and_divisor(
         &self,
         commanded: bool,
         sprocket_radius_m: f64,
-    ) -> Option<(&(Vec<f64>, Vec<f64>), impl Fn(f64) -> f64)> {
-        let (pair, kind) = if commanded {
-            (&self.commanded, self.commanded_kind)
+    ) -> Option<(&[f64], &[f64], f64)> {
+        let ((l, r), kind) = if commanded {
+            (self.commanded.as_ref()?, self.commanded_kind)
         } else {
-            (&self.omega, self.omega_kind)
+            (self.omega.as_ref()?, self.omega_kind)
         };
-        let surface = kind == SpeedKind::Surface;
-        let to = move |x: f64| if surface { x / sprocket_radius_m } else { x };
-        Some((pair.as_ref()?, to))
+        let per = match kind {
+            SpeedKind::Angular => 1.0,
+            SpeedKind::Surface => sprocket_radius_m,
+        };
+        Some((l, r, per))
     }
 }
 
