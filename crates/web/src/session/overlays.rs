@@ -254,6 +254,10 @@ impl Session {
         if let Some(r) = run {
             o.error = o.measured.error_against(r);
         }
+        // figures being summed for it across frames start again on its new place
+        if let Some(job) = self.logs.error_job.as_mut().filter(|j| j.0 == i) {
+            *job = (i, 0, Default::default());
+        }
         Ok(())
     }
 
@@ -286,10 +290,18 @@ impl Session {
         Ok(())
     }
 
-    /// Remove overlay `i`.
+    /// Remove overlay `i`. Figures being summed across frames go on with the overlays after it
+    /// (the one being summed, if it is `i`, gives way to the next).
     pub fn remove_overlay(&mut self, i: usize) {
         if i < self.logs.overlays.len() {
             self.logs.overlays.remove(i);
+            if let Some(job) = self.logs.error_job.as_mut() {
+                match job.0.cmp(&i) {
+                    core::cmp::Ordering::Greater => job.0 -= 1,
+                    core::cmp::Ordering::Equal => *job = (i, 0, Default::default()),
+                    core::cmp::Ordering::Less => {}
+                }
+            }
         }
     }
 
