@@ -176,6 +176,18 @@ await check('a log of unknown column names waits for them and loads with chooseC
   assert(st.pending_columns === null && st.errors.length === before + 1, 'after: ' + JSON.stringify(st.errors));
   const e = st.errors.at(-1);
   assert(e.name === 'robot.csv' && e.trajectory && e.omega_percent, 'figures: ' + JSON.stringify(e));
+  // its columns chosen again: read again in its place, nothing added
+  const i = st.errors.length - 1;
+  const again = await page.evaluate(k => window.tracksim.columnsAgain(k), i);
+  assert(again === true, 'columnsAgain answered ' + again);
+  const waiting = (await state(page)).pending_columns;
+  assert(waiting && waiting.name === 'robot.csv' && waiting.replaces === i, 'pending again: ' + JSON.stringify(waiting));
+  const swapped = await page.evaluate(() => window.tracksim.chooseColumns('t=zeit [ms],x=nord,y=ost'));
+  assert(swapped === true, 'chooseColumns answered ' + swapped);
+  const st2 = await state(page);
+  const e2 = st2.errors.at(-1);
+  assert(st2.pending_columns === null && st2.errors.length === before + 1 && e2.name === 'robot.csv', 'after again: ' + JSON.stringify(st2.errors));
+  assert(e2.trajectory.rms_m !== e.trajectory.rms_m && !e2.omega_percent, 'read with x and y swapped, no speeds: ' + JSON.stringify(e2));
 });
 
 await check('loading a log keeps the controls panel as wide as it was', async () => {

@@ -88,3 +88,30 @@ fn a_segmented_log_with_unknown_names_is_asked_for_and_opens_split() {
     assert_eq!(h.state().session.borrow().ui().tab, Tab::Segments);
     h.get_by_label_contains("fenster.csv: 3 segments by `window`");
 }
+
+#[test]
+fn a_loaded_logs_columns_can_be_chosen_again() {
+    let mut h = snapshot_harness("paper-a-right-turn", (1280.0, 1300.0));
+    let text = "t,x,y,east\n0,0,0,0\n1,0.8,0.1,0.2\n2,1.6,0.4,0.5\n";
+    drop_file(&mut h, FileKind::Measured, "log.csv", text);
+    h.run();
+    assert_eq!(h.state().session.borrow().overlays().len(), 1);
+    h.get_by_label("Columns…").click();
+    h.run();
+    h.get_by_label("Which columns of log.csv are read?");
+    // read by their names: every row says so, none asks to choose
+    h.get(By::new().label("time:").value("(by its name)"));
+    h.get(By::new().label("x (east):").value("(by its name)"));
+    assert!(h.query_by_label("(choose)").is_none());
+    let east = tracksim_core::measurement::columns::ColumnChoice::parse("x=east").unwrap();
+    h.state().session.borrow_mut().choose_columns(east);
+    h.run();
+    h.get(By::new().label("x (east):").value("east"));
+    h.snapshot("columns_again");
+    h.get_by_label("Load with these columns").click();
+    h.run();
+    let s = h.state().session.borrow();
+    assert!(s.pending_columns().is_none());
+    assert_eq!(s.overlays().len(), 1, "read again in its place");
+    assert_eq!(s.overlays()[0].measured.raw.path[2], [2.0, 0.5, 0.4]);
+}

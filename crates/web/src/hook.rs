@@ -8,6 +8,8 @@
 //! - `chooseColumns(spec)`: load the log waiting for its columns (`state().pending_columns`:
 //!   its `name`, `header` and `segment_by`) with the columns of `spec` as `--columns` writes them
 //!   (`t=zeit:ms,x=ost,y=nord`); `true` or the error text;
+//! - `columnsAgain(i)`: put loaded measurement `i`'s log back in the column picker, to be read
+//!   again in its place (`state().pending_columns.replaces` is `i`); `true` or the error text;
 //! - `state()`: JSON text with the parameters, the end point `{t, x, y, psi}`, the error figures of
 //!   each loaded measurement and the last error message;
 //! - `link()`: the share link for the current settings;
@@ -169,6 +171,9 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
     });
     h.action("chooseColumns", |s, spec: String| {
         s.load_pending_columns(&spec)
+    });
+    h.action("columnsAgain", |s, i: f64| {
+        s.choose_columns_again(i.max(0.0) as usize)
     });
     h.call2("fit", |s, keys: String, overlay: JsValue| {
         let overlay = overlay.as_f64().map_or(0, |v| v as usize);

@@ -162,6 +162,12 @@ fn speed_kind(
     }
 }
 
+/// The column names of a log's header as written (`x [cm]`), as [`read`] finds them: the
+/// first line that is not blank or a comment. The error names the line where there is none.
+pub fn header_names(text: &str) -> Result<Vec<String>, ReadError> {
+    header_of(&mut data_lines(text)).map(|(_, _, names)| names)
+}
+
 /// What the reader says of the rows left out for a missing value, at file lines `lines`
 /// (`None` when there are none).
 pub fn left_out_note(lines: &[usize]) -> Option<String> {

@@ -1,6 +1,10 @@
 //! The reader on files of each kind real tools write.
 
-use alloc::{format, string::String, vec::Vec};
+use alloc::{
+    format,
+    string::{String, ToString},
+    vec::Vec,
+};
 
 use super::{
     columns::{ColumnChoice, Role},
@@ -341,4 +345,20 @@ fn ros_export_prefers_the_message_stamp_and_reads_a_yaw_only_quaternion() {
         "{:?}",
         m.notes
     );
+}
+
+#[test]
+fn header_names_are_the_columns_as_written() {
+    assert_eq!(
+        super::header_names("# a comment\n\nzeit [ms];ost;nord\n0;1;2\n").unwrap(),
+        ["zeit [ms]", "ost", "nord"]
+    );
+    assert!(super::header_names("")
+        .unwrap_err()
+        .to_string()
+        .contains("empty"));
+    assert!(super::header_names("0,1,2\n")
+        .unwrap_err()
+        .to_string()
+        .contains("found numbers"));
 }

@@ -4,7 +4,10 @@
 use egui::RichText;
 use tracksim_core::measurement::columns::{name_and_unit, ColumnChoice, Role};
 
-use crate::{palette, session::Session};
+use crate::{
+    palette,
+    session::{Session, KEEP_TEXT_BYTES},
+};
 
 /// Draw the panel.
 pub fn show(ui: &mut egui::Ui, session: &mut Session) {
@@ -22,6 +25,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
     );
     column_picker(ui, session);
     let mut remove = None;
+    let mut again = None;
     let mut place: Option<(usize, Placement)> = None;
     let mut start_at = None;
     {
@@ -32,6 +36,16 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
                 ui.label(&o.measured.name);
                 if ui.small_button("Remove").clicked() {
                     remove = Some(i);
+                }
+                let columns = ui
+                    .add_enabled(o.source.is_some(), egui::Button::new("Columns…").small())
+                    .on_hover_text("choose which columns are read (time, position, heading, speeds)")
+                    .on_disabled_hover_text(format!(
+                        "a log over {} MiB keeps no text: open its file again to choose its columns",
+                        KEEP_TEXT_BYTES >> 20
+                    ));
+                if columns.clicked() {
+                    again = Some(i);
                 }
             });
             // the reader's notes in body text: what was read, and how
@@ -81,6 +95,9 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
     if let Some(i) = remove {
         s.remove_overlay(i);
     }
+    if let Some(i) = again {
+        let _ = s.choose_columns_again(i);
+    }
     if let Some((i, how)) = place {
         if let Err(e) = s.set_placement(i, how) {
             s.report(e);
@@ -127,13 +144,12 @@ fn column_picker(ui: &mut egui::Ui, session: &mut Session) {
     let mut load = false;
     let mut cancel = false;
     egui::Frame::group(ui.style()).show(ui, |ui| {
-        ui.label(
-            RichText::new(format!(
-                "Which columns of {} are time and position?",
-                p.name
-            ))
-            .strong(),
-        );
+        let question = if p.replaces.is_some() {
+            format!("Which columns of {} are read?", p.name)
+        } else {
+            format!("Which columns of {} are time and position?", p.name)
+        };
+        ui.label(RichText::new(question).strong());
         if let Some(c) = choice.segment_by.as_deref().filter(|c| !c.is_empty()) {
             ui.label(RichText::new(format!("a log of many runs, split by `{c}`")).small());
         }
@@ -141,7 +157,13 @@ fn column_picker(ui: &mut egui::Ui, session: &mut Session) {
             .min_col_width(LABEL_WIDTH)
             .show(ui, |ui| {
                 for role in [Role::Time, Role::X, Role::Y] {
-                    pick_row(ui, &p.header, &mut choice, role, "(choose)");
+                    // the reader found no column of its own for a missing role
+                    let none = if p.missing.iter().any(|k| k == role.key()) {
+                        "(choose)"
+                    } else {
+                        BY_NAME
+                    };
+                    pick_row(ui, &p.header, &mut choice, role, none);
                 }
             });
         egui::CollapsingHeader::new("Heading and speeds (optional)")
@@ -151,7 +173,7 @@ fn column_picker(ui: &mut egui::Ui, session: &mut Session) {
                     .min_col_width(LABEL_WIDTH - ui.spacing().indent)
                     .show(ui, |ui| {
                         for role in OPTIONAL_ROLES {
-                            pick_row(ui, &p.header, &mut choice, role, "(by its name)");
+                            pick_row(ui, &p.header, &mut choice, role, BY_NAME);
                         }
                     });
             });
@@ -168,6 +190,9 @@ fn column_picker(ui: &mut egui::Ui, session: &mut Session) {
         session.choose_columns(choice);
     }
 }
+
+/// A picker row's text while no column is picked and the reader finds one by its name.
+const BY_NAME: &str = "(by its name)";
 
 /// The columns the picker offers beside time and position: where their names are not the
 /// reader's, a log's heading and speeds can be named here as `--columns` names them.

@@ -122,18 +122,69 @@ impl Session {
         &mut self,
         choice: tracksim_core::measurement::columns::ColumnChoice,
     ) -> Result<(), SessionError> {
-        // taken out rather than cloned: the text can be tens of megabytes
         let Some(mut p) = self.logs.pending_columns.take() else {
             return self.fail(SessionError::Missing("no log is waiting for its columns"));
         };
+        let before = self.logs.overlays.len();
         let r = self.load_csv_with(&p.name, &p.text, &choice);
-        // asked again (other columns missing), that request stands; any other error leaves
-        // the log waiting
-        if r.is_err() && self.logs.pending_columns.is_none() {
-            p.choice = choice;
-            self.logs.pending_columns = Some(p);
+        match (&r, p.replaces) {
+            // read again: the new overlay takes the old one's place, placed as it was
+            (Ok(()), Some(i)) if i < before && self.logs.overlays.len() == before + 1 => {
+                let placement = self.logs.overlays[i].measured.placement;
+                if let Some(new) = self.logs.overlays.pop() {
+                    self.logs.overlays[i] = new;
+                }
+                if placement != self.logs.overlays[i].measured.placement {
+                    let _ = self.set_placement(i, placement);
+                }
+            }
+            (Ok(()), _) => {}
+            // asked again (other columns missing), that request stands, for the same overlay
+            (Err(_), replaces) => match self.logs.pending_columns.as_mut() {
+                Some(q) => q.replaces = replaces,
+                // any other error leaves the log waiting
+                None => {
+                    p.choice = choice;
+                    self.logs.pending_columns = Some(p);
+                }
+            },
         }
         r
+    }
+
+    /// Choose again which columns of overlay `i` are read: its log waits in the column picker
+    /// with the columns it was read with, and once read it takes the overlay's place (placed
+    /// as it was); cancelling leaves the overlay as it is. A log over [`KEEP_TEXT_BYTES`] keeps
+    /// no text: the error says to open its file again.
+    pub fn choose_columns_again(&mut self, i: usize) -> Result<(), SessionError> {
+        let Some(o) = self.logs.overlays.get(i) else {
+            return self.fail(SessionError::Missing("no such measured run"));
+        };
+        let Some(src) = &o.source else {
+            let e = SessionError::File(format!(
+                "{}: a log over {} MiB keeps no text: open its file again to choose its columns",
+                o.measured.name,
+                KEEP_TEXT_BYTES >> 20
+            ));
+            return self.fail(e);
+        };
+        let header = match tracksim_core::measurement::header_names(&src.text) {
+            Ok(h) => h,
+            Err(e) => {
+                let e = SessionError::File(format!("{}: {e}", o.measured.name));
+                return self.fail(e);
+            }
+        };
+        self.logs.pending_columns = Some(PendingColumns {
+            name: o.measured.name.clone(),
+            text: src.text.clone(),
+            header,
+            choice: src.choice.clone(),
+            missing: Vec::new(),
+            replaces: Some(i),
+        });
+        self.last_error = None;
+        Ok(())
     }
 
     /// Change the column choice of the waiting log (read with [`Session::load_csv_with`]).

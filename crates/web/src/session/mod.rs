@@ -43,7 +43,24 @@ pub struct Overlay {
     pub measured: Measured,
     /// Errors against the run on screen.
     pub error: MeasuredError,
+    /// The file's text and the columns it was read with, kept for a log of up to
+    /// [`KEEP_TEXT_BYTES`] so that its columns can be chosen again
+    /// ([`Session::choose_columns_again`]).
+    pub source: Option<LogSource>,
 }
+
+/// A log's file text and the column choice it was read with.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LogSource {
+    /// The file's text (shared with the column picker, never copied while kept).
+    pub text: std::sync::Arc<str>,
+    /// The columns named for it (empty: every one by its name).
+    pub choice: tracksim_core::measurement::columns::ColumnChoice,
+}
+
+/// The largest log whose text an overlay keeps to choose its columns again, bytes: 16 MiB,
+/// about half a million rows of `t,x,y,psi` (a bigger one is opened again from its file).
+pub const KEEP_TEXT_BYTES: usize = 16 << 20;
 
 /// A log whose columns the user is asked to name.
 #[derive(Clone, Debug, PartialEq)]
@@ -51,11 +68,17 @@ pub struct PendingColumns {
     /// File name.
     pub name: String,
     /// Its text.
-    pub text: String,
+    pub text: std::sync::Arc<str>,
     /// The header's column names.
     pub header: Vec<String>,
     /// The choice so far.
     pub choice: tracksim_core::measurement::columns::ColumnChoice,
+    /// The roles the reader found no column for by name (`t`, `x`, `y`): the ones the user
+    /// must choose.
+    pub missing: Vec<String>,
+    /// The overlay it reads again, whose place the log takes once read
+    /// ([`Session::choose_columns_again`]); `None` for a log being opened.
+    pub replaces: Option<usize>,
 }
 
 /// A log's header line (its first line that is not blank or a comment), to remember a column

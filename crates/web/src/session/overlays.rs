@@ -83,7 +83,15 @@ impl Session {
                         omega_percent: None,
                     },
                 };
-                self.logs.overlays.push(Overlay { measured: m, error });
+                let source = (text.len() <= KEEP_TEXT_BYTES).then(|| LogSource {
+                    text: text.into(),
+                    choice: columns.clone(),
+                });
+                self.logs.overlays.push(Overlay {
+                    measured: m,
+                    error,
+                    source,
+                });
                 if big && self.run.is_some() {
                     // a big log's figures are computed across the next frames
                     self.logs.errors_dirty = true;
@@ -114,6 +122,8 @@ impl Session {
             text: text.into(),
             header,
             choice: columns.clone(),
+            missing: missing.iter().map(|k| k.to_string()).collect(),
+            replaces: None,
         });
         self.fail(e)
     }
@@ -295,6 +305,14 @@ impl Session {
     pub fn remove_overlay(&mut self, i: usize) {
         if i < self.logs.overlays.len() {
             self.logs.overlays.remove(i);
+            // a log waiting to be read again in its place goes with it; one after it moves up
+            if let Some(r) = self.logs.pending_columns.as_ref().and_then(|p| p.replaces) {
+                if r == i {
+                    self.cancel_columns();
+                } else if let Some(p) = self.logs.pending_columns.as_mut().filter(|_| r > i) {
+                    p.replaces = Some(r - 1);
+                }
+            }
             if let Some(job) = self.logs.error_job.as_mut() {
                 match job.0.cmp(&i) {
                     core::cmp::Ordering::Greater => job.0 -= 1,
@@ -309,5 +327,13 @@ impl Session {
     pub fn clear_overlays(&mut self) {
         self.logs.overlays.clear();
         self.logs.error_job = None;
+        if self
+            .logs
+            .pending_columns
+            .as_ref()
+            .is_some_and(|p| p.replaces.is_some())
+        {
+            self.cancel_columns();
+        }
     }
 }

@@ -64,6 +64,8 @@ pub struct PendingView<'a> {
     pub header: &'a [String],
     /// The column that splits it into runs, if it is a log of many.
     pub segment_by: Option<&'a str>,
+    /// The loaded measurement it reads again in its place (`columnsAgain`), if any.
+    pub replaces: Option<usize>,
 }
 
 /// What `state()` says of the lesson in progress.
@@ -228,6 +230,7 @@ impl Session {
                 name: &p.name,
                 header: &p.header,
                 segment_by: p.choice.segment_by.as_deref().filter(|c| !c.is_empty()),
+                replaces: p.replaces,
             }),
             drive: self.drive.live.as_ref().map(|live| {
                 let now = live.samples().last();

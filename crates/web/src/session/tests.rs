@@ -391,13 +391,13 @@ fn the_hook_names_a_waiting_logs_columns_as_the_cli_does() {
         .unwrap_err();
     assert!(e.contains("unit `ms` does not fit x"), "{e}");
     let p = s.pending_columns().expect("still waiting");
-    assert_eq!((p.name.as_str(), p.text.as_str()), ("robot.csv", text));
+    assert_eq!((p.name.as_str(), &*p.text), ("robot.csv", text));
     assert_eq!(p.choice.picks[0], ("t".into(), "ost".into(), String::new()));
     assert_eq!(p.choice.segment_by.as_deref(), Some("window"));
     // too few columns named: asked for again
     let e = s.load_pending_columns("t=zeit_ms:ms").unwrap_err();
     assert!(e.contains("choose them"), "{e}");
-    assert_eq!(s.pending_columns().unwrap().text, text);
+    assert_eq!(&*s.pending_columns().unwrap().text, text);
     s.load_pending_columns("t=zeit_ms,x=ost,y=nord").unwrap();
     let v: serde_json::Value = serde_json::from_str(&s.state_json()).unwrap();
     assert!(v["pending_columns"].is_null());
@@ -513,4 +513,61 @@ fn removing_or_placing_a_log_while_figures_are_summed_keeps_every_figure_right()
             );
         }
     }
+}
+
+#[test]
+fn a_logs_columns_chosen_again_read_it_again_in_its_place() {
+    use tracksim_core::measurement::{columns::ColumnChoice, placement::Placement};
+    let mut s = Session::new(Settings::from_preset("paper-a-right-turn").unwrap());
+    s.tick();
+    let text = "t,x,y,east\n0,0,0,0\n1,0.8,0.1,0.2\n2,1.6,0.4,0.5\n";
+    s.load_csv("first.csv", "t,x,y\n0,0,0\n1,0.7,0\n").unwrap();
+    s.load_csv("log.csv", text).unwrap();
+    s.set_placement(1, Placement::AlignStart).unwrap();
+    let before = s.overlays()[1].clone();
+    s.choose_columns_again(1).unwrap();
+    let p = s.pending_columns().expect("waiting");
+    assert_eq!((p.name.as_str(), p.replaces), ("log.csv", Some(1)));
+    assert_eq!(p.header, ["t", "x", "y", "east"]);
+    assert!(p.missing.is_empty() && p.choice.picks.is_empty());
+    // cancelled: the overlay is as it was
+    s.cancel_columns();
+    assert_eq!(s.overlays()[1].measured, before.measured);
+    // a choice that does not read: the overlay stays and the log keeps waiting for it
+    s.choose_columns_again(1).unwrap();
+    let bad = ColumnChoice::parse("x=nope").unwrap();
+    assert!(s.load_pending_with(bad).unwrap_err().contains("log.csv"));
+    assert_eq!(s.pending_columns().unwrap().replaces, Some(1));
+    assert_eq!(s.overlays()[1].measured, before.measured);
+    // another x: read again in its place, placed as it was, with its figures
+    let east = ColumnChoice::parse("x=east").unwrap();
+    s.load_pending_with(east.clone()).unwrap();
+    assert!(s.pending_columns().is_none());
+    assert_eq!(s.overlays().len(), 2);
+    let o = &s.overlays()[1];
+    assert_eq!(o.measured.name, "log.csv");
+    assert_eq!(o.measured.raw.path[2], [2.0, 0.5, 0.4]);
+    assert_eq!(o.measured.placement, Placement::AlignStart);
+    assert_eq!(o.source.as_ref().unwrap().choice, east);
+    assert!(o.error.trajectory.is_some());
+    assert_ne!(o.error.trajectory, before.error.trajectory);
+    assert_eq!(s.overlays()[0].measured.name, "first.csv");
+    // asked again, its columns are those it was read with
+    s.choose_columns_again(1).unwrap();
+    assert_eq!(s.pending_columns().unwrap().choice, east);
+    // the overlay before it removed: the log waits for the overlay's new place
+    s.remove_overlay(0);
+    assert_eq!(s.pending_columns().unwrap().replaces, Some(0));
+    // the overlay itself removed: nothing waits for it
+    s.remove_overlay(0);
+    assert!(s.pending_columns().is_none() && s.overlays().is_empty());
+    // a log kept without its text (a big one) says to open its file again
+    s.load_csv("log.csv", text).unwrap();
+    s.logs.overlays[0].source = None;
+    let e = s.choose_columns_again(0).unwrap_err();
+    assert!(
+        e.contains("log.csv") && e.contains("open its file again"),
+        "{e}"
+    );
+    assert!(s.choose_columns_again(5).is_err());
 }
