@@ -305,6 +305,7 @@ impl Session {
     pub fn remove_overlay(&mut self, i: usize) {
         if i < self.logs.overlays.len() {
             self.logs.overlays.remove(i);
+            self.path_fit.overlay_removed(i);
             // a log waiting to be read again in its place goes with it; one after it moves up
             if let Some(r) = self.logs.pending_columns.as_ref().and_then(|p| p.replaces) {
                 if r == i {
@@ -325,6 +326,9 @@ impl Session {
 
     /// Remove every loaded measurement.
     pub fn clear_overlays(&mut self) {
+        for i in (0..self.logs.overlays.len()).rev() {
+            self.path_fit.overlay_removed(i);
+        }
         self.logs.overlays.clear();
         self.logs.error_job = None;
         if self

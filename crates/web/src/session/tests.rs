@@ -181,7 +181,7 @@ fn fit_runs_across_frames_and_applies() {
         overlay,
         path,
     } = s.fit_result().cloned().unwrap();
-    assert_eq!(overlay, 0);
+    assert_eq!(overlay, Some(0));
     assert!(!path.is_empty());
     assert!((r.params[0].value - 0.45).abs() < 0.01, "{:?}", r.params);
     s.apply_fit().unwrap();
@@ -570,4 +570,45 @@ fn a_logs_columns_chosen_again_read_it_again_in_its_place() {
         "{e}"
     );
     assert!(s.choose_columns_again(5).is_err());
+}
+
+#[test]
+fn a_fit_follows_its_log_when_logs_are_removed() {
+    let mut truth = Session::default();
+    truth.set_param("mu_y", 0.45).unwrap();
+    let run = truth.run.clone().unwrap();
+    let mut csv = String::from("t,x,y\n");
+    for smp in run.samples.iter().step_by(10) {
+        csv += &format!("{},{},{}\n", smp.t, smp.x, smp.y);
+    }
+    let mut s = Session::default();
+    for name in ["a.csv", "b.csv", "c.csv"] {
+        s.load_csv(name, &csv).unwrap();
+    }
+    // removed while it runs (started, not yet finished): the fit of c.csv goes on and ends
+    // pointing at it
+    s.start_fit(2, &["mu_y"], false, false).unwrap();
+    assert!(s.fit_progress().is_some());
+    s.remove_overlay(0);
+    while s.update_fit() {}
+    let fit = s.fit_result().unwrap();
+    assert_eq!(fit.overlay, Some(1));
+    assert_eq!(s.overlays()[1].measured.name, "c.csv");
+    assert!((fit.result.params[0].value - 0.45).abs() < 0.01);
+    // a log after it removed: nothing moves; the log itself removed: it points at none
+    s.load_csv("e.csv", &csv).unwrap();
+    s.remove_overlay(2);
+    assert_eq!(s.fit_result().unwrap().overlay, Some(1));
+    s.remove_overlay(0);
+    assert_eq!(s.fit_result().unwrap().overlay, Some(0));
+    s.remove_overlay(0);
+    assert_eq!(s.fit_result().unwrap().overlay, None);
+    // the fitted values still apply
+    s.apply_fit().unwrap();
+    assert!((s.settings.config.params.friction.mu_y - 0.45).abs() < 0.01);
+    s.load_csv("d.csv", &csv).unwrap();
+    s.start_fit(0, &["mu_y"], false, false).unwrap();
+    while s.update_fit() {}
+    s.clear_overlays();
+    assert_eq!(s.fit_result().unwrap().overlay, None);
 }

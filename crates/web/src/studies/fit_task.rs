@@ -57,6 +57,11 @@ impl<T> FitTask<T> {
     pub fn cancel(&mut self) {
         self.job = None;
     }
+
+    /// What the fit in progress belongs to, to change it (an overlay's index after a removal).
+    pub fn tag_mut(&mut self) -> Option<&mut T> {
+        self.job.as_mut().map(|(tag, _)| tag)
+    }
 }
 
 #[cfg(test)]

@@ -14,8 +14,8 @@ use tracksim_core::{
 pub struct PathFit {
     /// What the fit found.
     pub result: FitResult,
-    /// The overlay it was fitted to.
-    pub overlay: usize,
+    /// The overlay it was fitted to; `None` once that overlay is removed.
+    pub overlay: Option<usize>,
     /// The fitted run's path `[t, x, y]`.
     pub path: Vec<[f64; 3]>,
 }
@@ -32,8 +32,8 @@ pub struct SensitivityStudy {
 /// The path fit in progress, the last finished one and the last sensitivity study.
 #[derive(Debug, Default)]
 pub struct PathFitStudy {
-    /// A fit being computed, with the overlay it fits.
-    task: FitTask<usize>,
+    /// A fit being computed, with the overlay it fits (`None` once removed).
+    task: FitTask<Option<usize>>,
     /// The last finished fit.
     pub result: Option<PathFit>,
     /// The last sensitivity study.
@@ -66,7 +66,7 @@ impl PathFitStudy {
             ..Default::default()
         };
         let job = FitJob::new(base, &free, measured, &opt).map_err(|e| e.to_string())?;
-        self.task.start(overlay, job);
+        self.task.start(Some(overlay), job);
         self.result = None;
         Ok(())
     }
@@ -111,6 +111,23 @@ impl PathFitStudy {
     /// Stop the fit (nothing changes).
     pub fn cancel(&mut self) {
         self.task.cancel();
+    }
+
+    /// Overlay `i` was removed: the fit in progress and the last fit keep pointing at the log
+    /// they fit (an index after `i` moves up; `i` itself becomes `None`). The fit itself goes
+    /// on, on its own copy of the log.
+    pub fn overlay_removed(&mut self, i: usize) {
+        let follow = |o: &mut Option<usize>| match *o {
+            Some(k) if k == i => *o = None,
+            Some(k) if k > i => *o = Some(k - 1),
+            _ => {}
+        };
+        if let Some(tag) = self.task.tag_mut() {
+            follow(tag);
+        }
+        if let Some(r) = self.result.as_mut() {
+            follow(&mut r.overlay);
+        }
     }
 
     /// The last fit's values of the model's keys (the clock offset is a property of the log,

@@ -108,54 +108,61 @@ fn fit_controls(ui: &mut egui::Ui, session: &mut Session, state: &mut FitViewSta
     });
 }
 
-/// The last fit: its table, notes, Apply, and the measured, current and fitted paths.
+/// The last fit: its table, notes, Apply, and the measured, current and fitted paths (borrowed
+/// from the session: nothing of it is copied a frame but the paths' points for the plot).
 fn fit_result(ui: &mut egui::Ui, session: &mut Session) {
-    let Some(crate::session::PathFit {
-        result: r,
-        overlay,
-        path,
-    }) = session.fit_result().cloned()
-    else {
-        return;
+    let apply = {
+        let s = &*session;
+        let Some(crate::session::PathFit {
+            result: r,
+            overlay,
+            path,
+        }) = s.fit_result()
+        else {
+            return;
+        };
+        super::fitted_grid(ui, "fit", r);
+        ui.label(format!(
+            "time-aligned RMS position error {:.4} m before, {:.4} m after ({} iterations, {} runs)",
+            r.rms_before_m, r.rms_after_m, r.iterations, r.simulations
+        ));
+        for n in &r.notes {
+            ui.label(RichText::new(n).color(palette::NOTE));
+        }
+        let apply = ui
+            .button("Apply (put the fitted values on the sliders)")
+            .clicked();
+        let before = s
+            .run()
+            .map(|r| decimate(&r.samples, 1500, |p| [p.x, p.y]))
+            .unwrap_or_default();
+        // the log's points as the X-Y plot draws them (a few thousand for a big log)
+        let measured = overlay.and_then(|i| s.overlays().get(i));
+        let after: Vec<[f64; 2]> = path.iter().map(|q| [q[1], q[2]]).collect();
+        readable(Plot::new("fit-paths"), "X (m)", "Y (m)")
+            .data_aspect(1.0)
+            .height(300.0)
+            .legend(crate::plot_axes::legend())
+            .show(ui, |p| {
+                if let Some(o) = measured {
+                    p.line(
+                        Line::new("measured", PlotPoints::Borrowed(&o.measured.display))
+                            .color(palette::measured(0)),
+                    );
+                }
+                p.line(
+                    Line::new("on screen (before applying)", PlotPoints::from(before))
+                        .color(palette::PREDICTION),
+                );
+                p.line(Line::new("fitted", PlotPoints::from(after)).color(palette::FITTED));
+            });
+        apply
     };
-    super::fitted_grid(ui, "fit", &r);
-    ui.label(format!(
-        "time-aligned RMS position error {:.4} m before, {:.4} m after ({} iterations, {} runs)",
-        r.rms_before_m, r.rms_after_m, r.iterations, r.simulations
-    ));
-    for n in &r.notes {
-        ui.label(RichText::new(n).color(palette::NOTE));
-    }
-    if ui
-        .button("Apply (put the fitted values on the sliders)")
-        .clicked()
-    {
+    if apply {
         if let Err(e) = session.apply_fit() {
             session.report(e);
         }
     }
-    let before = session
-        .run()
-        .map(|r| decimate(&r.samples, 1500, |p| [p.x, p.y]))
-        .unwrap_or_default();
-    let meas: Vec<[f64; 2]> = session
-        .overlays()
-        .get(overlay)
-        .map(|o| o.measured.path.iter().map(|q| [q[1], q[2]]).collect())
-        .unwrap_or_default();
-    let after: Vec<[f64; 2]> = path.iter().map(|q| [q[1], q[2]]).collect();
-    readable(Plot::new("fit-paths"), "X (m)", "Y (m)")
-        .data_aspect(1.0)
-        .height(300.0)
-        .legend(crate::plot_axes::legend())
-        .show(ui, |p| {
-            p.line(Line::new("measured", PlotPoints::from(meas)).color(palette::measured(0)));
-            p.line(
-                Line::new("on screen (before applying)", PlotPoints::from(before))
-                    .color(palette::PREDICTION),
-            );
-            p.line(Line::new("fitted", PlotPoints::from(after)).color(palette::FITTED));
-        });
 }
 
 /// The +-percent study: a tornado chart of end-point changes and the fan of varied paths.
