@@ -102,14 +102,14 @@ fn figures(ui: &mut egui::Ui, session: &Session) {
 
 /// The paths and the cross-track error over time.
 fn plots(ui: &mut egui::Ui, session: &mut Session) {
-    let reference = session.follow_mut().reference.clone();
-    let result = session.follow_mut().result.clone();
+    // borrowed for drawing; the session changes only after, on a click
+    let (reference, result) = (&session.follow().reference, &session.follow().result);
     let resp = readable(Plot::new("follow-xy"), "X (m)", "Y (m)")
         .data_aspect(1.0)
         .height(420.0)
         .legend(crate::plot_axes::legend())
         .show(ui, |p| {
-            if let Some(r) = &result {
+            if let Some(r) = result {
                 p.line(
                     Line::new(
                         "open loop",
@@ -140,16 +140,8 @@ fn plots(ui: &mut egui::Ui, session: &mut Session) {
             }
             p.pointer_coordinate()
         });
-    // a click adds a waypoint where it lands
-    if resp.response.clicked() {
-        if let Some(pt) = resp.inner {
-            session.follow_mut().reference.push([pt.x, pt.y]);
-            session.follow_mut().result = None;
-        }
-    }
-    super::record_rect(ui, session, "follow-plot", resp.response.rect);
-    if let Some(r) = &result {
-        let closed: Vec<[f64; 2]> = r.closed.cross_track.clone();
+    if let Some(r) = result {
+        let closed = &r.closed.cross_track;
         let open = decimate(&r.open_cross_track.0, 1500, |p| *p);
         let plot = readable(Plot::new("follow-xte"), "t (s)", "m");
         let resp = crate::plot_axes::wheel_when_focused(plot, ui, "follow-xte")
@@ -160,7 +152,7 @@ fn plots(ui: &mut egui::Ui, session: &mut Session) {
                 p.line(
                     Line::new(
                         "cross-track error, followed",
-                        PlotPoints::from(decimate(&closed, 1500, |p| *p)),
+                        PlotPoints::from(decimate(closed, 1500, |p| *p)),
                     )
                     .color(crate::palette::PREDICTION),
                 );
@@ -171,4 +163,12 @@ fn plots(ui: &mut egui::Ui, session: &mut Session) {
             });
         crate::plot_axes::track_focus(ui, "follow-xte", &resp.response);
     }
+    // a click adds a waypoint where it lands
+    if resp.response.clicked() {
+        if let Some(pt) = resp.inner {
+            session.follow_mut().reference.push([pt.x, pt.y]);
+            session.follow_mut().result = None;
+        }
+    }
+    super::record_rect(ui, session, "follow-plot", resp.response.rect);
 }
