@@ -29,7 +29,7 @@ pub mod segments;
 use alloc::{string::String, vec::Vec};
 
 use crate::{metrics::PathPoint, text_table::quote};
-pub use read::{header_names, left_out_note, read};
+pub use read::{column_names, left_out_note, read};
 
 /// The longest span of a log's times, in s (thirty years; epoch stamps are made relative first).
 pub const MAX_LOG_S: f64 = 1.0e9;

@@ -164,7 +164,8 @@ fn speed_kind(
 
 /// The column names of a log's header as written (`x [cm]`), as [`read`] finds them: the
 /// first line that is not blank or a comment. The error names the line where there is none.
-pub fn header_names(text: &str) -> Result<Vec<String>, ReadError> {
+/// (`text_table::header_names` gives them lower-cased, to tell kinds of table apart.)
+pub fn column_names(text: &str) -> Result<Vec<String>, ReadError> {
     header_of(&mut data_lines(text)).map(|(_, _, names)| names)
 }
 

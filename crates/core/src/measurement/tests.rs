@@ -348,16 +348,16 @@ fn ros_export_prefers_the_message_stamp_and_reads_a_yaw_only_quaternion() {
 }
 
 #[test]
-fn header_names_are_the_columns_as_written() {
+fn column_names_are_the_headers_as_written() {
     assert_eq!(
-        super::header_names("# a comment\n\nzeit [ms];ost;nord\n0;1;2\n").unwrap(),
+        super::column_names("# a comment\n\nzeit [ms];ost;nord\n0;1;2\n").unwrap(),
         ["zeit [ms]", "ost", "nord"]
     );
-    assert!(super::header_names("")
+    assert!(super::column_names("")
         .unwrap_err()
         .to_string()
         .contains("empty"));
-    assert!(super::header_names("0,1,2\n")
+    assert!(super::column_names("0,1,2\n")
         .unwrap_err()
         .to_string()
         .contains("found numbers"));

@@ -168,7 +168,7 @@ impl Session {
             ));
             return self.fail(e);
         };
-        let header = match tracksim_core::measurement::header_names(&src.text) {
+        let header = match tracksim_core::measurement::column_names(&src.text) {
             Ok(h) => h,
             Err(e) => {
                 let e = SessionError::File(format!("{}: {e}", o.measured.name));
