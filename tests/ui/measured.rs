@@ -115,3 +115,28 @@ fn a_loaded_logs_columns_can_be_chosen_again() {
     assert_eq!(s.overlays().len(), 1, "read again in its place");
     assert_eq!(s.overlays()[0].measured.raw.path[2], [2.0, 0.5, 0.4]);
 }
+
+#[test]
+fn a_segmented_logs_columns_are_chosen_again_on_the_segments_view() {
+    let mut h = snapshot_harness("warthog", (1280.0, 1000.0));
+    drop_file(
+        &mut h,
+        FileKind::Measured,
+        "windows.csv",
+        super::views::warthog_windows(3),
+    );
+    h.run();
+    assert_eq!(h.state().session.borrow().ui().tab, Tab::Segments);
+    h.get_by_label("Columns…").click();
+    h.run();
+    // one picker, on the segments view, saying the split
+    h.get_by_label("Which columns of windows.csv are read?");
+    h.get_by_label("a log of many runs, split by `window`");
+    h.get(By::new().label("time:").value("(by its name)"));
+    h.snapshot("segment_columns_again");
+    h.get_by_label("Cancel").click();
+    h.run();
+    let s = h.state().session.borrow();
+    assert!(s.pending_columns().is_none());
+    assert_eq!(s.segments().unwrap().len(), 3);
+}

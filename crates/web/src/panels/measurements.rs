@@ -6,7 +6,7 @@ use tracksim_core::measurement::columns::{name_and_unit, ColumnChoice, Role};
 
 use crate::{
     palette,
-    session::{Session, KEEP_TEXT_BYTES},
+    session::{Rereads, Session, KEEP_TEXT_BYTES},
 };
 
 /// Draw the panel.
@@ -23,7 +23,10 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
         ))
         .small(),
     );
-    column_picker(ui, session);
+    // a segmented log read again is asked for on the segments view
+    if session.pending_columns().map(|p| p.rereads) != Some(Some(Rereads::Segments)) {
+        column_picker(ui, session);
+    }
     let mut remove = None;
     let mut again = None;
     let mut place: Option<(usize, Placement)> = None;
@@ -134,7 +137,7 @@ pub fn figures(o: &crate::session::Overlay) -> String {
 /// Ask which columns of a log are time, x and y (and their units) when their names are not
 /// recognised, and optionally which hold the heading and the speeds; the choice is remembered for
 /// logs with the same header.
-fn column_picker(ui: &mut egui::Ui, session: &mut Session) {
+pub(crate) fn column_picker(ui: &mut egui::Ui, session: &mut Session) {
     // the waiting log's text can be tens of megabytes: the picker borrows it and copies only
     // the choice it edits
     let Some(p) = session.pending_columns() else {
@@ -144,7 +147,7 @@ fn column_picker(ui: &mut egui::Ui, session: &mut Session) {
     let mut load = false;
     let mut cancel = false;
     egui::Frame::group(ui.style()).show(ui, |ui| {
-        let question = if p.replaces.is_some() {
+        let question = if p.rereads.is_some() {
             format!("Which columns of {} are read?", p.name)
         } else {
             format!("Which columns of {} are time and position?", p.name)

@@ -127,9 +127,12 @@ impl Session {
         };
         let before = self.logs.overlays.len();
         let r = self.load_csv_with(&p.name, &p.text, &choice);
-        match (&r, p.replaces) {
-            // read again: the new overlay takes the old one's place, placed as it was
-            (Ok(()), Some(i)) if i < before && self.logs.overlays.len() == before + 1 => {
+        match (&r, p.rereads) {
+            // read again: the new overlay takes the old one's place, placed as it was (a
+            // segmented log read again replaces its study as it is read)
+            (Ok(()), Some(Rereads::Overlay(i)))
+                if i < before && self.logs.overlays.len() == before + 1 =>
+            {
                 let placement = self.logs.overlays[i].measured.placement;
                 if let Some(new) = self.logs.overlays.pop() {
                     self.logs.overlays[i] = new;
@@ -140,8 +143,8 @@ impl Session {
             }
             (Ok(()), _) => {}
             // asked again (other columns missing), that request stands, for the same overlay
-            (Err(_), replaces) => match self.logs.pending_columns.as_mut() {
-                Some(q) => q.replaces = replaces,
+            (Err(_), rereads) => match self.logs.pending_columns.as_mut() {
+                Some(q) => q.rereads = rereads,
                 // any other error leaves the log waiting
                 None => {
                     p.choice = choice;
@@ -181,7 +184,36 @@ impl Session {
             header,
             choice: src.choice.clone(),
             missing: Vec::new(),
-            replaces: Some(i),
+            rereads: Some(Rereads::Overlay(i)),
+        });
+        self.last_error = None;
+        Ok(())
+    }
+
+    /// Choose again which columns of the segmented log are read: it waits in the column picker
+    /// (drawn on the segments view) with the columns it was read with and its segment column,
+    /// and once read it replaces the study; cancelling leaves the study as it is.
+    pub fn choose_segment_columns_again(&mut self) -> Result<(), SessionError> {
+        let Some(st) = self.segments.as_ref() else {
+            return self.fail(SessionError::Missing("load a segmented log first"));
+        };
+        let text = st.shared_text();
+        let header = match tracksim_core::measurement::column_names(&text) {
+            Ok(h) => h,
+            Err(e) => {
+                let e = SessionError::File(format!("{}: {e}", st.name));
+                return self.fail(e);
+            }
+        };
+        let mut choice = st.columns().clone();
+        choice.segment_by = Some(st.column.clone());
+        self.logs.pending_columns = Some(PendingColumns {
+            name: st.name.clone(),
+            text,
+            header,
+            choice,
+            missing: Vec::new(),
+            rereads: Some(Rereads::Segments),
         });
         self.last_error = None;
         Ok(())

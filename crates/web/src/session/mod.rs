@@ -76,9 +76,19 @@ pub struct PendingColumns {
     /// The roles the reader found no column for by name (`t`, `x`, `y`): the ones the user
     /// must choose.
     pub missing: Vec<String>,
-    /// The overlay it reads again, whose place the log takes once read
-    /// ([`Session::choose_columns_again`]); `None` for a log being opened.
-    pub replaces: Option<usize>,
+    /// What it reads again, whose place the log takes once read
+    /// ([`Session::choose_columns_again`], [`Session::choose_segment_columns_again`]); `None`
+    /// for a log being opened.
+    pub rereads: Option<Rereads>,
+}
+
+/// What a log waiting in the column picker reads again.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Rereads {
+    /// The measured overlay of this index.
+    Overlay(usize),
+    /// The segmented log on the segments view.
+    Segments,
 }
 
 /// A log's header line (its first line that is not blank or a comment), to remember a column

@@ -123,7 +123,7 @@ impl Session {
             header,
             choice: columns.clone(),
             missing: missing.iter().map(|k| k.to_string()).collect(),
-            replaces: None,
+            rereads: None,
         });
         self.fail(e)
     }
@@ -307,11 +307,13 @@ impl Session {
             self.logs.overlays.remove(i);
             self.path_fit.overlay_removed(i);
             // a log waiting to be read again in its place goes with it; one after it moves up
-            if let Some(r) = self.logs.pending_columns.as_ref().and_then(|p| p.replaces) {
+            if let Some(Rereads::Overlay(r)) =
+                self.logs.pending_columns.as_ref().and_then(|p| p.rereads)
+            {
                 if r == i {
                     self.cancel_columns();
                 } else if let Some(p) = self.logs.pending_columns.as_mut().filter(|_| r > i) {
-                    p.replaces = Some(r - 1);
+                    p.rereads = Some(Rereads::Overlay(r - 1));
                 }
             }
             if let Some(job) = self.logs.error_job.as_mut() {
@@ -335,7 +337,7 @@ impl Session {
             .logs
             .pending_columns
             .as_ref()
-            .is_some_and(|p| p.replaces.is_some())
+            .is_some_and(|p| matches!(p.rereads, Some(Rereads::Overlay(_))))
         {
             self.cancel_columns();
         }

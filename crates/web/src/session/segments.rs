@@ -74,7 +74,7 @@ impl Session {
         let Some(st) = self.segments.as_ref() else {
             return self.fail(SessionError::Missing("load a segmented log first"));
         };
-        let (name, text) = (st.name.clone(), st.text().to_string());
+        let (name, text) = (st.name.clone(), st.shared_text());
         let mut choice = self.remembered_columns(&text).unwrap_or_default();
         choice.segment_by = Some(column.into());
         if column.is_empty() {

@@ -230,7 +230,10 @@ impl Session {
                 name: &p.name,
                 header: &p.header,
                 segment_by: p.choice.segment_by.as_deref().filter(|c| !c.is_empty()),
-                replaces: p.replaces,
+                replaces: match p.rereads {
+                    Some(Rereads::Overlay(i)) => Some(i),
+                    _ => None,
+                },
             }),
             drive: self.drive.live.as_ref().map(|live| {
                 let now = live.samples().last();

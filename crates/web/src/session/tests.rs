@@ -527,7 +527,10 @@ fn a_logs_columns_chosen_again_read_it_again_in_its_place() {
     let before = s.overlays()[1].clone();
     s.choose_columns_again(1).unwrap();
     let p = s.pending_columns().expect("waiting");
-    assert_eq!((p.name.as_str(), p.replaces), ("log.csv", Some(1)));
+    assert_eq!(
+        (p.name.as_str(), p.rereads),
+        ("log.csv", Some(Rereads::Overlay(1)))
+    );
     assert_eq!(p.header, ["t", "x", "y", "east"]);
     assert!(p.missing.is_empty() && p.choice.picks.is_empty());
     // cancelled: the overlay is as it was
@@ -537,7 +540,10 @@ fn a_logs_columns_chosen_again_read_it_again_in_its_place() {
     s.choose_columns_again(1).unwrap();
     let bad = ColumnChoice::parse("x=nope").unwrap();
     assert!(s.load_pending_with(bad).unwrap_err().contains("log.csv"));
-    assert_eq!(s.pending_columns().unwrap().replaces, Some(1));
+    assert_eq!(
+        s.pending_columns().unwrap().rereads,
+        Some(Rereads::Overlay(1))
+    );
     assert_eq!(s.overlays()[1].measured, before.measured);
     // another x: read again in its place, placed as it was, with its figures
     let east = ColumnChoice::parse("x=east").unwrap();
@@ -557,7 +563,10 @@ fn a_logs_columns_chosen_again_read_it_again_in_its_place() {
     assert_eq!(s.pending_columns().unwrap().choice, east);
     // the overlay before it removed: the log waits for the overlay's new place
     s.remove_overlay(0);
-    assert_eq!(s.pending_columns().unwrap().replaces, Some(0));
+    assert_eq!(
+        s.pending_columns().unwrap().rereads,
+        Some(Rereads::Overlay(0))
+    );
     // the overlay itself removed: nothing waits for it
     s.remove_overlay(0);
     assert!(s.pending_columns().is_none() && s.overlays().is_empty());
@@ -611,4 +620,38 @@ fn a_fit_follows_its_log_when_logs_are_removed() {
     while s.update_fit() {}
     s.clear_overlays();
     assert_eq!(s.fit_result().unwrap().overlay, None);
+}
+
+#[test]
+fn a_segmented_logs_columns_chosen_again_replace_its_study_only_once_read() {
+    use tracksim_core::measurement::columns::ColumnChoice;
+    let mut s = Session::new(Settings::from_preset("warthog").unwrap());
+    s.load_csv("windows.csv", &warthog_windows(3)).unwrap();
+    assert!(s.pending_columns().is_none());
+    s.choose_segment_columns_again().unwrap();
+    let p = s.pending_columns().expect("waiting");
+    assert_eq!(p.rereads, Some(Rereads::Segments));
+    assert_eq!(p.choice.segment_by.as_deref(), Some("window"));
+    assert!(p.header.iter().any(|h| h == "meas_left"));
+    // cancelled, or a choice that does not read: the study stays
+    s.cancel_columns();
+    assert_eq!(s.segments().unwrap().len(), 3);
+    s.choose_segment_columns_again().unwrap();
+    let mut bad = ColumnChoice::parse("x=nope").unwrap();
+    bad.segment_by = Some("window".into());
+    assert!(s.load_pending_with(bad).is_err());
+    assert_eq!(
+        s.pending_columns().unwrap().rereads,
+        Some(Rereads::Segments)
+    );
+    assert!(s.segments().unwrap().columns().picks.is_empty());
+    // the measured speed columns named as the commanded ones: read again, split as before
+    let mut cmd = ColumnChoice::parse("w_l=cmd_left,w_r=cmd_right").unwrap();
+    cmd.segment_by = Some("window".into());
+    s.load_pending_with(cmd.clone()).unwrap();
+    assert!(s.pending_columns().is_none());
+    let st = s.segments().unwrap();
+    assert_eq!((st.len(), st.column.as_str()), (3, "window"));
+    assert_eq!(st.columns().picks, cmd.picks);
+    assert!(s.overlays().is_empty());
 }

@@ -30,8 +30,9 @@ struct Figures {
 pub struct SegmentStudy {
     /// File name.
     pub name: String,
-    /// The file's text (split again when the segment column changes).
-    text: String,
+    /// The file's text (split again when the segment column changes; shared with the column
+    /// picker when its columns are chosen again).
+    text: std::sync::Arc<str>,
     /// The header's column names (the choices for the segment column).
     pub header: Vec<String>,
     /// The column the log is split by.
@@ -111,6 +112,16 @@ impl SegmentStudy {
     /// The file's text.
     pub fn text(&self) -> &str {
         &self.text
+    }
+
+    /// The file's text, shared (not copied).
+    pub fn shared_text(&self) -> std::sync::Arc<str> {
+        self.text.clone()
+    }
+
+    /// The columns named for it (empty: every one by its name), without the segment column.
+    pub fn columns(&self) -> &ColumnChoice {
+        &self.columns
     }
 
     /// What the reader says of the rows left out for a missing value over all segments.

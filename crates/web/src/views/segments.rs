@@ -79,6 +79,11 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewSt
             );
             return;
         }
+        if session.pending_columns().map(|p| p.rereads)
+            == Some(Some(crate::session::Rereads::Segments))
+        {
+            crate::panels::measurements::column_picker(ui, session);
+        }
         if !choices(ui, session, state) {
             return;
         }
@@ -114,6 +119,7 @@ fn choices(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewSta
     }
     let mut new_column = None;
     let mut new_drive = None;
+    let mut again = false;
     ui.horizontal_wrapped(|ui| {
         egui::ComboBox::from_label("segment column")
             .selected_text(column.as_str())
@@ -137,7 +143,15 @@ fn choices(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewSta
                 new_drive = Some(d);
             }
         }
+        again = ui
+            .button("Columns…")
+            .on_hover_text("choose which columns are read (time, position, heading, speeds)")
+            .clicked();
     });
+    if again {
+        let _ = session.choose_segment_columns_again();
+        return false;
+    }
     if let Some(c) = new_column {
         if let Err(e) = session.set_segment_column(&c) {
             session.report(e);
