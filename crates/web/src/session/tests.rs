@@ -157,9 +157,8 @@ fn failed_run_keeps_the_last_good_one() {
     let _ = before;
 }
 
-#[test]
-fn fit_runs_across_frames_and_applies() {
-    // a "measurement": the same preset with mu_y = 0.45
+/// A "measurement": the default preset's run with mu_y = 0.45, every tenth sample as `t,x,y`.
+fn log_with_mu_y_045() -> String {
     let mut truth = Session::default();
     truth.set_param("mu_y", 0.45).unwrap();
     let run = truth.run.clone().unwrap();
@@ -167,6 +166,12 @@ fn fit_runs_across_frames_and_applies() {
     for smp in run.samples.iter().step_by(10) {
         csv += &format!("{},{},{}\n", smp.t, smp.x, smp.y);
     }
+    csv
+}
+
+#[test]
+fn fit_runs_across_frames_and_applies() {
+    let csv = log_with_mu_y_045();
     let mut s = Session::default();
     s.load_csv("log.csv", &csv).unwrap();
     s.start_fit(0, &["mu_y"], false, false).unwrap();
@@ -583,13 +588,7 @@ fn a_logs_columns_chosen_again_read_it_again_in_its_place() {
 
 #[test]
 fn a_fit_follows_its_log_when_logs_are_removed() {
-    let mut truth = Session::default();
-    truth.set_param("mu_y", 0.45).unwrap();
-    let run = truth.run.clone().unwrap();
-    let mut csv = String::from("t,x,y\n");
-    for smp in run.samples.iter().step_by(10) {
-        csv += &format!("{},{},{}\n", smp.t, smp.x, smp.y);
-    }
+    let csv = log_with_mu_y_045();
     let mut s = Session::default();
     for name in ["a.csv", "b.csv", "c.csv"] {
         s.load_csv(name, &csv).unwrap();
