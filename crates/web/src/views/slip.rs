@@ -86,7 +86,7 @@ fn summary(ui: &mut egui::Ui, session: &mut Session) {
     }
     let current = st
         .prediction()
-        .map(|p| (p.states.clone().err(), st.score(p)));
+        .map(|p| (p.states.as_ref().err().cloned(), st.score(p)));
     // the table is compared against whatever is loaded: offer the robot the data is from
     const ROBOT: &str = "maxxii-indoor-turn";
     if session.settings().preset != ROBOT {
