@@ -160,6 +160,7 @@ impl Session {
     /// as it was); cancelling leaves the overlay as it is. A log over [`KEEP_TEXT_BYTES`] keeps
     /// no text: the error says to open its file again.
     pub fn choose_columns_again(&mut self, i: usize) -> Result<(), SessionError> {
+        self.no_other_waiting(Rereads::Overlay(i))?;
         let Some(o) = self.logs.overlays.get(i) else {
             return self.fail(SessionError::Missing("no such measured run"));
         };
@@ -194,6 +195,7 @@ impl Session {
     /// (drawn on the segments view) with the columns it was read with and its segment column,
     /// and once read it replaces the study; cancelling leaves the study as it is.
     pub fn choose_segment_columns_again(&mut self) -> Result<(), SessionError> {
+        self.no_other_waiting(Rereads::Segments)?;
         let Some(st) = self.segments.as_ref() else {
             return self.fail(SessionError::Missing("load a segmented log first"));
         };
@@ -217,6 +219,21 @@ impl Session {
         });
         self.last_error = None;
         Ok(())
+    }
+
+    /// Refused while another log waits in the column picker (it would be dropped): the error
+    /// names it.
+    fn no_other_waiting(&mut self, target: Rereads) -> Result<(), SessionError> {
+        match self.logs.pending_columns.as_ref() {
+            Some(p) if p.rereads != Some(target) => {
+                let e = SessionError::File(format!(
+                    "{} waits for its columns: load it or cancel it first",
+                    p.name
+                ));
+                self.fail(e)
+            }
+            _ => Ok(()),
+        }
     }
 
     /// Change the column choice of the waiting log (read with [`Session::load_csv_with`]).

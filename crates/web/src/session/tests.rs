@@ -563,9 +563,17 @@ fn a_logs_columns_chosen_again_read_it_again_in_its_place() {
     assert!(o.error.trajectory.is_some());
     assert_ne!(o.error.trajectory, before.error.trajectory);
     assert_eq!(s.overlays()[0].measured.name, "first.csv");
-    // asked again, its columns are those it was read with
+    // asked again, its columns are those it was read with; while it waits another log's are
+    // not asked for (it would be dropped), its own are
     s.choose_columns_again(1).unwrap();
     assert_eq!(s.pending_columns().unwrap().choice, east);
+    let e = s.choose_columns_again(0).unwrap_err();
+    assert!(e.contains("log.csv waits for its columns"), "{e}");
+    s.choose_columns_again(1).unwrap();
+    assert_eq!(
+        s.pending_columns().unwrap().rereads,
+        Some(Rereads::Overlay(1))
+    );
     // the overlay before it removed: the log waits for the overlay's new place
     s.remove_overlay(0);
     assert_eq!(
