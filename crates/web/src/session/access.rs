@@ -136,6 +136,7 @@ impl Session {
                 let placement = self.logs.overlays[i].measured.placement;
                 if let Some(new) = self.logs.overlays.pop() {
                     self.logs.overlays[i] = new;
+                    self.path_fit.overlay_replaced(i);
                 }
                 if placement != self.logs.overlays[i].measured.placement {
                     let _ = self.set_placement(i, placement);

@@ -619,6 +619,17 @@ fn a_fit_follows_its_log_when_logs_are_removed() {
     assert_eq!(s.fit_result().unwrap().overlay, Some(0));
     s.remove_overlay(0);
     assert_eq!(s.fit_result().unwrap().overlay, None);
+    // read again with other columns, its fit points at none (it fitted the log as it was)
+    s.load_csv("f.csv", &csv).unwrap();
+    s.start_fit(0, &["mu_y"], false, false).unwrap();
+    while s.update_fit() {}
+    assert_eq!(s.fit_result().unwrap().overlay, Some(0));
+    s.choose_columns_again(0).unwrap();
+    s.load_pending_with(
+        tracksim_core::measurement::columns::ColumnChoice::parse("x=y,y=x").unwrap(),
+    )
+    .unwrap();
+    assert_eq!(s.fit_result().unwrap().overlay, None);
     // the fitted values still apply
     s.apply_fit().unwrap();
     assert!((s.settings.config.params.friction.mu_y - 0.45).abs() < 0.01);

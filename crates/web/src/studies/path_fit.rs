@@ -117,11 +117,22 @@ impl PathFitStudy {
     /// they fit (an index after `i` moves up; `i` itself becomes `None`). The fit itself goes
     /// on, on its own copy of the log.
     pub fn overlay_removed(&mut self, i: usize) {
-        let follow = |o: &mut Option<usize>| match *o {
-            Some(k) if k == i => *o = None,
-            Some(k) if k > i => *o = Some(k - 1),
-            _ => {}
-        };
+        self.follow_overlays(|k| match k.cmp(&i) {
+            core::cmp::Ordering::Less => Some(k),
+            core::cmp::Ordering::Equal => None,
+            core::cmp::Ordering::Greater => Some(k - 1),
+        });
+    }
+
+    /// Overlay `i` was read again with other columns: the fits of the log as it was read
+    /// before point at none.
+    pub fn overlay_replaced(&mut self, i: usize) {
+        self.follow_overlays(|k| (k != i).then_some(k));
+    }
+
+    /// Map the overlay the fit in progress and the last fit point at.
+    fn follow_overlays(&mut self, map: impl Fn(usize) -> Option<usize>) {
+        let follow = |o: &mut Option<usize>| *o = o.and_then(&map);
         if let Some(tag) = self.task.tag_mut() {
             follow(tag);
         }
