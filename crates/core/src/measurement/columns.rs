@@ -168,6 +168,8 @@ fn aliases(role: Role) -> &'static [&'static str] {
             "elapsed",
             "gps_time",
             "utc",
+            "datetime",
+            "date_time",
         ],
         Role::StampSec => &["header.stamp.sec", "header.stamp.secs", "stamp.sec", "sec"],
         Role::StampNanosec => &[

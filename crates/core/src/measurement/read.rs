@@ -10,6 +10,7 @@ use super::{
 use crate::text_table::{data_lines, detect_delimiter, quote, split, Delimiter, Line};
 use rows::{gps_positions, heading, parse_rows, times};
 
+mod date_time;
 mod rows;
 
 pub(super) fn at(line: usize, column: Option<&str>, what: String) -> ReadError {
@@ -49,6 +50,7 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
         data,
         lines: line_nos,
         left_out,
+        dated,
     } = parse_rows(lines, delim, &raw, wanted, &twins, &mut cells)?;
     if line_nos.is_empty() {
         let what = if left_out.is_empty() {
@@ -60,11 +62,19 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
     }
     let mut notes = Vec::new();
     notes.extend(left_out_note(&left_out));
+    if dated {
+        let name = col_of(wanted, Role::Time).map_or("", |k| wanted[k].name.as_str());
+        notes.push(format!(
+            "time column `{}` read as ISO 8601 date-times (UTC where no offset is given)",
+            quote(name)
+        ));
+    }
     // time: split stamps, units, absolute -> relative
     let mut path = times(
         wanted,
         &data,
         chosen.split_stamp,
+        dated,
         header.number,
         &line_nos,
         &mut notes,

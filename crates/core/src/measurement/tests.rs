@@ -362,3 +362,33 @@ fn column_names_are_the_headers_as_written() {
         .to_string()
         .contains("found numbers"));
 }
+
+#[test]
+fn iso_date_times_in_the_time_column_read_as_seconds_from_the_first_row() {
+    let m = ok("datetime,x,y\n\
+                2024-05-01T23:59:59.5Z,0,0\n\
+                2024-05-02T00:00:00.000Z,0.4,0\n\
+                2024-05-02 02:00:00.5+02:00,0.8,0.01\n");
+    let t: Vec<f64> = m.path.iter().map(|p| p[0]).collect();
+    assert!(
+        (t[0] - 0.0).abs() < 1e-9 && (t[1] - 0.5).abs() < 1e-6 && (t[2] - 1.0).abs() < 1e-6,
+        "{t:?}"
+    );
+    assert!(
+        m.notes.iter().any(|n| n.contains("ISO 8601")),
+        "{:?}",
+        m.notes
+    );
+    // a unit on the column does not scale a date-time
+    let ms = ok("time [ms],x,y\n2024-05-01T12:00:00Z,0,0\n2024-05-01T12:00:02Z,1,0\n");
+    assert_eq!(ms.path[1][0], 2.0);
+    // a time that is neither is refused, saying what would do
+    let e = err("t,x,y\n2024-05-01T12:00:00Z,0,0\n2024-05-01T25:00:00Z,1,0\n");
+    assert!(
+        e.contains("line 3, column `t`") && e.contains("ISO 8601 date-time"),
+        "{e}"
+    );
+    // only the time column takes them
+    let e = err("t,x,y\n0,2024-05-01T12:00:00Z,0\n");
+    assert!(e.contains("expected a finite number, got"), "{e}");
+}

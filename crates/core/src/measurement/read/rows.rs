@@ -7,7 +7,7 @@ use super::super::{
     columns::{name_and_unit, Role},
     geo, unwrap, ReadError, MAX_LOG_S, MAX_ROWS,
 };
-use super::{at, col_of, Col};
+use super::{at, col_of, date_time::iso_seconds, Col};
 use crate::{
     metrics::PathPoint,
     text_table::{number, quote, split},
@@ -31,12 +31,16 @@ pub(super) struct Rows {
     pub(super) lines: Vec<usize>,
     /// The file lines of the rows left out for a missing value.
     pub(super) left_out: Vec<usize>,
+    /// Whether the time column held ISO 8601 date-times ([`iso_seconds`]).
+    pub(super) dated: bool,
 }
 
 /// The rows after the header: the wanted columns' numbers (each checked: finite, within its
 /// role's limit, twin columns equal), each row's line number and the lines of the rows left
 /// out: a row with a missing value ([`is_missing`]) in a wanted column (a logger's dropout, a
-/// merged table's gap). Any other cell that is not a finite number is an error.
+/// merged table's gap). A time cell may be an ISO 8601 date-time ([`iso_seconds`]: seconds
+/// since the epoch whatever the column's unit). Any other cell that is not a finite number is an
+/// error.
 pub(super) fn parse_rows<'a>(
     lines: impl Iterator<Item = crate::text_table::Line<'a>>,
     delim: crate::text_table::Delimiter,
@@ -49,6 +53,7 @@ pub(super) fn parse_rows<'a>(
     let mut data: Vec<Vec<f64>> = wanted.iter().map(|_| Vec::new()).collect();
     let mut line_nos = Vec::new();
     let mut left_out = Vec::new();
+    let mut dated = false;
     for line in lines {
         let n = line.number;
         if line_nos.len() + left_out.len() >= MAX_ROWS {
@@ -74,11 +79,24 @@ pub(super) fn parse_rows<'a>(
             let cell = &cells[c.index];
             let v = number(cell, delim)
                 .filter(|v| v.is_finite())
+                .or_else(|| {
+                    let s = iso_seconds(cell).filter(|_| c.role == Role::Time)?;
+                    dated = true;
+                    Some(s / c.factor)
+                })
                 .ok_or_else(|| {
                     at(
                         n,
                         Some(&c.name),
-                        format!("expected a finite number, got `{}`", quote(cell)),
+                        format!(
+                            "expected a finite number{}, got `{}`",
+                            if c.role == Role::Time {
+                                " or an ISO 8601 date-time (2024-05-01T12:00:00.25Z)"
+                            } else {
+                                ""
+                            },
+                            quote(cell)
+                        ),
                     )
                 })?;
             if let Some((limit, unit)) = c.role.limit() {
@@ -119,16 +137,19 @@ pub(super) fn parse_rows<'a>(
         data,
         lines: line_nos,
         left_out,
+        dated,
     })
 }
 
 /// Each row's time, s from the log's own origin (split stamps joined, a unit inferred for bare
-/// epoch stamps, absolute times made relative to the first row), checked to increase and to
-/// stay within a log's span; the path's points with their times and no position yet.
+/// epoch stamps, absolute times and date-times (`dated`) made relative to the first row),
+/// checked to increase and to stay within a log's span; the path's points with their times and
+/// no position yet.
 pub(super) fn times(
     wanted: &[Col],
     data: &[Vec<f64>],
     split_stamp: bool,
+    dated: bool,
     header_line: usize,
     line_nos: &[usize],
     notes: &mut Vec<String>,
@@ -172,7 +193,11 @@ pub(super) fn times(
     };
     // absolute times (epoch stamps: over 1e8 s, three years) are made relative to the first
     // row; times on a clock of their own are kept (a log may start at 2 s)
-    let t0 = if t_raw[0].abs() > 1e8 { t_raw[0] } else { 0.0 };
+    let t0 = if t_raw[0].abs() > 1e8 || dated {
+        t_raw[0]
+    } else {
+        0.0
+    };
     if t0 != 0.0 {
         notes.push(format!(
             "absolute times (from {t0:.3} s since the epoch) made relative to the first row"

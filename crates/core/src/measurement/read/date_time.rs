@@ -1,0 +1,179 @@
+//! ISO 8601 date-times in a log's time column (`2024-05-01T12:00:00.250Z`, `2024-05-01
+//! 12:00:00.25+02:00`): what pandas, spreadsheets and many loggers write for a time stamp.
+
+/// Seconds since 1970-01-01T00:00:00Z of an ISO 8601 date-time: `YYYY-MM-DD`, `T` or a space,
+/// `HH:MM[:SS[.fraction]]`, then `Z`, an offset `+HH[:MM]` / `-HH[MM]`, or nothing (read as
+/// UTC: a log's times are made relative to its first row, so only a change of offset within
+/// the log would matter). `None` for anything else, or a field out of range (month 13, 25 h).
+///
+/// Days from the civil date by Hinnant's `days_from_civil` (proleptic Gregorian calendar).
+/// In `f64` the result keeps about 0.2 us at today's epoch seconds.
+pub(crate) fn iso_seconds(cell: &str) -> Option<f64> {
+    let s = cell.trim().as_bytes();
+    let digits = |a: usize, n: usize| -> Option<i64> {
+        let part = s.get(a..a + n)?;
+        part.iter().all(u8::is_ascii_digit).then(|| {
+            part.iter()
+                .fold(0i64, |acc, &d| acc * 10 + i64::from(d - b'0'))
+        })
+    };
+    // YYYY-MM-DD
+    let (year, month, day) = (digits(0, 4)?, digits(5, 2)?, digits(8, 2)?);
+    if s.get(4) != Some(&b'-')
+        || s.get(7) != Some(&b'-')
+        || !matches!(s.get(10), Some(b'T' | b't' | b' '))
+    {
+        return None;
+    }
+    if !(1..=12).contains(&month) || day < 1 || day > days_in_month(year, month) {
+        return None;
+    }
+    // HH:MM[:SS[.frac]]
+    let (hour, minute) = (digits(11, 2)?, digits(14, 2)?);
+    if s.get(13) != Some(&b':') || hour > 23 || minute > 59 {
+        return None;
+    }
+    let mut at = 16;
+    let mut second = 0.0;
+    if s.get(at) == Some(&b':') {
+        let whole = digits(at + 1, 2)?;
+        if whole > 60 {
+            return None;
+        }
+        second = whole as f64;
+        at += 3;
+        if matches!(s.get(at), Some(b'.' | b',')) {
+            let start = at + 1;
+            let mut end = start;
+            while s.get(end).is_some_and(u8::is_ascii_digit) {
+                end += 1;
+            }
+            if end == start {
+                return None;
+            }
+            let mut scale = 0.1;
+            for &d in &s[start..end] {
+                second += f64::from(d - b'0') * scale;
+                scale *= 0.1;
+            }
+            at = end;
+        }
+    }
+    // Z, +HH[:MM], -HHMM or nothing
+    let offset_s = match s.get(at) {
+        None => 0,
+        Some(b'Z' | b'z') if at + 1 == s.len() => 0,
+        Some(&sign @ (b'+' | b'-')) => {
+            let h = digits(at + 1, 2)?;
+            let rest = &s[at + 3..];
+            let m = match rest {
+                [] => 0,
+                [b':', ..] if rest.len() == 3 => digits(at + 4, 2)?,
+                _ if rest.len() == 2 => digits(at + 3, 2)?,
+                _ => return None,
+            };
+            if h > 23 || m > 59 {
+                return None;
+            }
+            let off = h * 3600 + m * 60;
+            if sign == b'+' {
+                off
+            } else {
+                -off
+            }
+        }
+        _ => return None,
+    };
+    let days = days_from_civil(year, month, day);
+    let whole = days * 86_400 + hour * 3600 + minute * 60 - offset_s;
+    Some(whole as f64 + second)
+}
+
+/// Days in `month` (1-12) of `year`, leap years by the Gregorian rule.
+fn days_in_month(year: i64, month: i64) -> i64 {
+    match month {
+        2 if (year % 4 == 0 && year % 100 != 0) || year % 400 == 0 => 29,
+        2 => 28,
+        4 | 6 | 9 | 11 => 30,
+        _ => 31,
+    }
+}
+
+/// Days from 1970-01-01 to `year-month-day` (Hinnant, "chrono-Compatible Low-Level Date
+/// Algorithms").
+fn days_from_civil(year: i64, month: i64, day: i64) -> i64 {
+    let y = if month <= 2 { year - 1 } else { year };
+    let era = y.div_euclid(400);
+    let yoe = y - era * 400;
+    let mp = (month + 9) % 12;
+    let doy = (153 * mp + 2) / 5 + day - 1;
+    let doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+    era * 146_097 + doe - 719_468
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn known_instants() {
+        assert_eq!(iso_seconds("1970-01-01T00:00:00Z"), Some(0.0));
+        // 2024-05-01T12:00:00Z is 1714564800 s (2024 is a leap year: 29 February counted)
+        assert_eq!(iso_seconds("2024-05-01T12:00:00Z"), Some(1_714_564_800.0));
+        assert_eq!(iso_seconds("2024-05-01 12:00:00"), Some(1_714_564_800.0));
+        assert_eq!(
+            iso_seconds("2024-05-01T14:00:00+02:00"),
+            Some(1_714_564_800.0)
+        );
+        assert_eq!(iso_seconds("2024-05-01T07:30-0430"), Some(1_714_564_800.0));
+        assert_eq!(iso_seconds("2024-05-01T12:00+00"), Some(1_714_564_800.0));
+        assert_eq!(iso_seconds("2000-03-01T00:00:00Z"), Some(951_868_800.0));
+        assert_eq!(iso_seconds("1969-12-31T23:59:59Z"), Some(-1.0));
+        let t = iso_seconds(" 2024-05-01T12:00:00.250Z ").unwrap();
+        assert!((t - 1_714_564_800.25).abs() < 1e-6, "{t}");
+        let t = iso_seconds("2024-05-01 12:00:00,125").unwrap();
+        assert!((t - 1_714_564_800.125).abs() < 1e-6, "{t}");
+    }
+
+    #[test]
+    fn consecutive_days_are_a_day_apart() {
+        // every day from 1899 to 2101, over leap years and the century rules
+        let mut last = iso_seconds("1899-01-01T00:00:00Z").unwrap();
+        for year in 1899..=2101 {
+            for month in 1..=12 {
+                for day in 1..=days_in_month(year, month) {
+                    if (year, month, day) == (1899, 1, 1) {
+                        continue;
+                    }
+                    let s = alloc::format!("{year:04}-{month:02}-{day:02}T00:00:00Z");
+                    let t = iso_seconds(&s).unwrap();
+                    assert_eq!(t - last, 86_400.0, "{s}");
+                    last = t;
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn anything_else_is_not_a_date_time() {
+        for s in [
+            "",
+            "12.5",
+            "2024-05-01",
+            "2024-13-01T00:00:00",
+            "2024-02-30T00:00:00",
+            "2023-02-29T00:00:00",
+            "2024-05-01T24:00:00",
+            "2024-05-01T12:60",
+            "2024-05-01T12:00:00.",
+            "2024-05-01T12:00:00Zx",
+            "2024-05-01T12:00:00+2",
+            "2024-05-01T12:00:00+02:0",
+            "2024/05/01 12:00:00",
+            "24-05-01T12:00:00",
+            "2024-05-01T12:00:00 PM",
+        ] {
+            assert_eq!(iso_seconds(s), None, "{s}");
+        }
+    }
+}
