@@ -87,13 +87,20 @@ pub fn check_header(line: &Line<'_>) -> Result<(), String> {
     Ok(())
 }
 
-/// The lines that carry data: blank lines and `#` comments skipped, BOM and `\r` removed.
+/// The lines that carry data: blank lines and `#` comments skipped, BOM and `\r` removed, and
+/// a first line `sep=;` (the delimiter hint Excel writes and reads; the header's own delimiter is
+/// found from the header).
 pub fn data_lines(text: &str) -> impl Iterator<Item = Line<'_>> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    text.split('\n').enumerate().filter_map(|(k, l)| {
+    let mut first = true;
+    text.split('\n').enumerate().filter_map(move |(k, l)| {
         let l = l.strip_suffix('\r').unwrap_or(l);
         let t = l.trim_start();
-        if t.is_empty() || t.starts_with('#') {
+        let hint = !t.is_empty()
+            && !t.starts_with('#')
+            && core::mem::take(&mut first)
+            && is_separator_hint(t);
+        if t.is_empty() || t.starts_with('#') || hint {
             None
         } else {
             Some(Line {
@@ -102,6 +109,13 @@ pub fn data_lines(text: &str) -> impl Iterator<Item = Line<'_>> {
             })
         }
     })
+}
+
+/// Whether a line is Excel's delimiter hint, `sep=` and one character.
+fn is_separator_hint(line: &str) -> bool {
+    // spaces only: the hint's character may be a tab
+    let l = line.trim_end_matches(' ');
+    l.len() == 5 && l.is_char_boundary(4) && l[..4].eq_ignore_ascii_case("sep=")
 }
 
 /// The delimiter of a header row: the most frequent of `,` `;` tab outside quotes, else
@@ -222,6 +236,18 @@ pub fn number(cell: &str, delim: Delimiter) -> Option<f64> {
 mod tests {
     use super::*;
     use alloc::borrow::Cow;
+
+    #[test]
+    fn excels_delimiter_hint_is_skipped_only_as_the_first_line() {
+        let texts = |t: &str| -> Vec<String> { data_lines(t).map(|l| l.text.into()).collect() };
+        assert_eq!(texts("sep=;\r\nt;x\n0;1\n"), ["t;x", "0;1"]);
+        assert_eq!(texts("\u{feff}SEP=\t\nt\tx\n"), ["t\tx"]);
+        assert_eq!(texts("# c\nsep=,\nt,x\n"), ["t,x"]);
+        // not first, or not one character: data
+        assert_eq!(texts("t,x\nsep=,\n"), ["t,x", "sep=,"]);
+        assert_eq!(texts("sep=;;\nt\n"), ["sep=;;", "t"]);
+        assert_eq!(data_lines("sep=;\nt;x\n").next().unwrap().number, 2);
+    }
 
     #[test]
     fn bom_crlf_comments_quotes_and_delimiters() {

@@ -179,11 +179,23 @@ fn aliases(role: Role) -> &'static [&'static str] {
             "nanosec",
             "nsecs",
         ],
-        Role::X => &["x", "pos_x", "x_pos", "position.x", "px", "east", "easting"],
+        Role::X => &[
+            "x",
+            "pos_x",
+            "x_pos",
+            "x_position",
+            "position_x",
+            "position.x",
+            "px",
+            "east",
+            "easting",
+        ],
         Role::Y => &[
             "y",
             "pos_y",
             "y_pos",
+            "y_position",
+            "position_y",
             "position.y",
             "py",
             "north",
@@ -268,8 +280,21 @@ pub fn name_and_unit(cell: &str) -> (String, String) {
     (String::from(c), String::new())
 }
 
-/// The role of a normalised column name, if it has one.
+/// The role of a normalised column name ([`name_and_unit`]'s), if it has one; words apart
+/// (`x position`, `yaw-rate`) are read joined by `_`.
 pub fn role_of(name: &str) -> Option<Role> {
+    // words apart as spreadsheets write them (`X Position`, `yaw-rate`) read as one name
+    let joined: String;
+    let name = if name.contains([' ', '-']) {
+        joined = name
+            .split([' ', '-'])
+            .filter(|w| !w.is_empty())
+            .collect::<Vec<_>>()
+            .join("_");
+        joined.as_str()
+    } else {
+        name
+    };
     ROLES.iter().copied().find(|&r| {
         aliases(r).iter().any(|a| {
             name == *a

@@ -388,6 +388,9 @@ fn iso_date_times_in_the_time_column_read_as_seconds_from_the_first_row() {
         e.contains("line 3, column `t`") && e.contains("ISO 8601 date-time"),
         "{e}"
     );
+    // times of day alone; Excel's `sep=` line before the header; words apart in names
+    let m = ok("sep=;\nTime;X Position (m);Y Position (m)\n23:59:59.5;0;0\n23:59:59.75;0,1;0\n");
+    assert_eq!(m.path[1], [0.25, 0.1, 0.0]);
     // only the time column takes them
     let e = err("t,x,y\n0,2024-05-01T12:00:00Z,0\n");
     assert!(e.contains("expected a finite number, got"), "{e}");

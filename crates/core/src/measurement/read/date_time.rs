@@ -1,5 +1,6 @@
-//! ISO 8601 date-times in a log's time column (`2024-05-01T12:00:00.250Z`, `2024-05-01
-//! 12:00:00.25+02:00`): what pandas, spreadsheets and many loggers write for a time stamp.
+//! ISO 8601 date-times and times of day in a log's time column (`2024-05-01T12:00:00.250Z`,
+//! `2024-05-01 12:00:00.25+02:00`, `12:00:00.250`): what pandas, spreadsheets and many loggers
+//! write for a time stamp.
 
 /// Seconds since 1970-01-01T00:00:00Z of an ISO 8601 date-time: `YYYY-MM-DD`, `T` or a space,
 /// `HH:MM[:SS[.fraction]]`, then `Z`, an offset `+HH[:MM]` / `-HH[MM]`, or nothing (read as
@@ -28,37 +29,7 @@ pub(crate) fn iso_seconds(cell: &str) -> Option<f64> {
     if !(1..=12).contains(&month) || day < 1 || day > days_in_month(year, month) {
         return None;
     }
-    // HH:MM[:SS[.frac]]
-    let (hour, minute) = (digits(11, 2)?, digits(14, 2)?);
-    if s.get(13) != Some(&b':') || hour > 23 || minute > 59 {
-        return None;
-    }
-    let mut at = 16;
-    let mut second = 0.0;
-    if s.get(at) == Some(&b':') {
-        let whole = digits(at + 1, 2)?;
-        if whole > 60 {
-            return None;
-        }
-        second = whole as f64;
-        at += 3;
-        if matches!(s.get(at), Some(b'.' | b',')) {
-            let start = at + 1;
-            let mut end = start;
-            while s.get(end).is_some_and(u8::is_ascii_digit) {
-                end += 1;
-            }
-            if end == start {
-                return None;
-            }
-            let mut scale = 0.1;
-            for &d in &s[start..end] {
-                second += f64::from(d - b'0') * scale;
-                scale *= 0.1;
-            }
-            at = end;
-        }
-    }
+    let (of_day, at) = time_of_day(s, 11)?;
     // Z, +HH[:MM], -HHMM or nothing
     let offset_s = match s.get(at) {
         None => 0,
@@ -85,8 +56,62 @@ pub(crate) fn iso_seconds(cell: &str) -> Option<f64> {
         _ => return None,
     };
     let days = days_from_civil(year, month, day);
-    let whole = days * 86_400 + hour * 3600 + minute * 60 - offset_s;
-    Some(whole as f64 + second)
+    Some((days * 86_400 - offset_s) as f64 + of_day)
+}
+
+/// Seconds since midnight of a time of day alone, `HH:MM:SS[.fraction]` (`12:00:00.250`), as
+/// loggers that write no date do; `None` for anything else.
+pub(crate) fn clock_seconds(cell: &str) -> Option<f64> {
+    let s = cell.trim().as_bytes();
+    // the seconds are required here: `12:30` could be minutes and seconds
+    match time_of_day(s, 0)? {
+        (t, end) if end == s.len() && end >= 8 => Some(t),
+        _ => None,
+    }
+}
+
+/// The two digits at `a..a + 2` of `s`, if they are digits.
+fn two_digits(s: &[u8], a: usize) -> Option<i64> {
+    match s.get(a..a + 2)? {
+        [h, l] if h.is_ascii_digit() && l.is_ascii_digit() => {
+            Some(i64::from(h - b'0') * 10 + i64::from(l - b'0'))
+        }
+        _ => None,
+    }
+}
+
+/// `HH:MM[:SS[.fraction]]` at `at` of `s`: the seconds since midnight and where it ends.
+fn time_of_day(s: &[u8], at: usize) -> Option<(f64, usize)> {
+    let (hour, minute) = (two_digits(s, at)?, two_digits(s, at + 3)?);
+    if s.get(at + 2) != Some(&b':') || hour > 23 || minute > 59 {
+        return None;
+    }
+    let mut end = at + 5;
+    let mut second = 0.0;
+    if s.get(end) == Some(&b':') {
+        let whole = two_digits(s, end + 1)?;
+        if whole > 60 {
+            return None;
+        }
+        second = whole as f64;
+        end += 3;
+        if matches!(s.get(end), Some(b'.' | b',')) {
+            let start = end + 1;
+            end = start;
+            while s.get(end).is_some_and(u8::is_ascii_digit) {
+                end += 1;
+            }
+            if end == start {
+                return None;
+            }
+            let mut scale = 0.1;
+            for &d in &s[start..end] {
+                second += f64::from(d - b'0') * scale;
+                scale *= 0.1;
+            }
+        }
+    }
+    Some(((hour * 3600 + minute * 60) as f64 + second, end))
 }
 
 /// Days in `month` (1-12) of `year`, leap years by the Gregorian rule.
@@ -151,6 +176,26 @@ mod tests {
                     last = t;
                 }
             }
+        }
+    }
+
+    #[test]
+    fn times_of_day_are_seconds_since_midnight() {
+        assert_eq!(clock_seconds("00:00:00"), Some(0.0));
+        assert_eq!(clock_seconds("12:30:05"), Some(45_005.0));
+        let t = clock_seconds(" 23:59:59.875 ").unwrap();
+        assert!((t - 86_399.875).abs() < 1e-9, "{t}");
+        for s in [
+            "12:30",
+            "24:00:00",
+            "12:60:00",
+            "12:00:61",
+            "12:00:00.",
+            "12:00:00Z",
+            "1:00:00",
+            "12.5",
+        ] {
+            assert_eq!(clock_seconds(s), None, "{s}");
         }
     }
 

@@ -7,7 +7,11 @@ use super::super::{
     columns::{name_and_unit, Role},
     geo, unwrap, ReadError, MAX_LOG_S, MAX_ROWS,
 };
-use super::{at, col_of, date_time::iso_seconds, Col};
+use super::{
+    at, col_of,
+    date_time::{clock_seconds, iso_seconds},
+    Col,
+};
 use crate::{
     metrics::PathPoint,
     text_table::{number, quote, split},
@@ -31,7 +35,7 @@ pub(super) struct Rows {
     pub(super) lines: Vec<usize>,
     /// The file lines of the rows left out for a missing value.
     pub(super) left_out: Vec<usize>,
-    /// Whether the time column held ISO 8601 date-times ([`iso_seconds`]).
+    /// Whether the time column held ISO 8601 date-times or times of day.
     pub(super) dated: bool,
 }
 
@@ -39,7 +43,7 @@ pub(super) struct Rows {
 /// role's limit, twin columns equal), each row's line number and the lines of the rows left
 /// out: a row with a missing value ([`is_missing`]) in a wanted column (a logger's dropout, a
 /// merged table's gap). A time cell may be an ISO 8601 date-time ([`iso_seconds`]: seconds
-/// since the epoch whatever the column's unit). Any other cell that is not a finite number is an
+/// since the epoch whatever the column's unit) or a time of day ([`clock_seconds`]). Any other cell that is not a finite number is an
 /// error.
 pub(super) fn parse_rows<'a>(
     lines: impl Iterator<Item = crate::text_table::Line<'a>>,
@@ -80,7 +84,10 @@ pub(super) fn parse_rows<'a>(
             let v = number(cell, delim)
                 .filter(|v| v.is_finite())
                 .or_else(|| {
-                    let s = iso_seconds(cell).filter(|_| c.role == Role::Time)?;
+                    if c.role != Role::Time {
+                        return None;
+                    }
+                    let s = iso_seconds(cell).or_else(|| clock_seconds(cell))?;
                     dated = true;
                     Some(s / c.factor)
                 })
@@ -91,7 +98,7 @@ pub(super) fn parse_rows<'a>(
                         format!(
                             "expected a finite number{}, got `{}`",
                             if c.role == Role::Time {
-                                " or an ISO 8601 date-time (2024-05-01T12:00:00.25Z)"
+                                " or an ISO 8601 date-time or time of day (2024-05-01T12:00:00.25Z, 12:00:00.25)"
                             } else {
                                 ""
                             },
