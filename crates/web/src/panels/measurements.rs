@@ -11,7 +11,6 @@ use crate::{
 
 /// Draw the panel.
 pub fn show(ui: &mut egui::Ui, session: &mut Session) {
-    use tracksim_core::measurement::placement::Placement;
     ui.heading("Measured runs");
     ui.label(
         RichText::new(format!(
@@ -27,90 +26,110 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
     if session.pending_columns().map(|p| p.rereads) != Some(Some(Rereads::Segments)) {
         column_picker(ui, session);
     }
-    let mut remove = None;
-    let mut again = None;
-    let mut place: Option<(usize, Placement)> = None;
-    let mut start_at = None;
-    {
-        let s = &*session;
-        for (i, o) in s.overlays().iter().enumerate() {
-            ui.horizontal(|ui| {
-                ui.colored_label(palette::measured(i), "——");
-                ui.label(&o.measured.name);
-                if ui.small_button("Remove").clicked() {
-                    remove = Some(i);
-                }
-                let columns = ui
-                    .add_enabled(o.source.is_some(), egui::Button::new("Columns…").small())
-                    .on_hover_text("choose which columns are read (time, position, heading, speeds)")
-                    .on_disabled_hover_text(format!(
-                        "a log over {} MiB keeps no text: open its file again to choose its columns",
-                        KEEP_TEXT_BYTES >> 20
-                    ));
-                if columns.clicked() {
-                    again = Some(i);
-                }
-            });
-            // the reader's notes in body text: what was read, and how
-            if let Some(n) = o.measured.notes.first() {
-                ui.label(n);
+    let mut asked = None;
+    for (i, o) in session.overlays().iter().enumerate() {
+        if let Some(a) = overlay(ui, i, o) {
+            asked = Some((i, a));
+        }
+    }
+    if !session.overlays().is_empty() {
+        ui.label(
+            RichText::new(
+                "Time-aligned: the prediction at each measured time; path-aligned: each measured point to the nearest \
+                 predicted point. Extent: the measured path's bounding-box diagonal.",
+            )
+            .small(),
+        );
+    }
+    let Some((i, a)) = asked else {
+        return;
+    };
+    let r = match a {
+        Ask::Remove => {
+            session.remove_overlay(i);
+            Ok(())
+        }
+        // its error is on screen already (`fail`)
+        Ask::ColumnsAgain => {
+            let _ = session.choose_columns_again(i);
+            Ok(())
+        }
+        Ask::Place(how) => session.set_placement(i, how),
+        Ask::StartRunAtLog => session.start_run_at_log(i),
+    };
+    if let Err(e) = r {
+        session.report(e);
+    }
+}
+
+/// What the user asked of a measured run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Ask {
+    /// Remove it.
+    Remove,
+    /// Choose its columns again.
+    ColumnsAgain,
+    /// Place it so.
+    Place(tracksim_core::measurement::placement::Placement),
+    /// Start the run at its first pose and velocity.
+    StartRunAtLog,
+}
+
+/// One measured run: its name and buttons, the reader's notes, its placement and its figures;
+/// what the user asked of it, if anything.
+fn overlay(ui: &mut egui::Ui, i: usize, o: &crate::session::Overlay) -> Option<Ask> {
+    use tracksim_core::measurement::placement::Placement;
+    let mut asked = None;
+    ui.horizontal(|ui| {
+        ui.colored_label(palette::measured(i), "——");
+        ui.label(&o.measured.name);
+        if ui.small_button("Remove").clicked() {
+            asked = Some(Ask::Remove);
+        }
+        let columns = ui
+            .add_enabled(o.source.is_some(), egui::Button::new("Columns…").small())
+            .on_hover_text("choose which columns are read (time, position, heading, speeds)")
+            .on_disabled_hover_text(format!(
+                "a log over {} MiB keeps no text: open its file again to choose its columns",
+                KEEP_TEXT_BYTES >> 20
+            ));
+        if columns.clicked() {
+            asked = Some(Ask::ColumnsAgain);
+        }
+    });
+    // the reader's notes in body text: what was read, and how
+    if let Some(n) = o.measured.notes.first() {
+        ui.label(n);
+    }
+    for n in o.measured.notes.iter().skip(1) {
+        ui.label(RichText::new(n).weak());
+    }
+    ui.horizontal(|ui| {
+        ui.label("placed:");
+        let mut how = o.measured.placement;
+        for (p, label) in [
+            (Placement::AsLogged, "as logged"),
+            (Placement::AlignStart, "moved to the run's start"),
+        ] {
+            if ui.selectable_value(&mut how, p, label).changed() {
+                asked = Some(Ask::Place(how));
             }
-            for n in o.measured.notes.iter().skip(1) {
-                ui.label(RichText::new(n).weak());
-            }
-            ui.horizontal(|ui| {
-                ui.label("placed:");
-                let mut how = o.measured.placement;
-                for (p, label) in [
-                    (Placement::AsLogged, "as logged"),
-                    (Placement::AlignStart, "moved to the run's start"),
-                ] {
-                    if ui.selectable_value(&mut how, p, label).changed() {
-                        place = Some((i, how));
-                    }
-                }
-                if ui
-                    .small_button("start the run at the log's first pose")
-                    .on_hover_text("sets X0, Y0, psi0 and V0 from the log's first rows")
-                    .clicked()
-                {
-                    start_at = Some(i);
-                }
-            });
-            ui.label(figures(o));
-            if let Some((l, r)) = o.error.omega_percent {
-                ui.label(format!(
-                    "sprocket speed RMS % error: left {l:.2} %, right {r:.2} %"
-                ));
-            }
         }
-        if !s.overlays().is_empty() {
-            ui.label(
-                RichText::new(
-                    "Time-aligned: the prediction at each measured time; path-aligned: each measured point to the nearest \
-                     predicted point. Extent: the measured path's bounding-box diagonal.",
-                )
-                .small(),
-            );
+        if ui
+            .small_button("start the run at the log's first pose")
+            .on_hover_text("sets X0, Y0, psi0 and V0 from the log's first rows")
+            .clicked()
+        {
+            asked = Some(Ask::StartRunAtLog);
         }
+    });
+    ui.label(figures(o));
+    if let Some((l, r)) = o.error.omega_percent {
+        ui.label(format!(
+            "sprocket speed RMS % error: left {l:.2} %, right {r:.2} %"
+        ));
     }
-    let s = &mut *session;
-    if let Some(i) = remove {
-        s.remove_overlay(i);
-    }
-    if let Some(i) = again {
-        let _ = s.choose_columns_again(i);
-    }
-    if let Some((i, how)) = place {
-        if let Err(e) = s.set_placement(i, how) {
-            s.report(e);
-        }
-    }
-    if let Some(i) = start_at {
-        if let Err(e) = s.start_run_at_log(i) {
-            s.report(e);
-        }
-    }
+    asked
 }
 
 /// A measured run's error figures against the run on screen, one line.

@@ -80,46 +80,7 @@ pub(super) fn parse_rows<'a>(
             continue;
         }
         for (c, out) in wanted.iter().zip(data.iter_mut()) {
-            let cell = &cells[c.index];
-            let v = number(cell, delim)
-                .filter(|v| v.is_finite())
-                .or_else(|| {
-                    if c.role != Role::Time {
-                        return None;
-                    }
-                    let s = iso_seconds(cell).or_else(|| clock_seconds(cell))?;
-                    dated = true;
-                    Some(s / c.factor)
-                })
-                .ok_or_else(|| {
-                    at(
-                        n,
-                        Some(&c.name),
-                        format!(
-                            "expected a finite number{}, got `{}`",
-                            if c.role == Role::Time {
-                                " or an ISO 8601 date-time or time of day (2024-05-01T12:00:00.25Z, 12:00:00.25)"
-                            } else {
-                                ""
-                            },
-                            quote(cell)
-                        ),
-                    )
-                })?;
-            if let Some((limit, unit)) = c.role.limit() {
-                if (v * c.factor).abs() > limit {
-                    return Err(at(
-                        n,
-                        Some(&c.name),
-                        format!(
-                            "{} is out of range for {}: at most {limit:e} {unit} in size",
-                            quote(cell),
-                            c.role.key()
-                        ),
-                    ));
-                }
-            }
-            out.push(v);
+            out.push(cell_value(&cells[c.index], c, delim, n, &mut dated)?);
         }
         for (a, b) in twins {
             let (x, y) = (number(&cells[*a], delim), number(&cells[*b], delim));
@@ -146,6 +107,56 @@ pub(super) fn parse_rows<'a>(
         left_out,
         dated,
     })
+}
+
+/// The number of one cell of wanted column `c` at file line `n`: finite and within its role's
+/// limit; a time cell may also be a date-time or a time of day (then `dated` is set).
+fn cell_value(
+    cell: &str,
+    c: &Col,
+    delim: crate::text_table::Delimiter,
+    n: usize,
+    dated: &mut bool,
+) -> Result<f64, ReadError> {
+    let v = number(cell, delim)
+        .filter(|v| v.is_finite())
+        .or_else(|| {
+            if c.role != Role::Time {
+                return None;
+            }
+            let s = iso_seconds(cell).or_else(|| clock_seconds(cell))?;
+            *dated = true;
+            Some(s / c.factor)
+        })
+        .ok_or_else(|| {
+            at(
+                n,
+                Some(&c.name),
+                format!(
+                    "expected a finite number{}, got `{}`",
+                    if c.role == Role::Time {
+                        " or an ISO 8601 date-time or time of day (2024-05-01T12:00:00.25Z, 12:00:00.25)"
+                    } else {
+                        ""
+                    },
+                    quote(cell)
+                ),
+            )
+        })?;
+    if let Some((limit, unit)) = c.role.limit() {
+        if (v * c.factor).abs() > limit {
+            return Err(at(
+                n,
+                Some(&c.name),
+                format!(
+                    "{} is out of range for {}: at most {limit:e} {unit} in size",
+                    quote(cell),
+                    c.role.key()
+                ),
+            ));
+        }
+    }
+    Ok(v)
 }
 
 /// Each row's time, s from the log's own origin (split stamps joined, a unit inferred for bare
