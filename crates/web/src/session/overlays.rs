@@ -307,20 +307,20 @@ impl Session {
             self.logs.overlays.remove(i);
             self.path_fit.overlay_removed(i);
             // a log waiting to be read again in its place goes with it; one after it moves up
-            if let Some(Rereads::Overlay(r)) =
-                self.logs.pending_columns.as_ref().and_then(|p| p.rereads)
-            {
-                if r == i {
-                    self.cancel_columns();
-                } else if let Some(p) = self.logs.pending_columns.as_mut().filter(|_| r > i) {
-                    p.rereads = Some(Rereads::Overlay(r - 1));
+            let after = |k| crate::studies::index_after_removal(k, i);
+            if let Some(p) = self.logs.pending_columns.as_mut() {
+                if let Some(Rereads::Overlay(r)) = p.rereads {
+                    match after(r) {
+                        Some(k) => p.rereads = Some(Rereads::Overlay(k)),
+                        None => self.cancel_columns(),
+                    }
                 }
             }
+            // the one being summed removed, the next (now at its index) is summed from its start
             if let Some(job) = self.logs.error_job.as_mut() {
-                match job.0.cmp(&i) {
-                    core::cmp::Ordering::Greater => job.0 -= 1,
-                    core::cmp::Ordering::Equal => *job = (i, 0, Default::default()),
-                    core::cmp::Ordering::Less => {}
+                match after(job.0) {
+                    Some(k) => job.0 = k,
+                    None => *job = (i, 0, Default::default()),
                 }
             }
         }
@@ -328,9 +328,7 @@ impl Session {
 
     /// Remove every loaded measurement.
     pub fn clear_overlays(&mut self) {
-        for i in (0..self.logs.overlays.len()).rev() {
-            self.path_fit.overlay_removed(i);
-        }
+        self.path_fit.overlays_cleared();
         self.logs.overlays.clear();
         self.logs.error_job = None;
         if self

@@ -17,3 +17,13 @@ pub fn export_file_name(source: &str, suffix: &str) -> String {
     let stem = source.rsplit_once('.').map_or(source, |(s, _)| s);
     format!("{stem}{suffix}")
 }
+
+/// Where the item at index `k` of a list is once index `removed` is taken out: the same below
+/// it, one lower above it, `None` for the item removed.
+pub fn index_after_removal(k: usize, removed: usize) -> Option<usize> {
+    match k.cmp(&removed) {
+        core::cmp::Ordering::Less => Some(k),
+        core::cmp::Ordering::Equal => None,
+        core::cmp::Ordering::Greater => Some(k - 1),
+    }
+}

@@ -117,11 +117,12 @@ impl PathFitStudy {
     /// they fit (an index after `i` moves up; `i` itself becomes `None`). The fit itself goes
     /// on, on its own copy of the log.
     pub fn overlay_removed(&mut self, i: usize) {
-        self.follow_overlays(|k| match k.cmp(&i) {
-            core::cmp::Ordering::Less => Some(k),
-            core::cmp::Ordering::Equal => None,
-            core::cmp::Ordering::Greater => Some(k - 1),
-        });
+        self.follow_overlays(|k| super::index_after_removal(k, i));
+    }
+
+    /// Every overlay was removed: the fits point at none.
+    pub fn overlays_cleared(&mut self) {
+        self.follow_overlays(|_| None);
     }
 
     /// Overlay `i` was read again with other columns: the fits of the log as it was read
