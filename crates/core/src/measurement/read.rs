@@ -65,7 +65,7 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
     if dated {
         let name = col_of(wanted, Role::Time).map_or("", |k| wanted[k].name.as_str());
         notes.push(format!(
-            "time column `{}` read as ISO 8601 date-times or times of day (UTC where no offset is given)",
+            "time column `{}` read as ISO 8601 date-times or times of day (UTC where no offset is given), made relative to the first row",
             quote(name)
         ));
     }

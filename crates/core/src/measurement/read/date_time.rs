@@ -11,15 +11,9 @@
 /// In `f64` the result keeps about 0.2 us at today's epoch seconds.
 pub(crate) fn iso_seconds(cell: &str) -> Option<f64> {
     let s = cell.trim().as_bytes();
-    let digits = |a: usize, n: usize| -> Option<i64> {
-        let part = s.get(a..a + n)?;
-        part.iter().all(u8::is_ascii_digit).then(|| {
-            part.iter()
-                .fold(0i64, |acc, &d| acc * 10 + i64::from(d - b'0'))
-        })
-    };
+    let digits = |a: usize| two_digits(s, a);
     // YYYY-MM-DD
-    let (year, month, day) = (digits(0, 4)?, digits(5, 2)?, digits(8, 2)?);
+    let (year, month, day) = (digits(0)? * 100 + digits(2)?, digits(5)?, digits(8)?);
     if s.get(4) != Some(&b'-')
         || s.get(7) != Some(&b'-')
         || !matches!(s.get(10), Some(b'T' | b't' | b' '))
@@ -35,12 +29,12 @@ pub(crate) fn iso_seconds(cell: &str) -> Option<f64> {
         None => 0,
         Some(b'Z' | b'z') if at + 1 == s.len() => 0,
         Some(&sign @ (b'+' | b'-')) => {
-            let h = digits(at + 1, 2)?;
+            let h = digits(at + 1)?;
             let rest = &s[at + 3..];
             let m = match rest {
                 [] => 0,
-                [b':', ..] if rest.len() == 3 => digits(at + 4, 2)?,
-                _ if rest.len() == 2 => digits(at + 3, 2)?,
+                [b':', ..] if rest.len() == 3 => digits(at + 4)?,
+                _ if rest.len() == 2 => digits(at + 3)?,
                 _ => return None,
             };
             if h > 23 || m > 59 {

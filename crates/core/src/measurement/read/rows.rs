@@ -216,7 +216,8 @@ pub(super) fn times(
     } else {
         0.0
     };
-    if t0 != 0.0 {
+    // (date-times and times of day say so in their own note)
+    if t0 != 0.0 && !dated {
         notes.push(format!(
             "absolute times (from {t0:.3} s since the epoch) made relative to the first row"
         ));
