@@ -6,7 +6,7 @@ use tracksim_core::measurement::columns::{name_and_unit, ColumnChoice, Role};
 
 use crate::{
     palette,
-    session::{Rereads, Session, KEEP_TEXT_BYTES},
+    session::{no_text_kept, Rereads, Session, COLUMNS_AGAIN_HINT},
 };
 
 /// Draw the panel.
@@ -88,11 +88,8 @@ fn overlay(ui: &mut egui::Ui, i: usize, o: &crate::session::Overlay) -> Option<A
         }
         let columns = ui
             .add_enabled(o.source.is_some(), egui::Button::new("Columns…").small())
-            .on_hover_text("choose which columns are read (time, position, heading, speeds)")
-            .on_disabled_hover_text(format!(
-                "a log over {} MiB keeps no text: open its file again to choose its columns",
-                KEEP_TEXT_BYTES >> 20
-            ));
+            .on_hover_text(COLUMNS_AGAIN_HINT)
+            .on_disabled_hover_text(no_text_kept());
         if columns.clicked() {
             asked = Some(Ask::ColumnsAgain);
         }

@@ -166,11 +166,7 @@ impl Session {
             return self.fail(SessionError::Missing("no such measured run"));
         };
         let Some(src) = &o.source else {
-            let e = SessionError::File(format!(
-                "{}: a log over {} MiB keeps no text: open its file again to choose its columns",
-                o.measured.name,
-                KEEP_TEXT_BYTES >> 20
-            ));
+            let e = SessionError::File(format!("{}: {}", o.measured.name, no_text_kept()));
             return self.fail(e);
         };
         let header = match tracksim_core::measurement::column_names(&src.text) {

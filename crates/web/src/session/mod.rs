@@ -62,6 +62,18 @@ pub struct LogSource {
 /// about half a million rows of `t,x,y,psi` (a bigger one is opened again from its file).
 pub const KEEP_TEXT_BYTES: usize = 16 << 20;
 
+/// Why a log over [`KEEP_TEXT_BYTES`] cannot have its columns chosen again, and what to do.
+pub fn no_text_kept() -> String {
+    format!(
+        "a log over {} MiB keeps no text: open its file again to choose its columns",
+        KEEP_TEXT_BYTES >> 20
+    )
+}
+
+/// What "Columns…" does, for its hover text wherever it is offered.
+pub const COLUMNS_AGAIN_HINT: &str =
+    "choose which columns are read (time, position, heading, speeds)";
+
 /// A log whose columns the user is asked to name.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PendingColumns {

@@ -145,7 +145,7 @@ fn choices(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewSta
         }
         again = ui
             .button("Columns…")
-            .on_hover_text("choose which columns are read (time, position, heading, speeds)")
+            .on_hover_text(crate::session::COLUMNS_AGAIN_HINT)
             .clicked();
     });
     if again {
