@@ -6,7 +6,7 @@
 //! - [`settings`]: what the user has set (persisted, exported, shared in the link);
 //! - [`studies`]: the studies beside the run (path following, live driving, a slip table, a log
 //!   of many runs), each owning its state and its per-frame work;
-//! - [`measured`]: measured runs from CSV; [`share`]: the link; [`footprint`]: drawing geometry;
+//! - [`measured`]: measured runs from CSV; [`log_text`]: a log's text, borrowed or shared; [`share`]: the link; [`footprint`]: drawing geometry;
 //! - [`app`]: the egui UI.
 
 pub mod app;
@@ -15,6 +15,7 @@ pub mod footprint;
 #[cfg(target_arch = "wasm32")]
 pub mod hook;
 pub mod lesson;
+pub mod log_text;
 pub mod measured;
 pub mod palette;
 pub mod panels;

@@ -126,7 +126,7 @@ impl Session {
             return self.fail(SessionError::Missing("no log is waiting for its columns"));
         };
         let before = self.logs.overlays.len();
-        let r = self.load_csv_with(&p.name, &p.text, &choice);
+        let r = self.read_log(&p.name, LogText::Shared(&p.text), &choice);
         match (&r, p.rereads) {
             // read again: the new overlay takes the old one's place, placed as it was (a
             // segmented log read again replaces its study as it is read)

@@ -29,6 +29,7 @@ use tracksim_core::{
 };
 
 use crate::{
+    log_text::LogText,
     measured::{Measured, MeasuredError},
     settings::Settings,
 };

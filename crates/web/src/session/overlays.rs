@@ -59,10 +59,21 @@ impl Session {
         text: &str,
         columns: &tracksim_core::measurement::columns::ColumnChoice,
     ) -> Result<(), SessionError> {
+        self.read_log(name, LogText::Borrowed(text), columns)
+    }
+
+    /// [`Session::load_csv_with`] of a text borrowed or shared: what keeps it (the overlay, the
+    /// column picker, the segmented log) shares a shared text instead of copying it.
+    pub(super) fn read_log(
+        &mut self,
+        name: &str,
+        text: LogText<'_>,
+        columns: &tracksim_core::measurement::columns::ColumnChoice,
+    ) -> Result<(), SessionError> {
         if let Some(column) = columns.segment_by.as_deref().filter(|c| !c.is_empty()) {
             return self.read_segmented(name, text, columns, column);
         }
-        match Measured::read(name, text, columns) {
+        match Measured::read(name, text.as_str(), columns) {
             Err(tracksim_core::measurement::ReadError::MissingColumns {
                 missing, header, ..
             }) => self.ask_for_columns(name, text, header, columns, &missing),
@@ -72,7 +83,7 @@ impl Session {
             }
             Ok(m) => {
                 if !columns.picks.is_empty() {
-                    self.remember_columns(text, columns);
+                    self.remember_columns(text.as_str(), columns);
                 }
                 self.logs.pending_columns = None;
                 let big = m.path.len() + self.overlay_points() > DEFER_ERRORS_ABOVE_POINTS;
@@ -83,8 +94,8 @@ impl Session {
                         omega_percent: None,
                     },
                 };
-                let source = (text.len() <= KEEP_TEXT_BYTES).then(|| LogSource {
-                    text: text.into(),
+                let source = (text.as_str().len() <= KEEP_TEXT_BYTES).then(|| LogSource {
+                    text: text.share(),
                     choice: columns.clone(),
                 });
                 self.logs.overlays.push(Overlay {
@@ -108,7 +119,7 @@ impl Session {
     pub(super) fn ask_for_columns(
         &mut self,
         name: &str,
-        text: &str,
+        text: LogText<'_>,
         header: Vec<String>,
         columns: &tracksim_core::measurement::columns::ColumnChoice,
         missing: &[&str],
@@ -119,7 +130,7 @@ impl Session {
         ));
         self.logs.pending_columns = Some(PendingColumns {
             name: name.into(),
-            text: text.into(),
+            text: text.share(),
             header,
             choice: columns.clone(),
             missing: missing.iter().map(|k| k.to_string()).collect(),

@@ -39,14 +39,14 @@ impl Session {
     pub(super) fn read_segmented(
         &mut self,
         name: &str,
-        text: &str,
+        text: LogText<'_>,
         columns: &ColumnChoice,
         column: &str,
     ) -> Result<(), SessionError> {
         match SegmentStudy::read(name, text, columns, column) {
             Ok(st) => {
                 if !columns.picks.is_empty() {
-                    self.remember_columns(text, columns);
+                    self.remember_columns(text.as_str(), columns);
                 }
                 self.logs.pending_columns = None;
                 self.segments = Some(st);
@@ -79,7 +79,7 @@ impl Session {
         choice.segment_by = Some(column.into());
         if column.is_empty() {
             // one run: the study goes only once the log has read as one
-            self.load_csv_with(&name, &text, &choice)?;
+            self.read_log(&name, LogText::Shared(&text), &choice)?;
             self.segments = None;
             self.remember_columns(&text, &choice);
             return Ok(());

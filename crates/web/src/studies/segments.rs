@@ -5,6 +5,7 @@
 //! iterations per frame. No UI here (`views/segments.rs` draws it) and no physics (the core does).
 
 use super::fit_task::{FitTask, Slice};
+use crate::log_text::LogText;
 use tracksim_core::{
     fit::{FitJob, FitOptions, FitResult, FreeParam},
     log_run::{DriveFromLog, LogRun},
@@ -53,15 +54,16 @@ pub struct SegmentStudy {
 }
 
 impl SegmentStudy {
-    /// Split `text` by `column`, the columns read by name or as `columns` picks them; the error
-    /// names the line and column (or the columns the reader could not find).
+    /// Split `text` by `column`, the columns read by name or as `columns` picks them (a shared
+    /// text is kept by sharing it); the error names the line and column (or the columns the
+    /// reader could not find).
     pub fn read(
         name: &str,
-        text: &str,
+        text: LogText<'_>,
         columns: &ColumnChoice,
         column: &str,
     ) -> Result<Self, ReadError> {
-        let segments = read_segments(text, columns, column)?
+        let segments = read_segments(text.as_str(), columns, column)?
             .into_iter()
             .map(|s| (s.id, s.measurement))
             .collect::<Vec<_>>();
@@ -75,8 +77,8 @@ impl SegmentStudy {
         };
         Ok(Self {
             name: name.into(),
-            text: text.into(),
-            header: tracksim_core::text_table::header_names(text),
+            text: text.share(),
+            header: tracksim_core::text_table::header_names(text.as_str()),
             column: column.into(),
             columns: ColumnChoice {
                 segment_by: None,
@@ -93,8 +95,13 @@ impl SegmentStudy {
 
     /// Split the log by another column (nothing changes if it does not split).
     pub fn set_column(&mut self, column: &str) -> Result<(), String> {
-        let mut next = Self::read(&self.name, &self.text, &self.columns, column)
-            .map_err(|e| format!("{}: {e}", self.name))?;
+        let mut next = Self::read(
+            &self.name,
+            LogText::Shared(&self.text),
+            &self.columns,
+            column,
+        )
+        .map_err(|e| format!("{}: {e}", self.name))?;
         next.drive = self.drive;
         *self = next;
         Ok(())

@@ -244,3 +244,37 @@ fn a_segmented_logs_columns_chosen_again_replace_its_study_only_once_read() {
     assert_eq!(st.columns().picks, cmd.picks);
     assert!(s.overlays().is_empty());
 }
+
+#[test]
+fn a_logs_text_is_shared_between_the_picker_its_overlay_and_its_segments_never_copied() {
+    use std::sync::Arc;
+    use tracksim_core::measurement::columns::ColumnChoice;
+    let mut s = Session::default();
+    let text = "zeit_ms;ost;nord\n0;5;3\n1000;5;3.5\n2000;5;4\n";
+    s.load_csv("robot.csv", text).unwrap_err();
+    let waiting = Arc::clone(&s.pending_columns().unwrap().text);
+    // asked again for a column still missing: the same text waits
+    s.load_pending_with(ColumnChoice::parse("t=zeit_ms:ms").unwrap())
+        .unwrap_err();
+    assert!(Arc::ptr_eq(&s.pending_columns().unwrap().text, &waiting));
+    // read: the overlay keeps the picker's text
+    s.load_pending_columns("t=zeit_ms:ms,x=ost,y=nord").unwrap();
+    let kept = |s: &Session| Arc::clone(&s.overlays()[0].source.as_ref().unwrap().text);
+    assert!(Arc::ptr_eq(&kept(&s), &waiting));
+    // chosen again and read again: still that text
+    s.choose_columns_again(0).unwrap();
+    assert!(Arc::ptr_eq(&s.pending_columns().unwrap().text, &waiting));
+    s.load_pending_columns("t=zeit_ms:ms,x=nord,y=ost").unwrap();
+    assert!(Arc::ptr_eq(&kept(&s), &waiting));
+    // a segmented log split again by its column, or its columns read again, keeps its text
+    let mut s = Session::new(Settings::from_preset("warthog").unwrap());
+    s.load_csv("windows.csv", &warthog_windows(3)).unwrap();
+    let first = s.segments().unwrap().shared_text();
+    s.set_segment_column("window").unwrap();
+    assert!(Arc::ptr_eq(&s.segments().unwrap().shared_text(), &first));
+    s.choose_segment_columns_again().unwrap();
+    let mut cmd = ColumnChoice::parse("w_l=cmd_left,w_r=cmd_right").unwrap();
+    cmd.segment_by = Some("window".into());
+    s.load_pending_with(cmd).unwrap();
+    assert!(Arc::ptr_eq(&s.segments().unwrap().shared_text(), &first));
+}
