@@ -104,4 +104,16 @@ export async function segmentedLogSplits(page) {
   assert(st.tab === 'segments' && s.column === 'window' && s.segments === 3 && s.drive === 'measured', 'segments ' + JSON.stringify(s));
   const median = s.summary && s.summary.end_error_m.median;
   assert(median > 0 && median < 2, 'median end error ' + median);
+  // its columns chosen again from another tab: the segments view shows the picker, and the
+  // study is read again with the commanded speeds as the wheel speeds, split as before
+  await page.evaluate(() => window.tracksim.setTab('path'));
+  const again = await page.evaluate(() => window.tracksim.segmentColumnsAgain());
+  assert(again === true, 'segmentColumnsAgain answered ' + again);
+  const waiting = await state(page);
+  const p = waiting.pending_columns;
+  assert(waiting.tab === 'segments' && p && p.replaces_segments === true && p.segment_by === 'window', 'pending: ' + JSON.stringify(p));
+  const read = await page.evaluate(() => window.tracksim.chooseColumns('w_l=cmd_left,w_r=cmd_right'));
+  assert(read === true, 'chooseColumns answered ' + read);
+  const after = await state(page);
+  assert(after.pending_columns === null && after.segments.segments === 3 && after.segments.column === 'window', 'after: ' + JSON.stringify(after.segments));
 }

@@ -10,6 +10,8 @@
 //!   (`t=zeit:ms,x=ost,y=nord`); `true` or the error text;
 //! - `columnsAgain(i)`: put loaded measurement `i`'s log back in the column picker, to be read
 //!   again in its place (`state().pending_columns.replaces` is `i`); `true` or the error text;
+//! - `segmentColumnsAgain()`: the same for the segmented log (the segments view shown,
+//!   `state().pending_columns.replaces_segments` true; its study replaced once read);
 //! - `state()`: JSON text with the parameters, the end point `{t, x, y, psi}`, the error figures of
 //!   each loaded measurement and the last error message;
 //! - `link()`: the share link for the current settings;
@@ -174,6 +176,9 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
     });
     h.action("columnsAgain", |s, i: f64| {
         s.choose_columns_again(i.max(0.0) as usize)
+    });
+    h.action("segmentColumnsAgain", |s, _: JsValue| {
+        s.choose_segment_columns_again()
     });
     h.call2("fit", |s, keys: String, overlay: JsValue| {
         let overlay = overlay.as_f64().map_or(0, |v| v as usize);

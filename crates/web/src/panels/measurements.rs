@@ -6,7 +6,7 @@ use tracksim_core::measurement::columns::{name_and_unit, ColumnChoice, Role};
 
 use crate::{
     palette,
-    session::{no_text_kept, Rereads, Session, COLUMNS_AGAIN_HINT},
+    session::{no_text_kept, Session, COLUMNS_AGAIN_HINT},
 };
 
 /// Draw the panel.
@@ -22,8 +22,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
         ))
         .small(),
     );
-    // a segmented log read again is asked for on the segments view
-    if session.pending_columns().map(|p| p.rereads) != Some(Some(Rereads::Segments)) {
+    if !session.picker_on_segments_view() {
         column_picker(ui, session);
     }
     let mut asked = None;

@@ -189,8 +189,9 @@ impl Session {
     }
 
     /// Choose again which columns of the segmented log are read: it waits in the column picker
-    /// (drawn on the segments view) with the columns it was read with and its segment column,
-    /// and once read it replaces the study; cancelling leaves the study as it is.
+    /// (the segments view is shown, the picker drawn there) with the columns it was read with and
+    /// its segment column, and once read it replaces the study; cancelling leaves the study as
+    /// it is.
     pub fn choose_segment_columns_again(&mut self) -> Result<(), SessionError> {
         self.no_other_waiting(Rereads::Segments)?;
         let Some(st) = self.segments.as_ref() else {
@@ -215,7 +216,17 @@ impl Session {
             rereads: Some(Rereads::Segments),
         });
         self.last_error = None;
+        self.ui.tab = crate::ui_state::Tab::Segments;
         Ok(())
+    }
+
+    /// Whether the column picker is drawn on the segments view (a segmented log read again,
+    /// that view shown) rather than in the measured runs' panel (every other case, so that a
+    /// log waiting for its columns is always on screen).
+    pub fn picker_on_segments_view(&self) -> bool {
+        self.ui.tab == crate::ui_state::Tab::Segments
+            && self.logs.pending_columns.as_ref().map(|p| p.rereads)
+                == Some(Some(Rereads::Segments))
     }
 
     /// Refused while another log waits in the column picker (it would be dropped): the error

@@ -66,6 +66,8 @@ pub struct PendingView<'a> {
     pub segment_by: Option<&'a str>,
     /// The loaded measurement it reads again in its place (`columnsAgain`), if any.
     pub replaces: Option<usize>,
+    /// Whether it is the segmented log read again (`segmentColumnsAgain`), replacing the study.
+    pub replaces_segments: bool,
 }
 
 /// What `state()` says of the lesson in progress.
@@ -234,6 +236,7 @@ impl Session {
                     Some(Rereads::Overlay(i)) => Some(i),
                     _ => None,
                 },
+                replaces_segments: p.rereads == Some(Rereads::Segments),
             }),
             drive: self.drive.live.as_ref().map(|live| {
                 let now = live.samples().last();

@@ -79,9 +79,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewSt
             );
             return;
         }
-        if session.pending_columns().map(|p| p.rereads)
-            == Some(Some(crate::session::Rereads::Segments))
-        {
+        if session.picker_on_segments_view() {
             crate::panels::measurements::column_picker(ui, session);
         }
         if !choices(ui, session, state) {

@@ -217,7 +217,17 @@ fn a_segmented_logs_columns_chosen_again_replace_its_study_only_once_read() {
     let mut s = Session::new(Settings::from_preset("warthog").unwrap());
     s.load_csv("windows.csv", &warthog_windows(3)).unwrap();
     assert!(s.pending_columns().is_none());
+    // asked from another tab: the segments view is shown with the picker; on another tab the
+    // measured runs' panel draws it
+    s.set_tab("path").unwrap();
     s.choose_segment_columns_again().unwrap();
+    assert_eq!(s.ui().tab, crate::ui_state::Tab::Segments);
+    assert!(s.picker_on_segments_view());
+    let v: serde_json::Value = serde_json::from_str(&s.state_json()).unwrap();
+    assert_eq!(v["pending_columns"]["replaces_segments"], true);
+    assert!(v["pending_columns"]["replaces"].is_null());
+    s.set_tab("path").unwrap();
+    assert!(!s.picker_on_segments_view());
     let p = s.pending_columns().expect("waiting");
     assert_eq!(p.rereads, Some(Rereads::Segments));
     assert_eq!(p.choice.segment_by.as_deref(), Some("window"));
