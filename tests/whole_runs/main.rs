@@ -11,3 +11,4 @@ mod log_runs;
 mod numerics;
 mod paper_b;
 mod snapshots;
+mod time_stamps;

@@ -50,7 +50,7 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
         data,
         lines: line_nos,
         left_out,
-        dated,
+        stamps,
     } = parse_rows(lines, delim, &raw, wanted, &twins, &mut cells)?;
     if line_nos.is_empty() {
         let what = if left_out.is_empty() {
@@ -62,7 +62,7 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
     }
     let mut notes = Vec::new();
     notes.extend(left_out_note(&left_out));
-    if dated {
+    if stamps.dated {
         let name = col_of(wanted, Role::Time).map_or("", |k| wanted[k].name.as_str());
         notes.push(format!(
             "time column `{}` read as ISO 8601 date-times or times of day (UTC where no offset is given), made relative to the first row",
@@ -74,7 +74,7 @@ pub fn read(text: &str, choice: &ColumnChoice) -> Result<Measurement, ReadError>
         wanted,
         &data,
         chosen.split_stamp,
-        dated,
+        stamps,
         header.number,
         &line_nos,
         &mut notes,

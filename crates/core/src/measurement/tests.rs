@@ -391,6 +391,25 @@ fn iso_date_times_in_the_time_column_read_as_seconds_from_the_first_row() {
     // times of day alone; Excel's `sep=` line before the header; words apart in names
     let m = ok("sep=;\nTime;X Position (m);Y Position (m)\n23:59:59.5;0;0\n23:59:59.75;0,1;0\n");
     assert_eq!(m.path[1], [0.25, 0.1, 0.0]);
+    assert!(
+        !m.notes.iter().any(|n| n.contains("midnight")),
+        "{:?}",
+        m.notes
+    );
+    // past midnight the log goes on into the next day, and says so; a step back within the
+    // day is still refused
+    let m = ok("t,x,y\n23:59:59.5,0,0\n00:00:00.25,1,0\n00:00:01,2,0\n");
+    assert_eq!((m.path[1][0], m.path[2][0]), (0.75, 1.5));
+    assert!(
+        m.notes.iter().any(|n| n.contains("pass midnight 1 time:")),
+        "{:?}",
+        m.notes
+    );
+    let e = err("t,x,y\n12:00:01,0,0\n12:00:00,1,0\n");
+    assert!(
+        e.contains("line 3, column `t`") && e.contains("times must increase"),
+        "{e}"
+    );
     // only the time column takes them
     let e = err("t,x,y\n0,2024-05-01T12:00:00Z,0\n");
     assert!(e.contains("expected a finite number, got"), "{e}");

@@ -35,9 +35,21 @@ pub(super) struct Rows {
     pub(super) lines: Vec<usize>,
     /// The file lines of the rows left out for a missing value.
     pub(super) left_out: Vec<usize>,
-    /// Whether the time column held ISO 8601 date-times or times of day.
-    pub(super) dated: bool,
+    /// What the time column held besides plain numbers.
+    pub(super) stamps: Stamps,
 }
+
+/// What a log's time column held besides plain numbers.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(super) struct Stamps {
+    /// ISO 8601 date-times or times of day (made relative to the first row).
+    pub(super) dated: bool,
+    /// Times of day without a date (a log past midnight goes on into the next day).
+    pub(super) of_day: bool,
+}
+
+/// Half a day, s: times of day falling back by more than this have passed midnight.
+const HALF_DAY_S: f64 = 43_200.0;
 
 /// The rows after the header: the wanted columns' numbers (each checked: finite, within its
 /// role's limit, twin columns equal), each row's line number and the lines of the rows left
@@ -57,7 +69,7 @@ pub(super) fn parse_rows<'a>(
     let mut data: Vec<Vec<f64>> = wanted.iter().map(|_| Vec::new()).collect();
     let mut line_nos = Vec::new();
     let mut left_out = Vec::new();
-    let mut dated = false;
+    let mut stamps = Stamps::default();
     for line in lines {
         let n = line.number;
         if line_nos.len() + left_out.len() >= MAX_ROWS {
@@ -80,7 +92,7 @@ pub(super) fn parse_rows<'a>(
             continue;
         }
         for (c, out) in wanted.iter().zip(data.iter_mut()) {
-            out.push(cell_value(&cells[c.index], c, delim, n, &mut dated)?);
+            out.push(cell_value(&cells[c.index], c, delim, n, &mut stamps)?);
         }
         for (a, b) in twins {
             let (x, y) = (number(&cells[*a], delim), number(&cells[*b], delim));
@@ -105,18 +117,18 @@ pub(super) fn parse_rows<'a>(
         data,
         lines: line_nos,
         left_out,
-        dated,
+        stamps,
     })
 }
 
 /// The number of one cell of wanted column `c` at file line `n`: finite and within its role's
-/// limit; a time cell may also be a date-time or a time of day (then `dated` is set).
+/// limit; a time cell may also be a date-time or a time of day (`stamps` says which were seen).
 fn cell_value(
     cell: &str,
     c: &Col,
     delim: crate::text_table::Delimiter,
     n: usize,
-    dated: &mut bool,
+    stamps: &mut Stamps,
 ) -> Result<f64, ReadError> {
     let v = number(cell, delim)
         .filter(|v| v.is_finite())
@@ -124,8 +136,11 @@ fn cell_value(
             if c.role != Role::Time {
                 return None;
             }
-            let s = iso_seconds(cell).or_else(|| clock_seconds(cell))?;
-            *dated = true;
+            let s = iso_seconds(cell).or_else(|| {
+                stamps.of_day = true;
+                clock_seconds(cell)
+            })?;
+            stamps.dated = true;
             Some(s / c.factor)
         })
         .ok_or_else(|| {
@@ -160,20 +175,21 @@ fn cell_value(
 }
 
 /// Each row's time, s from the log's own origin (split stamps joined, a unit inferred for bare
-/// epoch stamps, absolute times and date-times (`dated`) made relative to the first row),
-/// checked to increase and to stay within a log's span; the path's points with their times and
-/// no position yet.
+/// epoch stamps, absolute times and date-times made relative to the first row, times of day
+/// carried past midnight), checked to increase and to stay within a log's span; the path's
+/// points with their times and no position yet.
 pub(super) fn times(
     wanted: &[Col],
     data: &[Vec<f64>],
     split_stamp: bool,
-    dated: bool,
+    stamps: Stamps,
     header_line: usize,
     line_nos: &[usize],
     notes: &mut Vec<String>,
 ) -> Result<Vec<PathPoint>, ReadError> {
     let col = |r: Role| col_of(wanted, r);
-    let t_raw: Vec<f64> = if split_stamp {
+    let dated = stamps.dated;
+    let mut t_raw: Vec<f64> = if split_stamp {
         let s = col(Role::StampSec).map(|k| &data[k]);
         let ns = col(Role::StampNanosec).map(|k| &data[k]);
         let s = s.ok_or_else(|| at(header_line, None, "no stamp seconds column".into()))?;
@@ -209,6 +225,15 @@ pub(super) fn times(
         }
         data[k].iter().map(|v| v * f).collect()
     };
+    if stamps.of_day {
+        let days = past_midnight(&mut t_raw);
+        if days > 0 {
+            notes.push(format!(
+                "times of day pass midnight {days} time{}: read as the next day's",
+                if days == 1 { "" } else { "s" }
+            ));
+        }
+    }
     // absolute times (epoch stamps: over 1e8 s, three years) are made relative to the first
     // row; times on a clock of their own are kept (a log may start at 2 s)
     let t0 = if t_raw[0].abs() > 1e8 || dated {
@@ -250,6 +275,22 @@ pub(super) fn times(
         path.push([rel, 0.0, 0.0]);
     }
     Ok(path)
+}
+
+/// Times of day (s since midnight) carried past midnight: where one falls back by more than
+/// half a day from the row before, the log has gone on into the next day and a day is added
+/// from that row on (a smaller step back stays one, refused as times that do not increase).
+/// Returns how many midnights were passed.
+fn past_midnight(t: &mut [f64]) -> usize {
+    let (mut days, mut added) = (0, 0.0);
+    for i in 1..t.len() {
+        if t[i] + added < t[i - 1] - HALF_DAY_S {
+            days += 1;
+            added += 2.0 * HALF_DAY_S;
+        }
+        t[i] += added;
+    }
+    days
 }
 
 /// The heading of every row, unwrapped: from a psi column, or from the orientation quaternion
