@@ -146,7 +146,7 @@ await check('a CSV given to the file chooser shows its error figures', async () 
   assert((await state(page)).errors.length === 1, 'the loaded overlay stays');
 });
 
-await check('a CSV dropped on the canvas is overlaid too', async () => {
+await check('a CSV dropped on the canvas is overlaid too, in UTF-16 as well, and a workbook refused', async () => {
   const before = (await state(page)).errors.length;
   const csv = 't;x;y\n0;0;0\n1;0.5;-0.1\n2;0.9;-0.5\n';
   const dt = await page.evaluateHandle(text => {
@@ -159,6 +159,25 @@ await check('a CSV dropped on the canvas is overlaid too', async () => {
   await page.waitForFunction(n => JSON.parse(window.tracksim.state()).errors.length === n + 1, before, { timeout: 15000 });
   const e = (await state(page)).errors.at(-1);
   assert(e.name === 'dropped.csv' && e.trajectory, 'figures: ' + JSON.stringify(e));
+  // the same log as Excel's "Unicode Text" writes it (UTF-16 with its mark) reads alike; a
+  // workbook is refused saying what it is
+  const drop = async (bytes, name) => {
+    const d = await page.evaluateHandle(([b, n]) => {
+      const t = new DataTransfer();
+      t.items.add(new File([new Uint8Array(b)], n));
+      return t;
+    }, [bytes, name]);
+    await page.dispatchEvent('#the_canvas_id', 'dragover', { dataTransfer: d });
+    await page.dispatchEvent('#the_canvas_id', 'drop', { dataTransfer: d });
+  };
+  const utf16 = [0xff, 0xfe, ...[...csv].flatMap(c => [c.charCodeAt(0), 0])];
+  await drop(utf16, 'unicode.csv');
+  await page.waitForFunction(n => JSON.parse(window.tracksim.state()).errors.length === n + 2, before, { timeout: 15000 });
+  const u = (await state(page)).errors.at(-1);
+  assert(u.name === 'unicode.csv' && u.trajectory.rms_m === e.trajectory.rms_m, 'UTF-16 figures: ' + JSON.stringify(u));
+  await drop([0x50, 0x4b, 3, 4, 20, 0, 6, 0], 'log.xlsx');
+  await page.waitForFunction(() => (JSON.parse(window.tracksim.state()).last_error || '').includes('zip archive'), null, { timeout: 15000 });
+  assert((await state(page)).errors.length === before + 2, 'the workbook added nothing');
 });
 
 await check('a log of unknown column names waits for them and loads with chooseColumns', async () => {

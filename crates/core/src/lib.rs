@@ -88,10 +88,12 @@ pub mod sizing;
 pub mod slip;
 pub mod validation;
 
-// Text in and out: measured logs, numeric tables, delimited text, the golden digests.
+// Text in and out: measured logs, numeric tables, a file's bytes as text, delimited text, the
+// golden digests.
 pub mod csv;
 pub mod digest;
 pub mod measurement;
+pub mod text_encoding;
 pub mod text_table;
 
 // Numerics used inside (not part of the API).

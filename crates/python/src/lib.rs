@@ -290,6 +290,14 @@ fn keep_freed_memory() {
 }
 
 /// The native module.
+/// `decode_text(data)`: a file's bytes as text in any encoding the core reads, with the note
+/// for one that is not UTF-8 (`tracksim_core::text_encoding::decode`, the CLI's and the app's).
+#[pyfunction]
+fn decode_text(data: &[u8]) -> PyResult<(String, Option<&'static str>)> {
+    let (text, encoding) = tracksim_core::text_encoding::decode(data.to_vec()).map_err(err)?;
+    Ok((text, encoding.note()))
+}
+
 #[pymodule]
 fn _tracksim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     keep_freed_memory();
@@ -306,5 +314,6 @@ fn _tracksim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(params_json, m)?)?;
     m.add_function(wrap_pyfunction!(default_bounds, m)?)?;
     m.add_function(wrap_pyfunction!(bench_native, m)?)?;
+    m.add_function(wrap_pyfunction!(decode_text, m)?)?;
     Ok(())
 }

@@ -156,3 +156,27 @@ def test_predict_gives_each_segments_run_and_its_log():
         assert set(log) == {"t", "x", "y", "psi"} and len(log["t"]) >= 3
         # the run lasts to the last row; a held last pose is compared where it appeared
         assert abs(run["t"][-1] - 1.95) < 1e-9 and log["t"][-1] <= run["t"][-1]
+
+
+def test_a_log_file_in_any_encoding_reads_as_the_tool_reads_it(tmp_path):
+    text = "time [s];x [m];y [m];T (°C)\n0;0;0;20\n1;0,5;0;20\n2;1;0,1;21\n"
+    utf8 = tmp_path / "log-utf8.csv"
+    utf8.write_text(text, encoding="utf-8")
+    want = tracksim.compare("paper-a-right-turn", str(utf8))
+    # Excel's "Unicode Text" (UTF-16 with its mark) and an older spreadsheet's Windows-1252
+    for name, data in [("log-utf16.csv", text.encode("utf-16")),
+                       ("log-1252.csv", text.encode("cp1252"))]:
+        p = tmp_path / name
+        p.write_bytes(data)
+        with pytest.warns(UserWarning, match="read as"):
+            got = tracksim.compare("paper-a-right-turn", str(p))
+        assert got == want
+        o = run_cli("compare", "--preset", "paper-a-right-turn", "--measured", str(p))
+        assert o.returncode == 0 and "note:" in o.stderr and "read as" in o.stderr, o.stderr
+    # a workbook is refused in one line naming the file, as the tool refuses it
+    book = tmp_path / "log.xlsx"
+    book.write_bytes(b"PK\x03\x04\x14\x00\x06\x00")
+    with pytest.raises(ValueError, match=r"log\.xlsx: a zip archive"):
+        tracksim.compare("paper-a-right-turn", str(book))
+    o = run_cli("compare", "--preset", "paper-a-right-turn", "--measured", str(book))
+    assert o.returncode == 2 and "a zip archive" in o.stderr and "\n" not in o.stderr.strip()

@@ -5,7 +5,8 @@ use super::*;
 /// The largest file a command reads, in bytes (a 10 M-row log is about 400 MB).
 pub const MAX_FILE_BYTES: u64 = 1 << 30;
 
-/// Read a file, bounded in size.
+/// Read a file, bounded in size, as text in any encoding the core reads
+/// ([`tracksim_core::text_encoding::decode`]; one that is not UTF-8 is named on stderr).
 pub fn read(path: &str) -> Result<String, UsageError> {
     let meta =
         std::fs::metadata(path).map_err(|e| bad(format!("cannot read {}: {e}", quote(path))))?;
@@ -24,13 +25,12 @@ pub fn read(path: &str) -> Result<String, UsageError> {
     }
     let bytes =
         std::fs::read(path).map_err(|e| bad(format!("cannot read {}: {e}", quote(path))))?;
-    String::from_utf8(bytes).map_err(|e| {
-        bad(format!(
-            "{}: not UTF-8 text (byte {} is not valid); save it as UTF-8 CSV",
-            quote(path),
-            e.utf8_error().valid_up_to()
-        ))
-    })
+    let (text, encoding) = tracksim_core::text_encoding::decode(bytes)
+        .map_err(|e| bad(format!("{}: {e}", quote(path))))?;
+    if let Some(note) = encoding.note() {
+        eprintln!("tracksim: note: {}: {note}", quote(path));
+    }
+    Ok(text)
 }
 
 /// Read and parse a characterisation table file.

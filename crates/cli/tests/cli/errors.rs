@@ -128,3 +128,50 @@ fn out_to_a_device_writes_it_and_leaves_it_a_device() {
     assert!(!meta.is_file(), "/dev/null is still a device");
     assert!(!std::path::Path::new("/dev/null.partial").exists());
 }
+
+#[test]
+fn a_log_in_utf16_or_windows_1252_reads_as_its_utf8_twin_and_a_workbook_is_refused() {
+    let text = "time [s];x [m];y [m];T (°C)\n0;0;0;20\n1;0,5;0;20\n2;1;0,1;21\n";
+    let compare = |p: &std::path::Path| {
+        tracksim(&[
+            "compare",
+            "--preset",
+            "paper-a-right-turn",
+            "--measured",
+            p.to_str().unwrap(),
+        ])
+    };
+    let want = compare(&temp("utf8.csv", text));
+    assert!(want.status.success(), "{}", stderr(&want));
+    let mut utf16 = vec![0xFF, 0xFE];
+    utf16.extend(text.encode_utf16().flat_map(u16::to_le_bytes));
+    // Windows-1252: the text is ASCII but for the degree sign, one byte there
+    let latin: Vec<u8> = text
+        .chars()
+        .map(|c| if c == '°' { 0xB0 } else { c as u8 })
+        .collect();
+    for (name, bytes, says) in [
+        ("utf16.csv", utf16, "UTF-16"),
+        ("latin.csv", latin, "Windows-1252"),
+    ] {
+        let p = temp_dir(name).join(name);
+        std::fs::write(&p, bytes).unwrap();
+        let o = compare(&p);
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert_eq!(stdout(&o), stdout(&want));
+        assert!(
+            stderr(&o).contains("note:") && stderr(&o).contains(says),
+            "{}",
+            stderr(&o)
+        );
+    }
+    let p = temp_dir("book").join("log.xlsx");
+    std::fs::write(&p, b"PK\x03\x04\x14\x00\x06\x00").unwrap();
+    let o = compare(&p);
+    let e = stderr(&o);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        e.contains("log.xlsx") && e.contains("zip archive") && e.trim().lines().count() == 1,
+        "{e}"
+    );
+}

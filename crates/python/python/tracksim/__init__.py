@@ -15,6 +15,7 @@ Runs release the interpreter while they compute, so a ``ThreadPoolExecutor`` (or
 
 import json
 import os
+import warnings
 
 import numpy as np
 
@@ -143,8 +144,15 @@ def _measured_text(measured):
     """A log as the reader's text: a path, CSV text, a ``pandas.DataFrame``, a dict of columns, a
     NumPy structured array, or a 2-D array of columns ``t, x, y[, psi]``."""
     if isinstance(measured, (str, os.PathLike)) and os.path.exists(measured):
-        with open(measured, encoding="utf-8-sig") as f:
-            return f.read()
+        with open(measured, "rb") as f:
+            data = f.read()
+        try:
+            text, note = _native.decode_text(data)
+        except ValueError as e:
+            raise ValueError(f"{os.fspath(measured)}: {e}") from None
+        if note:
+            warnings.warn(f"{os.fspath(measured)}: {note}", stacklevel=3)
+        return text
     if isinstance(measured, str):
         return measured
     if hasattr(measured, "to_csv"):

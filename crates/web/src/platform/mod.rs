@@ -152,9 +152,12 @@ pub fn start_failure(error: &str) -> String {
     }
 }
 
-/// The text of dropped or chosen bytes, or why there is none.
-fn utf8(bytes: Vec<u8>) -> Result<String, String> {
-    String::from_utf8(bytes).map_err(|_| "the file is not UTF-8 text".to_string())
+/// The text of dropped or chosen bytes in any encoding the core reads
+/// ([`tracksim_core::text_encoding::decode`]), or why there is none.
+fn text_of(bytes: Vec<u8>) -> Result<String, String> {
+    tracksim_core::text_encoding::decode(bytes)
+        .map(|(text, _)| text)
+        .map_err(|e| e.to_string())
 }
 
 #[cfg(test)]

@@ -1,11 +1,12 @@
 //! The desktop side of [`super`]: rfd's blocking dialogs, the file system, `Instant`.
 
-use super::{utf8, FileKind, Inbox, Incoming};
+use super::{text_of, FileKind, Inbox, Incoming};
 
 pub fn open_file(kind: FileKind, name: &str, exts: &[&str], inbox: &Inbox, ctx: &egui::Context) {
     if let Some(path) = rfd::FileDialog::new().add_filter(name, exts).pick_file() {
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| format!("cannot read {}: {e}", path.display()));
+        let text = std::fs::read(&path)
+            .map_err(|e| format!("cannot read {}: {e}", path.display()))
+            .and_then(text_of);
         inbox.borrow_mut().push(Incoming {
             kind,
             name: path
@@ -41,7 +42,7 @@ pub fn read_dropped(
     inbox: &Inbox,
     ctx: &egui::Context,
 ) {
-    let text = file.bytes().and_then(utf8);
+    let text = file.bytes().and_then(text_of);
     inbox.borrow_mut().push(Incoming { kind, name, text });
     ctx.request_repaint();
 }

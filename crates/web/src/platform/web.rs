@@ -3,7 +3,7 @@
 
 use wasm_bindgen::{JsCast, JsValue};
 
-use super::{utf8, FileKind, Inbox, Incoming};
+use super::{text_of, FileKind, Inbox, Incoming};
 
 pub fn open_file(
     kind: FileKind,
@@ -19,7 +19,7 @@ pub fn open_file(
             .pick_file()
             .await
         {
-            let text = utf8(file.read().await);
+            let text = text_of(file.read().await);
             inbox.borrow_mut().push(Incoming {
                 kind,
                 name: file.file_name(),
@@ -81,7 +81,7 @@ pub fn read_dropped(
 ) {
     let (inbox, ctx) = (inbox.clone(), ctx.clone());
     wasm_bindgen_futures::spawn_local(async move {
-        let text = file.bytes_async().await.and_then(utf8);
+        let text = file.bytes_async().await.and_then(text_of);
         inbox.borrow_mut().push(Incoming { kind, name, text });
         ctx.request_repaint();
     });
