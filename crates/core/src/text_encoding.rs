@@ -181,6 +181,47 @@ mod tests {
     }
 
     #[test]
+    fn any_bytes_give_text_or_a_reason_and_text_survives_each_encoding() {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        for _ in 0..2000 {
+            let n = (next() % 40) as usize;
+            // some start with a byte-order mark
+            let bom: &[u8] = match next() % 4 {
+                0 => &[0xFF, 0xFE],
+                1 => &[0xFE, 0xFF],
+                _ => &[],
+            };
+            let mut bytes = bom.to_vec();
+            bytes.extend((0..n).map(|_| next() as u8));
+            match decode(bytes.clone()) {
+                Ok((s, Encoding::Utf8)) => {
+                    assert!(bytes.ends_with(s.as_bytes()) && bytes.len() - s.len() <= 3)
+                }
+                Ok((s, _)) => assert!(!s.contains('\0')),
+                Err(e) => assert!(!e.to_string().is_empty() && !e.to_string().contains('\n')),
+            }
+            // text of any characters but NUL comes back from UTF-16 either way round
+            let text: String = (0..n)
+                .filter_map(|_| char::from_u32(1 + (next() % 0x10FFFF) as u32))
+                .collect();
+            assert_eq!(
+                decode(utf16_bytes(&text, [0xFF, 0xFE], true)).unwrap().0,
+                text
+            );
+            assert_eq!(
+                decode(utf16_bytes(&text, [0xFE, 0xFF], false)).unwrap().0,
+                text
+            );
+        }
+    }
+
+    #[test]
     fn workbooks_and_binary_data_are_refused_saying_what_they_look_like() {
         let e = decode(b"PK\x03\x04\x14\x00rest".to_vec()).unwrap_err();
         assert!(
