@@ -1,5 +1,5 @@
 //! Helpers shared by the whole-run tests: build a preset's scenario with edits, run it,
-//! summarise a run as rounded text for snapshots, and the first seed of the randomised tests.
+//! summarise a run as rounded text for snapshots, and the seeded tests' first seed and generator.
 
 use core::fmt::Write;
 
@@ -22,6 +22,39 @@ pub fn first_seed() -> u64 {
 /// (never 0, which a xorshift generator cannot leave).
 pub fn seeded_state(base: u64) -> u64 {
     (base ^ first_seed().wrapping_mul(0x9e37_79b9_7f4a_7c15)) | 1
+}
+
+/// The seeded tests' generator (xorshift64*), so that every failure can be replayed by its seed.
+pub struct Rng(u64);
+
+impl Rng {
+    /// A generator from a seed.
+    pub fn new(seed: u64) -> Self {
+        Self(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1)
+    }
+    /// The next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    }
+    /// Uniform in [0, 1).
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    /// Uniform over `0..n` (`n` at least 1).
+    pub fn below(&mut self, n: usize) -> usize {
+        (self.next_u64() % n as u64) as usize
+    }
+    /// Uniform in [a, b).
+    pub fn range(&mut self, a: f64, b: f64) -> f64 {
+        a + (b - a) * self.unit()
+    }
+    /// Log-uniform in [a, b).
+    pub fn log_range(&mut self, a: f64, b: f64) -> f64 {
+        (a.ln() + (b.ln() - a.ln()) * self.unit()).exp()
+    }
 }
 
 /// The scenario of a preset (panics on an unknown name: tests name real presets).
@@ -102,13 +135,8 @@ pub fn snapshot_text(run: &Run, every_s: f64) -> String {
 /// and CSV-shaped texts with random headers, delimiters, numbers, garbage cells, ragged rows,
 /// comments, huge and non-finite values.
 pub fn fuzz_texts(n: usize) -> Vec<String> {
-    let mut state: u64 = seeded_state(0x9e37_79b9_7f4a_7c15);
-    let mut next = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        state
-    };
+    let mut rng = Rng::new(seeded_state(0x9e37_79b9_7f4a_7c15));
+    let mut next = move || rng.next_u64();
     const TOKENS: &[&str] = &[
         "t",
         "time",

@@ -44,13 +44,8 @@ fn slip_table_reader_never_panics() {
         "wheel_l,wheel_r,beta_l,beta_r,alpha",
         "wheel_l,beta_l,beta_r,alpha",
     ];
-    let mut state: u64 = tracksim_tests::seeded_state(0x2545_f491_4f6c_dd1d);
-    let mut next = move |n: usize| {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state % n as u64) as usize
-    };
+    let mut rng = tracksim_tests::Rng::new(tracksim_tests::seeded_state(0x2545_f491_4f6c_dd1d));
+    let mut next = move |n: usize| rng.below(n);
     let (mut ok, mut err, mut divided) = (0, 0, 0);
     for _ in 0..3_000 {
         let mut text = String::from(headers[next(headers.len())]);

@@ -25,13 +25,8 @@ fn synthetic() -> Vec<PathPoint> {
     truth.config.set("K", 0.008).unwrap();
     truth.config.run.out_dt_s = 0.05;
     let r = run(&truth);
-    let mut state: u64 = tracksim_tests::seeded_state(0x2545_f491_4f6c_dd1d);
-    let mut uniform = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = tracksim_tests::Rng::new(tracksim_tests::seeded_state(0x2545_f491_4f6c_dd1d));
+    let mut uniform = move || rng.unit();
     let mut gauss = move || {
         let (u1, u2) = (uniform().max(1e-300), uniform());
         (-2.0 * u1.ln()).sqrt() * (2.0 * core::f64::consts::PI * u2).cos()

@@ -10,32 +10,7 @@ use tracksim_core::{
     scenario::Input,
     Run, Scenario,
 };
-use tracksim_tests::{preset, run};
-
-/// A small deterministic generator (xorshift64*), so every failure can be replayed by its seed.
-pub struct Rng(u64);
-
-impl Rng {
-    /// A generator from a seed.
-    pub fn new(seed: u64) -> Self {
-        Self(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1)
-    }
-    /// Uniform in [0, 1).
-    pub fn unit(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    /// Uniform in [a, b).
-    pub fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.unit()
-    }
-    /// Log-uniform in [a, b).
-    pub fn log_range(&mut self, a: f64, b: f64) -> f64 {
-        (a.ln() + (b.ln() - a.ln()) * self.unit()).exp()
-    }
-}
+use tracksim_tests::{preset, run, Rng};
 
 /// Manoeuvre kinds of the random cases.
 pub const KINDS: [&str; 9] = [

@@ -13,13 +13,8 @@ fn time_of_day(s: f64) -> String {
 
 #[test]
 fn times_of_day_read_as_elapsed_time_across_any_number_of_midnights() {
-    let mut state = tracksim_tests::seeded_state(0x5851_f42d_4c95_7f2d);
-    let mut unit = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = tracksim_tests::Rng::new(tracksim_tests::seeded_state(0x5851_f42d_4c95_7f2d));
+    let mut unit = move || rng.unit();
     let mut passed = 0;
     for _ in 0..200 {
         // a start anywhere in the day, steps from a millisecond to five hours, 2 to 40 rows

@@ -99,6 +99,8 @@ pub mod text_table;
 // Numerics used inside (not part of the API).
 pub(crate) mod float;
 pub(crate) mod lu;
+#[cfg(test)]
+pub(crate) mod test_rng;
 
 pub use config::{Config, RunSettings};
 pub use error::{ParamError, SimError};

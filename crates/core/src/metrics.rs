@@ -311,13 +311,8 @@ mod tests {
 
     #[test]
     fn path_index_agrees_with_the_linear_scan() {
-        let mut state = 0x1234_5678_9abc_def0u64;
-        let mut rnd = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::test_rng::Rng::new(2);
+        let mut rnd = move || rng.unit();
         for case in 0..6 {
             let n = [1, 2, 5, 50, 400, 2000][case];
             let path: Vec<PathPoint> = (0..n)

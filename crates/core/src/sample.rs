@@ -261,14 +261,11 @@ mod tests {
         }
         // a seeded walk over all bit patterns and over decimal magnitudes: parsed back to the
         // same bits, never a '+', never more than NUMBER_BYTES
-        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut rng = crate::test_rng::Rng::new(1);
         for _ in 0..200_000 {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            let u = (state >> 11) as f64 / (1u64 << 53) as f64;
+            let (bits, u) = (rng.next_u64(), rng.unit());
             for v in [
-                f64::from_bits(state),
+                f64::from_bits(bits),
                 (u - 0.5) * libm::pow(10.0, 60.0 * u - 30.0),
             ] {
                 if !v.is_finite() {

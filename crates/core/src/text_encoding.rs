@@ -182,13 +182,8 @@ mod tests {
 
     #[test]
     fn any_bytes_give_text_or_a_reason_and_text_survives_each_encoding() {
-        let mut state = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut rng = crate::test_rng::Rng::new(4);
+        let mut next = move || rng.next_u64();
         for _ in 0..2000 {
             let n = (next() % 40) as usize;
             // some start with a byte-order mark

@@ -57,13 +57,10 @@ mod tests {
         // knots with repeated times, lookups forward, backward, at knots, outside, NaN
         let knots = [0.0, 1.0, 1.0, 2.5, 3.0, 7.0, 7.0, 7.5];
         let cursor = KnotCursor::default();
-        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut rng = crate::test_rng::Rng::new(3);
         let mut times: alloc::vec::Vec<f64> = (0..400).map(|k| -1.0 + 0.025 * k as f64).collect();
         for _ in 0..400 {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            times.push(-1.0 + 10.0 * ((state >> 11) as f64 / (1u64 << 53) as f64));
+            times.push(-1.0 + 10.0 * rng.unit());
         }
         times.extend(knots);
         times.extend([f64::NAN, f64::INFINITY, f64::NEG_INFINITY]);
