@@ -327,3 +327,25 @@ fn a_run_advanced_in_pieces_matches_one_call() {
         );
     }
 }
+
+#[test]
+fn every_presets_run_names_a_unit_for_each_column() {
+    for p in tracksim_core::presets::PRESETS {
+        let mut sc = p.scenario();
+        sc.config.run.t_end_s = sc.config.run.t_end_s.min(0.5);
+        let run = tracksim_tests::run(&sc);
+        let (columns, units) = (run.columns(), run.units());
+        assert_eq!(
+            columns.len(),
+            units.len(),
+            "{}: {columns:?} {units:?}",
+            p.name
+        );
+        for (c, u) in columns.iter().zip(&units) {
+            assert!(!u.is_empty(), "{}: column {c} has no unit", p.name);
+        }
+        // the streaming writer's header says the same
+        let sim = sc.start().unwrap();
+        assert_eq!((sim.columns(), sim.units()), (columns, units), "{}", p.name);
+    }
+}

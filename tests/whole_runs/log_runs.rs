@@ -177,6 +177,9 @@ fn commanded_speeds_pass_through_the_loop_and_its_keys_are_calibrated() {
     let end = run.samples.last().unwrap();
     // the Warthog's loop saturates at 13 rad/s
     assert!(end.omega_l > 6.5 && end.omega_l <= 13.0 + 1e-9, "{end:?}");
+    // the loop's columns say their unit
+    assert_eq!(run.extra_columns, ["w_cmd_l", "w_cmd_r"]);
+    assert_eq!(run.units()[run.units().len() - 2..], ["rad/s", "rad/s"]);
     let keys: Vec<String> = presets::find("warthog")
         .unwrap()
         .calibration_for(DriveFromLog::Commanded)

@@ -2,7 +2,7 @@
 
 use core::fmt::Write;
 
-use tracksim_core::{sample, Scenario};
+use tracksim_core::Scenario;
 
 /// The JSON document up to its rows: preset, configuration, input, columns with units, notes,
 /// then the opening of `"rows": [`; [`json_tail`] closes it with the solver work.
@@ -10,13 +10,9 @@ pub fn json_head(
     preset: &str,
     scenario: &Scenario,
     columns: &[String],
+    units: &[&str],
     notes: &[String],
 ) -> String {
-    let units: Vec<&str> = sample::UNITS
-        .iter()
-        .copied()
-        .chain(columns[sample::UNITS.len()..].iter().map(|c| extra_unit(c)))
-        .collect();
     let doc = serde_json::json!({
         "preset": preset,
         "config": scenario.config,
@@ -94,16 +90,6 @@ impl Progress {
                 self.start.elapsed().as_secs_f64()
             );
         }
-    }
-}
-
-/// Unit of a drive's extra column.
-fn extra_unit(name: &str) -> &'static str {
-    match name {
-        "ch2" | "ch4" => "byte",
-        "w_l" | "w_r" => "rad/s",
-        "i_l" | "i_r" => "A",
-        _ => "",
     }
 }
 

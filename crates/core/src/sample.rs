@@ -102,6 +102,9 @@ pub struct Run {
     pub stats: Stats,
     /// Names of the drive's extra columns (`ch2, ch4, w_l, w_r, i_l, i_r` for a byte run).
     pub extra_columns: Vec<String>,
+    /// Units of the extra columns, one a name ([`crate::drive::Drive::output_units`]).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub extra_units: Vec<String>,
     /// Things the user should know about this run (for example an inverse-database clamp).
     pub notes: Vec<String>,
 }
@@ -113,6 +116,15 @@ impl Run {
             .iter()
             .map(|c| String::from(*c))
             .chain(self.extra_columns.iter().cloned())
+            .collect()
+    }
+
+    /// All columns' units, one a name of [`Run::columns`]: [`UNITS`] then the extra columns'.
+    pub fn units(&self) -> Vec<&str> {
+        UNITS
+            .iter()
+            .copied()
+            .chain(self.extra_units.iter().map(String::as_str))
             .collect()
     }
 

@@ -24,10 +24,17 @@ fn err(e: impl std::fmt::Display) -> PyErr {
     PyValueError::new_err(e.to_string())
 }
 
-/// What Python receives of a run: its column names, its values column after column as
-/// little-endian f64 bytes, the solver's work `(steps, rejected, rhs_evals)` and its notes. The
-/// configuration is not sent: [`config`] gives it from the same request when it is asked for.
-type PyRun = (Vec<String>, Py<PyBytes>, (u64, u64, u64), Vec<String>);
+/// What Python receives of a run: its column names and their units, its values column after
+/// column as little-endian f64 bytes, the solver's work `(steps, rejected, rhs_evals)` and its
+/// notes. The configuration is not sent: [`config`] gives it from the same request when it is
+/// asked for.
+type PyRun = (
+    Vec<String>,
+    Vec<String>,
+    Py<PyBytes>,
+    (u64, u64, u64),
+    Vec<String>,
+);
 
 /// Write `run`'s values column after column into `out` (8 bytes a value).
 fn write_columns(run: &Run, ncols: usize, out: &mut [u8]) {
@@ -55,6 +62,7 @@ fn to_python(py: Python<'_>, run: &Run) -> PyResult<PyRun> {
     let st = &run.stats;
     Ok((
         columns,
+        run.units().into_iter().map(String::from).collect(),
         data,
         (st.steps, st.rejected, st.rhs_evals),
         run.notes.clone(),

@@ -2,6 +2,7 @@
 
 import csv
 import io
+import json
 import os
 import shutil
 import subprocess
@@ -44,6 +45,9 @@ def test_a_run_equals_the_tools_output_to_the_bit():
         header, data = rows[0], np.array(rows[1:], dtype=float)
         run = tracksim.simulate(args[1], **kw)
         assert run.columns == header
+        # the units the tool's JSON names, one a column
+        doc = json.loads(run_cli("simulate", *args, "--format", "json", "--out-dt", "1").stdout)
+        assert run.units == dict(zip(doc["columns"], doc["units"])) and all(run.units.values())
         for k, c in enumerate(header):
             # the tool prints the shortest text that reads back as the same double
             assert np.array_equal(run[c], data[:, k]), (args, c)

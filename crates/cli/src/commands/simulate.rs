@@ -31,7 +31,9 @@ pub(crate) fn simulate(a: &SimulateArgs) -> ExitCode {
     let columns = sim.columns();
     let head = match a.format() {
         args::Format::Csv => columns.join(",") + "\n",
-        args::Format::Json => output::json_head(&a.preset, &scenario, &columns, sim.notes()),
+        args::Format::Json => {
+            output::json_head(&a.preset, &scenario, &columns, &sim.units(), sim.notes())
+        }
     };
     if let Err(e) = sink.write_all(head.as_bytes()) {
         dest.abandon(0);
@@ -123,7 +125,9 @@ pub(crate) fn follow(a: &SimulateArgs, scenario: &tracksim_core::Scenario, path:
     let columns = f.run.columns();
     let head = match a.format() {
         args::Format::Csv => columns.join(",") + "\n",
-        args::Format::Json => output::json_head(&a.preset, scenario, &columns, &notes),
+        args::Format::Json => {
+            output::json_head(&a.preset, scenario, &columns, &f.run.units(), &notes)
+        }
     };
     if let Err(e) = sink.write_all(head.as_bytes()) {
         dest.abandon(0);

@@ -53,6 +53,28 @@ fn simulate_options_and_json() {
     assert_eq!(doc["config"]["params"]["soil"]["cohesion_pa"], 68950.0);
     assert_eq!(doc["columns"][11], "d_s");
     std::fs::remove_dir_all(&dir).ok();
+    // every column's unit, the drive's own included (paper B's wheel torque in N m)
+    let o = tracksim(&[
+        "simulate",
+        "--preset",
+        "paper-b-straight-v3",
+        "--t-end",
+        "0.1",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let doc: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let (columns, units) = (
+        doc["columns"].as_array().unwrap(),
+        doc["units"].as_array().unwrap(),
+    );
+    assert_eq!(columns.len(), units.len());
+    let unit = |name: &str| &units[columns.iter().position(|c| c == name).unwrap()];
+    assert_eq!(
+        (unit("torque_l"), unit("pe_r"), unit("i_l")),
+        (&"N m".into(), &"W".into(), &"A".into())
+    );
 }
 
 #[test]

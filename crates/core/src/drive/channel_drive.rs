@@ -239,6 +239,10 @@ impl Drive for ChannelDrive {
         &["ch2", "ch4", "w_l", "w_r", "i_l", "i_r"]
     }
 
+    fn output_units(&self) -> &'static [&'static str] {
+        &["byte", "byte", "rad/s", "rad/s", "A", "A"]
+    }
+
     fn outputs(&self, t_s: f64, z: &[f64], out: &mut [f64]) {
         let [ch2, ch4] = self.bytes.at(t_s);
         let w = self.sprocket_speeds(t_s, z);

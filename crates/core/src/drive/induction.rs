@@ -280,6 +280,11 @@ impl Drive for InductionDrive {
         ]
     }
 
+    fn output_units(&self) -> &'static [&'static str] {
+        // torque at the driving wheel; stator current amplitude; electrical input power
+        &["rad/s", "rad/s", "N m", "N m", "A", "A", "W", "W"]
+    }
+
     fn outputs(&self, _t_s: f64, z: &[f64], out: &mut [f64]) {
         let w = self.sprocket_speeds(0.0, z);
         out[0] = w[0];

@@ -62,6 +62,10 @@ pub trait Drive {
         &[]
     }
 
+    /// Units of the extra output columns, one a name of [`Drive::output_names`] (SI, `byte` for
+    /// a channel byte). No default, so that a drive wrapping another cannot forget to pass them on.
+    fn output_units(&self) -> &'static [&'static str];
+
     /// Values of the extra output columns at time `t_s` with drive states `z`.
     fn outputs(&self, _t_s: f64, _z: &[f64], _out: &mut [f64]) {}
 }

@@ -202,6 +202,10 @@ impl Drive for SprocketSchedule {
         self.at(t_s)
     }
 
+    fn output_units(&self) -> &'static [&'static str] {
+        &[]
+    }
+
     fn time_dependent(&self) -> bool {
         self.ramps
     }

@@ -149,6 +149,10 @@ impl Drive for SpeedLoopDrive {
         &["w_cmd_l", "w_cmd_r"]
     }
 
+    fn output_units(&self) -> &'static [&'static str] {
+        &["rad/s", "rad/s"]
+    }
+
     fn outputs(&self, t_s: f64, _z: &[f64], out: &mut [f64]) {
         let a = self.acting(t_s);
         out[0] = a[0];

@@ -257,6 +257,7 @@ fn finish_run<D: Drive + ?Sized>(
         samples: rs.samples,
         stats: rs.stats,
         extra_columns: drive.output_names().iter().map(|s| (*s).into()).collect(),
+        extra_units: drive.output_units().iter().map(|s| (*s).into()).collect(),
         notes,
     }
 }

@@ -49,6 +49,9 @@ impl Drive for OwnedDrive {
     fn output_names(&self) -> &'static [&'static str] {
         delegate!(self, d => d.output_names())
     }
+    fn output_units(&self) -> &'static [&'static str] {
+        delegate!(self, d => d.output_units())
+    }
     fn outputs(&self, t_s: f64, z: &[f64], out: &mut [f64]) {
         delegate!(self, d => d.outputs(t_s, z, out))
     }
@@ -159,6 +162,15 @@ impl Simulation {
     /// Names of the drive's extra columns.
     pub fn extra_columns(&self) -> &'static [&'static str] {
         self.drive.output_names()
+    }
+
+    /// Every column's unit, one a name of [`Simulation::columns`].
+    pub fn units(&self) -> alloc::vec::Vec<&'static str> {
+        crate::sample::UNITS
+            .iter()
+            .chain(self.drive.output_units())
+            .copied()
+            .collect()
     }
 
     /// The configuration being run.

@@ -37,12 +37,15 @@ __all__ = [
 
 
 class Run:
-    """One run: its columns as NumPy arrays (``run["x"]``), ``columns`` in the tool's order, the
-    configuration it ran (``config``, a dict), the solver's work (``stats``) and its notes."""
+    """One run: its columns as NumPy arrays (``run["x"]``), ``columns`` in the tool's order with
+    their ``units`` (a dict, SI), the configuration it ran (``config``, a dict), the solver's work
+    (``stats``) and its notes."""
 
     def __init__(self, parts, request=None):
-        columns, data, stats, notes = parts
+        columns, units, data, stats, notes = parts
         self.columns = list(columns)
+        #: Each column's unit (``"m"``, ``"rad/s"``, ``"N m"``, ``"byte"``, ``"-"`` for a ratio).
+        self.units = dict(zip(self.columns, units))
         values = np.frombuffer(data, dtype="<f8").reshape(len(self.columns), -1)
         self._data = dict(zip(self.columns, values))
         steps, rejected, rhs_evals = stats
