@@ -34,10 +34,11 @@ pub(crate) fn compare(a: &SimulateArgs, ma: &args::MeasuredArgs) -> ExitCode {
                         None => "the log has no extent for a percentage".into(),
                     };
                     s += &format!(
-                        "time-aligned RMS position error: {:.4} m ({}, {} points)\n",
+                        "time-aligned RMS position error: {:.4} m ({}, {} point{})\n",
                         e.rms_m,
                         pct(e.rms_percent),
-                        e.points
+                        e.points,
+                        if e.points == 1 { "" } else { "s" }
                     );
                     s += &format!(
                         "path-aligned RMS position error: {:.4} m ({})\n",

@@ -322,7 +322,8 @@ fn read_note(rows: usize, layout: Layout, wanted: &[Col]) -> String {
         })
         .collect();
     format!(
-        "{rows} rows read as {} from columns {}",
+        "{rows} row{} read as {} from columns {}",
+        if rows == 1 { "" } else { "s" },
         match layout {
             Layout::Plain => "a plain log",
             Layout::RosOdometry => "a ROS odometry export",

@@ -20,6 +20,22 @@ fn err(text: &str) -> String {
 }
 
 #[test]
+fn the_note_counts_the_rows_read() {
+    let one = ok("t,x,y\n0,0,0\n");
+    assert!(
+        one.notes[0].starts_with("1 row read as a plain log"),
+        "{:?}",
+        one.notes
+    );
+    let two = ok("t,x,y\n0,0,0\n1,1,0\n");
+    assert!(
+        two.notes[0].starts_with("2 rows read as a plain log"),
+        "{:?}",
+        two.notes
+    );
+}
+
+#[test]
 fn spreadsheet_bom_semicolons_decimal_commas_crlf() {
     let m = ok("\u{feff}time [s];x [m];y [m]\r\n0;0;0\r\n0,5;0,25;1\r\n");
     assert_eq!(m.path, [[0.0, 0.0, 0.0], [0.5, 0.25, 1.0]]);
