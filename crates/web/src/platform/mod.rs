@@ -38,7 +38,8 @@ pub type Inbox = Rc<RefCell<Vec<Incoming>>>;
 
 fn filter(kind: FileKind) -> (&'static str, &'static [&'static str]) {
     match kind {
-        FileKind::Measured => ("Measured run (CSV)", &["csv", "txt", "tsv"]),
+        // the text tables loggers write: spreadsheets (.csv, .txt, .tsv) and plain loggers (.dat, .log)
+        FileKind::Measured => ("Measured run (CSV)", &["csv", "txt", "tsv", "dat", "log"]),
         FileKind::Params => ("tracksim parameters (JSON)", &["json"]),
     }
 }
