@@ -59,7 +59,7 @@ pub fn drop_file(
     h.state().inbox.borrow_mut().push(Incoming {
         kind,
         name: name.into(),
-        text: Ok(text.into()),
+        text: Ok((text.into(), None)),
     });
 }
 

@@ -140,3 +140,27 @@ fn a_segmented_logs_columns_are_chosen_again_on_the_segments_view() {
     assert!(s.pending_columns().is_none());
     assert_eq!(s.segments().unwrap().len(), 3);
 }
+
+#[test]
+fn a_log_read_in_another_encoding_says_so_in_the_status_line() {
+    let mut h = snapshot_harness("paper-a-right-turn", (1280.0, 900.0));
+    let mut bytes = vec![0xFF, 0xFE];
+    bytes.extend(
+        "t\tx\ty\n0\t0\t0\n1\t0.5\t0\n"
+            .encode_utf16()
+            .flat_map(u16::to_le_bytes),
+    );
+    let (text, encoding) = tracksim_core::text_encoding::decode(bytes).unwrap();
+    h.state().inbox.borrow_mut().push(Incoming {
+        kind: FileKind::Measured,
+        name: "unicode.txt".into(),
+        text: Ok((text, encoding.note())),
+    });
+    h.run();
+    assert_eq!(
+        h.state().status,
+        "loaded unicode.txt (read as UTF-16 (little-endian) text)"
+    );
+    h.get_by_label("loaded unicode.txt (read as UTF-16 (little-endian) text)");
+    assert_eq!(h.state().session.borrow().overlays().len(), 1);
+}

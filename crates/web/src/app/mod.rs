@@ -153,10 +153,10 @@ impl TracksimApp {
         let incoming: Vec<_> = self.inbox.borrow_mut().drain(..).collect();
         let mut s = self.session.borrow_mut();
         for f in incoming {
-            let r = f
-                .text
-                .map_err(SessionError::File)
-                .and_then(|text| match f.kind {
+            let mut note = None;
+            let r = f.text.map_err(SessionError::File).and_then(|(text, how)| {
+                note = how;
+                match f.kind {
                     FileKind::Measured => {
                         if s.segment_column_of(&text).is_some() {
                             self.segments_view = Default::default();
@@ -164,9 +164,15 @@ impl TracksimApp {
                         s.load_csv(&f.name, &text)
                     }
                     FileKind::Params => s.import_params(&text),
-                });
+                }
+            });
             match r {
-                Ok(()) => self.status = format!("loaded {}", f.name),
+                Ok(()) => {
+                    self.status = match note {
+                        Some(n) => format!("loaded {} ({n})", f.name),
+                        None => format!("loaded {}", f.name),
+                    }
+                }
                 Err(e) => s.report(e.in_file(&f.name)),
             }
         }

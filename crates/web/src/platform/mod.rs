@@ -29,8 +29,9 @@ pub struct Incoming {
     pub kind: FileKind,
     /// Its name.
     pub name: String,
-    /// Its text, or why it could not be read.
-    pub text: Result<String, String>,
+    /// Its text and how it was read (the note for text that was not UTF-8,
+    /// [`tracksim_core::text_encoding::Encoding::note`]), or why it could not be read.
+    pub text: Result<(String, Option<&'static str>), String>,
 }
 
 /// Files waiting for the app (filled by async dialogs on the web).
@@ -154,10 +155,11 @@ pub fn start_failure(error: &str) -> String {
 }
 
 /// The text of dropped or chosen bytes in any encoding the core reads
-/// ([`tracksim_core::text_encoding::decode`]), or why there is none.
-fn text_of(bytes: Vec<u8>) -> Result<String, String> {
+/// ([`tracksim_core::text_encoding::decode`]) with the note for one that is not UTF-8, or why
+/// there is none.
+fn text_of(bytes: Vec<u8>) -> Result<(String, Option<&'static str>), String> {
     tracksim_core::text_encoding::decode(bytes)
-        .map(|(text, _)| text)
+        .map(|(text, encoding)| (text, encoding.note()))
         .map_err(|e| e.to_string())
 }
 
