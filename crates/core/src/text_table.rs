@@ -66,6 +66,15 @@ pub struct Line<'a> {
     pub text: &'a str,
 }
 
+/// `n` and a noun for a message, the noun in the plural unless `n` is 1 ("1 row", "3 rows").
+pub fn count(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
+    }
+}
+
 /// The message for a word that is none of `choices`: "`x` is not one of a, b, c" (the word
 /// quoted as [`quote`] does).
 pub fn not_one_of(word: &str, choices: &[&str]) -> String {
@@ -234,6 +243,14 @@ pub fn number(cell: &str, delim: Delimiter) -> Option<f64> {
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn counts_say_one_or_many() {
+        assert_eq!(super::count(1, "row"), "1 row");
+        assert_eq!(super::count(0, "row"), "0 rows");
+        assert_eq!(super::count(3, "segment"), "3 segments");
+    }
+
     use super::*;
     use alloc::borrow::Cow;
 

@@ -13,16 +13,25 @@ use tracksim_core::{
 
 use crate::{
     err,
-    request::{parse, rows, scenario},
+    request::{input_of, parse, rows, scenario},
     to_python, PyRun,
 };
 
 /// The measured-log options of a fit or a comparison.
 struct LogOptions {
     columns: ColumnChoice,
-    placement: Placement,
+    /// `align`; `None`: the core's default ([`tracksim_core::log_run::run_defaults`]).
+    placement: Option<Placement>,
     segment_by: Option<String>,
-    drive: DriveFromLog,
+    /// `drive_from_log`; `None`: the core's default (an input given asks for the scenario's).
+    drive: Option<DriveFromLog>,
+}
+
+impl LogOptions {
+    /// Whether the runs are made from the log: segmented, or driven by its speeds.
+    fn runs_from_log(&self) -> bool {
+        self.segment_by.is_some() || self.drive.is_some_and(|d| d != DriveFromLog::Scenario)
+    }
 }
 
 fn log_options(req: &Map<String, Value>) -> Result<LogOptions, String> {
@@ -32,12 +41,12 @@ fn log_options(req: &Map<String, Value>) -> Result<LogOptions, String> {
         None => ColumnChoice::default(),
     };
     let placement = match text("align") {
-        Some(a) => Placement::parse(a).map_err(|e| format!("align: {e}"))?,
-        None => Placement::AsLogged,
+        Some(a) => Some(Placement::parse(a).map_err(|e| format!("align: {e}"))?),
+        None => None,
     };
     let drive = match text("drive_from_log") {
-        Some(d) => DriveFromLog::parse(d).map_err(|e| format!("drive_from_log: {e}"))?,
-        None => DriveFromLog::Scenario,
+        Some(d) => Some(DriveFromLog::parse(d).map_err(|e| format!("drive_from_log: {e}"))?),
+        None => input_of(req)?.map(|_| DriveFromLog::Scenario),
     };
     Ok(LogOptions {
         columns,
@@ -101,7 +110,7 @@ pub(crate) fn compare(py: Python<'_>, request: &str, measured: &str) -> PyResult
     let sc = scenario(&req).map_err(err)?;
     let o = log_options(&req).map_err(err)?;
     py.detach(|| {
-        if o.segment_by.is_some() || o.drive != DriveFromLog::Scenario {
+        if o.runs_from_log() {
             let runs = log_runs(&sc, &o, measured)?;
             let rows = runs.figures()?;
             let summary = summarise(&rows);
@@ -111,7 +120,13 @@ pub(crate) fn compare(py: Python<'_>, request: &str, measured: &str) -> PyResult
         }
         let m =
             tracksim_core::measurement::read(measured, &o.columns).map_err(|e| e.to_string())?;
-        let lr = LogRun::new(&sc, &m, o.placement, DriveFromLog::Scenario, false)?;
+        let lr = LogRun::new(
+            &sc,
+            &m,
+            o.placement.unwrap_or_default(),
+            DriveFromLog::Scenario,
+            false,
+        )?;
         let run = lr.scenario.simulate().map_err(|e| e.to_string())?;
         let e = tracksim_core::metrics::trajectory_error(&run.path(), &lr.measurement.path);
         Ok(json!({"trajectory": e, "notes": lr.notes}).to_string())
@@ -183,9 +198,9 @@ pub(crate) fn fit(py: Python<'_>, request: &str, measured: &str) -> PyResult<Str
         .and_then(Value::as_bool)
         .unwrap_or(false);
     py.detach(|| {
-        let (free, note) = free_keys(&keys, &bounds, &sc.config, preset, o.drive)?;
-        if o.segment_by.is_some() || o.drive != DriveFromLog::Scenario {
+        if o.runs_from_log() {
             let runs = log_runs(&sc, &o, measured)?;
+            let (free, note) = free_keys(&keys, &bounds, &sc.config, preset, runs.drive)?;
             let before = runs.figures().ok().and_then(|r| summarise(&r));
             let job = FitJob::new_segments(runs.segment_runs(), &free, &FitOptions::for_segments())
                 .map_err(|e| e.to_string())?;
@@ -204,7 +219,14 @@ pub(crate) fn fit(py: Python<'_>, request: &str, measured: &str) -> PyResult<Str
         }
         let m =
             tracksim_core::measurement::read(measured, &o.columns).map_err(|e| e.to_string())?;
-        let lr = LogRun::new(&sc, &m, o.placement, DriveFromLog::Scenario, false)?;
+        let (free, note) = free_keys(&keys, &bounds, &sc.config, preset, DriveFromLog::Scenario)?;
+        let lr = LogRun::new(
+            &sc,
+            &m,
+            o.placement.unwrap_or_default(),
+            DriveFromLog::Scenario,
+            false,
+        )?;
         let opt = FitOptions {
             max_time_offset_s: time_offset,
             path_aligned,

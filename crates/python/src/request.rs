@@ -90,7 +90,7 @@ pub(crate) fn scenario(req: &Map<String, Value>) -> Result<Scenario, String> {
 
 /// The input mode a request names, if any (at most one of `omega`, `bytes`, `schedule`, `v` with
 /// `rho`), every value checked by the core.
-fn input_of(req: &Map<String, Value>) -> Result<Option<Input>, String> {
+pub(crate) fn input_of(req: &Map<String, Value>) -> Result<Option<Input>, String> {
     let given: Vec<&str> = ["omega", "bytes", "schedule", "v"]
         .into_iter()
         .filter(|k| req.get(*k).is_some_and(|v| !v.is_null()))

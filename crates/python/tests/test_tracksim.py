@@ -103,6 +103,13 @@ def test_segments_compare_and_fit_name_the_figures_as_the_tool_does():
     assert f["summary"]["end_error_m"]["median"] < 0.1
     with pytest.raises(ValueError, match="segment column `lap` is not in the header"):
         tracksim.compare("warthog", text, segment_by="lap")
+    # left unsaid, a log of many runs is started and driven from itself, as the tool does it
+    plain = tracksim.compare("warthog", text, segment_by="run")
+    assert plain["segments"] == c["segments"]
+    assert "align run-from-log" in plain["notes"][0]
+    # an input given asks for the scenario's input instead of the log's speeds
+    own = tracksim.compare("warthog", text, segment_by="run", omega=(5, 5))
+    assert own["segments"] != c["segments"]
     assert log["run"][0] == "r0"
 
 

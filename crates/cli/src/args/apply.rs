@@ -190,7 +190,7 @@ pub(super) fn columns(p: &mut Parsed, _: &str, v: &str) -> Result<(), UsageError
 }
 
 pub(super) fn align(p: &mut Parsed, _: &str, v: &str) -> Result<(), UsageError> {
-    p.m.placement = Placement::parse(v).map_err(|e| usage(format!("--align: {e}")))?;
+    p.m.placement = Some(Placement::parse(v).map_err(|e| usage(format!("--align: {e}")))?);
     Ok(())
 }
 
@@ -204,7 +204,7 @@ pub(super) fn segment_by(p: &mut Parsed, _: &str, v: &str) -> Result<(), UsageEr
 
 pub(super) fn drive_from_log(p: &mut Parsed, _: &str, v: &str) -> Result<(), UsageError> {
     p.m.drive_from_log =
-        DriveFromLog::parse(v).map_err(|e| usage(format!("--drive-from-log: {e}")))?;
+        Some(DriveFromLog::parse(v).map_err(|e| usage(format!("--drive-from-log: {e}")))?);
     Ok(())
 }
 

@@ -102,7 +102,8 @@ impl SimulateArgs {
 pub struct MeasuredArgs {
     pub measured: String,
     pub columns: ColumnChoice,
-    pub placement: Placement,
+    /// `--align`; `None`: the core's default ([`tracksim_core::log_run::run_defaults`]).
+    pub placement: Option<Placement>,
     pub free: Vec<String>,
     pub bounds: Vec<(String, f64, f64)>,
     pub max_offset_s: Option<f64>,
@@ -115,8 +116,9 @@ pub struct MeasuredArgs {
     pub grid: Option<(f64, f64, usize)>,
     /// `--segment-by COLUMN`: each value of the column is a run of its own.
     pub segment_by: Option<String>,
-    /// `--drive-from-log measured|commanded`.
-    pub drive_from_log: tracksim_core::log_run::DriveFromLog,
+    /// `--drive-from-log measured|commanded`; `None`: the core's default
+    /// ([`tracksim_core::log_run::run_defaults`]).
+    pub drive_from_log: Option<tracksim_core::log_run::DriveFromLog>,
 }
 
 /// A parsed command.

@@ -22,7 +22,12 @@ pub(crate) fn fit(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
         Ok(m) => m,
         Err((e, code)) => return fail(e, code),
     };
-    let (free, free_note) = match free_params(a, fa, &sc.config) {
+    let (free, free_note) = match free_params(
+        a,
+        fa,
+        &sc.config,
+        tracksim_core::log_run::DriveFromLog::Scenario,
+    ) {
         Ok(f) => f,
         Err(e) => return fail(e, 2),
     };
@@ -88,7 +93,12 @@ pub(crate) fn fit_slip(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
         Ok(t) => t,
         Err(e) => return fail(e, 2),
     };
-    let (free, free_note) = match free_params(a, fa, &sc.config) {
+    let (free, free_note) = match free_params(
+        a,
+        fa,
+        &sc.config,
+        tracksim_core::log_run::DriveFromLog::Scenario,
+    ) {
         Ok(f) => f,
         Err(e) => return fail(e, 2),
     };
@@ -140,20 +150,21 @@ pub(crate) fn fit_slip(a: &SimulateArgs, fa: &args::MeasuredArgs) -> ExitCode {
     emit(&a.out, &text)
 }
 
-/// The free keys of `--free` (or the preset's calibration where `--free` is left out), as the
-/// core's [`free_keys`](tracksim_core::log_run::free_keys) resolves them; the note says where
-/// they came from.
+/// The free keys of `--free` (or the preset's calibration for runs driven as `drive` says,
+/// where `--free` is left out), as the core's [`free_keys`](tracksim_core::log_run::free_keys)
+/// resolves them; the note says where they came from.
 pub(crate) fn free_params(
     a: &SimulateArgs,
     fa: &args::MeasuredArgs,
     config: &tracksim_core::Config,
+    drive: tracksim_core::log_run::DriveFromLog,
 ) -> Result<(Vec<tracksim_core::fit::FreeParam>, Option<String>), String> {
     tracksim_core::log_run::free_keys(
         &fa.free,
         &fa.bounds,
         config,
         tracksim_core::presets::find(&a.preset),
-        fa.drive_from_log,
+        drive,
     )
 }
 

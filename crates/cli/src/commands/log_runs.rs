@@ -13,11 +13,23 @@ use tracksim_core::{
 
 /// Whether the measured arguments ask for runs made from the log.
 pub(crate) fn wanted(m: &args::MeasuredArgs) -> bool {
-    m.segment_by.is_some() || m.drive_from_log != tracksim_core::log_run::DriveFromLog::Scenario
+    m.segment_by.is_some()
+        || m.drive_from_log
+            .is_some_and(|d| d != tracksim_core::log_run::DriveFromLog::Scenario)
 }
 
-/// The runs of the log (`--segment-by`'s segments, or the whole log as one).
-fn log_runs(sc: &tracksim_core::Scenario, m: &args::MeasuredArgs) -> Result<LogRuns, String> {
+/// The runs of the log (`--segment-by`'s segments, or the whole log as one), started and driven
+/// as `--align` and `--drive-from-log` say, else as the core's defaults choose (an input flag
+/// asks for the scenario's input).
+fn log_runs(
+    a: &SimulateArgs,
+    sc: &tracksim_core::Scenario,
+    m: &args::MeasuredArgs,
+) -> Result<LogRuns, String> {
+    let drive = m.drive_from_log.or(a
+        .input
+        .is_some()
+        .then_some(tracksim_core::log_run::DriveFromLog::Scenario));
     let segments = match &m.segment_by {
         Some(col) => {
             let text = args::read(&m.measured).map_err(|e| e.to_string())?;
@@ -26,16 +38,10 @@ fn log_runs(sc: &tracksim_core::Scenario, m: &args::MeasuredArgs) -> Result<LogR
         }
         None => {
             let meas = args::read_measured(&m.measured, &m.columns).map_err(|e| e.to_string())?;
-            return LogRuns::whole(sc, meas, m.placement, m.drive_from_log);
+            return LogRuns::whole(sc, meas, m.placement, drive);
         }
     };
-    LogRuns::new(
-        sc,
-        segments,
-        m.segment_by.as_deref(),
-        m.placement,
-        m.drive_from_log,
-    )
+    LogRuns::new(sc, segments, m.segment_by.as_deref(), m.placement, drive)
 }
 
 fn num_or_dash(v: Option<f64>) -> String {
@@ -61,13 +67,14 @@ fn figures_text(rows: &[SegmentErrors], summary: &Option<SegmentSummary>) -> Str
     let single = rows.iter().filter(|r| r.points < 2).count();
     if single > 0 {
         s += &format!(
-            "{single} segment(s) compared at a single sample (nothing predicted) are left out of the summary\n"
+            "{} compared at a single sample (nothing predicted) left out of the summary\n",
+            tracksim_core::text_table::count(single, "segment")
         );
     }
     if let Some(sm) = summary {
         s += &format!(
-            "summary over {} segments: end error median {:.4} m, mean {:.4} m; end heading error median {}, mean {} rad; RMS median {:.4} m, mean {:.4} m\n",
-            sm.segments,
+            "summary over {}: end error median {:.4} m, mean {:.4} m; end heading error median {}, mean {} rad; RMS median {:.4} m, mean {:.4} m\n",
+            tracksim_core::text_table::count(sm.segments, "segment"),
             sm.end_error_m.median,
             sm.end_error_m.mean,
             num_or_dash(sm.end_yaw_error_rad.map(|y| y.median)),
@@ -85,7 +92,7 @@ pub(crate) fn compare(a: &SimulateArgs, m: &args::MeasuredArgs) -> ExitCode {
         Ok(s) => s,
         Err(e) => return fail(e, 2),
     };
-    let runs = match log_runs(&sc, m) {
+    let runs = match log_runs(a, &sc, m) {
         Ok(r) => r,
         Err(e) => return fail(e, 2),
     };
@@ -118,12 +125,12 @@ pub(crate) fn fit(a: &SimulateArgs, m: &args::MeasuredArgs) -> ExitCode {
         Ok(s) => s,
         Err(e) => return fail(e, 2),
     };
-    let runs = match log_runs(&sc, m) {
+    let runs = match log_runs(a, &sc, m) {
         Ok(r) => r,
         Err(e) => return fail(e, 2),
     };
     let mut notes = runs.notes.clone();
-    let free = match super::fit::free_params(a, m, &sc.config) {
+    let free = match super::fit::free_params(a, m, &sc.config, runs.drive) {
         Ok((f, note)) => {
             notes.extend(note);
             f
@@ -168,8 +175,8 @@ pub(crate) fn fit(a: &SimulateArgs, m: &args::MeasuredArgs) -> ExitCode {
         args::Format::Csv => {
             let mut s = output::fitted_table(&r);
             s += &format!(
-                "RMS residual per sample over {} segments: {:.4} m before, {:.4} m after ({} iterations, {} runs)\n",
-                runs.runs.len(),
+                "RMS residual per sample over {}: {:.4} m before, {:.4} m after ({} iterations, {} runs)\n",
+                tracksim_core::text_table::count(runs.runs.len(), "segment"),
                 r.rms_before_m,
                 r.rms_after_m,
                 r.iterations,

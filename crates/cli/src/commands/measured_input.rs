@@ -11,8 +11,14 @@ pub(crate) fn placed_measurement(
 ) -> Result<(tracksim_core::measurement::Measurement, Vec<String>), (String, u8)> {
     use tracksim_core::log_run::{DriveFromLog, LogRun};
     let meas = args::read_measured(&m.measured, &m.columns).map_err(|e| (e.to_string(), 2))?;
-    let lr =
-        LogRun::new(sc, &meas, m.placement, DriveFromLog::Scenario, false).map_err(|e| (e, 2))?;
+    let lr = LogRun::new(
+        sc,
+        &meas,
+        m.placement.unwrap_or_default(),
+        DriveFromLog::Scenario,
+        false,
+    )
+    .map_err(|e| (e, 2))?;
     *sc = lr.scenario;
     let mut notes = meas.notes.clone();
     notes.extend(lr.notes);

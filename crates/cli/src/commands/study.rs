@@ -34,11 +34,10 @@ pub(crate) fn compare(a: &SimulateArgs, ma: &args::MeasuredArgs) -> ExitCode {
                         None => "the log has no extent for a percentage".into(),
                     };
                     s += &format!(
-                        "time-aligned RMS position error: {:.4} m ({}, {} point{})\n",
+                        "time-aligned RMS position error: {:.4} m ({}, {})\n",
                         e.rms_m,
                         pct(e.rms_percent),
-                        e.points,
-                        if e.points == 1 { "" } else { "s" }
+                        tracksim_core::text_table::count(e.points, "point")
                     );
                     s += &format!(
                         "path-aligned RMS position error: {:.4} m ({})\n",

@@ -186,7 +186,7 @@ fn a_segment_of_one_row_is_listed_but_left_out_of_the_summary() {
     }
     let text = compare(&with_single, &[]);
     assert!(
-        text.contains("1 segment(s) compared at a single sample"),
+        text.contains("1 segment compared at a single sample"),
         "{text}"
     );
     assert!(text.contains("summary over 3 segments"), "{text}");
@@ -303,4 +303,47 @@ fn segment_flags_are_checked() {
     ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("fit needs --free"), "{}", stderr(&o));
+}
+
+#[test]
+fn a_segmented_log_starts_and_drives_its_runs_from_itself_unless_told_otherwise() {
+    let log = three_runs("defaults");
+    let figures = |o: &std::process::Output| -> serde_json::Value {
+        assert!(o.status.success(), "{}", stderr(o));
+        let doc: serde_json::Value = serde_json::from_str(&stdout(o)).unwrap();
+        doc["segments"].clone()
+    };
+    let told = compare_by_run(&log, &["--format", "json"]);
+    let by = |extra: &[&str]| {
+        let args = [
+            "compare",
+            "--preset",
+            "warthog",
+            "--measured",
+            log.to_str().unwrap(),
+            "--segment-by",
+            "run",
+            "--format",
+            "json",
+        ];
+        tracksim(&[&args[..], extra].concat())
+    };
+    // no --align, no --drive-from-log: the same runs as told, and the note says so
+    let plain = by(&[]);
+    assert_eq!(figures(&plain), figures(&told));
+    let doc: serde_json::Value = serde_json::from_str(&stdout(&plain)).unwrap();
+    let note = doc["notes"][0].as_str().unwrap();
+    assert!(
+        note.contains("align run-from-log") && note.contains("drive-from-log measured"),
+        "{note}"
+    );
+    // a drive named alone still starts each run at its log's state
+    let commanded = by(&["--drive-from-log", "commanded"]);
+    let told_commanded = by(&["--drive-from-log", "commanded", "--align", "run-from-log"]);
+    assert_eq!(figures(&commanded), figures(&told_commanded));
+    let as_logged = by(&["--drive-from-log", "commanded", "--align", "as-logged"]);
+    assert_ne!(figures(&commanded), figures(&as_logged));
+    // an input flag asks for the scenario's input: not the log's speeds
+    let own = figures(&by(&["--omega", "5,5"]));
+    assert_ne!(own, figures(&told));
 }

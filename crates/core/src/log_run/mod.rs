@@ -14,7 +14,7 @@
 
 mod runs;
 
-pub use runs::{free_keys, LogRuns};
+pub use runs::{free_keys, run_defaults, LogRuns};
 
 use alloc::{format, string::String, vec::Vec};
 
@@ -57,6 +57,19 @@ pub enum DriveFromLog {
 }
 
 impl DriveFromLog {
+    /// What drives the runs of a log of many runs where the user did not say: its measured
+    /// wheel or track speeds where `first` (its first segment) has them, else its commanded
+    /// ones, else the scenario's input (the app's segments view and `--segment-by` alike).
+    pub fn for_log_of_runs(first: &Measurement) -> Self {
+        if first.omega.is_some() {
+            Self::Measured
+        } else if first.commanded.is_some() {
+            Self::Commanded
+        } else {
+            Self::Scenario
+        }
+    }
+
     /// Parse `measured` or `commanded` (`scenario`, `none`: the scenario's input); the error
     /// names the choices.
     pub fn parse(s: &str) -> Result<Self, String> {

@@ -322,8 +322,8 @@ fn read_note(rows: usize, layout: Layout, wanted: &[Col]) -> String {
         })
         .collect();
     format!(
-        "{rows} row{} read as {} from columns {}",
-        if rows == 1 { "" } else { "s" },
+        "{} read as {} from columns {}",
+        crate::text_table::count(rows, "row"),
         match layout {
             Layout::Plain => "a plain log",
             Layout::RosOdometry => "a ROS odometry export",

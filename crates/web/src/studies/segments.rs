@@ -67,14 +67,7 @@ impl SegmentStudy {
             .into_iter()
             .map(|s| (s.id, s.measurement))
             .collect::<Vec<_>>();
-        let first = &segments[0].1;
-        let drive = if first.omega.is_some() {
-            DriveFromLog::Measured
-        } else if first.commanded.is_some() {
-            DriveFromLog::Commanded
-        } else {
-            DriveFromLog::Scenario
-        };
+        let drive = DriveFromLog::for_log_of_runs(&segments[0].1);
         Ok(Self {
             name: name.into(),
             text: text.share(),

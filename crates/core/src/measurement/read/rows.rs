@@ -229,8 +229,8 @@ pub(super) fn times(
         let days = past_midnight(&mut t_raw);
         if days > 0 {
             notes.push(format!(
-                "times of day pass midnight {days} time{}: read as the next day's",
-                if days == 1 { "" } else { "s" }
+                "times of day pass midnight {}: read as the next day's",
+                crate::text_table::count(days, "time")
             ));
         }
     }
