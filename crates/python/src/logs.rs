@@ -71,6 +71,19 @@ fn log_runs(sc: &Scenario, o: &LogOptions, text: &str) -> Result<LogRuns, String
     }
 }
 
+/// The whole log as one run of the scenario's own input, placed as `align` says (as logged
+/// where it says nothing).
+fn whole_log_run(sc: &Scenario, o: &LogOptions, text: &str) -> Result<LogRun, String> {
+    let m = tracksim_core::measurement::read(text, &o.columns).map_err(|e| e.to_string())?;
+    LogRun::new(
+        sc,
+        &m,
+        o.placement.unwrap_or_default(),
+        DriveFromLog::Scenario,
+        false,
+    )
+}
+
 /// `(key, lo, hi)` of every bound given.
 type Bounds = Vec<(String, f64, f64)>;
 
@@ -118,15 +131,7 @@ pub(crate) fn compare(py: Python<'_>, request: &str, measured: &str) -> PyResult
                 json!({"segments": rows, "summary": summary, "notes": runs.notes}).to_string(),
             );
         }
-        let m =
-            tracksim_core::measurement::read(measured, &o.columns).map_err(|e| e.to_string())?;
-        let lr = LogRun::new(
-            &sc,
-            &m,
-            o.placement.unwrap_or_default(),
-            DriveFromLog::Scenario,
-            false,
-        )?;
+        let lr = whole_log_run(&sc, &o, measured)?;
         let run = lr.scenario.simulate().map_err(|e| e.to_string())?;
         let e = tracksim_core::metrics::trajectory_error(&run.path(), &lr.measurement.path);
         Ok(json!({"trajectory": e, "notes": lr.notes}).to_string())
@@ -217,16 +222,8 @@ pub(crate) fn fit(py: Python<'_>, request: &str, measured: &str) -> PyResult<Str
             doc["notes_of_runs"] = json!(notes);
             return Ok(doc.to_string());
         }
-        let m =
-            tracksim_core::measurement::read(measured, &o.columns).map_err(|e| e.to_string())?;
         let (free, note) = free_keys(&keys, &bounds, &sc.config, preset, DriveFromLog::Scenario)?;
-        let lr = LogRun::new(
-            &sc,
-            &m,
-            o.placement.unwrap_or_default(),
-            DriveFromLog::Scenario,
-            false,
-        )?;
+        let lr = whole_log_run(&sc, &o, measured)?;
         let opt = FitOptions {
             max_time_offset_s: time_offset,
             path_aligned,

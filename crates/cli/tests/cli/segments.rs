@@ -47,9 +47,8 @@ fn three_runs(tag: &str) -> std::path::PathBuf {
     temp(&format!("three-runs-{tag}.csv"), &text)
 }
 
-/// `compare` of the Warthog preset against `log` split by its `run` column, each run started and
-/// driven from its own rows, with `extra` flags.
-fn compare_by_run(log: &std::path::Path, extra: &[&str]) -> std::process::Output {
+/// `compare` of the Warthog preset against `log` split by its `run` column, with `extra` flags.
+fn compare_segments(log: &std::path::Path, extra: &[&str]) -> std::process::Output {
     let args = [
         "compare",
         "--preset",
@@ -58,12 +57,14 @@ fn compare_by_run(log: &std::path::Path, extra: &[&str]) -> std::process::Output
         log.to_str().unwrap(),
         "--segment-by",
         "run",
-        "--align",
-        "run-from-log",
-        "--drive-from-log",
-        "measured",
     ];
     tracksim(&[&args[..], extra].concat())
+}
+
+/// [`compare_segments`] with each run started and driven from its own rows, said in flags.
+fn compare_by_run(log: &std::path::Path, extra: &[&str]) -> std::process::Output {
+    let told = ["--align", "run-from-log", "--drive-from-log", "measured"];
+    compare_segments(log, &[&told[..], extra].concat())
 }
 
 #[test]
@@ -314,20 +315,7 @@ fn a_segmented_log_starts_and_drives_its_runs_from_itself_unless_told_otherwise(
         doc["segments"].clone()
     };
     let told = compare_by_run(&log, &["--format", "json"]);
-    let by = |extra: &[&str]| {
-        let args = [
-            "compare",
-            "--preset",
-            "warthog",
-            "--measured",
-            log.to_str().unwrap(),
-            "--segment-by",
-            "run",
-            "--format",
-            "json",
-        ];
-        tracksim(&[&args[..], extra].concat())
-    };
+    let by = |extra: &[&str]| compare_segments(&log, &[&["--format", "json"][..], extra].concat());
     // no --align, no --drive-from-log: the same runs as told, and the note says so
     let plain = by(&[]);
     assert_eq!(figures(&plain), figures(&told));
