@@ -44,10 +44,11 @@ fn log_options(req: &Map<String, Value>) -> Result<LogOptions, String> {
         Some(a) => Some(Placement::parse(a).map_err(|e| format!("align: {e}"))?),
         None => None,
     };
-    let drive = match text("drive_from_log") {
+    let named = match text("drive_from_log") {
         Some(d) => Some(DriveFromLog::parse(d).map_err(|e| format!("drive_from_log: {e}"))?),
-        None => input_of(req)?.map(|_| DriveFromLog::Scenario),
+        None => None,
     };
+    let drive = DriveFromLog::asked(named, input_of(req)?.is_some());
     Ok(LogOptions {
         columns,
         placement,

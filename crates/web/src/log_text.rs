@@ -32,18 +32,6 @@ impl<'a> LogText<'a> {
     }
 }
 
-impl<'a> From<&'a str> for LogText<'a> {
-    fn from(s: &'a str) -> Self {
-        Self::Borrowed(s)
-    }
-}
-
-impl<'a> From<&'a Arc<str>> for LogText<'a> {
-    fn from(s: &'a Arc<str>) -> Self {
-        Self::Shared(s)
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -51,11 +39,11 @@ mod tests {
     #[test]
     fn a_shared_text_is_kept_by_sharing_and_a_borrowed_one_by_a_copy() {
         let shared: Arc<str> = "t,x,y\n0,0,0\n".into();
-        let kept = LogText::from(&shared).share();
+        let kept = LogText::Shared(&shared).share();
         assert!(Arc::ptr_eq(&kept, &shared));
         let text = String::from("t,x,y\n0,0,0\n");
-        let copied = LogText::from(text.as_str()).share();
+        let copied = LogText::Borrowed(text.as_str()).share();
         assert_eq!(&*copied, text.as_str());
-        assert_eq!(LogText::from(&shared).as_str(), text.as_str());
+        assert_eq!(LogText::Shared(&shared).as_str(), text.as_str());
     }
 }

@@ -121,6 +121,19 @@ pub struct MeasuredArgs {
     pub drive_from_log: Option<tracksim_core::log_run::DriveFromLog>,
 }
 
+impl MeasuredArgs {
+    /// Whether a log's runs are made from it: segmented, or driven by its own speeds.
+    pub fn runs_from_log(&self) -> bool {
+        self.segment_by.is_some() || self.driven_from_log()
+    }
+
+    /// Whether `--drive-from-log` names the log's measured or commanded speeds.
+    pub fn driven_from_log(&self) -> bool {
+        self.drive_from_log
+            .is_some_and(|d| d != tracksim_core::log_run::DriveFromLog::Scenario)
+    }
+}
+
 /// A parsed command.
 #[derive(Debug)]
 pub enum Command {

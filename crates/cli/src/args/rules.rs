@@ -98,16 +98,12 @@ fn log_rules(cmd: Cmd, a: &SimulateArgs, m: &MeasuredArgs) -> Result<(), UsageEr
         let name = if cmd == Cmd::Fit { "fit" } else { "compare" };
         return Err(usage(format!("{name} needs --measured FILE.csv")));
     }
-    let driven = m
-        .drive_from_log
-        .is_some_and(|d| d != DriveFromLog::Scenario);
-    let from_log = m.segment_by.is_some() || driven;
-    if from_log && (m.slip.is_some() || m.max_offset_s.is_some() || m.path_aligned) {
+    if m.runs_from_log() && (m.slip.is_some() || m.max_offset_s.is_some() || m.path_aligned) {
         return Err(usage(
             "--segment-by and --drive-from-log compare each run at its own times: no --slip, --time-offset or --path-aligned",
         ));
     }
-    if driven && a.input.is_some() {
+    if m.driven_from_log() && a.input.is_some() {
         return Err(usage(
             "--drive-from-log is the run's input: no other input flag with it",
         ));

@@ -13,9 +13,7 @@ use tracksim_core::{
 
 /// Whether the measured arguments ask for runs made from the log.
 pub(crate) fn wanted(m: &args::MeasuredArgs) -> bool {
-    m.segment_by.is_some()
-        || m.drive_from_log
-            .is_some_and(|d| d != tracksim_core::log_run::DriveFromLog::Scenario)
+    m.runs_from_log()
 }
 
 /// The runs of the log (`--segment-by`'s segments, or the whole log as one), started and driven
@@ -26,10 +24,7 @@ fn log_runs(
     sc: &tracksim_core::Scenario,
     m: &args::MeasuredArgs,
 ) -> Result<LogRuns, String> {
-    let drive = m.drive_from_log.or(a
-        .input
-        .is_some()
-        .then_some(tracksim_core::log_run::DriveFromLog::Scenario));
+    let drive = tracksim_core::log_run::DriveFromLog::asked(m.drive_from_log, a.input.is_some());
     let segments = match &m.segment_by {
         Some(col) => {
             let text = args::read(&m.measured).map_err(|e| e.to_string())?;

@@ -70,6 +70,12 @@ impl DriveFromLog {
         }
     }
 
+    /// The drive asked for: the one named, else the scenario's input where an input is given
+    /// (`input_given`: constant speeds, bytes, a schedule), else none ([`run_defaults`] chooses).
+    pub fn asked(named: Option<Self>, input_given: bool) -> Option<Self> {
+        named.or(input_given.then_some(Self::Scenario))
+    }
+
     /// Parse `measured` or `commanded` (`scenario`, `none`: the scenario's input); the error
     /// names the choices.
     pub fn parse(s: &str) -> Result<Self, String> {

@@ -21,8 +21,6 @@ pub struct LogRuns {
     pub runs: Vec<(String, LogRun)>,
     /// How the log was read and the first run made, for the user.
     pub notes: Vec<String>,
-    /// Where every run starts (as given, or [`run_defaults`]' choice).
-    pub placement: Placement,
     /// What drives every run (as given, or [`run_defaults`]' choice).
     pub drive: DriveFromLog,
 }
@@ -143,12 +141,7 @@ impl LogRuns {
             notes.splice(0..0, head);
         }
         notes.splice(0..0, default_note);
-        Ok(Self {
-            runs,
-            notes,
-            placement,
-            drive,
-        })
+        Ok(Self { runs, notes, drive })
     }
 
     /// A whole log as one run with the id `log`.

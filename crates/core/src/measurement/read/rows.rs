@@ -137,8 +137,9 @@ fn cell_value(
                 return None;
             }
             let s = iso_seconds(cell).or_else(|| {
+                let s = clock_seconds(cell)?;
                 stamps.of_day = true;
-                clock_seconds(cell)
+                Some(s)
             })?;
             stamps.dated = true;
             Some(s / c.factor)
