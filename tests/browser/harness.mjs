@@ -101,7 +101,7 @@ export async function segmentedLogSplits(page) {
   assert(done, 'the segments\' figures did not arrive in 30 s');
   const st = await state(page);
   const s = st.segments;
-  assert(st.tab === 'segments' && s.column === 'window' && s.segments === 3 && s.drive === 'measured', 'segments ' + JSON.stringify(s));
+  assert(st.tab === 'segments' && s.column === 'window' && s.segments === 3 && s.drive === 'measured' && s.placement === 'run-from-log', 'segments ' + JSON.stringify(s));
   const median = s.summary && s.summary.end_error_m.median;
   assert(median > 0 && median < 2, 'median end error ' + median);
   // its columns chosen again from another tab: the segments view shows the picker, and the

@@ -1,7 +1,8 @@
 //! The text of a file's bytes, as the CLI, the app and the Python package read every file: UTF-8
 //! (its byte-order mark dropped), UTF-16 with a byte-order mark (what Excel's "Unicode Text"
 //! writes), and Windows-1252 for bytes that are not UTF-8 (an older spreadsheet's `Länge [m]`
-//! or `°`); a workbook or other binary file is refused, saying what it looks like.
+//! or `°`); a workbook or other binary file is refused, saying what it looks like, and a file
+//! over the size a reader takes ([`MAX_FILE_BYTES`], [`check_size`]) before it is read.
 
 use alloc::{format, string::String, vec::Vec};
 use core::fmt;
@@ -42,6 +43,55 @@ impl fmt::Display for NotText {
 }
 
 impl core::error::Error for NotText {}
+
+/// The largest file the CLI, the desktop app and the Python package read, in bytes: 1 GiB (a
+/// 10 M-row log is about 400 MB; reading one takes about 2.7 times its size in memory, for its
+/// bytes, its text and its columns).
+pub const MAX_FILE_BYTES: u64 = 1 << 30;
+
+/// A file too large to read: its size and the limit it is over.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TooLarge {
+    /// The file's size, bytes.
+    pub bytes: u64,
+    /// The most a file may have, bytes.
+    pub limit_bytes: u64,
+}
+
+impl fmt::Display for TooLarge {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{} bytes ({}), more than the {} a file may have here",
+            self.bytes,
+            size_words(self.bytes),
+            size_words(self.limit_bytes)
+        )
+    }
+}
+
+impl core::error::Error for TooLarge {}
+
+/// A size in the largest binary unit that keeps it at least 1 (`1.5 GiB`, `300 MiB`, `12 KiB`,
+/// `800 bytes`), one decimal where it is not whole.
+fn size_words(bytes: u64) -> String {
+    let units = [(1u64 << 30, "GiB"), (1 << 20, "MiB"), (1 << 10, "KiB")];
+    match units.iter().find(|(size, _)| bytes >= *size) {
+        Some(&(size, unit)) if bytes % size == 0 => format!("{} {unit}", bytes / size),
+        Some(&(size, unit)) => format!("{:.1} {unit}", bytes as f64 / size as f64),
+        None => format!("{bytes} bytes"),
+    }
+}
+
+/// Refuse a file of `bytes` before it is read where it is larger than `limit_bytes`
+/// ([`MAX_FILE_BYTES`], or the browser's lower limit).
+pub fn check_size(bytes: u64, limit_bytes: u64) -> Result<(), TooLarge> {
+    if bytes > limit_bytes {
+        Err(TooLarge { bytes, limit_bytes })
+    } else {
+        Ok(())
+    }
+}
 
 /// The text of `bytes` and how it was read. UTF-8 is kept as it is (no copy; a byte-order mark
 /// is dropped), UTF-16 is decoded after its byte-order mark, and bytes that are not UTF-8 are
@@ -130,6 +180,24 @@ fn windows_1252(b: u8) -> char {
 mod tests {
     use super::*;
     use alloc::{string::ToString, vec};
+
+    #[test]
+    fn a_file_over_the_limit_is_refused_in_words() {
+        assert_eq!(check_size(MAX_FILE_BYTES, MAX_FILE_BYTES), Ok(()));
+        assert_eq!(check_size(0, MAX_FILE_BYTES), Ok(()));
+        let e = check_size(MAX_FILE_BYTES + 1, MAX_FILE_BYTES).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "1073741825 bytes (1.0 GiB), more than the 1 GiB a file may have here"
+        );
+        let e = check_size(300 << 20, 256 << 20).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "314572800 bytes (300 MiB), more than the 256 MiB a file may have here"
+        );
+        assert_eq!(size_words(1536), "1.5 KiB");
+        assert_eq!(size_words(800), "800 bytes");
+    }
 
     fn utf16_bytes(s: &str, bom: [u8; 2], le: bool) -> Vec<u8> {
         let mut out = bom.to_vec();

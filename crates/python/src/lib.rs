@@ -297,7 +297,14 @@ fn keep_freed_memory() {
     }
 }
 
-/// The native module.
+/// `check_file_size(size)`: refuse a file of `size` bytes over the size a reader takes
+/// (`tracksim_core::text_encoding::MAX_FILE_BYTES`, the CLI's limit too) before it is read.
+#[pyfunction]
+fn check_file_size(size: u64) -> PyResult<()> {
+    tracksim_core::text_encoding::check_size(size, tracksim_core::text_encoding::MAX_FILE_BYTES)
+        .map_err(err)
+}
+
 /// `decode_text(data)`: a file's bytes as text in any encoding the core reads, with the note
 /// for one that is not UTF-8 (`tracksim_core::text_encoding::decode`, the CLI's and the app's).
 #[pyfunction]
@@ -306,6 +313,7 @@ fn decode_text(data: &[u8]) -> PyResult<(String, Option<&'static str>)> {
     Ok((text, encoding.note()))
 }
 
+/// The native module.
 #[pymodule]
 fn _tracksim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     keep_freed_memory();
@@ -323,5 +331,6 @@ fn _tracksim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(default_bounds, m)?)?;
     m.add_function(wrap_pyfunction!(bench_native, m)?)?;
     m.add_function(wrap_pyfunction!(decode_text, m)?)?;
+    m.add_function(wrap_pyfunction!(check_file_size, m)?)?;
     Ok(())
 }

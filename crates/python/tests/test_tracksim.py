@@ -191,3 +191,12 @@ def test_a_log_file_in_any_encoding_reads_as_the_tool_reads_it(tmp_path):
         tracksim.compare("paper-a-right-turn", str(book))
     o = run_cli("compare", "--preset", "paper-a-right-turn", "--measured", str(book))
     assert o.returncode == 2 and "a zip archive" in o.stderr and "\n" not in o.stderr.strip()
+    # a file over the size a reader takes (sparse: no disk used) is refused before it is read,
+    # in the tool's words
+    huge = tmp_path / "huge.csv"
+    with open(huge, "wb") as f:
+        f.truncate((1 << 30) + 1)
+    with pytest.raises(ValueError, match=r"huge\.csv: 1073741825 bytes \(1\.0 GiB\), more than the 1 GiB"):
+        tracksim.compare("paper-a-right-turn", str(huge))
+    o = run_cli("compare", "--preset", "paper-a-right-turn", "--measured", str(huge))
+    assert o.returncode == 2 and "more than the 1 GiB" in o.stderr, o.stderr

@@ -2,10 +2,7 @@
 
 use super::*;
 
-/// The largest file a command reads, in bytes (a 10 M-row log is about 400 MB).
-pub const MAX_FILE_BYTES: u64 = 1 << 30;
-
-/// Read a file, bounded in size, as text in any encoding the core reads
+/// Read a file, bounded in size ([`tracksim_core::text_encoding::MAX_FILE_BYTES`]), as text in any encoding the core reads
 /// ([`tracksim_core::text_encoding::decode`]; one that is not UTF-8 is named on stderr).
 pub fn read(path: &str) -> Result<String, UsageError> {
     let meta =
@@ -16,13 +13,11 @@ pub fn read(path: &str) -> Result<String, UsageError> {
             quote(path)
         )));
     }
-    if meta.len() > MAX_FILE_BYTES {
-        return Err(bad(format!(
-            "{}: {} bytes, more than the {MAX_FILE_BYTES} a file may have",
-            quote(path),
-            meta.len()
-        )));
-    }
+    tracksim_core::text_encoding::check_size(
+        meta.len(),
+        tracksim_core::text_encoding::MAX_FILE_BYTES,
+    )
+    .map_err(|e| bad(format!("{}: {e}", quote(path))))?;
     let bytes =
         std::fs::read(path).map_err(|e| bad(format!("cannot read {}: {e}", quote(path))))?;
     let (text, encoding) = tracksim_core::text_encoding::decode(bytes)

@@ -175,3 +175,28 @@ fn a_log_in_utf16_or_windows_1252_reads_as_its_utf8_twin_and_a_workbook_is_refus
         "{e}"
     );
 }
+
+#[test]
+fn a_file_over_the_size_limit_is_refused_before_it_is_read() {
+    // a sparse file one byte over the limit: no disk is used, and reading it would take 1 GiB
+    let p = temp_dir("huge").join("huge.csv");
+    let f = std::fs::File::create(&p).unwrap();
+    f.set_len(tracksim_core::text_encoding::MAX_FILE_BYTES + 1)
+        .unwrap();
+    drop(f);
+    let o = tracksim(&[
+        "compare",
+        "--preset",
+        "paper-a-right-turn",
+        "--measured",
+        p.to_str().unwrap(),
+    ]);
+    let e = stderr(&o);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        e.contains("huge.csv")
+            && e.contains("1073741825 bytes (1.0 GiB), more than the 1 GiB a file may have")
+            && e.trim().lines().count() == 1,
+        "{e}"
+    );
+}

@@ -147,9 +147,10 @@ def _measured_text(measured):
     """A log as the reader's text: a path, CSV text, a ``pandas.DataFrame``, a dict of columns, a
     NumPy structured array, or a 2-D array of columns ``t, x, y[, psi]``."""
     if isinstance(measured, (str, os.PathLike)) and os.path.exists(measured):
-        with open(measured, "rb") as f:
-            data = f.read()
         try:
+            _native.check_file_size(os.path.getsize(measured))
+            with open(measured, "rb") as f:
+                data = f.read()
             text, note = _native.decode_text(data)
         except ValueError as e:
             raise ValueError(f"{os.fspath(measured)}: {e}") from None

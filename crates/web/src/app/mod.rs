@@ -343,7 +343,12 @@ impl TracksimApp {
         // error figures of big overlays: computed at the end of the first frame without a new run
         let interval_ms = 1000.0 * f64::from(ctx.input(|i| i.unstable_dt));
         let budget_ms = crate::session::error_budget_ms(interval_ms);
-        if self.session.borrow_mut().end_frame(budget_ms) {
+        let t0 = crate::platform::now_ms();
+        let more = self.session.borrow_mut().end_frame(budget_ms);
+        self.session
+            .borrow_mut()
+            .note_figures_ms(crate::platform::now_ms() - t0);
+        if more {
             ctx.request_repaint();
         }
     }

@@ -154,6 +154,14 @@ pub fn start_failure(error: &str) -> String {
     }
 }
 
+/// Refuse a file of `size_bytes` over `limit_bytes` before it is read
+/// ([`tracksim_core::text_encoding::check_size`]; a size not known lets it be read).
+fn check_size(size_bytes: Option<u64>, limit_bytes: u64) -> Result<(), String> {
+    size_bytes.map_or(Ok(()), |size| {
+        tracksim_core::text_encoding::check_size(size, limit_bytes).map_err(|e| e.to_string())
+    })
+}
+
 /// The text of dropped or chosen bytes in any encoding the core reads
 /// ([`tracksim_core::text_encoding::decode`]) with the note for one that is not UTF-8, or why
 /// there is none.

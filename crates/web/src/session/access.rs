@@ -43,6 +43,14 @@ impl Session {
     /// Note the CPU time of the last UI frame, ms (the hook's `state()` reports it).
     pub fn set_frame_ms(&mut self, ms: f64) {
         self.metrics.frame_ms = ms;
+        self.metrics.frame_figures_ms = self.metrics.figures_ms;
+    }
+
+    /// Note the time this frame spent on big logs' error figures, ms (the hook's `state()`
+    /// reports it beside the frame's CPU time, the share of the frame that grows with the
+    /// interval between frames: [`super::error_budget_ms`]).
+    pub fn note_figures_ms(&mut self, ms: f64) {
+        self.metrics.figures_ms = ms;
     }
 
     /// Note where a control is on screen (CSS pixels `[x, y, w, h]`; the hook's `state()` reports

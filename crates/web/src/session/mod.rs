@@ -238,6 +238,11 @@ struct FrameMetrics {
     recompute_ms: f64,
     /// CPU time of the last UI frame (layout and tessellation), ms, as eframe reports it.
     frame_ms: f64,
+    /// Of `frame_ms`, the time spent on big logs' error figures ([`error_budget_ms`]), ms.
+    frame_figures_ms: f64,
+    /// The time the frame being drawn spent on error figures, ms (`frame_figures_ms` once
+    /// eframe reports its CPU time, at the start of the next frame).
+    figures_ms: f64,
     /// Screen rectangles (CSS pixels: x, y, width, height) of a few controls, for automation.
     ui_rects: std::collections::BTreeMap<String, [f32; 4]>,
 }

@@ -112,6 +112,20 @@ impl Session {
             .or_else(|e| self.fail(e))
     }
 
+    /// Start the segments' runs and place their logs as `placement` says.
+    pub fn set_segment_placement(
+        &mut self,
+        placement: tracksim_core::measurement::placement::Placement,
+    ) -> Result<(), SessionError> {
+        match self.segments.as_mut() {
+            Some(st) => {
+                st.set_placement(placement);
+                Ok(())
+            }
+            None => self.fail(SessionError::Missing("load a segmented log first")),
+        }
+    }
+
     /// Choose the segment shown with its prediction.
     pub fn select_segment(&mut self, k: usize) {
         if let Some(st) = self.segments.as_mut() {

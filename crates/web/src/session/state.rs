@@ -30,6 +30,9 @@ pub struct StateView<'a> {
     pub recompute_ms: f64,
     /// CPU time of the last UI frame, ms.
     pub frame_ms: f64,
+    /// Of `frame_ms`, the time spent on big logs' error figures, ms (a quarter of the interval
+    /// between frames at most, within 4 and 50 ms).
+    pub frame_figures_ms: f64,
     /// Screen rectangles of a few controls (CSS pixels `[x, y, w, h]`).
     pub ui_rects: &'a std::collections::BTreeMap<String, [f32; 4]>,
     /// The loaded slip table, if any.
@@ -124,6 +127,8 @@ pub struct SegmentsView {
     pub segments: usize,
     /// What drives each run (`measured`, `commanded` or `scenario`).
     pub drive: tracksim_core::log_run::DriveFromLog,
+    /// Where each run starts (`run-from-log`, `align-start` or `as-logged`).
+    pub placement: tracksim_core::measurement::placement::Placement,
     /// The id of the segment shown with its prediction.
     pub selected: String,
     /// Fraction of the segments whose error figures are computed.
@@ -187,6 +192,7 @@ impl Session {
             column: st.column.clone(),
             segments: st.len(),
             drive: st.drive,
+            placement: st.placement,
             selected: st.selected_id().to_string(),
             figures_done: st.figures_done(),
             summary: st.summary(),
@@ -225,6 +231,7 @@ impl Session {
             run_progress: self.run_progress(),
             recompute_ms: self.metrics.recompute_ms,
             frame_ms: self.metrics.frame_ms,
+            frame_figures_ms: self.metrics.frame_figures_ms,
             ui_rects: &self.metrics.ui_rects,
             slip,
             segments,

@@ -1,6 +1,6 @@
 //! The segment study: a log of many runs (one per value of a segment column, the Warthog's 2 s
-//! windows), each run started at its segment's state and driven by its own wheel speeds
-//! ([`tracksim_core::log_run`]), their error figures computed a few segments per frame, one
+//! windows), each run started at its segment's state and driven by its own wheel speeds unless
+//! the user chose another start or drive ([`tracksim_core::log_run::run_defaults`]), their error figures computed a few segments per frame, one
 //! segment chosen to overlay with its prediction, and a fit over all segments advanced a few
 //! iterations per frame. No UI here (`views/segments.rs` draws it) and no physics (the core does).
 
@@ -8,7 +8,7 @@ use super::fit_task::{FitTask, Slice};
 use crate::log_text::LogText;
 use tracksim_core::{
     fit::{FitJob, FitOptions, FitResult, FreeParam},
-    log_run::{DriveFromLog, LogRun},
+    log_run::{run_defaults, DriveFromLog, LogRun},
     measurement::{
         columns::ColumnChoice, placement::Placement, segments::read_segments, Measurement,
         ReadError,
@@ -45,6 +45,8 @@ pub struct SegmentStudy {
     segments: Vec<(String, Measurement)>,
     /// What drives each run.
     pub drive: DriveFromLog,
+    /// Where each run starts and how its log is placed against it.
+    pub placement: Placement,
     /// The segment shown with its prediction.
     pub selected: usize,
     figures: Option<Figures>,
@@ -67,7 +69,7 @@ impl SegmentStudy {
             .into_iter()
             .map(|s| (s.id, s.measurement))
             .collect::<Vec<_>>();
-        let drive = DriveFromLog::for_log_of_runs(&segments[0].1);
+        let (placement, drive, _) = run_defaults(None, None, &segments[0].1, true);
         Ok(Self {
             name: name.into(),
             text: text.share(),
@@ -79,6 +81,7 @@ impl SegmentStudy {
             },
             segments,
             drive,
+            placement,
             selected: 0,
             figures: None,
             task: FitTask::default(),
@@ -96,6 +99,7 @@ impl SegmentStudy {
         )
         .map_err(|e| format!("{}: {e}", self.name))?;
         next.drive = self.drive;
+        next.placement = self.placement;
         *self = next;
         Ok(())
     }
@@ -107,6 +111,12 @@ impl SegmentStudy {
         self.drive = drive;
         self.figures = None;
         Ok(())
+    }
+
+    /// Start each run and place its log as `placement` says.
+    pub fn set_placement(&mut self, placement: Placement) {
+        self.placement = placement;
+        self.figures = None;
     }
 
     /// The file's text.
@@ -145,13 +155,7 @@ impl SegmentStudy {
     }
 
     fn log_run(&self, base: &Scenario, k: usize) -> Result<LogRun, String> {
-        LogRun::new(
-            base,
-            &self.segments[k].1,
-            Placement::RunFromLog,
-            self.drive,
-            true,
-        )
+        LogRun::new(base, &self.segments[k].1, self.placement, self.drive, true)
     }
 
     /// Compute the figures for `base` until `now_ms()` passes `budget_ms` from the call (they

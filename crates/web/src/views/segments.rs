@@ -5,7 +5,7 @@
 
 use egui::{Color32, RichText};
 use egui_plot::{Bar, BarChart, Line, Plot, PlotPoints};
-use tracksim_core::log_run::DriveFromLog;
+use tracksim_core::{log_run::DriveFromLog, measurement::placement::Placement};
 
 use crate::{plot_axes::readable, session::Session};
 
@@ -74,7 +74,8 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewSt
             ui.label(
                 "Load a log of many runs (Open CSV… or drop a file) with a column that tells them apart \
                  (window, segment, run, episode, trial, lap, ...), as in data/warthog-drive/windows-train.csv. \
-                 Each run is started at its own first pose and velocity and driven by its own wheel speeds; \
+                 Each run is started at its own first pose and velocity and driven by its own wheel speeds \
+                 unless you choose another start or drive; \
                  the preset warthog is that robot.",
             );
             return;
@@ -103,12 +104,13 @@ fn choices(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewSta
     let Some(st) = session.segments() else {
         return false;
     };
-    let (name, n, column, header, drive, left_out) = (
+    let (name, n, column, header, drive, placement, left_out) = (
         st.name.clone(),
         st.len(),
         st.column.clone(),
         st.header.clone(),
         st.drive,
+        st.placement,
         st.left_out_note(),
     );
     ui.label(format!("{name}: {n} segments by `{column}`"));
@@ -146,6 +148,7 @@ fn choices(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewSta
             .on_hover_text(crate::session::COLUMNS_AGAIN_HINT)
             .clicked();
     });
+    let new_placement = start_choice(ui, placement);
     if again {
         let _ = session.choose_segment_columns_again();
         return false;
@@ -156,6 +159,11 @@ fn choices(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewSta
         }
         return false;
     }
+    if let Some(p) = new_placement {
+        if let Err(e) = session.set_segment_placement(p) {
+            session.report(e);
+        }
+    }
     if let Some(d) = new_drive {
         if let Err(e) = session.set_segment_drive(d) {
             session.report(e);
@@ -163,6 +171,41 @@ fn choices(ui: &mut egui::Ui, session: &mut Session, state: &mut SegmentsViewSta
         state.free.clear();
     }
     true
+}
+
+/// Where the runs start (a row of choices), the one clicked if it is another.
+fn start_choice(ui: &mut egui::Ui, placement: Placement) -> Option<Placement> {
+    let mut new_placement = None;
+    ui.horizontal_wrapped(|ui| {
+        ui.label("started at");
+        for (p, label, hint) in [
+            (
+                Placement::RunFromLog,
+                "each segment's state",
+                "its first pose and velocity, estimated from its first 0.5 s",
+            ),
+            (
+                Placement::AlignStart,
+                "the controls' start",
+                "the start pose and speed of the controls, the segment moved to it",
+            ),
+            (
+                Placement::AsLogged,
+                "as logged",
+                "the controls' start, the segment in its own frame (not moved to it)",
+            ),
+        ] {
+            if ui
+                .selectable_label(placement == p, label)
+                .on_hover_text(hint)
+                .clicked()
+                && placement != p
+            {
+                new_placement = Some(p);
+            }
+        }
+    });
+    new_placement
 }
 
 /// How far the figures are and their summary over the segments.

@@ -270,6 +270,36 @@ fn state_says_what_a_segmented_log_holds_and_its_figures() {
     assert_eq!(v["segments"]["selected"], last.as_str());
 }
 
+#[test]
+fn a_segmented_logs_runs_start_where_the_user_chooses() {
+    use tracksim_core::measurement::placement::Placement;
+    let median_end_error = |s: &mut Session| {
+        while s.update_segment_figures() {}
+        let v: serde_json::Value = serde_json::from_str(&s.state_json()).unwrap();
+        v["segments"]["summary"]["end_error_m"]["median"]
+            .as_f64()
+            .unwrap()
+    };
+    let mut s = Session::new(Settings::from_preset("warthog").unwrap());
+    assert!(s.set_segment_placement(Placement::AlignStart).is_err());
+    s.load_csv("windows.csv", &warthog_windows(4)).unwrap();
+    // the core's default for a log of many runs: each run at its segment's state
+    assert_eq!(s.segments().unwrap().placement, Placement::RunFromLog);
+    let from_state = median_end_error(&mut s);
+    // from the controls' start (standing, V0 0) the moving windows are predicted far worse
+    s.set_segment_placement(Placement::AlignStart).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&s.state_json()).unwrap();
+    assert_eq!(v["segments"]["placement"], "align-start");
+    let from_rest = median_end_error(&mut s);
+    assert!(from_rest > 2.0 * from_state, "{from_rest} {from_state}");
+    // the choice outlives the log split again (a step's windows each restart their time, so
+    // the log splits by `window` only)
+    assert!(s.set_segment_column("calib_step").is_err());
+    s.set_segment_column("window").unwrap();
+    assert_eq!(s.segments().unwrap().placement, Placement::AlignStart);
+    assert_eq!(median_end_error(&mut s), from_rest);
+}
+
 /// The first `n` windows of the Warthog's training log (its header and their rows).
 fn warthog_windows(n: usize) -> String {
     include_str!("../../../../../data/warthog-drive/windows-train.csv")
