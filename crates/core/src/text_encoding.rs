@@ -44,10 +44,16 @@ impl fmt::Display for NotText {
 
 impl core::error::Error for NotText {}
 
-/// The largest file the CLI, the desktop app and the Python package read, in bytes: 1 GiB (a
-/// 10 M-row log is about 400 MB; reading one takes about 2.7 times its size in memory, for its
-/// bytes, its text and its columns).
+/// The largest file a reader takes (the CLI, the app, the Python package), in bytes: 1 GiB on a
+/// 64-bit machine (a 10 M-row log is about 400 MB). Reading a log takes about 2.7 times its size
+/// in memory (its bytes, its text, its columns), so where memory is 32-bit (the app in the
+/// browser: wasm32, 4 GiB at most with the page's own, the browser holding its own copy of the
+/// bytes) the limit is 256 MiB.
+#[cfg(target_pointer_width = "64")]
 pub const MAX_FILE_BYTES: u64 = 1 << 30;
+/// The largest file a reader takes where memory is 32-bit, in bytes (see the 64-bit limit).
+#[cfg(not(target_pointer_width = "64"))]
+pub const MAX_FILE_BYTES: u64 = 256 << 20;
 
 /// A file too large to read: its size and the limit it is over.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -84,7 +90,7 @@ fn size_words(bytes: u64) -> String {
 }
 
 /// Refuse a file of `bytes` before it is read where it is larger than `limit_bytes`
-/// ([`MAX_FILE_BYTES`], or the browser's lower limit).
+/// ([`MAX_FILE_BYTES`] for a reader's files).
 pub fn check_size(bytes: u64, limit_bytes: u64) -> Result<(), TooLarge> {
     if bytes > limit_bytes {
         Err(TooLarge { bytes, limit_bytes })
@@ -182,6 +188,7 @@ mod tests {
     use alloc::{string::ToString, vec};
 
     #[test]
+    #[cfg(target_pointer_width = "64")]
     fn a_file_over_the_limit_is_refused_in_words() {
         assert_eq!(check_size(MAX_FILE_BYTES, MAX_FILE_BYTES), Ok(()));
         assert_eq!(check_size(0, MAX_FILE_BYTES), Ok(()));

@@ -154,11 +154,13 @@ pub fn start_failure(error: &str) -> String {
     }
 }
 
-/// Refuse a file of `size_bytes` over `limit_bytes` before it is read
-/// ([`tracksim_core::text_encoding::check_size`]; a size not known lets it be read).
-fn check_size(size_bytes: Option<u64>, limit_bytes: u64) -> Result<(), String> {
+/// Refuse a file of `size_bytes` over the size a reader takes before it is read
+/// ([`tracksim_core::text_encoding::MAX_FILE_BYTES`]: 256 MiB in the browser, whose memory is
+/// 32-bit, 1 GiB natively; a size not known lets it be read).
+fn check_size(size_bytes: Option<u64>) -> Result<(), String> {
     size_bytes.map_or(Ok(()), |size| {
-        tracksim_core::text_encoding::check_size(size, limit_bytes).map_err(|e| e.to_string())
+        use tracksim_core::text_encoding as text;
+        text::check_size(size, text::MAX_FILE_BYTES).map_err(|e| e.to_string())
     })
 }
 

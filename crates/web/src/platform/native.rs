@@ -1,7 +1,6 @@
 //! The desktop side of [`super`]: rfd's blocking dialogs, the file system, `Instant`.
 
 use super::{check_size, text_of, FileKind, Inbox, Incoming};
-use tracksim_core::text_encoding::MAX_FILE_BYTES;
 
 /// The size of the file at `path` (none where it cannot be known: reading it says why).
 fn size_of(path: &std::path::Path) -> Option<u64> {
@@ -10,7 +9,7 @@ fn size_of(path: &std::path::Path) -> Option<u64> {
 
 pub fn open_file(kind: FileKind, name: &str, exts: &[&str], inbox: &Inbox, ctx: &egui::Context) {
     if let Some(path) = rfd::FileDialog::new().add_filter(name, exts).pick_file() {
-        let text = check_size(size_of(&path), MAX_FILE_BYTES)
+        let text = check_size(size_of(&path))
             .and_then(|()| {
                 std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))
             })
@@ -50,7 +49,7 @@ pub fn read_dropped(
     inbox: &Inbox,
     ctx: &egui::Context,
 ) {
-    let text = check_size(size_of(file.path()), MAX_FILE_BYTES)
+    let text = check_size(size_of(file.path()))
         .and_then(|()| file.bytes())
         .and_then(text_of);
     inbox.borrow_mut().push(Incoming { kind, name, text });

@@ -5,12 +5,6 @@ use wasm_bindgen::{JsCast, JsValue};
 
 use super::{check_size, text_of, FileKind, Inbox, Incoming};
 
-/// The largest file the app reads in the browser, bytes: 256 MiB. The page's memory is 32-bit
-/// (4 GiB at most, the page's own included) and a log takes about 2.7 times its size while it
-/// is read (its bytes, its text, its columns), besides the browser's own copy of the bytes; the
-/// CLI and the desktop app read up to [`tracksim_core::text_encoding::MAX_FILE_BYTES`].
-const MAX_BROWSER_FILE_BYTES: u64 = 256 << 20;
-
 /// A browser file's size in bytes.
 fn size_of(file: &web_sys::File) -> Option<u64> {
     let size = file.size();
@@ -31,7 +25,7 @@ pub fn open_file(
             .pick_file()
             .await
         {
-            let text = match check_size(size_of(file.inner()), MAX_BROWSER_FILE_BYTES) {
+            let text = match check_size(size_of(file.inner())) {
                 Ok(()) => text_of(file.read().await),
                 Err(e) => Err(e),
             };
@@ -97,7 +91,7 @@ pub fn read_dropped(
     let (inbox, ctx) = (inbox.clone(), ctx.clone());
     wasm_bindgen_futures::spawn_local(async move {
         let size = file.web_file().and_then(size_of);
-        let text = match check_size(size, MAX_BROWSER_FILE_BYTES) {
+        let text = match check_size(size) {
             Ok(()) => file.bytes_async().await.and_then(text_of),
             Err(e) => Err(e),
         };
