@@ -117,13 +117,17 @@ pub(super) fn draw_scale_bar(
         painter.line_segment([x, x - egui::vec2(0.0, 6.0)], stroke);
     }
     let kn = l / crate::footprint::force_scale_m_per_n(params) / 1e3;
-    painter.text(
-        start - egui::vec2(0.0, 8.0),
-        egui::Align2::LEFT_BOTTOM,
-        format!("force arrows: this bar ({l:.2} m) is {kn:.3} kN"),
-        egui::FontId::proportional(12.0),
-        palette::THRUST,
-    );
+    // the whole sentence where it fits beside the plot's right edge, else the force alone (a
+    // phone's narrow plot)
+    let layout = |text: String| {
+        painter.layout_no_wrap(text, egui::FontId::proportional(12.0), palette::THRUST)
+    };
+    let mut label = layout(format!("force arrows: this bar ({l:.2} m) is {kn:.3} kN"));
+    if label.size().x > frame.max.x - start.x - 4.0 {
+        label = layout(format!("bar: {kn:.3} kN"));
+    }
+    let at = start - egui::vec2(0.0, 8.0 + label.size().y);
+    painter.galley(at, label, palette::THRUST);
 }
 
 /// The instantaneous centres of rotation of the body and both tracks at a sample, on their common
