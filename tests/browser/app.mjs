@@ -367,7 +367,7 @@ await check('a slip table loads and a six-key slip fit finishes (timed against 5
   timed(doc.ms, 5000, 'ms', 'the slip fit');
 });
 
-await check('a segmented log opens split by its window column, each segment with its figures, its columns chosen again', () => segmentedLogSplits(page));
+await check('a segmented log opens split by its window column, each segment with its figures and its start chosen, its columns chosen again', () => segmentedLogSplits(page));
 
 const timing = { first_frame_ms: firstFrames, recompute_ms: [], frame_ms: [], fit: fitTiming, slip_fit: slipTiming, paper_b_ms: {}, big_log: {} };
 await check('paper B presets appear (timed against 0.3 s)', async () => {

@@ -88,7 +88,7 @@ await check('a CSV dropped on the canvas is overlaid with its error figures', as
   assert(e.name === 'dropped.csv' && e.trajectory && e.trajectory.rms_m > 0, 'figures: ' + JSON.stringify(e));
 });
 
-await check('a segmented log opens split by its window column, each segment with its figures, its columns chosen again', () => segmentedLogSplits(page));
+await check('a segmented log opens split by its window column, each segment with its figures and its start chosen, its columns chosen again', () => segmentedLogSplits(page));
 
 await check('a shared link restores the same end point', () => linkRestoresEnd(page, openApp));
 

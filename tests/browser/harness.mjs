@@ -89,7 +89,7 @@ export async function segmentedLogSplits(page) {
   await page.evaluate(() => window.tracksim.loadPreset('warthog'));
   const loaded = await page.evaluate(t => window.tracksim.loadCsv(t, 'windows.csv'), await warthogWindows(3));
   assert(loaded === true, 'load: ' + loaded);
-  const done = await page.evaluate(async () => {
+  const figures = () => page.evaluate(async () => {
     const t0 = performance.now();
     for (;;) {
       const s = JSON.parse(window.tracksim.state()).segments;
@@ -98,12 +98,23 @@ export async function segmentedLogSplits(page) {
       await new Promise(r => requestAnimationFrame(r));
     }
   });
-  assert(done, 'the segments\' figures did not arrive in 30 s');
+  assert(await figures(), 'the segments\' figures did not arrive in 30 s');
   const st = await state(page);
   const s = st.segments;
   assert(st.tab === 'segments' && s.column === 'window' && s.segments === 3 && s.drive === 'measured' && s.placement === 'run-from-log', 'segments ' + JSON.stringify(s));
   const median = s.summary && s.summary.end_error_m.median;
   assert(median > 0 && median < 2, 'median end error ' + median);
+  // started at the controls' start (standing) instead, the moving windows are predicted far
+  // worse; a start the core does not know is refused
+  const refused = await page.evaluate(() => window.tracksim.segmentStart('nowhere'));
+  assert(typeof refused === 'string' && refused.includes('run-from-log'), 'segmentStart answered ' + refused);
+  assert(await page.evaluate(() => window.tracksim.segmentStart('align-start')) === true, 'align-start refused');
+  assert(await figures(), 'the figures from the controls\' start did not arrive in 30 s');
+  const standing = (await state(page)).segments;
+  assert(standing.placement === 'align-start' && standing.summary.end_error_m.median > 2 * median,
+    'from the controls\' start: ' + JSON.stringify(standing.summary));
+  assert(await page.evaluate(() => window.tracksim.segmentStart('run-from-log')) === true, 'run-from-log refused');
+  assert(await figures(), 'the figures from the segments\' states did not arrive in 30 s');
   // its columns chosen again from another tab: the segments view shows the picker, and the
   // study is read again with the commanded speeds as the wheel speeds, split as before
   await page.evaluate(() => window.tracksim.setTab('path'));

@@ -12,6 +12,10 @@
 //!   again in its place (`state().pending_columns.replaces` is `i`); `true` or the error text;
 //! - `segmentColumnsAgain()`: the same for the segmented log (the segments view shown,
 //!   `state().pending_columns.replaces_segments` true; its study replaced once read);
+//! - `segmentStart(name)`: start the segmented log's runs at each segment's state
+//!   (`run-from-log`), at the controls' start with the segment moved to it (`align-start`) or
+//!   as logged (`as-logged`); `segmentDrive(name)`: drive them by the `measured` or `commanded`
+//!   wheel speeds or the controls' input (`scenario`); each `true` or the error text;
 //! - `state()`: JSON text with the parameters, the end point `{t, x, y, psi}`, the error figures of
 //!   each loaded measurement and the last error message;
 //! - `link()`: the share link for the current settings;
@@ -179,6 +183,10 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
     });
     h.action("segmentColumnsAgain", |s, _: JsValue| {
         s.choose_segment_columns_again()
+    });
+    h.action("segmentStart", |s, name: String| s.set_segment_start(&name));
+    h.action("segmentDrive", |s, name: String| {
+        s.set_segment_drive_named(&name)
     });
     h.call2("fit", |s, keys: String, overlay: JsValue| {
         let overlay = overlay.as_f64().map_or(0, |v| v as usize);

@@ -126,6 +126,24 @@ impl Session {
         }
     }
 
+    /// Start the segments' runs as `name` says (`run-from-log`, `align-start` or `as-logged`,
+    /// [`tracksim_core::measurement::placement::Placement::parse`]; the hook's `segmentStart`).
+    pub fn set_segment_start(&mut self, name: &str) -> Result<(), SessionError> {
+        match tracksim_core::measurement::placement::Placement::parse(name) {
+            Ok(p) => self.set_segment_placement(p),
+            Err(e) => self.fail(SessionError::Param(e)),
+        }
+    }
+
+    /// Drive the segments' runs as `name` says (`measured`, `commanded` or `scenario`,
+    /// [`tracksim_core::log_run::DriveFromLog::parse`]; the hook's `segmentDrive`).
+    pub fn set_segment_drive_named(&mut self, name: &str) -> Result<(), SessionError> {
+        match tracksim_core::log_run::DriveFromLog::parse(name) {
+            Ok(d) => self.set_segment_drive(d),
+            Err(e) => self.fail(SessionError::Param(e)),
+        }
+    }
+
     /// Choose the segment shown with its prediction.
     pub fn select_segment(&mut self, k: usize) {
         if let Some(st) = self.segments.as_mut() {

@@ -286,8 +286,20 @@ fn a_segmented_logs_runs_start_where_the_user_chooses() {
     // the core's default for a log of many runs: each run at its segment's state
     assert_eq!(s.segments().unwrap().placement, Placement::RunFromLog);
     let from_state = median_end_error(&mut s);
+    // a start or drive by a name the core does not know is refused, nothing changed
+    let e = s.set_segment_start("somewhere").unwrap_err();
+    assert!(
+        e.kind() == "parameter" && e.message().contains("run-from-log"),
+        "{e:?}"
+    );
+    let e = s.set_segment_drive_named("wished").unwrap_err();
+    assert!(
+        e.kind() == "parameter" && e.message().contains("measured"),
+        "{e:?}"
+    );
+    assert_eq!(s.segments().unwrap().placement, Placement::RunFromLog);
     // from the controls' start (standing, V0 0) the moving windows are predicted far worse
-    s.set_segment_placement(Placement::AlignStart).unwrap();
+    s.set_segment_start("align-start").unwrap();
     let v: serde_json::Value = serde_json::from_str(&s.state_json()).unwrap();
     assert_eq!(v["segments"]["placement"], "align-start");
     let from_rest = median_end_error(&mut s);
@@ -298,6 +310,9 @@ fn a_segmented_logs_runs_start_where_the_user_chooses() {
     s.set_segment_column("window").unwrap();
     assert_eq!(s.segments().unwrap().placement, Placement::AlignStart);
     assert_eq!(median_end_error(&mut s), from_rest);
+    s.set_segment_drive_named("commanded").unwrap();
+    let v: serde_json::Value = serde_json::from_str(&s.state_json()).unwrap();
+    assert_eq!(v["segments"]["drive"], "commanded");
 }
 
 /// The first `n` windows of the Warthog's training log (its header and their rows).
