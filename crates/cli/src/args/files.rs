@@ -2,8 +2,9 @@
 
 use super::*;
 
-/// Read a file, bounded in size ([`tracksim_core::text_encoding::MAX_FILE_BYTES`]), as text in any encoding the core reads
-/// ([`tracksim_core::text_encoding::decode`]; one that is not UTF-8 is named on stderr).
+/// Read a file, bounded in size ([`tracksim_core::text_encoding::MAX_FILE_BYTES`]), as text in
+/// any encoding the core reads ([`tracksim_core::text_encoding::decode`]; one that is not UTF-8
+/// is named on stderr).
 pub fn read(path: &str) -> Result<String, UsageError> {
     let meta =
         std::fs::metadata(path).map_err(|e| bad(format!("cannot read {}: {e}", quote(path))))?;
