@@ -74,7 +74,8 @@ await mkdir(artefacts, { recursive: true });
 
 const consoleErrors = [];
 const firstFrames = [];
-async function openApp(url) {
+// a new page at `url`, timed to its first frame with a run; `what` it is for names the timing
+async function openApp(url, what) {
   const page = await browser.newPage();
   page.on('console', m => { if (m.type() === 'error') consoleErrors.push(m.text()); });
   page.on('pageerror', e => consoleErrors.push(String(e)));
@@ -82,13 +83,13 @@ async function openApp(url) {
   await page.goto(url);
   await page.waitForFunction(() => window.tracksim && JSON.parse(window.tracksim.state()).end, null, { timeout: 120000 });
   firstFrames.push(Date.now() - t0);
-  console.log(`timing: first frame with a run ${Date.now() - t0} ms after the page was asked for`);
+  console.log(`timing: first frame with a run ${Date.now() - t0} ms after the page was asked for (${what})`);
   return page;
 }
 
 let page;
 await check('page loads, hook appears, no console errors', async () => {
-  page = await openApp(base);
+  page = await openApp(base, 'the checks');
   await page.waitForTimeout(1500);
   assert(consoleErrors.length === 0, 'console errors: ' + consoleErrors.join(' | '));
   const presets = await page.evaluate(() => window.tracksim.presets());
@@ -325,7 +326,7 @@ await check('"Full screen" fills the screen and leaves it', async () => {
   await page.waitForFunction(() => document.fullscreenElement === null, null, { timeout: 5000 });
 });
 
-await check('a shared link restores the same end point', () => linkRestoresEnd(page, openApp));
+await check('a shared link restores the same end point', () => linkRestoresEnd(page, url => openApp(url, 'a shared link')));
 
 const fitTiming = {};
 await check('a fit in the browser recovers mu_y (timed)', async () => {
@@ -462,7 +463,7 @@ await check('live recompute of paper A (timed against 1 ms, median of 40 slider 
 
 await check('driving live: keys and a gamepad steer (frames timed against 16 ms)', async () => {
   // a page of its own: the 1 M-row log of the checks above is not on it
-  const page = await openApp(base);
+  const page = await openApp(base, 'driving');
   await page.evaluate(() => window.tracksim.loadPreset('paper-a-right-turn'));
   // a stand-in gamepad the page reads through navigator.getGamepads(), as a real one
   await page.evaluate(() => { window.__pad = null; navigator.getGamepads = () => [window.__pad]; });
