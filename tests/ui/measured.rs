@@ -142,6 +142,31 @@ fn a_segmented_logs_columns_are_chosen_again_on_the_segments_view() {
 }
 
 #[test]
+fn a_click_on_started_at_starts_a_segmented_logs_runs_there() {
+    use tracksim_core::measurement::placement::Placement;
+    let mut h = snapshot_harness("warthog", (1280.0, 1000.0));
+    drop_file(
+        &mut h,
+        FileKind::Measured,
+        "windows.csv",
+        super::views::warthog_windows(3),
+    );
+    h.run();
+    let placement =
+        |h: &Harness<'_, TracksimApp>| h.state().session.borrow().segments().unwrap().placement;
+    assert_eq!(placement(&h), Placement::RunFromLog);
+    for (label, want) in [
+        ("the controls' start", Placement::AlignStart),
+        ("as logged", Placement::AsLogged),
+        ("each segment's state", Placement::RunFromLog),
+    ] {
+        h.get_by_label(label).click();
+        h.run();
+        assert_eq!(placement(&h), want, "{label}");
+    }
+}
+
+#[test]
 fn a_log_read_in_another_encoding_says_so_in_the_status_line() {
     let mut h = snapshot_harness("paper-a-right-turn", (1280.0, 900.0));
     let mut bytes = vec![0xFF, 0xFE];
