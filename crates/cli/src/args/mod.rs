@@ -116,7 +116,7 @@ pub struct MeasuredArgs {
     pub grid: Option<(f64, f64, usize)>,
     /// `--segment-by COLUMN`: each value of the column is a run of its own.
     pub segment_by: Option<String>,
-    /// `--drive-from-log measured|commanded`; `None`: the core's default
+    /// `--drive-from-log measured|commanded|scenario`; `None`: the core's default
     /// ([`tracksim_core::log_run::run_defaults`]).
     pub drive_from_log: Option<tracksim_core::log_run::DriveFromLog>,
 }

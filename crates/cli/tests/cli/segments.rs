@@ -259,7 +259,7 @@ fn segment_flags_are_checked() {
     let o = tracksim(&[&base[..], &["--drive-from-log", "wished"]].concat());
     assert_eq!(o.status.code(), Some(2));
     assert!(
-        stderr(&o).contains("not one of measured, commanded"),
+        stderr(&o).contains("not one of measured, commanded, scenario"),
         "{}",
         stderr(&o)
     );

@@ -76,14 +76,17 @@ impl DriveFromLog {
         named.or(input_given.then_some(Self::Scenario))
     }
 
-    /// Parse `measured` or `commanded` (`scenario`, `none`: the scenario's input); the error
-    /// names the choices.
+    /// Parse `measured`, `commanded` or `scenario` (the scenario's own input; `none` and
+    /// `preset` say the same); the error names the choices.
     pub fn parse(s: &str) -> Result<Self, String> {
         match s {
             "scenario" | "none" | "preset" => Ok(Self::Scenario),
             "measured" => Ok(Self::Measured),
             "commanded" => Ok(Self::Commanded),
-            _ => Err(crate::text_table::not_one_of(s, &["measured", "commanded"])),
+            _ => Err(crate::text_table::not_one_of(
+                s,
+                &["measured", "commanded", "scenario"],
+            )),
         }
     }
 
