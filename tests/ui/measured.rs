@@ -116,8 +116,9 @@ fn a_loaded_logs_columns_can_be_chosen_again() {
     assert_eq!(s.overlays()[0].measured.raw.path[2], [2.0, 0.5, 0.4]);
 }
 
-#[test]
-fn a_segmented_logs_columns_are_chosen_again_on_the_segments_view() {
+/// The app on a laptop with the warthog preset and three of its windows dropped (as
+/// `windows.csv`, a segmented log).
+fn three_warthog_windows() -> Harness<'static, TracksimApp> {
     let mut h = snapshot_harness("warthog", (1280.0, 1000.0));
     drop_file(
         &mut h,
@@ -126,6 +127,12 @@ fn a_segmented_logs_columns_are_chosen_again_on_the_segments_view() {
         super::views::warthog_windows(3),
     );
     h.run();
+    h
+}
+
+#[test]
+fn a_segmented_logs_columns_are_chosen_again_on_the_segments_view() {
+    let mut h = three_warthog_windows();
     assert_eq!(h.state().session.borrow().ui().tab, Tab::Segments);
     h.get_by_label("Columns…").click();
     h.run();
@@ -144,14 +151,7 @@ fn a_segmented_logs_columns_are_chosen_again_on_the_segments_view() {
 #[test]
 fn a_click_on_started_at_starts_a_segmented_logs_runs_there() {
     use tracksim_core::measurement::placement::Placement;
-    let mut h = snapshot_harness("warthog", (1280.0, 1000.0));
-    drop_file(
-        &mut h,
-        FileKind::Measured,
-        "windows.csv",
-        super::views::warthog_windows(3),
-    );
-    h.run();
+    let mut h = three_warthog_windows();
     let placement =
         |h: &Harness<'_, TracksimApp>| h.state().session.borrow().segments().unwrap().placement;
     assert_eq!(placement(&h), Placement::RunFromLog);
