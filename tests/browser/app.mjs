@@ -72,6 +72,9 @@ const browser = await chromium.launchPersistentContext(userDir, {
 });
 await mkdir(artefacts, { recursive: true });
 
+// the middle value of `xs` (the upper one of an even count)
+const median = xs => [...xs].sort((x, y) => x - y)[xs.length >> 1];
+
 const consoleErrors = [];
 const firstFrames = [];
 // a new page at `url`, timed to its first frame with a run; `what` it is for names the timing
@@ -418,7 +421,6 @@ await check('a 1 M-row log loads and the page stays responsive while dragging (t
   // a frame spends a quarter of the interval between frames on the log's error figures (4 ms
   // at 60 Hz; more where a software renderer draws a few frames a second): the frame's own work
   // is timed apart, and at 60 Hz it would add the figures' 4.2 ms
-  const median = xs => [...xs].sort((x, y) => x - y)[xs.length >> 1];
   const med = median(frames.map(([f]) => f));
   const own = median(frames.map(([f, e]) => f - e));
   const share = median(frames.map(([, e]) => e));
@@ -451,12 +453,11 @@ await check('live recompute of paper A (timed against 1 ms, median of 40 slider 
     timing.recompute_ms.push(s.recompute_ms); timing.frame_ms.push(s.frame_ms);
     figures.push(s.frame_figures_ms);
   }
-  const med = a => [...a].sort((x, y) => x - y)[a.length >> 1];
-  timing.median_recompute_ms = med(timing.recompute_ms);
-  timing.median_frame_ms = med(timing.frame_ms);
+  timing.median_recompute_ms = median(timing.recompute_ms);
+  timing.median_frame_ms = median(timing.frame_ms);
   timing.median_total_ms = timing.median_recompute_ms + timing.median_frame_ms;
   // the 1 M-row log is still on screen: its error figures take their share of each frame
-  console.log(`timing: recompute ${timing.median_recompute_ms.toFixed(2)} ms + frame ${timing.median_frame_ms.toFixed(2)} ms (medians of 40; ${med(figures).toFixed(2)} ms of the frame on the 1 M-row log's error figures)`);
+  console.log(`timing: recompute ${timing.median_recompute_ms.toFixed(2)} ms + frame ${timing.median_frame_ms.toFixed(2)} ms (medians of 40; ${median(figures).toFixed(2)} ms of the frame on the 1 M-row log's error figures)`);
   timed(timing.median_recompute_ms, 1, 'ms', "paper A's live recompute (median)");
   await writeFile(join(artefacts, 'timing.json'), JSON.stringify(timing, null, 1));
 });

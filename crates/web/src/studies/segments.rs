@@ -1,8 +1,8 @@
 //! The segment study: a log of many runs (one per value of a segment column, the Warthog's 2 s
 //! windows), each run started at its segment's state and driven by its own wheel speeds unless
-//! the user chose another start or drive ([`tracksim_core::log_run::run_defaults`]), their error figures computed a few segments per frame, one
-//! segment chosen to overlay with its prediction, and a fit over all segments advanced a few
-//! iterations per frame. No UI here (`views/segments.rs` draws it) and no physics (the core does).
+//! the user chose another start or drive ([`tracksim_core::log_run::run_defaults`]), their error
+//! figures computed a few segments per frame, one segment chosen to overlay with its
+//! prediction, and a fit over all segments advanced a few iterations per frame. No UI here (`views/segments.rs` draws it) and no physics (the core does).
 
 use super::fit_task::{FitTask, Slice};
 use crate::log_text::LogText;
