@@ -24,38 +24,8 @@ pub fn seeded_state(base: u64) -> u64 {
     (base ^ first_seed().wrapping_mul(0x9e37_79b9_7f4a_7c15)) | 1
 }
 
-/// The seeded tests' generator (xorshift64*), so that every failure can be replayed by its seed.
-pub struct Rng(u64);
-
-impl Rng {
-    /// A generator from a seed.
-    pub fn new(seed: u64) -> Self {
-        Self(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1)
-    }
-    /// The next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
-    /// Uniform in [0, 1).
-    pub fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    /// Uniform over `0..n` (`n` at least 1).
-    pub fn below(&mut self, n: usize) -> usize {
-        (self.next_u64() % n as u64) as usize
-    }
-    /// Uniform in [a, b).
-    pub fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.unit()
-    }
-    /// Log-uniform in [a, b).
-    pub fn log_range(&mut self, a: f64, b: f64) -> f64 {
-        (a.ln() + (b.ln() - a.ln()) * self.unit()).exp()
-    }
-}
+/// The seeded tests' generator: the core's, so that every crate's seeded cases replay alike.
+pub use tracksim_core::rng::Rng;
 
 /// The scenario of a preset (panics on an unknown name: tests name real presets).
 pub fn preset(name: &str) -> Scenario {

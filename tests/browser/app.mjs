@@ -418,16 +418,17 @@ await check('a 1 M-row log loads and the page stays responsive while dragging (t
     const st = JSON.parse(await page.evaluate(() => window.tracksim.state()));
     frames.push([st.frame_ms, st.frame_figures_ms]);
   }
-  // a frame spends a quarter of the interval between frames on the log's error figures (4 ms
-  // at 60 Hz; more where a software renderer draws a few frames a second): the frame's own work
-  // is timed apart, and at 60 Hz it would add the figures' 4.2 ms
+  // a frame spends a share of the interval between frames on the log's error figures (the
+  // app's errorBudgetMs: more where a software renderer draws a few frames a second): the
+  // frame's own work is timed apart, and at 60 Hz it would add the figures' budget there
   const med = median(frames.map(([f]) => f));
   const own = median(frames.map(([f, e]) => f - e));
   const share = median(frames.map(([, e]) => e));
   timing.big_log.median_frame_ms = med;
   timing.big_log.median_own_frame_ms = own;
   console.log(`timing: frames with the 1 M-row overlay on screen: median ${med.toFixed(1)} ms (${share.toFixed(1)} ms of it on the error figures), max ${Math.max(...frames.map(([f]) => f)).toFixed(1)} ms`);
-  timed(own + 4.175, 16, 'ms', "the median frame with the 1 M-row overlay at 60 Hz (its own work and the figures' 4.2 ms)");
+  const budget60 = await page.evaluate(() => window.tracksim.errorBudgetMs(1000 / 60));
+  timed(own + budget60, 16, 'ms', `the median frame with the 1 M-row overlay at 60 Hz (its own work and the figures' ${budget60.toFixed(1)} ms)`);
   // the error figures arrive across frames once the slider stops (a share of each frame)
   const waited = await page.evaluate(async () => {
     const t0 = performance.now();

@@ -96,11 +96,12 @@ pub mod measurement;
 pub mod text_encoding;
 pub mod text_table;
 
+// The seeded generator of every crate's property tests.
+pub mod rng;
+
 // Numerics used inside (not part of the API).
 pub(crate) mod float;
 pub(crate) mod lu;
-#[cfg(test)]
-pub(crate) mod test_rng;
 
 pub use config::{Config, RunSettings};
 pub use error::{ParamError, SimError};

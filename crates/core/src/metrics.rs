@@ -311,7 +311,7 @@ mod tests {
 
     #[test]
     fn path_index_agrees_with_the_linear_scan() {
-        let mut rng = crate::test_rng::Rng::new(2);
+        let mut rng = crate::rng::Rng::new(2);
         let mut rnd = move || rng.unit();
         for case in 0..6 {
             let n = [1, 2, 5, 50, 400, 2000][case];

@@ -273,7 +273,7 @@ mod tests {
         }
         // a seeded walk over all bit patterns and over decimal magnitudes: parsed back to the
         // same bits, never a '+', never more than NUMBER_BYTES
-        let mut rng = crate::test_rng::Rng::new(1);
+        let mut rng = crate::rng::Rng::new(1);
         for _ in 0..200_000 {
             let (bits, u) = (rng.next_u64(), rng.unit());
             for v in [

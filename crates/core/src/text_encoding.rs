@@ -257,7 +257,7 @@ mod tests {
 
     #[test]
     fn any_bytes_give_text_or_a_reason_and_text_survives_each_encoding() {
-        let mut rng = crate::test_rng::Rng::new(4);
+        let mut rng = crate::rng::Rng::new(4);
         let mut next = move || rng.next_u64();
         for _ in 0..2000 {
             let n = (next() % 40) as usize;

@@ -19,6 +19,8 @@
 //! - `state()`: JSON text with the parameters, the end point `{t, x, y, psi}`, the error figures of
 //!   each loaded measurement and the last error message;
 //! - `link()`: the share link for the current settings;
+//! - `errorBudgetMs(intervalMs)`: the time a frame at that interval between frames spends on big
+//!   logs' error figures, ms (the app's rule, [`crate::session::error_budget_ms`]);
 //! - `fit(keys, overlay?)`: fit the comma-separated keys (and a clock offset) to loaded measurement
 //!   `overlay` (default 0) to the end, in one call (the UI spreads the same work over frames);
 //!   returns JSON `{ms, result}` or the error text;
@@ -167,6 +169,9 @@ pub fn install(session: Rc<RefCell<Session>>, ctx: egui::Context) {
     h.query("state", |s| JsValue::from_str(&s.state_json()));
     h.query("link", |s| {
         JsValue::from_str(&crate::platform::share_link(&share::fragment(s.settings())))
+    });
+    h.call2("errorBudgetMs", |_, interval_ms: f64, _: JsValue| {
+        JsValue::from_f64(crate::session::error_budget_ms(interval_ms))
     });
     h.call2("setParam", |s, key: String, value: f64| {
         result(s.set_param(&key, value))

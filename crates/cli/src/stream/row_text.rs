@@ -102,13 +102,8 @@ mod tests {
     /// Rows of seeded values of every kind: decimal magnitudes, raw bit patterns, repeats of the
     /// row above (the cache), integers, zeros of both signs, huge and tiny, non-finite.
     fn rows(columns: usize, count: usize, seed: u64) -> Vec<f64> {
-        let mut state = seed;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut rng = tracksim_core::rng::Rng::new(seed);
+        let mut next = move || rng.next_u64();
         let mut out: Vec<f64> = Vec::new();
         for r in 0..count {
             for k in 0..columns {

@@ -1,24 +1,25 @@
 //! The fuzzer's inputs: the commands, flags, numbers and keys it draws from, the files it writes
 //! (broken CSV of every shape, real formats with one thing wrong) and the cases it builds of them.
 
-/// A xorshift generator: the same cases for the same seed.
-pub struct Rng(pub u64);
+/// The fuzzer's generator (the core's seeded one) with the draws the cases are built of.
+pub struct Rng(tracksim_core::rng::Rng);
 
 impl Rng {
+    /// A generator from a seed.
+    pub fn new(seed: u64) -> Self {
+        Self(tracksim_core::rng::Rng::new(seed))
+    }
     /// The next number.
     pub fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
+        self.0.next_u64()
     }
-    /// One of `v`.
+    /// One of `v` (the fuzzer's lists are never empty).
     pub fn pick<'a, T>(&mut self, v: &'a [T]) -> &'a T {
-        &v[(self.next() % v.len() as u64) as usize]
+        &v[self.0.below(v.len())]
     }
     /// True one time in `one_in`.
     pub fn chance(&mut self, one_in: u64) -> bool {
-        self.next() % one_in == 0
+        self.0.chance(one_in)
     }
 }
 

@@ -30,7 +30,7 @@ fn every_command_and_reader_fails_cleanly_or_succeeds_finitely() {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(0x5eed_1234_abcd_ef01u64);
-    let mut rng = Rng(seed | 1);
+    let mut rng = Rng::new(seed);
     let (mut ok, mut refused) = (0, 0);
     for k in 0..CASES {
         let args = case_args(&mut rng, &dir, k);

@@ -157,16 +157,11 @@ fn brute_force(p: &Patch, t: &Track, u: f64, v: f64, w: f64) -> PatchForces {
 fn converges_with_the_number_of_points() {
     // Seeded random patches, pressure shapes and motions (driving, braking, reversing,
     // turning, pivoting, skidding): the graded 3-point rule agrees with the brute force to
-    // 1e-4 of the largest stress force (over 16 000 cases and four seeds the worst is 7.2e-5;
+    // 1e-4 of the largest stress force (over 16 000 cases of four other seeds the worst is 7.5e-5;
     // the cases that need the grading are the s1 dip just beyond the patch's end, the
     // road-wheel arches and the stress dip where the lateral displacement returns to zero)
-    let mut rng = 0x9e37_79b9_7f4a_7c15u64;
-    let mut next = || {
-        rng ^= rng << 13;
-        rng ^= rng >> 7;
-        rng ^= rng << 17;
-        (rng >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = crate::rng::Rng::new(0x9e37_79b9_7f4a_7c15);
+    let mut next = || rng.unit();
     let mut worst = 0.0f64;
     for case in 0..1600 {
         let l = 0.1 + 2.0 * next();

@@ -57,7 +57,7 @@ mod tests {
         // knots with repeated times, lookups forward, backward, at knots, outside, NaN
         let knots = [0.0, 1.0, 1.0, 2.5, 3.0, 7.0, 7.0, 7.5];
         let cursor = KnotCursor::default();
-        let mut rng = crate::test_rng::Rng::new(3);
+        let mut rng = crate::rng::Rng::new(3);
         let mut times: alloc::vec::Vec<f64> = (0..400).map(|k| -1.0 + 0.025 * k as f64).collect();
         for _ in 0..400 {
             times.push(-1.0 + 10.0 * rng.unit());
