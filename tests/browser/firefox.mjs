@@ -20,10 +20,21 @@ const browser = await puppeteer.launch({
 });
 console.log(`firefox: ${await browser.version()}`);
 
+// puppeteer-core 24 sends a screen orientation with every viewport
+// (emulation.setScreenOrientationOverride), a command some Firefox ESR 140 releases do not know;
+// the viewport itself is set by the command beside it, so only that refusal is let pass
+async function setViewport(page, viewport) {
+  try {
+    await page.setViewport(viewport);
+  } catch (e) {
+    if (!/setScreenOrientationOverride/.test(String(e))) throw e;
+  }
+}
+
 const consoleErrors = [];
 async function openApp(url) {
   const page = await browser.newPage();
-  await page.setViewport({ width: 1280, height: 800 });
+  await setViewport(page, { width: 1280, height: 800 });
   page.on('console', m => { if (m.type() === 'error') consoleErrors.push(m.text()); });
   page.on('pageerror', e => consoleErrors.push(String(e)));
   await page.goto(url);
@@ -94,14 +105,19 @@ await check('a shared link restores the same end point', () => linkRestoresEnd(p
 
 await check('driving live with the arrow keys moves the vehicle', async () => {
   assert(await page.evaluate(() => window.tracksim.drive()) === true, 'drive');
+  // the keys go to the focused page and canvas: the shared link's page was in front
+  await page.bringToFront();
+  await page.evaluate(() => document.querySelector('canvas').focus());
   await frames(page, 5);
   await page.keyboard.down('ArrowUp');
   await frames(page, 90);
-  await page.keyboard.up('ArrowUp');
+  // read while the key is held: once it is up, the next frame drives by nothing
   const d = (await state(page)).drive;
-  assert(d && d.running && d.source === 'keyboard', 'not driving by the keys: ' + JSON.stringify(d));
+  await page.keyboard.up('ArrowUp');
+  assert(d && d.running && d.source === 'keyboard' && d.bytes[0] > 128, 'not driving by the keys: ' + JSON.stringify(d));
   assert(Math.hypot(d.pose[0], d.pose[1]) > 0.05, 'the vehicle did not move: ' + JSON.stringify(d));
 });
+
 
 await browser.close();
 
