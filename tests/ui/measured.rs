@@ -167,6 +167,48 @@ fn a_click_on_started_at_starts_a_segmented_logs_runs_there() {
 }
 
 #[test]
+fn play_on_the_segments_view_plays_the_segment_shown() {
+    let mut h = three_warthog_windows();
+    let segment_end = |h: &Harness<'_, TracksimApp>| {
+        let s = h.state().session.borrow();
+        let (run, _) = s.selected_segment_run().unwrap().unwrap();
+        run.samples.last().unwrap().t
+    };
+    let end = segment_end(&h);
+    {
+        let s = h.state().session.borrow();
+        assert_eq!(s.ui().tab, Tab::Segments);
+        // a 2 s window, not the preset's longer run of the controls
+        assert!(end > 1.0 && end < 2.5, "segment end {end}");
+        assert_eq!(s.playback_end_s(), end);
+    }
+    h.get_by_label("press Play to watch the segment's run beside its log");
+    h.get_by_label("Play").click();
+    for _ in 0..30 {
+        h.step();
+    }
+    {
+        let s = h.state().session.borrow();
+        let t = s.playback_t();
+        assert!(t > 0.0 && t <= end, "playback t {t} of {end}");
+        // the bar's state is the segment's run at that time
+        let (run, _) = s.selected_segment_run().unwrap().unwrap();
+        let k = run.samples.partition_point(|sm| sm.t < t);
+        assert_eq!(s.playback_sample(), Some(run.samples[k]));
+    }
+    h.get_by_label("Pause").click();
+    h.run();
+    let mut s = h.state().session.borrow_mut();
+    s.set_playback_t(100.0);
+    assert_eq!(s.playback_t(), end, "clamped to the segment");
+    // elsewhere the bar plays the controls' run again
+    s.ui_mut().tab = Tab::Path;
+    let main_end = s.end_point().unwrap().t;
+    assert_eq!(s.playback_end_s(), main_end);
+    assert_ne!(main_end, end);
+}
+
+#[test]
 fn a_log_read_in_another_encoding_says_so_in_the_status_line() {
     let mut h = snapshot_harness("paper-a-right-turn", (1280.0, 900.0));
     let mut bytes = vec![0xFF, 0xFE];

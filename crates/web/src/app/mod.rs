@@ -267,7 +267,7 @@ impl TracksimApp {
         if self.playing {
             let dt = f64::from(ctx.input(|i| i.stable_dt)).min(0.1);
             let mut s = self.session.borrow_mut();
-            let t_end = s.end_point().map_or(0.0, |e| e.t);
+            let t_end = s.playback_end_s();
             let t = s.playback_t() + dt;
             s.set_playback_t(if t > t_end { 0.0 } else { t });
             ctx.request_repaint();

@@ -84,7 +84,7 @@ impl TracksimApp {
                 }
                 return;
             }
-            let t_end = s.end_point().map_or(0.0, |e| e.t);
+            let t_end = s.playback_end_s();
             let mut t = s.playback_t();
             // a slider does not wrap: its rail is fitted to the row, measured from the laid-out
             // value and name, and where even a short rail with both does not fit beside what is
@@ -97,10 +97,12 @@ impl TracksimApp {
             let name_w = text_width_pt(ui, name) + sp.item_spacing.x;
             let slider_w = |room: f32| room - value_w - 2.0 * sp.item_spacing.x;
             if !self.playing && t == 0.0 {
-                ui.label(
-                    RichText::new("press Play to watch the vehicle drive the run")
-                        .color(crate::palette::NOTE),
-                );
+                let hint = if s.ui().tab == Tab::Segments && s.segments().is_some() {
+                    "press Play to watch the segment's run beside its log"
+                } else {
+                    "press Play to watch the vehicle drive the run"
+                };
+                ui.label(RichText::new(hint).color(crate::palette::NOTE));
                 if slider_w(room_pt(ui)) - name_w < sp.slider_width {
                     ui.end_row();
                 }

@@ -25,9 +25,9 @@ impl Session {
         self.playback_t
     }
 
-    /// Move the playback time (clamped to the run: 0 to its end).
+    /// Move the playback time (clamped to the played run: 0 to its end).
     pub fn set_playback_t(&mut self, t_s: f64) {
-        let end = self.end_point().map_or(0.0, |e| e.t);
+        let end = self.playback_end_s();
         self.playback_t = if t_s.is_finite() {
             t_s.clamp(0.0, end)
         } else {

@@ -26,6 +26,14 @@ struct Figures {
     rows: Vec<Result<SegmentErrors, String>>,
 }
 
+/// The shown segment's run and log, and what they were computed for: the base scenario, the
+/// segment, its drive and its placement (a view and the playback bar ask for it each frame).
+#[derive(Debug)]
+struct ShownRun {
+    key: (Scenario, usize, DriveFromLog, Placement),
+    out: Result<(Run, Measurement), String>,
+}
+
 /// A loaded segmented log.
 #[derive(Debug)]
 pub struct SegmentStudy {
@@ -50,6 +58,8 @@ pub struct SegmentStudy {
     /// The segment shown with its prediction.
     pub selected: usize,
     figures: Option<Figures>,
+    /// The shown segment's run, computed once for what it depends on.
+    shown_run: std::cell::RefCell<Option<ShownRun>>,
     task: FitTask,
     /// The last finished fit over all segments.
     pub result: Option<FitResult>,
@@ -84,6 +94,7 @@ impl SegmentStudy {
             placement,
             selected: 0,
             figures: None,
+            shown_run: std::cell::RefCell::new(None),
             task: FitTask::default(),
             result: None,
         })
@@ -231,9 +242,20 @@ impl SegmentStudy {
 
     /// The selected segment's run for `base` and its log as compared.
     pub fn selected_run(&self, base: &Scenario) -> Result<(Run, Measurement), String> {
-        let lr = self.log_run(base, self.shown())?;
-        let run = lr.scenario.simulate().map_err(|e| e.to_string())?;
-        Ok((run, lr.measurement))
+        let key = (base.clone(), self.shown(), self.drive, self.placement);
+        let mut cached = self.shown_run.borrow_mut();
+        if let Some(c) = cached.as_ref().filter(|c| c.key == key) {
+            return c.out.clone();
+        }
+        let out = self.log_run(base, key.1).and_then(|lr| {
+            let run = lr.scenario.simulate().map_err(|e| e.to_string())?;
+            Ok((run, lr.measurement))
+        });
+        *cached = Some(ShownRun {
+            key,
+            out: out.clone(),
+        });
+        out
     }
 
     /// Start a fit of `free` over all segments from `base`.

@@ -45,7 +45,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
         }
         return;
     }
-    let Some(sm) = session.playback_sample().copied() else {
+    let Some(sm) = session.playback_sample() else {
         return;
     };
     let model = tracksim_core::dynamics::Model::new(&config.params);

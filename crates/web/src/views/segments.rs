@@ -4,7 +4,7 @@
 //! fit over all segments with "apply".
 
 use egui::{Color32, RichText};
-use egui_plot::{Bar, BarChart, Line, Plot, PlotPoints};
+use egui_plot::{Bar, BarChart, Line, Plot, PlotPoints, Points};
 use tracksim_core::{log_run::DriveFromLog, measurement::placement::Placement};
 
 use crate::{plot_axes::readable, session::Session};
@@ -327,6 +327,17 @@ fn overlay(ui: &mut egui::Ui, session: &mut Session, width: f32) {
             ui.label(format!("segment `{id}`: measured and predicted"));
             let measured: Vec<[f64; 2]> = m.path.iter().map(|p| [p[1], p[2]]).collect();
             let predicted: Vec<[f64; 2]> = run.samples.iter().map(|s| [s.x, s.y]).collect();
+            // where each is at the playback time (the bar plays this segment here)
+            let t = session.playback_t();
+            let at_measured = m
+                .path
+                .get(
+                    m.path
+                        .partition_point(|p| p[0] < t)
+                        .min(m.path.len().saturating_sub(1)),
+                )
+                .map(|p| [p[1], p[2]]);
+            let at_predicted = session.playback_sample().map(|s| [s.x, s.y]);
             readable(Plot::new("segments-plot"), "X (m)", "Y (m)")
                 .data_aspect(1.0)
                 .height(300.0)
@@ -335,6 +346,14 @@ fn overlay(ui: &mut egui::Ui, session: &mut Session, width: f32) {
                 .show(ui, |p| {
                     p.line(Line::new("measured", PlotPoints::from(measured)).color(MEASURED));
                     p.line(Line::new("predicted", PlotPoints::from(predicted)).color(PREDICTED));
+                    for (name, at, colour) in [
+                        ("measured", at_measured, MEASURED),
+                        ("predicted", at_predicted, PREDICTED),
+                    ] {
+                        if let Some(at) = at {
+                            p.points(Points::new(name, vec![at]).radius(5.0).color(colour));
+                        }
+                    }
                 });
         }
         Some(Err(e)) => {

@@ -12,7 +12,7 @@ pub fn show(ui: &mut egui::Ui, session: &mut Session) {
     };
     ui.label(format!("Model terms at t = {:.2} s", sm.t));
     // a phone scrolls the table sideways instead of cutting off its equations
-    egui::ScrollArea::horizontal().show(ui, |ui| terms(ui, sm));
+    egui::ScrollArea::horizontal().show(ui, |ui| terms(ui, &sm));
     ui.label(
         RichText::new(
             "Why the path bends: the faster track's thrust minus its resistance, times b, turns the vehicle against \

@@ -192,7 +192,7 @@ fn plot(
     let run = s.run()?;
     let path = decimate(&run.samples, 2000, |p| [p.x, p.y]);
     let params = s.settings().config.params;
-    let at = s.playback_sample().copied();
+    let at = s.playback_sample();
     let (r, b) = (
         params.vehicle.sprocket_radius_m,
         params.vehicle.half_track_m,
