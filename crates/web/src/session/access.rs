@@ -1,5 +1,5 @@
 //! What the views and the hook read of the session, and the small changes they ask for (the
-//! input mode, the integrator, the soil, the playback time, the column choice, the error).
+//! input mode, the integrator, the soil, the column choice, the error).
 
 use super::*;
 
@@ -18,21 +18,6 @@ impl Session {
     /// The loaded measurements with their error figures.
     pub fn overlays(&self) -> &[Overlay] {
         &self.logs.overlays
-    }
-
-    /// The playback time, s.
-    pub fn playback_t(&self) -> f64 {
-        self.playback_t
-    }
-
-    /// Move the playback time (clamped to the played run: 0 to its end).
-    pub fn set_playback_t(&mut self, t_s: f64) {
-        let end = self.playback_end_s();
-        self.playback_t = if t_s.is_finite() {
-            t_s.clamp(0.0, end)
-        } else {
-            0.0
-        };
     }
 
     /// Wall time of the last recompute, ms.

@@ -11,6 +11,7 @@ mod error;
 mod ground;
 mod lessons;
 mod overlays;
+mod playback;
 mod segments;
 mod state;
 mod studies;
@@ -461,34 +462,6 @@ impl Session {
                 false
             }
         }
-    }
-
-    /// The run the playback bar plays: on the segments view the segment shown (its own time
-    /// from 0 at its first row), elsewhere the controls' run.
-    pub fn played_run(&self) -> Option<std::borrow::Cow<'_, tracksim_core::Run>> {
-        if self.ui.tab == crate::ui_state::Tab::Segments && self.segments.is_some() {
-            return match self.selected_segment_run()? {
-                Ok((run, _)) => Some(std::borrow::Cow::Owned(run)),
-                Err(_) => None,
-            };
-        }
-        self.run.as_ref().map(std::borrow::Cow::Borrowed)
-    }
-
-    /// The end time of [`Session::played_run`], s (0 without one).
-    pub fn playback_end_s(&self) -> f64 {
-        self.played_run()
-            .and_then(|r| r.samples.last().map(|s| s.t))
-            .unwrap_or(0.0)
-    }
-
-    /// The sample of [`Session::played_run`] nearest the playback time.
-    pub fn playback_sample(&self) -> Option<tracksim_core::Sample> {
-        let run = self.played_run()?;
-        let k = run.samples.partition_point(|s| s.t < self.playback_t);
-        run.samples
-            .get(k.min(run.samples.len().saturating_sub(1)))
-            .copied()
     }
 
     /// End point of the run on screen.
