@@ -110,6 +110,14 @@ pub struct Run {
 }
 
 impl Run {
+    /// The first sample at or after `t_s` (the first before the run, the last past its end);
+    /// `None` for a run without samples. A playback time's sample.
+    pub fn sample_at_or_after(&self, t_s: f64) -> Option<&Sample> {
+        let k = self.samples.partition_point(|s| s.t < t_s);
+        self.samples
+            .get(k.min(self.samples.len().saturating_sub(1)))
+    }
+
     /// All column names: [`COLUMNS`] then the extra columns.
     pub fn columns(&self) -> Vec<String> {
         COLUMNS
@@ -245,6 +253,25 @@ pub fn push_csv_row(out: &mut String, values: &[f64]) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_sample_at_or_after_a_time_is_clamped_to_the_run() {
+        let at = |t: f64| Sample {
+            t,
+            ..Sample::default()
+        };
+        let run = Run {
+            samples: alloc::vec![at(0.0), at(0.5), at(1.0)],
+            ..Run::default()
+        };
+        let t = |q: f64| run.sample_at_or_after(q).map(|s| s.t);
+        assert_eq!(t(-1.0), Some(0.0));
+        assert_eq!(t(0.5), Some(0.5));
+        assert_eq!(t(0.6), Some(1.0));
+        assert_eq!(t(5.0), Some(1.0));
+        assert_eq!(t(f64::NAN), Some(0.0));
+        assert_eq!(Run::default().sample_at_or_after(0.0), None);
+    }
 
     fn text(v: f64) -> alloc::string::String {
         let mut s = alloc::string::String::new();

@@ -130,8 +130,7 @@ fn nearest_sample(run: &Run, t: f64) -> Option<&tracksim_core::Sample> {
     if s.is_empty() || t < s[0].t || t > s[s.len() - 1].t {
         return None;
     }
-    let k = s.partition_point(|x| x.t < t).min(s.len() - 1);
-    Some(&s[k])
+    run.sample_at_or_after(t)
 }
 
 fn display_points(path: &[PathPoint]) -> Vec<egui_plot::PlotPoint> {

@@ -39,10 +39,8 @@ impl Session {
 
     /// The sample of [`Session::played_run`] nearest the playback time.
     pub fn playback_sample(&self) -> Option<tracksim_core::Sample> {
-        let run = self.played_run()?;
-        let k = run.samples.partition_point(|s| s.t < self.playback_t);
-        run.samples
-            .get(k.min(run.samples.len().saturating_sub(1)))
+        self.played_run()?
+            .sample_at_or_after(self.playback_t)
             .copied()
     }
 }

@@ -242,12 +242,16 @@ impl SegmentStudy {
 
     /// The selected segment's run for `base` and its log as compared.
     pub fn selected_run(&self, base: &Scenario) -> Result<(Run, Measurement), String> {
-        let key = (base.clone(), self.shown(), self.drive, self.placement);
+        let (k, drive, placement) = (self.shown(), self.drive, self.placement);
         let mut cached = self.shown_run.borrow_mut();
-        if let Some(c) = cached.as_ref().filter(|c| c.key == key) {
+        if let Some(c) = cached.as_ref().filter(|c| {
+            let (b, ck, cd, cp) = &c.key;
+            (b, *ck, *cd, *cp) == (base, k, drive, placement)
+        }) {
             return c.out.clone();
         }
-        let out = self.log_run(base, key.1).and_then(|lr| {
+        let key = (base.clone(), k, drive, placement);
+        let out = self.log_run(base, k).and_then(|lr| {
             let run = lr.scenario.simulate().map_err(|e| e.to_string())?;
             Ok((run, lr.measurement))
         });

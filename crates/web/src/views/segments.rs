@@ -337,7 +337,7 @@ fn overlay(ui: &mut egui::Ui, session: &mut Session, width: f32) {
                         .min(m.path.len().saturating_sub(1)),
                 )
                 .map(|p| [p[1], p[2]]);
-            let at_predicted = session.playback_sample().map(|s| [s.x, s.y]);
+            let at_predicted = run.sample_at_or_after(t).map(|s| [s.x, s.y]);
             readable(Plot::new("segments-plot"), "X (m)", "Y (m)")
                 .data_aspect(1.0)
                 .height(300.0)
